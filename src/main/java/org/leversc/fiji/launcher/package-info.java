@@ -1,0 +1,2 @@
+/** Standalone entry points, runnable without Fiji. */
+package org.leversc.fiji.launcher;

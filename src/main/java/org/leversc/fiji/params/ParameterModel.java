@@ -1,0 +1,182 @@
+package org.leversc.fiji.params;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.CopyOnWriteArrayList;
+import org.leversc.fiji.volume.ChannelInfo;
+import org.leversc.fiji.volume.Volume;
+
+/**
+ * The current parameters of one figure, shared by its window and its HTTP API. Every update is
+ * validated whole and applied atomically: an invalid one throws {@link
+ * InvalidParameterException} and changes nothing. Listeners hear of each accepted change after
+ * it is applied, outside the model's lock.
+ */
+public final class ParameterModel {
+
+  /** Which parameter set changed. */
+  public enum Change {
+    VIEW,
+    RENDER,
+    UI
+  }
+
+  /** Hears of accepted changes. */
+  @FunctionalInterface
+  public interface Listener {
+    void parametersChanged(Change change);
+  }
+
+  private final List<Listener> listeners = new CopyOnWriteArrayList<>();
+  private final int channels;
+  private final int frames;
+  private final double[] centre;
+  private ViewParams view;
+  private List<ChannelParams> render;
+  private UiParams ui;
+
+  /** Defaults for a volume: channel colours and levels from its channel info (SPEC §5). */
+  public ParameterModel(Volume volume) {
+    this(volume.channelInfo(), volume.frames(), volume.sourceGeometry().centreVoxel().toArray());
+  }
+
+  public ParameterModel(List<ChannelInfo> channelInfo, int frames, double[] volumeCentre) {
+    this.channels = channelInfo.size();
+    this.frames = frames;
+    this.centre = volumeCentre.clone();
+    this.view = ViewParams.defaults(centre);
+    this.render = defaultChannels(channelInfo);
+    this.ui = UiParams.defaults();
+  }
+
+  /** Default render parameters: opaque, medium 0.5, visible, levels and colour from the data. */
+  public static List<ChannelParams> defaultChannels(List<ChannelInfo> info) {
+    List<ChannelParams> out = new ArrayList<>();
+    for (ChannelInfo ci : info) {
+      out.add(new ChannelParams(1, ci.dark(), 0.5, ci.bright(), ci.color(), true));
+    }
+    return out;
+  }
+
+  public int channels() {
+    return channels;
+  }
+
+  public int frames() {
+    return frames;
+  }
+
+  public synchronized ViewParams view() {
+    return view;
+  }
+
+  public synchronized List<ChannelParams> render() {
+    return render;
+  }
+
+  public synchronized UiParams ui() {
+    return ui;
+  }
+
+  public void addListener(Listener l) {
+    listeners.add(l);
+  }
+
+  public void removeListener(Listener l) {
+    listeners.remove(l);
+  }
+
+  /** Replaces the view parameters. */
+  public void setView(ViewParams v) {
+    v.validate(frames);
+    synchronized (this) {
+      view = v;
+    }
+    fire(Change.VIEW);
+  }
+
+  /** Replaces all channels' render parameters; the list must hold one entry per channel. */
+  public void setRender(List<ChannelParams> channelParams) {
+    if (channelParams.size() != channels) {
+      throw new InvalidParameterException(
+          "renderParams",
+          "has " + channelParams.size() + " entries, the image has " + channels + " channels");
+    }
+    for (int i = 0; i < channelParams.size(); i++) {
+      channelParams.get(i).validate(i);
+    }
+    synchronized (this) {
+      render = List.copyOf(channelParams);
+    }
+    fire(Change.RENDER);
+  }
+
+  /** Replaces one channel's render parameters. */
+  public void setChannel(int index, ChannelParams c) {
+    synchronized (this) {
+      List<ChannelParams> next = new ArrayList<>(render);
+      next.set(index, c);
+      c.validate(index);
+      render = List.copyOf(next);
+    }
+    fire(Change.RENDER);
+  }
+
+  public void setUi(UiParams u) {
+    synchronized (this) {
+      ui = u;
+    }
+    fire(Change.UI);
+  }
+
+  /** Back to the default view (rotation, zoom, pan, plane; colour, clip and time kept). */
+  public void resetView() {
+    ViewParams d = ViewParams.defaults(centre);
+    synchronized (this) {
+      view =
+          d.withBgColor(view.bgColor())
+              .withClipMode(view.clipMode())
+              .withSampleRate(view.sampleRate())
+              .withTime(view.time());
+    }
+    fire(Change.VIEW);
+  }
+
+  /** Applies a (partial) viewParams JSON object atomically. */
+  public void postView(JsonNode json) {
+    ViewParams next;
+    synchronized (this) {
+      next = ParamsJson.mergeView(view, json);
+      next.validate(frames);
+      view = next;
+    }
+    fire(Change.VIEW);
+  }
+
+  /** Applies a (partial) renderParams JSON list or object atomically. */
+  public void postRender(JsonNode json) {
+    synchronized (this) {
+      List<ChannelParams> next = ParamsJson.mergeRender(render, json);
+      for (int i = 0; i < next.size(); i++) {
+        next.get(i).validate(i);
+      }
+      render = List.copyOf(next);
+    }
+    fire(Change.RENDER);
+  }
+
+  /** Applies a (partial) uiParams JSON object atomically. */
+  public void postUi(JsonNode json) {
+    synchronized (this) {
+      ui = ParamsJson.mergeUi(ui, json);
+    }
+    fire(Change.UI);
+  }
+
+  private void fire(Change c) {
+    for (Listener l : listeners) {
+      l.parametersChanged(c);
+    }
+  }
+}

@@ -1,0 +1,227 @@
+package org.leversc.fiji.params;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+
+/**
+ * The JSON wire form of the parameters (SPEC §5). Reading merges a possibly partial object into
+ * the current values: fields not named keep their values, unknown fields are ignored, and a
+ * value of the wrong type or shape is an {@link InvalidParameterException} naming it.
+ */
+public final class ParamsJson {
+
+  /** One shared mapper; Jackson mappers are thread-safe once configured. */
+  public static final ObjectMapper MAPPER = new ObjectMapper();
+
+  private ParamsJson() {}
+
+  public static ObjectNode toJson(ViewParams v) {
+    ObjectNode o = MAPPER.createObjectNode();
+    o.set("worldRot", array(v.worldRot()));
+    o.put("zoom", v.zoom());
+    o.set("pan", array(v.pan()));
+    o.set("bgColor", array(v.bgColor()));
+    o.put("clipMode", v.clipMode());
+    o.set("planeCenter", array(v.planeCenter()));
+    o.put("sampleRate", v.sampleRate());
+    o.put("time", v.time());
+    return o;
+  }
+
+  public static ArrayNode toJson(List<ChannelParams> channels) {
+    ArrayNode a = MAPPER.createArrayNode();
+    for (ChannelParams c : channels) {
+      ObjectNode o = a.addObject();
+      o.put("alpha", c.alpha());
+      o.put("dark", c.dark());
+      o.put("medium", c.medium());
+      o.put("bright", c.bright());
+      o.set("color_", array(c.color()));
+      o.put("visible", c.visible());
+    }
+    return a;
+  }
+
+  public static ObjectNode toJson(UiParams ui) {
+    ObjectNode o = MAPPER.createObjectNode();
+    for (Map.Entry<String, String> e : ui.asMap().entrySet()) {
+      o.put(e.getKey(), e.getValue());
+    }
+    return o;
+  }
+
+  private static ArrayNode array(double[] values) {
+    ArrayNode a = MAPPER.createArrayNode();
+    for (double v : values) {
+      a.add(v);
+    }
+    return a;
+  }
+
+  /** {@code current} with the fields {@code node} names replaced; not yet range-checked. */
+  public static ViewParams mergeView(ViewParams current, JsonNode node) {
+    String p = "viewParams";
+    requireObject(p, node);
+    ViewParams v = current;
+    if (node.has("worldRot")) {
+      v = v.withWorldRot(worldRot(p + ".worldRot", node.get("worldRot")));
+    }
+    if (node.has("zoom")) {
+      v = v.withZoom(number(p + ".zoom", node.get("zoom")));
+    }
+    if (node.has("pan")) {
+      double[] pan = numbers(p + ".pan", node.get("pan"), 2);
+      v = v.withPan(pan[0], pan[1]);
+    }
+    if (node.has("bgColor")) {
+      v = v.withBgColor(numbers(p + ".bgColor", node.get("bgColor"), 3));
+    }
+    if (node.has("clipMode")) {
+      v = v.withClipMode(integer(p + ".clipMode", node.get("clipMode")));
+    }
+    if (node.has("planeCenter")) {
+      v = v.withPlaneCenter(numbers(p + ".planeCenter", node.get("planeCenter"), 3));
+    }
+    if (node.has("sampleRate")) {
+      v = v.withSampleRate(number(p + ".sampleRate", node.get("sampleRate")));
+    }
+    if (node.has("time")) {
+      v = v.withTime(integer(p + ".time", node.get("time")));
+    }
+    return v;
+  }
+
+  /**
+   * {@code current} with the channels {@code node} names updated: a list updates the first
+   * channels, a single object (as MATLAB sends for one channel) means channel 1, and a list
+   * longer than the channels is refused.
+   */
+  public static List<ChannelParams> mergeRender(List<ChannelParams> current, JsonNode node) {
+    List<JsonNode> items = new ArrayList<>();
+    if (node != null && node.isObject()) {
+      items.add(node);
+    } else if (node != null && node.isArray()) {
+      node.forEach(items::add);
+    } else {
+      throw new InvalidParameterException(
+          "renderParams", "must be a list of channel objects or one object");
+    }
+    if (items.size() > current.size()) {
+      throw new InvalidParameterException(
+          "renderParams",
+          "has " + items.size() + " entries, the image has " + current.size() + " channels");
+    }
+    List<ChannelParams> out = new ArrayList<>(current);
+    for (int i = 0; i < items.size(); i++) {
+      out.set(i, mergeChannel(current.get(i), items.get(i), "renderParams[" + i + "]"));
+    }
+    return out;
+  }
+
+  private static ChannelParams mergeChannel(ChannelParams c, JsonNode n, String p) {
+    requireObject(p, n);
+    if (n.has("alpha")) {
+      c = c.withAlpha(number(p + ".alpha", n.get("alpha")));
+    }
+    double dark = n.has("dark") ? number(p + ".dark", n.get("dark")) : c.dark();
+    double medium = n.has("medium") ? number(p + ".medium", n.get("medium")) : c.medium();
+    double bright = n.has("bright") ? number(p + ".bright", n.get("bright")) : c.bright();
+    c = c.withLevels(dark, medium, bright);
+    // color_ is the original name; color is accepted too, color_ winning where both are sent.
+    if (n.has("color_")) {
+      c = c.withColor(numbers(p + ".color_", n.get("color_"), 3));
+    } else if (n.has("color")) {
+      c = c.withColor(numbers(p + ".color", n.get("color"), 3));
+    }
+    if (n.has("visible")) {
+      c = c.withVisible(bool(p + ".visible", n.get("visible")));
+    }
+    return c;
+  }
+
+  /** {@code current} with the elements {@code node} names set; values must be strings. */
+  public static UiParams mergeUi(UiParams current, JsonNode node) {
+    requireObject("uiParams", node);
+    UiParams u = current;
+    for (String f : UiParams.FIELDS) {
+      if (node.has(f)) {
+        JsonNode v = node.get(f);
+        if (v.isTextual()) {
+          u = u.with(f, v.asText());
+        } else if (v.isBoolean()) {
+          u = u.with(f, v.asBoolean() ? UiParams.SHOWN : UiParams.HIDDEN);
+        } else {
+          throw new InvalidParameterException(
+              "uiParams." + f, "must be a string (\"none\" hides), got " + v);
+        }
+      }
+    }
+    return u;
+  }
+
+  private static void requireObject(String field, JsonNode n) {
+    if (n == null || !n.isObject()) {
+      throw new InvalidParameterException(field, "must be a JSON object");
+    }
+  }
+
+  private static double number(String field, JsonNode n) {
+    if (n == null || !n.isNumber()) {
+      throw new InvalidParameterException(field, "must be a number, got " + n);
+    }
+    return n.asDouble();
+  }
+
+  private static int integer(String field, JsonNode n) {
+    double d = number(field, n);
+    if (d != Math.rint(d) || Math.abs(d) > Integer.MAX_VALUE) {
+      throw new InvalidParameterException(field, "must be an integer, got " + n);
+    }
+    return (int) d;
+  }
+
+  private static boolean bool(String field, JsonNode n) {
+    if (n.isBoolean()) {
+      return n.asBoolean();
+    }
+    if (n.isNumber() && (n.asDouble() == 0 || n.asDouble() == 1)) {
+      return n.asDouble() == 1; // MATLAB may send logicals as 0/1
+    }
+    throw new InvalidParameterException(field, "must be true or false, got " + n);
+  }
+
+  private static double[] numbers(String field, JsonNode n, int count) {
+    if (n == null || !n.isArray()) {
+      throw new InvalidParameterException(field, "must be a list of " + count + " numbers");
+    }
+    if (n.size() != count) {
+      throw new InvalidParameterException(
+          field, "needs " + count + " numbers, got " + n.size());
+    }
+    double[] out = new double[count];
+    for (int i = 0; i < count; i++) {
+      out[i] = number(field + "[" + i + "]", n.get(i));
+    }
+    return out;
+  }
+
+  /** 16 numbers column-major, or a 4×4 list of rows (MATLAB's jsonencode of a matrix). */
+  private static double[] worldRot(String field, JsonNode n) {
+    if (n != null && n.isArray() && n.size() == 4 && n.get(0).isArray()) {
+      double[] out = new double[16];
+      for (int r = 0; r < 4; r++) {
+        double[] row = numbers(field + "[" + r + "]", n.get(r), 4);
+        for (int c = 0; c < 4; c++) {
+          out[c * 4 + r] = row[c];
+        }
+      }
+      return out;
+    }
+    return numbers(field, n, 16);
+  }
+}

@@ -1,0 +1,269 @@
+package org.leversc.fiji.render;
+
+import java.util.concurrent.ForkJoinPool;
+import java.util.stream.IntStream;
+import org.leversc.fiji.math.PlaneGrid;
+import org.leversc.fiji.math.Ray;
+import org.leversc.fiji.math.TransferFunction;
+import org.leversc.fiji.math.Vec3;
+import org.leversc.fiji.volume.Volume;
+
+/**
+ * The reference renderer: SPEC §3–4 implemented literally in double precision, one ray per
+ * pixel, rows spread over a thread pool. It is the oracle the GL renderer is tested against and
+ * the fallback where no OpenGL can be had.
+ */
+public final class CpuRenderer implements Renderer {
+
+  private final ForkJoinPool pool;
+
+  /** Uses every available processor. */
+  public CpuRenderer() {
+    this(Runtime.getRuntime().availableProcessors());
+  }
+
+  public CpuRenderer(int threads) {
+    this.pool = new ForkJoinPool(Math.max(1, threads));
+  }
+
+  @Override
+  public String description() {
+    return "cpu";
+  }
+
+  @Override
+  public RenderLimits limits() {
+    return new RenderLimits(65535, Long.MAX_VALUE, 16384);
+  }
+
+  @Override
+  public Frame render(Scene scene) {
+    RaySetup setup = new RaySetup(scene);
+    int w = scene.width();
+    int h = scene.height();
+    int[] out = new int[w * h];
+    Sampler sampler = new Sampler(scene.volume(), scene.view().time());
+    try {
+      pool.submit(
+              () ->
+                  IntStream.range(0, h)
+                      .parallel()
+                      .forEach(
+                          j -> {
+                            double[] values = new double[setup.channels];
+                            for (int i = 0; i < w; i++) {
+                              out[i + w * j] = shade(setup, sampler, i, j, values);
+                            }
+                          }))
+          .get();
+    } catch (InterruptedException e) {
+      Thread.currentThread().interrupt();
+      throw new IllegalStateException("rendering interrupted", e);
+    } catch (java.util.concurrent.ExecutionException e) {
+      throw new IllegalStateException("rendering failed", e.getCause());
+    }
+    return new Frame(w, h, out);
+  }
+
+  /** The colour of pixel (i, j), packed 0xRRGGBB. */
+  static int shade(RaySetup s, Sampler sampler, int i, int j, double[] values) {
+    double[] rgba = new double[4];
+    Ray ray = s.camera.pixelRay(i, j);
+    double[] span = ray.clipToBox(s.halfExtents);
+    if (span != null) {
+      march(s, sampler, ray, span[0], span[1], values, rgba);
+    }
+    int packed = 0;
+    for (int c = 0; c < 3; c++) {
+      double v = rgba[c] + (1 - rgba[3]) * s.background[c];
+      packed = (packed << 8) | (int) Math.round(Math.max(0, Math.min(1, v)) * 255);
+    }
+    return packed;
+  }
+
+  private static void march(
+      RaySetup s, Sampler sampler, Ray ray, double t0, double t1, double[] values,
+      double[] acc) {
+    double tPlane = s.plane.intersect(ray);
+    boolean planeInside = !Double.isNaN(tPlane) && tPlane >= t0 && tPlane <= t1;
+    boolean gridHere = s.grid && planeInside && onGrid(s, ray, tPlane);
+    double[] sample = new double[4];
+    if (s.clipMode == 2) {
+      if (planeInside) {
+        composite(s, sampler, ray.at(tPlane), values, sample);
+        System.arraycopy(sample, 0, acc, 0, 4);
+      }
+      if (gridHere) {
+        over(acc, PlaneGrid.COLOR, PlaneGrid.OPACITY, true);
+      }
+      return;
+    }
+    double zRowX = s.camera.rotation().get(2, 0);
+    double zRowY = s.camera.rotation().get(2, 1);
+    double zRowZ = s.camera.rotation().get(2, 2);
+    double ez0 = zRowX * ray.origin().x() + zRowY * ray.origin().y()
+        + zRowZ * ray.origin().z() + s.camera.distance();
+    double ezd = zRowX * ray.direction().x() + zRowY * ray.direction().y()
+        + zRowZ * ray.direction().z();
+    double zPlane = s.plane.depth();
+    int n = s.sampleCount(t1 - t0);
+    boolean gridPending = gridHere;
+    for (int k = 0; k < n; k++) {
+      double t = t0 + (k + 0.5) * s.step;
+      if (gridPending && t >= tPlane) {
+        over(acc, PlaneGrid.COLOR, PlaneGrid.OPACITY, false);
+        gridPending = false;
+      }
+      if (s.clipMode == 1 && ez0 + t * ezd < zPlane) {
+        continue;
+      }
+      composite(s, sampler, ray.at(t), values, sample);
+      double a = s.correctOpacity(sample[3]);
+      double scale = sample[3] > 0 ? a / sample[3] : 0;
+      for (int c = 0; c < 3; c++) {
+        acc[c] += (1 - acc[3]) * sample[c] * scale;
+      }
+      acc[3] += (1 - acc[3]) * a;
+      if (acc[3] >= RaySetup.TERMINATION_OPACITY) {
+        return;
+      }
+    }
+    if (gridPending) {
+      over(acc, PlaneGrid.COLOR, PlaneGrid.OPACITY, false);
+    }
+  }
+
+  /** Composites a colour of the given opacity in front of (true) or behind (false) acc. */
+  private static void over(double[] acc, double[] color, double opacity, boolean inFront) {
+    if (inFront) {
+      for (int c = 0; c < 3; c++) {
+        acc[c] = opacity * color[c] + (1 - opacity) * acc[c];
+      }
+      acc[3] = opacity + (1 - opacity) * acc[3];
+    } else {
+      for (int c = 0; c < 3; c++) {
+        acc[c] += (1 - acc[3]) * opacity * color[c];
+      }
+      acc[3] += (1 - acc[3]) * opacity;
+    }
+  }
+
+  private static boolean onGrid(RaySetup s, Ray ray, double t) {
+    Vec3 e = s.camera.toEye(ray.at(t));
+    Vec3 c = s.plane.centreEye();
+    return PlaneGrid.onLine(e.x() - c.x(), e.y() - c.y(), s.gridHalfWidth);
+  }
+
+  /** C_s and A_s of SPEC §4 at a world point, into out = {r, g, b, a}. */
+  private static void composite(
+      RaySetup s, Sampler sampler, Vec3 world, double[] values, double[] out) {
+    sampler.sample(world, s.halfExtents, values);
+    double r = 0;
+    double g = 0;
+    double b = 0;
+    double transparency = 1;
+    for (int c = 0; c < s.channels; c++) {
+      if (s.alpha[c] == 0) {
+        continue;
+      }
+      double ai = s.alpha[c] * TransferFunction.intensity(values[c], s.dark[c], s.medium[c],
+          s.bright[c]);
+      r += s.color[c][0] * ai;
+      g += s.color[c][1] * ai;
+      b += s.color[c][2] * ai;
+      transparency *= 1 - ai;
+    }
+    out[0] = Math.min(1, r);
+    out[1] = Math.min(1, g);
+    out[2] = Math.min(1, b);
+    out[3] = 1 - transparency;
+  }
+
+  /** Trilinear interpolation between voxel centres, clamped at the border. */
+  static final class Sampler {
+    private final Volume volume;
+    private final int nx;
+    private final int ny;
+    private final int nz;
+    private final byte[][] bytes;
+    private final short[][] shorts;
+    private final double scale;
+
+    Sampler(Volume volume, int t) {
+      this.volume = volume;
+      nx = volume.sizeX();
+      ny = volume.sizeY();
+      nz = volume.sizeZ();
+      int c = volume.channels();
+      bytes = volume.bitDepth() == 8 ? new byte[c][] : null;
+      shorts = volume.bitDepth() == 16 ? new short[c][] : null;
+      for (int i = 0; i < c; i++) {
+        if (bytes != null) {
+          bytes[i] = volume.bytes(t, i);
+        } else {
+          shorts[i] = volume.shorts(t, i);
+        }
+      }
+      scale = 1.0 / volume.maxRaw();
+    }
+
+    /** Values of all channels at a world point of the volume box [-h, h]. */
+    void sample(Vec3 w, Vec3 h, double[] out) {
+      // Texture coordinate w/(2h) + 0.5 in [0, 1], voxel coordinate tc·N − 0.5.
+      double x = clamp((w.x() / (2 * h.x()) + 0.5) * nx - 0.5, nx);
+      double y = clamp((w.y() / (2 * h.y()) + 0.5) * ny - 0.5, ny);
+      double z = clamp((w.z() / (2 * h.z()) + 0.5) * nz - 0.5, nz);
+      int x0 = (int) x;
+      int y0 = (int) y;
+      int z0 = (int) z;
+      int x1 = Math.min(x0 + 1, nx - 1);
+      int y1 = Math.min(y0 + 1, ny - 1);
+      int z1 = Math.min(z0 + 1, nz - 1);
+      double fx = x - x0;
+      double fy = y - y0;
+      double fz = z - z0;
+      int i000 = x0 + nx * (y0 + ny * z0);
+      int i100 = x1 + nx * (y0 + ny * z0);
+      int i010 = x0 + nx * (y1 + ny * z0);
+      int i110 = x1 + nx * (y1 + ny * z0);
+      int i001 = x0 + nx * (y0 + ny * z1);
+      int i101 = x1 + nx * (y0 + ny * z1);
+      int i011 = x0 + nx * (y1 + ny * z1);
+      int i111 = x1 + nx * (y1 + ny * z1);
+      for (int c = 0; c < out.length; c++) {
+        double v000 = raw(c, i000);
+        double v100 = raw(c, i100);
+        double v010 = raw(c, i010);
+        double v110 = raw(c, i110);
+        double v001 = raw(c, i001);
+        double v101 = raw(c, i101);
+        double v011 = raw(c, i011);
+        double v111 = raw(c, i111);
+        double a = v000 + (v100 - v000) * fx;
+        double b = v010 + (v110 - v010) * fx;
+        double cc = v001 + (v101 - v001) * fx;
+        double d = v011 + (v111 - v011) * fx;
+        double e = a + (b - a) * fy;
+        double f = cc + (d - cc) * fy;
+        out[c] = (e + (f - e) * fz) * scale;
+      }
+    }
+
+    private double raw(int c, int index) {
+      return bytes != null ? bytes[c][index] & 0xff : shorts[c][index] & 0xffff;
+    }
+
+    private static double clamp(double v, int n) {
+      return v < 0 ? 0 : v > n - 1 ? n - 1 : v;
+    }
+
+    Volume volume() {
+      return volume;
+    }
+  }
+
+  @Override
+  public void close() {
+    pool.shutdown();
+  }
+}

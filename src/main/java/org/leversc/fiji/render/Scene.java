@@ -1,0 +1,56 @@
+package org.leversc.fiji.render;
+
+import java.util.List;
+import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.params.ViewParams;
+import org.leversc.fiji.volume.Volume;
+
+/**
+ * Everything that defines one frame: the volume, its parameters and the frame size.
+ *
+ * @param volume the volume (its stored grid is sampled, its source grid places the plane)
+ * @param view view parameters; {@code time} picks the volume's time point
+ * @param channels one entry per volume channel
+ * @param planeGrid whether the yellow sampling-plane grid is drawn
+ * @param width frame width in pixels
+ * @param height frame height in pixels
+ */
+public record Scene(
+    Volume volume,
+    ViewParams view,
+    List<ChannelParams> channels,
+    boolean planeGrid,
+    int width,
+    int height) {
+
+  public Scene {
+    if (channels.size() != volume.channels()) {
+      throw new IllegalArgumentException(
+          channels.size() + " channel parameter sets for " + volume.channels() + " channels");
+    }
+    if (width < 1 || height < 1) {
+      throw new IllegalArgumentException("frame size must be at least 1×1, got " + width + "×"
+          + height);
+    }
+    if (view.time() < 0 || view.time() >= volume.frames()) {
+      throw new IllegalArgumentException("time " + view.time() + " outside the volume");
+    }
+    channels = List.copyOf(channels);
+  }
+
+  public Scene withSize(int w, int h) {
+    return new Scene(volume, view, channels, planeGrid, w, h);
+  }
+
+  public Scene withView(ViewParams v) {
+    return new Scene(volume, v, channels, planeGrid, width, height);
+  }
+
+  public Scene withChannels(List<ChannelParams> c) {
+    return new Scene(volume, view, c, planeGrid, width, height);
+  }
+
+  public Scene withPlaneGrid(boolean grid) {
+    return new Scene(volume, view, channels, grid, width, height);
+  }
+}

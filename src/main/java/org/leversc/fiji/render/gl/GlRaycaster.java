@@ -1,0 +1,150 @@
+package org.leversc.fiji.render.gl;
+
+import com.jogamp.opengl.GL;
+import com.jogamp.opengl.GL2ES2;
+import com.jogamp.opengl.GL3;
+import org.leversc.fiji.math.Camera;
+import org.leversc.fiji.math.Mat3;
+import org.leversc.fiji.math.PlaneGrid;
+import org.leversc.fiji.math.Vec3;
+import org.leversc.fiji.render.RaySetup;
+import org.leversc.fiji.render.Scene;
+import org.leversc.fiji.volume.Volume;
+
+/**
+ * The GL resources of one context (shader program, vertex array, volume textures) and the
+ * draw call that raycasts a {@link Scene} into the bound framebuffer. Create, use and dispose it
+ * with that context current; it touches no other GL state than it sets for its own draw.
+ */
+public final class GlRaycaster {
+
+  static final String VERTEX = "shaders/raycast/fullscreen.vert";
+  static final String FRAGMENT = "shaders/raycast/raycast.frag";
+
+  private final ShaderProgram program;
+  private final int vertexArray;
+  private VolumeTextures textures;
+
+  /**
+   * Compiles the shaders in the current context.
+   *
+   * @throws ShaderException where they do not compile or link
+   */
+  public GlRaycaster(GL3 gl) {
+    program = ShaderProgram.build(gl, ShaderSource.load(VERTEX), ShaderSource.load(FRAGMENT));
+    int[] vao = new int[1];
+    gl.glGenVertexArrays(1, vao, 0);
+    vertexArray = vao[0];
+    GlErrors.check(gl, "creating the raycaster");
+  }
+
+  /**
+   * Draws the scene into the currently bound framebuffer over a viewport of the scene's size
+   * at (0, 0).
+   */
+  public void draw(GL3 gl, Scene scene) {
+    Volume volume = scene.volume();
+    int t = scene.view().time();
+    if (textures == null || !textures.holds(volume, t)) {
+      if (textures != null) {
+        textures.dispose(gl);
+        textures = null;
+      }
+      textures = VolumeTextures.upload(gl, volume, t);
+    }
+    RaySetup s = new RaySetup(scene);
+    int id = program.id();
+    gl.glUseProgram(id);
+    setUniforms(gl, s);
+    for (int k = 0; k < 4; k++) {
+      gl.glActiveTexture(GL.GL_TEXTURE0 + k);
+      gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, textures.id(Math.min(k, textures.count() - 1)));
+      gl.glUniform1i(program.uniform(gl, "uVolume" + k), k);
+    }
+    gl.glViewport(0, 0, scene.width(), scene.height());
+    gl.glDisable(GL.GL_DEPTH_TEST);
+    gl.glDisable(GL.GL_BLEND);
+    gl.glBindVertexArray(vertexArray);
+    gl.glDrawArrays(GL.GL_TRIANGLES, 0, 3);
+    gl.glBindVertexArray(0);
+    for (int k = 3; k >= 0; k--) {
+      gl.glActiveTexture(GL.GL_TEXTURE0 + k);
+      gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, 0);
+    }
+    gl.glUseProgram(0);
+    GlErrors.check(gl, "drawing the volume");
+  }
+
+  private void setUniforms(GL3 gl, RaySetup s) {
+    Camera cam = s.camera;
+    gl.glUniform2f(u(gl, "uViewport"), s.scene.width(), s.scene.height());
+    gl.glUniform1f(u(gl, "uTanHalfFov"), (float) Camera.TAN_HALF_FOV);
+    matrix(gl, "uEyeToWorld", cam.eyeToWorld());
+    matrix(gl, "uWorldToEye", cam.rotation());
+    vec3(gl, "uTranslation", cam.translation());
+    vec3(gl, "uCameraWorld", cam.positionWorld());
+    vec3(gl, "uHalfExtents", s.halfExtents);
+    gl.glUniform1f(u(gl, "uStep"), (float) s.step);
+    gl.glUniform1f(u(gl, "uSampleRate"), (float) s.sampleRate);
+    gl.glUniform1i(u(gl, "uClipMode"), s.clipMode);
+    gl.glUniform1f(u(gl, "uPlaneDepth"), (float) s.plane.depth());
+    Vec3 pc = s.plane.centreEye();
+    gl.glUniform2f(u(gl, "uPlaneCentreXY"), (float) pc.x(), (float) pc.y());
+    gl.glUniform1i(u(gl, "uGrid"), s.grid ? 1 : 0);
+    gl.glUniform1f(u(gl, "uGridSpacing"), (float) PlaneGrid.SPACING);
+    gl.glUniform1f(u(gl, "uGridHalfWidth"), (float) s.gridHalfWidth);
+    gl.glUniform1f(u(gl, "uGridOpacity"), (float) PlaneGrid.OPACITY);
+    double[] g = PlaneGrid.COLOR;
+    gl.glUniform3f(u(gl, "uGridColor"), (float) g[0], (float) g[1], (float) g[2]);
+    double[] bg = s.background;
+    gl.glUniform3f(u(gl, "uBackground"), (float) bg[0], (float) bg[1], (float) bg[2]);
+    gl.glUniform1f(u(gl, "uTermination"), (float) RaySetup.TERMINATION_OPACITY);
+    gl.glUniform1i(u(gl, "uChannels"), s.channels);
+    gl.glUniform1i(u(gl, "uTextures"), textures.count());
+    float[] colorAlpha = new float[4 * VolumeTextures.MAX_CHANNELS];
+    float[] levels = new float[3 * VolumeTextures.MAX_CHANNELS];
+    for (int c = 0; c < s.channels; c++) {
+      for (int k = 0; k < 3; k++) {
+        colorAlpha[4 * c + k] = (float) s.color[c][k];
+      }
+      colorAlpha[4 * c + 3] = (float) s.alpha[c];
+      levels[3 * c] = (float) s.dark[c];
+      levels[3 * c + 1] = (float) s.medium[c];
+      levels[3 * c + 2] = (float) s.bright[c];
+    }
+    gl.glUniform4fv(u(gl, "uColorAlpha"), VolumeTextures.MAX_CHANNELS, colorAlpha, 0);
+    gl.glUniform3fv(u(gl, "uLevels"), VolumeTextures.MAX_CHANNELS, levels, 0);
+  }
+
+  private int u(GL3 gl, String name) {
+    return program.uniform(gl, name);
+  }
+
+  private void matrix(GL3 gl, String name, Mat3 m) {
+    double[] r = m.toRowMajor();
+    float[] f = new float[9];
+    for (int i = 0; i < 9; i++) {
+      f[i] = (float) r[i];
+    }
+    gl.glUniformMatrix3fv(u(gl, name), 1, true, f, 0);
+  }
+
+  private void vec3(GL3 gl, String name, Vec3 v) {
+    gl.glUniform3f(u(gl, name), (float) v.x(), (float) v.y(), (float) v.z());
+  }
+
+  /** Drops the volume textures (e.g. when the figure shows another image). */
+  public void releaseVolume(GL3 gl) {
+    if (textures != null) {
+      textures.dispose(gl);
+      textures = null;
+    }
+  }
+
+  /** Releases every GL resource; the context must be current. */
+  public void dispose(GL3 gl) {
+    releaseVolume(gl);
+    gl.glDeleteVertexArrays(1, new int[] {vertexArray}, 0);
+    program.dispose(gl);
+  }
+}

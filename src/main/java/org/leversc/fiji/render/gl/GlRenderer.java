@@ -1,0 +1,232 @@
+package org.leversc.fiji.render.gl;
+
+import com.jogamp.common.nio.Buffers;
+import com.jogamp.opengl.GL;
+import com.jogamp.opengl.GL3;
+import com.jogamp.opengl.GLCapabilities;
+import com.jogamp.opengl.GLContext;
+import com.jogamp.opengl.GLDrawableFactory;
+import com.jogamp.opengl.GLException;
+import com.jogamp.opengl.GLOffscreenAutoDrawable;
+import com.jogamp.opengl.GLProfile;
+import java.nio.ByteBuffer;
+import org.leversc.fiji.render.Frame;
+import org.leversc.fiji.render.RenderLimits;
+import org.leversc.fiji.render.Renderer;
+import org.leversc.fiji.render.Scene;
+import org.leversc.fiji.volume.Volume;
+
+/**
+ * The GL raycaster rendering offscreen: its own context, a framebuffer object of the requested
+ * size, and a read-back into a {@link Frame}. Thread-safe; calls are serialized.
+ */
+public final class GlRenderer implements Renderer {
+
+  /** Used where the driver does not say how much memory is free. */
+  static final long DEFAULT_VOLUME_BYTES = 2L << 30;
+
+  private static final int GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX = 0x9049;
+  private static final int TEXTURE_FREE_MEMORY_ATI = 0x87FC;
+
+  private final GLOffscreenAutoDrawable drawable;
+  private final GLContext context;
+  private final String description;
+  private final RenderLimits limits;
+  private GlRaycaster raycaster;
+  private int fbo;
+  private int colorTexture;
+  private int fboWidth;
+  private int fboHeight;
+  private boolean closed;
+
+  /**
+   * Creates a GL 3.3 core context offscreen and compiles the shaders.
+   *
+   * @throws GlUnavailableException where no such OpenGL can be had (e.g. no display)
+   * @throws ShaderException where the shaders do not compile
+   */
+  public GlRenderer() {
+    GLProfile profile;
+    try {
+      profile = GLProfile.get(GLProfile.GL3);
+    } catch (GLException | UnsatisfiedLinkError e) {
+      throw new GlUnavailableException("no OpenGL 3.3 core profile: " + e.getMessage(), e);
+    }
+    GLCapabilities caps = new GLCapabilities(profile);
+    caps.setOnscreen(false);
+    caps.setFBO(true);
+    GLDrawableFactory factory = GLDrawableFactory.getFactory(profile);
+    try {
+      drawable = factory.createOffscreenAutoDrawable(null, caps, null, 16, 16);
+      drawable.display(); // realizes the drawable and its context
+    } catch (GLException e) {
+      throw new GlUnavailableException("cannot create an offscreen GL context: " + e, e);
+    }
+    context = drawable.getContext();
+    String[] info = new String[1];
+    RenderLimits[] lim = new RenderLimits[1];
+    try {
+      withContext(
+          gl -> {
+            info[0] = gl.glGetString(GL.GL_RENDERER) + " (" + gl.glGetString(GL.GL_VERSION) + ")";
+            lim[0] = queryLimits(gl);
+            raycaster = new GlRaycaster(gl);
+          });
+    } catch (RuntimeException e) {
+      drawable.destroy();
+      throw e;
+    }
+    description = "gl: " + info[0];
+    limits = lim[0];
+  }
+
+  private static RenderLimits queryLimits(GL3 gl) {
+    int[] v = new int[2];
+    gl.glGetIntegerv(GL3.GL_MAX_3D_TEXTURE_SIZE, v, 0);
+    int max3d = v[0];
+    gl.glGetIntegerv(GL.GL_MAX_TEXTURE_SIZE, v, 0);
+    int max2d = v[0];
+    gl.glGetIntegerv(GL.GL_MAX_RENDERBUFFER_SIZE, v, 0);
+    int maxRb = v[0];
+    gl.glGetIntegerv(GL.GL_MAX_VIEWPORT_DIMS, v, 0);
+    int maxView = Math.min(v[0], v[1]);
+    long bytes = DEFAULT_VOLUME_BYTES;
+    // Free memory in KiB where the driver reports it; keep a quarter for everything else.
+    if (gl.isExtensionAvailable("GL_NVX_gpu_memory_info")) {
+      gl.glGetIntegerv(GPU_MEMORY_INFO_CURRENT_AVAILABLE_VIDMEM_NVX, v, 0);
+      bytes = Math.max(64L << 20, (long) v[0] * 1024 * 3 / 4);
+    } else if (gl.isExtensionAvailable("GL_ATI_meminfo")) {
+      int[] four = new int[4];
+      gl.glGetIntegerv(TEXTURE_FREE_MEMORY_ATI, four, 0);
+      bytes = Math.max(64L << 20, (long) four[0] * 1024 * 3 / 4);
+    }
+    gl.glGetError(); // an unsupported query must not be blamed on the next call
+    return new RenderLimits(max3d, bytes, Math.min(Math.min(max2d, maxRb), maxView));
+  }
+
+  @Override
+  public String description() {
+    return description;
+  }
+
+  @Override
+  public RenderLimits limits() {
+    return limits;
+  }
+
+  @Override
+  public synchronized Frame render(Scene scene) {
+    int w = scene.width();
+    int h = scene.height();
+    if (w > limits.maxFrameSize() || h > limits.maxFrameSize()) {
+      throw new IllegalArgumentException(
+          "frame " + w + "×" + h + " exceeds the GL limit of " + limits.maxFrameSize());
+    }
+    Volume v = scene.volume();
+    int largest = Math.max(v.sizeX(), Math.max(v.sizeY(), v.sizeZ()));
+    if (largest > limits.maxTextureSize() || v.bytesPerFrame() > limits.maxVolumeBytes()) {
+      throw new IllegalArgumentException(
+          "volume " + v.sizeX() + "×" + v.sizeY() + "×" + v.sizeZ() + " exceeds the GL limits;"
+              + " load it with these limits so that it is downsampled to fit");
+    }
+    int[] pixels = new int[w * h];
+    withContext(
+        gl -> {
+          ensureFramebuffer(gl, w, h);
+          gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, fbo);
+          raycaster.draw(gl, scene);
+          ByteBuffer buf = Buffers.newDirectByteBuffer(w * h * 4);
+          gl.glPixelStorei(GL.GL_PACK_ALIGNMENT, 4);
+          gl.glReadPixels(0, 0, w, h, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, buf);
+          gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0);
+          GlErrors.check(gl, "reading the frame back");
+          // GL rows run bottom-up; frames top-down.
+          for (int y = 0; y < h; y++) {
+            int row = (h - 1 - y) * w * 4;
+            for (int x = 0; x < w; x++) {
+              int p = row + 4 * x;
+              pixels[x + w * y] =
+                  (buf.get(p) & 0xff) << 16 | (buf.get(p + 1) & 0xff) << 8 | buf.get(p + 2) & 0xff;
+            }
+          }
+        });
+    return new Frame(w, h, pixels);
+  }
+
+  private void ensureFramebuffer(GL3 gl, int w, int h) {
+    if (fbo != 0 && fboWidth == w && fboHeight == h) {
+      return;
+    }
+    deleteFramebuffer(gl);
+    int[] id = new int[1];
+    gl.glGenTextures(1, id, 0);
+    colorTexture = id[0];
+    gl.glBindTexture(GL.GL_TEXTURE_2D, colorTexture);
+    gl.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA8, w, h, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
+        null);
+    gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST);
+    gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST);
+    gl.glBindTexture(GL.GL_TEXTURE_2D, 0);
+    gl.glGenFramebuffers(1, id, 0);
+    fbo = id[0];
+    gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, fbo);
+    gl.glFramebufferTexture2D(
+        GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0, GL.GL_TEXTURE_2D, colorTexture, 0);
+    int status = gl.glCheckFramebufferStatus(GL.GL_FRAMEBUFFER);
+    gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0);
+    if (status != GL.GL_FRAMEBUFFER_COMPLETE) {
+      deleteFramebuffer(gl);
+      throw new IllegalStateException(
+          String.format("framebuffer %d×%d incomplete (0x%04X)", w, h, status));
+    }
+    fboWidth = w;
+    fboHeight = h;
+    GlErrors.check(gl, "creating a " + w + "×" + h + " framebuffer");
+  }
+
+  private void deleteFramebuffer(GL3 gl) {
+    if (fbo != 0) {
+      gl.glDeleteFramebuffers(1, new int[] {fbo}, 0);
+      gl.glDeleteTextures(1, new int[] {colorTexture}, 0);
+      fbo = 0;
+      colorTexture = 0;
+    }
+  }
+
+  private interface GlWork {
+    void run(GL3 gl);
+  }
+
+  private synchronized void withContext(GlWork work) {
+    if (closed) {
+      throw new IllegalStateException("renderer is closed");
+    }
+    if (context.makeCurrent() == GLContext.CONTEXT_NOT_CURRENT) {
+      throw new IllegalStateException("cannot make the GL context current");
+    }
+    try {
+      work.run(context.getGL().getGL3());
+    } finally {
+      context.release();
+    }
+  }
+
+  @Override
+  public synchronized void close() {
+    if (closed) {
+      return;
+    }
+    try {
+      withContext(
+          gl -> {
+            deleteFramebuffer(gl);
+            if (raycaster != null) {
+              raycaster.dispose(gl);
+            }
+          });
+    } finally {
+      closed = true;
+      drawable.destroy();
+    }
+  }
+}

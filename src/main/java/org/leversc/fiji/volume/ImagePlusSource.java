@@ -1,0 +1,157 @@
+package org.leversc.fiji.volume;
+
+import ij.CompositeImage;
+import ij.ImagePlus;
+import ij.ImageStack;
+import ij.measure.Calibration;
+import ij.process.ImageProcessor;
+import ij.process.LUT;
+
+/**
+ * An ImageJ hyperstack (C, Z, T; 8-, 16-, 32-bit or RGB) as a voxel source. RGB images become
+ * three channels (red, green, blue) per ImageJ channel; calibration gives the voxel size;
+ * channel LUTs and display ranges give colours and initial dark/bright levels.
+ */
+public final class ImagePlusSource implements VoxelSource {
+
+  private final ImagePlus imp;
+  private final ImageStack stack;
+  private final boolean rgb;
+  private final int channelsIn;
+
+  public ImagePlusSource(ImagePlus imp) {
+    if (imp == null) {
+      throw new IllegalArgumentException("no image");
+    }
+    this.imp = imp;
+    this.stack = imp.getStack();
+    this.rgb = imp.getType() == ImagePlus.COLOR_RGB;
+    this.channelsIn = imp.getNChannels();
+  }
+
+  /** Loads an ImagePlus with the given options. */
+  public static Volume load(ImagePlus imp, LoadOptions options) {
+    return VolumeLoader.load(new ImagePlusSource(imp), options);
+  }
+
+  @Override
+  public int sizeX() {
+    return imp.getWidth();
+  }
+
+  @Override
+  public int sizeY() {
+    return imp.getHeight();
+  }
+
+  @Override
+  public int sizeZ() {
+    return imp.getNSlices();
+  }
+
+  @Override
+  public int channels() {
+    return rgb ? 3 * channelsIn : channelsIn;
+  }
+
+  @Override
+  public int frames() {
+    return imp.getNFrames();
+  }
+
+  @Override
+  public double[] voxelSize() {
+    Calibration cal = imp.getCalibration();
+    return new double[] {
+      positiveOr1(cal.pixelWidth), positiveOr1(cal.pixelHeight), positiveOr1(cal.pixelDepth)
+    };
+  }
+
+  private static double positiveOr1(double v) {
+    return v > 0 && !Double.isInfinite(v) ? v : 1;
+  }
+
+  private ImageProcessor processor(int t, int c, int z) {
+    int ijChannel = (rgb ? c / 3 : c) + 1;
+    return stack.getProcessor(imp.getStackIndex(ijChannel, z + 1, t + 1));
+  }
+
+  @Override
+  public void readPlane(int t, int c, int z, float[] dest) {
+    ImageProcessor ip = processor(t, c, z);
+    Object pixels = ip.getPixels();
+    if (pixels instanceof byte[] b) {
+      for (int i = 0; i < dest.length; i++) {
+        dest[i] = b[i] & 0xff;
+      }
+    } else if (pixels instanceof short[] s) {
+      for (int i = 0; i < dest.length; i++) {
+        dest[i] = s[i] & 0xffff;
+      }
+    } else if (pixels instanceof float[] f) {
+      System.arraycopy(f, 0, dest, 0, dest.length);
+    } else if (pixels instanceof int[] argb) {
+      int shift = 16 - 8 * (c % 3);
+      for (int i = 0; i < dest.length; i++) {
+        dest[i] = (argb[i] >> shift) & 0xff;
+      }
+    } else {
+      throw new IllegalArgumentException("unsupported pixel type " + pixels.getClass());
+    }
+  }
+
+  @Override
+  public double[] fixedRange(int c) {
+    int bits = imp.getBitDepth();
+    return bits == 8 || bits == 24 ? new double[] {0, 255} : null;
+  }
+
+  @Override
+  public String channelName(int c) {
+    if (rgb) {
+      String comp = new String[] {"red", "green", "blue"}[c % 3];
+      return channelsIn == 1 ? comp : "Channel " + (c / 3 + 1) + " " + comp;
+    }
+    return "Channel " + (c + 1);
+  }
+
+  @Override
+  public double[] channelColor(int c) {
+    if (rgb) {
+      double[] col = new double[3];
+      col[c % 3] = 1;
+      return col;
+    }
+    LUT lut = lut(c);
+    if (lut == null) {
+      return null;
+    }
+    return new double[] {lut.getRed(255) / 255.0, lut.getGreen(255) / 255.0,
+      lut.getBlue(255) / 255.0};
+  }
+
+  @Override
+  public double[] displayRange(int c) {
+    if (rgb) {
+      return null;
+    }
+    LUT lut = lut(c);
+    if (imp instanceof CompositeImage && lut != null) {
+      return new double[] {lut.min, lut.max};
+    }
+    if (channelsIn == 1) {
+      return new double[] {imp.getDisplayRangeMin(), imp.getDisplayRangeMax()};
+    }
+    return null;
+  }
+
+  private LUT lut(int c) {
+    if (imp instanceof CompositeImage ci) {
+      return ci.getChannelLut(c + 1);
+    }
+    if (channelsIn == 1) {
+      return imp.getProcessor().getLut();
+    }
+    return null;
+  }
+}

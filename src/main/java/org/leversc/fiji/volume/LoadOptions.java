@@ -1,0 +1,37 @@
+package org.leversc.fiji.volume;
+
+/**
+ * How the loader stores a volume.
+ *
+ * @param bitDepth 8 (the default, as the original viewer) or 16 bits per channel
+ * @param maxTextureSize largest stored side, e.g. the GL's {@code GL_MAX_3D_TEXTURE_SIZE}
+ * @param maxBytes most bytes one time point of all channels may take
+ */
+public record LoadOptions(int bitDepth, int maxTextureSize, long maxBytes) {
+
+  /** Java arrays are indexed by int; one channel must fit one array. */
+  public static final long MAX_VOXELS_PER_CHANNEL = Integer.MAX_VALUE - 64;
+
+  /** 8-bit, no GL limit known yet (2048, the minimum most desktop GPUs exceed), 2 GiB. */
+  public static final LoadOptions DEFAULT = new LoadOptions(8, 2048, 2L << 30);
+
+  public LoadOptions {
+    if (bitDepth != 8 && bitDepth != 16) {
+      throw new IllegalArgumentException("bitDepth must be 8 or 16, got " + bitDepth);
+    }
+    if (maxTextureSize < 1) {
+      throw new IllegalArgumentException("maxTextureSize must be ≥ 1");
+    }
+    if (maxBytes < 1) {
+      throw new IllegalArgumentException("maxBytes must be ≥ 1");
+    }
+  }
+
+  public LoadOptions withBitDepth(int bits) {
+    return new LoadOptions(bits, maxTextureSize, maxBytes);
+  }
+
+  public LoadOptions withLimits(int textureSize, long bytes) {
+    return new LoadOptions(bitDepth, textureSize, bytes);
+  }
+}

@@ -1,0 +1,58 @@
+package org.leversc.fiji.volume;
+
+/**
+ * Image data as the loader reads it: planes of float values, one (time, channel, z) at a time.
+ * Adapters exist for ImageJ, imglib2, raw bytes and {@link Volume} itself.
+ */
+public interface VoxelSource {
+
+  int sizeX();
+
+  int sizeY();
+
+  int sizeZ();
+
+  int channels();
+
+  int frames();
+
+  /** Physical voxel size [sx, sy, sz], each > 0. */
+  double[] voxelSize();
+
+  /** Fills {@code dest} (length X·Y, index x + X·y) with plane z of channel c at time t. */
+  void readPlane(int t, int c, int z, float[] dest);
+
+  /**
+   * The data range mapped linearly onto the texture range, or null to measure the channel's
+   * min and max over all voxels and time points (SPEC §2: 8-bit data passes through as [0,
+   * 255]).
+   */
+  default double[] fixedRange(int c) {
+    return null;
+  }
+
+  String channelName(int c);
+
+  /** The channel's colour (from a LUT), or null to use a default. */
+  default double[] channelColor(int c) {
+    return null;
+  }
+
+  /** The channel's display range in data units, or null for the whole range. */
+  default double[] displayRange(int c) {
+    return null;
+  }
+
+  /**
+   * The voxel grid that coordinates are reported in. Differs from this source's own size only
+   * where the source is itself a downsampled copy.
+   */
+  default int[] originalDims() {
+    return new int[] {sizeX(), sizeY(), sizeZ()};
+  }
+
+  /** Voxel size of {@link #originalDims()}. */
+  default double[] originalVoxelSize() {
+    return voxelSize();
+  }
+}

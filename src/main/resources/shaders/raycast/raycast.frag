@@ -1,0 +1,145 @@
+// Front-to-back raycaster implementing SPEC §3–4; the constants come from render.RaySetup,
+// the same object the CPU reference renderer (render.CpuRenderer) marches with.
+#include "../common/transfer.glsl"
+
+const int MAX_CHANNELS = 16;
+
+uniform vec2 uViewport;          // frame width, height in pixels
+uniform float uTanHalfFov;       // tan(15°)
+uniform mat3 uEyeToWorld;        // R⁻¹
+uniform mat3 uWorldToEye;        // R
+uniform vec3 uTranslation;       // (pan_x, pan_y, d)
+uniform vec3 uCameraWorld;       // camera position in world space
+uniform vec3 uHalfExtents;       // volume box [-h, h]
+uniform float uStep;             // Δ
+uniform float uSampleRate;
+uniform int uClipMode;           // 0 off, 1 behind-plane, 2 slice
+uniform float uPlaneDepth;       // z_p
+uniform vec2 uPlaneCentreXY;     // plane centre, eye x and y
+uniform bool uGrid;
+uniform float uGridSpacing;
+uniform float uGridHalfWidth;
+uniform float uGridOpacity;
+uniform vec3 uGridColor;
+uniform vec3 uBackground;
+uniform float uTermination;
+uniform int uChannels;
+uniform int uTextures;           // 4 channels per texture
+uniform vec4 uColorAlpha[MAX_CHANNELS];  // colour, effective opacity
+uniform vec3 uLevels[MAX_CHANNELS];      // dark, medium, bright
+uniform sampler3D uVolume0;
+uniform sampler3D uVolume1;
+uniform sampler3D uVolume2;
+uniform sampler3D uVolume3;
+
+out vec4 fragColor;
+
+void accumulate(vec4 values, int base, inout vec3 rgb, inout float transparency) {
+  for (int k = 0; k < 4; k++) {
+    int c = base + k;
+    if (c >= uChannels) {
+      return;
+    }
+    float a = uColorAlpha[c].a;
+    if (a == 0.0) {
+      continue;
+    }
+    float ai = a * transferIntensity(values[k], uLevels[c]);
+    rgb += uColorAlpha[c].rgb * ai;
+    transparency *= 1.0 - ai;
+  }
+}
+
+// C_s and A_s at a world point.
+vec4 sampleAt(vec3 world) {
+  vec3 tc = world / (2.0 * uHalfExtents) + 0.5;
+  vec3 rgb = vec3(0.0);
+  float transparency = 1.0;
+  accumulate(textureLod(uVolume0, tc, 0.0), 0, rgb, transparency);
+  if (uTextures > 1) {
+    accumulate(textureLod(uVolume1, tc, 0.0), 4, rgb, transparency);
+  }
+  if (uTextures > 2) {
+    accumulate(textureLod(uVolume2, tc, 0.0), 8, rgb, transparency);
+  }
+  if (uTextures > 3) {
+    accumulate(textureLod(uVolume3, tc, 0.0), 12, rgb, transparency);
+  }
+  return vec4(min(rgb, vec3(1.0)), 1.0 - transparency);
+}
+
+float distanceToLine(float q) {
+  float cells = q / uGridSpacing;
+  return abs(cells - floor(cells + 0.5)) * uGridSpacing;
+}
+
+bool onGrid(vec3 world) {
+  vec3 e = uWorldToEye * world + uTranslation;
+  vec2 d = e.xy - uPlaneCentreXY;
+  return distanceToLine(d.x) <= uGridHalfWidth || distanceToLine(d.y) <= uGridHalfWidth;
+}
+
+void main() {
+  // Pixel (i, j) counted from the top-left; gl_FragCoord counts rows from the bottom.
+  vec2 px = vec2(gl_FragCoord.x, uViewport.y - gl_FragCoord.y);
+  vec3 dirEye = normalize(vec3((2.0 * px.x / uViewport.x - 1.0) * (uViewport.x / uViewport.y)
+      * uTanHalfFov, (2.0 * px.y / uViewport.y - 1.0) * uTanHalfFov, 1.0));
+  vec3 dir = normalize(uEyeToWorld * dirEye);
+  vec3 origin = uCameraWorld;
+
+  vec3 ta = (-uHalfExtents - origin) / dir;
+  vec3 tb = (uHalfExtents - origin) / dir;
+  vec3 tmin = min(ta, tb);
+  vec3 tmax = max(ta, tb);
+  float t0 = max(max(tmin.x, tmin.y), max(tmin.z, 0.0));
+  float t1 = min(min(tmax.x, tmax.y), tmax.z);
+
+  vec4 acc = vec4(0.0);
+  if (t1 > t0) {
+    vec3 zRow = vec3(uWorldToEye[0][2], uWorldToEye[1][2], uWorldToEye[2][2]);
+    float ez0 = dot(zRow, origin) + uTranslation.z;
+    float ezd = dot(zRow, dir);
+    float tPlane = ezd != 0.0 ? (uPlaneDepth - ez0) / ezd : -1.0;
+    bool planeInside = tPlane >= 0.0 && tPlane >= t0 && tPlane <= t1;
+    bool gridHere = uGrid && planeInside && onGrid(origin + tPlane * dir);
+
+    if (uClipMode == 2) {
+      if (planeInside) {
+        acc = sampleAt(origin + tPlane * dir);
+      }
+      if (gridHere) {
+        acc.rgb = uGridOpacity * uGridColor + (1.0 - uGridOpacity) * acc.rgb;
+        acc.a = uGridOpacity + (1.0 - uGridOpacity) * acc.a;
+      }
+    } else {
+      int n = int(floor((t1 - t0) / uStep + 0.5));
+      bool gridPending = gridHere;
+      bool stopped = false;
+      for (int k = 0; k < n; k++) {
+        float t = t0 + (float(k) + 0.5) * uStep;
+        if (gridPending && t >= tPlane) {
+          acc.rgb += (1.0 - acc.a) * uGridOpacity * uGridColor;
+          acc.a += (1.0 - acc.a) * uGridOpacity;
+          gridPending = false;
+        }
+        if (uClipMode == 1 && ez0 + t * ezd < uPlaneDepth) {
+          continue;
+        }
+        vec4 s = sampleAt(origin + t * dir);
+        float a = uSampleRate == 1.0 ? s.a : 1.0 - pow(1.0 - s.a, 1.0 / uSampleRate);
+        float scale = s.a > 0.0 ? a / s.a : 0.0;
+        acc.rgb += (1.0 - acc.a) * s.rgb * scale;
+        acc.a += (1.0 - acc.a) * a;
+        if (acc.a >= uTermination) {
+          stopped = true;
+          break;
+        }
+      }
+      if (gridPending && !stopped) {
+        acc.rgb += (1.0 - acc.a) * uGridOpacity * uGridColor;
+        acc.a += (1.0 - acc.a) * uGridOpacity;
+      }
+    }
+  }
+  fragColor = vec4(clamp(acc.rgb + (1.0 - acc.a) * uBackground, 0.0, 1.0), 1.0);
+}
