@@ -30,7 +30,7 @@ public final class RenderSample {
     int h = 512;
     String kind = "auto";
     int clip = 0;
-    double zoom = 0;
+    double zoom = 0.35;
     double rotY = 30;
     for (String a : args) {
       String[] kv = a.split("=", 2);

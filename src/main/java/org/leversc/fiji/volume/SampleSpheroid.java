@@ -44,25 +44,28 @@ public final class SampleSpheroid implements VoxelSource {
 
   private record Nucleus(double x, double y, double z, double sigma, double amplitude) {}
 
-  /** Nuclei packed in a sphere of radius 32 µm around the centre, in µm. */
+  /** Radius of the sphere holding the nuclei's centres, µm; their responses end within 40. */
+  private static final double RADIUS = 27;
+
+  /** Nuclei packed in a sphere around the centre of the 80 µm cube, in µm. */
   static List<Nucleus> nuclei() {
     Random rnd = new Random(SEED);
     List<Nucleus> out = new ArrayList<>();
     int attempts = 0;
     while (out.size() < 140 && attempts++ < 20_000) {
-      double x = (rnd.nextDouble() * 2 - 1) * 32;
-      double y = (rnd.nextDouble() * 2 - 1) * 32;
-      double z = (rnd.nextDouble() * 2 - 1) * 32;
-      if (x * x + y * y + z * z > 32 * 32) {
+      double x = (rnd.nextDouble() * 2 - 1) * RADIUS;
+      double y = (rnd.nextDouble() * 2 - 1) * RADIUS;
+      double z = (rnd.nextDouble() * 2 - 1) * RADIUS;
+      if (x * x + y * y + z * z > RADIUS * RADIUS) {
         continue;
       }
-      double sigma = 2.2 + rnd.nextDouble() * 1.2;
+      double sigma = 1.8 + rnd.nextDouble() * 0.9;
       boolean clash = false;
       for (Nucleus n : out) {
         double dx = n.x - x;
         double dy = n.y - y;
         double dz = n.z - z;
-        double minDist = 2.2 * (n.sigma + sigma);
+        double minDist = 1.9 * (n.sigma + sigma);
         if (dx * dx + dy * dy + dz * dz < minDist * minDist) {
           clash = true;
           break;
@@ -150,6 +153,16 @@ public final class SampleSpheroid implements VoxelSource {
   @Override
   public String channelName(int c) {
     return c == 0 ? "LoG positive" : "LoG negative";
+  }
+
+  /** Levels that show the cores solid and the rims as thin shells around them. */
+  @Override
+  public double[] displayRange(int c) {
+    double max = 0;
+    for (float v : channels[c]) {
+      max = Math.max(max, v);
+    }
+    return c == 0 ? new double[] {0.04 * max, 0.5 * max} : new double[] {0.25 * max, max};
   }
 
   @Override

@@ -43,6 +43,7 @@ public final class GlRaycaster {
    * at (0, 0).
    */
   public void draw(GL3 gl, Scene scene) {
+    GlErrors.check(gl, "entering the raycaster (an earlier call failed)");
     Volume volume = scene.volume();
     int t = scene.view().time();
     if (textures == null || !textures.holds(volume, t)) {

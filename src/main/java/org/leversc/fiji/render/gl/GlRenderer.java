@@ -1,6 +1,5 @@
 package org.leversc.fiji.render.gl;
 
-import com.jogamp.common.nio.Buffers;
 import com.jogamp.opengl.GL;
 import com.jogamp.opengl.GL3;
 import com.jogamp.opengl.GLCapabilities;
@@ -9,7 +8,6 @@ import com.jogamp.opengl.GLDrawableFactory;
 import com.jogamp.opengl.GLException;
 import com.jogamp.opengl.GLOffscreenAutoDrawable;
 import com.jogamp.opengl.GLProfile;
-import java.nio.ByteBuffer;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.RenderLimits;
 import org.leversc.fiji.render.Renderer;
@@ -129,28 +127,19 @@ public final class GlRenderer implements Renderer {
           "volume " + v.sizeX() + "×" + v.sizeY() + "×" + v.sizeZ() + " exceeds the GL limits;"
               + " load it with these limits so that it is downsampled to fit");
     }
-    int[] pixels = new int[w * h];
+    Frame[] out = new Frame[1];
     withContext(
         gl -> {
           ensureFramebuffer(gl, w, h);
           gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, fbo);
-          raycaster.draw(gl, scene);
-          ByteBuffer buf = Buffers.newDirectByteBuffer(w * h * 4);
-          gl.glPixelStorei(GL.GL_PACK_ALIGNMENT, 4);
-          gl.glReadPixels(0, 0, w, h, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, buf);
-          gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0);
-          GlErrors.check(gl, "reading the frame back");
-          // GL rows run bottom-up; frames top-down.
-          for (int y = 0; y < h; y++) {
-            int row = (h - 1 - y) * w * 4;
-            for (int x = 0; x < w; x++) {
-              int p = row + 4 * x;
-              pixels[x + w * y] =
-                  (buf.get(p) & 0xff) << 16 | (buf.get(p + 1) & 0xff) << 8 | buf.get(p + 2) & 0xff;
-            }
+          try {
+            raycaster.draw(gl, scene);
+            out[0] = GlFrames.read(gl, w, h);
+          } finally {
+            gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0);
           }
         });
-    return new Frame(w, h, pixels);
+    return out[0];
   }
 
   private void ensureFramebuffer(GL3 gl, int w, int h) {
@@ -191,6 +180,11 @@ public final class GlRenderer implements Renderer {
       fbo = 0;
       colorTexture = 0;
     }
+  }
+
+  /** Compiles one shader resource in this context, then deletes it: a check for shader files. */
+  void compileShader(int type, String resource) {
+    withContext(gl -> gl.glDeleteShader(ShaderProgram.compile(gl, type, ShaderSource.load(resource))));
   }
 
   private interface GlWork {

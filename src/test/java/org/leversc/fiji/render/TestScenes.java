@@ -1,0 +1,125 @@
+package org.leversc.fiji.render;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.leversc.fiji.math.Mat3;
+import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.params.ParameterModel;
+import org.leversc.fiji.params.ViewParams;
+import org.leversc.fiji.volume.LoadOptions;
+import org.leversc.fiji.volume.RawUint8Source;
+import org.leversc.fiji.volume.SampleSpheroid;
+import org.leversc.fiji.volume.Volume;
+import org.leversc.fiji.volume.VolumeLoader;
+import org.leversc.fiji.volume.VoxelSource;
+
+/** Generated volumes and scenes shared by the renderer tests. */
+public final class TestScenes {
+
+  private TestScenes() {}
+
+  /** A uniform single-channel uint8 volume. */
+  public static Volume uniform(int nx, int ny, int nz, int value, double[] voxelSize) {
+    byte[] b = new byte[nx * ny * nz];
+    java.util.Arrays.fill(b, (byte) value);
+    return VolumeLoader.load(
+        new RawUint8Source(new int[] {nx, ny, nz}, voxelSize, List.of("u"), List.of(b)));
+  }
+
+  /**
+   * Three channels holding exact ramps 5x, 15y, 17z over a 52×18×16 grid, so each channel's
+   * normalized value is a linear function of position.
+   */
+  public static Volume ramps() {
+    int nx = 52;
+    int ny = 18;
+    int nz = 16;
+    byte[][] c = new byte[3][nx * ny * nz];
+    for (int z = 0; z < nz; z++) {
+      for (int y = 0; y < ny; y++) {
+        for (int x = 0; x < nx; x++) {
+          int i = x + nx * (y + ny * z);
+          c[0][i] = (byte) (5 * x);
+          c[1][i] = (byte) (15 * y);
+          c[2][i] = (byte) (17 * z);
+        }
+      }
+    }
+    return VolumeLoader.load(
+        new RawUint8Source(new int[] {nx, ny, nz}, new double[] {1, 1, 1},
+            List.of("x", "y", "z"), List.of(c[0], c[1], c[2])));
+  }
+
+  /** The built-in sample on a small grid, 8- or 16-bit. */
+  public static Volume spheroid(int bits) {
+    return VolumeLoader.load(new SampleSpheroid(40, 40, 20), LoadOptions.DEFAULT.withBitDepth(bits));
+  }
+
+  /** {@code channels} overlapping smooth blobs, one per channel, on an anisotropic grid. */
+  public static Volume blobs(int channels, int bits) {
+    int nx = 36;
+    int ny = 28;
+    int nz = 14;
+    VoxelSource src =
+        new VoxelSource() {
+          public int sizeX() {
+            return nx;
+          }
+
+          public int sizeY() {
+            return ny;
+          }
+
+          public int sizeZ() {
+            return nz;
+          }
+
+          public int channels() {
+            return channels;
+          }
+
+          public int frames() {
+            return 2;
+          }
+
+          public double[] voxelSize() {
+            return new double[] {0.4, 0.4, 1.3};
+          }
+
+          public void readPlane(int t, int c, int z, float[] dest) {
+            double cx = nx * (0.3 + 0.4 * ((c * 0.37) % 1.0));
+            double cy = ny * (0.3 + 0.4 * ((c * 0.61) % 1.0));
+            double cz = nz * (0.35 + 0.3 * ((c * 0.23 + 0.5 * t) % 1.0));
+            for (int y = 0; y < ny; y++) {
+              for (int x = 0; x < nx; x++) {
+                double dx = (x - cx) * 0.4;
+                double dy = (y - cy) * 0.4;
+                double dz = (z - cz) * 1.3;
+                double r2 = dx * dx + dy * dy + dz * dz;
+                dest[x + nx * y] =
+                    (float) (Math.exp(-r2 / 18) + 0.15 * Math.sin(0.7 * x + 0.3 * y * c));
+              }
+            }
+          }
+
+          public String channelName(int c) {
+            return "blob " + c;
+          }
+        };
+    return VolumeLoader.load(src, LoadOptions.DEFAULT.withBitDepth(bits));
+  }
+
+  /** A scene with the volume's default parameters, translucent channels, no grid. */
+  public static Scene scene(Volume v, int w, int h) {
+    ParameterModel m = new ParameterModel(v);
+    List<ChannelParams> ch = new ArrayList<>();
+    for (ChannelParams c : m.render()) {
+      ch.add(c.withAlpha(0.08).withLevels(0.1, 0.6, 0.95));
+    }
+    return new Scene(v, m.view(), ch, false, w, h);
+  }
+
+  public static ViewParams rotated(ViewParams v, double ax, double ay, double az, double deg) {
+    return v.withWorldRot(Mat3.rotation(ax, ay, az, Math.toRadians(deg)).toColumnMajor4x4());
+  }
+}

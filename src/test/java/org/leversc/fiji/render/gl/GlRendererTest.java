@@ -1,0 +1,143 @@
+package org.leversc.fiji.render.gl;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.jogamp.opengl.GL2ES2;
+import java.util.List;
+import org.junit.jupiter.api.AfterAll;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.render.CpuRenderer;
+import org.leversc.fiji.render.Frame;
+import org.leversc.fiji.render.RenderLimits;
+import org.leversc.fiji.render.Scene;
+import org.leversc.fiji.render.TestScenes;
+import org.leversc.fiji.volume.LoadOptions;
+import org.leversc.fiji.volume.SampleSpheroid;
+import org.leversc.fiji.volume.Volume;
+import org.leversc.fiji.volume.VolumeLoader;
+
+class GlRendererTest {
+
+  private static GlRenderer gl;
+  private static CpuRenderer cpu;
+
+  @BeforeAll
+  static void open() {
+    gl = GlTestSupport.open();
+    cpu = new CpuRenderer();
+  }
+
+  @AfterAll
+  static void close() {
+    if (gl != null) {
+      gl.close();
+    }
+    cpu.close();
+  }
+
+  private static boolean within(Frame a, Frame b) {
+    double[] d = a.difference(b);
+    return d[0] <= GlRendererMatchesCpuTest.MEAN_LEVELS
+        && d[1] <= GlRendererMatchesCpuTest.P99_LEVELS;
+  }
+
+  @Test
+  void theToleranceCatchesSmallParameterErrors() {
+    Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64);
+    s = s.withView(TestScenes.rotated(s.view(), 0, 1, 0, 20));
+    Frame out = gl.render(s);
+    assertTrue(within(out, cpu.render(s)));
+    ChannelParams c0 = s.channels().get(0);
+    List<Scene> wrong = List.of(
+        s.withView(TestScenes.rotated(s.view(), 0, 1, 0, 23)),
+        s.withView(s.view().withZoom(0.03)),
+        s.withView(s.view().withPan(0.02, 0)),
+        s.withChannels(List.of(c0.withAlpha(c0.alpha() * 1.5), s.channels().get(1))),
+        s.withChannels(List.of(c0.withLevels(c0.dark(), c0.medium() + 0.1, c0.bright()),
+            s.channels().get(1))));
+    for (int i = 0; i < wrong.size(); i++) {
+      Frame ref = cpu.render(wrong.get(i));
+      double[] d = out.difference(ref);
+      System.out.printf("perturbation %d: mean %.3f p99 %.0f%n", i, d[0], d[1]);
+      assertTrue(!within(out, ref),
+          "perturbation " + i + " must fail the tolerance: mean " + d[0] + " p99 " + d[1]);
+    }
+  }
+
+  @Test
+  void reportsItsLimitsAndRenderer() {
+    RenderLimits lim = gl.limits();
+    assertTrue(lim.maxTextureSize() >= 256, "3-D texture limit " + lim.maxTextureSize());
+    assertTrue(lim.maxFrameSize() >= 1024);
+    assertTrue(gl.description().startsWith("gl: "), gl.description());
+  }
+
+  @Test
+  void refusesFramesBeyondTheLimitAndVolumesThatWereNotFitted() {
+    Scene s = TestScenes.scene(TestScenes.blobs(1, 8), 8, 8);
+    int tooWide = gl.limits().maxFrameSize() + 1;
+    var e = assertThrows(IllegalArgumentException.class, () -> gl.render(s.withSize(tooWide, 4)));
+    assertTrue(e.getMessage().contains("exceeds"), e.getMessage());
+    // The renderer keeps working after a refusal.
+    assertEquals(8, gl.render(s).width());
+  }
+
+  @Test
+  void aVolumeLoadedWithTheRendererLimitsIsDownsampledAndStillRenders() {
+    // Pretend the GPU holds 16³ textures of 8 KiB: the loader fits the sample into that.
+    Volume v = VolumeLoader.load(new SampleSpheroid(48, 48, 24),
+        LoadOptions.DEFAULT.withLimits(16, 8 << 10));
+    assertTrue(v.isDownsampled());
+    assertTrue(v.bytesPerFrame() <= 8 << 10);
+    Scene s = TestScenes.scene(v, 48, 40);
+    assertTrue(within(gl.render(s), cpu.render(s)));
+  }
+
+  @Test
+  void switchingVolumesAndTimePointsReplacesTheTextures() {
+    Scene a = TestScenes.scene(TestScenes.blobs(3, 8), 48, 40);
+    Scene b = TestScenes.scene(TestScenes.spheroid(16), 48, 40);
+    for (Scene s : List.of(a, b, a.withView(a.view().withTime(1)), a)) {
+      assertTrue(within(gl.render(s), cpu.render(s)));
+    }
+  }
+
+  @Test
+  void frameSizesCanChangeBetweenCalls() {
+    Scene s = TestScenes.scene(TestScenes.blobs(2, 8), 8, 8);
+    for (int[] wh : new int[][] {{17, 9}, {64, 64}, {3, 50}, {17, 9}}) {
+      Scene sized = s.withSize(wh[0], wh[1]);
+      Frame f = gl.render(sized);
+      assertEquals(wh[0], f.width());
+      assertEquals(wh[1], f.height());
+      assertTrue(within(f, cpu.render(sized)));
+    }
+  }
+
+  @Test
+  void shaderErrorsThrowWithFileLineAndLog() {
+    GlRenderer r = GlTestSupport.open();
+    try {
+      ShaderException e = assertThrows(ShaderException.class,
+          () -> r.compileShader(GL2ES2.GL_FRAGMENT_SHADER, "shaders/test/broken.frag"));
+      assertTrue(e.getMessage().contains("shaders/test/broken.frag:5"), e.getMessage());
+      assertTrue(e.getMessage().contains("undeclaredVariable"), e.getMessage());
+    } finally {
+      r.close();
+    }
+  }
+
+  @Test
+  void aClosedRendererRefusesToRender() {
+    GlRenderer r = GlTestSupport.open();
+    Scene s = TestScenes.scene(TestScenes.blobs(1, 8), 8, 8);
+    r.render(s);
+    r.close();
+    r.close(); // idempotent
+    assertThrows(IllegalStateException.class, () -> r.render(s));
+  }
+}

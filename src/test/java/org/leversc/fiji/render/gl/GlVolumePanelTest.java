@@ -1,0 +1,62 @@
+package org.leversc.fiji.render.gl;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assertions.fail;
+
+import java.awt.Dimension;
+import java.awt.GraphicsEnvironment;
+import java.util.concurrent.TimeUnit;
+import javax.swing.JFrame;
+import javax.swing.SwingUtilities;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.Test;
+import org.leversc.fiji.render.CpuRenderer;
+import org.leversc.fiji.render.Frame;
+import org.leversc.fiji.render.Scene;
+import org.leversc.fiji.render.TestScenes;
+
+class GlVolumePanelTest {
+
+  @Test
+  void aShownPanelPaintsWhatTheReferenceRenders() throws Exception {
+    if (GraphicsEnvironment.isHeadless()) {
+      if (GlTestSupport.required()) {
+        fail("a display is required for the Swing GL test");
+      }
+      Assumptions.abort("no display");
+    }
+    GlVolumePanel[] panel = new GlVolumePanel[1];
+    JFrame[] frame = new JFrame[1];
+    Scene scene = TestScenes.scene(TestScenes.spheroid(8), 1, 1);
+    scene = scene.withView(TestScenes.rotated(scene.view(), 1, 1, 0, 30));
+    Scene shown = scene;
+    SwingUtilities.invokeAndWait(() -> {
+      panel[0] = new GlVolumePanel();
+      panel[0].setPreferredSize(new Dimension(96, 72));
+      frame[0] = new JFrame("panel test");
+      frame[0].add(panel[0]);
+      frame[0].pack();
+      frame[0].setVisible(true);
+      panel[0].setScene(shown);
+    });
+    try {
+      Frame painted = panel[0].captureNextFrame().get(30, TimeUnit.SECONDS);
+      assertEquals(null, panel[0].lastError());
+      try (CpuRenderer cpu = new CpuRenderer()) {
+        Frame ref = cpu.render(shown.withSize(painted.width(), painted.height()));
+        double[] d = painted.difference(ref);
+        assertTrue(d[0] <= GlRendererMatchesCpuTest.MEAN_LEVELS
+            && d[1] <= GlRendererMatchesCpuTest.P99_LEVELS,
+            "panel vs reference: mean " + d[0] + " p99 " + d[1]);
+        assertTrue(ref.countDifferentFrom(0) > 500);
+      }
+      // A new scene shows on the next paint.
+      panel[0].setScene(shown.withView(shown.view().withBgColor(new double[] {0, 0, 1})));
+      Frame blue = panel[0].captureNextFrame().get(30, TimeUnit.SECONDS);
+      assertEquals(0x0000ff, blue.pixel(0, 0));
+    } finally {
+      SwingUtilities.invokeAndWait(() -> frame[0].dispose());
+    }
+  }
+}

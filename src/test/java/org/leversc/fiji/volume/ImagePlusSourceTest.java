@@ -1,0 +1,109 @@
+package org.leversc.fiji.volume;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import ij.CompositeImage;
+import ij.IJ;
+import ij.ImagePlus;
+import ij.measure.Calibration;
+import ij.process.LUT;
+import java.awt.Color;
+import org.junit.jupiter.api.Test;
+
+class ImagePlusSourceTest {
+
+  private static ImagePlus hyperstack(String type, int c, int z, int t) {
+    ImagePlus imp = IJ.createImage("h", type, 5, 4, c, z, t);
+    for (int ci = 1; ci <= c; ci++) {
+      for (int zi = 1; zi <= z; zi++) {
+        for (int ti = 1; ti <= t; ti++) {
+          var ip = imp.getStack().getProcessor(imp.getStackIndex(ci, zi, ti));
+          for (int y = 0; y < 4; y++) {
+            for (int x = 0; x < 5; x++) {
+              ip.putPixelValue(x, y, x + 5 * y + 20 * (zi - 1) + 7 * ci + 50 * (ti - 1));
+            }
+          }
+        }
+      }
+    }
+    return imp;
+  }
+
+  @Test
+  void eightBitPassesThroughInStackOrder() {
+    ImagePlus imp = hyperstack("8-bit", 2, 3, 2);
+    Volume v = ImagePlusSource.load(imp, LoadOptions.DEFAULT);
+    assertEquals(2, v.channels());
+    assertEquals(3, v.sizeZ());
+    assertEquals(2, v.frames());
+    // voxel (x=2, y=1, z=2) of channel 2 at time 2: 2 + 5 + 40 + 14 + 50
+    assertEquals(111, v.raw(1, 1, 2 + 5 * (1 + 4 * 2)));
+    assertEquals(7, v.raw(0, 0, 0));
+  }
+
+  @Test
+  void sixteenBitNormalizesPerChannelOverAllTimePoints() {
+    ImagePlus imp = hyperstack("16-bit", 2, 2, 3);
+    Volume v = ImagePlusSource.load(imp, LoadOptions.DEFAULT.withBitDepth(16));
+    // channel 1 spans 7 … 4+15+20+7+100 = 146
+    assertEquals(0, v.raw(0, 0, 0));
+    assertEquals(65535, v.raw(2, 0, 5 * 4 * 2 - 1));
+    assertEquals(Math.round((57.0 - 7) / (146 - 7) * 65535), v.raw(1, 0, 0));
+  }
+
+  @Test
+  void thirtyTwoBitAndCalibrationCarryOver() {
+    ImagePlus imp = hyperstack("32-bit", 1, 2, 1);
+    Calibration cal = imp.getCalibration();
+    cal.pixelWidth = 0.2;
+    cal.pixelHeight = 0.3;
+    cal.pixelDepth = 1.5;
+    Volume v = ImagePlusSource.load(imp, LoadOptions.DEFAULT);
+    assertArrayEquals(new double[] {0.2, 0.3, 1.5}, v.sourceGeometry().voxelSize(), 1e-12);
+    assertEquals(0, v.raw(0, 0, 0));
+    assertEquals(255, v.raw(0, 0, 39));
+  }
+
+  @Test
+  void rgbBecomesRedGreenBlueChannels() {
+    ImagePlus imp = IJ.createImage("rgb", "RGB", 3, 2, 2);
+    imp.getStack().getProcessor(2).putPixel(1, 1, new int[] {10, 20, 30});
+    Volume v = ImagePlusSource.load(imp, LoadOptions.DEFAULT);
+    assertEquals(3, v.channels());
+    int idx = 1 + 3 * (1 + 2 * 1);
+    assertEquals(10, v.raw(0, 0, idx));
+    assertEquals(20, v.raw(0, 1, idx));
+    assertEquals(30, v.raw(0, 2, idx));
+    assertArrayEquals(new double[] {0, 1, 0}, v.channelInfo().get(1).color());
+    assertEquals("blue", v.channelInfo().get(2).name());
+  }
+
+  @Test
+  void compositeLutsAndDisplayRangesGiveColoursAndLevels() {
+    ImagePlus imp = hyperstack("16-bit", 2, 2, 1);
+    CompositeImage ci = new CompositeImage(imp, IJ.COMPOSITE);
+    ci.setChannelLut(LUT.createLutFromColor(Color.MAGENTA), 1);
+    ci.setChannelLut(LUT.createLutFromColor(new Color(0, 128, 255)), 2);
+    // channel 1 spans 7…46; display 17…27 is a quarter in, a half in
+    ci.setC(1);
+    ci.setDisplayRange(16.75, 26.5);
+    Volume v = ImagePlusSource.load(ci, LoadOptions.DEFAULT);
+    ChannelInfo c1 = v.channelInfo().get(0);
+    assertArrayEquals(new double[] {1, 0, 1}, c1.color(), 1e-12);
+    assertEquals(0.25, c1.dark(), 1e-9);
+    assertEquals(0.5, c1.bright(), 1e-9);
+    assertArrayEquals(new double[] {0, 128 / 255.0, 1}, v.channelInfo().get(1).color(), 1e-12);
+  }
+
+  @Test
+  void singleGrayChannelIsWhiteWithItsDisplayRange() {
+    ImagePlus imp = hyperstack("8-bit", 1, 2, 1);
+    imp.setDisplayRange(51, 204);
+    Volume v = ImagePlusSource.load(imp, LoadOptions.DEFAULT);
+    ChannelInfo c = v.channelInfo().get(0);
+    assertArrayEquals(new double[] {1, 1, 1}, c.color(), 1e-12);
+    assertEquals(0.2, c.dark(), 1e-12);
+    assertEquals(0.8, c.bright(), 1e-12);
+  }
+}

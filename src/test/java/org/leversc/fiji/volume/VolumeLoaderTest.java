@@ -1,0 +1,160 @@
+package org.leversc.fiji.volume;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.leversc.fiji.math.Vec3;
+
+class VolumeLoaderTest {
+
+  /** A float source whose value at (t, c, x, y, z) is given by a function. */
+  record FunctionSource(int x, int y, int z, int c, int t, double[] size, Fn fn)
+      implements VoxelSource {
+    interface Fn {
+      float at(int t, int c, int x, int y, int z);
+    }
+
+    public int sizeX() {
+      return x;
+    }
+
+    public int sizeY() {
+      return y;
+    }
+
+    public int sizeZ() {
+      return z;
+    }
+
+    public int channels() {
+      return c;
+    }
+
+    public int frames() {
+      return t;
+    }
+
+    public double[] voxelSize() {
+      return size.clone();
+    }
+
+    public void readPlane(int tt, int cc, int zz, float[] dest) {
+      for (int yy = 0; yy < y; yy++) {
+        for (int xx = 0; xx < x; xx++) {
+          dest[xx + x * yy] = fn.at(tt, cc, xx, yy, zz);
+        }
+      }
+    }
+
+    public String channelName(int cc) {
+      return null;
+    }
+  }
+
+  @Test
+  void rawUint8PassesThroughUnchanged() {
+    byte[] a = new byte[2 * 3 * 4];
+    for (int i = 0; i < a.length; i++) {
+      a[i] = (byte) (i * 11);
+    }
+    Volume v =
+        VolumeLoader.load(
+            new RawUint8Source(new int[] {2, 3, 4}, new double[] {1, 1, 1}, List.of("a"),
+                List.of(a)));
+    assertArrayEquals(a, v.bytes(0, 0));
+    assertNull(v.note());
+    assertEquals("a", v.channelInfo().get(0).name());
+    assertArrayEquals(new double[] {1, 1, 1}, v.channelInfo().get(0).color());
+  }
+
+  @Test
+  void wideDataMapsEachChannelsMinAndMaxOverAllTimePointsOntoTheTextureRange() {
+    // Channel 0 spans 100…300 across two time points, channel 1 is −1…1.
+    FunctionSource src =
+        new FunctionSource(4, 1, 1, 2, 2, new double[] {1, 1, 1},
+            (t, c, x, y, z) -> c == 0 ? 100 + 100 * t + 33.3f * x : (x - 1.5f) / 1.5f);
+    Volume v = VolumeLoader.load(src);
+    assertEquals(0, v.raw(0, 0, 0));
+    assertEquals(255, v.raw(1, 0, 3)); // 300 is only reached at t = 1
+    assertEquals(Math.round(99.9 / (299.9 - 100) * 255), v.raw(0, 0, 3));
+    assertEquals(0, v.raw(0, 1, 0));
+    assertEquals(255, v.raw(0, 1, 3));
+    Volume wide = VolumeLoader.load(src, LoadOptions.DEFAULT.withBitDepth(16));
+    assertEquals(65535, wide.raw(1, 0, 3));
+    // x = 1 → (−1/3 + 1) / 2 of the range
+    assertEquals(Math.round(65535 / 3.0), wide.raw(0, 1, 1));
+  }
+
+  @Test
+  void constantAndNaNChannelsLoadAsZero() {
+    Volume v =
+        VolumeLoader.load(
+            new FunctionSource(3, 2, 2, 2, 1, new double[] {1, 1, 1},
+                (t, c, x, y, z) -> c == 0 ? 7 : Float.NaN));
+    for (int i = 0; i < 12; i++) {
+      assertEquals(0, v.raw(0, 0, i));
+      assertEquals(0, v.raw(0, 1, i));
+    }
+  }
+
+  @Test
+  void oversizedVolumesAreDownsampledToTheTextureLimitKeepingTheOriginalGrid() {
+    FunctionSource src =
+        new FunctionSource(40, 20, 10, 1, 1, new double[] {0.5, 0.5, 2},
+            (t, c, x, y, z) -> x);
+    Volume v = VolumeLoader.load(src, LoadOptions.DEFAULT.withLimits(16, 1L << 30));
+    assertEquals(16, v.sizeX());
+    assertEquals(16, v.sizeY());
+    assertEquals(10, v.sizeZ());
+    assertTrue(v.isDownsampled());
+    assertNotNull(v.note());
+    assertTrue(v.note().contains("40×20×10"), v.note());
+    assertArrayEquals(new int[] {40, 20, 10}, v.sourceGeometry().dims());
+    // Same world box: a source coordinate maps onto the stored grid and back.
+    assertEquals(v.sourceGeometry().halfExtents(), v.geometry().halfExtents());
+    Vec3 p = new Vec3(12.3, 4.5, 6.7);
+    assertEquals(0, v.storedToSource(v.sourceToStored(p)).minus(p).length(), 1e-12);
+    // Stored voxel i covers source voxels [2.5 i, 2.5 (i+1)): its centre maps to 2.5 i + 0.75.
+    assertEquals(2.5 * 3 + 0.75, v.storedToSource(new Vec3(3, 0, 0)).x(), 1e-12);
+    // Box averaging of a ramp keeps the ramp: stored x=3 averages source x 7…9.
+    assertEquals(Math.round(8.0 / 39 * 255), v.raw(0, 0, 3));
+  }
+
+  @Test
+  void volumesOverTheByteBudgetShrinkUniformly() {
+    int[] t = VolumeLoader.fittedDims(new int[] {512, 512, 256}, 2,
+        LoadOptions.DEFAULT.withLimits(2048, 16L << 20));
+    long bytes = (long) t[0] * t[1] * t[2] * 2;
+    assertTrue(bytes <= 16L << 20, "fits: " + bytes);
+    assertTrue(bytes > (16L << 20) / 2, "not shrunk more than needed: " + bytes);
+    assertEquals(2.0, (double) t[0] / t[2], 0.05);
+  }
+
+  @Test
+  void valuesAtSourceReadTheNearestStoredVoxel() {
+    FunctionSource src =
+        new FunctionSource(8, 8, 8, 1, 1, new double[] {1, 1, 1}, (t, c, x, y, z) -> z);
+    Volume v = VolumeLoader.load(src);
+    assertArrayEquals(new double[] {v.raw(0, 0, 8 * 8 * 5) / 255.0},
+        v.valuesAtSource(0, new Vec3(2, 3, 4.6)), 1e-12);
+    assertNull(v.valuesAtSource(0, new Vec3(-1, 0, 0)));
+  }
+
+  @Test
+  void rawSourcesRefuseMismatchedSizes() {
+    IllegalArgumentException e =
+        assertThrows(IllegalArgumentException.class,
+            () -> new RawUint8Source(new int[] {2, 2, 2}, new double[] {1, 1, 1},
+                List.of("a"), List.of(new byte[7])));
+    assertTrue(e.getMessage().contains("7 bytes"), e.getMessage());
+    assertThrows(IllegalArgumentException.class,
+        () -> new RawUint8Source(new int[] {2, 2, 2}, new double[] {1, 1, 1},
+            List.of("a", "b"), List.of(new byte[8])));
+  }
+}

@@ -1,0 +1,3 @@
+// line 1
+#include "parts/part.glsl"
+float afterInclude = 2.0;

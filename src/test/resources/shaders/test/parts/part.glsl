@@ -1,0 +1,1 @@
+float fromPart = 1.0;
