@@ -103,6 +103,20 @@
         <version>3.4.1</version>
       </plugin>
       <plugin>
+        <!-- The one formatter style: google-java-format. `mvn spotless:apply` formats. -->
+        <groupId>com.diffplug.spotless</groupId>
+        <artifactId>spotless-maven-plugin</artifactId>
+        <version>2.43.0</version>
+        <configuration>
+          <java>
+            <googleJavaFormat>
+              <version>1.22.0</version>
+              <style>GOOGLE</style>
+            </googleJavaFormat>
+          </java>
+        </configuration>
+      </plugin>
+      <plugin>
         <!-- Writes the run-time class path (Fiji's libraries included) for the standalone launcher. -->
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-dependency-plugin</artifactId>

@@ -17,8 +17,8 @@ import org.leversc.fiji.volume.VolumeLoader;
 
 /**
  * Renders the built-in sample to a PNG: the first thing a new user runs. Options: {@code
- * --out=FILE} (sample.png), {@code --size=WxH} (512x512), {@code --renderer=auto|gl|cpu},
- * {@code --clip=0|1|2}, {@code --zoom=Z}, {@code --rotate-y=DEGREES}.
+ * --out=FILE} (sample.png), {@code --size=WxH} (512x512), {@code --renderer=auto|gl|cpu}, {@code
+ * --clip=0|1|2}, {@code --zoom=Z}, {@code --rotate-y=DEGREES}.
  */
 public final class RenderSample {
 
@@ -83,9 +83,17 @@ public final class RenderSample {
       frame.writePng(out);
       System.out.printf(
           "%s: %d×%d×%d, %d channels, %s → %s (%d×%d) in %.0f ms (sample %.0f ms)%n",
-          renderer.description(), volume.sizeX(), volume.sizeY(), volume.sizeZ(),
-          volume.channels(), List.of(volume.channelInfo().get(0).name(),
-              volume.channelInfo().get(1).name()), out, w, h, (t2 - t1) / 1e6, (t1 - t0) / 1e6);
+          renderer.description(),
+          volume.sizeX(),
+          volume.sizeY(),
+          volume.sizeZ(),
+          volume.channels(),
+          List.of(volume.channelInfo().get(0).name(), volume.channelInfo().get(1).name()),
+          out,
+          w,
+          h,
+          (t2 - t1) / 1e6,
+          (t1 - t0) / 1e6);
     }
   }
 }

@@ -48,8 +48,8 @@ public final class Camera {
   }
 
   /**
-   * D0 = r / sin(θ): the distance at which the bounding sphere just fits the view, θ being
-   * 15° or, for frames narrower than tall, the horizontal half-angle.
+   * D0 = r / sin(θ): the distance at which the bounding sphere just fits the view, θ being 15° or,
+   * for frames narrower than tall, the horizontal half-angle.
    */
   public static double fitDistance(VolumeGeometry geometry, int width, int height) {
     double theta =

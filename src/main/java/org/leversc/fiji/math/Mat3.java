@@ -22,8 +22,8 @@ public final class Mat3 {
   }
 
   /**
-   * The upper-left 3×3 of a 4×4 matrix given as 16 numbers in column-major order (MATLAB's
-   * {@code R(:)}, the wire form of {@code worldRot}).
+   * The upper-left 3×3 of a 4×4 matrix given as 16 numbers in column-major order (MATLAB's {@code
+   * R(:)}, the wire form of {@code worldRot}).
    */
   public static Mat3 fromColumnMajor4x4(double[] m16) {
     if (m16.length != 16) {
@@ -49,9 +49,15 @@ public final class Mat3 {
     double t = 1 - c;
     return new Mat3(
         new double[] {
-          t * x * x + c, t * x * y - s * z, t * x * z + s * y,
-          t * x * y + s * z, t * y * y + c, t * y * z - s * x,
-          t * x * z - s * y, t * y * z + s * x, t * z * z + c
+          t * x * x + c,
+          t * x * y - s * z,
+          t * x * z + s * y,
+          t * x * y + s * z,
+          t * y * y + c,
+          t * y * z - s * x,
+          t * x * z - s * y,
+          t * y * z + s * x,
+          t * z * z + c
         });
   }
 

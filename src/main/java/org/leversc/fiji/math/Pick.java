@@ -10,8 +10,8 @@ package org.leversc.fiji.math;
 public record Pick(Vec3 position, int[] voxel, boolean inside) {
 
   /**
-   * Picks the point under a pixel position (pixel units, (0, 0) the top-left corner; pixel (i,
-   * j) has its centre at (i + 0.5, j + 0.5)).
+   * Picks the point under a pixel position (pixel units, (0, 0) the top-left corner; pixel (i, j)
+   * has its centre at (i + 0.5, j + 0.5)).
    *
    * @return the pick, or null where the ray does not meet the plane in front of the camera
    */

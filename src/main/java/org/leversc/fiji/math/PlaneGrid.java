@@ -1,10 +1,10 @@
 package org.leversc.fiji.math;
 
 /**
- * The yellow grid drawn on the sampling plane. SPEC §4 leaves its look open; this class is the
- * one definition both renderers follow: lines every {@link #SPACING} world units along the
- * plane's screen axes through the plane centre, {@link #HALF_WIDTH_PIXELS} pixels either side,
- * composited at the plane's depth with opacity {@link #OPACITY}, and only inside the volume box.
+ * The yellow grid drawn on the sampling plane. SPEC §4 leaves its look open; this class is the one
+ * definition both renderers follow: lines every {@link #SPACING} world units along the plane's
+ * screen axes through the plane centre, {@link #HALF_WIDTH_PIXELS} pixels either side, composited
+ * at the plane's depth with opacity {@link #OPACITY}, and only inside the volume box.
  */
 public final class PlaneGrid {
 
@@ -22,16 +22,16 @@ public final class PlaneGrid {
   private PlaneGrid() {}
 
   /**
-   * Half the line width in world units at eye depth {@code depth} for a frame {@code height}
-   * pixels tall (a pixel covers 2·tan(15°)·depth / height there).
+   * Half the line width in world units at eye depth {@code depth} for a frame {@code height} pixels
+   * tall (a pixel covers 2·tan(15°)·depth / height there).
    */
   public static double halfWidthWorld(double depth, int height) {
     return HALF_WIDTH_PIXELS * 2 * Camera.TAN_HALF_FOV * depth / height;
   }
 
   /**
-   * Whether the plane point with eye-space (x, y) offsets {@code dx, dy} from the plane centre
-   * lies on a grid line of half-width {@code halfWidth}.
+   * Whether the plane point with eye-space (x, y) offsets {@code dx, dy} from the plane centre lies
+   * on a grid line of half-width {@code halfWidth}.
    */
   public static boolean onLine(double dx, double dy, double halfWidth) {
     return distanceToLine(dx) <= halfWidth || distanceToLine(dy) <= halfWidth;

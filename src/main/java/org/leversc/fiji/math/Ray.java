@@ -8,8 +8,8 @@ public record Ray(Vec3 origin, Vec3 direction) {
   }
 
   /**
-   * The part of the ray inside the axis-aligned box [-h, h], starting no earlier than the
-   * origin (a camera inside the box starts there).
+   * The part of the ray inside the axis-aligned box [-h, h], starting no earlier than the origin (a
+   * camera inside the box starts there).
    *
    * @return {tEnter, tExit}, or null where the ray misses the box
    */

@@ -1,8 +1,8 @@
 package org.leversc.fiji.math;
 
 /**
- * The per-channel quadratic transfer function of SPEC §4: the quadratic through (dark, 0),
- * ((dark + bright)/2, medium) and (bright, 1), clamped so that it stays monotonic.
+ * The per-channel quadratic transfer function of SPEC §4: the quadratic through (dark, 0), ((dark +
+ * bright)/2, medium) and (bright, 1), clamped so that it stays monotonic.
  */
 public final class TransferFunction {
 

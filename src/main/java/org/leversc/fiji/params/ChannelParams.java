@@ -45,7 +45,9 @@ public record ChannelParams(
     return visible ? alpha : 0;
   }
 
-  /** @throws InvalidParameterException naming the bad field of {@code renderParams[index]} */
+  /**
+   * @throws InvalidParameterException naming the bad field of {@code renderParams[index]}
+   */
   public void validate(int index) {
     String p = "renderParams[" + index + "].";
     unit(p + "alpha", alpha);
@@ -83,7 +85,18 @@ public record ChannelParams(
 
   @Override
   public String toString() {
-    return "ChannelParams[alpha=" + alpha + ", dark=" + dark + ", medium=" + medium + ", bright="
-        + bright + ", color=" + Arrays.toString(color) + ", visible=" + visible + "]";
+    return "ChannelParams[alpha="
+        + alpha
+        + ", dark="
+        + dark
+        + ", medium="
+        + medium
+        + ", bright="
+        + bright
+        + ", color="
+        + Arrays.toString(color)
+        + ", visible="
+        + visible
+        + "]";
   }
 }

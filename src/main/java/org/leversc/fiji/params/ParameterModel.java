@@ -9,9 +9,9 @@ import org.leversc.fiji.volume.Volume;
 
 /**
  * The current parameters of one figure, shared by its window and its HTTP API. Every update is
- * validated whole and applied atomically: an invalid one throws {@link
- * InvalidParameterException} and changes nothing. Listeners hear of each accepted change after
- * it is applied, outside the model's lock.
+ * validated whole and applied atomically: an invalid one throws {@link InvalidParameterException}
+ * and changes nothing. Listeners hear of each accepted change after it is applied, outside the
+ * model's lock.
  */
 public final class ParameterModel {
 

@@ -9,9 +9,9 @@ import java.util.List;
 import java.util.Map;
 
 /**
- * The JSON wire form of the parameters (SPEC §5). Reading merges a possibly partial object into
- * the current values: fields not named keep their values, unknown fields are ignored, and a
- * value of the wrong type or shape is an {@link InvalidParameterException} naming it.
+ * The JSON wire form of the parameters (SPEC §5). Reading merges a possibly partial object into the
+ * current values: fields not named keep their values, unknown fields are ignored, and a value of
+ * the wrong type or shape is an {@link InvalidParameterException} naming it.
  */
 public final class ParamsJson {
 
@@ -98,8 +98,8 @@ public final class ParamsJson {
 
   /**
    * {@code current} with the channels {@code node} names updated: a list updates the first
-   * channels, a single object (as MATLAB sends for one channel) means channel 1, and a list
-   * longer than the channels is refused.
+   * channels, a single object (as MATLAB sends for one channel) means channel 1, and a list longer
+   * than the channels is refused.
    */
   public static List<ChannelParams> mergeRender(List<ChannelParams> current, JsonNode node) {
     List<JsonNode> items = new ArrayList<>();
@@ -200,8 +200,7 @@ public final class ParamsJson {
       throw new InvalidParameterException(field, "must be a list of " + count + " numbers");
     }
     if (n.size() != count) {
-      throw new InvalidParameterException(
-          field, "needs " + count + " numbers, got " + n.size());
+      throw new InvalidParameterException(field, "needs " + count + " numbers, got " + n.size());
     }
     double[] out = new double[count];
     for (int i = 0; i < count; i++) {

@@ -5,8 +5,8 @@ import java.util.List;
 import java.util.Map;
 
 /**
- * The UI parameters of SPEC §5: one string per element, as in the original web UI, where
- * {@code "none"} hides the element and any other value shows it.
+ * The UI parameters of SPEC §5: one string per element, as in the original web UI, where {@code
+ * "none"} hides the element and any other value shows it.
  */
 public final class UiParams {
 

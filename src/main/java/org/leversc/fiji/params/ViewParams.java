@@ -33,8 +33,8 @@ public record ViewParams(
   public static final double MAX_ZOOM = 0.99;
 
   /**
-   * Upper bound on {@code sampleRate}. SPEC §5 sets none; past this a frame takes minutes on a
-   * CPU and gains nothing visible, so larger values are refused rather than hanging a figure.
+   * Upper bound on {@code sampleRate}. SPEC §5 sets none; past this a frame takes minutes on a CPU
+   * and gains nothing visible, so larger values are refused rather than hanging a figure.
    */
   public static final double MAX_SAMPLE_RATE = 64;
 
@@ -193,9 +193,22 @@ public record ViewParams(
 
   @Override
   public String toString() {
-    return "ViewParams[worldRot=" + Arrays.toString(worldRot) + ", zoom=" + zoom + ", pan="
-        + Arrays.toString(pan) + ", bgColor=" + Arrays.toString(bgColor) + ", clipMode="
-        + clipMode + ", planeCenter=" + Arrays.toString(planeCenter) + ", sampleRate="
-        + sampleRate + ", time=" + time + "]";
+    return "ViewParams[worldRot="
+        + Arrays.toString(worldRot)
+        + ", zoom="
+        + zoom
+        + ", pan="
+        + Arrays.toString(pan)
+        + ", bgColor="
+        + Arrays.toString(bgColor)
+        + ", clipMode="
+        + clipMode
+        + ", planeCenter="
+        + Arrays.toString(planeCenter)
+        + ", sampleRate="
+        + sampleRate
+        + ", time="
+        + time
+        + "]";
   }
 }

@@ -9,9 +9,9 @@ import org.leversc.fiji.math.Vec3;
 import org.leversc.fiji.volume.Volume;
 
 /**
- * The reference renderer: SPEC §3–4 implemented literally in double precision, one ray per
- * pixel, rows spread over a thread pool. It is the oracle the GL renderer is tested against and
- * the fallback where no OpenGL can be had.
+ * The reference renderer: SPEC §3–4 implemented literally in double precision, one ray per pixel,
+ * rows spread over a thread pool. It is the oracle the GL renderer is tested against and the
+ * fallback where no OpenGL can be had.
  */
 public final class CpuRenderer implements Renderer {
 
@@ -82,8 +82,7 @@ public final class CpuRenderer implements Renderer {
   }
 
   private static void march(
-      RaySetup s, Sampler sampler, Ray ray, double t0, double t1, double[] values,
-      double[] acc) {
+      RaySetup s, Sampler sampler, Ray ray, double t0, double t1, double[] values, double[] acc) {
     double tPlane = s.plane.intersect(ray);
     boolean planeInside = !Double.isNaN(tPlane) && tPlane >= t0 && tPlane <= t1;
     boolean gridHere = s.grid && planeInside && onGrid(s, ray, tPlane);
@@ -101,10 +100,13 @@ public final class CpuRenderer implements Renderer {
     double zRowX = s.camera.rotation().get(2, 0);
     double zRowY = s.camera.rotation().get(2, 1);
     double zRowZ = s.camera.rotation().get(2, 2);
-    double ez0 = zRowX * ray.origin().x() + zRowY * ray.origin().y()
-        + zRowZ * ray.origin().z() + s.camera.distance();
-    double ezd = zRowX * ray.direction().x() + zRowY * ray.direction().y()
-        + zRowZ * ray.direction().z();
+    double ez0 =
+        zRowX * ray.origin().x()
+            + zRowY * ray.origin().y()
+            + zRowZ * ray.origin().z()
+            + s.camera.distance();
+    double ezd =
+        zRowX * ray.direction().x() + zRowY * ray.direction().y() + zRowZ * ray.direction().z();
     double zPlane = s.plane.depth();
     int n = s.sampleCount(t1 - t0);
     boolean gridPending = gridHere;
@@ -166,8 +168,8 @@ public final class CpuRenderer implements Renderer {
       if (s.alpha[c] == 0) {
         continue;
       }
-      double ai = s.alpha[c] * TransferFunction.intensity(values[c], s.dark[c], s.medium[c],
-          s.bright[c]);
+      double ai =
+          s.alpha[c] * TransferFunction.intensity(values[c], s.dark[c], s.medium[c], s.bright[c]);
       r += s.color[c][0] * ai;
       g += s.color[c][1] * ai;
       b += s.color[c][2] * ai;

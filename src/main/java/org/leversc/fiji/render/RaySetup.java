@@ -10,9 +10,9 @@ import org.leversc.fiji.params.ChannelParams;
 import org.leversc.fiji.params.ViewParams;
 
 /**
- * The per-frame constants of the ray march (SPEC §3–4), derived once from a {@link Scene}. The
- * CPU renderer reads them directly and the GL renderer passes them to its shader as uniforms,
- * so both march exactly the same rays.
+ * The per-frame constants of the ray march (SPEC §3–4), derived once from a {@link Scene}. The CPU
+ * renderer reads them directly and the GL renderer passes them to its shader as uniforms, so both
+ * march exactly the same rays.
  */
 public final class RaySetup {
 
@@ -22,17 +22,23 @@ public final class RaySetup {
   public final Scene scene;
   public final Camera camera;
   public final SamplingPlane plane;
+
   /** Half sides of the volume box in world units. */
   public final Vec3 halfExtents;
+
   /** Δ: the step between samples in world units. */
   public final double step;
+
   public final double sampleRate;
   public final int clipMode;
   public final double[] background;
   public final boolean grid;
+
   /** Half the grid line width in world units at the plane's depth. */
   public final double gridHalfWidth;
+
   public final int channels;
+
   /** Per channel: RGB colour, effective opacity (0 when hidden), dark, medium, bright. */
   public final double[][] color;
 

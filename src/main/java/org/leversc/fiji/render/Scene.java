@@ -29,8 +29,8 @@ public record Scene(
           channels.size() + " channel parameter sets for " + volume.channels() + " channels");
     }
     if (width < 1 || height < 1) {
-      throw new IllegalArgumentException("frame size must be at least 1×1, got " + width + "×"
-          + height);
+      throw new IllegalArgumentException(
+          "frame size must be at least 1×1, got " + width + "×" + height);
     }
     if (view.time() < 0 || view.time() >= volume.frames()) {
       throw new IllegalArgumentException("time " + view.time() + " outside the volume");

@@ -8,9 +8,9 @@ import ij.process.ImageProcessor;
 import ij.process.LUT;
 
 /**
- * An ImageJ hyperstack (C, Z, T; 8-, 16-, 32-bit or RGB) as a voxel source. RGB images become
- * three channels (red, green, blue) per ImageJ channel; calibration gives the voxel size;
- * channel LUTs and display ranges give colours and initial dark/bright levels.
+ * An ImageJ hyperstack (C, Z, T; 8-, 16-, 32-bit or RGB) as a voxel source. RGB images become three
+ * channels (red, green, blue) per ImageJ channel; calibration gives the voxel size; channel LUTs
+ * and display ranges give colours and initial dark/bright levels.
  */
 public final class ImagePlusSource implements VoxelSource {
 
@@ -126,8 +126,9 @@ public final class ImagePlusSource implements VoxelSource {
     if (lut == null) {
       return null;
     }
-    return new double[] {lut.getRed(255) / 255.0, lut.getGreen(255) / 255.0,
-      lut.getBlue(255) / 255.0};
+    return new double[] {
+      lut.getRed(255) / 255.0, lut.getGreen(255) / 255.0, lut.getBlue(255) / 255.0
+    };
   }
 
   @Override

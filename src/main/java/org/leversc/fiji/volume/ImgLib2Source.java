@@ -6,10 +6,10 @@ import net.imglib2.RandomAccessibleInterval;
 import net.imglib2.type.numeric.RealType;
 
 /**
- * An imglib2 image as a voxel source. Plain imglib2 carries no axis metadata, so the caller
- * names the axes in dimension order with the letters X, Y, Z, C and T (e.g. "XYZ", "XYZC",
- * "XYCZT"); X and Y are required, the others default to a size of 1. Every channel is
- * normalized from its own min and max, as SPEC §2 does for 16/32-bit data.
+ * An imglib2 image as a voxel source. Plain imglib2 carries no axis metadata, so the caller names
+ * the axes in dimension order with the letters X, Y, Z, C and T (e.g. "XYZ", "XYZC", "XYCZT"); X
+ * and Y are required, the others default to a size of 1. Every channel is normalized from its own
+ * min and max, as SPEC §2 does for 16/32-bit data.
  */
 public final class ImgLib2Source<T extends RealType<T>> implements VoxelSource {
 
@@ -28,7 +28,11 @@ public final class ImgLib2Source<T extends RealType<T>> implements VoxelSource {
     String a = axes.toUpperCase(Locale.ROOT);
     if (a.length() != image.numDimensions()) {
       throw new IllegalArgumentException(
-          "axes \"" + axes + "\" name " + a.length() + " dimensions, the image has "
+          "axes \""
+              + axes
+              + "\" name "
+              + a.length()
+              + " dimensions, the image has "
               + image.numDimensions());
     }
     for (int d = 0; d < a.length(); d++) {
@@ -38,8 +42,7 @@ public final class ImgLib2Source<T extends RealType<T>> implements VoxelSource {
             "axes \"" + axes + "\": '" + a.charAt(d) + "' is not one of X, Y, Z, C, T");
       }
       if (axisDim[role] >= 0) {
-        throw new IllegalArgumentException(
-            "axes \"" + axes + "\" name " + a.charAt(d) + " twice");
+        throw new IllegalArgumentException("axes \"" + axes + "\" name " + a.charAt(d) + " twice");
       }
       axisDim[role] = d;
     }

@@ -3,8 +3,8 @@ package org.leversc.fiji.volume;
 import java.util.List;
 
 /**
- * Channels already scaled to uint8, one {@code byte[]} per channel indexed {@code x + X·(y +
- * Y·z)}: what {@code /loadfig} delivers. They pass through unchanged.
+ * Channels already scaled to uint8, one {@code byte[]} per channel indexed {@code x + X·(y + Y·z)}:
+ * what {@code /loadfig} delivers. They pass through unchanged.
  */
 public final class RawUint8Source implements VoxelSource {
 
@@ -14,8 +14,8 @@ public final class RawUint8Source implements VoxelSource {
   private final List<byte[]> data;
 
   /**
-   * @throws IllegalArgumentException naming what disagrees, where the arrays, names or sizes
-   *     do not match the dimensions
+   * @throws IllegalArgumentException naming what disagrees, where the arrays, names or sizes do not
+   *     match the dimensions
    */
   public RawUint8Source(int[] dims, double[] voxelSize, List<String> names, List<byte[]> data) {
     if (dims.length != 3) {
@@ -36,7 +36,11 @@ public final class RawUint8Source implements VoxelSource {
     for (int c = 0; c < data.size(); c++) {
       if (data.get(c).length != voxels) {
         throw new IllegalArgumentException(
-            "channel " + (c + 1) + " has " + data.get(c).length + " bytes, Dimensions need "
+            "channel "
+                + (c + 1)
+                + " has "
+                + data.get(c).length
+                + " bytes, Dimensions need "
                 + voxels);
       }
     }

@@ -8,8 +8,8 @@ import java.util.Random;
  * The built-in sample (SPEC §8): a deterministic spheroid of nuclei seen through a
  * Laplacian-of-Gaussian filter, as in the LEVERSC paper's Figure 1. Channel 1 is the positive
  * response −σ²∇²(G∗I) (nucleus interiors), channel 2 the negative one (the rims and gaps between
- * nuclei). Nuclei are Gaussian blobs, so the filtered image is a sum of closed-form terms and
- * needs no convolution.
+ * nuclei). Nuclei are Gaussian blobs, so the filtered image is a sum of closed-form terms and needs
+ * no convolution.
  */
 public final class SampleSpheroid implements VoxelSource {
 

@@ -9,9 +9,8 @@ import org.leversc.fiji.math.VolumeGeometry;
  * ({@code byte[]}) or 16-bit unsigned ({@code short[]}) arrays, one per (time, channel), indexed
  * {@code x + X·(y + Y·z)}: the layout the GPU textures take.
  *
- * <p>A volume may be a downsampled copy of a larger original; {@link #sourceGeometry()} is then
- * the original grid, in which all coordinates are reported, and both grids span the same world
- * box.
+ * <p>A volume may be a downsampled copy of a larger original; {@link #sourceGeometry()} is then the
+ * original grid, in which all coordinates are reported, and both grids span the same world box.
  */
 public final class Volume {
 

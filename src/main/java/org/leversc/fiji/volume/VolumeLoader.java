@@ -6,8 +6,8 @@ import org.leversc.fiji.math.VolumeGeometry;
 
 /**
  * Builds a {@link Volume} from a {@link VoxelSource}: normalizes each channel linearly onto the
- * texture range (SPEC §2) and, where the source exceeds the limits, box-averages it down to a
- * grid that fits, keeping the original grid for coordinates.
+ * texture range (SPEC §2) and, where the source exceeds the limits, box-averages it down to a grid
+ * that fits, keeping the original grid for coordinates.
  */
 public final class VolumeLoader {
 
@@ -33,8 +33,7 @@ public final class VolumeLoader {
       storedSize[a] = size[a] * dims[a] / target[a];
     }
     VolumeGeometry stored = new VolumeGeometry(target, storedSize);
-    VolumeGeometry original =
-        new VolumeGeometry(source.originalDims(), source.originalVoxelSize());
+    VolumeGeometry original = new VolumeGeometry(source.originalDims(), source.originalVoxelSize());
 
     double[][] ranges = new double[channels][];
     for (int c = 0; c < channels; c++) {
@@ -59,15 +58,21 @@ public final class VolumeLoader {
           String.format(
               "Downsampled from %d×%d×%d to %d×%d×%d to fit the GPU (largest 3-D texture %d,"
                   + " %d MiB per time point); coordinates stay in the original voxel grid.",
-              od[0], od[1], od[2], target[0], target[1], target[2], options.maxTextureSize(),
+              od[0],
+              od[1],
+              od[2],
+              target[0],
+              target[1],
+              target[2],
+              options.maxTextureSize(),
               options.maxBytes() >> 20);
     }
     return new Volume(stored, original, options.bitDepth(), data, info, note);
   }
 
   /**
-   * The stored grid for a source grid: each side at most the texture limit, then all sides
-   * shrunk by one factor until a time point fits the byte budget and a channel fits an array.
+   * The stored grid for a source grid: each side at most the texture limit, then all sides shrunk
+   * by one factor until a time point fits the byte budget and a channel fits an array.
    */
   public static int[] fittedDims(int[] dims, int channels, LoadOptions options) {
     int[] t = new int[3];

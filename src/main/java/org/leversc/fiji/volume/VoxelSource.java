@@ -23,9 +23,8 @@ public interface VoxelSource {
   void readPlane(int t, int c, int z, float[] dest);
 
   /**
-   * The data range mapped linearly onto the texture range, or null to measure the channel's
-   * min and max over all voxels and time points (SPEC §2: 8-bit data passes through as [0,
-   * 255]).
+   * The data range mapped linearly onto the texture range, or null to measure the channel's min and
+   * max over all voxels and time points (SPEC §2: 8-bit data passes through as [0, 255]).
    */
   default double[] fixedRange(int c) {
     return null;
@@ -44,8 +43,8 @@ public interface VoxelSource {
   }
 
   /**
-   * The voxel grid that coordinates are reported in. Differs from this source's own size only
-   * where the source is itself a downsampled copy.
+   * The voxel grid that coordinates are reported in. Differs from this source's own size only where
+   * the source is itself a downsampled copy.
    */
   default int[] originalDims() {
     return new int[] {sizeX(), sizeY(), sizeZ()};

@@ -28,12 +28,15 @@ class CameraTest {
         Vec3 h = ANISO.halfExtents();
         for (int c = 0; c < 8; c++) {
           Vec3 corner =
-              new Vec3((c & 1) == 0 ? -h.x() : h.x(), (c & 2) == 0 ? -h.y() : h.y(),
+              new Vec3(
+                  (c & 1) == 0 ? -h.x() : h.x(),
+                  (c & 2) == 0 ? -h.y() : h.y(),
                   (c & 4) == 0 ? -h.z() : h.z());
           Vec3 e = cam.toEye(corner);
           double sx = e.x() / e.z() / (Camera.TAN_HALF_FOV * size[0] / size[1]);
           double sy = e.y() / e.z() / Camera.TAN_HALF_FOV;
-          assertTrue(Math.abs(sx) <= 1 + 1e-9 && Math.abs(sy) <= 1 + 1e-9,
+          assertTrue(
+              Math.abs(sx) <= 1 + 1e-9 && Math.abs(sy) <= 1 + 1e-9,
               "corner off screen: " + sx + ", " + sy);
         }
       }

@@ -37,8 +37,8 @@ class TransferFunctionTest {
     assertTrue(TransferFunction.intensity(0.3, 0, 0.8, 1) > 0.3);
     assertTrue(TransferFunction.intensity(0.3, 0, 0.2, 1) < 0.3);
     // i = (2 - 4m) u² + (4m - 1) u at m = 0.8, u = 0.3
-    assertEquals((2 - 3.2) * 0.09 + (3.2 - 1) * 0.3,
-        TransferFunction.intensity(0.3, 0, 0.8, 1), 1e-12);
+    assertEquals(
+        (2 - 3.2) * 0.09 + (3.2 - 1) * 0.3, TransferFunction.intensity(0.3, 0, 0.8, 1), 1e-12);
   }
 
   @Test

@@ -51,9 +51,11 @@ class VolumeGeometryTest {
 
   @Test
   void rejectsEmptyDimensionsAndNonPositiveVoxels() {
-    assertThrows(IllegalArgumentException.class,
+    assertThrows(
+        IllegalArgumentException.class,
         () -> new VolumeGeometry(new int[] {0, 1, 1}, new double[] {1, 1, 1}));
-    assertThrows(IllegalArgumentException.class,
+    assertThrows(
+        IllegalArgumentException.class,
         () -> new VolumeGeometry(new int[] {1, 1, 1}, new double[] {1, 0, 1}));
   }
 }

@@ -67,7 +67,8 @@ class ParameterModelTest {
     ParameterModel m = model();
     ViewParams before = m.view();
     InvalidParameterException e =
-        assertThrows(InvalidParameterException.class,
+        assertThrows(
+            InvalidParameterException.class,
             () -> m.postView(json("{\"zoom\": 0.5, \"time\": 3}")));
     assertEquals("viewParams.time", e.field());
     assertTrue(e.getMessage().contains("between 0 and 2"), e.getMessage());
@@ -144,18 +145,21 @@ class ParameterModelTest {
   void renderPostsAreRefusedWholeWhenAnyChannelIsBad() throws Exception {
     ParameterModel m = model();
     List<ChannelParams> before = m.render();
-    var e = assertThrows(InvalidParameterException.class,
-        () -> m.postRender(json("[{\"alpha\": 0.3}, {\"dark\": 0.8, \"bright\": 0.2}]")));
+    var e =
+        assertThrows(
+            InvalidParameterException.class,
+            () -> m.postRender(json("[{\"alpha\": 0.3}, {\"dark\": 0.8, \"bright\": 0.2}]")));
     assertEquals("renderParams[1].dark", e.field());
     assertEquals(before, m.render());
-    e = assertThrows(InvalidParameterException.class,
-        () -> m.postRender(json("[{}, {}, {}, {}]")));
+    e = assertThrows(InvalidParameterException.class, () -> m.postRender(json("[{}, {}, {}, {}]")));
     assertTrue(e.getMessage().contains("3 channels"), e.getMessage());
-    e = assertThrows(InvalidParameterException.class,
-        () -> m.postRender(json("[{\"visible\": \"yes\"}]")));
+    e =
+        assertThrows(
+            InvalidParameterException.class, () -> m.postRender(json("[{\"visible\": \"yes\"}]")));
     assertEquals("renderParams[0].visible", e.field());
-    e = assertThrows(InvalidParameterException.class,
-        () -> m.postRender(json("[{\"color_\": [1, 0]}]")));
+    e =
+        assertThrows(
+            InvalidParameterException.class, () -> m.postRender(json("[{\"color_\": [1, 0]}]")));
     assertEquals("renderParams[0].color_", e.field());
     assertEquals(before, m.render());
   }
@@ -167,8 +171,10 @@ class ParameterModelTest {
     assertFalse(m.ui().isShown("sidebar"));
     assertTrue(m.ui().isShown("planeGrid"));
     assertEquals("", m.ui().get("planeGrid"));
-    var e = assertThrows(InvalidParameterException.class,
-        () -> m.postUi(json("{\"coordinates\": 3, \"sidebar\": \"block\"}")));
+    var e =
+        assertThrows(
+            InvalidParameterException.class,
+            () -> m.postUi(json("{\"coordinates\": 3, \"sidebar\": \"block\"}")));
     assertEquals("uiParams.coordinates", e.field());
     assertFalse(m.ui().isShown("sidebar"));
   }
@@ -198,8 +204,7 @@ class ParameterModelTest {
     m.postRender(json("{\"alpha\": 0.2}"));
     m.postUi(json("{\"sidebar\": \"none\"}"));
     assertEquals(
-        List.of(ParameterModel.Change.VIEW, ParameterModel.Change.RENDER,
-            ParameterModel.Change.UI),
+        List.of(ParameterModel.Change.VIEW, ParameterModel.Change.RENDER, ParameterModel.Change.UI),
         heard);
   }
 

@@ -28,8 +28,7 @@ class CpuRendererTest {
 
   private static Scene whiteScene(Volume v, double alpha, int size) {
     ParameterModel m = new ParameterModel(v);
-    ChannelParams c =
-        new ChannelParams(alpha, 0, 0.5, 1, new double[] {1, 1, 1}, true);
+    ChannelParams c = new ChannelParams(alpha, 0, 0.5, 1, new double[] {1, 1, 1}, true);
     return new Scene(v, m.view(), List.of(c), false, size, size);
   }
 
@@ -79,8 +78,9 @@ class CpuRendererTest {
   void raysStopOnceNinetyNinePercentOpaque() {
     // Two channels: the first is opaque enough to stop the ray early; colour stays its own.
     Volume v = TestScenes.uniform(10, 10, 10, 255, new double[] {1, 1, 1});
-    Scene s = whiteScene(v, 0.7, 33).withChannels(
-        List.of(new ChannelParams(0.7, 0, 0.5, 1, new double[] {1, 0, 0}, true)));
+    Scene s =
+        whiteScene(v, 0.7, 33)
+            .withChannels(List.of(new ChannelParams(0.7, 0, 0.5, 1, new double[] {1, 0, 0}, true)));
     Frame f = CPU.render(s);
     // A after k samples: 1 − 0.3^k; ≥ 0.99 from k = 4: C = A = 1 − 0.3^4.
     assertEquals(Math.round(255 * (1 - Math.pow(0.3, 4))), f.component(16, 16, 0));
@@ -102,8 +102,10 @@ class CpuRendererTest {
   void behindPlaneOnlyCountsSamplesBeyondThePlane() {
     Volume v = TestScenes.uniform(10, 10, 10, 255, new double[] {1, 1, 1});
     Scene s = whiteScene(v, 0.05, 33);
-    ViewParams view = s.view().withClipMode(ViewParams.CLIP_BEHIND_PLANE)
-        .withPlaneCenter(new double[] {4.5, 4.5, 6.5});
+    ViewParams view =
+        s.view()
+            .withClipMode(ViewParams.CLIP_BEHIND_PLANE)
+            .withPlaneCenter(new double[] {4.5, 4.5, 6.5});
     Frame f = CPU.render(s.withView(view));
     // Plane at voxel z = 6.5: world z = (6.5 + 0.5 - 5) · 0.2 = 0.4; samples at world z
     // −1 + (k + 0.5)·0.2 ≥ 0.4 are k = 7, 8, 9.
@@ -114,10 +116,10 @@ class CpuRendererTest {
   void hiddenChannelsContributeNothing() {
     Volume two = TestScenes.blobs(2, 8);
     Scene s = TestScenes.scene(two, 24, 20);
-    Scene hidden = s.withChannels(List.of(s.channels().get(0),
-        s.channels().get(1).withVisible(false)));
-    Scene transparent = s.withChannels(List.of(s.channels().get(0),
-        s.channels().get(1).withAlpha(0)));
+    Scene hidden =
+        s.withChannels(List.of(s.channels().get(0), s.channels().get(1).withVisible(false)));
+    Scene transparent =
+        s.withChannels(List.of(s.channels().get(0), s.channels().get(1).withAlpha(0)));
     Frame a = CPU.render(hidden);
     Frame b = CPU.render(transparent);
     assertEquals(0, a.difference(b)[2]);
@@ -132,9 +134,11 @@ class CpuRendererTest {
     for (ChannelParams c : m.render()) {
       ch.add(c.withLevels(0, 0.5, 1)); // linear, opaque, pure R, G, B
     }
-    ViewParams view = TestScenes.rotated(m.view(), 0.3, 1, 0.2, 35)
-        .withClipMode(ViewParams.CLIP_SLICE).withZoom(0.2)
-        .withPlaneCenter(new double[] {20, 9, 7});
+    ViewParams view =
+        TestScenes.rotated(m.view(), 0.3, 1, 0.2, 35)
+            .withClipMode(ViewParams.CLIP_SLICE)
+            .withZoom(0.2)
+            .withPlaneCenter(new double[] {20, 9, 7});
     Scene s = new Scene(v, view, ch, false, 64, 48);
     Frame f = CPU.render(s);
     Camera cam = new Camera(v.sourceGeometry(), view.rotation(), view.zoom(), 0, 0, 64, 48);
@@ -144,8 +148,8 @@ class CpuRendererTest {
       for (int i = 0; i < 64; i++) {
         Pick p = Pick.at(cam, plane, v.sourceGeometry(), i + 0.5, j + 0.5);
         Vec3 q = p.position();
-        boolean interior = q.x() > 0 && q.x() < 51 && q.y() > 0 && q.y() < 17 && q.z() > 0
-            && q.z() < 15;
+        boolean interior =
+            q.x() > 0 && q.x() < 51 && q.y() > 0 && q.y() < 17 && q.z() > 0 && q.z() < 15;
         if (!interior) {
           continue;
         }
@@ -180,9 +184,10 @@ class CpuRendererTest {
     for (int i = 0; i < b.length; i += 8) {
       b[i] = (byte) 255;
     }
-    Volume v = org.leversc.fiji.volume.VolumeLoader.load(
-        new org.leversc.fiji.volume.RawUint8Source(new int[] {8, 8, 8},
-            new double[] {1, 1, 1}, List.of("c"), List.of(b)));
+    Volume v =
+        org.leversc.fiji.volume.VolumeLoader.load(
+            new org.leversc.fiji.volume.RawUint8Source(
+                new int[] {8, 8, 8}, new double[] {1, 1, 1}, List.of("c"), List.of(b)));
     Frame f = CPU.render(whiteScene(v, 0.5, 41));
     int left = 0;
     int right = 0;
@@ -192,8 +197,9 @@ class CpuRendererTest {
     }
     assertTrue(left > 10 * Math.max(1, right), "left " + left + " right " + right);
     Scene turned = whiteScene(v, 0.5, 41);
-    turned = turned.withView(turned.view().withWorldRot(
-        Mat3.rotation(0, 1, 0, Math.PI).toColumnMajor4x4()));
+    turned =
+        turned.withView(
+            turned.view().withWorldRot(Mat3.rotation(0, 1, 0, Math.PI).toColumnMajor4x4()));
     Frame g = CPU.render(turned);
     int leftTurned = 0;
     for (int j = 0; j < 41; j++) {

@@ -46,13 +46,17 @@ public final class TestScenes {
       }
     }
     return VolumeLoader.load(
-        new RawUint8Source(new int[] {nx, ny, nz}, new double[] {1, 1, 1},
-            List.of("x", "y", "z"), List.of(c[0], c[1], c[2])));
+        new RawUint8Source(
+            new int[] {nx, ny, nz},
+            new double[] {1, 1, 1},
+            List.of("x", "y", "z"),
+            List.of(c[0], c[1], c[2])));
   }
 
   /** The built-in sample on a small grid, 8- or 16-bit. */
   public static Volume spheroid(int bits) {
-    return VolumeLoader.load(new SampleSpheroid(40, 40, 20), LoadOptions.DEFAULT.withBitDepth(bits));
+    return VolumeLoader.load(
+        new SampleSpheroid(40, 40, 20), LoadOptions.DEFAULT.withBitDepth(bits));
   }
 
   /** {@code channels} overlapping smooth blobs, one per channel, on an anisotropic grid. */

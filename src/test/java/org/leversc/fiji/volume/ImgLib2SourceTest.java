@@ -71,14 +71,19 @@ class ImgLib2SourceTest {
   @Test
   void badAxisNamesAreExplained() {
     ArrayImg<FloatType, FloatArray> img = ArrayImgs.floats(2, 2, 2);
-    var e = assertThrows(IllegalArgumentException.class,
-        () -> new ImgLib2Source<>(img, "XY", new double[] {1, 1, 1}));
+    var e =
+        assertThrows(
+            IllegalArgumentException.class,
+            () -> new ImgLib2Source<>(img, "XY", new double[] {1, 1, 1}));
     assertTrue(e.getMessage().contains("3"), e.getMessage());
-    assertThrows(IllegalArgumentException.class,
+    assertThrows(
+        IllegalArgumentException.class,
         () -> new ImgLib2Source<>(img, "XYQ", new double[] {1, 1, 1}));
-    assertThrows(IllegalArgumentException.class,
+    assertThrows(
+        IllegalArgumentException.class,
         () -> new ImgLib2Source<>(img, "XXZ", new double[] {1, 1, 1}));
-    assertThrows(IllegalArgumentException.class,
+    assertThrows(
+        IllegalArgumentException.class,
         () -> new ImgLib2Source<>(img, "ZCT", new double[] {1, 1, 1}));
   }
 }

@@ -65,8 +65,8 @@ class VolumeLoaderTest {
     }
     Volume v =
         VolumeLoader.load(
-            new RawUint8Source(new int[] {2, 3, 4}, new double[] {1, 1, 1}, List.of("a"),
-                List.of(a)));
+            new RawUint8Source(
+                new int[] {2, 3, 4}, new double[] {1, 1, 1}, List.of("a"), List.of(a)));
     assertArrayEquals(a, v.bytes(0, 0));
     assertNull(v.note());
     assertEquals("a", v.channelInfo().get(0).name());
@@ -77,7 +77,13 @@ class VolumeLoaderTest {
   void wideDataMapsEachChannelsMinAndMaxOverAllTimePointsOntoTheTextureRange() {
     // Channel 0 spans 100…300 across two time points, channel 1 is −1…1.
     FunctionSource src =
-        new FunctionSource(4, 1, 1, 2, 2, new double[] {1, 1, 1},
+        new FunctionSource(
+            4,
+            1,
+            1,
+            2,
+            2,
+            new double[] {1, 1, 1},
             (t, c, x, y, z) -> c == 0 ? 100 + 100 * t + 33.3f * x : (x - 1.5f) / 1.5f);
     Volume v = VolumeLoader.load(src);
     assertEquals(0, v.raw(0, 0, 0));
@@ -95,8 +101,8 @@ class VolumeLoaderTest {
   void constantAndNaNChannelsLoadAsZero() {
     Volume v =
         VolumeLoader.load(
-            new FunctionSource(3, 2, 2, 2, 1, new double[] {1, 1, 1},
-                (t, c, x, y, z) -> c == 0 ? 7 : Float.NaN));
+            new FunctionSource(
+                3, 2, 2, 2, 1, new double[] {1, 1, 1}, (t, c, x, y, z) -> c == 0 ? 7 : Float.NaN));
     for (int i = 0; i < 12; i++) {
       assertEquals(0, v.raw(0, 0, i));
       assertEquals(0, v.raw(0, 1, i));
@@ -106,8 +112,7 @@ class VolumeLoaderTest {
   @Test
   void oversizedVolumesAreDownsampledToTheTextureLimitKeepingTheOriginalGrid() {
     FunctionSource src =
-        new FunctionSource(40, 20, 10, 1, 1, new double[] {0.5, 0.5, 2},
-            (t, c, x, y, z) -> x);
+        new FunctionSource(40, 20, 10, 1, 1, new double[] {0.5, 0.5, 2}, (t, c, x, y, z) -> x);
     Volume v = VolumeLoader.load(src, LoadOptions.DEFAULT.withLimits(16, 1L << 30));
     assertEquals(16, v.sizeX());
     assertEquals(16, v.sizeY());
@@ -128,8 +133,9 @@ class VolumeLoaderTest {
 
   @Test
   void volumesOverTheByteBudgetShrinkUniformly() {
-    int[] t = VolumeLoader.fittedDims(new int[] {512, 512, 256}, 2,
-        LoadOptions.DEFAULT.withLimits(2048, 16L << 20));
+    int[] t =
+        VolumeLoader.fittedDims(
+            new int[] {512, 512, 256}, 2, LoadOptions.DEFAULT.withLimits(2048, 16L << 20));
     long bytes = (long) t[0] * t[1] * t[2] * 2;
     assertTrue(bytes <= 16L << 20, "fits: " + bytes);
     assertTrue(bytes > (16L << 20) / 2, "not shrunk more than needed: " + bytes);
@@ -141,20 +147,32 @@ class VolumeLoaderTest {
     FunctionSource src =
         new FunctionSource(8, 8, 8, 1, 1, new double[] {1, 1, 1}, (t, c, x, y, z) -> z);
     Volume v = VolumeLoader.load(src);
-    assertArrayEquals(new double[] {v.raw(0, 0, 8 * 8 * 5) / 255.0},
-        v.valuesAtSource(0, new Vec3(2, 3, 4.6)), 1e-12);
+    assertArrayEquals(
+        new double[] {v.raw(0, 0, 8 * 8 * 5) / 255.0},
+        v.valuesAtSource(0, new Vec3(2, 3, 4.6)),
+        1e-12);
     assertNull(v.valuesAtSource(0, new Vec3(-1, 0, 0)));
   }
 
   @Test
   void rawSourcesRefuseMismatchedSizes() {
     IllegalArgumentException e =
-        assertThrows(IllegalArgumentException.class,
-            () -> new RawUint8Source(new int[] {2, 2, 2}, new double[] {1, 1, 1},
-                List.of("a"), List.of(new byte[7])));
+        assertThrows(
+            IllegalArgumentException.class,
+            () ->
+                new RawUint8Source(
+                    new int[] {2, 2, 2},
+                    new double[] {1, 1, 1},
+                    List.of("a"),
+                    List.of(new byte[7])));
     assertTrue(e.getMessage().contains("7 bytes"), e.getMessage());
-    assertThrows(IllegalArgumentException.class,
-        () -> new RawUint8Source(new int[] {2, 2, 2}, new double[] {1, 1, 1},
-            List.of("a", "b"), List.of(new byte[8])));
+    assertThrows(
+        IllegalArgumentException.class,
+        () ->
+            new RawUint8Source(
+                new int[] {2, 2, 2},
+                new double[] {1, 1, 1},
+                List.of("a", "b"),
+                List.of(new byte[8])));
   }
 }

@@ -8,8 +8,8 @@ final class GlErrors {
   private GlErrors() {}
 
   /**
-   * Drops error flags left by code outside ours (JOGL's GLJPanel leaves one in core profiles)
-   * so that they are not blamed on our next call.
+   * Drops error flags left by code outside ours (JOGL's GLJPanel leaves one in core profiles) so
+   * that they are not blamed on our next call.
    */
   static void clearForeign(GL gl) {
     for (int i = 0; i < 16 && gl.glGetError() != GL.GL_NO_ERROR; i++) {

@@ -12,9 +12,9 @@ import org.leversc.fiji.render.Scene;
 import org.leversc.fiji.volume.Volume;
 
 /**
- * The GL resources of one context (shader program, vertex array, volume textures) and the
- * draw call that raycasts a {@link Scene} into the bound framebuffer. Create, use and dispose it
- * with that context current; it touches no other GL state than it sets for its own draw.
+ * The GL resources of one context (shader program, vertex array, volume textures) and the draw call
+ * that raycasts a {@link Scene} into the bound framebuffer. Create, use and dispose it with that
+ * context current; it touches no other GL state than it sets for its own draw.
  */
 public final class GlRaycaster {
 
@@ -39,8 +39,8 @@ public final class GlRaycaster {
   }
 
   /**
-   * Draws the scene into the currently bound framebuffer over a viewport of the scene's size
-   * at (0, 0).
+   * Draws the scene into the currently bound framebuffer over a viewport of the scene's size at (0,
+   * 0).
    */
   public void draw(GL3 gl, Scene scene) {
     GlErrors.check(gl, "entering the raycaster (an earlier call failed)");

@@ -124,7 +124,13 @@ public final class GlRenderer implements Renderer {
     int largest = Math.max(v.sizeX(), Math.max(v.sizeY(), v.sizeZ()));
     if (largest > limits.maxTextureSize() || v.bytesPerFrame() > limits.maxVolumeBytes()) {
       throw new IllegalArgumentException(
-          "volume " + v.sizeX() + "×" + v.sizeY() + "×" + v.sizeZ() + " exceeds the GL limits;"
+          "volume "
+              + v.sizeX()
+              + "×"
+              + v.sizeY()
+              + "×"
+              + v.sizeZ()
+              + " exceeds the GL limits;"
               + " load it with these limits so that it is downsampled to fit");
     }
     Frame[] out = new Frame[1];
@@ -151,8 +157,8 @@ public final class GlRenderer implements Renderer {
     gl.glGenTextures(1, id, 0);
     colorTexture = id[0];
     gl.glBindTexture(GL.GL_TEXTURE_2D, colorTexture);
-    gl.glTexImage2D(GL.GL_TEXTURE_2D, 0, GL.GL_RGBA8, w, h, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE,
-        null);
+    gl.glTexImage2D(
+        GL.GL_TEXTURE_2D, 0, GL.GL_RGBA8, w, h, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, null);
     gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST);
     gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST);
     gl.glBindTexture(GL.GL_TEXTURE_2D, 0);
@@ -184,7 +190,8 @@ public final class GlRenderer implements Renderer {
 
   /** Compiles one shader resource in this context, then deletes it: a check for shader files. */
   void compileShader(int type, String resource) {
-    withContext(gl -> gl.glDeleteShader(ShaderProgram.compile(gl, type, ShaderSource.load(resource))));
+    withContext(
+        gl -> gl.glDeleteShader(ShaderProgram.compile(gl, type, ShaderSource.load(resource))));
   }
 
   private interface GlWork {

@@ -42,7 +42,11 @@ final class ShaderProgram {
       String log = programLog(gl, program);
       gl.glDeleteProgram(program);
       throw new ShaderException(
-          "linking " + vertex.path() + " + " + fragment.path() + " failed:\n"
+          "linking "
+              + vertex.path()
+              + " + "
+              + fragment.path()
+              + " failed:\n"
               + fragment.describeLog(log));
     }
     return new ShaderProgram(program);
@@ -66,7 +70,9 @@ final class ShaderProgram {
       gl.glGetShaderInfoLog(shader, log.length, null, 0, log, 0);
       gl.glDeleteShader(shader);
       throw new ShaderException(
-          "compiling " + source.path() + " failed:\n"
+          "compiling "
+              + source.path()
+              + " failed:\n"
               + source.describeLog(new String(log, StandardCharsets.UTF_8).replace("\0", "")));
     }
     return shader;

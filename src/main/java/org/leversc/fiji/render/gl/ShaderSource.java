@@ -13,8 +13,8 @@ import java.util.regex.Pattern;
 /**
  * GLSL source assembled from class-path resources: the {@code #version} line is added, {@code
  * #include "file"} lines (relative to the including file) are replaced by that file, and {@code
- * #line} directives give each file its own source-string number, so that compiler messages can
- * be mapped back to file and line by {@link #describeLog(String)}.
+ * #line} directives give each file its own source-string number, so that compiler messages can be
+ * mapped back to file and line by {@link #describeLog(String)}.
  */
 public final class ShaderSource {
 
@@ -118,8 +118,8 @@ public final class ShaderSource {
   }
 
   /**
-   * A GL info log with each "string:line" location rewritten as "file:line", so that a
-   * message points at the resource to edit.
+   * A GL info log with each "string:line" location rewritten as "file:line", so that a message
+   * points at the resource to edit.
    */
   public String describeLog(String log) {
     StringBuilder sb = new StringBuilder();
@@ -132,8 +132,12 @@ public final class ShaderSource {
         int index = Integer.parseInt(m.group(1));
         String lineNo = m.group(2) != null ? m.group(2) : m.group(3);
         if (index < files.size()) {
-          line = line.substring(0, m.start()) + files.get(index) + ":" + lineNo
-              + line.substring(m.end());
+          line =
+              line.substring(0, m.start())
+                  + files.get(index)
+                  + ":"
+                  + lineNo
+                  + line.substring(m.end());
         }
       }
       sb.append(line).append('\n');

@@ -11,9 +11,9 @@ import java.nio.ShortBuffer;
 import org.leversc.fiji.volume.Volume;
 
 /**
- * The 3-D textures holding one time point of a volume in one context: channels packed four to
- * an R/RG/RGB/RGBA texture of 8- or 16-bit normalized integers, linear filtering, clamped at
- * the border (which is trilinear interpolation between voxel centres, clamped, as SPEC §4).
+ * The 3-D textures holding one time point of a volume in one context: channels packed four to an
+ * R/RG/RGB/RGBA texture of 8- or 16-bit normalized integers, linear filtering, clamped at the
+ * border (which is trilinear interpolation between voxel centres, clamped, as SPEC §4).
  */
 final class VolumeTextures {
 
@@ -44,7 +44,9 @@ final class VolumeTextures {
     int channels = volume.channels();
     if (channels > MAX_CHANNELS) {
       throw new IllegalArgumentException(
-          "the GL renderer shows at most " + MAX_CHANNELS + " channels, the volume has "
+          "the GL renderer shows at most "
+              + MAX_CHANNELS
+              + " channels, the volume has "
               + channels);
     }
     int count = (channels + 3) / 4;
@@ -77,8 +79,7 @@ final class VolumeTextures {
         staging.clear();
         fill(staging, volume, t, 4 * k, comps, nx * ny * z0, nx * ny * dz);
         staging.flip();
-        gl.glTexSubImage3D(
-            GL2ES2.GL_TEXTURE_3D, 0, 0, 0, z0, nx, ny, dz, format, type, staging);
+        gl.glTexSubImage3D(GL2ES2.GL_TEXTURE_3D, 0, 0, 0, z0, nx, ny, dz, format, type, staging);
       }
       GlErrors.check(gl, "uploading volume texture " + k);
     }

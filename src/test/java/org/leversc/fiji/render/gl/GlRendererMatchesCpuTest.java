@@ -16,7 +16,6 @@ import org.leversc.fiji.render.CpuRenderer;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.Scene;
 import org.leversc.fiji.render.TestScenes;
-import org.leversc.fiji.volume.Volume;
 
 /**
  * The GL raycaster against the CPU reference on the same parameters, pixel by pixel.
@@ -57,88 +56,130 @@ class GlRendererMatchesCpuTest {
   static Stream<Arguments> scenes() {
     return Stream.of(
         c("1 channel, identity", () -> TestScenes.scene(TestScenes.blobs(1, 8), 80, 64)),
-        c("2 channels, rotated", () -> {
-          Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64);
-          return s.withView(TestScenes.rotated(s.view(), 1, 1, 0, 30));
-        }),
-        c("5 channels, zoomed and panned", () -> {
-          Scene s = TestScenes.scene(TestScenes.blobs(5, 8), 80, 64);
-          return s.withView(s.view().withZoom(0.3).withPan(0.1, -0.05));
-        }),
-        c("16 channels in 4 textures", () -> {
-          Scene s = TestScenes.scene(TestScenes.blobs(16, 8), 64, 48);
-          return s.withView(TestScenes.rotated(s.view(), 0, 1, 0, 20));
-        }),
-        c("anisotropic voxels, seen from the side", () -> {
-          Scene s = TestScenes.scene(TestScenes.blobs(2, 8), 80, 64);
-          return s.withView(TestScenes.rotated(s.view(), 1, 0, 0, 75));
-        }),
-        c("behind-plane clip", () -> {
-          Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64);
-          return s.withView(TestScenes.rotated(s.view(), 0.2, 1, 0, 40)
-              .withClipMode(ViewParams.CLIP_BEHIND_PLANE)
-              .withPlaneCenter(new double[] {20, 18, 12}));
-        }),
-        c("slice clip", () -> {
-          Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64);
-          return s.withView(TestScenes.rotated(s.view(), 1, 0.5, 0, 50)
-              .withClipMode(ViewParams.CLIP_SLICE).withZoom(0.3));
-        }),
-        c("slice clip, opaque channels", () -> {
-          Scene s = TestScenes.scene(TestScenes.blobs(3, 8), 80, 64);
-          List<ChannelParams> opaque = s.channels().stream().map(p -> p.withAlpha(1)).toList();
-          return s.withChannels(opaque).withView(s.view().withClipMode(ViewParams.CLIP_SLICE));
-        }),
-        c("sampleRate 2.5", () -> {
-          Scene s = TestScenes.scene(TestScenes.blobs(2, 8), 80, 64);
-          return s.withView(TestScenes.rotated(s.view(), 0, 0, 1, 15).withSampleRate(2.5));
-        }),
-        c("sampleRate 0.4", () -> {
-          Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64);
-          return s.withView(s.view().withSampleRate(0.4));
-        }),
-        c("16-bit textures", () -> {
-          Scene s = TestScenes.scene(TestScenes.spheroid(16), 80, 64);
-          return s.withView(TestScenes.rotated(s.view(), 1, -1, 0.5, 70));
-        }),
+        c(
+            "2 channels, rotated",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64);
+              return s.withView(TestScenes.rotated(s.view(), 1, 1, 0, 30));
+            }),
+        c(
+            "5 channels, zoomed and panned",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(5, 8), 80, 64);
+              return s.withView(s.view().withZoom(0.3).withPan(0.1, -0.05));
+            }),
+        c(
+            "16 channels in 4 textures",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(16, 8), 64, 48);
+              return s.withView(TestScenes.rotated(s.view(), 0, 1, 0, 20));
+            }),
+        c(
+            "anisotropic voxels, seen from the side",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(2, 8), 80, 64);
+              return s.withView(TestScenes.rotated(s.view(), 1, 0, 0, 75));
+            }),
+        c(
+            "behind-plane clip",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64);
+              return s.withView(
+                  TestScenes.rotated(s.view(), 0.2, 1, 0, 40)
+                      .withClipMode(ViewParams.CLIP_BEHIND_PLANE)
+                      .withPlaneCenter(new double[] {20, 18, 12}));
+            }),
+        c(
+            "slice clip",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64);
+              return s.withView(
+                  TestScenes.rotated(s.view(), 1, 0.5, 0, 50)
+                      .withClipMode(ViewParams.CLIP_SLICE)
+                      .withZoom(0.3));
+            }),
+        c(
+            "slice clip, opaque channels",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(3, 8), 80, 64);
+              List<ChannelParams> opaque = s.channels().stream().map(p -> p.withAlpha(1)).toList();
+              return s.withChannels(opaque).withView(s.view().withClipMode(ViewParams.CLIP_SLICE));
+            }),
+        c(
+            "sampleRate 2.5",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(2, 8), 80, 64);
+              return s.withView(TestScenes.rotated(s.view(), 0, 0, 1, 15).withSampleRate(2.5));
+            }),
+        c(
+            "sampleRate 0.4",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64);
+              return s.withView(s.view().withSampleRate(0.4));
+            }),
+        c(
+            "16-bit textures",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.spheroid(16), 80, 64);
+              return s.withView(TestScenes.rotated(s.view(), 1, -1, 0.5, 70));
+            }),
         c("16-bit, 5 channels", () -> TestScenes.scene(TestScenes.blobs(5, 16), 72, 56)),
-        c("second time point", () -> {
-          Scene s = TestScenes.scene(TestScenes.blobs(3, 8), 80, 64);
-          return s.withView(s.view().withTime(1));
-        }),
-        c("camera inside the volume", () -> {
-          Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64);
-          return s.withView(s.view().withZoom(0.95));
-        }),
-        c("narrow frame", () -> {
-          Scene s = TestScenes.scene(TestScenes.blobs(2, 8), 40, 90);
-          return s.withView(TestScenes.rotated(s.view(), 0, 1, 0, 60));
-        }),
-        c("background, hidden channel, curved transfer", () -> {
-          Scene s = TestScenes.scene(TestScenes.blobs(3, 8), 80, 64);
-          List<ChannelParams> ch = List.of(
-              s.channels().get(0).withLevels(0.2, 0.85, 0.7),
-              s.channels().get(1).withVisible(false),
-              s.channels().get(2).withLevels(0.3, 0.1, 0.3).withAlpha(0.3));
-          return s.withChannels(ch).withView(s.view().withBgColor(new double[] {0.2, 0.3, 0.5}));
-        }),
-        c("early termination", () -> {
-          Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64);
-          return s.withChannels(s.channels().stream().map(p -> p.withAlpha(1)).toList());
-        }),
-        c("plane grid, behind-plane", () -> {
-          Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64).withPlaneGrid(true);
-          return s.withView(TestScenes.rotated(s.view(), 0, 1, 0, 25)
-              .withClipMode(ViewParams.CLIP_BEHIND_PLANE));
-        }),
-        c("plane grid, slice", () -> {
-          Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64).withPlaneGrid(true);
-          return s.withView(s.view().withClipMode(ViewParams.CLIP_SLICE));
-        }),
-        c("plane grid, no clip", () -> {
-          Scene s = TestScenes.scene(TestScenes.blobs(2, 8), 80, 64).withPlaneGrid(true);
-          return s.withView(TestScenes.rotated(s.view(), 1, 0, 0, 35));
-        }));
+        c(
+            "second time point",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(3, 8), 80, 64);
+              return s.withView(s.view().withTime(1));
+            }),
+        c(
+            "camera inside the volume",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64);
+              return s.withView(s.view().withZoom(0.95));
+            }),
+        c(
+            "narrow frame",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(2, 8), 40, 90);
+              return s.withView(TestScenes.rotated(s.view(), 0, 1, 0, 60));
+            }),
+        c(
+            "background, hidden channel, curved transfer",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(3, 8), 80, 64);
+              List<ChannelParams> ch =
+                  List.of(
+                      s.channels().get(0).withLevels(0.2, 0.85, 0.7),
+                      s.channels().get(1).withVisible(false),
+                      s.channels().get(2).withLevels(0.3, 0.1, 0.3).withAlpha(0.3));
+              return s.withChannels(ch)
+                  .withView(s.view().withBgColor(new double[] {0.2, 0.3, 0.5}));
+            }),
+        c(
+            "early termination",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64);
+              return s.withChannels(s.channels().stream().map(p -> p.withAlpha(1)).toList());
+            }),
+        c(
+            "plane grid, behind-plane",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64).withPlaneGrid(true);
+              return s.withView(
+                  TestScenes.rotated(s.view(), 0, 1, 0, 25)
+                      .withClipMode(ViewParams.CLIP_BEHIND_PLANE));
+            }),
+        c(
+            "plane grid, slice",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64).withPlaneGrid(true);
+              return s.withView(s.view().withClipMode(ViewParams.CLIP_SLICE));
+            }),
+        c(
+            "plane grid, no clip",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(2, 8), 80, 64).withPlaneGrid(true);
+              return s.withView(TestScenes.rotated(s.view(), 1, 0, 0, 35));
+            }));
   }
 
   @ParameterizedTest(name = "{0}")
@@ -149,10 +190,13 @@ class GlRendererMatchesCpuTest {
     Frame out = gl.render(scene);
     double[] d = out.difference(ref);
     System.out.printf("%-45s mean %.3f  p99 %.0f  max %.0f%n", name, d[0], d[1], d[2]);
-    assertTrue(ref.countDifferentFrom(ref.pixel(0, 0)) > ref.rgb().length / 20,
+    assertTrue(
+        ref.countDifferentFrom(ref.pixel(0, 0)) > ref.rgb().length / 20,
         "the reference shows something: " + name);
-    assertTrue(d[0] <= MEAN_LEVELS && d[1] <= P99_LEVELS,
-        String.format("%s: mean %.3f (≤ %.1f), p99 %.0f (≤ %.0f), max %.0f", name, d[0],
-            MEAN_LEVELS, d[1], P99_LEVELS, d[2]));
+    assertTrue(
+        d[0] <= MEAN_LEVELS && d[1] <= P99_LEVELS,
+        String.format(
+            "%s: mean %.3f (≤ %.1f), p99 %.0f (≤ %.0f), max %.0f",
+            name, d[0], MEAN_LEVELS, d[1], P99_LEVELS, d[2]));
   }
 }

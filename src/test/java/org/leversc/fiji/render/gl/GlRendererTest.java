@@ -52,18 +52,22 @@ class GlRendererTest {
     Frame out = gl.render(s);
     assertTrue(within(out, cpu.render(s)));
     ChannelParams c0 = s.channels().get(0);
-    List<Scene> wrong = List.of(
-        s.withView(TestScenes.rotated(s.view(), 0, 1, 0, 23)),
-        s.withView(s.view().withZoom(0.03)),
-        s.withView(s.view().withPan(0.02, 0)),
-        s.withChannels(List.of(c0.withAlpha(c0.alpha() * 1.5), s.channels().get(1))),
-        s.withChannels(List.of(c0.withLevels(c0.dark(), c0.medium() + 0.1, c0.bright()),
-            s.channels().get(1))));
+    List<Scene> wrong =
+        List.of(
+            s.withView(TestScenes.rotated(s.view(), 0, 1, 0, 23)),
+            s.withView(s.view().withZoom(0.03)),
+            s.withView(s.view().withPan(0.02, 0)),
+            s.withChannels(List.of(c0.withAlpha(c0.alpha() * 1.5), s.channels().get(1))),
+            s.withChannels(
+                List.of(
+                    c0.withLevels(c0.dark(), c0.medium() + 0.1, c0.bright()),
+                    s.channels().get(1))));
     for (int i = 0; i < wrong.size(); i++) {
       Frame ref = cpu.render(wrong.get(i));
       double[] d = out.difference(ref);
       System.out.printf("perturbation %d: mean %.3f p99 %.0f%n", i, d[0], d[1]);
-      assertTrue(!within(out, ref),
+      assertTrue(
+          !within(out, ref),
           "perturbation " + i + " must fail the tolerance: mean " + d[0] + " p99 " + d[1]);
     }
   }
@@ -89,8 +93,9 @@ class GlRendererTest {
   @Test
   void aVolumeLoadedWithTheRendererLimitsIsDownsampledAndStillRenders() {
     // Pretend the GPU holds 16³ textures of 8 KiB: the loader fits the sample into that.
-    Volume v = VolumeLoader.load(new SampleSpheroid(48, 48, 24),
-        LoadOptions.DEFAULT.withLimits(16, 8 << 10));
+    Volume v =
+        VolumeLoader.load(
+            new SampleSpheroid(48, 48, 24), LoadOptions.DEFAULT.withLimits(16, 8 << 10));
     assertTrue(v.isDownsampled());
     assertTrue(v.bytesPerFrame() <= 8 << 10);
     Scene s = TestScenes.scene(v, 48, 40);
@@ -122,8 +127,10 @@ class GlRendererTest {
   void shaderErrorsThrowWithFileLineAndLog() {
     GlRenderer r = GlTestSupport.open();
     try {
-      ShaderException e = assertThrows(ShaderException.class,
-          () -> r.compileShader(GL2ES2.GL_FRAGMENT_SHADER, "shaders/test/broken.frag"));
+      ShaderException e =
+          assertThrows(
+              ShaderException.class,
+              () -> r.compileShader(GL2ES2.GL_FRAGMENT_SHADER, "shaders/test/broken.frag"));
       assertTrue(e.getMessage().contains("shaders/test/broken.frag:5"), e.getMessage());
       assertTrue(e.getMessage().contains("undeclaredVariable"), e.getMessage());
     } finally {

@@ -6,8 +6,8 @@ import org.junit.jupiter.api.Assumptions;
 
 /**
  * Opens the GL renderer for tests. Where no GL can be had the GL tests are skipped, unless the
- * system property {@code leversc.requireGL} is true (the project's test command sets it, so that
- * CI fails rather than silently skipping them).
+ * system property {@code leversc.requireGL} is true (the project's test command sets it, so that CI
+ * fails rather than silently skipping them).
  */
 final class GlTestSupport {
 

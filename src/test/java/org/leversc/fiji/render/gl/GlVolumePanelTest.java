@@ -31,23 +31,25 @@ class GlVolumePanelTest {
     Scene scene = TestScenes.scene(TestScenes.spheroid(8), 1, 1);
     scene = scene.withView(TestScenes.rotated(scene.view(), 1, 1, 0, 30));
     Scene shown = scene;
-    SwingUtilities.invokeAndWait(() -> {
-      panel[0] = new GlVolumePanel();
-      panel[0].setPreferredSize(new Dimension(96, 72));
-      frame[0] = new JFrame("panel test");
-      frame[0].add(panel[0]);
-      frame[0].pack();
-      frame[0].setVisible(true);
-      panel[0].setScene(shown);
-    });
+    SwingUtilities.invokeAndWait(
+        () -> {
+          panel[0] = new GlVolumePanel();
+          panel[0].setPreferredSize(new Dimension(96, 72));
+          frame[0] = new JFrame("panel test");
+          frame[0].add(panel[0]);
+          frame[0].pack();
+          frame[0].setVisible(true);
+          panel[0].setScene(shown);
+        });
     try {
       Frame painted = panel[0].captureNextFrame().get(30, TimeUnit.SECONDS);
       assertEquals(null, panel[0].lastError());
       try (CpuRenderer cpu = new CpuRenderer()) {
         Frame ref = cpu.render(shown.withSize(painted.width(), painted.height()));
         double[] d = painted.difference(ref);
-        assertTrue(d[0] <= GlRendererMatchesCpuTest.MEAN_LEVELS
-            && d[1] <= GlRendererMatchesCpuTest.P99_LEVELS,
+        assertTrue(
+            d[0] <= GlRendererMatchesCpuTest.MEAN_LEVELS
+                && d[1] <= GlRendererMatchesCpuTest.P99_LEVELS,
             "panel vs reference: mean " + d[0] + " p99 " + d[1]);
         assertTrue(ref.countDifferentFrom(0) > 500);
       }

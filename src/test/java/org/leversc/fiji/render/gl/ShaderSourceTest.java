@@ -21,18 +21,19 @@ class ShaderSourceTest {
     // back in the main file at its line 3
     int back = List.of(lines).indexOf("float afterInclude = 2.0;");
     assertEquals("#line 3 0", lines[back - 1]);
-    assertEquals(List.of("shaders/test/includes.frag", "shaders/test/parts/part.glsl"),
-        s.files());
+    assertEquals(List.of("shaders/test/includes.frag", "shaders/test/parts/part.glsl"), s.files());
   }
 
   @Test
   void mapsCompilerLogLocationsToFiles() {
     ShaderSource s = ShaderSource.load("shaders/test/includes.frag");
-    assertEquals("shaders/test/parts/part.glsl:1(7): error: boom",
-        s.describeLog("1:1(7): error: boom"));
-    assertEquals("shaders/test/includes.frag:3 : error C1008: bad",
+    assertEquals(
+        "shaders/test/parts/part.glsl:1(7): error: boom", s.describeLog("1:1(7): error: boom"));
+    assertEquals(
+        "shaders/test/includes.frag:3 : error C1008: bad",
         s.describeLog("0(3) : error C1008: bad"));
-    assertEquals("ERROR: shaders/test/includes.frag:3: 'x' : undeclared",
+    assertEquals(
+        "ERROR: shaders/test/includes.frag:3: 'x' : undeclared",
         s.describeLog("ERROR: 0:3: 'x' : undeclared"));
   }
 
@@ -52,8 +53,8 @@ class ShaderSourceTest {
 
   @Test
   void theProductShadersLoad() {
-    assertTrue(ShaderSource.load(GlRaycaster.FRAGMENT).files().contains(
-        "shaders/common/transfer.glsl"));
+    assertTrue(
+        ShaderSource.load(GlRaycaster.FRAGMENT).files().contains("shaders/common/transfer.glsl"));
     ShaderSource.load(GlRaycaster.VERTEX);
   }
 }
