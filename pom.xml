@@ -21,6 +21,9 @@
     <imglib2.version>7.1.2</imglib2.version>
     <jogl.version>2.6.0</jogl.version>
     <jackson.version>2.17.2</jackson.version>
+    <!-- Bundled (and relocated in the plugin jar): Fiji does not ship these. -->
+    <javalin.version>6.7.0</javalin.version>
+    <slf4j.version>2.0.16</slf4j.version>
     <junit.version>5.10.2</junit.version>
     <!-- Set by scripts/test so that GL tests fail, rather than skip, where no GL can be had. -->
     <leversc.requireGL>false</leversc.requireGL>
@@ -63,6 +66,24 @@
       <version>${jackson.version}</version>
       <scope>provided</scope>
     </dependency>
+    <dependency>
+      <groupId>io.javalin</groupId>
+      <artifactId>javalin</artifactId>
+      <version>${javalin.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.slf4j</groupId>
+      <artifactId>slf4j-api</artifactId>
+      <version>${slf4j.version}</version>
+      <scope>provided</scope>
+    </dependency>
+    <dependency>
+      <!-- Logging for the standalone launcher only; Fiji brings its own SLF4J provider. -->
+      <groupId>org.slf4j</groupId>
+      <artifactId>slf4j-simple</artifactId>
+      <version>${slf4j.version}</version>
+      <scope>provided</scope>
+    </dependency>
 
     <dependency>
       <groupId>org.junit.jupiter</groupId>
@@ -73,6 +94,22 @@
   </dependencies>
 
   <build>
+    <resources>
+      <resource>
+        <directory>src/main/resources</directory>
+        <filtering>false</filtering>
+        <excludes>
+          <exclude>org/leversc/fiji/version.properties</exclude>
+        </excludes>
+      </resource>
+      <resource>
+        <directory>src/main/resources</directory>
+        <filtering>true</filtering>
+        <includes>
+          <include>org/leversc/fiji/version.properties</include>
+        </includes>
+      </resource>
+    </resources>
     <plugins>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>

@@ -28,10 +28,13 @@ public final class ParameterModel {
     void parametersChanged(Change change);
   }
 
+  /** All three parameter sets as they were at one moment. */
+  public record Snapshot(ViewParams view, List<ChannelParams> render, UiParams ui) {}
+
   private final List<Listener> listeners = new CopyOnWriteArrayList<>();
-  private final int channels;
-  private final int frames;
-  private final double[] centre;
+  private int channels;
+  private int frames;
+  private double[] centre;
   private ViewParams view;
   private List<ChannelParams> render;
   private UiParams ui;
@@ -50,6 +53,42 @@ public final class ParameterModel {
     this.ui = UiParams.defaults();
   }
 
+  /** A model for a figure that shows no image yet: no channels, one time point. */
+  public static ParameterModel empty() {
+    return new ParameterModel(List.of(), 1, new double[3]);
+  }
+
+  /**
+   * Adopts a new image: its channels get their default render parameters; the view keeps rotation,
+   * zoom, pan, background, clip mode and sample rate, moves the plane to the new centre where the
+   * grid changed, and clamps the time point; the UI is kept. Listeners hear of both the view and
+   * the render change.
+   */
+  public void replaceImage(List<ChannelInfo> channelInfo, int frameCount, double[] volumeCentre) {
+    synchronized (this) {
+      boolean sameGrid = java.util.Arrays.equals(centre, volumeCentre);
+      channels = channelInfo.size();
+      frames = frameCount;
+      centre = volumeCentre.clone();
+      render = defaultChannels(channelInfo);
+      ViewParams v = sameGrid ? view : view.withPlaneCenter(centre);
+      view = v.withTime(Math.min(v.time(), frames - 1));
+    }
+    fire(Change.VIEW);
+    fire(Change.RENDER);
+  }
+
+  /** Adopts a new volume, as {@link #replaceImage}. */
+  public void replaceImage(Volume volume) {
+    replaceImage(
+        volume.channelInfo(), volume.frames(), volume.sourceGeometry().centreVoxel().toArray());
+  }
+
+  /** All three parameter sets, consistent with each other. */
+  public synchronized Snapshot snapshot() {
+    return new Snapshot(view, render, ui);
+  }
+
   /** Default render parameters: opaque, medium 0.5, visible, levels and colour from the data. */
   public static List<ChannelParams> defaultChannels(List<ChannelInfo> info) {
     List<ChannelParams> out = new ArrayList<>();
@@ -59,11 +98,11 @@ public final class ParameterModel {
     return out;
   }
 
-  public int channels() {
+  public synchronized int channels() {
     return channels;
   }
 
-  public int frames() {
+  public synchronized int frames() {
     return frames;
   }
 
@@ -89,8 +128,8 @@ public final class ParameterModel {
 
   /** Replaces the view parameters. */
   public void setView(ViewParams v) {
-    v.validate(frames);
     synchronized (this) {
+      v.validate(frames);
       view = v;
     }
     fire(Change.VIEW);
@@ -98,15 +137,15 @@ public final class ParameterModel {
 
   /** Replaces all channels' render parameters; the list must hold one entry per channel. */
   public void setRender(List<ChannelParams> channelParams) {
-    if (channelParams.size() != channels) {
-      throw new InvalidParameterException(
-          "renderParams",
-          "has " + channelParams.size() + " entries, the image has " + channels + " channels");
-    }
-    for (int i = 0; i < channelParams.size(); i++) {
-      channelParams.get(i).validate(i);
-    }
     synchronized (this) {
+      if (channelParams.size() != channels) {
+        throw new InvalidParameterException(
+            "renderParams",
+            "has " + channelParams.size() + " entries, the image has " + channels + " channels");
+      }
+      for (int i = 0; i < channelParams.size(); i++) {
+        channelParams.get(i).validate(i);
+      }
       render = List.copyOf(channelParams);
     }
     fire(Change.RENDER);
@@ -132,8 +171,8 @@ public final class ParameterModel {
 
   /** Back to the default view (rotation, zoom, pan, plane; colour, clip and time kept). */
   public void resetView() {
-    ViewParams d = ViewParams.defaults(centre);
     synchronized (this) {
+      ViewParams d = ViewParams.defaults(centre);
       view =
           d.withBgColor(view.bgColor())
               .withClipMode(view.clipMode())

@@ -33,7 +33,7 @@ public final class CpuRenderer implements Renderer {
 
   @Override
   public RenderLimits limits() {
-    return new RenderLimits(65535, Long.MAX_VALUE, 16384);
+    return new RenderLimits(65535, Long.MAX_VALUE, 16384, 256);
   }
 
   @Override

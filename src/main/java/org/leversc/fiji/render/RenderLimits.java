@@ -6,5 +6,7 @@ package org.leversc.fiji.render;
  * @param maxTextureSize largest side of a 3-D texture ({@code GL_MAX_3D_TEXTURE_SIZE})
  * @param maxVolumeBytes bytes one time point of a volume may take
  * @param maxFrameSize largest side of an offscreen frame
+ * @param maxChannels most channels one volume may have
  */
-public record RenderLimits(int maxTextureSize, long maxVolumeBytes, int maxFrameSize) {}
+public record RenderLimits(
+    int maxTextureSize, long maxVolumeBytes, int maxFrameSize, int maxChannels) {}

@@ -90,6 +90,12 @@ public final class RawUint8Source implements VoxelSource {
     }
   }
 
+  /** Hands the channel array to the loader, which keeps it: the caller must not change it. */
+  @Override
+  public byte[] adoptUint8(int t, int c) {
+    return data.get(c);
+  }
+
   @Override
   public double[] fixedRange(int c) {
     return new double[] {0, 255};

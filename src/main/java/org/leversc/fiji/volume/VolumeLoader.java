@@ -42,9 +42,14 @@ public final class VolumeLoader {
     }
     int maxRaw = options.bitDepth() == 8 ? 255 : 65535;
     Object[][] data = new Object[frames][channels];
+    boolean sameGrid = java.util.Arrays.equals(dims, target);
     for (int t = 0; t < frames; t++) {
       for (int c = 0; c < channels; c++) {
-        data[t][c] = resample(source, t, c, dims, target, ranges[c], options.bitDepth(), maxRaw);
+        byte[] own = sameGrid && options.bitDepth() == 8 ? source.adoptUint8(t, c) : null;
+        data[t][c] =
+            own != null && ranges[c][0] == 0 && ranges[c][1] == 255
+                ? own
+                : resample(source, t, c, dims, target, ranges[c], options.bitDepth(), maxRaw);
       }
     }
     List<ChannelInfo> info = new ArrayList<>();

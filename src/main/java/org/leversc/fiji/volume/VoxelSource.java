@@ -32,6 +32,15 @@ public interface VoxelSource {
 
   String channelName(int c);
 
+  /**
+   * The channel's uint8 data itself ({@code x + X·(y + Y·z)}), where the source holds it in that
+   * form and hands it over: the loader then stores this array instead of a copy, where no
+   * resampling is needed. Null (the default) where the source has no such array.
+   */
+  default byte[] adoptUint8(int t, int c) {
+    return null;
+  }
+
   /** The channel's colour (from a LUT), or null to use a default. */
   default double[] channelColor(int c) {
     return null;

@@ -99,7 +99,8 @@ public final class GlRenderer implements Renderer {
       bytes = Math.max(64L << 20, (long) four[0] * 1024 * 3 / 4);
     }
     gl.glGetError(); // an unsupported query must not be blamed on the next call
-    return new RenderLimits(max3d, bytes, Math.min(Math.min(max2d, maxRb), maxView));
+    return new RenderLimits(
+        max3d, bytes, Math.min(Math.min(max2d, maxRb), maxView), VolumeTextures.MAX_CHANNELS);
   }
 
   @Override

@@ -1,0 +1,321 @@
+package org.leversc.fiji.figure;
+
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.concurrent.atomic.AtomicLong;
+import java.util.function.Consumer;
+import org.leversc.fiji.math.Camera;
+import org.leversc.fiji.math.Pick;
+import org.leversc.fiji.math.SamplingPlane;
+import org.leversc.fiji.math.Vec3;
+import org.leversc.fiji.params.ParameterModel;
+import org.leversc.fiji.params.UiParams;
+import org.leversc.fiji.params.ViewParams;
+import org.leversc.fiji.render.Frame;
+import org.leversc.fiji.render.RenderLimits;
+import org.leversc.fiji.render.Renderer;
+import org.leversc.fiji.render.Scene;
+import org.leversc.fiji.volume.LoadOptions;
+import org.leversc.fiji.volume.Volume;
+import org.leversc.fiji.volume.VolumeLoader;
+import org.leversc.fiji.volume.VoxelSource;
+
+/**
+ * One figure: the image it shows, its parameters and its renderer. All rendering runs on the
+ * figure's own render thread, one frame at a time, so captures, interactive redraws and parameter
+ * writes from many threads never meet inside the renderer.
+ *
+ * <p>Every accepted change (a parameter update, a new image) counts as one version; {@link
+ * #drawComplete()} is true once the frame for the latest version has been drawn. A figure without a
+ * window draws its frames offscreen at {@link #viewWidth()}×{@link #viewHeight()}.
+ */
+public final class Figure implements AutoCloseable {
+
+  /** Largest side of an offscreen capture (SPEC §6), further limited by the renderer. */
+  public static final int MAX_CAPTURE_SIZE = 8192;
+
+  private final int number;
+  private final String title;
+  private final Renderer renderer;
+  private final ParameterModel params = ParameterModel.empty();
+  private final ExecutorService renderThread;
+  private final AtomicLong version = new AtomicLong();
+  private final AtomicBoolean drawQueued = new AtomicBoolean();
+  private final Consumer<String> log;
+  private volatile Volume volume;
+  private volatile long drawnVersion = 0;
+  private volatile Frame lastFrame;
+  private volatile long lastFrameVersion = -1;
+  private volatile int viewWidth;
+  private volatile int viewHeight;
+  private volatile boolean closed;
+
+  /**
+   * @param number figure number (its port is 3000 + number)
+   * @param title window title
+   * @param renderer the renderer this figure owns and closes
+   * @param viewWidth width of the render area in pixels
+   * @param viewHeight height of the render area in pixels
+   * @param log hears notes for the user (e.g. that an image was downsampled)
+   */
+  public Figure(
+      int number,
+      String title,
+      Renderer renderer,
+      int viewWidth,
+      int viewHeight,
+      Consumer<String> log) {
+    this.number = number;
+    this.title = title;
+    this.renderer = renderer;
+    this.viewWidth = viewWidth;
+    this.viewHeight = viewHeight;
+    this.log = log;
+    this.renderThread =
+        Executors.newSingleThreadExecutor(
+            r -> {
+              Thread t = new Thread(r, "figure-" + number + "-render");
+              t.setDaemon(true);
+              return t;
+            });
+    params.addListener(c -> changed());
+  }
+
+  public int number() {
+    return number;
+  }
+
+  public String title() {
+    return title;
+  }
+
+  /** The renderer's description, e.g. "cpu" or "gl: …". */
+  public String rendererDescription() {
+    return renderer.description();
+  }
+
+  /** The parameters; writes to it are picked up and drawn. */
+  public ParameterModel params() {
+    return params;
+  }
+
+  /** The image shown, or null while the figure is empty. */
+  public Volume volume() {
+    return volume;
+  }
+
+  public int viewWidth() {
+    return viewWidth;
+  }
+
+  public int viewHeight() {
+    return viewHeight;
+  }
+
+  /** Resizes the render area (the window does this as it is resized). */
+  public void setViewSize(int width, int height) {
+    if (width < 1 || height < 1) {
+      throw new IllegalArgumentException("view size must be at least 1×1");
+    }
+    viewWidth = width;
+    viewHeight = height;
+    changed();
+  }
+
+  /**
+   * Loads and shows an image, fitted to the renderer's limits. The image shown before stays where
+   * the source is refused.
+   *
+   * @throws IllegalArgumentException where the image has more channels than the renderer shows
+   */
+  public Volume show(VoxelSource source) {
+    RenderLimits lim = renderer.limits();
+    if (source.channels() > lim.maxChannels()) {
+      throw new IllegalArgumentException(
+          "the image has "
+              + source.channels()
+              + " channels; the renderer shows at most "
+              + lim.maxChannels());
+    }
+    Volume v =
+        VolumeLoader.load(
+            source, LoadOptions.DEFAULT.withLimits(lim.maxTextureSize(), lim.maxVolumeBytes()));
+    if (v.note() != null) {
+      log.accept("figure " + number + ": " + v.note());
+    }
+    synchronized (this) {
+      volume = v;
+      params.replaceImage(v);
+    }
+    return v;
+  }
+
+  private void changed() {
+    version.incrementAndGet();
+    requestDraw();
+  }
+
+  /** Schedules a redraw of the current state unless one is already waiting. */
+  public void requestDraw() {
+    if (closed || !drawQueued.compareAndSet(false, true)) {
+      return;
+    }
+    renderThread.execute(
+        () -> {
+          drawQueued.set(false);
+          try {
+            drawCurrent();
+          } catch (RuntimeException e) {
+            log.accept("figure " + number + ": drawing failed: " + e.getMessage());
+          }
+        });
+  }
+
+  /** True once every change accepted so far is drawn. */
+  public boolean drawComplete() {
+    return drawnVersion == version.get();
+  }
+
+  /** Renders the current state at the view size (on the render thread). */
+  private Frame drawCurrent() {
+    long v = version.get();
+    if (lastFrame != null && lastFrameVersion == v) {
+      return lastFrame;
+    }
+    Frame f = renderNow(viewWidth, viewHeight);
+    lastFrame = f;
+    lastFrameVersion = v;
+    drawnVersion = v;
+    return f;
+  }
+
+  private Frame renderNow(int w, int h) {
+    Scene s = scene(w, h);
+    if (s == null) {
+      ViewParams view = params.view();
+      double[] bg = view.bgColor();
+      int packed = 0;
+      for (double c : bg) {
+        packed = (packed << 8) | (int) Math.round(c * 255);
+      }
+      int[] px = new int[w * h];
+      java.util.Arrays.fill(px, packed);
+      return new Frame(w, h, px);
+    }
+    return renderer.render(s);
+  }
+
+  /** The scene for the current state at a frame size, or null while no image is shown. */
+  public synchronized Scene scene(int w, int h) {
+    Volume v = volume;
+    if (v == null) {
+      return null;
+    }
+    ParameterModel.Snapshot p = params.snapshot();
+    return new Scene(v, p.view(), p.render(), p.ui().isShown("planeGrid"), w, h);
+  }
+
+  /** The current view as shown, reflecting every change accepted before the call. */
+  public Frame capture() {
+    return onRenderThread(this::drawCurrent);
+  }
+
+  /**
+   * The current state rendered offscreen at a given size.
+   *
+   * @throws IllegalArgumentException where the size exceeds the renderer's limit
+   */
+  public Frame capture(int width, int height) {
+    int max = Math.min(MAX_CAPTURE_SIZE, renderer.limits().maxFrameSize());
+    if (width < 1 || height < 1 || width > max || height > max) {
+      throw new IllegalArgumentException(
+          "width and height must be 1…" + max + ", got " + width + "×" + height);
+    }
+    if (width == viewWidth && height == viewHeight) {
+      return capture();
+    }
+    return onRenderThread(() -> renderNow(width, height));
+  }
+
+  private Frame onRenderThread(java.util.function.Supplier<Frame> work) {
+    if (closed) {
+      throw new IllegalStateException("figure " + number + " is closed");
+    }
+    CompletableFuture<Frame> f = CompletableFuture.supplyAsync(work, renderThread);
+    try {
+      return f.get();
+    } catch (InterruptedException e) {
+      Thread.currentThread().interrupt();
+      throw new IllegalStateException("interrupted while rendering", e);
+    } catch (ExecutionException e) {
+      if (e.getCause() instanceof RuntimeException re) {
+        throw re;
+      }
+      throw new IllegalStateException(e.getCause());
+    }
+  }
+
+  /**
+   * What lies under a pixel of the render area (pixel centre at (x + 0.5, y + 0.5)), where its ray
+   * meets the sampling plane, in the image's own voxel grid.
+   *
+   * @return the pick, or null while no image is shown
+   */
+  public PickResult pick(double x, double y) {
+    Volume v;
+    ParameterModel.Snapshot p;
+    synchronized (this) {
+      v = volume;
+      p = params.snapshot();
+    }
+    if (v == null) {
+      return null;
+    }
+    ViewParams view = p.view();
+    double[] pan = view.pan();
+    Camera cam =
+        new Camera(
+            v.sourceGeometry(),
+            view.rotation(),
+            view.zoom(),
+            pan[0],
+            pan[1],
+            viewWidth,
+            viewHeight);
+    SamplingPlane plane = new SamplingPlane(cam, v.sourceGeometry(), Vec3.of(view.planeCenter()));
+    Pick pick = Pick.at(cam, plane, v.sourceGeometry(), x + 0.5, y + 0.5);
+    if (pick == null) {
+      return new PickResult(null, null, false, null);
+    }
+    double[] values = pick.inside() ? v.valuesAtSource(view.time(), pick.position()) : null;
+    return new PickResult(pick.voxel(), pick.position().toArray(), pick.inside(), values);
+  }
+
+  /** Whether the UI element is shown (see {@link UiParams}). */
+  public boolean isShown(String uiField) {
+    return params.ui().isShown(uiField);
+  }
+
+  public boolean isClosed() {
+    return closed;
+  }
+
+  /** Stops the render thread and releases the renderer. */
+  @Override
+  public void close() {
+    if (closed) {
+      return;
+    }
+    closed = true;
+    renderThread.shutdown();
+    try {
+      renderThread.awaitTermination(10, java.util.concurrent.TimeUnit.SECONDS);
+    } catch (InterruptedException e) {
+      Thread.currentThread().interrupt();
+    }
+    renderer.close();
+  }
+}

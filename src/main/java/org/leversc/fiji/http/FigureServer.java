@@ -1,0 +1,363 @@
+package org.leversc.fiji.http;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import io.javalin.Javalin;
+import io.javalin.http.Context;
+import io.javalin.http.HttpResponseException;
+import io.javalin.util.JavalinBindException;
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.nio.charset.StandardCharsets;
+import java.security.MessageDigest;
+import java.util.Locale;
+import java.util.Set;
+import javax.imageio.ImageIO;
+import org.leversc.fiji.Version;
+import org.leversc.fiji.figure.Figure;
+import org.leversc.fiji.figure.PickResult;
+import org.leversc.fiji.params.InvalidParameterException;
+import org.leversc.fiji.params.ParamsJson;
+import org.leversc.fiji.render.Frame;
+import org.leversc.fiji.volume.ChannelInfo;
+import org.leversc.fiji.volume.RawUint8Source;
+import org.leversc.fiji.volume.Volume;
+
+/**
+ * Serves one figure over HTTP on the loopback interface (SPEC §6): parameters, image upload, frame
+ * capture and picking. Requests from foreign hosts or origins are refused; no CORS headers are
+ * sent; bodies over the limits are refused before they are read.
+ */
+public final class FigureServer implements AutoCloseable {
+
+  /** Figure N listens on BASE_PORT + N. */
+  public static final int BASE_PORT = 3000;
+
+  private static final Set<String> LOOPBACK_HOSTS = Set.of("localhost", "127.0.0.1", "[::1]");
+
+  private final Figure figure;
+  private final ServerOptions options;
+  private final Javalin app;
+  private final int port;
+
+  private FigureServer(Figure figure, ServerOptions options, int requestedPort) {
+    this.figure = figure;
+    this.options = options;
+    this.app =
+        Javalin.create(
+            config -> {
+              config.showJavalinBanner = false;
+              config.http.maxRequestSize = options.maxJsonBytes();
+              config.http.prefer405over404 = true;
+              config.startupWatcherEnabled = false;
+            });
+    routes();
+    try {
+      app.start("127.0.0.1", requestedPort);
+    } catch (JavalinBindException e) {
+      app.stop();
+      throw new IllegalStateException(
+          "port "
+              + requestedPort
+              + " is in use: is another viewer already serving figure "
+              + (requestedPort - BASE_PORT)
+              + "?",
+          e);
+    }
+    this.port = app.port();
+  }
+
+  /**
+   * Starts serving a figure.
+   *
+   * @param port the port, or 0 for any free one (tests)
+   * @throws IllegalStateException where the port is taken
+   */
+  public static FigureServer start(Figure figure, int port, ServerOptions options) {
+    return new FigureServer(figure, options, port);
+  }
+
+  /** The port listened on. */
+  public int port() {
+    return port;
+  }
+
+  public Figure figure() {
+    return figure;
+  }
+
+  private void routes() {
+    app.before(this::checkAccess);
+    app.get("/info", ctx -> json(ctx, info()));
+    app.post("/loadfig", this::loadfig);
+    app.get("/viewParams", ctx -> json(ctx, ParamsJson.toJson(figure.params().view())));
+    app.post(
+        "/viewParams",
+        ctx -> {
+          figure.params().postView(body(ctx));
+          json(ctx, ParamsJson.toJson(figure.params().view()));
+        });
+    app.get("/renderParams", ctx -> json(ctx, ParamsJson.toJson(figure.params().render())));
+    app.post(
+        "/renderParams",
+        ctx -> {
+          figure.params().postRender(body(ctx));
+          json(ctx, ParamsJson.toJson(figure.params().render()));
+        });
+    app.get("/uiParams", ctx -> json(ctx, ParamsJson.toJson(figure.params().ui())));
+    app.post(
+        "/uiParams",
+        ctx -> {
+          figure.params().postUi(body(ctx));
+          json(ctx, ParamsJson.toJson(figure.params().ui()));
+        });
+    app.get(
+        "/drawComplete",
+        ctx -> json(ctx, ParamsJson.MAPPER.getNodeFactory().booleanNode(figure.drawComplete())));
+    app.get("/screenCap", this::screenCap);
+    app.get("/pick", this::pick);
+
+    app.exception(HttpError.class, (e, ctx) -> error(ctx, e.status(), e.getMessage()));
+    app.exception(InvalidParameterException.class, (e, ctx) -> error(ctx, 400, e.getMessage()));
+    app.exception(
+        HttpResponseException.class, (e, ctx) -> error(ctx, e.getStatus(), e.getMessage()));
+    app.exception(
+        Exception.class,
+        (e, ctx) -> {
+          System.err.println("figure " + figure.number() + ": " + ctx.path() + " failed: " + e);
+          error(ctx, 500, "internal error: " + e);
+        });
+    app.error(404, ctx -> errorIfEmpty(ctx, "no such endpoint: " + ctx.path()));
+    app.error(405, ctx -> errorIfEmpty(ctx, ctx.method() + " is not allowed on " + ctx.path()));
+  }
+
+  /** Host, Origin, token and size checks, in that order, before any route runs. */
+  private void checkAccess(Context ctx) {
+    String host = ctx.header("Host");
+    if (host == null || !LOOPBACK_HOSTS.contains(hostName(host))) {
+      throw new HttpError(403, "requests must be addressed to localhost, got Host " + host);
+    }
+    String origin = ctx.header("Origin");
+    if (origin != null && !isLoopbackOrigin(origin)) {
+      throw new HttpError(403, "cross-origin requests are refused (Origin " + origin + ")");
+    }
+    if (options.token() != null) {
+      String auth = ctx.header("Authorization");
+      String expected = "Bearer " + options.token();
+      if (auth == null
+          || !MessageDigest.isEqual(
+              auth.getBytes(StandardCharsets.UTF_8), expected.getBytes(StandardCharsets.UTF_8))) {
+        throw new HttpError(
+            401,
+            "this viewer requires Authorization: Bearer <" + ServerOptions.TOKEN_VARIABLE + ">");
+      }
+    }
+    long length = ctx.req().getContentLengthLong();
+    long max = "/loadfig".equals(ctx.path()) ? options.maxUploadBytes() : options.maxJsonBytes();
+    if (length > max) {
+      throw new HttpError(
+          413, "request body of " + length + " bytes exceeds the limit of " + max + " bytes");
+    }
+  }
+
+  /** The host part of a Host header value, lower case, without the port. */
+  static String hostName(String hostHeader) {
+    String h = hostHeader.trim().toLowerCase(Locale.ROOT);
+    if (h.startsWith("[")) {
+      int end = h.indexOf(']');
+      return end < 0 ? h : h.substring(0, end + 1);
+    }
+    int colon = h.indexOf(':');
+    return colon < 0 ? h : h.substring(0, colon);
+  }
+
+  static boolean isLoopbackOrigin(String origin) {
+    String o = origin.trim().toLowerCase(Locale.ROOT);
+    for (String scheme : new String[] {"http://", "https://"}) {
+      if (o.startsWith(scheme)) {
+        String rest = o.substring(scheme.length());
+        int slash = rest.indexOf('/');
+        if (slash >= 0) {
+          rest = rest.substring(0, slash);
+        }
+        return LOOPBACK_HOSTS.contains(hostName(rest));
+      }
+    }
+    return false;
+  }
+
+  private static JsonNode body(Context ctx) {
+    byte[] bytes = ctx.bodyAsBytes();
+    if (bytes.length == 0) {
+      throw HttpError.badRequest("empty body: a JSON value is required");
+    }
+    try {
+      return ParamsJson.MAPPER.readTree(bytes);
+    } catch (JsonProcessingException e) {
+      throw HttpError.badRequest("body is not valid JSON: " + e.getOriginalMessage());
+    } catch (IOException e) {
+      throw HttpError.badRequest("body cannot be read: " + e.getMessage());
+    }
+  }
+
+  private ObjectNode info() {
+    ObjectNode o = ParamsJson.MAPPER.createObjectNode();
+    o.put("name", Version.NAME);
+    o.put("version", Version.version());
+    o.put("figure", figure.number());
+    o.put("title", figure.title());
+    o.put("port", port);
+    o.put("renderer", figure.rendererDescription());
+    o.put("pid", ProcessHandle.current().pid());
+    Volume v = figure.volume();
+    o.set("image", v == null ? null : imageInfo(v));
+    return o;
+  }
+
+  static ObjectNode imageInfo(Volume v) {
+    ObjectNode img = ParamsJson.MAPPER.createObjectNode();
+    ArrayNode dims = img.putArray("Dimensions");
+    for (int d : v.sourceGeometry().dims()) {
+      dims.add(d);
+    }
+    img.put("NumberOfChannels", v.channels());
+    ArrayNode names = img.putArray("ChannelNames");
+    for (ChannelInfo c : v.channelInfo()) {
+      names.add(c.name());
+    }
+    ArrayNode size = img.putArray("PixelPhysicalSize");
+    for (double s : v.sourceGeometry().voxelSize()) {
+      size.add(s);
+    }
+    img.put("NumberOfFrames", v.frames());
+    if (v.isDownsampled()) {
+      ArrayNode stored = img.putArray("StoredDimensions");
+      for (int d : v.geometry().dims()) {
+        stored.add(d);
+      }
+      img.put("Note", v.note());
+    }
+    return img;
+  }
+
+  private void loadfig(Context ctx) throws IOException {
+    long length = ctx.req().getContentLengthLong();
+    InputStream in = new LimitedInputStream(ctx.req().getInputStream(), options.maxUploadBytes());
+    RawUint8Source source =
+        LoadfigRequest.read(in, ctx.contentType(), length, options.maxUploadBytes());
+    Volume v;
+    try {
+      v = figure.show(source);
+    } catch (IllegalArgumentException e) {
+      throw HttpError.badRequest(e.getMessage());
+    }
+    json(ctx, imageInfo(v));
+  }
+
+  private void screenCap(Context ctx) throws IOException {
+    String w = ctx.queryParam("width");
+    String h = ctx.queryParam("height");
+    Frame f;
+    if (w == null && h == null) {
+      f = figure.capture();
+    } else {
+      int width = intParam("width", w == null ? Integer.toString(figure.viewWidth()) : w);
+      int height = intParam("height", h == null ? Integer.toString(figure.viewHeight()) : h);
+      try {
+        f = figure.capture(width, height);
+      } catch (IllegalArgumentException e) {
+        throw HttpError.badRequest(e.getMessage());
+      }
+    }
+    ByteArrayOutputStream png = new ByteArrayOutputStream(f.width() * f.height());
+    ImageIO.write(f.toImage(), "png", png);
+    ctx.contentType("image/png").result(png.toByteArray());
+  }
+
+  private static int intParam(String name, String value) {
+    try {
+      return Integer.parseInt(value.trim());
+    } catch (NumberFormatException e) {
+      throw HttpError.badRequest(name + " must be an integer, got \"" + value + "\"");
+    }
+  }
+
+  private static double numberParam(String name, String value) {
+    if (value == null) {
+      throw HttpError.badRequest("query parameter " + name + " is required");
+    }
+    try {
+      double d = Double.parseDouble(value.trim());
+      if (!Double.isFinite(d)) {
+        throw new NumberFormatException();
+      }
+      return d;
+    } catch (NumberFormatException e) {
+      throw HttpError.badRequest(name + " must be a number, got \"" + value + "\"");
+    }
+  }
+
+  private void pick(Context ctx) throws JsonProcessingException {
+    double x = numberParam("x", ctx.queryParam("x"));
+    double y = numberParam("y", ctx.queryParam("y"));
+    int w = figure.viewWidth();
+    int h = figure.viewHeight();
+    if (x < 0 || x >= w || y < 0 || y >= h) {
+      throw HttpError.badRequest(
+          "pixel (" + x + ", " + y + ") is outside the " + w + "×" + h + " render area");
+    }
+    PickResult p = figure.pick(x, y);
+    if (p == null) {
+      throw new HttpError(409, "no image is shown yet: POST /loadfig first");
+    }
+    ObjectNode o = ParamsJson.MAPPER.createObjectNode();
+    if (p.voxel() == null) {
+      o.putNull("voxel");
+      o.putNull("position");
+    } else {
+      ArrayNode vox = o.putArray("voxel");
+      for (int c : p.voxel()) {
+        vox.add(c);
+      }
+      ArrayNode pos = o.putArray("position");
+      for (double c : p.position()) {
+        pos.add(c);
+      }
+    }
+    o.put("inside", p.inside());
+    if (p.values() == null) {
+      o.putNull("values");
+    } else {
+      ArrayNode vals = o.putArray("values");
+      for (double c : p.values()) {
+        vals.add(c);
+      }
+    }
+    json(ctx, o);
+  }
+
+  private static void json(Context ctx, JsonNode node) throws JsonProcessingException {
+    ctx.contentType("application/json").result(ParamsJson.MAPPER.writeValueAsBytes(node));
+  }
+
+  private static void error(Context ctx, int status, String message) {
+    ObjectNode o = ParamsJson.MAPPER.createObjectNode();
+    o.put("error", message);
+    ctx.status(status).contentType("application/json").result(o.toString());
+  }
+
+  private static void errorIfEmpty(Context ctx, String message) {
+    String current = ctx.result();
+    if (current == null || !current.startsWith("{\"error\"")) {
+      error(ctx, ctx.statusCode(), message);
+    }
+  }
+
+  @Override
+  public void close() {
+    app.stop();
+  }
+}

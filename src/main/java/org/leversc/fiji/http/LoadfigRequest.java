@@ -1,0 +1,263 @@
+package org.leversc.fiji.http;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import java.io.IOException;
+import java.io.InputStream;
+import java.util.ArrayList;
+import java.util.List;
+import org.leversc.fiji.params.ParamsJson;
+import org.leversc.fiji.volume.RawUint8Source;
+
+/**
+ * Decodes a {@code POST /loadfig} body (SPEC §6): a JSON {@code header} part, then {@code lbins}
+ * parts, each an 8-byte header of four big-endian uint16 (channels in the part, X, Y, Z) and
+ * X·Y·Z·channels bytes with the part's channels interleaved fastest. The bytes are de-interleaved
+ * straight from the request into one array per channel. Every disagreement is an {@link HttpError}
+ * 400 that names it.
+ */
+final class LoadfigRequest {
+
+  /** Largest side accepted (SPEC §2). */
+  static final int MAX_DIMENSION = 65535;
+
+  private LoadfigRequest() {}
+
+  /**
+   * @param body the request body
+   * @param contentType the request's Content-Type, with the boundary
+   * @param contentLength the request's Content-Length, or −1 where unknown
+   * @param maxImageBytes the most voxel bytes accepted
+   */
+  static RawUint8Source read(
+      InputStream body, String contentType, long contentLength, long maxImageBytes)
+      throws IOException {
+    String boundary = MultipartReader.boundaryOf(contentType);
+    if (boundary == null) {
+      throw HttpError.badRequest(
+          "/loadfig needs Content-Type multipart/form-data with a boundary, got " + contentType);
+    }
+    MultipartReader reader = new MultipartReader(body, boundary);
+    MultipartReader.Part first = reader.next();
+    if (first == null || !"header".equals(first.name())) {
+      throw HttpError.badRequest(
+          "the first part must be \"header\" (JSON), got "
+              + (first == null ? "no parts" : "\"" + first.name() + "\""));
+    }
+    Header h = parseHeader(first.body().readNBytes(1 << 20), maxImageBytes);
+    long needed = (long) h.dims[0] * h.dims[1] * h.dims[2] * h.channels;
+    if (contentLength >= 0 && needed > contentLength) {
+      throw HttpError.badRequest(
+          String.format(
+              "header describes %d×%d×%d×%d = %d image bytes, the request has only %d",
+              h.dims[0], h.dims[1], h.dims[2], h.channels, needed, contentLength));
+    }
+    List<byte[]> channels = new ArrayList<>();
+    long voxels = (long) h.dims[0] * h.dims[1] * h.dims[2];
+    for (int c = 0; c < h.channels; c++) {
+      channels.add(new byte[(int) voxels]);
+    }
+    int filled = 0;
+    int partIndex = 0;
+    MultipartReader.Part part;
+    while ((part = reader.next()) != null) {
+      if (!"lbins".equals(part.name())) {
+        continue; // other fields are ignored, as unknown JSON fields are
+      }
+      partIndex++;
+      filled += readLbin(part.body(), partIndex, h, channels, filled);
+    }
+    if (partIndex == 0) {
+      throw HttpError.badRequest("no \"lbins\" part: the image data is missing");
+    }
+    if (filled != h.channels) {
+      throw HttpError.badRequest(
+          "header says NumberOfChannels " + h.channels + ", the lbins parts carry " + filled);
+    }
+    return new RawUint8Source(h.dims, h.voxelSize, h.names, channels);
+  }
+
+  private record Header(int[] dims, int channels, List<String> names, double[] voxelSize) {}
+
+  private static Header parseHeader(byte[] json, long maxImageBytes) {
+    JsonNode n;
+    try {
+      n = ParamsJson.MAPPER.readTree(json);
+    } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
+      throw HttpError.badRequest("header is not valid JSON: " + e.getOriginalMessage());
+    } catch (IOException e) {
+      throw HttpError.badRequest("header cannot be read: " + e.getMessage());
+    }
+    if (n == null || !n.isObject()) {
+      throw HttpError.badRequest("header must be a JSON object");
+    }
+    JsonNode d = n.get("Dimensions");
+    if (d == null || !d.isArray() || d.size() != 3) {
+      throw HttpError.badRequest("header.Dimensions must be [X, Y, Z]");
+    }
+    int[] dims = new int[3];
+    for (int a = 0; a < 3; a++) {
+      JsonNode v = d.get(a);
+      if (!v.isNumber() || v.asDouble() != Math.rint(v.asDouble())) {
+        throw HttpError.badRequest("header.Dimensions[" + a + "] must be an integer, got " + v);
+      }
+      double x = v.asDouble();
+      if (x < 1 || x > MAX_DIMENSION) {
+        throw HttpError.badRequest(
+            "header.Dimensions[" + a + "] must be 1…" + MAX_DIMENSION + ", got " + v);
+      }
+      dims[a] = (int) x;
+    }
+    JsonNode nc = n.get("NumberOfChannels");
+    if (nc == null || !nc.isNumber() || nc.asDouble() != Math.rint(nc.asDouble())) {
+      throw HttpError.badRequest("header.NumberOfChannels must be an integer, got " + nc);
+    }
+    if (nc.asDouble() < 1 || nc.asDouble() > 256) {
+      throw HttpError.badRequest("header.NumberOfChannels must be 1…256, got " + nc);
+    }
+    int channels = nc.asInt();
+    long voxels = (long) dims[0] * dims[1] * dims[2];
+    long bytes = voxels * channels;
+    if (voxels > Integer.MAX_VALUE - 64 || bytes > maxImageBytes) {
+      throw new HttpError(
+          413,
+          String.format(
+              "image of %d×%d×%d×%d bytes exceeds the upload limit of %d bytes",
+              dims[0], dims[1], dims[2], channels, maxImageBytes));
+    }
+    List<String> names = new ArrayList<>();
+    JsonNode cn = n.get("ChannelNames");
+    if (cn != null && !cn.isNull()) {
+      if (!cn.isArray()) {
+        throw HttpError.badRequest("header.ChannelNames must be a list of strings");
+      }
+      if (cn.size() != channels) {
+        throw HttpError.badRequest(
+            "header.ChannelNames has " + cn.size() + " names for " + channels + " channels");
+      }
+      cn.forEach(x -> names.add(x.asText()));
+    } else {
+      for (int c = 0; c < channels; c++) {
+        names.add("Channel " + (c + 1));
+      }
+    }
+    double[] size = {1, 1, 1};
+    JsonNode ps = n.get("PixelPhysicalSize");
+    if (ps != null && !ps.isNull()) {
+      if (!ps.isArray() || ps.size() != 3) {
+        throw HttpError.badRequest("header.PixelPhysicalSize must be [sx, sy, sz]");
+      }
+      for (int a = 0; a < 3; a++) {
+        JsonNode v = ps.get(a);
+        if (!v.isNumber() || !(v.asDouble() > 0) || Double.isInfinite(v.asDouble())) {
+          throw HttpError.badRequest(
+              "header.PixelPhysicalSize[" + a + "] must be a number > 0, got " + v);
+        }
+        size[a] = v.asDouble();
+      }
+    }
+    JsonNode pf = n.get("PixelFormat");
+    if (pf != null && !pf.isNull() && !"uint8".equals(pf.asText())) {
+      throw HttpError.badRequest("header.PixelFormat must be \"uint8\", got " + pf);
+    }
+    return new Header(dims, channels, names, size);
+  }
+
+  /** Reads one lbins part into the channel arrays from {@code first}; returns its channels. */
+  private static int readLbin(
+      InputStream in, int partIndex, Header h, List<byte[]> channels, int first)
+      throws IOException {
+    String part = "lbins part " + partIndex;
+    byte[] head = in.readNBytes(8);
+    if (head.length < 8) {
+      throw HttpError.badRequest(part + " has " + head.length + " bytes, less than its header");
+    }
+    int n = u16(head, 0);
+    int[] dims = {u16(head, 2), u16(head, 4), u16(head, 6)};
+    if (n < 1 || n > 4) {
+      throw HttpError.badRequest(part + " says it holds " + n + " channels; 1…4 are allowed");
+    }
+    for (int a = 0; a < 3; a++) {
+      if (dims[a] != h.dims[a]) {
+        throw HttpError.badRequest(
+            String.format(
+                "%s is %d×%d×%d, the header's Dimensions are %d×%d×%d",
+                part, dims[0], dims[1], dims[2], h.dims[0], h.dims[1], h.dims[2]));
+      }
+    }
+    if (first + n > h.channels) {
+      throw HttpError.badRequest(
+          part
+              + " brings channels "
+              + (first + 1)
+              + "…"
+              + (first + n)
+              + ", the header's NumberOfChannels is "
+              + h.channels);
+    }
+    int voxels = dims[0] * dims[1] * dims[2];
+    long expected = (long) voxels * n;
+    byte[][] dst = new byte[n][];
+    for (int k = 0; k < n; k++) {
+      dst[k] = channels.get(first + k);
+    }
+    byte[] chunk = new byte[1 << 16];
+    long done = 0;
+    while (done < expected) {
+      int want = (int) Math.min(chunk.length - chunk.length % n, expected - done);
+      int got = in.readNBytes(chunk, 0, want);
+      if (got == 0) {
+        throw HttpError.badRequest(
+            part
+                + " has "
+                + done
+                + " data bytes, "
+                + expected
+                + " expected ("
+                + n
+                + " channels"
+                + " of "
+                + dims[0]
+                + "×"
+                + dims[1]
+                + "×"
+                + dims[2]
+                + ")");
+      }
+      if (n == 1) {
+        System.arraycopy(chunk, 0, dst[0], (int) done, got);
+      } else {
+        for (int i = 0; i < got; i++) {
+          long b = done + i;
+          dst[(int) (b % n)][(int) (b / n)] = chunk[i];
+        }
+      }
+      done += got;
+    }
+    if (in.read() >= 0) {
+      long extra = 1;
+      byte[] sink = new byte[8192];
+      int r;
+      while ((r = in.read(sink)) > 0) {
+        extra += r;
+      }
+      throw HttpError.badRequest(
+          part
+              + " has "
+              + extra
+              + " bytes more than its "
+              + n
+              + " channels of "
+              + dims[0]
+              + "×"
+              + dims[1]
+              + "×"
+              + dims[2]
+              + " need");
+    }
+    return n;
+  }
+
+  private static int u16(byte[] b, int off) {
+    return (b[off] & 0xff) << 8 | (b[off + 1] & 0xff);
+  }
+}

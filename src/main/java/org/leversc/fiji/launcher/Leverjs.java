@@ -1,0 +1,134 @@
+package org.leversc.fiji.launcher;
+
+import java.util.concurrent.CountDownLatch;
+import org.leversc.fiji.figure.Figure;
+import org.leversc.fiji.http.FigureServer;
+import org.leversc.fiji.http.ServerOptions;
+import org.leversc.fiji.render.Renderer;
+import org.leversc.fiji.render.Renderers;
+import org.leversc.fiji.volume.SampleSpheroid;
+
+/**
+ * The standalone viewer process, started as {@code leverjs} (the command the original LEVERSC
+ * clients run when no viewer answers): one figure serving the HTTP API, rendering offscreen.
+ *
+ * <p>Options: {@code --port=N} (3001), {@code --figure=N} (sets the port to 3000 + N), {@code
+ * --title=T}, {@code --headless}, {@code --renderer=auto|gl|cpu} (auto: GL where an X display is
+ * available, else the CPU reference renderer), {@code --size=WxH} of the render area (800x600),
+ * {@code --sample} (open the built-in sample).
+ */
+public final class Leverjs {
+
+  private Leverjs() {}
+
+  /** Parsed command line. */
+  record Options(
+      int port,
+      String title,
+      boolean headless,
+      String renderer,
+      int width,
+      int height,
+      boolean sample) {
+
+    static Options parse(String[] args) {
+      int port = FigureServer.BASE_PORT + 1;
+      String title = null;
+      boolean headless = false;
+      String renderer = "auto";
+      int w = 800;
+      int h = 600;
+      boolean sample = false;
+      for (String a : args) {
+        String[] kv = a.split("=", 2);
+        String v = kv.length > 1 ? kv[1] : "";
+        switch (kv[0]) {
+          case "--port" -> port = Integer.parseInt(v);
+          case "--figure" -> port = FigureServer.BASE_PORT + Integer.parseInt(v);
+          case "--title" -> title = v;
+          case "--headless" -> headless = true;
+          case "--renderer" -> renderer = v;
+          case "--size" -> {
+            String[] wh = v.split("x");
+            w = Integer.parseInt(wh[0]);
+            h = Integer.parseInt(wh[1]);
+          }
+          case "--sample" -> sample = true;
+          default -> throw new IllegalArgumentException("unknown option " + a);
+        }
+      }
+      if (port < 1 || port > 65535) {
+        throw new IllegalArgumentException("--port must be 1…65535, got " + port);
+      }
+      int figure = port - FigureServer.BASE_PORT;
+      return new Options(
+          port, title != null ? title : "figure " + figure, headless, renderer, w, h, sample);
+    }
+  }
+
+  /** Whether an X display (or a non-X desktop) can be used for GL. */
+  static boolean displayAvailable() {
+    String os = System.getProperty("os.name", "").toLowerCase(java.util.Locale.ROOT);
+    if (os.contains("linux") || os.contains("bsd")) {
+      String d = System.getenv("DISPLAY");
+      return d != null && !d.isEmpty();
+    }
+    return !java.awt.GraphicsEnvironment.isHeadless();
+  }
+
+  public static void main(String[] args) throws Exception {
+    System.setProperty("org.slf4j.simpleLogger.defaultLogLevel", "warn");
+    Options o;
+    try {
+      o = Options.parse(args);
+    } catch (IllegalArgumentException e) {
+      System.err.println("leverjs: " + e.getMessage());
+      System.err.println(
+          "usage: leverjs [--port=N | --figure=N] [--title=T] [--headless]"
+              + " [--renderer=auto|gl|cpu] [--size=WxH] [--sample]");
+      System.exit(2);
+      return;
+    }
+    String kind = o.renderer();
+    if (kind.equals("auto") && !displayAvailable()) {
+      kind = "cpu";
+      System.err.println("leverjs: no display, rendering offscreen with the CPU renderer");
+    }
+    Renderer renderer = Renderers.create(kind, msg -> System.err.println("leverjs: " + msg));
+    int number = o.port() - FigureServer.BASE_PORT;
+    Figure figure =
+        new Figure(
+            number,
+            o.title(),
+            renderer,
+            o.width(),
+            o.height(),
+            msg -> System.err.println("leverjs: " + msg));
+    FigureServer server;
+    try {
+      server = FigureServer.start(figure, o.port(), ServerOptions.fromEnvironment());
+    } catch (IllegalStateException e) {
+      figure.close();
+      System.err.println("leverjs: " + e.getMessage());
+      System.exit(1);
+      return;
+    }
+    if (o.sample()) {
+      figure.show(new SampleSpheroid());
+    }
+    System.out.printf(
+        "leverjs: %s on http://127.0.0.1:%d/ (%s, offscreen %d×%d)%n",
+        o.title(), server.port(), renderer.description(), o.width(), o.height());
+    System.out.flush();
+    CountDownLatch stop = new CountDownLatch(1);
+    Runtime.getRuntime()
+        .addShutdownHook(
+            new Thread(
+                () -> {
+                  server.close();
+                  figure.close();
+                  stop.countDown();
+                }));
+    stop.await();
+  }
+}

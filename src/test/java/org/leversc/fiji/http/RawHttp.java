@@ -1,0 +1,137 @@
+package org.leversc.fiji.http;
+
+import java.io.ByteArrayOutputStream;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.OutputStream;
+import java.net.Socket;
+import java.nio.charset.StandardCharsets;
+import java.util.LinkedHashMap;
+import java.util.Locale;
+import java.util.Map;
+
+/** HTTP/1.1 over a plain socket, so tests control every header and byte. */
+final class RawHttp {
+
+  /** A response: status, headers (lower-case names), body. */
+  record Response(int status, Map<String, String> headers, byte[] body) {
+    String text() {
+      return new String(body, StandardCharsets.UTF_8);
+    }
+  }
+
+  private RawHttp() {}
+
+  static Response get(int port, String path) throws IOException {
+    return request(port, "GET", path, Map.of(), null);
+  }
+
+  static Response post(int port, String path, String contentType, byte[] body) throws IOException {
+    return request(port, "POST", path, Map.of("Content-Type", contentType), body);
+  }
+
+  static Response postJson(int port, String path, String json) throws IOException {
+    return post(port, path, "application/json", json.getBytes(StandardCharsets.UTF_8));
+  }
+
+  /** A request with Host localhost:port unless {@code headers} names another. */
+  static Response request(
+      int port, String method, String path, Map<String, String> headers, byte[] body)
+      throws IOException {
+    Map<String, String> h = new LinkedHashMap<>();
+    h.put("Host", "localhost:" + port);
+    h.putAll(headers);
+    if (body != null && !h.containsKey("Content-Length")) {
+      h.put("Content-Length", Integer.toString(body.length));
+    }
+    h.put("Connection", "close");
+    StringBuilder head = new StringBuilder(method + " " + path + " HTTP/1.1\r\n");
+    h.forEach(
+        (k, v) -> {
+          if (v != null) {
+            head.append(k).append(": ").append(v).append("\r\n");
+          }
+        });
+    head.append("\r\n");
+    try (Socket s = new Socket("127.0.0.1", port)) {
+      s.setSoTimeout(60_000);
+      OutputStream out = s.getOutputStream();
+      out.write(head.toString().getBytes(StandardCharsets.ISO_8859_1));
+      if (body != null) {
+        out.write(body);
+      }
+      out.flush();
+      return read(s.getInputStream());
+    }
+  }
+
+  /** Sends raw bytes and half-closes, then reads the answer (for truncated bodies). */
+  static Response raw(int port, byte[] bytes, boolean shutdownOutput) throws IOException {
+    try (Socket s = new Socket("127.0.0.1", port)) {
+      s.setSoTimeout(60_000);
+      s.getOutputStream().write(bytes);
+      s.getOutputStream().flush();
+      if (shutdownOutput) {
+        s.shutdownOutput();
+      }
+      return read(s.getInputStream());
+    }
+  }
+
+  static Response read(InputStream in) throws IOException {
+    ByteArrayOutputStream all = new ByteArrayOutputStream();
+    byte[] buf = new byte[8192];
+    int n;
+    while ((n = in.read(buf)) > 0) {
+      all.write(buf, 0, n);
+    }
+    byte[] b = all.toByteArray();
+    int split = indexOf(b, "\r\n\r\n".getBytes(StandardCharsets.ISO_8859_1));
+    if (split < 0) {
+      throw new IOException("no HTTP response (" + b.length + " bytes)");
+    }
+    String[] lines = new String(b, 0, split, StandardCharsets.ISO_8859_1).split("\r\n");
+    int status = Integer.parseInt(lines[0].split(" ")[1]);
+    Map<String, String> headers = new LinkedHashMap<>();
+    for (int i = 1; i < lines.length; i++) {
+      int c = lines[i].indexOf(':');
+      headers.put(
+          lines[i].substring(0, c).trim().toLowerCase(Locale.ROOT),
+          lines[i].substring(c + 1).trim());
+    }
+    byte[] body = java.util.Arrays.copyOfRange(b, split + 4, b.length);
+    if ("chunked".equalsIgnoreCase(headers.get("transfer-encoding"))) {
+      body = dechunk(body);
+    }
+    return new Response(status, headers, body);
+  }
+
+  private static byte[] dechunk(byte[] b) {
+    ByteArrayOutputStream out = new ByteArrayOutputStream();
+    int p = 0;
+    while (p < b.length) {
+      int eol = indexOf(java.util.Arrays.copyOfRange(b, p, b.length), new byte[] {'\r', '\n'});
+      int size = Integer.parseInt(new String(b, p, eol, StandardCharsets.ISO_8859_1).trim(), 16);
+      p += eol + 2;
+      if (size == 0) {
+        break;
+      }
+      out.write(b, p, size);
+      p += size + 2;
+    }
+    return out.toByteArray();
+  }
+
+  static int indexOf(byte[] hay, byte[] needle) {
+    outer:
+    for (int i = 0; i + needle.length <= hay.length; i++) {
+      for (int j = 0; j < needle.length; j++) {
+        if (hay[i + j] != needle[j]) {
+          continue outer;
+        }
+      }
+      return i;
+    }
+    return -1;
+  }
+}
