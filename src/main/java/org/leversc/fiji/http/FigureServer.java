@@ -53,6 +53,9 @@ public final class FigureServer implements AutoCloseable {
               config.http.maxRequestSize = options.maxJsonBytes();
               config.http.prefer405over404 = true;
               config.startupWatcherEnabled = false;
+              // Run the checks as soon as the headers arrive, so that an oversized or foreign
+              // request is refused without waiting for its body.
+              config.jetty.modifyHttpConfiguration(h -> h.setDelayDispatchUntilContent(false));
             });
     routes();
     try {
@@ -246,8 +249,12 @@ public final class FigureServer implements AutoCloseable {
   private void loadfig(Context ctx) throws IOException {
     long length = ctx.req().getContentLengthLong();
     InputStream in = new LimitedInputStream(ctx.req().getInputStream(), options.maxUploadBytes());
-    RawUint8Source source =
-        LoadfigRequest.read(in, ctx.contentType(), length, options.maxUploadBytes());
+    RawUint8Source source;
+    try {
+      source = LoadfigRequest.read(in, ctx.contentType(), length, options.maxUploadBytes());
+    } catch (IOException e) {
+      throw HttpError.badRequest("the request body could not be read: " + e);
+    }
     Volume v;
     try {
       v = figure.show(source);
@@ -346,7 +353,19 @@ public final class FigureServer implements AutoCloseable {
   private static void error(Context ctx, int status, String message) {
     ObjectNode o = ParamsJson.MAPPER.createObjectNode();
     o.put("error", message);
-    ctx.status(status).contentType("application/json").result(o.toString());
+    ctx.status(status).contentType("application/json");
+    if (status == 413) {
+      // Answer at once and close: the server would otherwise wait for the refused body.
+      ctx.header("Connection", "close");
+      try {
+        ctx.res().getOutputStream().write(o.toString().getBytes(StandardCharsets.UTF_8));
+        ctx.res().flushBuffer();
+      } catch (IOException e) {
+        // the client went away; nothing to answer
+      }
+      return;
+    }
+    ctx.result(o.toString());
   }
 
   private static void errorIfEmpty(Context ctx, String message) {

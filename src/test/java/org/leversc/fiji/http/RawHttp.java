@@ -78,19 +78,19 @@ final class RawHttp {
     }
   }
 
+  /** Reads one response: headers, then the body its framing says, not waiting for EOF. */
   static Response read(InputStream in) throws IOException {
-    ByteArrayOutputStream all = new ByteArrayOutputStream();
-    byte[] buf = new byte[8192];
-    int n;
-    while ((n = in.read(buf)) > 0) {
-      all.write(buf, 0, n);
+    ByteArrayOutputStream head = new ByteArrayOutputStream();
+    int matched = 0;
+    while (matched < 4) {
+      int c = in.read();
+      if (c < 0) {
+        throw new IOException("no HTTP response (" + head.size() + " bytes)");
+      }
+      head.write(c);
+      matched = (c == (matched % 2 == 0 ? '\r' : '\n')) ? matched + 1 : (c == '\r' ? 1 : 0);
     }
-    byte[] b = all.toByteArray();
-    int split = indexOf(b, "\r\n\r\n".getBytes(StandardCharsets.ISO_8859_1));
-    if (split < 0) {
-      throw new IOException("no HTTP response (" + b.length + " bytes)");
-    }
-    String[] lines = new String(b, 0, split, StandardCharsets.ISO_8859_1).split("\r\n");
+    String[] lines = head.toString(StandardCharsets.ISO_8859_1).trim().split("\r\n");
     int status = Integer.parseInt(lines[0].split(" ")[1]);
     Map<String, String> headers = new LinkedHashMap<>();
     for (int i = 1; i < lines.length; i++) {
@@ -99,27 +99,32 @@ final class RawHttp {
           lines[i].substring(0, c).trim().toLowerCase(Locale.ROOT),
           lines[i].substring(c + 1).trim());
     }
-    byte[] body = java.util.Arrays.copyOfRange(b, split + 4, b.length);
-    if ("chunked".equalsIgnoreCase(headers.get("transfer-encoding"))) {
-      body = dechunk(body);
+    byte[] body;
+    if (headers.containsKey("content-length")) {
+      body = in.readNBytes(Integer.parseInt(headers.get("content-length")));
+    } else if ("chunked".equalsIgnoreCase(headers.get("transfer-encoding"))) {
+      body = readChunked(in);
+    } else {
+      body = in.readAllBytes();
     }
     return new Response(status, headers, body);
   }
 
-  private static byte[] dechunk(byte[] b) {
+  private static byte[] readChunked(InputStream in) throws IOException {
     ByteArrayOutputStream out = new ByteArrayOutputStream();
-    int p = 0;
-    while (p < b.length) {
-      int eol = indexOf(java.util.Arrays.copyOfRange(b, p, b.length), new byte[] {'\r', '\n'});
-      int size = Integer.parseInt(new String(b, p, eol, StandardCharsets.ISO_8859_1).trim(), 16);
-      p += eol + 2;
-      if (size == 0) {
-        break;
+    while (true) {
+      StringBuilder line = new StringBuilder();
+      int c;
+      while ((c = in.read()) >= 0 && c != '\n') {
+        line.append((char) c);
       }
-      out.write(b, p, size);
-      p += size + 2;
+      int size = Integer.parseInt(line.toString().trim().split(";")[0], 16);
+      if (size == 0) {
+        return out.toByteArray();
+      }
+      out.writeBytes(in.readNBytes(size));
+      in.readNBytes(2);
     }
-    return out.toByteArray();
   }
 
   static int indexOf(byte[] hay, byte[] needle) {
