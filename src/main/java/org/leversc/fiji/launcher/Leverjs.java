@@ -94,7 +94,19 @@ public final class Leverjs {
       kind = "cpu";
       System.err.println("leverjs: no display, rendering offscreen with the CPU renderer");
     }
-    Renderer renderer = Renderers.create(kind, msg -> System.err.println("leverjs: " + msg));
+    Renderer renderer;
+    try {
+      renderer = Renderers.create(kind, msg -> System.err.println("leverjs: " + msg));
+    } catch (RuntimeException | LinkageError e) {
+      System.err.println(
+          "leverjs: cannot start the "
+              + kind
+              + " renderer: "
+              + e.getMessage()
+              + "\nleverjs: run it under an X display (e.g. xvfb-run) or use --renderer=cpu");
+      System.exit(1);
+      return;
+    }
     int number = o.port() - FigureServer.BASE_PORT;
     Figure figure =
         new Figure(

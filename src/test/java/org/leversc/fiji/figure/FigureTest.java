@@ -1,0 +1,182 @@
+package org.leversc.fiji.figure;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertSame;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.Test;
+import org.leversc.fiji.params.ViewParams;
+import org.leversc.fiji.render.CpuRenderer;
+import org.leversc.fiji.render.Frame;
+import org.leversc.fiji.render.RenderLimits;
+import org.leversc.fiji.render.Renderer;
+import org.leversc.fiji.render.Scene;
+import org.leversc.fiji.volume.SampleSpheroid;
+import org.leversc.fiji.volume.Volume;
+
+class FigureTest {
+
+  /** The CPU renderer with other limits, and a gate that can hold a frame back. */
+  static final class LimitedRenderer implements Renderer {
+    final CpuRenderer cpu = new CpuRenderer(2);
+    final RenderLimits limits;
+    volatile CountDownLatch gate = new CountDownLatch(0);
+
+    LimitedRenderer(RenderLimits limits) {
+      this.limits = limits;
+    }
+
+    public String description() {
+      return "limited cpu";
+    }
+
+    public RenderLimits limits() {
+      return limits;
+    }
+
+    public Frame render(Scene scene) {
+      try {
+        gate.await(30, TimeUnit.SECONDS);
+      } catch (InterruptedException e) {
+        Thread.currentThread().interrupt();
+      }
+      return cpu.render(scene);
+    }
+
+    public void close() {
+      cpu.close();
+    }
+  }
+
+  private final List<String> log = new ArrayList<>();
+  private Figure figure;
+
+  private Figure open(RenderLimits limits) {
+    figure = new Figure(3, "t", new LimitedRenderer(limits), 40, 30, log::add);
+    return figure;
+  }
+
+  private Figure open() {
+    return open(new RenderLimits(4096, 1L << 30, 4096, 16));
+  }
+
+  @AfterEach
+  void close() {
+    if (figure != null) {
+      figure.close();
+    }
+  }
+
+  @Test
+  void anEmptyFigureShowsItsBackground() {
+    Figure f = open();
+    assertNull(f.volume());
+    assertEquals(0, f.params().channels());
+    f.params().setView(f.params().view().withBgColor(new double[] {1, 0, 0}));
+    assertEquals(0, f.capture().countDifferentFrom(0xff0000));
+    assertNull(f.pick(10, 10));
+  }
+
+  @Test
+  void drawCompleteWaitsForTheFrameOfTheLatestChange() throws Exception {
+    Figure f = open();
+    f.show(new SampleSpheroid(24, 24, 12));
+    f.capture();
+    assertTrue(f.drawComplete());
+    LimitedRenderer r = (LimitedRenderer) rendererOf(f);
+    r.gate = new CountDownLatch(1);
+    f.params().setView(f.params().view().withZoom(0.3));
+    assertFalse(f.drawComplete(), "not drawn yet");
+    r.gate.countDown();
+    long deadline = System.currentTimeMillis() + 20_000;
+    while (!f.drawComplete()) {
+      assertTrue(System.currentTimeMillis() < deadline);
+      Thread.sleep(5);
+    }
+  }
+
+  private static Renderer rendererOf(Figure f) throws Exception {
+    var field = Figure.class.getDeclaredField("renderer");
+    field.setAccessible(true);
+    return (Renderer) field.get(f);
+  }
+
+  @Test
+  void captureReflectsEveryAcceptedChangeAndCapturesAtOtherSizes() {
+    Figure f = open();
+    f.show(new SampleSpheroid(24, 24, 12));
+    Frame a = f.capture();
+    f.params().setView(f.params().view().withBgColor(new double[] {0, 1, 0}));
+    Frame b = f.capture();
+    assertEquals(0x000000, a.pixel(0, 0));
+    assertEquals(0x00ff00, b.pixel(0, 0));
+    Frame big = f.capture(64, 20);
+    assertEquals(64, big.width());
+    assertEquals(20, big.height());
+    assertThrows(IllegalArgumentException.class, () -> f.capture(0, 5));
+    assertThrows(IllegalArgumentException.class, () -> f.capture(5, 9000));
+  }
+
+  @Test
+  void aNewImageKeepsTheViewAndUiAndResetsChannels() {
+    Figure f = open();
+    f.show(new SampleSpheroid(24, 24, 12));
+    f.params().setView(f.params().view().withZoom(0.4).withClipMode(ViewParams.CLIP_SLICE));
+    f.params().setChannel(0, f.params().render().get(0).withAlpha(0.1));
+    f.params().setUi(f.params().ui().with("sidebar", "none"));
+    f.show(new SampleSpheroid(30, 30, 10));
+    assertEquals(0.4, f.params().view().zoom());
+    assertEquals(ViewParams.CLIP_SLICE, f.params().view().clipMode());
+    assertArrayEquals(new double[] {14.5, 14.5, 4.5}, f.params().view().planeCenter());
+    assertEquals(1, f.params().render().get(0).alpha());
+    assertFalse(f.params().ui().isShown("sidebar"));
+  }
+
+  @Test
+  void refusedImagesLeaveTheShownOneInPlace() {
+    Figure f = open(new RenderLimits(4096, 1L << 30, 4096, 1));
+    byte[] one = new byte[8];
+    Volume shown =
+        f.show(
+            new org.leversc.fiji.volume.RawUint8Source(
+                new int[] {2, 2, 2}, new double[] {1, 1, 1}, List.of("a"), List.of(one)));
+    var e = assertThrows(IllegalArgumentException.class, () -> f.show(new SampleSpheroid(8, 8, 8)));
+    assertTrue(e.getMessage().contains("at most 1"), e.getMessage());
+    assertSame(shown, f.volume());
+  }
+
+  @Test
+  void oversizedImagesAreDownsampledSaidSoAndPickedInTheOriginalGrid() {
+    Figure f = open(new RenderLimits(16, 1L << 30, 4096, 16));
+    Volume v = f.show(new SampleSpheroid(48, 40, 20));
+    assertTrue(v.isDownsampled());
+    assertEquals(16, v.sizeX());
+    assertTrue(log.stream().anyMatch(m -> m.contains("Downsampled from 48×40×20")), log.toString());
+    f.params().setView(f.params().view().withZoom(0.5).withPlaneCenter(new double[] {30, 10, 5}));
+    // The centre of the 40×30 view looks through the volume centre (23.5, 19.5) and meets the
+    // plane at its depth, z = 5: coordinates of the 48×40×20 grid, not of the stored 16×13×6.
+    PickResult p = f.pick(19.5, 14.5);
+    assertNotNull(p);
+    assertArrayEquals(new double[] {23.5, 19.5, 5}, p.position(), 1e-9);
+    assertArrayEquals(new int[] {24, 20, 5}, p.voxel());
+    assertEquals(2, p.values().length);
+  }
+
+  @Test
+  void aClosedFigureRefusesCaptures() {
+    Figure f = open();
+    f.close();
+    assertThrows(IllegalStateException.class, f::capture);
+    figure = null;
+  }
+}

@@ -1,0 +1,52 @@
+"""Fixtures: the published LEVERSC client driving our viewer, started the way the client does."""
+
+import os
+import pathlib
+import signal
+import time
+
+import pytest
+import requests
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+FIGURE = 61  # port 3061, away from the figures a user may have open
+PORT = 3000 + FIGURE
+
+
+def _info():
+    try:
+        return requests.get(f"http://localhost:{PORT}/info", timeout=1).json()
+    except requests.exceptions.ConnectionError:
+        return None
+
+
+def _stop_viewer():
+    info = _info()
+    if info is None:
+        return
+    os.kill(info["pid"], signal.SIGTERM)
+    deadline = time.time() + 10
+    while _info() is not None and time.time() < deadline:
+        time.sleep(0.1)
+
+
+@pytest.fixture(scope="session")
+def scripts_on_path():
+    """Our `leverjs` on PATH: the command the client runs when no viewer answers."""
+    old = os.environ["PATH"]
+    os.environ["PATH"] = str(ROOT / "scripts") + os.pathsep + old
+    yield
+    os.environ["PATH"] = old
+
+
+@pytest.fixture(scope="session")
+def viewer_port(scripts_on_path):
+    if _info() is not None:
+        pytest.fail(f"something already answers on port {PORT}; stop it first")
+    yield PORT
+    _stop_viewer()
+
+
+@pytest.fixture(scope="session")
+def url(viewer_port):
+    return lambda path: f"http://localhost:{viewer_port}{path}"
