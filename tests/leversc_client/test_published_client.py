@@ -104,12 +104,16 @@ def test_the_papers_movie_sequence_gives_distinct_frames(lsc, url):
         vp["zoom"] = float(zoom)
         lsc.viewParams = vp
         capture()
-    delta = _rotation_y(45)
-    for _ in range(4):
-        r = np.array(vp["worldRot"]).reshape(4, 4, order="F")
-        vp["worldRot"] = (delta @ r).flatten(order="F").tolist()
-        lsc.viewParams = vp
-        capture()
+    def rotate(degrees, steps):
+        # As the paper's script does: multiply the current worldRot by a delta, step by step.
+        delta = _rotation_y(degrees)
+        for _ in range(steps):
+            r = np.array(vp["worldRot"]).reshape(4, 4, order="F")
+            vp["worldRot"] = (delta @ r).flatten(order="F").tolist()
+            lsc.viewParams = vp
+            capture()
+
+    rotate(45, 4)
     vp["clipMode"] = 1
     # After 180° about y the first slices are at the back: sweep from near there (where the
     # shell's back cap still shows) to just behind the centre.
@@ -117,12 +121,7 @@ def test_the_papers_movie_sequence_gives_distinct_frames(lsc, url):
         vp["planeCenter"] = [31.5, 23.5, float(z)]
         lsc.viewParams = vp
         capture()
-    inverse = _rotation_y(-45)
-    for _ in range(4):
-        r = np.array(vp["worldRot"]).reshape(4, 4, order="F")
-        vp["worldRot"] = (inverse @ r).flatten(order="F").tolist()
-        lsc.viewParams = vp
-        capture()
+    rotate(-45, 4)
     vp["clipMode"] = 2
     for z in np.linspace(20, 4, 4):
         vp["planeCenter"] = [31.5, 23.5, float(z)]

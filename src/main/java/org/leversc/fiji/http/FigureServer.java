@@ -15,6 +15,8 @@ import java.nio.charset.StandardCharsets;
 import java.security.MessageDigest;
 import java.util.Locale;
 import java.util.Set;
+import java.util.function.Consumer;
+import java.util.function.Supplier;
 import javax.imageio.ImageIO;
 import org.leversc.fiji.Version;
 import org.leversc.fiji.figure.Figure;
@@ -96,27 +98,14 @@ public final class FigureServer implements AutoCloseable {
     app.before(this::checkAccess);
     app.get("/info", ctx -> json(ctx, info()));
     app.post("/loadfig", this::loadfig);
-    app.get("/viewParams", ctx -> json(ctx, ParamsJson.toJson(figure.params().view())));
-    app.post(
-        "/viewParams",
-        ctx -> {
-          figure.params().postView(body(ctx));
-          json(ctx, ParamsJson.toJson(figure.params().view()));
-        });
-    app.get("/renderParams", ctx -> json(ctx, ParamsJson.toJson(figure.params().render())));
-    app.post(
+    parameterRoutes(
+        "/viewParams", () -> ParamsJson.toJson(figure.params().view()), figure.params()::postView);
+    parameterRoutes(
         "/renderParams",
-        ctx -> {
-          figure.params().postRender(body(ctx));
-          json(ctx, ParamsJson.toJson(figure.params().render()));
-        });
-    app.get("/uiParams", ctx -> json(ctx, ParamsJson.toJson(figure.params().ui())));
-    app.post(
-        "/uiParams",
-        ctx -> {
-          figure.params().postUi(body(ctx));
-          json(ctx, ParamsJson.toJson(figure.params().ui()));
-        });
+        () -> ParamsJson.toJson(figure.params().render()),
+        figure.params()::postRender);
+    parameterRoutes(
+        "/uiParams", () -> ParamsJson.toJson(figure.params().ui()), figure.params()::postUi);
     app.get(
         "/drawComplete",
         ctx -> json(ctx, ParamsJson.MAPPER.getNodeFactory().booleanNode(figure.drawComplete())));
@@ -135,6 +124,17 @@ public final class FigureServer implements AutoCloseable {
         });
     app.error(404, ctx -> errorIfEmpty(ctx, "no such endpoint: " + ctx.path()));
     app.error(405, ctx -> errorIfEmpty(ctx, ctx.method() + " is not allowed on " + ctx.path()));
+  }
+
+  /** GET answers the set; POST applies a (partial) update, then answers the whole set. */
+  private void parameterRoutes(String path, Supplier<JsonNode> read, Consumer<JsonNode> write) {
+    app.get(path, ctx -> json(ctx, read.get()));
+    app.post(
+        path,
+        ctx -> {
+          write.accept(body(ctx));
+          json(ctx, read.get());
+        });
   }
 
   /** Host, Origin, token and size checks, in that order, before any route runs. */

@@ -4,6 +4,7 @@ import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertSame;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -68,6 +69,7 @@ class VolumeLoaderTest {
             new RawUint8Source(
                 new int[] {2, 3, 4}, new double[] {1, 1, 1}, List.of("a"), List.of(a)));
     assertArrayEquals(a, v.bytes(0, 0));
+    assertSame(a, v.bytes(0, 0), "uint8 uploads are adopted, not copied");
     assertNull(v.note());
     assertEquals("a", v.channelInfo().get(0).name());
     assertArrayEquals(new double[] {1, 1, 1}, v.channelInfo().get(0).color());

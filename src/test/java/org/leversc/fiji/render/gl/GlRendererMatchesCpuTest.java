@@ -5,14 +5,11 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.util.List;
 import java.util.function.Supplier;
 import java.util.stream.Stream;
-import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.leversc.fiji.params.ChannelParams;
 import org.leversc.fiji.params.ViewParams;
-import org.leversc.fiji.render.CpuRenderer;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.Scene;
 import org.leversc.fiji.render.TestScenes;
@@ -25,29 +22,10 @@ import org.leversc.fiji.render.TestScenes;
  * float32 arithmetic and the texture unit's fixed-point filter weights; a wrong formula shifts
  * whole regions and fails both bounds by far (see the sensitivity test).
  */
-class GlRendererMatchesCpuTest {
+class GlRendererMatchesCpuTest extends GlTestBase {
 
   static final double MEAN_LEVELS = 0.35;
   static final double P99_LEVELS = 1;
-
-  private static GlRenderer gl;
-  private static CpuRenderer cpu;
-
-  @BeforeAll
-  static void open() {
-    gl = GlTestSupport.open();
-    cpu = new CpuRenderer();
-  }
-
-  @AfterAll
-  static void close() {
-    if (gl != null) {
-      gl.close();
-    }
-    if (cpu != null) {
-      cpu.close();
-    }
-  }
 
   private static Arguments c(String name, Supplier<Scene> scene) {
     return Arguments.of(name, scene);

@@ -6,11 +6,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.jogamp.opengl.GL2ES2;
 import java.util.List;
-import org.junit.jupiter.api.AfterAll;
-import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.leversc.fiji.params.ChannelParams;
-import org.leversc.fiji.render.CpuRenderer;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.RenderLimits;
 import org.leversc.fiji.render.Scene;
@@ -20,30 +17,7 @@ import org.leversc.fiji.volume.SampleSpheroid;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.VolumeLoader;
 
-class GlRendererTest {
-
-  private static GlRenderer gl;
-  private static CpuRenderer cpu;
-
-  @BeforeAll
-  static void open() {
-    gl = GlTestSupport.open();
-    cpu = new CpuRenderer();
-  }
-
-  @AfterAll
-  static void close() {
-    if (gl != null) {
-      gl.close();
-    }
-    cpu.close();
-  }
-
-  private static boolean within(Frame a, Frame b) {
-    double[] d = a.difference(b);
-    return d[0] <= GlRendererMatchesCpuTest.MEAN_LEVELS
-        && d[1] <= GlRendererMatchesCpuTest.P99_LEVELS;
-  }
+class GlRendererTest extends GlTestBase {
 
   @Test
   void theToleranceCatchesSmallParameterErrors() {

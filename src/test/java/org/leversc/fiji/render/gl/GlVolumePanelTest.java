@@ -48,9 +48,7 @@ class GlVolumePanelTest {
         Frame ref = cpu.render(shown.withSize(painted.width(), painted.height()));
         double[] d = painted.difference(ref);
         assertTrue(
-            d[0] <= GlRendererMatchesCpuTest.MEAN_LEVELS
-                && d[1] <= GlRendererMatchesCpuTest.P99_LEVELS,
-            "panel vs reference: mean " + d[0] + " p99 " + d[1]);
+            GlTestBase.within(painted, ref), "panel vs reference: mean " + d[0] + " p99 " + d[1]);
         assertTrue(ref.countDifferentFrom(0) > 500);
       }
       // A new scene shows on the next paint.
