@@ -45,6 +45,8 @@ public final class Figure implements AutoCloseable {
   private final AtomicLong version = new AtomicLong();
   private final AtomicBoolean drawQueued = new AtomicBoolean();
   private final Consumer<String> log;
+  private final java.util.List<ChangeListener> listeners =
+      new java.util.concurrent.CopyOnWriteArrayList<>();
   private volatile Volume volume;
   private volatile long drawnVersion = 0;
   private volatile Frame lastFrame;
@@ -155,7 +157,24 @@ public final class Figure implements AutoCloseable {
 
   private void changed() {
     version.incrementAndGet();
-    requestDraw();
+    ChangeListener[] ls = listeners.toArray(new ChangeListener[0]);
+    for (ChangeListener l : ls) {
+      l.figureChanged();
+    }
+  }
+
+  /** Hears of every accepted change (parameters, image, view size); called on any thread. */
+  @FunctionalInterface
+  public interface ChangeListener {
+    void figureChanged();
+  }
+
+  public void addChangeListener(ChangeListener l) {
+    listeners.add(l);
+  }
+
+  public void removeChangeListener(ChangeListener l) {
+    listeners.remove(l);
   }
 
   /** Schedules a redraw of the current state unless one is already waiting. */
@@ -174,9 +193,17 @@ public final class Figure implements AutoCloseable {
         });
   }
 
-  /** True once every change accepted so far is drawn. */
+  /**
+   * True once the frame of every change accepted so far has been drawn. Frames are drawn on demand:
+   * asking while one is outstanding schedules it (so pollers, as the LEVERSC clients are, see true
+   * shortly), and nothing is drawn for changes nobody looks at.
+   */
   public boolean drawComplete() {
-    return drawnVersion == version.get();
+    if (drawnVersion == version.get()) {
+      return true;
+    }
+    requestDraw();
+    return false;
   }
 
   /** Renders the current state at the view size (on the render thread). */

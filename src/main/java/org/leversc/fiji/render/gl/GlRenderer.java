@@ -31,10 +31,7 @@ public final class GlRenderer implements Renderer {
   private final String description;
   private final RenderLimits limits;
   private GlRaycaster raycaster;
-  private int fbo;
-  private int colorTexture;
-  private int fboWidth;
-  private int fboHeight;
+  private final Framebuffer framebuffer = new Framebuffer();
   private boolean closed;
 
   /**
@@ -137,8 +134,7 @@ public final class GlRenderer implements Renderer {
     Frame[] out = new Frame[1];
     withContext(
         gl -> {
-          ensureFramebuffer(gl, w, h);
-          gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, fbo);
+          gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, framebuffer.ensure(gl, w, h));
           try {
             raycaster.draw(gl, scene);
             out[0] = GlFrames.read(gl, w, h);
@@ -147,46 +143,6 @@ public final class GlRenderer implements Renderer {
           }
         });
     return out[0];
-  }
-
-  private void ensureFramebuffer(GL3 gl, int w, int h) {
-    if (fbo != 0 && fboWidth == w && fboHeight == h) {
-      return;
-    }
-    deleteFramebuffer(gl);
-    int[] id = new int[1];
-    gl.glGenTextures(1, id, 0);
-    colorTexture = id[0];
-    gl.glBindTexture(GL.GL_TEXTURE_2D, colorTexture);
-    gl.glTexImage2D(
-        GL.GL_TEXTURE_2D, 0, GL.GL_RGBA8, w, h, 0, GL.GL_RGBA, GL.GL_UNSIGNED_BYTE, null);
-    gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST);
-    gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST);
-    gl.glBindTexture(GL.GL_TEXTURE_2D, 0);
-    gl.glGenFramebuffers(1, id, 0);
-    fbo = id[0];
-    gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, fbo);
-    gl.glFramebufferTexture2D(
-        GL.GL_FRAMEBUFFER, GL.GL_COLOR_ATTACHMENT0, GL.GL_TEXTURE_2D, colorTexture, 0);
-    int status = gl.glCheckFramebufferStatus(GL.GL_FRAMEBUFFER);
-    gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0);
-    if (status != GL.GL_FRAMEBUFFER_COMPLETE) {
-      deleteFramebuffer(gl);
-      throw new IllegalStateException(
-          String.format("framebuffer %d×%d incomplete (0x%04X)", w, h, status));
-    }
-    fboWidth = w;
-    fboHeight = h;
-    GlErrors.check(gl, "creating a " + w + "×" + h + " framebuffer");
-  }
-
-  private void deleteFramebuffer(GL3 gl) {
-    if (fbo != 0) {
-      gl.glDeleteFramebuffers(1, new int[] {fbo}, 0);
-      gl.glDeleteTextures(1, new int[] {colorTexture}, 0);
-      fbo = 0;
-      colorTexture = 0;
-    }
   }
 
   /** Compiles one shader resource in this context, then deletes it: a check for shader files. */
@@ -221,7 +177,7 @@ public final class GlRenderer implements Renderer {
     try {
       withContext(
           gl -> {
-            deleteFramebuffer(gl);
+            framebuffer.dispose(gl);
             if (raycaster != null) {
               raycaster.dispose(gl);
             }

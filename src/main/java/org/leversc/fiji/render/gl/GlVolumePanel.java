@@ -27,6 +27,8 @@ public final class GlVolumePanel extends GLJPanel {
   private transient volatile Scene scene;
   private transient volatile RuntimeException lastError;
   private transient GlRaycaster raycaster;
+  private final transient Framebuffer reduced = new Framebuffer();
+  private transient volatile double resolutionScale = 1;
 
   /**
    * @throws GlUnavailableException where no OpenGL 3.3 core profile can be had
@@ -52,6 +54,24 @@ public final class GlVolumePanel extends GLJPanel {
 
   public Scene scene() {
     return scene;
+  }
+
+  /**
+   * Renders at this fraction of the panel's resolution and scales up (e.g. 0.5 while the user
+   * drags, so large volumes stay responsive); 1 renders every pixel.
+   */
+  public void setResolutionScale(double scale) {
+    if (!(scale > 0 && scale <= 1)) {
+      throw new IllegalArgumentException("resolution scale must be in (0, 1], got " + scale);
+    }
+    if (scale != resolutionScale) {
+      resolutionScale = scale;
+      repaint();
+    }
+  }
+
+  public double resolutionScale() {
+    return resolutionScale;
   }
 
   /** The error of the last paint, or null where it succeeded. */
@@ -105,7 +125,7 @@ public final class GlVolumePanel extends GLJPanel {
             throw lastError;
           }
         } else {
-          raycaster.draw(gl, s.withSize(w, h));
+          draw(gl, s, w, h);
           lastError = null;
         }
         if (!pending.isEmpty()) {
@@ -118,13 +138,34 @@ public final class GlVolumePanel extends GLJPanel {
       }
     }
 
+    private void draw(GL3 gl, Scene s, int w, int h) {
+      double scale = resolutionScale;
+      if (scale >= 1) {
+        raycaster.draw(gl, s.withSize(w, h));
+        return;
+      }
+      int target = Framebuffer.boundDrawFramebuffer(gl);
+      int sw = Math.max(1, (int) Math.round(w * scale));
+      int sh = Math.max(1, (int) Math.round(h * scale));
+      int fbo = reduced.ensure(gl, sw, sh);
+      gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, fbo);
+      raycaster.draw(gl, s.withSize(sw, sh));
+      gl.glBindFramebuffer(GL3.GL_READ_FRAMEBUFFER, fbo);
+      gl.glBindFramebuffer(GL3.GL_DRAW_FRAMEBUFFER, target);
+      gl.glBlitFramebuffer(0, 0, sw, sh, 0, 0, w, h, GL.GL_COLOR_BUFFER_BIT, GL.GL_LINEAR);
+      gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, target);
+      GlErrors.check(gl, "scaling the reduced frame up");
+    }
+
     @Override
     public void reshape(GLAutoDrawable drawable, int x, int y, int width, int height) {}
 
     @Override
     public void dispose(GLAutoDrawable drawable) {
+      GL3 gl = drawable.getGL().getGL3();
+      reduced.dispose(gl);
       if (raycaster != null) {
-        raycaster.dispose(drawable.getGL().getGL3());
+        raycaster.dispose(gl);
         raycaster = null;
       }
     }

@@ -51,6 +51,12 @@ class GlVolumePanelTest {
             GlTestBase.within(painted, ref), "panel vs reference: mean " + d[0] + " p99 " + d[1]);
         assertTrue(ref.countDifferentFrom(0) > 500);
       }
+      // At half resolution the picture is coarser but the same.
+      panel[0].setResolutionScale(0.5);
+      Frame coarse = panel[0].captureNextFrame().get(30, TimeUnit.SECONDS);
+      double[] dc = coarse.difference(painted);
+      assertTrue(dc[0] > 0 && dc[0] < 4, "half resolution: mean difference " + dc[0]);
+      panel[0].setResolutionScale(1);
       // A new scene shows on the next paint.
       panel[0].setScene(shown.withView(shown.view().withBgColor(new double[] {0, 0, 1})));
       Frame blue = panel[0].captureNextFrame().get(30, TimeUnit.SECONDS);
