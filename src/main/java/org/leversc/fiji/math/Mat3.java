@@ -143,6 +143,17 @@ public final class Mat3 {
     return worst;
   }
 
+  /**
+   * The nearest rotation by Gram–Schmidt on the rows, to stop rounding drift from piling up over
+   * many small interactive rotations.
+   */
+  public Mat3 orthonormalized() {
+    Vec3 r0 = row(0).normalized();
+    Vec3 r1 = row(1).minus(r0.times(r0.dot(row(1)))).normalized();
+    Vec3 r2 = r0.cross(r1);
+    return ofRows(r0.x(), r0.y(), r0.z(), r1.x(), r1.y(), r1.z(), r2.x(), r2.y(), r2.z());
+  }
+
   /** Row-major copy, e.g. for a GL uniform. */
   public double[] toRowMajor() {
     return m.clone();

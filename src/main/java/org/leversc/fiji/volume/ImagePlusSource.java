@@ -112,6 +112,11 @@ public final class ImagePlusSource implements VoxelSource {
       String comp = new String[] {"red", "green", "blue"}[c % 3];
       return channelsIn == 1 ? comp : "Channel " + (c / 3 + 1) + " " + comp;
     }
+    // A hyperstack's first slice label of each channel names it, where set.
+    String label = stack.getSliceLabel(imp.getStackIndex(c + 1, 1, 1));
+    if (label != null && !label.isBlank() && !label.contains("\n")) {
+      return label.trim();
+    }
     return "Channel " + (c + 1);
   }
 

@@ -7,16 +7,6 @@ final class GlErrors {
 
   private GlErrors() {}
 
-  /**
-   * Drops error flags left by code outside ours (JOGL's GLJPanel leaves one in core profiles) so
-   * that they are not blamed on our next call.
-   */
-  static void clearForeign(GL gl) {
-    for (int i = 0; i < 16 && gl.glGetError() != GL.GL_NO_ERROR; i++) {
-      // discard
-    }
-  }
-
   static void check(GL gl, String what) {
     int err = gl.glGetError();
     if (err != GL.GL_NO_ERROR) {

@@ -54,6 +54,12 @@ public final class GlRaycaster {
       textures = VolumeTextures.upload(gl, volume, t);
     }
     RaySetup s = new RaySetup(scene);
+    // Whoever owns the context may rely on its bindings (GLJPanel keeps its own vertex array
+    // bound for presenting the frame), so they are restored afterwards.
+    int[] saved = new int[3];
+    gl.glGetIntegerv(GL3.GL_VERTEX_ARRAY_BINDING, saved, 0);
+    gl.glGetIntegerv(GL2ES2.GL_CURRENT_PROGRAM, saved, 1);
+    gl.glGetIntegerv(GL.GL_ACTIVE_TEXTURE, saved, 2);
     int id = program.id();
     gl.glUseProgram(id);
     setUniforms(gl, s);
@@ -67,12 +73,13 @@ public final class GlRaycaster {
     gl.glDisable(GL.GL_BLEND);
     gl.glBindVertexArray(vertexArray);
     gl.glDrawArrays(GL.GL_TRIANGLES, 0, 3);
-    gl.glBindVertexArray(0);
+    gl.glBindVertexArray(saved[0]);
     for (int k = 3; k >= 0; k--) {
       gl.glActiveTexture(GL.GL_TEXTURE0 + k);
       gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, 0);
     }
-    gl.glUseProgram(0);
+    gl.glActiveTexture(saved[2]);
+    gl.glUseProgram(saved[1]);
     GlErrors.check(gl, "drawing the volume");
   }
 

@@ -115,7 +115,6 @@ public final class GlVolumePanel extends GLJPanel {
       int w = drawable.getSurfaceWidth();
       int h = drawable.getSurfaceHeight();
       List<CompletableFuture<Frame>> pending = takeCaptures();
-      GlErrors.clearForeign(gl);
       try {
         Scene s = scene;
         if (raycaster == null || s == null || w < 1 || h < 1) {

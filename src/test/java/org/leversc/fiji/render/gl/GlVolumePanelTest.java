@@ -51,6 +51,20 @@ class GlVolumePanelTest {
             GlTestBase.within(painted, ref), "panel vs reference: mean " + d[0] + " p99 " + d[1]);
         assertTrue(ref.countDifferentFrom(0) > 500);
       }
+      // What Swing shows on screen is that frame too (the panel presents what it drew).
+      java.awt.Point[] at = new java.awt.Point[1];
+      SwingUtilities.invokeAndWait(() -> at[0] = panel[0].getLocationOnScreen());
+      java.awt.image.BufferedImage screen =
+          new java.awt.Robot()
+              .createScreenCapture(
+                  new java.awt.Rectangle(at[0].x, at[0].y, painted.width(), painted.height()));
+      int[] onScreen =
+          screen.getRGB(0, 0, painted.width(), painted.height(), null, 0, painted.width());
+      for (int i = 0; i < onScreen.length; i++) {
+        onScreen[i] &= 0xffffff;
+      }
+      double[] ds = new Frame(painted.width(), painted.height(), onScreen).difference(painted);
+      assertTrue(ds[0] < 1, "on screen vs drawn: mean " + ds[0]);
       // At half resolution the picture is coarser but the same.
       panel[0].setResolutionScale(0.5);
       Frame coarse = panel[0].captureNextFrame().get(30, TimeUnit.SECONDS);

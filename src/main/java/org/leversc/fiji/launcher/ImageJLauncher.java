@@ -1,0 +1,93 @@
+package org.leversc.fiji.launcher;
+
+import ij.IJ;
+import ij.ImageJ;
+import ij.ImagePlus;
+import ij.Menus;
+import java.nio.file.Path;
+import org.leversc.fiji.plugin.DefaultLeverscService;
+import org.leversc.fiji.plugin.LeverscFigure;
+import org.leversc.fiji.plugin.LeverscService;
+import org.leversc.fiji.plugin.LeverscViewerPlugin;
+import org.leversc.fiji.volume.ImagePlusExport;
+import org.leversc.fiji.volume.SampleSpheroid;
+import org.scijava.Context;
+
+/**
+ * The project's own ImageJ: ImageJ 1 with Plugins › Leversc Viewer in its menu, without a Fiji
+ * installation. It opens the built-in sample and shows it in figure 1 (port 3001), ready for
+ * scripts. Without a display it serves figure 1 headless and says how to get a window.
+ *
+ * <p>Options: {@code --no-sample}, {@code --headless}, {@code --png=FILE} (write the sample's first
+ * frame), {@code --exit} (quit once that is written).
+ */
+public final class ImageJLauncher {
+
+  private ImageJLauncher() {}
+
+  public static void main(String[] args) throws Exception {
+    System.setProperty("org.slf4j.simpleLogger.defaultLogLevel", "warn");
+    boolean sample = true;
+    boolean headless = false;
+    boolean exit = false;
+    Path png = null;
+    for (String a : args) {
+      String[] kv = a.split("=", 2);
+      switch (kv[0]) {
+        case "--no-sample" -> sample = false;
+        case "--headless" -> headless = true;
+        case "--exit" -> exit = true;
+        case "--png" -> png = Path.of(kv.length > 1 ? kv[1] : "sample.png");
+        default -> {
+          System.err.println("unknown option " + a);
+          System.err.println(
+              "usage: ImageJLauncher [--no-sample] [--headless] [--png=FILE] [--exit]");
+          System.exit(2);
+        }
+      }
+    }
+    if (headless || !Leverjs.displayAvailable()) {
+      System.setProperty(DefaultLeverscService.HEADLESS_PROPERTY, "true");
+      System.setProperty("java.awt.headless", "true");
+      if (!headless) {
+        System.err.println(
+            "leversc: no display (DISPLAY is not set), so no windows: serving figure 1"
+                + " headless.\nleversc: for the viewer window, run this where a desktop is, or"
+                + " over ssh -X; `xvfb-run -a` gives a virtual one.");
+      }
+    }
+    Context context = new Context();
+    LeverscService lsc = context.service(LeverscService.class);
+    LeverscViewerPlugin.setContext(context);
+    if (!lsc.isHeadless()) {
+      new ImageJ(ImageJ.STANDALONE);
+      Menus.installPlugin(
+          LeverscViewerPlugin.class.getName(),
+          Menus.PLUGINS_MENU,
+          "Leversc Viewer",
+          "",
+          IJ.getInstance());
+    }
+    if (sample) {
+      ImagePlus imp = ImagePlusExport.toImagePlus(new SampleSpheroid(), "Sample spheroid");
+      if (!lsc.isHeadless()) {
+        imp.show();
+      }
+      LeverscFigure f = lsc.show(imp, 1);
+      System.out.println(
+          "leversc: the sample is in figure 1, scriptable on http://127.0.0.1:" + f.port() + "/");
+      if (png != null) {
+        f.figure().capture().writePng(png);
+        System.out.println("leversc: wrote " + png);
+      }
+    }
+    if (exit) {
+      lsc.closeAll();
+      context.dispose();
+      System.exit(0);
+    }
+    if (lsc.isHeadless()) {
+      Thread.currentThread().join(); // serve until stopped
+    }
+  }
+}

@@ -1,0 +1,86 @@
+package org.leversc.fiji.launcher;
+
+import java.awt.Rectangle;
+import java.awt.Robot;
+import java.awt.image.BufferedImage;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.concurrent.TimeUnit;
+import javax.imageio.ImageIO;
+import javax.swing.SwingUtilities;
+import org.leversc.fiji.math.Mat3;
+import org.leversc.fiji.params.ViewParams;
+import org.leversc.fiji.plugin.LeverscFigure;
+import org.leversc.fiji.plugin.LeverscService;
+import org.leversc.fiji.ui.FigureWindow;
+import org.leversc.fiji.volume.ImagePlusExport;
+import org.leversc.fiji.volume.SampleSpheroid;
+import org.scijava.Context;
+
+/**
+ * Makes the README's screenshots: the viewer window on the built-in sample in each clip mode,
+ * captured from the screen (run under a display, e.g. {@code xvfb-run}). Option {@code --out=DIR}
+ * (docs/images).
+ */
+public final class Screenshots {
+
+  private Screenshots() {}
+
+  public static void main(String[] args) throws Exception {
+    System.setProperty("org.slf4j.simpleLogger.defaultLogLevel", "warn");
+    Path out = Path.of("docs", "images");
+    for (String a : args) {
+      if (a.startsWith("--out=")) {
+        out = Path.of(a.substring("--out=".length()));
+      }
+    }
+    Files.createDirectories(out);
+    Context context = new Context();
+    LeverscService lsc = context.service(LeverscService.class);
+    LeverscFigure f =
+        lsc.show(ImagePlusExport.toImagePlus(new SampleSpheroid(), "Sample spheroid"), 1);
+    FigureWindow w = f.window();
+    SwingUtilities.invokeAndWait(
+        () -> {
+          w.setLocation(0, 0);
+          w.setSize(1100, 640);
+          w.validate();
+        });
+    String[] names = {"window-no-clip.png", "window-behind-plane.png", "window-slice.png"};
+    for (int mode = 0; mode < 3; mode++) {
+      ViewParams v =
+          f.figure()
+              .params()
+              .view()
+              .withZoom(0.3)
+              .withClipMode(mode)
+              .withWorldRot(
+                  Mat3.rotation(0, 1, 0, Math.toRadians(35))
+                      .times(Mat3.rotation(1, 0, 0, Math.toRadians(-25)))
+                      .toColumnMajor4x4());
+      f.figure().params().setView(v);
+      // Wait until the panel has painted this state, then a little for the screen.
+      var fr = w.renderArea().glPanel().captureNextFrame().get(60, TimeUnit.SECONDS);
+      System.out.println(
+          "DEBUG frame "
+              + fr.width()
+              + "x"
+              + fr.height()
+              + " nonblack "
+              + fr.countDifferentFrom(0)
+              + " err "
+              + w.renderArea().glPanel().lastError()
+              + " scene "
+              + (w.renderArea().glPanel().scene() != null));
+      Thread.sleep(500);
+      Rectangle[] bounds = new Rectangle[1];
+      SwingUtilities.invokeAndWait(() -> bounds[0] = w.getBounds());
+      BufferedImage shot = new Robot().createScreenCapture(bounds[0]);
+      ImageIO.write(shot, "png", out.resolve(names[mode]).toFile());
+      System.out.println("wrote " + out.resolve(names[mode]));
+    }
+    lsc.closeAll();
+    context.dispose();
+    System.exit(0);
+  }
+}

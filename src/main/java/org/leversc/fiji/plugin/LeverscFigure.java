@@ -1,0 +1,138 @@
+package org.leversc.fiji.plugin;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.core.type.TypeReference;
+import com.fasterxml.jackson.databind.JsonNode;
+import ij.ImagePlus;
+import ij.process.ColorProcessor;
+import java.util.List;
+import java.util.Map;
+import org.leversc.fiji.figure.Figure;
+import org.leversc.fiji.http.FigureServer;
+import org.leversc.fiji.params.ParamsJson;
+import org.leversc.fiji.render.Frame;
+import org.leversc.fiji.ui.FigureWindow;
+
+/**
+ * A figure as scripts see it: its number and port, its parameters as plain maps and lists (what
+ * Groovy, Python and the macro language handle), frame capture as ImageJ images.
+ */
+public final class LeverscFigure {
+
+  private final Figure figure;
+  private final FigureServer server;
+  private volatile FigureWindow window;
+  private volatile ImagePlus source;
+
+  LeverscFigure(Figure figure, FigureServer server) {
+    this.figure = figure;
+    this.server = server;
+  }
+
+  public int number() {
+    return figure.number();
+  }
+
+  /** The port of this figure's HTTP API. */
+  public int port() {
+    return server.port();
+  }
+
+  /** The figure model (volume, parameter model, renderer). */
+  public Figure figure() {
+    return figure;
+  }
+
+  /** The window, or null for a headless figure. */
+  public FigureWindow window() {
+    return window;
+  }
+
+  void setWindow(FigureWindow w) {
+    window = w;
+  }
+
+  /** The ImageJ image shown, or null where the image came from elsewhere. */
+  public ImagePlus source() {
+    return source;
+  }
+
+  void setSource(ImagePlus imp) {
+    source = imp;
+  }
+
+  FigureServer server() {
+    return server;
+  }
+
+  /** The view parameters as a map (SPEC §5 field names). */
+  public Map<String, Object> getViewParams() {
+    return ParamsJson.MAPPER.convertValue(
+        ParamsJson.toJson(figure.params().view()), new TypeReference<>() {});
+  }
+
+  /** The render parameters, one map per channel. */
+  public List<Map<String, Object>> getRenderParams() {
+    return ParamsJson.MAPPER.convertValue(
+        ParamsJson.toJson(figure.params().render()), new TypeReference<>() {});
+  }
+
+  public Map<String, Object> getUiParams() {
+    return ParamsJson.MAPPER.convertValue(
+        ParamsJson.toJson(figure.params().ui()), new TypeReference<>() {});
+  }
+
+  /**
+   * Updates view parameters from a map or a JSON string; fields not named keep their values.
+   *
+   * @throws org.leversc.fiji.params.InvalidParameterException naming a bad field (nothing changes)
+   */
+  public void setViewParams(Object mapOrJson) {
+    figure.params().postView(tree(mapOrJson));
+  }
+
+  /** Updates render parameters from a list of maps, one map (channel 1), or JSON. */
+  public void setRenderParams(Object listMapOrJson) {
+    figure.params().postRender(tree(listMapOrJson));
+  }
+
+  public void setUiParams(Object mapOrJson) {
+    figure.params().postUi(tree(mapOrJson));
+  }
+
+  private static JsonNode tree(Object value) {
+    if (value instanceof String s) {
+      try {
+        return ParamsJson.MAPPER.readTree(s);
+      } catch (JsonProcessingException e) {
+        throw new IllegalArgumentException("not valid JSON: " + e.getOriginalMessage(), e);
+      }
+    }
+    return ParamsJson.MAPPER.valueToTree(value);
+  }
+
+  /** True once every accepted change is drawn (asking schedules the drawing). */
+  public boolean drawComplete() {
+    return figure.drawComplete();
+  }
+
+  /** The current view as an RGB ImageJ image (not shown). */
+  public ImagePlus capture() {
+    return toImagePlus(figure.capture());
+  }
+
+  /** The current view rendered offscreen at a given size, as an RGB ImageJ image. */
+  public ImagePlus capture(int width, int height) {
+    return toImagePlus(figure.capture(width, height));
+  }
+
+  private ImagePlus toImagePlus(Frame f) {
+    return new ImagePlus(
+        "figure " + number() + " frame", new ColorProcessor(f.width(), f.height(), f.rgb()));
+  }
+
+  @Override
+  public String toString() {
+    return "LeverscFigure[" + number() + ", port " + port() + ", " + figure.title() + "]";
+  }
+}

@@ -1,0 +1,52 @@
+package org.leversc.fiji.plugin;
+
+import ij.IJ;
+import ij.ImagePlus;
+import ij.WindowManager;
+import org.scijava.command.Command;
+import org.scijava.log.LogService;
+import org.scijava.plugin.Parameter;
+import org.scijava.plugin.Plugin;
+
+/**
+ * Plugins › Leversc Viewer: shows the current image in a new figure. It reads the current image
+ * from ImageJ itself, so it runs the same in Fiji and in the standalone launcher.
+ */
+@Plugin(type = Command.class, menuPath = "Plugins>Leversc Viewer")
+public final class LeverscViewerCommand implements Command {
+
+  @Parameter private LeverscService leversc;
+
+  @Parameter(required = false)
+  private LogService log;
+
+  /** The figure shown, after {@link #run()}. */
+  private LeverscFigure shown;
+
+  @Override
+  public void run() {
+    ImagePlus imp = WindowManager.getCurrentImage();
+    if (imp == null) {
+      report("Leversc Viewer: open an image first.");
+      return;
+    }
+    try {
+      shown = leversc.show(imp);
+    } catch (RuntimeException e) {
+      report("Leversc Viewer: " + e.getMessage());
+    }
+  }
+
+  public LeverscFigure shown() {
+    return shown;
+  }
+
+  private void report(String msg) {
+    if (log != null) {
+      log.error(msg);
+    }
+    if (!leversc.isHeadless() && IJ.getInstance() != null) {
+      IJ.error("Leversc Viewer", msg);
+    }
+  }
+}

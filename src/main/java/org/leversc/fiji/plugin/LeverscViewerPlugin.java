@@ -1,0 +1,30 @@
+package org.leversc.fiji.plugin;
+
+import ij.plugin.PlugIn;
+import org.scijava.Context;
+import org.scijava.command.CommandService;
+
+/**
+ * The ImageJ 1 face of {@link LeverscViewerCommand}, for the standalone launcher, which has ImageJ
+ * 1 menus but no ImageJ 2 layer to show SciJava commands in them. Fiji does not use it: there the
+ * command itself is in the menu.
+ */
+public final class LeverscViewerPlugin implements PlugIn {
+
+  private static volatile Context context;
+
+  /** The SciJava context that runs the command (the launcher sets it). */
+  public static void setContext(Context c) {
+    context = c;
+  }
+
+  @Override
+  public void run(String arg) {
+    Context c = context;
+    if (c == null) {
+      c = new Context();
+      context = c;
+    }
+    c.service(CommandService.class).run(LeverscViewerCommand.class, true);
+  }
+}

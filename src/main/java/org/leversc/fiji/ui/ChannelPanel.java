@@ -1,0 +1,169 @@
+package org.leversc.fiji.ui;
+
+import java.awt.Color;
+import java.awt.Dimension;
+import java.awt.GridBagConstraints;
+import java.awt.GridBagLayout;
+import java.awt.Insets;
+import javax.swing.BorderFactory;
+import javax.swing.JButton;
+import javax.swing.JCheckBox;
+import javax.swing.JColorChooser;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
+import javax.swing.JSlider;
+import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.params.ParameterModel;
+
+/**
+ * One channel's controls: visibility, colour, opacity and the dark, medium and bright levels, with
+ * a plot of the transfer function. Edits go to the parameter model; {@link #refresh(ChannelParams)}
+ * shows what the model holds.
+ */
+final class ChannelPanel extends JPanel {
+
+  private static final long serialVersionUID = 1L;
+  static final int STEPS = 1000;
+
+  private final transient ParameterModel params;
+  private final int index;
+  final JCheckBox visible;
+  final JButton color = new JButton();
+  final JSlider alpha = slider();
+  final JSlider dark = slider();
+  final JSlider medium = slider();
+  final JSlider bright = slider();
+  private final TransferPlot plot = new TransferPlot();
+  private boolean updating;
+
+  ChannelPanel(ParameterModel params, int index, String name) {
+    super(new GridBagLayout());
+    this.params = params;
+    this.index = index;
+    setBorder(BorderFactory.createEmptyBorder(4, 4, 8, 4));
+    visible = new JCheckBox(name, true);
+    visible.setName("visible" + index);
+    color.setName("color" + index);
+    alpha.setName("alpha" + index);
+    dark.setName("dark" + index);
+    medium.setName("medium" + index);
+    bright.setName("bright" + index);
+    color.setPreferredSize(new Dimension(22, 22));
+    color.setToolTipText("channel colour");
+    GridBagConstraints c = new GridBagConstraints();
+    c.insets = new Insets(1, 2, 1, 2);
+    c.fill = GridBagConstraints.HORIZONTAL;
+    c.gridx = 0;
+    c.gridy = 0;
+    c.gridwidth = 1;
+    c.weightx = 1;
+    add(visible, c);
+    c.gridx = 1;
+    c.weightx = 0;
+    add(color, c);
+    row(c, 1, "opacity", alpha);
+    row(c, 2, "dark", dark);
+    row(c, 3, "medium", medium);
+    row(c, 4, "bright", bright);
+    c.gridx = 0;
+    c.gridy = 5;
+    c.gridwidth = 2;
+    add(plot, c);
+
+    visible.addActionListener(e -> edit(current().withVisible(visible.isSelected())));
+    alpha.addChangeListener(e -> edit(current().withAlpha(value(alpha))));
+    dark.addChangeListener(e -> editLevels(value(dark), null));
+    bright.addChangeListener(e -> editLevels(null, value(bright)));
+    medium.addChangeListener(
+        e -> {
+          ChannelParams p = current();
+          edit(p.withLevels(p.dark(), value(medium), p.bright()));
+        });
+    color.addActionListener(
+        e -> {
+          double[] rgb = current().color();
+          Color chosen =
+              JColorChooser.showDialog(
+                  this,
+                  "Colour of " + name,
+                  new Color((float) rgb[0], (float) rgb[1], (float) rgb[2]));
+          if (chosen != null) {
+            edit(
+                current()
+                    .withColor(
+                        new double[] {
+                          chosen.getRed() / 255.0,
+                          chosen.getGreen() / 255.0,
+                          chosen.getBlue() / 255.0
+                        }));
+          }
+        });
+  }
+
+  private void row(GridBagConstraints c, int y, String label, JSlider s) {
+    c.gridy = y;
+    c.gridx = 0;
+    c.gridwidth = 1;
+    c.weightx = 1;
+    JPanel p = new JPanel(new java.awt.BorderLayout(4, 0));
+    JLabel l = new JLabel(label);
+    l.setPreferredSize(new Dimension(56, 16));
+    p.add(l, java.awt.BorderLayout.WEST);
+    p.add(s, java.awt.BorderLayout.CENTER);
+    c.gridwidth = 2;
+    add(p, c);
+    c.gridwidth = 1;
+  }
+
+  private static JSlider slider() {
+    JSlider s = new JSlider(0, STEPS, 0);
+    s.setPreferredSize(new Dimension(120, 20));
+    return s;
+  }
+
+  private static double value(JSlider s) {
+    return s.getValue() / (double) STEPS;
+  }
+
+  private ChannelParams current() {
+    return params.render().get(index);
+  }
+
+  /** Dark and bright stay ordered: moving one past the other pushes the other along. */
+  private void editLevels(Double newDark, Double newBright) {
+    ChannelParams p = current();
+    double d = newDark != null ? newDark : p.dark();
+    double b = newBright != null ? newBright : p.bright();
+    if (d > b) {
+      if (newDark != null) {
+        b = d;
+      } else {
+        d = b;
+      }
+    }
+    edit(p.withLevels(d, p.medium(), b));
+  }
+
+  private void edit(ChannelParams p) {
+    if (!updating) {
+      params.setChannel(index, p);
+    }
+  }
+
+  /** Shows the model's values without echoing them back as edits. */
+  void refresh(ChannelParams p) {
+    updating = true;
+    try {
+      visible.setSelected(p.visible());
+      double[] rgb = p.color();
+      color.setBackground(new Color((float) rgb[0], (float) rgb[1], (float) rgb[2]));
+      alpha.setValue((int) Math.round(p.alpha() * STEPS));
+      dark.setValue((int) Math.round(p.dark() * STEPS));
+      medium.setValue((int) Math.round(p.medium() * STEPS));
+      bright.setValue((int) Math.round(p.bright() * STEPS));
+      plot.show(p);
+    } finally {
+      updating = false;
+    }
+  }
+}

@@ -1,0 +1,287 @@
+package org.leversc.fiji.ui;
+
+import java.awt.BorderLayout;
+import java.awt.Color;
+import java.awt.Dimension;
+import java.awt.event.WindowAdapter;
+import java.awt.event.WindowEvent;
+import java.util.ArrayList;
+import java.util.List;
+import javax.swing.BoxLayout;
+import javax.swing.JButton;
+import javax.swing.JColorChooser;
+import javax.swing.JComboBox;
+import javax.swing.JFrame;
+import javax.swing.JLabel;
+import javax.swing.JPanel;
+import javax.swing.JScrollPane;
+import javax.swing.JSlider;
+import javax.swing.JSpinner;
+import javax.swing.JToggleButton;
+import javax.swing.JToolBar;
+import javax.swing.SpinnerNumberModel;
+import javax.swing.SwingUtilities;
+import javax.swing.Timer;
+import javax.swing.WindowConstants;
+import org.leversc.fiji.figure.Figure;
+import org.leversc.fiji.figure.PickResult;
+import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.params.ParameterModel;
+import org.leversc.fiji.params.ViewParams;
+import org.leversc.fiji.volume.Volume;
+
+/**
+ * A figure's window: render area in the middle, channel sidebar on the right, toolbar on top, time
+ * control below. Every control is a view of the figure's parameter model, refreshed when the model
+ * changes, whoever changed it.
+ */
+public final class FigureWindow extends JFrame {
+
+  private static final long serialVersionUID = 1L;
+  static final int PLANE_STEPS = 1000;
+
+  /** What the window asks of whoever owns the figure. */
+  public interface Actions {
+    /** A voxel was clicked. */
+    void voxelClicked(PickResult pick);
+
+    /** The snapshot button: show the current frame as an image. */
+    void snapshot();
+
+    /** The re-send button (shown where this returns true from {@link #canResend()}). */
+    void resend();
+
+    boolean canResend();
+
+    /** The window was closed by the user. */
+    void closed();
+  }
+
+  private final transient Figure figure;
+  private final transient Actions actions;
+  private final RenderArea area;
+  private final JToolBar toolbar = new JToolBar();
+  private final JPanel sidebar = new JPanel();
+  private final JScrollPane sidebarScroll;
+  private final JPanel timeBar = new JPanel(new BorderLayout(6, 0));
+  final JComboBox<String> clipMode =
+      new JComboBox<>(new String[] {"No clip", "Behind plane", "Slice"});
+  final JSlider plane = new JSlider(-PLANE_STEPS, PLANE_STEPS, 0);
+  final JSpinner sampleRate = new JSpinner(new SpinnerNumberModel(1.0, 0.25, 8.0, 0.25));
+  final JSlider time = new JSlider(0, 0, 0);
+  final JToggleButton play = new JToggleButton("Play");
+  private final JLabel timeLabel = new JLabel();
+  private final Timer player;
+  private final List<ChannelPanel> channels = new ArrayList<>();
+  private transient Volume shownVolume;
+  private boolean updating;
+
+  public FigureWindow(Figure figure, String title, Actions actions) {
+    super(title);
+    this.figure = figure;
+    this.actions = actions;
+    setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
+    area = new RenderArea(figure, actions::voxelClicked);
+    buildToolbar();
+    sidebar.setLayout(new BoxLayout(sidebar, BoxLayout.Y_AXIS));
+    JPanel sidebarTop = new JPanel(new BorderLayout());
+    sidebarTop.add(sidebar, BorderLayout.NORTH); // channels stack at the top, unstretched
+    sidebarScroll = new JScrollPane(sidebarTop);
+    sidebarScroll.setPreferredSize(new Dimension(240, 300));
+    sidebarScroll.setBorder(null);
+    buildTimeBar();
+    player =
+        new Timer(
+            250,
+            e -> {
+              int n = figure.params().frames();
+              if (n > 1) {
+                ViewParams v = figure.params().view();
+                figure.params().setView(v.withTime((v.time() + 1) % n));
+              }
+            });
+    JPanel content = new JPanel(new BorderLayout());
+    content.add(toolbar, BorderLayout.NORTH);
+    content.add(area, BorderLayout.CENTER);
+    content.add(sidebarScroll, BorderLayout.EAST);
+    content.add(timeBar, BorderLayout.SOUTH);
+    setContentPane(content);
+    ParameterModel.Listener refresher = c -> SwingUtilities.invokeLater(this::refresh);
+    figure.params().addListener(refresher);
+    addWindowListener(
+        new WindowAdapter() {
+          @Override
+          public void windowClosed(WindowEvent e) {
+            player.stop();
+            figure.params().removeListener(refresher);
+            actions.closed();
+          }
+        });
+    refresh();
+    pack();
+  }
+
+  public RenderArea renderArea() {
+    return area;
+  }
+
+  public JToolBar toolbar() {
+    return toolbar;
+  }
+
+  public JScrollPane sidebar() {
+    return sidebarScroll;
+  }
+
+  public JPanel timeControl() {
+    return timeBar;
+  }
+
+  /** The controls of channel {@code c} (for tests and scripts that drive the window). */
+  ChannelPanel channelPanel(int c) {
+    return channels.get(c);
+  }
+
+  private void buildToolbar() {
+    toolbar.setFloatable(false);
+    JButton reset = new JButton("Reset view");
+    reset.addActionListener(e -> figure.params().resetView());
+    toolbar.add(reset);
+    toolbar.addSeparator();
+    clipMode.setName("clipMode");
+    clipMode.setMaximumSize(clipMode.getPreferredSize());
+    clipMode.addActionListener(
+        e -> editView(figure.params().view().withClipMode(clipMode.getSelectedIndex())));
+    toolbar.add(clipMode);
+    toolbar.add(new JLabel(" Plane "));
+    plane.setName("plane");
+    plane.setToolTipText("sampling plane depth (ctrl+wheel, Page Up/Down)");
+    plane.setMaximumSize(new Dimension(160, 24));
+    plane.addChangeListener(
+        e -> {
+          Volume v = figure.volume();
+          if (v != null) {
+            double r = v.sourceGeometry().boundingRadius();
+            editView(
+                Navigation.withPlaneOffset(
+                    figure.params().view(),
+                    v.sourceGeometry(),
+                    r * plane.getValue() / (double) PLANE_STEPS));
+          }
+        });
+    toolbar.add(plane);
+    toolbar.addSeparator();
+    JButton bg = new JButton("Background");
+    bg.addActionListener(
+        e -> {
+          double[] c = figure.params().view().bgColor();
+          Color chosen =
+              JColorChooser.showDialog(
+                  this, "Background", new Color((float) c[0], (float) c[1], (float) c[2]));
+          if (chosen != null) {
+            editView(
+                figure
+                    .params()
+                    .view()
+                    .withBgColor(
+                        new double[] {
+                          chosen.getRed() / 255.0,
+                          chosen.getGreen() / 255.0,
+                          chosen.getBlue() / 255.0
+                        }));
+          }
+        });
+    toolbar.add(bg);
+    toolbar.add(new JLabel(" Samples "));
+    sampleRate.setName("sampleRate");
+    sampleRate.setMaximumSize(new Dimension(70, 24));
+    sampleRate.setToolTipText("samples per finest voxel spacing");
+    sampleRate.addChangeListener(
+        e -> editView(figure.params().view().withSampleRate((Double) sampleRate.getValue())));
+    toolbar.add(sampleRate);
+    toolbar.addSeparator();
+    JButton snapshot = new JButton("Snapshot");
+    snapshot.setToolTipText("open the current view as an ImageJ image");
+    snapshot.addActionListener(e -> actions.snapshot());
+    toolbar.add(snapshot);
+    if (actions.canResend()) {
+      JButton resend = new JButton("Re-send image");
+      resend.setToolTipText("show the source image again, as it is now");
+      resend.addActionListener(e -> actions.resend());
+      toolbar.add(resend);
+    }
+  }
+
+  private void buildTimeBar() {
+    play.addActionListener(
+        e -> {
+          if (play.isSelected()) {
+            player.start();
+          } else {
+            player.stop();
+          }
+        });
+    time.setName("time");
+    time.addChangeListener(e -> editView(figure.params().view().withTime(time.getValue())));
+    timeBar.add(play, BorderLayout.WEST);
+    timeBar.add(time, BorderLayout.CENTER);
+    timeBar.add(timeLabel, BorderLayout.EAST);
+  }
+
+  private void editView(ViewParams v) {
+    if (!updating && figure.volume() != null) {
+      figure.params().setView(v);
+    }
+  }
+
+  /** Shows the model's state in every control. */
+  void refresh() {
+    updating = true;
+    try {
+      ParameterModel.Snapshot s = figure.params().snapshot();
+      Volume v = figure.volume();
+      if (v != shownVolume) {
+        rebuildChannels(v);
+      }
+      for (int c = 0; c < channels.size() && c < s.render().size(); c++) {
+        channels.get(c).refresh(s.render().get(c));
+      }
+      ViewParams view = s.view();
+      clipMode.setSelectedIndex(view.clipMode());
+      sampleRate.setValue(Math.max(0.25, Math.min(8.0, view.sampleRate())));
+      if (v != null) {
+        double r = v.sourceGeometry().boundingRadius();
+        double offset = Navigation.planeOffset(view, v.sourceGeometry());
+        plane.setValue((int) Math.round(Math.max(-1, Math.min(1, offset / r)) * PLANE_STEPS));
+      }
+      int frames = figure.params().frames();
+      time.setMaximum(Math.max(0, frames - 1));
+      time.setValue(view.time());
+      timeLabel.setText("t " + (view.time() + 1) + " / " + frames + " ");
+      toolbar.setVisible(s.ui().isShown("webToolbar"));
+      sidebarScroll.setVisible(s.ui().isShown("sidebar"));
+      timeBar.setVisible(frames > 1 && s.ui().isShown("clockButton"));
+      revalidate();
+    } finally {
+      updating = false;
+    }
+  }
+
+  private void rebuildChannels(Volume v) {
+    shownVolume = v;
+    sidebar.removeAll();
+    channels.clear();
+    if (v != null) {
+      for (int c = 0; c < v.channels(); c++) {
+        ChannelPanel p = new ChannelPanel(figure.params(), c, v.channelInfo().get(c).name());
+        channels.add(p);
+        sidebar.add(p);
+      }
+      List<ChannelParams> r = figure.params().render();
+      for (int c = 0; c < channels.size(); c++) {
+        channels.get(c).refresh(r.get(c));
+      }
+    }
+    sidebar.revalidate();
+  }
+}

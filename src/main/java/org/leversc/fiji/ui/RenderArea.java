@@ -1,0 +1,327 @@
+package org.leversc.fiji.ui;
+
+import java.awt.Color;
+import java.awt.Component;
+import java.awt.Dimension;
+import java.awt.Font;
+import java.awt.Graphics;
+import java.awt.event.KeyAdapter;
+import java.awt.event.KeyEvent;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
+import java.awt.event.MouseWheelEvent;
+import java.awt.image.BufferedImage;
+import java.util.Locale;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.function.Consumer;
+import javax.swing.JComponent;
+import javax.swing.JLabel;
+import javax.swing.JLayeredPane;
+import javax.swing.SwingUtilities;
+import javax.swing.Timer;
+import org.leversc.fiji.figure.Figure;
+import org.leversc.fiji.figure.PickResult;
+import org.leversc.fiji.params.ParameterModel;
+import org.leversc.fiji.params.ViewParams;
+import org.leversc.fiji.render.Scene;
+import org.leversc.fiji.render.gl.GlVolumePanel;
+import org.leversc.fiji.volume.Volume;
+
+/**
+ * The render area of a figure window: the volume (GL, or CPU frames where GL is missing), the voxel
+ * readout at the bottom left, and the mouse and keyboard navigation.
+ *
+ * <p>Drag rotates (arcball), shift- or right-drag pans, the wheel zooms, ctrl- or alt-wheel (and
+ * Page Up/Down) moves the sampling plane, double-click or R resets the view, C cycles the clip
+ * mode. While the user drags, the GL view renders at half resolution and refines once the mouse
+ * rests.
+ */
+public final class RenderArea extends JLayeredPane {
+
+  private static final long serialVersionUID = 1L;
+
+  /** How long the mouse must rest before the full-resolution frame is drawn. */
+  static final int REFINE_DELAY_MS = 200;
+
+  private final transient Figure figure;
+  private final transient Consumer<PickResult> onVoxelClick;
+  private final JComponent surface;
+  private final transient GlVolumePanel gl;
+  private final JLabel readout = new JLabel();
+  private final Timer refine;
+  private String readoutText = "";
+
+  /**
+   * @param figure the figure shown
+   * @param onVoxelClick hears a click on a voxel (not a drag), with its pick
+   */
+  public RenderArea(Figure figure, Consumer<PickResult> onVoxelClick) {
+    this.figure = figure;
+    this.onVoxelClick = onVoxelClick;
+    GlVolumePanel panel = null;
+    JComponent fallback = null;
+    try {
+      panel = new GlVolumePanel();
+    } catch (RuntimeException | LinkageError e) {
+      fallback = new FramePanel(figure);
+    }
+    gl = panel;
+    surface = panel != null ? panel : fallback;
+    surface.setFocusable(true);
+    add(surface, JLayeredPane.DEFAULT_LAYER);
+    readout.setOpaque(true);
+    readout.setBackground(new Color(0, 0, 0, 160));
+    readout.setForeground(Color.WHITE);
+    readout.setFont(new Font(Font.MONOSPACED, Font.PLAIN, 12));
+    add(readout, JLayeredPane.PALETTE_LAYER);
+    setPreferredSize(new Dimension(figure.viewWidth(), figure.viewHeight()));
+    refine = new Timer(REFINE_DELAY_MS, e -> setResolution(1));
+    refine.setRepeats(false);
+    Gestures g = new Gestures();
+    surface.addMouseListener(g);
+    surface.addMouseMotionListener(g);
+    surface.addMouseWheelListener(g);
+    surface.addKeyListener(new Keys());
+    figure.addChangeListener(this::sceneChanged);
+    sceneChanged();
+  }
+
+  /** The component that shows the volume (the GL panel, or the CPU fallback). */
+  public Component surface() {
+    return surface;
+  }
+
+  /** The GL panel, or null where GL is missing and CPU frames are shown. */
+  public GlVolumePanel glPanel() {
+    return gl;
+  }
+
+  /** The readout text currently shown (empty where the mouse is outside the volume). */
+  public String readoutText() {
+    return readoutText;
+  }
+
+  public JLabel readoutLabel() {
+    return readout;
+  }
+
+  @Override
+  public void doLayout() {
+    int w = getWidth();
+    int h = getHeight();
+    surface.setBounds(0, 0, w, h);
+    Dimension d = readout.getPreferredSize();
+    readout.setBounds(4, h - d.height - 4, d.width, d.height);
+    if (w > 0 && h > 0 && (w != figure.viewWidth() || h != figure.viewHeight())) {
+      figure.setViewSize(w, h);
+    }
+  }
+
+  private void sceneChanged() {
+    if (gl != null) {
+      Scene s = figure.scene(Math.max(1, figure.viewWidth()), Math.max(1, figure.viewHeight()));
+      gl.setScene(s);
+    } else {
+      surface.repaint();
+    }
+    SwingUtilities.invokeLater(
+        () -> readout.setVisible(figure.isShown("coordinates") && !readoutText.isEmpty()));
+  }
+
+  private void setResolution(double scale) {
+    if (gl != null) {
+      gl.setResolutionScale(scale);
+    }
+  }
+
+  private void interacting() {
+    setResolution(0.5);
+    refine.restart();
+  }
+
+  /** Updates the readout for a mouse position. */
+  void showReadout(int x, int y) {
+    PickResult p = figure.pick(x, y);
+    Volume v = figure.volume();
+    if (p == null || v == null || !p.inside()) {
+      readoutText = "";
+    } else {
+      StringBuilder sb =
+          new StringBuilder(
+              String.format(
+                  Locale.ROOT, " x %d  y %d  z %d", p.voxel()[0], p.voxel()[1], p.voxel()[2]));
+      if (v.frames() > 1) {
+        sb.append("  t ").append(figure.params().view().time());
+      }
+      for (int c = 0; c < p.values().length; c++) {
+        sb.append(
+            String.format(Locale.ROOT, "  %s %.3f", v.channelInfo().get(c).name(), p.values()[c]));
+      }
+      readoutText = sb.append(' ').toString();
+    }
+    readout.setText(readoutText);
+    readout.setVisible(figure.isShown("coordinates") && !readoutText.isEmpty());
+    doLayout();
+  }
+
+  private ParameterModel params() {
+    return figure.params();
+  }
+
+  private final class Gestures extends MouseAdapter {
+    private int lastX;
+    private int lastY;
+    private int pressX;
+    private int pressY;
+    private boolean dragged;
+
+    @Override
+    public void mousePressed(MouseEvent e) {
+      surface.requestFocusInWindow();
+      lastX = pressX = e.getX();
+      lastY = pressY = e.getY();
+      dragged = false;
+    }
+
+    @Override
+    public void mouseDragged(MouseEvent e) {
+      if (figure.volume() == null) {
+        return;
+      }
+      if (Math.abs(e.getX() - pressX) + Math.abs(e.getY() - pressY) > 2) {
+        dragged = true;
+      }
+      ViewParams v = params().view();
+      int w = getWidth();
+      int h = getHeight();
+      if (e.isShiftDown() || SwingUtilities.isRightMouseButton(e)) {
+        v =
+            Navigation.pan(
+                v, figure.volume().sourceGeometry(), e.getX() - lastX, e.getY() - lastY, w, h);
+      } else {
+        v = Navigation.rotate(v, lastX, lastY, e.getX(), e.getY(), w, h);
+      }
+      lastX = e.getX();
+      lastY = e.getY();
+      interacting();
+      params().setView(v);
+      showReadout(e.getX(), e.getY());
+    }
+
+    @Override
+    public void mouseReleased(MouseEvent e) {
+      refine.stop();
+      setResolution(1);
+      if (!dragged && SwingUtilities.isLeftMouseButton(e) && e.getClickCount() == 1) {
+        PickResult p = figure.pick(e.getX(), e.getY());
+        if (p != null && p.inside()) {
+          onVoxelClick.accept(p);
+        }
+      }
+    }
+
+    @Override
+    public void mouseClicked(MouseEvent e) {
+      if (e.getClickCount() == 2 && figure.volume() != null) {
+        params().resetView();
+      }
+    }
+
+    @Override
+    public void mouseMoved(MouseEvent e) {
+      showReadout(e.getX(), e.getY());
+    }
+
+    @Override
+    public void mouseWheelMoved(MouseWheelEvent e) {
+      if (figure.volume() == null) {
+        return;
+      }
+      double clicks = e.getPreciseWheelRotation();
+      ViewParams v = params().view();
+      if (e.isControlDown() || e.isAltDown()) {
+        v = Navigation.movePlane(v, figure.volume().sourceGeometry(), clicks);
+      } else {
+        v = Navigation.zoom(v, clicks);
+      }
+      interacting();
+      params().setView(v);
+      showReadout(e.getX(), e.getY());
+    }
+  }
+
+  private final class Keys extends KeyAdapter {
+    @Override
+    public void keyPressed(KeyEvent e) {
+      if (figure.volume() == null) {
+        return;
+      }
+      ViewParams v = params().view();
+      switch (e.getKeyCode()) {
+        case KeyEvent.VK_R -> params().resetView();
+        case KeyEvent.VK_C -> params().setView(Navigation.nextClipMode(v));
+        case KeyEvent.VK_PAGE_UP ->
+            params().setView(Navigation.movePlane(v, figure.volume().sourceGeometry(), -1));
+        case KeyEvent.VK_PAGE_DOWN ->
+            params().setView(Navigation.movePlane(v, figure.volume().sourceGeometry(), 1));
+        default -> {
+          return;
+        }
+      }
+      e.consume();
+    }
+  }
+
+  /** CPU frames of the figure, where no GL panel can be had. */
+  static final class FramePanel extends JComponent {
+    private static final long serialVersionUID = 1L;
+    private final transient Figure figure;
+    private final transient ExecutorService worker =
+        Executors.newSingleThreadExecutor(
+            r -> {
+              Thread t = new Thread(r, "figure-frames");
+              t.setDaemon(true);
+              return t;
+            });
+    private transient BufferedImage image;
+    private transient volatile boolean pending;
+
+    FramePanel(Figure figure) {
+      this.figure = figure;
+      setOpaque(true);
+    }
+
+    @Override
+    public void repaint() {
+      super.repaint();
+      if (figure == null || pending) {
+        return;
+      }
+      pending = true;
+      worker.execute(
+          () -> {
+            pending = false;
+            try {
+              BufferedImage img = figure.capture().toImage();
+              SwingUtilities.invokeLater(
+                  () -> {
+                    image = img;
+                    super.repaint();
+                  });
+            } catch (RuntimeException e) {
+              // closed or failed: keep the last frame
+            }
+          });
+    }
+
+    @Override
+    protected void paintComponent(Graphics g) {
+      g.setColor(Color.BLACK);
+      g.fillRect(0, 0, getWidth(), getHeight());
+      if (image != null) {
+        g.drawImage(image, 0, 0, getWidth(), getHeight(), null);
+      }
+    }
+  }
+}
