@@ -91,11 +91,19 @@ public final class DefaultLeverscService extends AbstractService implements Leve
   }
 
   /** Shows a source in figure {@code number} (0: a new figure with the lowest free number). */
-  synchronized LeverscFigure showSource(VoxelSource source, int number, String title) {
-    LeverscFigure f = number > 0 ? figures.get(number) : null;
-    boolean created = f == null;
-    if (created) {
-      f = open(number, title);
+  LeverscFigure showSource(VoxelSource source, int number, String title) {
+    LeverscFigure f;
+    boolean created;
+    synchronized (this) {
+      f = number > 0 ? figures.get(number) : null;
+      created = f == null;
+      if (created) {
+        f = open(number, title);
+      }
+    }
+    // The window opens outside the lock: the event thread may be closing another figure.
+    if (created && !isHeadless()) {
+      openWindow(f, title);
     }
     try {
       f.figure().show(source);
@@ -116,7 +124,7 @@ public final class DefaultLeverscService extends AbstractService implements Leve
     return "Leversc " + f.number() + ": " + title;
   }
 
-  /** Opens an empty figure with its server (and window, unless headless). */
+  /** Opens an empty figure with its server; the caller holds the lock. */
   private LeverscFigure open(int number, String title) {
     boolean headless = isHeadless();
     String kind = headless && System.getenv("DISPLAY") == null && isX11() ? "cpu" : "auto";
@@ -141,9 +149,6 @@ public final class DefaultLeverscService extends AbstractService implements Leve
       }
       LeverscFigure f = new LeverscFigure(figure, server);
       figures.put(n, f);
-      if (!headless) {
-        openWindow(f, title);
-      }
       info(
           "figure "
               + n

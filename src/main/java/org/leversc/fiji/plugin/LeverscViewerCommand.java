@@ -3,6 +3,7 @@ package org.leversc.fiji.plugin;
 import ij.IJ;
 import ij.ImagePlus;
 import ij.WindowManager;
+import org.scijava.ItemVisibility;
 import org.scijava.command.Command;
 import org.scijava.log.LogService;
 import org.scijava.plugin.Parameter;
@@ -17,6 +18,9 @@ public final class LeverscViewerCommand implements Command {
 
   @Parameter private LeverscService leversc;
 
+  @Parameter(required = false, persist = false, visibility = ItemVisibility.INVISIBLE)
+  private ImagePlus image;
+
   @Parameter(required = false)
   private LogService log;
 
@@ -25,7 +29,7 @@ public final class LeverscViewerCommand implements Command {
 
   @Override
   public void run() {
-    ImagePlus imp = WindowManager.getCurrentImage();
+    ImagePlus imp = image != null ? image : WindowManager.getCurrentImage();
     if (imp == null) {
       report("Leversc Viewer: open an image first.");
       return;

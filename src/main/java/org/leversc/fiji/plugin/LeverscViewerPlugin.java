@@ -1,5 +1,6 @@
 package org.leversc.fiji.plugin;
 
+import ij.WindowManager;
 import ij.plugin.PlugIn;
 import org.scijava.Context;
 import org.scijava.command.CommandService;
@@ -25,6 +26,8 @@ public final class LeverscViewerPlugin implements PlugIn {
       c = new Context();
       context = c;
     }
-    c.service(CommandService.class).run(LeverscViewerCommand.class, true);
+    // Read the current image here: ImageJ 1 knows it on this thread, not on the command's.
+    c.service(CommandService.class)
+        .run(LeverscViewerCommand.class, true, "image", WindowManager.getCurrentImage());
   }
 }

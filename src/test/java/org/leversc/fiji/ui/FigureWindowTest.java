@@ -1,0 +1,315 @@
+package org.leversc.fiji.ui;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+import static org.junit.jupiter.api.Assertions.fail;
+
+import java.awt.Component;
+import java.awt.Dimension;
+import java.awt.GraphicsEnvironment;
+import java.awt.event.InputEvent;
+import java.awt.event.KeyEvent;
+import java.awt.event.MouseEvent;
+import java.awt.event.MouseWheelEvent;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.TimeUnit;
+import javax.swing.SwingUtilities;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.Assumptions;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.leversc.fiji.figure.Figure;
+import org.leversc.fiji.figure.PickResult;
+import org.leversc.fiji.math.Mat3;
+import org.leversc.fiji.params.ViewParams;
+import org.leversc.fiji.render.CpuRenderer;
+import org.leversc.fiji.render.Frame;
+import org.leversc.fiji.volume.SampleSpheroid;
+
+/** The real window under Xvfb, driven by synthetic mouse and key events. */
+class FigureWindowTest {
+
+  private Figure figure;
+  private FigureWindow window;
+  private Component surface;
+  private final List<PickResult> clicks = new ArrayList<>();
+
+  @BeforeEach
+  void open() throws Exception {
+    if (GraphicsEnvironment.isHeadless()) {
+      if (Boolean.getBoolean("leversc.requireGL")) {
+        fail("a display is required for the window tests");
+      }
+      Assumptions.abort("no display");
+    }
+    figure = new Figure(5, "window test", new CpuRenderer(2), 160, 120, m -> {});
+    figure.show(new SampleSpheroid(48, 48, 24));
+    SwingUtilities.invokeAndWait(
+        () -> {
+          window =
+              new FigureWindow(
+                  figure,
+                  "window test",
+                  new FigureWindow.Actions() {
+                    public void voxelClicked(PickResult pick) {
+                      clicks.add(pick);
+                    }
+
+                    public void snapshot() {}
+
+                    public void resend() {}
+
+                    public boolean canResend() {
+                      return false;
+                    }
+
+                    public void closed() {}
+                  });
+          window.renderArea().setPreferredSize(new Dimension(160, 120));
+          window.pack();
+          window.setVisible(true);
+        });
+    surface = window.renderArea().surface();
+    assertNotNull(window.renderArea().glPanel(), "the window renders with GL");
+    flush();
+  }
+
+  @AfterEach
+  void close() throws Exception {
+    if (window != null) {
+      SwingUtilities.invokeAndWait(window::dispose);
+    }
+    if (figure != null) {
+      figure.close();
+    }
+  }
+
+  private static void flush() throws Exception {
+    SwingUtilities.invokeAndWait(() -> {});
+  }
+
+  private void mouse(int id, int x, int y, int modifiers, int button, int clicks) throws Exception {
+    SwingUtilities.invokeAndWait(
+        () ->
+            surface.dispatchEvent(
+                new MouseEvent(
+                    surface,
+                    id,
+                    System.currentTimeMillis(),
+                    modifiers,
+                    x,
+                    y,
+                    clicks,
+                    false,
+                    button)));
+  }
+
+  private void drag(int x0, int y0, int x1, int y1, int modifiers) throws Exception {
+    mouse(
+        MouseEvent.MOUSE_PRESSED,
+        x0,
+        y0,
+        modifiers | InputEvent.BUTTON1_DOWN_MASK,
+        MouseEvent.BUTTON1,
+        1);
+    for (int k = 1; k <= 4; k++) {
+      mouse(
+          MouseEvent.MOUSE_DRAGGED,
+          x0 + (x1 - x0) * k / 4,
+          y0 + (y1 - y0) * k / 4,
+          modifiers | InputEvent.BUTTON1_DOWN_MASK,
+          MouseEvent.NOBUTTON,
+          0);
+    }
+    mouse(MouseEvent.MOUSE_RELEASED, x1, y1, modifiers, MouseEvent.BUTTON1, 1);
+  }
+
+  private void wheel(int x, int y, int clicks, int modifiers) throws Exception {
+    SwingUtilities.invokeAndWait(
+        () ->
+            surface.dispatchEvent(
+                new MouseWheelEvent(
+                    surface,
+                    MouseEvent.MOUSE_WHEEL,
+                    System.currentTimeMillis(),
+                    modifiers,
+                    x,
+                    y,
+                    0,
+                    false,
+                    MouseWheelEvent.WHEEL_UNIT_SCROLL,
+                    1,
+                    clicks)));
+  }
+
+  private void key(int code) throws Exception {
+    SwingUtilities.invokeAndWait(
+        () ->
+            surface.dispatchEvent(
+                new KeyEvent(
+                    surface,
+                    KeyEvent.KEY_PRESSED,
+                    System.currentTimeMillis(),
+                    0,
+                    code,
+                    KeyEvent.CHAR_UNDEFINED)));
+  }
+
+  /** What the render area shows now (the GL panel's next painted frame). */
+  private Frame shown() throws Exception {
+    return window.renderArea().glPanel().captureNextFrame().get(30, TimeUnit.SECONDS);
+  }
+
+  private int cx() {
+    return surface.getWidth() / 2;
+  }
+
+  private int cy() {
+    return surface.getHeight() / 2;
+  }
+
+  @Test
+  void draggingRotatesTheViewAndTheImage() throws Exception {
+    Frame before = shown();
+    drag(cx() - 20, cy(), cx() + 20, cy(), 0);
+    ViewParams v = figure.params().view();
+    assertTrue(v.rotation().get(0, 2) != 0, "rotated about y: " + v);
+    assertEquals(0, v.rotation().orthonormalityError(), 1e-9);
+    assertEquals(1.0, window.renderArea().glPanel().resolutionScale(), "refined on release");
+    Frame after = shown();
+    assertTrue(after.difference(before)[0] > 1, "the picture turned");
+  }
+
+  @Test
+  void shiftDraggingPansAndTheWheelZooms() throws Exception {
+    drag(cx(), cy(), cx() + 20, cy() - 10, InputEvent.SHIFT_DOWN_MASK);
+    double[] pan = figure.params().view().pan();
+    assertTrue(pan[0] > 0 && pan[1] < 0, "panned right and up");
+    assertEquals(Mat3.identity().toColumnMajor4x4()[0], figure.params().view().worldRot()[0]);
+    Frame before = shown();
+    wheel(cx(), cy(), -3, 0);
+    assertEquals(1 - Math.pow(Navigation.ZOOM_STEP, -3), figure.params().view().zoom(), 1e-12);
+    assertTrue(shown().difference(before)[0] > 1, "the picture grew");
+  }
+
+  @Test
+  void ctrlWheelAndPageKeysMoveThePlane() throws Exception {
+    double z0 = figure.params().view().planeCenter()[2];
+    wheel(cx(), cy(), 2, InputEvent.CTRL_DOWN_MASK);
+    double z1 = figure.params().view().planeCenter()[2];
+    // Two steps of the finest spacing (x: 80/48 µm) away, in z voxels of 80/24 µm.
+    assertEquals(z0 + 2 * (80.0 / 48) / (80.0 / 24), z1, 1e-9, "two finest steps away");
+    key(KeyEvent.VK_PAGE_UP);
+    assertTrue(figure.params().view().planeCenter()[2] < z1);
+    assertEquals(0, figure.params().view().zoom(), "ctrl-wheel does not zoom");
+  }
+
+  @Test
+  void clipModesFromKeysComboAndApiAreOneState() throws Exception {
+    Frame off = shown();
+    key(KeyEvent.VK_C);
+    assertEquals(ViewParams.CLIP_BEHIND_PLANE, figure.params().view().clipMode());
+    flush();
+    assertEquals(1, window.clipMode.getSelectedIndex(), "the combo follows");
+    SwingUtilities.invokeAndWait(() -> window.clipMode.setSelectedIndex(2));
+    assertEquals(ViewParams.CLIP_SLICE, figure.params().view().clipMode());
+    Frame slice = shown();
+    assertTrue(slice.difference(off)[0] > 1, "the slice looks different");
+    figure.params().setView(figure.params().view().withClipMode(0));
+    flush();
+    flush();
+    assertEquals(0, window.clipMode.getSelectedIndex(), "an API change shows in the window");
+    key(KeyEvent.VK_R);
+    assertEquals(
+        ViewParams.defaults(figure.volume().sourceGeometry().centreVoxel().toArray()).zoom(),
+        figure.params().view().zoom());
+  }
+
+  @Test
+  void channelSlidersEditTheRenderParameters() throws Exception {
+    Frame before = shown();
+    SwingUtilities.invokeAndWait(() -> window.channelPanel(0).dark.setValue(300));
+    assertEquals(0.3, figure.params().render().get(0).dark(), 1e-12);
+    SwingUtilities.invokeAndWait(() -> window.channelPanel(1).visible.doClick());
+    assertFalse(figure.params().render().get(1).visible());
+    assertTrue(shown().difference(before)[0] > 1, "the picture changed");
+    // Dragging dark past bright pushes bright along.
+    SwingUtilities.invokeAndWait(() -> window.channelPanel(0).dark.setValue(900));
+    assertEquals(0.9, figure.params().render().get(0).bright(), 1e-12);
+    figure
+        .params()
+        .postRender(org.leversc.fiji.params.ParamsJson.MAPPER.readTree("[{\"alpha\": 0.25}]"));
+    flush();
+    flush();
+    assertEquals(250, window.channelPanel(0).alpha.getValue(), "API edits show in the sidebar");
+  }
+
+  @Test
+  void uiParamsHideAndShowTheWindowsParts() throws Exception {
+    figure
+        .params()
+        .postUi(
+            org.leversc.fiji.params.ParamsJson.MAPPER.readTree(
+                "{\"sidebar\": \"none\", \"webToolbar\": \"none\"}"));
+    flush();
+    flush();
+    assertFalse(window.sidebar().isVisible());
+    assertFalse(window.toolbar().isVisible());
+    figure
+        .params()
+        .postUi(org.leversc.fiji.params.ParamsJson.MAPPER.readTree("{\"sidebar\": \"block\"}"));
+    flush();
+    flush();
+    assertTrue(window.sidebar().isVisible());
+    assertFalse(window.timeControl().isVisible(), "no time control for one time point");
+  }
+
+  @Test
+  void theReadoutShowsThePickedVoxelAndAClickReportsIt() throws Exception {
+    figure
+        .params()
+        .setView(figure.params().view().withZoom(0.4).withPlaneCenter(new double[] {30, 20, 10}));
+    int x = cx() + 10;
+    int y = cy() - 10;
+    mouse(MouseEvent.MOUSE_MOVED, x, y, 0, MouseEvent.NOBUTTON, 0);
+    PickResult p = figure.pick(x, y);
+    assertTrue(p.inside());
+    String text = window.renderArea().readoutText();
+    assertTrue(
+        text.startsWith(
+            String.format(" x %d  y %d  z %d", p.voxel()[0], p.voxel()[1], p.voxel()[2])),
+        text);
+    assertTrue(window.renderArea().readoutLabel().isVisible());
+    assertEquals(10, p.voxel()[2], "on the plane");
+    mouse(MouseEvent.MOUSE_PRESSED, x, y, InputEvent.BUTTON1_DOWN_MASK, MouseEvent.BUTTON1, 1);
+    mouse(MouseEvent.MOUSE_RELEASED, x, y, 0, MouseEvent.BUTTON1, 1);
+    assertEquals(1, clicks.size());
+    assertEquals(
+        List.of(p.voxel()[0], p.voxel()[1], p.voxel()[2]),
+        List.of(clicks.get(0).voxel()[0], clicks.get(0).voxel()[1], clicks.get(0).voxel()[2]));
+    figure
+        .params()
+        .postUi(org.leversc.fiji.params.ParamsJson.MAPPER.readTree("{\"coordinates\": \"none\"}"));
+    mouse(MouseEvent.MOUSE_MOVED, x + 1, y, 0, MouseEvent.NOBUTTON, 0);
+    assertFalse(window.renderArea().readoutLabel().isVisible());
+    assertNotEquals("", window.renderArea().readoutText());
+  }
+
+  @Test
+  void resizingTheWindowResizesTheFiguresView() throws Exception {
+    SwingUtilities.invokeAndWait(
+        () -> {
+          window.setSize(window.getWidth() + 60, window.getHeight() + 30);
+          window.validate();
+        });
+    flush();
+    assertEquals(window.renderArea().getWidth(), figure.viewWidth());
+    assertEquals(window.renderArea().getHeight(), figure.viewHeight());
+    Frame f = shown();
+    assertEquals(figure.viewWidth(), f.width());
+  }
+}
