@@ -173,6 +173,82 @@
               <includeScope>compile</includeScope>
             </configuration>
           </execution>
+          <execution>
+            <!-- What Fiji provides: the plugin jar runs on exactly this (tests check it). -->
+            <id>provided-classpath</id>
+            <phase>compile</phase>
+            <goals>
+              <goal>build-classpath</goal>
+            </goals>
+            <configuration>
+              <outputFile>${project.build.directory}/provided-classpath.txt</outputFile>
+              <includeScope>provided</includeScope>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
+        <!-- One plugin jar for Fiji.app/plugins: our classes plus Javalin, Jetty and Kotlin,
+             relocated so they cannot clash with anything Fiji or another plugin brings. -->
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-shade-plugin</artifactId>
+        <version>3.5.3</version>
+        <executions>
+          <execution>
+            <phase>package</phase>
+            <goals>
+              <goal>shade</goal>
+            </goals>
+            <configuration>
+              <createDependencyReducedPom>false</createDependencyReducedPom>
+              <relocations>
+                <relocation>
+                  <pattern>io.javalin</pattern>
+                  <shadedPattern>org.leversc.fiji.shaded.javalin</shadedPattern>
+                </relocation>
+                <relocation>
+                  <pattern>org.eclipse.jetty</pattern>
+                  <shadedPattern>org.leversc.fiji.shaded.jetty</shadedPattern>
+                </relocation>
+                <relocation>
+                  <pattern>jakarta.servlet</pattern>
+                  <shadedPattern>org.leversc.fiji.shaded.jakarta.servlet</shadedPattern>
+                </relocation>
+                <relocation>
+                  <pattern>kotlin</pattern>
+                  <shadedPattern>org.leversc.fiji.shaded.kotlin</shadedPattern>
+                </relocation>
+                <relocation>
+                  <pattern>org.jetbrains.annotations</pattern>
+                  <shadedPattern>org.leversc.fiji.shaded.jetbrains.annotations</shadedPattern>
+                </relocation>
+                <relocation>
+                  <pattern>org.intellij.lang.annotations</pattern>
+                  <shadedPattern>org.leversc.fiji.shaded.intellij.annotations</shadedPattern>
+                </relocation>
+              </relocations>
+              <transformers>
+                <transformer
+                    implementation="org.apache.maven.plugins.shade.resource.ServicesResourceTransformer"/>
+              </transformers>
+              <filters>
+                <filter>
+                  <artifact>*:*</artifact>
+                  <excludes>
+                    <exclude>META-INF/*.SF</exclude>
+                    <exclude>META-INF/*.DSA</exclude>
+                    <exclude>META-INF/*.RSA</exclude>
+                    <exclude>module-info.class</exclude>
+                    <exclude>META-INF/versions/*/module-info.class</exclude>
+                    <exclude>META-INF/*.kotlin_module</exclude>
+                    <!-- Servlet and JSP schemas and Jetty's directory-listing style: unused. -->
+                    <exclude>javax/servlet/**</exclude>
+                    <exclude>jetty-dir.css</exclude>
+                  </excludes>
+                </filter>
+              </filters>
+            </configuration>
+          </execution>
         </executions>
       </plugin>
     </plugins>
