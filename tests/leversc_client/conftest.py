@@ -48,5 +48,11 @@ def viewer_port(scripts_on_path):
 
 
 @pytest.fixture(scope="session")
+def figure(viewer_port):
+    """The figure number the published client is pointed at (its viewer is stopped after)."""
+    return FIGURE
+
+
+@pytest.fixture(scope="session")
 def url(viewer_port):
     return lambda path: f"http://localhost:{viewer_port}{path}"

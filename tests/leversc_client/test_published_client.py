@@ -5,7 +5,6 @@ import pytest
 import requests
 from leversc import leversc
 
-from conftest import FIGURE
 
 
 def spheroid(shape=(24, 48, 64)):
@@ -18,19 +17,19 @@ def spheroid(shape=(24, 48, 64)):
 
 
 @pytest.fixture(scope="module")
-def lsc(viewer_port):
+def lsc(figure):
     # No viewer answers yet: the client must find our `leverjs` on PATH and start it.
     im = spheroid()
     client = leversc(im=im, imD={"ChannelNames": ["core", "shell"],
-                                 "PixelPhysicalSize": [0.5, 0.5, 1.0]}, figNumber=FIGURE)
+                                 "PixelPhysicalSize": [0.5, 0.5, 1.0]}, figNumber=figure)
     return client
 
 
-def test_the_client_starts_our_viewer_and_shows_its_image(lsc, url):
+def test_the_client_starts_our_viewer_and_shows_its_image(lsc, url, figure):
     info = requests.get(url("/info")).json()
     assert info["name"] == "Leversc Viewer for Fiji"
-    assert info["figure"] == FIGURE
-    assert info["title"] == f"figure {FIGURE}"
+    assert info["figure"] == figure
+    assert info["title"] == f"figure {figure}"
     img = info["image"]
     assert img["Dimensions"] == [64, 48, 24]
     assert img["NumberOfChannels"] == 2

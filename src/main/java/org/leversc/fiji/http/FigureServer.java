@@ -265,6 +265,10 @@ public final class FigureServer implements AutoCloseable {
   }
 
   private void screenCap(Context ctx) throws IOException {
+    String format = ctx.queryParam("format");
+    if (format != null && !format.equals("png") && !format.equals("rgb")) {
+      throw HttpError.badRequest("format must be png or rgb, got \"" + format + "\"");
+    }
     String w = ctx.queryParam("width");
     String h = ctx.queryParam("height");
     Frame f;
@@ -278,6 +282,20 @@ public final class FigureServer implements AutoCloseable {
       } catch (IllegalArgumentException e) {
         throw HttpError.badRequest(e.getMessage());
       }
+    }
+    if ("rgb".equals(format)) {
+      // Raw pixels for scripts: rows top-down, 3 bytes a pixel, no encoding cost.
+      byte[] rgb = new byte[f.width() * f.height() * 3];
+      int[] px = f.rgb();
+      for (int i = 0; i < px.length; i++) {
+        rgb[3 * i] = (byte) (px[i] >> 16);
+        rgb[3 * i + 1] = (byte) (px[i] >> 8);
+        rgb[3 * i + 2] = (byte) px[i];
+      }
+      ctx.header("X-Frame-Width", Integer.toString(f.width()));
+      ctx.header("X-Frame-Height", Integer.toString(f.height()));
+      ctx.contentType("application/octet-stream").result(rgb);
+      return;
     }
     ByteArrayOutputStream png = new ByteArrayOutputStream(f.width() * f.height());
     ImageIO.write(f.toImage(), "png", png);

@@ -183,6 +183,28 @@ class FigureServerRoutesTest {
   }
 
   @Test
+  void screenCapCanAnswerRawRgbForScripts() throws Exception {
+    f.postFixture("two");
+    RawHttp.postJson(f.port, "/viewParams", "{\"bgColor\": [1, 0, 0.5]}");
+    RawHttp.Response r = RawHttp.get(f.port, "/screenCap?format=rgb&width=10&height=4");
+    assertEquals(200, r.status());
+    assertEquals("application/octet-stream", r.headers().get("content-type"));
+    assertEquals("10", r.headers().get("x-frame-width"));
+    assertEquals("4", r.headers().get("x-frame-height"));
+    assertEquals(120, r.body().length);
+    BufferedImage png = png(RawHttp.get(f.port, "/screenCap?width=10&height=4"));
+    for (int i = 0; i < 40; i++) {
+      int rgb = png.getRGB(i % 10, i / 10) & 0xffffff;
+      int raw =
+          (r.body()[3 * i] & 0xff) << 16
+              | (r.body()[3 * i + 1] & 0xff) << 8
+              | (r.body()[3 * i + 2] & 0xff);
+      assertEquals(rgb, raw, "pixel " + i);
+    }
+    assertEquals(400, RawHttp.get(f.port, "/screenCap?format=jpeg").status());
+  }
+
+  @Test
   void screenCapRefusesImpossibleSizes() throws Exception {
     for (String q :
         List.of(

@@ -1,0 +1,283 @@
+"""The viewer client: one `Viewer` per figure, talking to its HTTP API (port 3000 + figure)."""
+
+import json
+import os
+import shutil
+import struct
+import subprocess
+import time
+
+import numpy as np
+import requests
+
+BASE_PORT = 3000
+CHANNELS_PER_PART = 4
+
+
+class ViewerError(Exception):
+    """A request the viewer refused or could not answer; `message` is the viewer's own."""
+
+    def __init__(self, message, status=None):
+        super().__init__(message if status is None else f"{message} (HTTP {status})")
+        self.message = message
+        self.status = status
+
+
+def normalize_channels(image):
+    """Returns (channels, uint8 array shaped (c, z, y, x)) for a (c, z, y, x) or (z, y, x) array.
+
+    As the viewer normalizes ImageJ data: uint8 passes through; booleans become 0/255; any
+    other dtype maps each channel's own [min, max] linearly onto [0, 255] (NaN counts as min).
+    """
+    a = np.asarray(image)
+    if a.ndim == 3:
+        a = a[np.newaxis]
+    if a.ndim != 4:
+        raise ValueError(f"image must be (z, y, x) or (c, z, y, x), got shape {a.shape}")
+    if 0 in a.shape:
+        raise ValueError(f"image has an empty axis: shape {a.shape}")
+    if a.dtype == np.uint8:
+        return np.ascontiguousarray(a)
+    if a.dtype == np.bool_:
+        return a.astype(np.uint8) * 255
+    if not (np.issubdtype(a.dtype, np.integer) or np.issubdtype(a.dtype, np.floating)):
+        raise TypeError(f"cannot show an image of dtype {a.dtype}")
+    out = np.empty(a.shape, dtype=np.uint8)
+    for c in range(a.shape[0]):
+        ch = a[c].astype(np.float64)
+        finite = np.isfinite(ch)
+        if not finite.any():
+            out[c] = 0
+            continue
+        lo, hi = ch[finite].min(), ch[finite].max()
+        scale = 255.0 / (hi - lo) if hi > lo else 0.0
+        ch = np.where(finite, ch, lo)
+        out[c] = np.clip(np.rint((ch - lo) * scale), 0, 255).astype(np.uint8)
+    return out
+
+
+class Viewer:
+    """One figure of Leversc Viewer for Fiji.
+
+    Parameters
+    ----------
+    figure : int
+        Figure number; its API is on port 3000 + figure.
+    host : str
+        Where the viewer runs (loopback only, as the viewer refuses other hosts).
+    start : bool
+        Start a headless viewer (``leverjs`` on PATH, or ``$LEVERSC_LEVERJS``) when none
+        answers.
+    token : str, optional
+        Sent as ``Authorization: Bearer``; defaults to ``$LEVERSC_TOKEN``.
+    timeout : float
+        Seconds to wait for a viewer to start, and for each request.
+    """
+
+    def __init__(self, figure=1, host="localhost", start=True, token=None, timeout=60.0):
+        if figure < 1:
+            raise ValueError("figure numbers start at 1")
+        self.figure = figure
+        self.url = f"http://{host}:{BASE_PORT + figure}"
+        self.timeout = timeout
+        self._session = requests.Session()
+        token = token if token is not None else os.environ.get("LEVERSC_TOKEN")
+        if token:
+            self._session.headers["Authorization"] = f"Bearer {token}"
+        self.process = None
+        if not self._answers() and start:
+            self._start()
+
+    # -- plumbing ---------------------------------------------------------------------
+
+    def _answers(self):
+        try:
+            self._session.get(self.url + "/info", timeout=1)
+            return True
+        except requests.exceptions.ConnectionError:
+            return False
+
+    def _start(self):
+        command = os.environ.get("LEVERSC_LEVERJS") or shutil.which("leverjs")
+        if command is None:
+            raise ViewerError("no viewer answers on " + self.url + " and no `leverjs` is on PATH"
+                              " (set LEVERSC_LEVERJS to the viewer's scripts/leverjs)")
+        self.process = subprocess.Popen(
+            [command, f"--port={BASE_PORT + self.figure}", f"--title=figure {self.figure}"],
+            stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        deadline = time.time() + self.timeout
+        while time.time() < deadline:
+            if self.process.poll() is not None:
+                err = self.process.stderr.read().decode(errors="replace").strip()
+                raise ViewerError(f"the viewer exited ({self.process.returncode}): {err}")
+            if self._answers():
+                return
+            time.sleep(0.1)
+        raise ViewerError(f"the viewer did not answer on {self.url} within {self.timeout} s")
+
+    def _request(self, method, path, **kwargs):
+        try:
+            r = self._session.request(method, self.url + path, timeout=self.timeout, **kwargs)
+        except requests.exceptions.ConnectionError as e:
+            raise ViewerError(f"no viewer answers on {self.url}: {e}") from e
+        if r.status_code >= 400:
+            try:
+                message = r.json()["error"]
+            except (ValueError, KeyError, TypeError):
+                message = r.text or r.reason
+            raise ViewerError(message, r.status_code)
+        return r
+
+    def _get(self, path, **params):
+        return self._request("GET", path, params=params or None).json()
+
+    def _post(self, path, value):
+        return self._request("POST", path, json=value).json()
+
+    # -- images -----------------------------------------------------------------------
+
+    @property
+    def info(self):
+        """What the viewer says about itself and its image (``/info``)."""
+        return self._get("/info")
+
+    def show(self, image, voxel_size=(1.0, 1.0, 1.0), names=None):
+        """Shows a (c, z, y, x) or (z, y, x) array of any numeric or boolean dtype.
+
+        Each channel is normalized to uint8 as :func:`normalize_channels` says.
+        Returns the viewer's description of the image.
+        """
+        data = normalize_channels(image)
+        c, z, y, x = data.shape
+        if names is None:
+            names = [f"Channel {i + 1}" for i in range(c)]
+        names = list(names)
+        if len(names) != c:
+            raise ValueError(f"{len(names)} names for {c} channels")
+        if len(voxel_size) != 3 or not all(float(s) > 0 for s in voxel_size):
+            raise ValueError(f"voxel_size must be three numbers > 0, got {voxel_size}")
+        header = {"Dimensions": [x, y, z], "NumberOfChannels": c, "ChannelNames": names,
+                  "PixelPhysicalSize": [float(s) for s in voxel_size], "PixelFormat": "uint8"}
+        files = [("header", (None, json.dumps(header), "application/json"))]
+        for p, first in enumerate(range(0, c, CHANNELS_PER_PART)):
+            part = data[first:first + CHANNELS_PER_PART]
+            n = part.shape[0]
+            # (z, y, x, n): channels fastest, then x, y, z, as the lbin format wants.
+            body = struct.pack(">HHHH", n, x, y, z) + np.moveaxis(part, 0, -1).tobytes()
+            files.append(("lbins", (f"lbin{p}", body, "application/octet-stream")))
+        return self._request("POST", "/loadfig", files=files).json()
+
+    # -- parameters -------------------------------------------------------------------
+
+    @property
+    def view(self):
+        """The view parameters (a dict). Assign a dict with some or all fields to change them."""
+        return self._get("/viewParams")
+
+    @view.setter
+    def view(self, fields):
+        self._post("/viewParams", fields)
+
+    @property
+    def render(self):
+        """The render parameters, one dict per channel. Assign a list (first channels) or a
+        dict (channel 1) with some fields to change them."""
+        return self._get("/renderParams")
+
+    @render.setter
+    def render(self, value):
+        self._post("/renderParams", value)
+
+    @property
+    def ui(self):
+        """The UI parameters (a dict of strings; "none" hides)."""
+        return self._get("/uiParams")
+
+    @ui.setter
+    def ui(self, fields):
+        self._post("/uiParams", fields)
+
+    def set_view(self, **fields):
+        """Changes some view fields: ``v.set_view(zoom=0.4, clipMode=1)``."""
+        return self._post("/viewParams", fields)
+
+    def set_channel(self, channel, **fields):
+        """Changes some fields of one channel (0-based): ``v.set_channel(1, alpha=0.3)``."""
+        count = len(self.render)
+        if not 0 <= channel < count:
+            raise ValueError(f"channel {channel} is not one of the image's {count}")
+        return self._post("/renderParams", [{}] * channel + [fields])
+
+    def set_ui(self, **fields):
+        """Changes some UI fields: ``v.set_ui(sidebar="none")``."""
+        return self._post("/uiParams", fields)
+
+    def snapshot(self):
+        """All three parameter sets as one dict, e.g. to save with :meth:`save_params`."""
+        return {"viewParams": self.view, "renderParams": self.render, "uiParams": self.ui}
+
+    def restore(self, snapshot):
+        """Applies a :meth:`snapshot`: the view is reproduced exactly."""
+        self.view = snapshot["viewParams"]
+        self.render = snapshot["renderParams"]
+        self.ui = snapshot["uiParams"]
+
+    def save_params(self, path):
+        with open(path, "w") as f:
+            json.dump(self.snapshot(), f, indent=1)
+
+    def load_params(self, path):
+        with open(path) as f:
+            self.restore(json.load(f))
+
+    # -- frames -----------------------------------------------------------------------
+
+    def draw_complete(self):
+        return self._get("/drawComplete") is True
+
+    def wait_for_draw(self, timeout=None):
+        """Waits until every change so far is drawn."""
+        deadline = time.time() + (timeout if timeout is not None else self.timeout)
+        while not self.draw_complete():
+            if time.time() > deadline:
+                raise ViewerError("drawing did not complete in time")
+            time.sleep(0.02)
+
+    def capture(self, width=None, height=None):
+        """The current view as an H×W×3 uint8 array, optionally rendered at another size."""
+        params = {"format": "rgb"}
+        if width is not None or height is not None:
+            if width is None or height is None:
+                raise ValueError("give both width and height, or neither")
+            params.update(width=int(width), height=int(height))
+        r = self._request("GET", "/screenCap", params=params)
+        w = int(r.headers["X-Frame-Width"])
+        h = int(r.headers["X-Frame-Height"])
+        return np.frombuffer(r.content, dtype=np.uint8).reshape(h, w, 3)
+
+    def pick(self, x, y):
+        """What lies under pixel (x, y) of the render area, on the sampling plane:
+        ``{"voxel": [x, y, z], "inside": bool, "values": [...], "position": [...]}``."""
+        return self._get("/pick", x=x, y=y)
+
+    def movie(self, path, fps=10, width=None, height=None):
+        """A :class:`~leversc_fiji.Movie` that writes frames of this figure to ``path``
+        (``.mp4`` through imageio-ffmpeg, ``.tif``/``.tiff`` as an RGB stack)."""
+        from ._movie import Movie
+        return Movie(self, path, fps=fps, width=width, height=height)
+
+    def close(self):
+        """Stops the viewer process this client started, if any."""
+        if self.process is not None and self.process.poll() is None:
+            self.process.terminate()
+            self.process.wait(timeout=20)
+        self._session.close()
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __repr__(self):
+        return f"Viewer(figure={self.figure}, url={self.url!r})"
