@@ -21,6 +21,7 @@
     <imglib2.version>7.1.2</imglib2.version>
     <jogl.version>2.6.0</jogl.version>
     <jackson.version>2.17.2</jackson.version>
+    <groovy.version>4.0.24</groovy.version>
     <!-- Bundled (and relocated in the plugin jar): Fiji does not ship these. -->
     <javalin.version>6.7.0</javalin.version>
     <slf4j.version>2.0.16</slf4j.version>
@@ -64,6 +65,13 @@
       <groupId>com.fasterxml.jackson.core</groupId>
       <artifactId>jackson-databind</artifactId>
       <version>${jackson.version}</version>
+      <scope>provided</scope>
+    </dependency>
+    <dependency>
+      <!-- Runs the Groovy examples outside Fiji (ScriptRunner); Fiji ships Groovy itself. -->
+      <groupId>org.apache.groovy</groupId>
+      <artifactId>groovy</artifactId>
+      <version>${groovy.version}</version>
       <scope>provided</scope>
     </dependency>
     <dependency>

@@ -72,9 +72,12 @@ class Viewer:
         Sent as ``Authorization: Bearer``; defaults to ``$LEVERSC_TOKEN``.
     timeout : float
         Seconds to wait for a viewer to start, and for each request.
+    start_args : sequence of str
+        More options for a viewer this client starts, e.g. ``["--sample"]``.
     """
 
-    def __init__(self, figure=1, host="localhost", start=True, token=None, timeout=60.0):
+    def __init__(self, figure=1, host="localhost", start=True, token=None, timeout=60.0,
+                 start_args=()):
         if figure < 1:
             raise ValueError("figure numbers start at 1")
         self.figure = figure
@@ -85,6 +88,7 @@ class Viewer:
         if token:
             self._session.headers["Authorization"] = f"Bearer {token}"
         self.process = None
+        self._start_args = list(start_args)
         if not self._answers() and start:
             self._start()
 
@@ -103,7 +107,8 @@ class Viewer:
             raise ViewerError("no viewer answers on " + self.url + " and no `leverjs` is on PATH"
                               " (set LEVERSC_LEVERJS to the viewer's scripts/leverjs)")
         self.process = subprocess.Popen(
-            [command, f"--port={BASE_PORT + self.figure}", f"--title=figure {self.figure}"],
+            [command, f"--port={BASE_PORT + self.figure}", f"--title=figure {self.figure}",
+             *self._start_args],
             stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
         deadline = time.time() + self.timeout
         while time.time() < deadline:

@@ -26,8 +26,8 @@ class Movie:
         self.frames = []
 
     def capture(self):
-        """Adds the current view (waiting for it to be drawn) and returns it."""
-        self.viewer.wait_for_draw()
+        """Adds the current view and returns it. (A capture always reflects every change made
+        before it, so there is nothing to wait for.)"""
         w, h = self.size
         frame = self.viewer.capture(w, h) if w else self.viewer.capture()
         self.frames.append(frame)

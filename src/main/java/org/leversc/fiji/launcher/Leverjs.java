@@ -116,6 +116,9 @@ public final class Leverjs {
             o.width(),
             o.height(),
             msg -> System.err.println("leverjs: " + msg));
+    if (o.sample()) {
+      figure.show(new SampleSpheroid()); // before serving: the first answer already has it
+    }
     FigureServer server;
     try {
       server = FigureServer.start(figure, o.port(), ServerOptions.fromEnvironment());
@@ -124,9 +127,6 @@ public final class Leverjs {
       System.err.println("leverjs: " + e.getMessage());
       System.exit(1);
       return;
-    }
-    if (o.sample()) {
-      figure.show(new SampleSpheroid());
     }
     System.out.printf(
         "leverjs: %s on http://127.0.0.1:%d/ (%s, offscreen %d×%d)%n",

@@ -36,6 +36,7 @@ public final class LeverscViewerCommand implements Command {
     }
     try {
       shown = leversc.show(imp);
+      LeverscMacroFunctions.registerIfInMacro(leversc, shown.number());
     } catch (RuntimeException e) {
       report("Leversc Viewer: " + e.getMessage());
     }

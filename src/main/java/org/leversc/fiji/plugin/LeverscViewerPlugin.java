@@ -27,7 +27,15 @@ public final class LeverscViewerPlugin implements PlugIn {
       context = c;
     }
     // Read the current image here: ImageJ 1 knows it on this thread, not on the command's.
-    c.service(CommandService.class)
-        .run(LeverscViewerCommand.class, true, "image", WindowManager.getCurrentImage());
+    // Waits for the figure, so that a macro's next line can use it.
+    try {
+      c.service(CommandService.class)
+          .run(LeverscViewerCommand.class, true, "image", WindowManager.getCurrentImage())
+          .get();
+    } catch (InterruptedException e) {
+      Thread.currentThread().interrupt();
+    } catch (java.util.concurrent.ExecutionException e) {
+      ij.IJ.log("Leversc Viewer: " + e.getCause());
+    }
   }
 }

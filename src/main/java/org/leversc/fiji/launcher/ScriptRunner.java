@@ -1,0 +1,186 @@
+package org.leversc.fiji.launcher;
+
+import groovy.lang.Binding;
+import groovy.lang.GroovyShell;
+import ij.IJ;
+import ij.ImagePlus;
+import ij.Menus;
+import ij.WindowManager;
+import java.io.File;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.Hashtable;
+import java.util.List;
+import java.util.Map;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+import org.leversc.fiji.plugin.DefaultLeverscService;
+import org.leversc.fiji.plugin.LeverscMacroFunctions;
+import org.leversc.fiji.plugin.LeverscService;
+import org.leversc.fiji.plugin.LeverscViewerPlugin;
+import org.leversc.fiji.volume.ImagePlusExport;
+import org.leversc.fiji.volume.SampleSpheroid;
+import org.scijava.Context;
+import org.scijava.log.LogService;
+
+/**
+ * Runs a Fiji macro ({@code .ijm}) or a Groovy script ({@code .groovy}) outside Fiji, with Plugins
+ * › Leversc Viewer available and the built-in sample as the current image: how the example scripts
+ * run in CI. Groovy scripts get their {@code #@ Type name} parameters as in Fiji: services from the
+ * SciJava context, {@code ImagePlus} the current image, and {@code String}, {@code File}, {@code
+ * int} and {@code double} values from {@code name=value} arguments.
+ *
+ * <p>Usage: {@code ScriptRunner [--no-sample] [--windows] SCRIPT [name=value ...]}
+ */
+public final class ScriptRunner {
+
+  private static final Pattern PARAMETER =
+      Pattern.compile("^\\s*#@\\s*(?:\\(([^)]*)\\)\\s*)?(\\w+)\\s+(\\w+).*$");
+
+  private ScriptRunner() {}
+
+  public static void main(String[] args) throws Exception {
+    System.setProperty("org.slf4j.simpleLogger.defaultLogLevel", "warn");
+    boolean sample = true;
+    boolean windows = false;
+    Path script = null;
+    Map<String, String> values = new HashMap<>();
+    List<String> rest = new ArrayList<>();
+    for (String a : args) {
+      if (a.equals("--no-sample")) {
+        sample = false;
+      } else if (a.equals("--windows")) {
+        windows = true;
+      } else if (script == null) {
+        script = Path.of(a);
+      } else {
+        rest.add(a);
+        int eq = a.indexOf('=');
+        if (eq > 0) {
+          values.put(a.substring(0, eq), a.substring(eq + 1));
+        }
+      }
+    }
+    if (script == null) {
+      System.err.println("usage: ScriptRunner [--no-sample] [--windows] SCRIPT [name=value ...]");
+      System.exit(2);
+    }
+    // Figures render offscreen (no windows) unless asked; ImageJ 1 still needs a display to
+    // build its command table for macros.
+    if (!windows) {
+      System.setProperty(DefaultLeverscService.HEADLESS_PROPERTY, "true");
+    }
+    if (!Leverjs.displayAvailable()) {
+      System.setProperty("java.awt.headless", "true");
+    }
+    Context context = new Context();
+    LeverscViewerPlugin.setContext(context);
+    installCommand();
+    ImagePlus current = null;
+    if (sample) {
+      current = ImagePlusExport.toImagePlus(new SampleSpheroid(), "Sample spheroid");
+      WindowManager.setTempCurrentImage(current);
+    }
+    int status;
+    try {
+      String name = script.getFileName().toString();
+      if (name.endsWith(".ijm")) {
+        String result = IJ.runMacroFile(script.toString(), String.join(" ", rest));
+        String error = LeverscMacroFunctions.takeLastError();
+        if (error != null) {
+          System.err.println(error);
+        }
+        status = "[aborted]".equals(result) || error != null ? 1 : 0;
+      } else if (name.endsWith(".groovy")) {
+        runGroovy(script, context, current, values);
+        status = 0;
+      } else {
+        System.err.println("scripts are .ijm (macro) or .groovy, not " + name);
+        status = 2;
+      }
+    } finally {
+      context.service(LeverscService.class).closeAll();
+    }
+    context.dispose();
+    System.exit(status);
+  }
+
+  /** Puts Plugins › Leversc Viewer into ImageJ 1's command table, as Fiji's menu would. */
+  static void installCommand() throws Exception {
+    if (IJ.getInstance() != null) {
+      Menus.installPlugin(
+          LeverscViewerPlugin.class.getName(),
+          Menus.PLUGINS_MENU,
+          "Leversc Viewer",
+          "",
+          IJ.getInstance());
+      return;
+    }
+    if (Menus.getCommands() == null) {
+      if (java.awt.GraphicsEnvironment.isHeadless()) {
+        // ImageJ 1 builds its command table together with AWT menus.
+        throw new IllegalStateException(
+            "macros need an X display for ImageJ 1's menus: run under xvfb-run -a");
+      }
+      // ImageJ 1 builds its command table on first use; build it now to add ours.
+      var init = IJ.class.getDeclaredMethod("init");
+      init.setAccessible(true);
+      init.invoke(null);
+    }
+    @SuppressWarnings("unchecked")
+    Hashtable<String, String> commands = Menus.getCommands();
+    commands.put("Leversc Viewer", LeverscViewerPlugin.class.getName());
+  }
+
+  private static void runGroovy(
+      Path script, Context context, ImagePlus current, Map<String, String> values)
+      throws Exception {
+    Binding binding = new Binding();
+    StringBuilder body = new StringBuilder();
+    for (String line : Files.readAllLines(script, StandardCharsets.UTF_8)) {
+      Matcher m = PARAMETER.matcher(line);
+      if (m.matches()) {
+        binding.setVariable(
+            m.group(3), parameter(m.group(2), m.group(3), context, current, values));
+        body.append("// ").append(line).append('\n'); // keep line numbers
+      } else {
+        body.append(line).append('\n');
+      }
+    }
+    new GroovyShell(binding).evaluate(body.toString(), script.getFileName().toString());
+  }
+
+  private static Object parameter(
+      String type, String name, Context context, ImagePlus current, Map<String, String> values) {
+    String v = values.get(name);
+    switch (type) {
+      case "LeverscService":
+        return context.service(LeverscService.class);
+      case "LogService":
+        return context.service(LogService.class);
+      case "Context":
+        return context;
+      case "ImagePlus":
+        if (current == null) {
+          throw new IllegalArgumentException("#@ ImagePlus " + name + ": no current image");
+        }
+        return current;
+      default:
+        break;
+    }
+    if (v == null) {
+      throw new IllegalArgumentException(
+          "#@ " + type + " " + name + ": pass it as " + name + "=value");
+    }
+    return switch (type) {
+      case "String" -> v;
+      case "File" -> new File(v);
+      case "int", "Integer" -> Integer.parseInt(v);
+      case "double", "Double" -> Double.parseDouble(v);
+      default -> throw new IllegalArgumentException("#@ " + type + ": type not supported here");
+    };
+  }
+}

@@ -1,0 +1,276 @@
+package org.leversc.fiji.plugin;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import ij.ImagePlus;
+import ij.ImageStack;
+import ij.WindowManager;
+import ij.macro.ExtensionDescriptor;
+import ij.macro.Functions;
+import ij.macro.Interpreter;
+import ij.macro.MacroExtension;
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.leversc.fiji.math.Mat3;
+import org.leversc.fiji.params.ParamsJson;
+import org.leversc.fiji.params.ViewParams;
+
+/**
+ * Fiji macro functions, available as {@code Ext.leverscXxx(...)} once {@code run("Leversc Viewer")}
+ * has run in a macro. They act on the figure that command opened (or the one chosen with {@code
+ * Ext.leverscFigure(n)}). Parameter kinds are "viewParams", "renderParams" and "uiParams"; values
+ * are JSON.
+ *
+ * <pre>
+ * Ext.leverscSet("viewParams", "{\"zoom\": 0.4, \"clipMode\": 1}");
+ * Ext.leverscSetValue("viewParams", "zoom", "0.4");
+ * Ext.leverscSetChannel(2, "alpha", "0.3");          // channels from 1, as in ImageJ
+ * zoom = parseFloat(Ext.leverscGetValue("viewParams", "zoom"));
+ * Ext.leverscRotate(0, 1, 0, 10);                    // 10° about the screen's y axis
+ * Ext.leverscAddFrame("movie", 0, 0);                // append the view to a stack
+ * run("AVI... ", "compression=JPEG frame=10 save=[movie.avi]");
+ * </pre>
+ */
+public final class LeverscMacroFunctions implements MacroExtension {
+
+  private static volatile String lastError;
+
+  private final LeverscService service;
+  private int figure;
+
+  LeverscMacroFunctions(LeverscService service, int figure) {
+    this.service = service;
+    this.figure = figure;
+  }
+
+  /**
+   * The error that stopped the last macro in one of these functions, cleared by reading it (a macro
+   * stopped this way reports no error of its own to its caller).
+   */
+  public static String takeLastError() {
+    String e = lastError;
+    lastError = null;
+    return e;
+  }
+
+  /** Registers the functions with the running macro, if one is running. */
+  static void registerIfInMacro(LeverscService service, int figure) {
+    if (Interpreter.getInstance() != null) {
+      Functions.registerExtensions(new LeverscMacroFunctions(service, figure));
+    }
+  }
+
+  @Override
+  public ExtensionDescriptor[] getExtensionFunctions() {
+    int s = ARG_STRING;
+    int n = ARG_NUMBER;
+    return new ExtensionDescriptor[] {
+      ExtensionDescriptor.newDescriptor("leverscFigure", this, n),
+      ExtensionDescriptor.newDescriptor("leverscGet", this, s),
+      ExtensionDescriptor.newDescriptor("leverscGetValue", this, s, s),
+      ExtensionDescriptor.newDescriptor("leverscSet", this, s, s),
+      ExtensionDescriptor.newDescriptor("leverscSetValue", this, s, s, s),
+      ExtensionDescriptor.newDescriptor("leverscSetChannel", this, n, s, s),
+      ExtensionDescriptor.newDescriptor("leverscRotate", this, n, n, n, n),
+      ExtensionDescriptor.newDescriptor("leverscWaitForDraw", this),
+      ExtensionDescriptor.newDescriptor("leverscCapture", this, n, n),
+      ExtensionDescriptor.newDescriptor("leverscAddFrame", this, s, n, n),
+      ExtensionDescriptor.newDescriptor("leverscSaveParams", this, s),
+      ExtensionDescriptor.newDescriptor("leverscLoadParams", this, s),
+      ExtensionDescriptor.newDescriptor("leverscClose", this),
+    };
+  }
+
+  @Override
+  public String handleExtension(String name, Object[] args) {
+    try {
+      return handle(name, args);
+    } catch (RuntimeException | IOException e) {
+      // Stop the macro with the reason, as a built-in function's error would.
+      String msg = "Ext." + name + ": " + e.getMessage();
+      lastError = msg;
+      ij.IJ.log(msg);
+      Interpreter interp = Interpreter.getInstance();
+      if (interp != null) {
+        interp.abortMacro(); // no dialog: scripts may run where nobody can close one
+      }
+      return null;
+    }
+  }
+
+  private String handle(String name, Object[] a) throws IOException {
+    switch (name) {
+      case "leverscFigure" -> {
+        int n = num(a[0]);
+        if (service.figure(n) == null) {
+          throw new IllegalArgumentException("no figure " + n);
+        }
+        figure = n;
+        return null;
+      }
+      case "leverscGet" -> {
+        return params(str(a[0])).toString();
+      }
+      case "leverscGetValue" -> {
+        JsonNode v = params(str(a[0])).get(str(a[1]));
+        if (v == null) {
+          throw new IllegalArgumentException(str(a[0]) + " has no field " + str(a[1]));
+        }
+        return v.isTextual() ? v.asText() : v.toString();
+      }
+      case "leverscSet" -> {
+        set(str(a[0]), ParamsJson.MAPPER.readTree(str(a[1])));
+        return null;
+      }
+      case "leverscSetValue" -> {
+        ObjectNode o = ParamsJson.MAPPER.createObjectNode();
+        o.set(str(a[1]), value(str(a[2])));
+        set(str(a[0]), o);
+        return null;
+      }
+      case "leverscSetChannel" -> {
+        int channel = num(a[0]);
+        var list = ParamsJson.MAPPER.createArrayNode();
+        for (int c = 1; c < channel; c++) {
+          list.addObject();
+        }
+        list.addObject().set(str(a[1]), value(str(a[2])));
+        set("renderParams", list);
+        return null;
+      }
+      case "leverscRotate" -> {
+        ViewParams v = current().figure().params().view();
+        Mat3 delta = Mat3.rotation(dbl(a[0]), dbl(a[1]), dbl(a[2]), Math.toRadians(dbl(a[3])));
+        current()
+            .figure()
+            .params()
+            .setView(
+                v.withWorldRot(delta.times(v.rotation()).orthonormalized().toColumnMajor4x4()));
+        return null;
+      }
+      case "leverscWaitForDraw" -> {
+        current().figure().capture(); // returns once the current state is drawn
+        return null;
+      }
+      case "leverscCapture" -> {
+        ImagePlus frame = capture(num(a[0]), num(a[1]));
+        frame.setTitle("Leversc frame");
+        frame.show();
+        return null;
+      }
+      case "leverscAddFrame" -> {
+        addFrame(str(a[0]), capture(num(a[1]), num(a[2])));
+        return null;
+      }
+      case "leverscSaveParams" -> {
+        ObjectNode all = ParamsJson.MAPPER.createObjectNode();
+        for (String kind : new String[] {"viewParams", "renderParams", "uiParams"}) {
+          all.set(kind, params(kind));
+        }
+        Files.writeString(Path.of(str(a[0])), all.toPrettyString(), StandardCharsets.UTF_8);
+        return null;
+      }
+      case "leverscLoadParams" -> {
+        JsonNode all = ParamsJson.MAPPER.readTree(Path.of(str(a[0])).toFile());
+        for (String kind : new String[] {"viewParams", "renderParams", "uiParams"}) {
+          if (all.has(kind)) {
+            set(kind, all.get(kind));
+          }
+        }
+        return null;
+      }
+      case "leverscClose" -> {
+        service.close(figure);
+        return null;
+      }
+      default -> throw new IllegalArgumentException("unknown function " + name);
+    }
+  }
+
+  private LeverscFigure current() {
+    LeverscFigure f = service.figure(figure);
+    if (f == null) {
+      throw new IllegalStateException("figure " + figure + " is closed");
+    }
+    return f;
+  }
+
+  private JsonNode params(String kind) {
+    var p = current().figure().params();
+    return switch (kind) {
+      case "viewParams" -> ParamsJson.toJson(p.view());
+      case "renderParams" -> ParamsJson.toJson(p.render());
+      case "uiParams" -> ParamsJson.toJson(p.ui());
+      default -> throw badKind(kind);
+    };
+  }
+
+  private void set(String kind, JsonNode value) {
+    var p = current().figure().params();
+    switch (kind) {
+      case "viewParams" -> p.postView(value);
+      case "renderParams" -> p.postRender(value);
+      case "uiParams" -> p.postUi(value);
+      default -> throw badKind(kind);
+    }
+  }
+
+  private static IllegalArgumentException badKind(String kind) {
+    return new IllegalArgumentException(
+        "parameters are viewParams, renderParams or uiParams, not \"" + kind + "\"");
+  }
+
+  /** A macro value as JSON: numbers, true/false, [lists] and {objects} as such, else text. */
+  private static JsonNode value(String text) {
+    try {
+      return ParamsJson.MAPPER.readTree(text);
+    } catch (IOException e) {
+      return ParamsJson.MAPPER.getNodeFactory().textNode(text);
+    }
+  }
+
+  private ImagePlus capture(int w, int h) {
+    return w > 0 && h > 0 ? current().capture(w, h) : current().capture();
+  }
+
+  /** Appends a frame to the stack image of that title, creating (and showing) it first. */
+  private static void addFrame(String title, ImagePlus frame) {
+    ImagePlus stack = WindowManager.getImage(title);
+    if (stack == null) {
+      ImageStack s = new ImageStack(frame.getWidth(), frame.getHeight());
+      s.addSlice(frame.getProcessor());
+      stack = new ImagePlus(title, s);
+      stack.show();
+      return;
+    }
+    if (stack.getWidth() != frame.getWidth() || stack.getHeight() != frame.getHeight()) {
+      throw new IllegalArgumentException(
+          "frame is "
+              + frame.getWidth()
+              + "×"
+              + frame.getHeight()
+              + ", the stack \""
+              + title
+              + "\" is "
+              + stack.getWidth()
+              + "×"
+              + stack.getHeight());
+    }
+    stack.getStack().addSlice(frame.getProcessor());
+    stack.setStack(stack.getStack());
+  }
+
+  private static String str(Object o) {
+    return (String) o;
+  }
+
+  private static int num(Object o) {
+    return (int) Math.round((Double) o);
+  }
+
+  private static double dbl(Object o) {
+    return (Double) o;
+  }
+}
