@@ -15,8 +15,6 @@ import java.nio.charset.StandardCharsets;
 import java.security.MessageDigest;
 import java.util.Locale;
 import java.util.Set;
-import java.util.function.Consumer;
-import java.util.function.Supplier;
 import javax.imageio.ImageIO;
 import org.leversc.fiji.Version;
 import org.leversc.fiji.figure.Figure;
@@ -98,14 +96,9 @@ public final class FigureServer implements AutoCloseable {
     app.before(this::checkAccess);
     app.get("/info", ctx -> json(ctx, info()));
     app.post("/loadfig", this::loadfig);
-    parameterRoutes(
-        "/viewParams", () -> ParamsJson.toJson(figure.params().view()), figure.params()::postView);
-    parameterRoutes(
-        "/renderParams",
-        () -> ParamsJson.toJson(figure.params().render()),
-        figure.params()::postRender);
-    parameterRoutes(
-        "/uiParams", () -> ParamsJson.toJson(figure.params().ui()), figure.params()::postUi);
+    for (String kind : ParamsJson.KINDS) {
+      parameterRoutes(kind);
+    }
     app.get(
         "/drawComplete",
         ctx -> json(ctx, ParamsJson.MAPPER.getNodeFactory().booleanNode(figure.drawComplete())));
@@ -127,13 +120,13 @@ public final class FigureServer implements AutoCloseable {
   }
 
   /** GET answers the set; POST applies a (partial) update, then answers the whole set. */
-  private void parameterRoutes(String path, Supplier<JsonNode> read, Consumer<JsonNode> write) {
-    app.get(path, ctx -> json(ctx, read.get()));
+  private void parameterRoutes(String kind) {
+    app.get("/" + kind, ctx -> json(ctx, ParamsJson.read(figure.params(), kind)));
     app.post(
-        path,
+        "/" + kind,
         ctx -> {
-          write.accept(body(ctx));
-          json(ctx, read.get());
+          ParamsJson.write(figure.params(), kind, body(ctx));
+          json(ctx, ParamsJson.read(figure.params(), kind));
         });
   }
 

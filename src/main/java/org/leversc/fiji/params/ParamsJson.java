@@ -18,7 +18,57 @@ public final class ParamsJson {
   /** One shared mapper; Jackson mappers are thread-safe once configured. */
   public static final ObjectMapper MAPPER = new ObjectMapper();
 
+  /** The wire names of the three parameter sets, as in the API paths and snapshots. */
+  public static final List<String> KINDS = List.of("viewParams", "renderParams", "uiParams");
+
   private ParamsJson() {}
+
+  /** One parameter set of a model by its wire name. */
+  public static JsonNode read(ParameterModel model, String kind) {
+    return switch (kind) {
+      case "viewParams" -> toJson(model.view());
+      case "renderParams" -> toJson(model.render());
+      case "uiParams" -> toJson(model.ui());
+      default -> throw unknownKind(kind);
+    };
+  }
+
+  /** Applies a (partial) update to one parameter set by its wire name, atomically. */
+  public static void write(ParameterModel model, String kind, JsonNode value) {
+    switch (kind) {
+      case "viewParams" -> model.postView(value);
+      case "renderParams" -> model.postRender(value);
+      case "uiParams" -> model.postUi(value);
+      default -> throw unknownKind(kind);
+    }
+  }
+
+  private static IllegalArgumentException unknownKind(String kind) {
+    return new IllegalArgumentException(
+        "parameters are viewParams, renderParams or uiParams, not \"" + kind + "\"");
+  }
+
+  /** All three sets as one object {viewParams, renderParams, uiParams}, taken together. */
+  public static ObjectNode snapshot(ParameterModel model) {
+    ParameterModel.Snapshot s = model.snapshot();
+    ObjectNode o = MAPPER.createObjectNode();
+    o.set("viewParams", toJson(s.view()));
+    o.set("renderParams", toJson(s.render()));
+    o.set("uiParams", toJson(s.ui()));
+    return o;
+  }
+
+  /** Applies a {@link #snapshot} (sets it does not name are left alone). */
+  public static void restore(ParameterModel model, JsonNode snapshot) {
+    if (snapshot == null || !snapshot.isObject()) {
+      throw new InvalidParameterException("snapshot", "must be a JSON object");
+    }
+    for (String kind : KINDS) {
+      if (snapshot.has(kind)) {
+        write(model, kind, snapshot.get(kind));
+      }
+    }
+  }
 
   public static ObjectNode toJson(ViewParams v) {
     ObjectNode o = MAPPER.createObjectNode();

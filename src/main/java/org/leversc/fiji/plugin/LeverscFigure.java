@@ -68,18 +68,32 @@ public final class LeverscFigure {
   /** The view parameters as a map (SPEC §5 field names). */
   public Map<String, Object> getViewParams() {
     return ParamsJson.MAPPER.convertValue(
-        ParamsJson.toJson(figure.params().view()), new TypeReference<>() {});
+        ParamsJson.read(figure.params(), "viewParams"), new TypeReference<>() {});
   }
 
   /** The render parameters, one map per channel. */
   public List<Map<String, Object>> getRenderParams() {
     return ParamsJson.MAPPER.convertValue(
-        ParamsJson.toJson(figure.params().render()), new TypeReference<>() {});
+        ParamsJson.read(figure.params(), "renderParams"), new TypeReference<>() {});
   }
 
   public Map<String, Object> getUiParams() {
     return ParamsJson.MAPPER.convertValue(
-        ParamsJson.toJson(figure.params().ui()), new TypeReference<>() {});
+        ParamsJson.read(figure.params(), "uiParams"), new TypeReference<>() {});
+  }
+
+  /** Writes all three parameter sets to a JSON file, to reproduce this view later. */
+  public void saveParams(String path) throws java.io.IOException {
+    java.nio.file.Files.writeString(
+        java.nio.file.Path.of(path),
+        ParamsJson.snapshot(figure.params()).toPrettyString(),
+        java.nio.charset.StandardCharsets.UTF_8);
+  }
+
+  /** Applies a file written by {@link #saveParams} (or by the Python client). */
+  public void loadParams(String path) throws java.io.IOException {
+    ParamsJson.restore(
+        figure.params(), ParamsJson.MAPPER.readTree(java.nio.file.Path.of(path).toFile()));
   }
 
   /**

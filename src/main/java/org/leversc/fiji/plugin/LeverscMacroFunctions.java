@@ -10,9 +10,6 @@ import ij.macro.Functions;
 import ij.macro.Interpreter;
 import ij.macro.MacroExtension;
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
-import java.nio.file.Path;
 import org.leversc.fiji.math.Mat3;
 import org.leversc.fiji.params.ParamsJson;
 import org.leversc.fiji.params.ViewParams;
@@ -165,20 +162,11 @@ public final class LeverscMacroFunctions implements MacroExtension {
         return null;
       }
       case "leverscSaveParams" -> {
-        ObjectNode all = ParamsJson.MAPPER.createObjectNode();
-        for (String kind : new String[] {"viewParams", "renderParams", "uiParams"}) {
-          all.set(kind, params(kind));
-        }
-        Files.writeString(Path.of(str(a[0])), all.toPrettyString(), StandardCharsets.UTF_8);
+        current().saveParams(str(a[0]));
         return null;
       }
       case "leverscLoadParams" -> {
-        JsonNode all = ParamsJson.MAPPER.readTree(Path.of(str(a[0])).toFile());
-        for (String kind : new String[] {"viewParams", "renderParams", "uiParams"}) {
-          if (all.has(kind)) {
-            set(kind, all.get(kind));
-          }
-        }
+        current().loadParams(str(a[0]));
         return null;
       }
       case "leverscClose" -> {
@@ -198,28 +186,11 @@ public final class LeverscMacroFunctions implements MacroExtension {
   }
 
   private JsonNode params(String kind) {
-    var p = current().figure().params();
-    return switch (kind) {
-      case "viewParams" -> ParamsJson.toJson(p.view());
-      case "renderParams" -> ParamsJson.toJson(p.render());
-      case "uiParams" -> ParamsJson.toJson(p.ui());
-      default -> throw badKind(kind);
-    };
+    return ParamsJson.read(current().figure().params(), kind);
   }
 
   private void set(String kind, JsonNode value) {
-    var p = current().figure().params();
-    switch (kind) {
-      case "viewParams" -> p.postView(value);
-      case "renderParams" -> p.postRender(value);
-      case "uiParams" -> p.postUi(value);
-      default -> throw badKind(kind);
-    }
-  }
-
-  private static IllegalArgumentException badKind(String kind) {
-    return new IllegalArgumentException(
-        "parameters are viewParams, renderParams or uiParams, not \"" + kind + "\"");
+    ParamsJson.write(current().figure().params(), kind, value);
   }
 
   /** A macro value as JSON: numbers, true/false, [lists] and {objects} as such, else text. */

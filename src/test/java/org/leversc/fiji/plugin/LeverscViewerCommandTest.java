@@ -12,6 +12,7 @@ import java.net.URI;
 import java.net.http.HttpClient;
 import java.net.http.HttpRequest;
 import java.net.http.HttpResponse;
+import java.nio.file.Path;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
@@ -103,5 +104,26 @@ class LeverscViewerCommandTest {
             org.leversc.fiji.params.InvalidParameterException.class,
             () -> f.setViewParams(java.util.Map.of("zoom", 3)));
     assertEquals("viewParams.zoom", e.field());
+  }
+
+  @Test
+  void savedParamsReproduceTheViewInAnotherFigure(@org.junit.jupiter.api.io.TempDir Path dir)
+      throws Exception {
+    LeverscService lsc = context.service(LeverscService.class);
+    ImagePlus imp = hyperstack16();
+    LeverscFigure a = lsc.show(imp);
+    a.setViewParams(java.util.Map.of("zoom", 0.3, "clipMode", 1, "time", 2));
+    a.setRenderParams(java.util.List.of(java.util.Map.of("alpha", 0.4, "medium", 0.7)));
+    String file = dir.resolve("view.json").toString();
+    a.saveParams(file);
+    LeverscFigure b = lsc.show(imp);
+    b.loadParams(file);
+    assertEquals(a.getViewParams(), b.getViewParams());
+    assertEquals(a.getRenderParams(), b.getRenderParams());
+    assertTrue(
+        java.util.Arrays.equals(
+            (int[]) a.capture(32, 24).getProcessor().getPixels(),
+            (int[]) b.capture(32, 24).getProcessor().getPixels()),
+        "the same frame");
   }
 }
