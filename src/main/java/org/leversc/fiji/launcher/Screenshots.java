@@ -60,18 +60,7 @@ public final class Screenshots {
                       .toColumnMajor4x4());
       f.figure().params().setView(v);
       // Wait until the panel has painted this state, then a little for the screen.
-      var fr = w.renderArea().glPanel().captureNextFrame().get(60, TimeUnit.SECONDS);
-      System.out.println(
-          "DEBUG frame "
-              + fr.width()
-              + "x"
-              + fr.height()
-              + " nonblack "
-              + fr.countDifferentFrom(0)
-              + " err "
-              + w.renderArea().glPanel().lastError()
-              + " scene "
-              + (w.renderArea().glPanel().scene() != null));
+      w.renderArea().glPanel().captureNextFrame().get(60, TimeUnit.SECONDS);
       Thread.sleep(500);
       Rectangle[] bounds = new Rectangle[1];
       SwingUtilities.invokeAndWait(() -> bounds[0] = w.getBounds());
