@@ -182,6 +182,18 @@
             </configuration>
           </execution>
           <execution>
+            <!-- The benchmarks (test sources) run on this. -->
+            <id>test-classpath</id>
+            <phase>test-compile</phase>
+            <goals>
+              <goal>build-classpath</goal>
+            </goals>
+            <configuration>
+              <outputFile>${project.build.directory}/test-classpath.txt</outputFile>
+              <includeScope>test</includeScope>
+            </configuration>
+          </execution>
+          <execution>
             <!-- What Fiji provides: the plugin jar runs on exactly this (tests check it). -->
             <id>provided-classpath</id>
             <phase>compile</phase>

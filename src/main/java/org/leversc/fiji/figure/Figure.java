@@ -49,6 +49,7 @@ public final class Figure implements AutoCloseable {
       new java.util.concurrent.CopyOnWriteArrayList<>();
   private volatile Volume volume;
   private volatile long drawnVersion = 0;
+  private final Object drawn = new Object();
   private volatile Frame lastFrame;
   private volatile long lastFrameVersion = -1;
   private volatile int viewWidth;
@@ -206,6 +207,33 @@ public final class Figure implements AutoCloseable {
     return false;
   }
 
+  /**
+   * As {@link #drawComplete()}, but waits up to {@code maxWaitMillis} for the outstanding frame
+   * before answering false, so that pollers make few round trips and spend no CPU the renderer
+   * could use.
+   */
+  public boolean drawComplete(long maxWaitMillis) {
+    if (drawComplete()) {
+      return true;
+    }
+    long deadline = System.nanoTime() + maxWaitMillis * 1_000_000;
+    synchronized (drawn) {
+      while (drawnVersion != version.get()) {
+        long left = (deadline - System.nanoTime()) / 1_000_000;
+        if (left <= 0) {
+          return false;
+        }
+        try {
+          drawn.wait(left);
+        } catch (InterruptedException e) {
+          Thread.currentThread().interrupt();
+          return false;
+        }
+      }
+    }
+    return true;
+  }
+
   /** Renders the current state at the view size (on the render thread). */
   private Frame drawCurrent() {
     long v = version.get();
@@ -215,7 +243,10 @@ public final class Figure implements AutoCloseable {
     Frame f = renderNow(viewWidth, viewHeight);
     lastFrame = f;
     lastFrameVersion = v;
-    drawnVersion = v;
+    synchronized (drawn) {
+      drawnVersion = v;
+      drawn.notifyAll();
+    }
     return f;
   }
 

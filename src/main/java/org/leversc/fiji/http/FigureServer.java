@@ -36,6 +36,9 @@ public final class FigureServer implements AutoCloseable {
   /** Figure N listens on BASE_PORT + N. */
   public static final int BASE_PORT = 3000;
 
+  /** How long /drawComplete waits for an outstanding frame before answering false. */
+  static final long DRAW_COMPLETE_WAIT_MS = 100;
+
   private static final Set<String> LOOPBACK_HOSTS = Set.of("localhost", "127.0.0.1", "[::1]");
 
   private final Figure figure;
@@ -101,7 +104,12 @@ public final class FigureServer implements AutoCloseable {
     }
     app.get(
         "/drawComplete",
-        ctx -> json(ctx, ParamsJson.MAPPER.getNodeFactory().booleanNode(figure.drawComplete())));
+        ctx ->
+            json(
+                ctx,
+                ParamsJson.MAPPER
+                    .getNodeFactory()
+                    .booleanNode(figure.drawComplete(DRAW_COMPLETE_WAIT_MS))));
     app.get("/screenCap", this::screenCap);
     app.get("/pick", this::pick);
 

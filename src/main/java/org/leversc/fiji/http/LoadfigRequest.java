@@ -205,11 +205,11 @@ final class LoadfigRequest {
     while (done < expected) {
       int want = (int) Math.min(chunk.length - chunk.length % n, expected - done);
       int got = in.readNBytes(chunk, 0, want);
-      if (got == 0) {
+      if (got < want) {
         throw HttpError.badRequest(
             part
                 + " has "
-                + done
+                + (done + got)
                 + " data bytes, "
                 + expected
                 + " expected ("
@@ -226,9 +226,13 @@ final class LoadfigRequest {
       if (n == 1) {
         System.arraycopy(chunk, 0, dst[0], (int) done, got);
       } else {
-        for (int i = 0; i < got; i++) {
-          long b = done + i;
-          dst[(int) (b % n)][(int) (b / n)] = chunk[i];
+        // Chunks hold whole voxels (their length is a multiple of n), so each starts at
+        // channel 0 of voxel done / n.
+        int voxel = (int) (done / n);
+        for (int i = 0; i < got; i += n, voxel++) {
+          for (int k = 0; k < n; k++) {
+            dst[k][voxel] = chunk[i + k];
+          }
         }
       }
       done += got;

@@ -105,6 +105,29 @@ class FigureTest {
     }
   }
 
+  @Test
+  void drawCompleteCanWaitBrieflyForTheOutstandingFrame() throws Exception {
+    Figure f = open();
+    f.show(new SampleSpheroid(24, 24, 12));
+    LimitedRenderer r = (LimitedRenderer) rendererOf(f);
+    r.gate = new CountDownLatch(1);
+    f.params().setView(f.params().view().withZoom(0.2));
+    long t0 = System.nanoTime();
+    assertFalse(f.drawComplete(80), "held back by the gate");
+    assertTrue((System.nanoTime() - t0) / 1e6 >= 70, "waited before answering false");
+    new Thread(
+            () -> {
+              try {
+                Thread.sleep(50);
+              } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+              }
+              r.gate.countDown();
+            })
+        .start();
+    assertTrue(f.drawComplete(20_000), "answers true as soon as the frame is drawn");
+  }
+
   private static Renderer rendererOf(Figure f) throws Exception {
     var field = Figure.class.getDeclaredField("renderer");
     field.setAccessible(true);
