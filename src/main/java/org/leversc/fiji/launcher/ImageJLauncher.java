@@ -1,9 +1,7 @@
 package org.leversc.fiji.launcher;
 
-import ij.IJ;
 import ij.ImageJ;
 import ij.ImagePlus;
-import ij.Menus;
 import java.nio.file.Path;
 import org.leversc.fiji.plugin.DefaultLeverscService;
 import org.leversc.fiji.plugin.LeverscFigure;
@@ -61,12 +59,7 @@ public final class ImageJLauncher {
     LeverscViewerPlugin.setContext(context);
     if (!lsc.isHeadless()) {
       new ImageJ(ImageJ.STANDALONE);
-      Menus.installPlugin(
-          LeverscViewerPlugin.class.getName(),
-          Menus.PLUGINS_MENU,
-          "Leversc Viewer",
-          "",
-          IJ.getInstance());
+      ScriptRunner.installCommand();
     }
     if (sample) {
       ImagePlus imp = ImagePlusExport.toImagePlus(new SampleSpheroid(), "Sample spheroid");

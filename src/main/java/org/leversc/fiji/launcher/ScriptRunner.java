@@ -108,7 +108,10 @@ public final class ScriptRunner {
     System.exit(status);
   }
 
-  /** Puts Plugins › Leversc Viewer into ImageJ 1's command table, as Fiji's menu would. */
+  /**
+   * Puts Plugins › Leversc Viewer into ImageJ 1: into its menu where ImageJ runs, else into its
+   * command table (what macros use), as Fiji's menu would.
+   */
   static void installCommand() throws Exception {
     if (IJ.getInstance() != null) {
       Menus.installPlugin(
