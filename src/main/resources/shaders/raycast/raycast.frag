@@ -31,6 +31,11 @@ uniform sampler3D uVolume0;
 uniform sampler3D uVolume1;
 uniform sampler3D uVolume2;
 uniform sampler3D uVolume3;
+uniform bool uSkipEmpty;         // empty-space skipping over bricks of 8³ voxels
+uniform usampler3D uOccupancy;   // per brick: 0 where every sample is transparent
+uniform vec3 uVoxels;            // volume size in voxels
+
+const float BRICK = 8.0;
 
 out vec4 fragColor;
 
@@ -79,6 +84,23 @@ bool onGrid(vec3 world) {
   return distanceToLine(d.x) <= uGridHalfWidth || distanceToLine(d.y) <= uGridHalfWidth;
 }
 
+// Where a sample lies in an empty brick: the ray distance at which it leaves that brick
+// (conservatively early), else -1.
+float emptyBrickExit(vec3 origin, vec3 dir, float t) {
+  vec3 v = clamp(((origin + t * dir) / (2.0 * uHalfExtents) + 0.5) * uVoxels - 0.5,
+      vec3(0.0), uVoxels - 1.0);
+  vec3 b = floor(v / BRICK);
+  if (texelFetch(uOccupancy, ivec3(b), 0).r != 0u) {
+    return -1.0;
+  }
+  vec3 lo = ((b * BRICK + 0.5) / uVoxels - 0.5) * 2.0 * uHalfExtents;
+  vec3 hi = (((b + 1.0) * BRICK + 0.5) / uVoxels - 0.5) * 2.0 * uHalfExtents;
+  vec3 far = mix(lo, hi, greaterThan(dir, vec3(0.0)));
+  vec3 tFar = (far - origin) / dir;
+  tFar = mix(tFar, vec3(1e30), equal(dir, vec3(0.0)));
+  return min(min(tFar.x, tFar.y), tFar.z);
+}
+
 void main() {
   // Pixel (i, j) counted from the top-left; gl_FragCoord counts rows from the bottom.
   vec2 px = vec2(gl_FragCoord.x, uViewport.y - gl_FragCoord.y);
@@ -124,6 +146,18 @@ void main() {
         }
         if (uClipMode == 1 && ez0 + t * ezd < uPlaneDepth) {
           continue;
+        }
+        if (uSkipEmpty) {
+          float exit = emptyBrickExit(origin, dir, t);
+          if (exit >= 0.0) {
+            // Jump to the first sample past the brick; a small margin keeps rounding from
+            // skipping a sample of the next brick. Skipped samples are all transparent.
+            int next = int(ceil((exit - t0) / uStep - 0.5 - 0.01));
+            if (next > k) {
+              k = next - 1;
+            }
+            continue;
+          }
         }
         vec4 s = sampleAt(origin + t * dir);
         float a = uSampleRate == 1.0 ? s.a : 1.0 - pow(1.0 - s.a, 1.0 / uSampleRate);

@@ -112,6 +112,7 @@ public final class Benchmarks {
             + "channels (opacity 0.3), one sample per finest voxel spacing.");
     say("");
     renderTable(gl, cpu);
+    emptySpace(gl);
     movieLoop(gl);
     loadfig(gl);
     gl.close();
@@ -119,18 +120,14 @@ public final class Benchmarks {
     say("## Reading these numbers");
     say("");
     say(
-        "- Where the GL is Mesa llvmpipe, \"GL\" is itself a CPU rasterizer sharing the same"
-            + " cores, so GL and the CPU reference take about as long; on a real GPU the GL column"
-            + " drops by orders of magnitude while the CPU column stays.");
+        "- Where the GL is Mesa llvmpipe, \"GL\" is itself a CPU rasterizer sharing the same cores; its lead over the CPU reference here comes from empty-space skipping (the reference samples every step). On a real GPU the GL column drops by orders of magnitude.");
     say(
-        "- The movie loop polls `/drawComplete` every 20 ms as the Python client does; the"
-            + " server waits up to 100 ms for an outstanding frame before answering false.");
+        "- The frame-time table renders with empty-space skipping on (the default), as users get it.");
     say(
-        "- Heap is measured in the benchmark's own process after full collections, so it also"
-            + " counts the client side of the transfer: an upper bound for the server.");
+        "- The movie loop polls `/drawComplete` every 20 ms as the Python client does; the server waits up to 100 ms for an outstanding frame before answering false.");
     say(
-        "- Not measured yet: a side-by-side napari run, empty-space skipping, volumes of"
-            + " 512³, GPU machines.");
+        "- Heap is measured in the benchmark's own process after full collections, so it also counts the client side of the transfer: an upper bound for the server.");
+    say("- Not measured yet: a side-by-side napari run, volumes of 512³, GPU machines.");
     Files.writeString(out, String.join("\n", lines) + "\n", StandardCharsets.UTF_8);
     System.out.println("wrote " + out);
   }
@@ -171,6 +168,60 @@ public final class Benchmarks {
               cpuToo ? String.format(Locale.ROOT, "%.0f", p) : "–",
               cpuToo ? String.format(Locale.ROOT, "%.1f", p / g) : "–"));
     }
+    say("");
+  }
+
+  private void emptySpace(GlRenderer gl) {
+    say("## Empty-space skipping on a sparse volume");
+    say("");
+    int n = 256;
+    int nz = 128;
+    byte[][] ch = new byte[2][n * n * nz];
+    java.util.Random rnd = new java.util.Random(7);
+    for (int k = 0; k < 12; k++) {
+      int cx = 20 + rnd.nextInt(n - 40);
+      int cy = 20 + rnd.nextInt(n - 40);
+      int cz = 10 + rnd.nextInt(nz - 20);
+      byte[] dst = ch[k % 2];
+      for (int z = cz - 8; z <= cz + 8; z++) {
+        for (int y = cy - 8; y <= cy + 8; y++) {
+          for (int x = cx - 8; x <= cx + 8; x++) {
+            double r2 = (x - cx) * (x - cx) + (y - cy) * (y - cy) + (z - cz) * (z - cz);
+            int v = (int) Math.max(0, 255 * Math.exp(-r2 / 20) - 5);
+            int i = x + n * (y + n * z);
+            dst[i] = (byte) Math.max(dst[i] & 0xff, v);
+          }
+        }
+      }
+    }
+    Volume v =
+        VolumeLoader.load(
+            new org.leversc.fiji.volume.RawUint8Source(
+                new int[] {n, n, nz},
+                new double[] {1, 1, 1},
+                List.of("a", "b"),
+                List.of(ch[0], ch[1])));
+    Scene s = scene(v, 512, 512);
+    double dark0 = s.channels().get(0).dark();
+    byte[] occ =
+        new org.leversc.fiji.volume.BrickMaxima(v, 0)
+            .occupancy(new double[] {dark0, s.channels().get(1).dark()}, new double[] {1, 1});
+    gl.setEmptySpaceSkipping(false);
+    org.leversc.fiji.render.Frame full = gl.render(s);
+    double without = millis(5, () -> gl.render(s));
+    gl.setEmptySpaceSkipping(true);
+    double with = millis(5, () -> gl.render(s));
+    boolean same = gl.render(s).difference(full)[2] == 0;
+    say(
+        String.format(
+            Locale.ROOT,
+            "12 blobs in 256×256×128 (2 channels), %.1f %% of 8³ bricks occupied, 512² frame: %.0f ms"
+                + " without, %.0f ms with skipping: **%.1f×** faster, frames %s.",
+            100 * org.leversc.fiji.volume.BrickMaxima.occupiedFraction(occ),
+            without,
+            with,
+            without / with,
+            same ? "identical" : "DIFFERENT"));
     say("");
   }
 

@@ -9,6 +9,7 @@ import org.leversc.fiji.math.PlaneGrid;
 import org.leversc.fiji.math.Vec3;
 import org.leversc.fiji.render.RaySetup;
 import org.leversc.fiji.render.Scene;
+import org.leversc.fiji.volume.BrickMaxima;
 import org.leversc.fiji.volume.Volume;
 
 /**
@@ -24,6 +25,10 @@ public final class GlRaycaster {
   private final ShaderProgram program;
   private final int vertexArray;
   private VolumeTextures textures;
+  private BrickMaxima maxima;
+  private int occupancyTexture;
+  private String occupancyKey;
+  private boolean skipEmpty = true;
 
   /**
    * Compiles the shaders in the current context.
@@ -36,6 +41,14 @@ public final class GlRaycaster {
     gl.glGenVertexArrays(1, vao, 0);
     vertexArray = vao[0];
     GlErrors.check(gl, "creating the raycaster");
+  }
+
+  /**
+   * Whether to skip bricks in which every sample is transparent (on by default). The frame is the
+   * same either way; only the time differs.
+   */
+  public void setEmptySpaceSkipping(boolean on) {
+    skipEmpty = on;
   }
 
   /**
@@ -52,8 +65,13 @@ public final class GlRaycaster {
         textures = null;
       }
       textures = VolumeTextures.upload(gl, volume, t);
+      maxima = new BrickMaxima(volume, t);
+      occupancyKey = null;
     }
     RaySetup s = new RaySetup(scene);
+    if (skipEmpty) {
+      updateOccupancy(gl, s);
+    }
     // Whoever owns the context may rely on its bindings (GLJPanel keeps its own vertex array
     // bound for presenting the frame), so they are restored afterwards.
     int[] saved = new int[3];
@@ -68,19 +86,61 @@ public final class GlRaycaster {
       gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, textures.id(Math.min(k, textures.count() - 1)));
       gl.glUniform1i(program.uniform(gl, "uVolume" + k), k);
     }
+    gl.glActiveTexture(GL.GL_TEXTURE0 + OCCUPANCY_UNIT);
+    gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, skipEmpty ? occupancyTexture : 0);
+    gl.glUniform1i(program.uniform(gl, "uOccupancy"), OCCUPANCY_UNIT);
+    gl.glUniform1i(program.uniform(gl, "uSkipEmpty"), skipEmpty ? 1 : 0);
+    gl.glUniform3f(program.uniform(gl, "uVoxels"), volume.sizeX(), volume.sizeY(), volume.sizeZ());
     gl.glViewport(0, 0, scene.width(), scene.height());
     gl.glDisable(GL.GL_DEPTH_TEST);
     gl.glDisable(GL.GL_BLEND);
     gl.glBindVertexArray(vertexArray);
     gl.glDrawArrays(GL.GL_TRIANGLES, 0, 3);
     gl.glBindVertexArray(saved[0]);
-    for (int k = 3; k >= 0; k--) {
+    for (int k = OCCUPANCY_UNIT; k >= 0; k--) {
       gl.glActiveTexture(GL.GL_TEXTURE0 + k);
       gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, 0);
     }
     gl.glActiveTexture(saved[2]);
     gl.glUseProgram(saved[1]);
     GlErrors.check(gl, "drawing the volume");
+  }
+
+  /** Texture unit of the occupancy grid (units 0–3 hold the volume). */
+  private static final int OCCUPANCY_UNIT = 4;
+
+  /** Re-uploads the brick occupancy where the dark levels or opacities changed. */
+  private void updateOccupancy(GL3 gl, RaySetup s) {
+    String key = java.util.Arrays.toString(s.dark) + java.util.Arrays.toString(s.alpha);
+    if (key.equals(occupancyKey)) {
+      return;
+    }
+    byte[] occ = maxima.occupancy(s.dark, s.alpha);
+    int[] n = maxima.bricks();
+    if (occupancyTexture == 0) {
+      int[] id = new int[1];
+      gl.glGenTextures(1, id, 0);
+      occupancyTexture = id[0];
+    }
+    gl.glActiveTexture(GL.GL_TEXTURE0 + OCCUPANCY_UNIT);
+    gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, occupancyTexture);
+    gl.glTexParameteri(GL2ES2.GL_TEXTURE_3D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST);
+    gl.glTexParameteri(GL2ES2.GL_TEXTURE_3D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_NEAREST);
+    gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1);
+    gl.glTexImage3D(
+        GL2ES2.GL_TEXTURE_3D,
+        0,
+        GL3.GL_R8UI,
+        n[0],
+        n[1],
+        n[2],
+        0,
+        GL3.GL_RED_INTEGER,
+        GL.GL_UNSIGNED_BYTE,
+        java.nio.ByteBuffer.wrap(occ));
+    gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, 0);
+    GlErrors.check(gl, "uploading the brick occupancy");
+    occupancyKey = key;
   }
 
   private void setUniforms(GL3 gl, RaySetup s) {
@@ -147,6 +207,12 @@ public final class GlRaycaster {
       textures.dispose(gl);
       textures = null;
     }
+    if (occupancyTexture != 0) {
+      gl.glDeleteTextures(1, new int[] {occupancyTexture}, 0);
+      occupancyTexture = 0;
+    }
+    maxima = null;
+    occupancyKey = null;
   }
 
   /** Releases every GL resource; the context must be current. */

@@ -145,6 +145,11 @@ public final class GlRenderer implements Renderer {
     return out[0];
   }
 
+  /** Empty-space skipping on (the default) or off; frames are the same either way. */
+  public synchronized void setEmptySpaceSkipping(boolean on) {
+    withContext(gl -> raycaster.setEmptySpaceSkipping(on));
+  }
+
   /** Compiles one shader resource in this context, then deletes it: a check for shader files. */
   void compileShader(int type, String resource) {
     withContext(

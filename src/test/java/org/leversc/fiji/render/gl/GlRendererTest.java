@@ -46,6 +46,58 @@ class GlRendererTest extends GlTestBase {
     }
   }
 
+  /** Three small blobs in a large, otherwise empty volume. */
+  static Volume sparse() {
+    int n = 96;
+    int nz = 48;
+    byte[] a = new byte[n * n * nz];
+    byte[] b = new byte[n * n * nz];
+    int[][] centres = {{20, 30, 10}, {70, 60, 30}, {50, 20, 40}};
+    for (int z = 0; z < nz; z++) {
+      for (int y = 0; y < n; y++) {
+        for (int x = 0; x < n; x++) {
+          for (int k = 0; k < centres.length; k++) {
+            int[] c = centres[k];
+            double r2 = Math.pow(x - c[0], 2) + Math.pow(y - c[1], 2) + Math.pow(2 * (z - c[2]), 2);
+            int v = (int) Math.max(0, 255 * Math.exp(-r2 / 30) - 10);
+            byte[] dst = k == 1 ? b : a;
+            int i = x + n * (y + n * z);
+            dst[i] = (byte) Math.max(dst[i] & 0xff, v);
+          }
+        }
+      }
+    }
+    return VolumeLoader.load(
+        new org.leversc.fiji.volume.RawUint8Source(
+            new int[] {n, n, nz}, new double[] {1, 1, 2}, List.of("a", "b"), List.of(a, b)));
+  }
+
+  @Test
+  void emptySpaceSkippingChangesNothingButTheTime() {
+    Scene base = TestScenes.scene(sparse(), 96, 80);
+    List<Scene> scenes =
+        List.of(
+            base,
+            base.withView(TestScenes.rotated(base.view(), 1, 1, 0, 40)),
+            base.withView(TestScenes.rotated(base.view(), 0, 1, 0.3, 75).withZoom(0.5)),
+            base.withView(base.view().withClipMode(1).withPlaneCenter(new double[] {48, 48, 20}))
+                .withPlaneGrid(true),
+            base.withView(base.view().withSampleRate(2.5).withPan(0.1, 0)),
+            base.withView(TestScenes.rotated(base.view(), 1, 0, 0, 20).withZoom(0.85)),
+            base.withChannels(
+                List.of(
+                    base.channels().get(0).withLevels(0.4, 0.5, 0.9).withAlpha(0.6),
+                    base.channels().get(1).withVisible(false))));
+    for (int i = 0; i < scenes.size(); i++) {
+      gl.setEmptySpaceSkipping(false);
+      Frame full = gl.render(scenes.get(i));
+      gl.setEmptySpaceSkipping(true);
+      Frame skipped = gl.render(scenes.get(i));
+      assertEquals(0, skipped.difference(full)[2], "scene " + i + ": identical pixels");
+      assertTrue(full.countDifferentFrom(full.pixel(0, 0)) > 20, "scene " + i + " shows blobs");
+    }
+  }
+
   @Test
   void reportsItsLimitsAndRenderer() {
     RenderLimits lim = gl.limits();
