@@ -183,7 +183,6 @@ public final class CpuRenderer implements Renderer {
 
   /** Trilinear interpolation between voxel centres, clamped at the border. */
   static final class Sampler {
-    private final Volume volume;
     private final int nx;
     private final int ny;
     private final int nz;
@@ -192,7 +191,6 @@ public final class CpuRenderer implements Renderer {
     private final double scale;
 
     Sampler(Volume volume, int t) {
-      this.volume = volume;
       nx = volume.sizeX();
       ny = volume.sizeY();
       nz = volume.sizeZ();
@@ -257,10 +255,6 @@ public final class CpuRenderer implements Renderer {
 
     private static double clamp(double v, int n) {
       return v < 0 ? 0 : v > n - 1 ? n - 1 : v;
-    }
-
-    Volume volume() {
-      return volume;
     }
   }
 

@@ -37,11 +37,6 @@ public final class SampleSpheroid implements VoxelSource {
     this.channels = generate();
   }
 
-  /** The standard sample as an 8-bit volume. */
-  public static Volume volume() {
-    return VolumeLoader.load(new SampleSpheroid());
-  }
-
   private record Nucleus(double x, double y, double z, double sigma, double amplitude) {}
 
   /** Radius of the sphere holding the nuclei's centres, µm; their responses end within 40. */

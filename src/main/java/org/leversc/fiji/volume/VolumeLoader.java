@@ -33,7 +33,7 @@ public final class VolumeLoader {
       storedSize[a] = size[a] * dims[a] / target[a];
     }
     VolumeGeometry stored = new VolumeGeometry(target, storedSize);
-    VolumeGeometry original = new VolumeGeometry(source.originalDims(), source.originalVoxelSize());
+    VolumeGeometry original = new VolumeGeometry(dims, size);
 
     double[][] ranges = new double[channels][];
     for (int c = 0; c < channels; c++) {
@@ -57,15 +57,14 @@ public final class VolumeLoader {
       info.add(channelInfo(source, c, channels, ranges[c]));
     }
     String note = null;
-    if (!java.util.Arrays.equals(target, source.originalDims())) {
-      int[] od = source.originalDims();
+    if (!sameGrid) {
       note =
           String.format(
               "Downsampled from %d×%d×%d to %d×%d×%d to fit the GPU (largest 3-D texture %d,"
                   + " %d MiB per time point); coordinates stay in the original voxel grid.",
-              od[0],
-              od[1],
-              od[2],
+              dims[0],
+              dims[1],
+              dims[2],
               target[0],
               target[1],
               target[2],

@@ -50,17 +50,4 @@ public interface VoxelSource {
   default double[] displayRange(int c) {
     return null;
   }
-
-  /**
-   * The voxel grid that coordinates are reported in. Differs from this source's own size only where
-   * the source is itself a downsampled copy.
-   */
-  default int[] originalDims() {
-    return new int[] {sizeX(), sizeY(), sizeZ()};
-  }
-
-  /** Voxel size of {@link #originalDims()}. */
-  default double[] originalVoxelSize() {
-    return voxelSize();
-  }
 }

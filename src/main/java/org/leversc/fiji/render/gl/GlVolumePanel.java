@@ -52,10 +52,6 @@ public final class GlVolumePanel extends GLJPanel {
     repaint();
   }
 
-  public Scene scene() {
-    return scene;
-  }
-
   /**
    * Renders at this fraction of the panel's resolution and scales up (e.g. 0.5 while the user
    * drags, so large volumes stay responsive); 1 renders every pixel.
