@@ -7,6 +7,7 @@ import org.leversc.fiji.plugin.DefaultLeverscService;
 import org.leversc.fiji.plugin.LeverscFigure;
 import org.leversc.fiji.plugin.LeverscService;
 import org.leversc.fiji.plugin.LeverscViewerPlugin;
+import org.leversc.fiji.render.Renderers;
 import org.leversc.fiji.volume.ImagePlusExport;
 import org.leversc.fiji.volume.SampleSpheroid;
 import org.scijava.Context;
@@ -44,7 +45,7 @@ public final class ImageJLauncher {
         }
       }
     }
-    if (headless || !Leverjs.displayAvailable()) {
+    if (headless || !Renderers.displayAvailable()) {
       System.setProperty(DefaultLeverscService.HEADLESS_PROPERTY, "true");
       System.setProperty("java.awt.headless", "true");
       if (!headless) {

@@ -66,16 +66,6 @@ public final class Leverjs {
     }
   }
 
-  /** Whether an X display (or a non-X desktop) can be used for GL. */
-  static boolean displayAvailable() {
-    String os = System.getProperty("os.name", "").toLowerCase(java.util.Locale.ROOT);
-    if (os.contains("linux") || os.contains("bsd")) {
-      String d = System.getenv("DISPLAY");
-      return d != null && !d.isEmpty();
-    }
-    return !java.awt.GraphicsEnvironment.isHeadless();
-  }
-
   public static void main(String[] args) throws Exception {
     System.setProperty("org.slf4j.simpleLogger.defaultLogLevel", "warn");
     Options o;
@@ -90,10 +80,6 @@ public final class Leverjs {
       return;
     }
     String kind = o.renderer();
-    if (kind.equals("auto") && !displayAvailable()) {
-      kind = "cpu";
-      System.err.println("leverjs: no display, rendering offscreen with the CPU renderer");
-    }
     Renderer renderer;
     try {
       renderer = Renderers.create(kind, msg -> System.err.println("leverjs: " + msg));

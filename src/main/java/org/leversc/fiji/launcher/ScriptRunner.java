@@ -21,6 +21,7 @@ import org.leversc.fiji.plugin.DefaultLeverscService;
 import org.leversc.fiji.plugin.LeverscMacroFunctions;
 import org.leversc.fiji.plugin.LeverscService;
 import org.leversc.fiji.plugin.LeverscViewerPlugin;
+import org.leversc.fiji.render.Renderers;
 import org.leversc.fiji.volume.ImagePlusExport;
 import org.leversc.fiji.volume.SampleSpheroid;
 import org.scijava.Context;
@@ -73,7 +74,7 @@ public final class ScriptRunner {
     if (!windows) {
       System.setProperty(DefaultLeverscService.HEADLESS_PROPERTY, "true");
     }
-    if (!Leverjs.displayAvailable()) {
+    if (!Renderers.displayAvailable()) {
       System.setProperty("java.awt.headless", "true");
     }
     Context context = new Context();

@@ -126,9 +126,7 @@ public final class DefaultLeverscService extends AbstractService implements Leve
 
   /** Opens an empty figure with its server; the caller holds the lock. */
   private LeverscFigure open(int number, String title) {
-    boolean headless = isHeadless();
-    String kind = headless && System.getenv("DISPLAY") == null && isX11() ? "cpu" : "auto";
-    Renderer renderer = Renderers.create(kind, this::warn);
+    Renderer renderer = Renderers.create("auto", this::warn);
     int first = number > 0 ? number : 1;
     int last = number > 0 ? number : MAX_FIGURES;
     for (int n = first; n <= last; n++) {
@@ -162,11 +160,6 @@ public final class DefaultLeverscService extends AbstractService implements Leve
     renderer.close();
     throw new IllegalStateException(
         "no free figure number (ports 3001…" + (3000 + MAX_FIGURES) + ")");
-  }
-
-  private static boolean isX11() {
-    String os = System.getProperty("os.name", "").toLowerCase(java.util.Locale.ROOT);
-    return os.contains("linux") || os.contains("bsd");
   }
 
   private void openWindow(LeverscFigure f, String title) {

@@ -9,7 +9,21 @@ public final class Renderers {
   private Renderers() {}
 
   /**
-   * @param kind "gl" (GL or fail), "cpu", or "auto" (GL, falling back to CPU)
+   * Whether GL can have a display: on X11 systems DISPLAY must be set (without it JOGL fails,
+   * slowly); elsewhere, whether AWT has a screen.
+   */
+  public static boolean displayAvailable() {
+    String os = System.getProperty("os.name", "").toLowerCase(java.util.Locale.ROOT);
+    if (os.contains("linux") || os.contains("bsd")) {
+      String d = System.getenv("DISPLAY");
+      return d != null && !d.isEmpty();
+    }
+    return !java.awt.GraphicsEnvironment.isHeadless();
+  }
+
+  /**
+   * @param kind "gl" (GL or fail), "cpu", or "auto" (GL where a display is available and GL starts,
+   *     else CPU)
    * @param log hears why the fallback was taken
    */
   public static Renderer create(String kind, Consumer<String> log) {
@@ -19,6 +33,10 @@ public final class Renderers {
       case "gl":
         return new GlRenderer();
       case "auto":
+        if (!displayAvailable()) {
+          log.accept("no display, rendering offscreen with the CPU renderer");
+          return new CpuRenderer();
+        }
         try {
           return new GlRenderer();
         } catch (RuntimeException | LinkageError e) {
