@@ -2,6 +2,8 @@
 // the same object the CPU reference renderer (render.CpuRenderer) marches with.
 #include "../common/transfer.glsl"
 
+// Compiled in by the loader (render.gl.GlRaycaster), one program per combination:
+// CHANNELS (1…16), SKIP_EMPTY (0/1: empty-space skipping), CORRECT_OPACITY (0/1: sampleRate ≠ 1).
 const int MAX_CHANNELS = 16;
 
 uniform vec2 uViewport;          // frame width, height in pixels
@@ -23,15 +25,12 @@ uniform float uGridOpacity;
 uniform vec3 uGridColor;
 uniform vec3 uBackground;
 uniform float uTermination;
-uniform int uChannels;
-uniform int uTextures;           // 4 channels per texture
 uniform vec4 uColorAlpha[MAX_CHANNELS];  // colour, effective opacity
 uniform vec3 uLevels[MAX_CHANNELS];      // dark, medium, bright
 uniform sampler3D uVolume0;
 uniform sampler3D uVolume1;
 uniform sampler3D uVolume2;
 uniform sampler3D uVolume3;
-uniform bool uSkipEmpty;         // empty-space skipping over bricks of 8³ voxels
 uniform usampler3D uOccupancy;   // per brick: 0 where every sample is transparent
 uniform vec3 uVoxels;            // volume size in voxels
 
@@ -42,7 +41,7 @@ out vec4 fragColor;
 void accumulate(vec4 values, int base, inout vec3 rgb, inout float transparency) {
   for (int k = 0; k < 4; k++) {
     int c = base + k;
-    if (c >= uChannels) {
+    if (c >= CHANNELS) {
       return;
     }
     float a = uColorAlpha[c].a;
@@ -55,22 +54,27 @@ void accumulate(vec4 values, int base, inout vec3 rgb, inout float transparency)
   }
 }
 
-// C_s and A_s at a world point.
-vec4 sampleAt(vec3 world) {
-  vec3 tc = world / (2.0 * uHalfExtents) + 0.5;
+// C_s and A_s at a point in texture coordinates. texture() rather than textureLod(): the
+// textures have one level and linear min and mag filters, so the level chosen cannot matter,
+// and Mesa's llvmpipe samples far faster without an explicit level.
+vec4 sampleAt(vec3 tc) {
   vec3 rgb = vec3(0.0);
   float transparency = 1.0;
-  accumulate(textureLod(uVolume0, tc, 0.0), 0, rgb, transparency);
-  if (uTextures > 1) {
-    accumulate(textureLod(uVolume1, tc, 0.0), 4, rgb, transparency);
-  }
-  if (uTextures > 2) {
-    accumulate(textureLod(uVolume2, tc, 0.0), 8, rgb, transparency);
-  }
-  if (uTextures > 3) {
-    accumulate(textureLod(uVolume3, tc, 0.0), 12, rgb, transparency);
-  }
+  accumulate(texture(uVolume0, tc), 0, rgb, transparency);
+#if CHANNELS > 4  // 4 channels per texture
+  accumulate(texture(uVolume1, tc), 4, rgb, transparency);
+#endif
+#if CHANNELS > 8
+  accumulate(texture(uVolume2, tc), 8, rgb, transparency);
+#endif
+#if CHANNELS > 12
+  accumulate(texture(uVolume3, tc), 12, rgb, transparency);
+#endif
   return vec4(min(rgb, vec3(1.0)), 1.0 - transparency);
+}
+
+vec3 toTexture(vec3 world) {
+  return world / (2.0 * uHalfExtents) + 0.5;
 }
 
 float distanceToLine(float q) {
@@ -84,21 +88,16 @@ bool onGrid(vec3 world) {
   return distanceToLine(d.x) <= uGridHalfWidth || distanceToLine(d.y) <= uGridHalfWidth;
 }
 
-// Where a sample lies in an empty brick: the ray distance at which it leaves that brick
-// (conservatively early), else -1.
-float emptyBrickExit(vec3 origin, vec3 dir, float t) {
-  vec3 v = clamp(((origin + t * dir) / (2.0 * uHalfExtents) + 0.5) * uVoxels - 0.5,
-      vec3(0.0), uVoxels - 1.0);
-  vec3 b = floor(v / BRICK);
-  if (texelFetch(uOccupancy, ivec3(b), 0).r != 0u) {
-    return -1.0;
-  }
-  vec3 lo = ((b * BRICK + 0.5) / uVoxels - 0.5) * 2.0 * uHalfExtents;
-  vec3 hi = (((b + 1.0) * BRICK + 0.5) / uVoxels - 0.5) * 2.0 * uHalfExtents;
-  vec3 far = mix(lo, hi, greaterThan(dir, vec3(0.0)));
-  vec3 tFar = (far - origin) / dir;
-  tFar = mix(tFar, vec3(1e30), equal(dir, vec3(0.0)));
-  return min(min(tFar.x, tFar.y), tFar.z);
+// The brick holding the sample at ray distance t, the ray being vOrigin + t·vDir in voxel
+// coordinates (invDir = 1 / vDir, 0 where vDir is 0): whether it is occupied (some sample in it
+// may be visible), and the ray distance at which the ray leaves it.
+bool brickAt(vec3 vOrigin, vec3 vDir, vec3 invDir, float t, out float exit) {
+  vec3 b = floor(clamp(vOrigin + t * vDir, vec3(0.0), uVoxels - 1.0) / BRICK);
+  // Brick b spans voxel coordinates [8b, 8b + 8]; the ray leaves it through its far faces.
+  vec3 far = (b + step(0.0, vDir)) * BRICK;
+  vec3 tFar = mix(vec3(1e30), (far - vOrigin) * invDir, notEqual(vDir, vec3(0.0)));
+  exit = min(min(tFar.x, tFar.y), tFar.z);
+  return texelFetch(uOccupancy, ivec3(b), 0).r != 0u;
 }
 
 void main() {
@@ -127,7 +126,7 @@ void main() {
 
     if (uClipMode == 2) {
       if (planeInside) {
-        acc = sampleAt(origin + tPlane * dir);
+        acc = sampleAt(toTexture(origin + tPlane * dir));
       }
       if (gridHere) {
         acc.rgb = uGridOpacity * uGridColor + (1.0 - uGridOpacity) * acc.rgb;
@@ -137,6 +136,12 @@ void main() {
       int n = int(floor((t1 - t0) / uStep + 0.5));
       bool gridPending = gridHere;
       bool stopped = false;
+      vec3 tcOrigin = toTexture(origin);
+      vec3 tcDir = dir / (2.0 * uHalfExtents);
+      vec3 vOrigin = tcOrigin * uVoxels - 0.5;
+      vec3 vDir = tcDir * uVoxels;
+      vec3 invDir = mix(vec3(0.0), 1.0 / vDir, notEqual(vDir, vec3(0.0)));
+      float occupiedUntil = -1.0; // samples before this distance lie in a known occupied brick
       for (int k = 0; k < n; k++) {
         float t = t0 + (float(k) + 0.5) * uStep;
         if (gridPending && t >= tPlane) {
@@ -147,9 +152,12 @@ void main() {
         if (uClipMode == 1 && ez0 + t * ezd < uPlaneDepth) {
           continue;
         }
-        if (uSkipEmpty) {
-          float exit = emptyBrickExit(origin, dir, t);
-          if (exit >= 0.0) {
+#if SKIP_EMPTY
+        if (t >= occupiedUntil) {
+          float exit;
+          if (brickAt(vOrigin, vDir, invDir, t, exit)) {
+            occupiedUntil = exit; // look again only once past this brick
+          } else {
             // Jump to the first sample past the brick; a small margin keeps rounding from
             // skipping a sample of the next brick. Skipped samples are all transparent.
             int next = int(ceil((exit - t0) / uStep - 0.5 - 0.01));
@@ -159,10 +167,16 @@ void main() {
             continue;
           }
         }
-        vec4 s = sampleAt(origin + t * dir);
-        float a = uSampleRate == 1.0 ? s.a : 1.0 - pow(1.0 - s.a, 1.0 / uSampleRate);
-        float scale = s.a > 0.0 ? a / s.a : 0.0;
-        acc.rgb += (1.0 - acc.a) * s.rgb * scale;
+#endif
+        vec4 s = sampleAt(tcOrigin + t * tcDir);
+#if CORRECT_OPACITY
+        float a = 1.0 - pow(1.0 - s.a, 1.0 / uSampleRate);
+        vec3 rgb = s.a > 0.0 ? s.rgb * (a / s.a) : vec3(0.0);
+#else
+        float a = s.a;
+        vec3 rgb = s.rgb;
+#endif
+        acc.rgb += (1.0 - acc.a) * rgb;
         acc.a += (1.0 - acc.a) * a;
         if (acc.a >= uTermination) {
           stopped = true;

@@ -200,10 +200,10 @@ final class LoadfigRequest {
     for (int k = 0; k < n; k++) {
       dst[k] = channels.get(first + k);
     }
-    byte[] chunk = new byte[1 << 16];
+    byte[] chunk = new byte[3 << 16]; // a multiple of 1, 2, 3 and 4
     long done = 0;
     while (done < expected) {
-      int want = (int) Math.min(chunk.length - chunk.length % n, expected - done);
+      int want = (int) Math.min(chunk.length, expected - done);
       int got = in.readNBytes(chunk, 0, want);
       if (got < want) {
         throw HttpError.badRequest(
@@ -223,18 +223,7 @@ final class LoadfigRequest {
                 + dims[2]
                 + ")");
       }
-      if (n == 1) {
-        System.arraycopy(chunk, 0, dst[0], (int) done, got);
-      } else {
-        // Chunks hold whole voxels (their length is a multiple of n), so each starts at
-        // channel 0 of voxel done / n.
-        int voxel = (int) (done / n);
-        for (int i = 0; i < got; i += n, voxel++) {
-          for (int k = 0; k < n; k++) {
-            dst[k][voxel] = chunk[i + k];
-          }
-        }
-      }
+      deinterleave(chunk, got, n, dst, (int) (done / n));
       done += got;
     }
     if (in.read() >= 0) {
@@ -259,6 +248,47 @@ final class LoadfigRequest {
               + " need");
     }
     return n;
+  }
+
+  /**
+   * Spreads {@code got} bytes of whole voxels, {@code n} channels interleaved, into the channel
+   * arrays from voxel {@code voxel} on. Each channel count has its own loop, which the JIT turns
+   * into straight-line code.
+   */
+  private static void deinterleave(byte[] chunk, int got, int n, byte[][] dst, int voxel) {
+    switch (n) {
+      case 1 -> System.arraycopy(chunk, 0, dst[0], voxel, got);
+      case 2 -> {
+        byte[] a = dst[0];
+        byte[] b = dst[1];
+        for (int i = 0, v = voxel; i < got; i += 2, v++) {
+          a[v] = chunk[i];
+          b[v] = chunk[i + 1];
+        }
+      }
+      case 3 -> {
+        byte[] a = dst[0];
+        byte[] b = dst[1];
+        byte[] c = dst[2];
+        for (int i = 0, v = voxel; i < got; i += 3, v++) {
+          a[v] = chunk[i];
+          b[v] = chunk[i + 1];
+          c[v] = chunk[i + 2];
+        }
+      }
+      default -> {
+        byte[] a = dst[0];
+        byte[] b = dst[1];
+        byte[] c = dst[2];
+        byte[] d = dst[3];
+        for (int i = 0, v = voxel; i < got; i += 4, v++) {
+          a[v] = chunk[i];
+          b[v] = chunk[i + 1];
+          c[v] = chunk[i + 2];
+          d[v] = chunk[i + 3];
+        }
+      }
+    }
   }
 
   private static int u16(byte[] b, int off) {

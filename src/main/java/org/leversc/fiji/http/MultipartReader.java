@@ -19,6 +19,7 @@ final class MultipartReader {
 
   private final InputStream in;
   private final byte[] delimiter; // CRLF "--" boundary
+  private final int[] shift = new int[256]; // Horspool's bad-character shifts for the delimiter
   private final byte[] buf;
   private int pos;
   private int limit;
@@ -64,6 +65,32 @@ final class MultipartReader {
     this.in = in;
     this.delimiter = ("\r\n--" + boundary).getBytes(StandardCharsets.ISO_8859_1);
     this.buf = new byte[BUFFER + delimiter.length + 4];
+    int m = delimiter.length;
+    java.util.Arrays.fill(shift, m);
+    for (int i = 0; i < m - 1; i++) {
+      shift[delimiter[i] & 0xff] = m - 1 - i;
+    }
+  }
+
+  /**
+   * The first index in [from, limit − delimiter.length] where the delimiter starts, or −1.
+   * Horspool's search: large parts move in steps of about the delimiter's length, not byte by byte.
+   */
+  private int findDelimiter(int from) {
+    int m = delimiter.length;
+    int last = limit - m;
+    int i = from;
+    while (i <= last) {
+      int j = m - 1;
+      while (j >= 0 && buf[i + j] == delimiter[j]) {
+        j--;
+      }
+      if (j < 0) {
+        return i;
+      }
+      i += shift[buf[i + m - 1] & 0xff];
+    }
+    return -1;
   }
 
   /** The boundary parameter of a multipart Content-Type, or null. */
@@ -242,18 +269,17 @@ final class MultipartReader {
       }
       // Bytes before a delimiter match are part data; keep back a possible partial match.
       int searchEnd = limit - delimiter.length;
-      for (int i = pos; i <= searchEnd; i++) {
-        if (buf[i] == delimiter[0] && startsWith(delimiter, i)) {
-          if (i == pos) {
-            pos += delimiter.length;
-            ended = true;
-            return -1;
-          }
-          int n = Math.min(len, i - pos);
-          System.arraycopy(buf, pos, b, off, n);
-          pos += n;
-          return n;
-        }
+      int i = findDelimiter(pos);
+      if (i == pos) {
+        pos += delimiter.length;
+        ended = true;
+        return -1;
+      }
+      if (i > pos) {
+        int n = Math.min(len, i - pos);
+        System.arraycopy(buf, pos, b, off, n);
+        pos += n;
+        return n;
       }
       int safe = searchEnd + 1 - pos;
       int n = Math.min(len, safe);

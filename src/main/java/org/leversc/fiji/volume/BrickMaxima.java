@@ -25,37 +25,64 @@ public final class BrickMaxima {
     bricks[2] = (nz + BRICK - 1) / BRICK;
     channels = v.channels();
     maxRaw = v.maxRaw();
-    max = new int[channels][bricks[0] * bricks[1] * bricks[2]];
+    max = new int[channels][];
     for (int c = 0; c < channels; c++) {
-      int[] m = max[c];
-      for (int z = 0; z < nz; z++) {
-        for (int y = 0; y < ny; y++) {
-          int row = nx * (y + ny * z);
-          for (int x = 0; x < nx; x++) {
-            int value = v.raw(t, c, row + x);
-            if (value == 0) {
-              continue;
+      // Brick b reads voxels 8b … 8b + 8 along each axis (clamped): a separable box maximum,
+      // taken along x, then y, then z.
+      int[] alongX = new int[bricks[0] * ny * nz];
+      if (v.bitDepth() == 8) {
+        byte[] raw = v.bytes(t, c);
+        for (int row = 0; row < ny * nz; row++) {
+          int base = row * nx;
+          for (int bx = 0; bx < bricks[0]; bx++) {
+            int m = 0;
+            for (int x = bx * BRICK, end = Math.min(nx - 1, x + BRICK); x <= end; x++) {
+              m = Math.max(m, raw[base + x] & 0xff);
             }
-            // A voxel is read by samples in its own brick and, on a brick's first row, by the
-            // brick below it (whose samples reach one voxel up).
-            for (int bz = lower(z); bz <= z / BRICK; bz++) {
-              for (int by = lower(y); by <= y / BRICK; by++) {
-                for (int bx = lower(x); bx <= x / BRICK; bx++) {
-                  int b = bx + bricks[0] * (by + bricks[1] * bz);
-                  if (value > m[b]) {
-                    m[b] = value;
-                  }
-                }
-              }
+            alongX[row * bricks[0] + bx] = m;
+          }
+        }
+      } else {
+        short[] raw = v.shorts(t, c);
+        for (int row = 0; row < ny * nz; row++) {
+          int base = row * nx;
+          for (int bx = 0; bx < bricks[0]; bx++) {
+            int m = 0;
+            for (int x = bx * BRICK, end = Math.min(nx - 1, x + BRICK); x <= end; x++) {
+              m = Math.max(m, raw[base + x] & 0xffff);
             }
+            alongX[row * bricks[0] + bx] = m;
+          }
+        }
+      }
+      int[] alongY = boxMax(alongX, bricks[0], ny, nz, bricks[1]);
+      max[c] = boxMax(alongY, bricks[0] * bricks[1], nz, 1, bricks[2]);
+    }
+  }
+
+  /**
+   * Maxima over windows of BRICK + 1 along the middle axis of an array laid out [outer][n][inner]
+   * (inner fastest), window b starting at BRICK·b.
+   */
+  private static int[] boxMax(int[] in, int inner, int n, int outer, int windows) {
+    int[] out = new int[inner * windows * outer];
+    for (int o = 0; o < outer; o++) {
+      for (int b = 0; b < windows; b++) {
+        int dst = (o * windows + b) * inner;
+        for (int i = b * BRICK, end = Math.min(n - 1, i + BRICK); i <= end; i++) {
+          int src = (o * n + i) * inner;
+          for (int k = 0; k < inner; k++) {
+            out[dst + k] = Math.max(out[dst + k], in[src + k]);
           }
         }
       }
     }
+    return out;
   }
 
-  private static int lower(int coordinate) {
-    return coordinate > 0 && coordinate % BRICK == 0 ? coordinate / BRICK - 1 : coordinate / BRICK;
+  /** The largest raw value channel {@code c} has in brick {@code b} (x fastest), apron included. */
+  int maximum(int c, int b) {
+    return max[c][b];
   }
 
   /** Bricks along x, y, z. */

@@ -18,6 +18,7 @@ import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.http.FigureServer;
 import org.leversc.fiji.http.ServerOptions;
 import org.leversc.fiji.math.Mat3;
+import org.leversc.fiji.math.TransferFunction;
 import org.leversc.fiji.params.ChannelParams;
 import org.leversc.fiji.params.ParameterModel;
 import org.leversc.fiji.render.CpuRenderer;
@@ -48,6 +49,12 @@ public final class Benchmarks {
     Path out = args.length > 0 ? Path.of(args[0]) : Path.of("docs", "BENCHMARKS.md");
     new Benchmarks().run(out);
     System.exit(0);
+  }
+
+  /** Whether a section runs: all of them unless {@code -Dleversc.bench.only=a,b} names some. */
+  private static boolean wanted(String section) {
+    String only = System.getProperty("leversc.bench.only");
+    return only == null || List.of(only.split(",")).contains(section);
   }
 
   private void say(String line) {
@@ -111,10 +118,21 @@ public final class Benchmarks {
         "Frames are median milliseconds of several renders of a rotated view with translucent "
             + "channels (opacity 0.3), one sample per finest voxel spacing.");
     say("");
-    renderTable(gl, cpu);
-    emptySpace(gl);
-    movieLoop(gl);
-    loadfig(gl);
+    if (wanted("table")) {
+      renderTable(gl, cpu);
+    }
+    if (wanted("skipping")) {
+      emptySpace(gl);
+    }
+    if (wanted("napari")) {
+      napari(gl);
+    }
+    if (wanted("movie")) {
+      movieLoop(gl);
+    }
+    if (wanted("loadfig")) {
+      loadfig(gl);
+    }
     gl.close();
     cpu.close();
     say("## Reading these numbers");
@@ -223,6 +241,147 @@ public final class Benchmarks {
             without / with,
             same ? "identical" : "DIFFERENT"));
     say("");
+  }
+
+  /**
+   * The peer run: napari (vispy) in a subprocess on the same display renders the same volume with
+   * the same colours and opacity curves at the same frame size; ours is then zoomed until it covers
+   * as many pixels as napari's frame did, and timed.
+   */
+  private void napari(GlRenderer gl) throws Exception {
+    say("## Side by side with napari");
+    say("");
+    String python = System.getProperty("leversc.bench.python");
+    if (python == null) {
+      say("Not run: no Python with napari was given (`-Dleversc.bench.python`).");
+      say("");
+      return;
+    }
+    int side = 256;
+    int depth = 128;
+    int frame = 512;
+    // The spheroid on unit voxels, so that one sample per voxel step means the same in both.
+    Volume spheroid = volume(side, depth, 2, 8);
+    Volume v =
+        VolumeLoader.load(
+            new org.leversc.fiji.volume.RawUint8Source(
+                new int[] {side, side, depth},
+                new double[] {1, 1, 1},
+                List.of("a", "b"),
+                List.of(spheroid.bytes(0, 0), spheroid.bytes(0, 1))));
+    Scene s0 = scene(v, frame, frame);
+    Path raw = Files.createTempFile("leversc-bench", ".raw");
+    Path tf = Files.createTempFile("leversc-bench", ".json");
+    try (var out = Files.newOutputStream(raw)) {
+      out.write(v.bytes(0, 0));
+      out.write(v.bytes(0, 1));
+    }
+    // Each channel's colour and its opacity at every 8-bit value, as our transfer function has it.
+    StringBuilder json = new StringBuilder("[");
+    for (ChannelParams c : s0.channels()) {
+      double[] rgb = c.color();
+      json.append(json.length() > 1 ? "," : "")
+          .append(
+              String.format(
+                  Locale.ROOT, "{\"color\":[%f,%f,%f],\"alpha\":[", rgb[0], rgb[1], rgb[2]));
+      for (int i = 0; i < 256; i++) {
+        double a =
+            c.alpha() * TransferFunction.intensity(i / 255.0, c.dark(), c.medium(), c.bright());
+        json.append(i > 0 ? "," : "").append(String.format(Locale.ROOT, "%.5f", a));
+      }
+      json.append("]}");
+    }
+    Files.writeString(tf, json.append("]").toString());
+    Path log = Path.of("target", "napari-bench.log");
+    Process p =
+        new ProcessBuilder(
+                python,
+                "scripts/napari_frames.py",
+                raw.toString(),
+                "" + side,
+                "" + side,
+                "" + depth,
+                "2",
+                "" + frame,
+                tf.toString(),
+                "7",
+                "target/bench-napari.png")
+            .redirectError(log.toFile())
+            .start();
+    String result = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
+    if (!p.waitFor(10, java.util.concurrent.TimeUnit.MINUTES) || p.exitValue() != 0) {
+      throw new IllegalStateException("the napari run failed; see " + log);
+    }
+    Files.delete(raw);
+    Files.delete(tf);
+    com.fasterxml.jackson.databind.JsonNode n =
+        new com.fasterxml.jackson.databind.ObjectMapper()
+            .readTree(result.substring(result.lastIndexOf("\n{") + 1));
+    double theirs = n.get("ms").asDouble();
+    double target = n.get("covered").asDouble();
+    // Covered area goes as 1 / distance², and the distance as 1 − zoom.
+    Scene s = s0;
+    double zoom = 0;
+    for (int i = 0; i < 3; i++) {
+      double got = covered(gl.render(s));
+      zoom = 1 - (1 - zoom) * Math.sqrt(got / target);
+      s = new Scene(v, s0.view().withZoom(zoom), s0.channels(), false, frame, frame);
+    }
+    Scene fitted = s;
+    double ours = millis(5, () -> gl.render(fitted));
+    gl.setEmptySpaceSkipping(false);
+    double plain = millis(5, () -> gl.render(fitted));
+    gl.setEmptySpaceSkipping(true);
+    org.leversc.fiji.render.Frame last = gl.render(fitted);
+    last.writePng(Path.of("target", "bench-leversc.png"));
+    double mine = covered(last);
+    say(
+        String.format(
+            Locale.ROOT,
+            "The sample spheroid on a 256×256×128 grid of unit voxels, 2 channels, %d² frame, the"
+                + " same colours and opacity curves (our transfer function with opacity 0.3,"
+                + " tabulated into napari colormaps), translucent, one sample per voxel step, both"
+                + " on `%s` in the same display. Our zoom is set so that both frames cover the same"
+                + " pixels.",
+            frame,
+            n.get("gl").asText()));
+    say("");
+    say("| viewer | ms a frame | pixels covered |");
+    say("| --- | --- | --- |");
+    say(
+        String.format(
+            Locale.ROOT,
+            "| napari %s (vispy %s), one translucent layer a channel | %.0f | %.0f %% |",
+            n.get("napari").asText(),
+            n.get("vispy").asText(),
+            theirs,
+            100 * target));
+    say(String.format(Locale.ROOT, "| Leversc GL | %.0f | %.0f %% |", ours, 100 * mine));
+    say(
+        String.format(
+            Locale.ROOT,
+            "| Leversc GL without empty-space skipping | %.0f | %.0f %% |",
+            plain,
+            100 * mine));
+    say("");
+    say(
+        String.format(
+            Locale.ROOT,
+            "Leversc takes **%.2f×** napari's frame time (%.2f× without empty-space skipping).",
+            ours / theirs,
+            plain / theirs));
+    say("");
+  }
+
+  /** Fraction of pixels brighter than 8 in some component. */
+  private static double covered(org.leversc.fiji.render.Frame f) {
+    long n = 0;
+    for (int rgb : f.rgb()) {
+      if (Math.max(rgb >> 16 & 0xff, Math.max(rgb >> 8 & 0xff, rgb & 0xff)) > 8) {
+        n++;
+      }
+    }
+    return n / (double) f.rgb().length;
   }
 
   private void movieLoop(Renderer gl) throws Exception {

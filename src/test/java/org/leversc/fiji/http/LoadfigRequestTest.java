@@ -57,6 +57,26 @@ class LoadfigRequestTest {
   }
 
   @Test
+  void everyChannelCountDecodesAcrossManyChunks() throws Exception {
+    // Larger than the decoder's chunk and buffer, with delimiter prefixes strewn in the data.
+    int[] dims = {70, 60, 50};
+    int voxels = dims[0] * dims[1] * dims[2];
+    byte[] fake = ("\r\n--" + Multipart.BOUNDARY.substring(0, 12)).getBytes();
+    for (int n = 1; n <= 7; n++) {
+      List<byte[]> ch = ServerFixture.randomChannels(n, voxels, n);
+      for (int k = 0; k < 40; k++) {
+        byte[] c = ch.get(k % n);
+        System.arraycopy(fake, 0, c, (k * 7919) % (voxels - fake.length), fake.length);
+      }
+      byte[] body = Multipart.loadfig(dims, ch, new double[] {1, 1, 1});
+      Volume v = VolumeLoader.load(read(body));
+      for (int c = 0; c < n; c++) {
+        assertArrayEquals(ch.get(c), v.bytes(0, c), n + " channels, channel " + c);
+      }
+    }
+  }
+
+  @Test
   void dataThatLooksLikeABoundaryPrefixStaysData() throws Exception {
     byte[] data = new byte[60];
     byte[] fake = ("\r\n--" + Multipart.BOUNDARY.substring(0, 10)).getBytes();

@@ -3,6 +3,8 @@ package org.leversc.fiji.render.gl;
 import com.jogamp.opengl.GL;
 import com.jogamp.opengl.GL2ES2;
 import com.jogamp.opengl.GL3;
+import java.util.HashMap;
+import java.util.Map;
 import org.leversc.fiji.math.Camera;
 import org.leversc.fiji.math.Mat3;
 import org.leversc.fiji.math.PlaneGrid;
@@ -22,7 +24,10 @@ public final class GlRaycaster {
   static final String VERTEX = "shaders/raycast/fullscreen.vert";
   static final String FRAGMENT = "shaders/raycast/raycast.frag";
 
-  private final ShaderProgram program;
+  /** One program per specialization (see {@link #programFor}), compiled on first use. */
+  private final Map<String, ShaderProgram> programs = new HashMap<>();
+
+  private ShaderProgram program;
   private final int vertexArray;
   private VolumeTextures textures;
   private BrickMaxima maxima;
@@ -31,12 +36,13 @@ public final class GlRaycaster {
   private boolean skipEmpty = true;
 
   /**
-   * Compiles the shaders in the current context.
+   * Compiles the shaders in the current context (the single-channel variant at once, so that a
+   * broken shader fails here; the others when first needed).
    *
    * @throws ShaderException where they do not compile or link
    */
   public GlRaycaster(GL3 gl) {
-    program = ShaderProgram.build(gl, ShaderSource.load(VERTEX), ShaderSource.load(FRAGMENT));
+    programFor(gl, 1, true, false);
     int[] vao = new int[1];
     gl.glGenVertexArrays(1, vao, 0);
     vertexArray = vao[0];
@@ -72,6 +78,7 @@ public final class GlRaycaster {
     if (skipEmpty) {
       updateOccupancy(gl, s);
     }
+    program = programFor(gl, s.channels, skipEmpty, s.sampleRate != 1);
     // Whoever owns the context may rely on its bindings (GLJPanel keeps its own vertex array
     // bound for presenting the frame), so they are restored afterwards.
     int[] saved = new int[3];
@@ -89,7 +96,6 @@ public final class GlRaycaster {
     gl.glActiveTexture(GL.GL_TEXTURE0 + OCCUPANCY_UNIT);
     gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, skipEmpty ? occupancyTexture : 0);
     gl.glUniform1i(program.uniform(gl, "uOccupancy"), OCCUPANCY_UNIT);
-    gl.glUniform1i(program.uniform(gl, "uSkipEmpty"), skipEmpty ? 1 : 0);
     gl.glUniform3f(program.uniform(gl, "uVoxels"), volume.sizeX(), volume.sizeY(), volume.sizeZ());
     gl.glViewport(0, 0, scene.width(), scene.height());
     gl.glDisable(GL.GL_DEPTH_TEST);
@@ -104,6 +110,27 @@ public final class GlRaycaster {
     gl.glActiveTexture(saved[2]);
     gl.glUseProgram(saved[1]);
     GlErrors.check(gl, "drawing the volume");
+  }
+
+  /**
+   * The program specialized to a channel count, with or without empty-space skipping and opacity
+   * correction for sampleRate ≠ 1. Settings that hold for a whole frame are compiled in rather than
+   * tested per sample: software rasterizers (Mesa llvmpipe) execute both sides of every branch,
+   * uniform or not, so each texture fetch written in the loop is paid for.
+   */
+  private ShaderProgram programFor(GL3 gl, int channels, boolean skip, boolean correct) {
+    String key = channels + "/" + skip + "/" + correct;
+    ShaderProgram p = programs.get(key);
+    if (p == null) {
+      Map<String, String> defines =
+          Map.of(
+              "CHANNELS", Integer.toString(channels),
+              "SKIP_EMPTY", skip ? "1" : "0",
+              "CORRECT_OPACITY", correct ? "1" : "0");
+      p = ShaderProgram.build(gl, ShaderSource.load(VERTEX), ShaderSource.load(FRAGMENT, defines));
+      programs.put(key, p);
+    }
+    return p;
   }
 
   /** Texture unit of the occupancy grid (units 0–3 hold the volume). */
@@ -167,8 +194,6 @@ public final class GlRaycaster {
     double[] bg = s.background;
     gl.glUniform3f(u(gl, "uBackground"), (float) bg[0], (float) bg[1], (float) bg[2]);
     gl.glUniform1f(u(gl, "uTermination"), (float) RaySetup.TERMINATION_OPACITY);
-    gl.glUniform1i(u(gl, "uChannels"), s.channels);
-    gl.glUniform1i(u(gl, "uTextures"), textures.count());
     float[] colorAlpha = new float[4 * VolumeTextures.MAX_CHANNELS];
     float[] levels = new float[3 * VolumeTextures.MAX_CHANNELS];
     for (int c = 0; c < s.channels; c++) {
@@ -219,6 +244,9 @@ public final class GlRaycaster {
   public void dispose(GL3 gl) {
     releaseVolume(gl);
     gl.glDeleteVertexArrays(1, new int[] {vertexArray}, 0);
-    program.dispose(gl);
+    for (ShaderProgram p : programs.values()) {
+      p.dispose(gl);
+    }
+    programs.clear();
   }
 }

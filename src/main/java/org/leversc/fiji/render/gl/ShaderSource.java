@@ -7,6 +7,8 @@ import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Deque;
 import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
@@ -14,7 +16,8 @@ import java.util.regex.Pattern;
  * GLSL source assembled from class-path resources: the {@code #version} line is added, {@code
  * #include "file"} lines (relative to the including file) are replaced by that file, and {@code
  * #line} directives give each file its own source-string number, so that compiler messages can be
- * mapped back to file and line by {@link #describeLog(String)}.
+ * mapped back to file and line by {@link #describeLog(String)}. Optional {@code #define}s after the
+ * version line specialize a shader (e.g. to a channel count) at compile time.
  */
 public final class ShaderSource {
 
@@ -42,8 +45,25 @@ public final class ShaderSource {
    * @throws ShaderException naming the file (and the including line) that cannot be read
    */
   public static ShaderSource load(String resourcePath) {
+    return load(resourcePath, Map.of());
+  }
+
+  /**
+   * Loads a shader with {@code #define name value} lines put in after the version line.
+   *
+   * @param defines macro names (GLSL identifiers) and their values
+   * @throws ShaderException naming the file that cannot be read, or a malformed macro name
+   */
+  public static ShaderSource load(String resourcePath, Map<String, String> defines) {
     List<String> files = new ArrayList<>();
     StringBuilder out = new StringBuilder(VERSION).append('\n');
+    for (Map.Entry<String, String> d : new TreeMap<>(defines).entrySet()) {
+      if (!d.getKey().matches("[A-Za-z_][A-Za-z0-9_]*") || d.getValue().contains("\n")) {
+        throw new ShaderException(
+            resourcePath + ": malformed #define " + d.getKey() + " " + d.getValue());
+      }
+      out.append("#define ").append(d.getKey()).append(' ').append(d.getValue()).append('\n');
+    }
     append(resourcePath, out, files, new ArrayDeque<>(), null);
     return new ShaderSource(resourcePath, out.toString(), files);
   }
