@@ -51,6 +51,10 @@ public final class Figure implements AutoCloseable {
   private volatile long drawnVersion = 0;
   private final Object drawn = new Object();
   private volatile Frame lastFrame;
+
+  /** Set once drawComplete or a capture was asked for: changes are then drawn at once. */
+  private volatile boolean watched;
+
   private volatile long lastFrameVersion = -1;
   private volatile int viewWidth;
   private volatile int viewHeight;
@@ -158,6 +162,10 @@ public final class Figure implements AutoCloseable {
 
   private void changed() {
     version.incrementAndGet();
+    if (watched) {
+      // A client polls this figure: start the frame now, while its next request is on the way.
+      requestDraw();
+    }
     ChangeListener[] ls = listeners.toArray(new ChangeListener[0]);
     for (ChangeListener l : ls) {
       l.figureChanged();
@@ -200,6 +208,7 @@ public final class Figure implements AutoCloseable {
    * shortly), and nothing is drawn for changes nobody looks at.
    */
   public boolean drawComplete() {
+    watched = true;
     if (drawnVersion == version.get()) {
       return true;
     }
@@ -278,6 +287,7 @@ public final class Figure implements AutoCloseable {
 
   /** The current view as shown, reflecting every change accepted before the call. */
   public Frame capture() {
+    watched = true;
     return onRenderThread(this::drawCurrent);
   }
 

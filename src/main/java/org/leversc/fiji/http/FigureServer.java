@@ -37,7 +37,7 @@ public final class FigureServer implements AutoCloseable {
   public static final int BASE_PORT = 3000;
 
   /** How long /drawComplete waits for an outstanding frame before answering false. */
-  static final long DRAW_COMPLETE_WAIT_MS = 100;
+  static final long DRAW_COMPLETE_WAIT_MS = 250;
 
   private static final Set<String> LOOPBACK_HOSTS = Set.of("localhost", "127.0.0.1", "[::1]");
 

@@ -127,6 +127,9 @@ public final class Benchmarks {
     if (wanted("napari")) {
       napari(gl);
     }
+    if (wanted("firstframe")) {
+      firstFrame();
+    }
     if (wanted("movie")) {
       movieLoop(gl);
     }
@@ -138,14 +141,16 @@ public final class Benchmarks {
     say("## Reading these numbers");
     say("");
     say(
-        "- Where the GL is Mesa llvmpipe, \"GL\" is itself a CPU rasterizer sharing the same cores; its lead over the CPU reference here comes from empty-space skipping (the reference samples every step). On a real GPU the GL column drops by orders of magnitude.");
+        "- Where the GL is Mesa llvmpipe, \"GL\" is itself a CPU rasterizer sharing the same cores; on a real GPU the GL column drops by orders of magnitude. llvmpipe runs both sides of every branch, so the raycaster is compiled per channel count, with or without skipping and opacity correction, instead of testing uniforms per sample (2.6× on this machine).");
     say(
-        "- The frame-time table renders with empty-space skipping on (the default), as users get it.");
+        "- The frame-time table renders with empty-space skipping on (the default), as users get it; the CPU reference samples every step.");
     say(
-        "- The movie loop polls `/drawComplete` every 20 ms as the Python client does; the server waits up to 100 ms for an outstanding frame before answering false.");
+        "- The napari run uses napari's own drawing path minus the widget: vispy renders the canvas into an offscreen buffer and reads it back, as our offscreen renderer does (`viewer.screenshot(size=…)` resizes the widget and draws several times, which would be unfair to it). Its stock colormaps are opaque at every value, so each channel gets a colormap holding our opacity curve; napari blends layers one after another, we composite channels per sample.");
     say(
-        "- Heap is measured in the benchmark's own process after full collections, so it also counts the client side of the transfer: an upper bound for the server.");
-    say("- Not measured yet: a side-by-side napari run, volumes of 512³, GPU machines.");
+        "- The movie loop polls `/drawComplete` every 20 ms as the Python client does; the server starts each frame when the parameters arrive and waits up to 250 ms for it before answering false. The remaining overhead (about 35 ms a frame here: three HTTP round trips and the raw capture, on the two cores llvmpipe is also rendering on) weighs more since frames got 2.6× faster; on a GPU the render leaves the cores free.");
+    say(
+        "- /loadfig: the remaining cost is decoding on the request thread after the bytes arrive (multipart scan and copy, then de-interleaving the lbin's channels into one array each: about 0.8 ns a byte here). Storing channels interleaved as the lbin and the texture have them would remove the de-interleave and the texture staging copy.");
+    say("- Not measured here: GPU machines (none was lent to this run).");
     Files.writeString(out, String.join("\n", lines) + "\n", StandardCharsets.UTF_8);
     System.out.println("wrote " + out);
   }
@@ -165,6 +170,7 @@ public final class Benchmarks {
       {256, 128, 2, 16, 512},
       {256, 256, 2, 8, 512},
       {256, 128, 2, 8, 1024},
+      {512, 512, 2, 8, 512},
     };
     for (int[] c : cases) {
       Volume v = volume(c[0], c[1], c[2], c[3]);
@@ -373,6 +379,44 @@ public final class Benchmarks {
     say("");
   }
 
+  /**
+   * The Fiji path: an ImagePlus handed to the service, until the window's GL panel has painted a
+   * frame that shows it (window, contexts, shader compilation, texture upload and brick maxima
+   * included).
+   */
+  private void firstFrame() throws Exception {
+    say("## From an ImagePlus to the first frame on screen");
+    say("");
+    ij.ImagePlus imp =
+        org.leversc.fiji.volume.ImagePlusExport.toImagePlus(
+            new SampleSpheroid(256, 256, 128), "spheroid");
+    org.scijava.Context context =
+        new org.scijava.Context(org.leversc.fiji.plugin.LeverscService.class);
+    try {
+      var lsc = context.service(org.leversc.fiji.plugin.LeverscService.class);
+      long t0 = System.nanoTime();
+      var figure = lsc.show(imp);
+      var panel = figure.window().renderArea().glPanel();
+      org.leversc.fiji.render.Frame shown;
+      do {
+        shown = panel.captureNextFrame().get(2, java.util.concurrent.TimeUnit.MINUTES);
+      } while (covered(shown) == 0);
+      double ms = (System.nanoTime() - t0) / 1e6;
+      say(
+          String.format(
+              Locale.ROOT,
+              "The sample spheroid as a 256×256×128, 2-channel 8-bit ImagePlus: %.0f ms from"
+                  + " `LeverscService.show` to the first painted frame that shows it (%d×%d"
+                  + " pixels), opening the window included.",
+              ms,
+              shown.width(),
+              shown.height()));
+      say("");
+    } finally {
+      context.dispose();
+    }
+  }
+
   /** Fraction of pixels brighter than 8 in some component. */
   private static double covered(org.leversc.fiji.render.Frame f) {
     long n = 0;
@@ -393,11 +437,17 @@ public final class Benchmarks {
     HttpClient http = HttpClient.newHttpClient();
     String base = "http://localhost:" + server.port();
     int frames = 20;
+    // The pure rate: the same 20 views rendered directly, one after another.
     Scene s = figure.scene(512, 512);
-    double pure = millis(frames, () -> gl.render(s));
+    gl.render(s);
+    long p0 = System.nanoTime();
+    for (int i = 0; i < frames; i++) {
+      gl.render(s.withView(s.view().withWorldRot(rotation(i))));
+    }
+    double pure = (System.nanoTime() - p0) / 1e6 / frames;
     long t0 = System.nanoTime();
     for (int i = 0; i < frames; i++) {
-      double[] rot = Mat3.rotation(0, 1, 0, Math.toRadians(5 * i)).toColumnMajor4x4();
+      double[] rot = rotation(i);
       StringBuilder json = new StringBuilder("{\"worldRot\": [");
       for (int k = 0; k < 16; k++) {
         json.append(k > 0 ? "," : "").append(rot[k]);
@@ -414,8 +464,8 @@ public final class Benchmarks {
     say(
         String.format(
             Locale.ROOT,
-            "Sample spheroid (160×160×80, 2 channels), 512² frames, %d frames: pure render %.0f ms"
-                + " a frame, set params → drawComplete → screenCap (raw) %.0f ms a frame: the loop"
+            "Sample spheroid (160×160×80, 2 channels), 512² frames, %d views: rendering them"
+                + " directly %.0f ms a frame, set params → drawComplete → screenCap (raw) %.0f ms a frame: the loop"
                 + " runs at **%.0f %%** of the render rate.",
             frames,
             pure,
@@ -425,14 +475,21 @@ public final class Benchmarks {
     server.close();
   }
 
+  /** The movie's i-th view: 5° steps about y. */
+  private static double[] rotation(int i) {
+    return Mat3.rotation(0, 1, 0, Math.toRadians(5 * i)).toColumnMajor4x4();
+  }
+
   private void loadfig(Renderer gl) throws Exception {
     say("## /loadfig throughput against a plain loopback transfer");
     say("");
-    int side = 256;
-    int depth = 128;
+    int side = 512;
+    int depth = 256;
     int channels = 4;
-    long bytes = (long) side * side * depth * channels;
-    byte[] body = LoadfigBody.build(side, depth, channels);
+    long voxelBytes = (long) side * side * depth * channels;
+    Path body = Files.createTempFile("leversc-bench", ".loadfig");
+    LoadfigBody.write(body, side, depth, channels);
+    long bodyBytes = Files.size(body);
     Figure figure = new Figure(91, "bench", new Shared(gl), 256, 256, m -> {});
     FigureServer server = FigureServer.start(figure, 0, ServerOptions.fromEnvironment());
     Javalin sink =
@@ -446,59 +503,97 @@ public final class Benchmarks {
                   ctx.result("ok");
                 })
             .start("127.0.0.1", 0);
-    HttpClient http = HttpClient.newHttpClient();
-    Runtime rt = Runtime.getRuntime();
-    System.gc();
-    long heapBefore = rt.totalMemory() - rt.freeMemory();
-    double upload =
-        millis(
-            3,
-            () ->
-                send(
-                    http,
-                    "http://localhost:" + server.port() + "/loadfig",
-                    body,
-                    LoadfigBody.CONTENT_TYPE));
-    System.gc();
-    long heapAfter = rt.totalMemory() - rt.freeMemory();
-    double plain =
-        millis(
-            3,
-            () ->
-                send(
-                    http,
-                    "http://localhost:" + sink.port() + "/sink",
-                    body,
-                    "application/octet-stream"));
-    double mb = body.length / 1e6;
+    String upload = "http://127.0.0.1:" + server.port() + "/loadfig";
+    String plain = "http://127.0.0.1:" + sink.port() + "/sink";
+    // The client is curl in its own process, so the heap measured here is the server's alone.
+    curl(body, plain); // warm both paths up once
+    List<java.lang.management.MemoryPoolMXBean> pools = new ArrayList<>();
+    for (var pool : java.lang.management.ManagementFactory.getMemoryPoolMXBeans()) {
+      if (pool.getType() == java.lang.management.MemoryType.HEAP) {
+        pools.add(pool);
+      }
+    }
+    long before = usedHeap();
+    pools.forEach(java.lang.management.MemoryPoolMXBean::resetPeakUsage);
+    double first = curl(body, upload);
+    long peak = 0;
+    for (var pool : pools) {
+      peak += pool.getPeakUsage().getUsed();
+    }
+    long after = usedHeap();
+    double[] up = new double[3];
+    double[] loop = new double[3];
+    for (int i = 0; i < 3; i++) {
+      up[i] = curl(body, upload);
+      loop[i] = curl(body, plain);
+    }
+    java.util.Arrays.sort(up);
+    java.util.Arrays.sort(loop);
+    double mb = bodyBytes / 1e6;
     say(
         String.format(
             Locale.ROOT,
-            "%d×%d×%d, %d channels (%.0f MB): /loadfig %.0f ms (%.0f MB/s), plain loopback POST of"
-                + " the same bytes to a discarding endpoint %.0f ms (%.0f MB/s): **%.0f %%** of"
-                + " loopback.",
+            "%d×%d×%d, %d channels (%.0f MB), sent by curl: /loadfig %.0f ms (%.0f MB/s; the first,"
+                + " into an empty figure, %.0f ms), plain loopback POST of the same bytes to a"
+                + " discarding endpoint of the same server stack %.0f ms (%.0f MB/s): **%.0f %%**"
+                + " of loopback.",
             side,
             side,
             depth,
             channels,
             mb,
-            upload,
-            mb / upload * 1000,
-            plain,
-            mb / plain * 1000,
-            100 * plain / upload));
+            up[1],
+            mb / up[1] * 1000,
+            first,
+            loop[1],
+            mb / loop[1] * 1000,
+            100 * loop[1] / up[1]));
     say("");
     say(
         String.format(
             Locale.ROOT,
-            "Heap held by the shown image after the upload: %.2f bytes a voxel of all channels"
-                + " (%.0f MB for %.0f MB of voxels).",
-            (heapAfter - heapBefore) / (double) bytes,
-            (heapAfter - heapBefore) / 1e6,
-            bytes / 1e6));
+            "Server heap for the first upload: retained %.2f× the bytes sent (%.0f MB), peak at"
+                + " most %.2f× (%.0f MB; the sum of each heap pool's peak).",
+            (after - before) / (double) bodyBytes,
+            (after - before) / 1e6,
+            (peak - before) / (double) bodyBytes,
+            (peak - before) / 1e6));
     say("");
     sink.stop();
     server.close();
+    Files.delete(body);
+    if (voxelBytes > bodyBytes) {
+      throw new IllegalStateException("the body is smaller than its voxels");
+    }
+  }
+
+  /** POSTs a file with curl; returns its total time in milliseconds. */
+  private static double curl(Path file, String url) throws Exception {
+    Process p =
+        new ProcessBuilder(
+                "curl",
+                "-sS",
+                "-f",
+                "-o",
+                "/dev/null",
+                "-w",
+                "%{time_total}",
+                "-X",
+                "POST",
+                "-H",
+                "Content-Type: " + LoadfigBody.CONTENT_TYPE,
+                "-H",
+                "Expect:",
+                "-T",
+                file.toString(),
+                url)
+            .redirectError(ProcessBuilder.Redirect.INHERIT)
+            .start();
+    String out = new String(p.getInputStream().readAllBytes(), StandardCharsets.US_ASCII).trim();
+    if (p.waitFor() != 0) {
+      throw new IllegalStateException("curl " + url + " failed");
+    }
+    return Double.parseDouble(out) * 1000;
   }
 
   private static long usedHeap() {

@@ -31,6 +31,8 @@ class FigureTest {
     final CpuRenderer cpu = new CpuRenderer(2);
     final RenderLimits limits;
     volatile CountDownLatch gate = new CountDownLatch(0);
+    final java.util.concurrent.atomic.AtomicInteger renders =
+        new java.util.concurrent.atomic.AtomicInteger();
 
     LimitedRenderer(RenderLimits limits) {
       this.limits = limits;
@@ -50,6 +52,7 @@ class FigureTest {
       } catch (InterruptedException e) {
         Thread.currentThread().interrupt();
       }
+      renders.incrementAndGet();
       return cpu.render(scene);
     }
 
@@ -103,6 +106,26 @@ class FigureTest {
       assertTrue(System.currentTimeMillis() < deadline);
       Thread.sleep(5);
     }
+  }
+
+  @Test
+  void changesAreDrawnAtOnceOnlyOnceAClientWatchesTheFigure() throws Exception {
+    Figure f = open();
+    f.show(new SampleSpheroid(24, 24, 12));
+    LimitedRenderer r = (LimitedRenderer) rendererOf(f);
+    f.params().setView(f.params().view().withZoom(0.1));
+    Thread.sleep(300);
+    assertEquals(0, r.renders.get(), "nobody asked: nothing drawn");
+    assertTrue(f.drawComplete(20_000));
+    int drawn = r.renders.get();
+    f.params().setView(f.params().view().withZoom(0.2));
+    long deadline = System.currentTimeMillis() + 20_000;
+    while (r.renders.get() == drawn) {
+      assertTrue(System.currentTimeMillis() < deadline, "the change was not drawn unasked");
+      Thread.sleep(5);
+    }
+    assertTrue(f.drawComplete(20_000));
+    assertEquals(drawn + 1, r.renders.get(), "drawn once, not again when asked");
   }
 
   @Test

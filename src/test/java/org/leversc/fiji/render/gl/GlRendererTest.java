@@ -46,6 +46,25 @@ class GlRendererTest extends GlTestBase {
     }
   }
 
+  @Test
+  void everyChannelCountsProgramMatchesTheReferenceWithAndWithoutSkipping() {
+    // The raycaster compiles one program per channel count and skipping setting.
+    try {
+      for (int n = 1; n <= 16; n++) {
+        Scene s = TestScenes.scene(TestScenes.blobs(n, 8), 24, 20);
+        s = s.withView(TestScenes.rotated(s.view(), 1, 1, 0, 30));
+        gl.setEmptySpaceSkipping(true);
+        Frame with = gl.render(s);
+        gl.setEmptySpaceSkipping(false);
+        Frame without = gl.render(s);
+        assertEquals(0, with.difference(without)[2], n + " channels: skipping changed the frame");
+        assertTrue(within(with, cpu.render(s)), n + " channels against the CPU reference");
+      }
+    } finally {
+      gl.setEmptySpaceSkipping(true);
+    }
+  }
+
   /** Three small blobs in a large, otherwise empty volume. */
   static Volume sparse() {
     int n = 96;
