@@ -52,8 +52,14 @@ public final class Figure implements AutoCloseable {
   private final Object drawn = new Object();
   private volatile Frame lastFrame;
 
-  /** Set once drawComplete or a capture was asked for: changes are then drawn at once. */
-  private volatile boolean watched;
+  /**
+   * When drawComplete or a capture was last asked for (System.nanoTime). Changes within {@link
+   * #WATCH_NANOS} of it are drawn at once; later ones (e.g. a user dragging the window after a
+   * script ended) are not drawn offscreen beside the window's own frames.
+   */
+  private static final long WATCH_NANOS = 1_000_000_000L;
+
+  private volatile long watchedAt = System.nanoTime() - 2 * WATCH_NANOS; // not watched yet
 
   private volatile long lastFrameVersion = -1;
   private volatile int viewWidth;
@@ -162,7 +168,7 @@ public final class Figure implements AutoCloseable {
 
   private void changed() {
     version.incrementAndGet();
-    if (watched) {
+    if (System.nanoTime() - watchedAt < WATCH_NANOS) {
       // A client polls this figure: start the frame now, while its next request is on the way.
       requestDraw();
     }
@@ -208,7 +214,7 @@ public final class Figure implements AutoCloseable {
    * shortly), and nothing is drawn for changes nobody looks at.
    */
   public boolean drawComplete() {
-    watched = true;
+    watchedAt = System.nanoTime();
     if (drawnVersion == version.get()) {
       return true;
     }
@@ -287,7 +293,7 @@ public final class Figure implements AutoCloseable {
 
   /** The current view as shown, reflecting every change accepted before the call. */
   public Frame capture() {
-    watched = true;
+    watchedAt = System.nanoTime();
     return onRenderThread(this::drawCurrent);
   }
 

@@ -109,7 +109,7 @@ class FigureTest {
   }
 
   @Test
-  void changesAreDrawnAtOnceOnlyOnceAClientWatchesTheFigure() throws Exception {
+  void changesAreDrawnAtOnceOnlyWhileAClientWatchesTheFigure() throws Exception {
     Figure f = open();
     f.show(new SampleSpheroid(24, 24, 12));
     LimitedRenderer r = (LimitedRenderer) rendererOf(f);
@@ -126,6 +126,10 @@ class FigureTest {
     }
     assertTrue(f.drawComplete(20_000));
     assertEquals(drawn + 1, r.renders.get(), "drawn once, not again when asked");
+    Thread.sleep(1_300); // longer than the figure counts a client as watching
+    f.params().setView(f.params().view().withZoom(0.3));
+    Thread.sleep(300);
+    assertEquals(drawn + 1, r.renders.get(), "no longer watched: nothing drawn unasked");
   }
 
   @Test
