@@ -8,14 +8,12 @@ import io.javalin.Javalin;
 import io.javalin.http.Context;
 import io.javalin.http.HttpResponseException;
 import io.javalin.util.JavalinBindException;
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
 import java.security.MessageDigest;
 import java.util.Locale;
 import java.util.Set;
-import javax.imageio.ImageIO;
 import org.leversc.fiji.Version;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.PickResult;
@@ -295,12 +293,17 @@ public final class FigureServer implements AutoCloseable {
       }
       ctx.header("X-Frame-Width", Integer.toString(f.width()));
       ctx.header("X-Frame-Height", Integer.toString(f.height()));
-      ctx.contentType("application/octet-stream").result(rgb);
+      binary(ctx, "application/octet-stream", rgb);
       return;
     }
-    ByteArrayOutputStream png = new ByteArrayOutputStream(f.width() * f.height());
-    ImageIO.write(f.toImage(), "png", png);
-    ctx.contentType("image/png").result(png.toByteArray());
+    binary(ctx, "image/png", f.png());
+  }
+
+  /** A binary body with its length declared, so it goes out in one piece rather than chunked. */
+  private static void binary(Context ctx, String type, byte[] body) {
+    ctx.contentType(type);
+    ctx.header("Content-Length", Integer.toString(body.length));
+    ctx.result(body);
   }
 
   private static int intParam(String name, String value) {

@@ -7,13 +7,16 @@ import java.util.ArrayList;
 import java.util.List;
 import org.leversc.fiji.params.ParamsJson;
 import org.leversc.fiji.volume.RawUint8Source;
+import org.leversc.fiji.volume.Volume;
 
 /**
  * Decodes a {@code POST /loadfig} body (SPEC §6): a JSON {@code header} part, then {@code lbins}
  * parts, each an 8-byte header of four big-endian uint16 (channels in the part, X, Y, Z) and
- * X·Y·Z·channels bytes with the part's channels interleaved fastest. The bytes are de-interleaved
- * straight from the request into one array per channel. Every disagreement is an {@link HttpError}
- * 400 that names it.
+ * X·Y·Z·channels bytes with the part's channels interleaved fastest. {@link Volume} keeps channels
+ * in that layout, four to a group, so a part that holds exactly one group (as the LEVERSC clients
+ * send them) is read from the request straight into the array the volume keeps; other splits are
+ * spread into the groups voxel by voxel. Every disagreement is an {@link HttpError} 400 that names
+ * it.
  */
 final class LoadfigRequest {
 
@@ -51,10 +54,10 @@ final class LoadfigRequest {
               "header describes %d×%d×%d×%d = %d image bytes, the request has only %d",
               h.dims[0], h.dims[1], h.dims[2], h.channels, needed, contentLength));
     }
-    List<byte[]> channels = new ArrayList<>();
-    long voxels = (long) h.dims[0] * h.dims[1] * h.dims[2];
-    for (int c = 0; c < h.channels; c++) {
-      channels.add(new byte[(int) voxels]);
+    List<byte[]> groups = new ArrayList<>();
+    int voxels = h.dims[0] * h.dims[1] * h.dims[2];
+    for (int c0 = 0; c0 < h.channels; c0 += Volume.GROUP) {
+      groups.add(new byte[voxels * Math.min(Volume.GROUP, h.channels - c0)]);
     }
     int filled = 0;
     int partIndex = 0;
@@ -64,7 +67,7 @@ final class LoadfigRequest {
         continue; // other fields are ignored, as unknown JSON fields are
       }
       partIndex++;
-      filled += readLbin(part.body(), partIndex, h, channels, filled);
+      filled += readLbin(part.body(), partIndex, h, groups, filled);
     }
     if (partIndex == 0) {
       throw HttpError.badRequest("no \"lbins\" part: the image data is missing");
@@ -73,7 +76,7 @@ final class LoadfigRequest {
       throw HttpError.badRequest(
           "header says NumberOfChannels " + h.channels + ", the lbins parts carry " + filled);
     }
-    return new RawUint8Source(h.dims, h.voxelSize, h.names, channels);
+    return RawUint8Source.ofGroups(h.dims, h.voxelSize, h.names, groups);
   }
 
   private record Header(int[] dims, int channels, List<String> names, double[] voxelSize) {}
@@ -117,12 +120,22 @@ final class LoadfigRequest {
     int channels = nc.asInt();
     long voxels = (long) dims[0] * dims[1] * dims[2];
     long bytes = voxels * channels;
-    if (voxels > Integer.MAX_VALUE - 64 || bytes > maxImageBytes) {
+    if (bytes > maxImageBytes) {
       throw new HttpError(
           413,
           String.format(
               "image of %d×%d×%d×%d bytes exceeds the upload limit of %d bytes",
               dims[0], dims[1], dims[2], channels, maxImageBytes));
+    }
+    // A group of up to four channels is one Java array.
+    long groupBytes = voxels * Math.min(channels, Volume.GROUP);
+    if (groupBytes > Integer.MAX_VALUE - 64) {
+      throw new HttpError(
+          413,
+          String.format(
+              "image of %d×%d×%d voxels is too large to hold in one array per %d channels"
+                  + " (at most %d bytes); send it downsampled",
+              dims[0], dims[1], dims[2], Volume.GROUP, Integer.MAX_VALUE - 64));
     }
     List<String> names = new ArrayList<>();
     JsonNode cn = n.get("ChannelNames");
@@ -162,10 +175,11 @@ final class LoadfigRequest {
     return new Header(dims, channels, names, size);
   }
 
-  /** Reads one lbins part into the channel arrays from {@code first}; returns its channels. */
+  /**
+   * Reads one lbins part into the group arrays from channel {@code first}; returns its channels.
+   */
   private static int readLbin(
-      InputStream in, int partIndex, Header h, List<byte[]> channels, int first)
-      throws IOException {
+      InputStream in, int partIndex, Header h, List<byte[]> groups, int first) throws IOException {
     String part = "lbins part " + partIndex;
     byte[] head = in.readNBytes(8);
     if (head.length < 8) {
@@ -195,36 +209,31 @@ final class LoadfigRequest {
               + h.channels);
     }
     int voxels = dims[0] * dims[1] * dims[2];
-    long expected = (long) voxels * n;
-    byte[][] dst = new byte[n][];
-    for (int k = 0; k < n; k++) {
-      dst[k] = channels.get(first + k);
-    }
-    byte[] chunk = new byte[3 << 16]; // a multiple of 1, 2, 3 and 4
-    long done = 0;
-    while (done < expected) {
-      int want = (int) Math.min(chunk.length, expected - done);
-      int got = in.readNBytes(chunk, 0, want);
-      if (got < want) {
-        throw HttpError.badRequest(
-            part
-                + " has "
-                + (done + got)
-                + " data bytes, "
-                + expected
-                + " expected ("
-                + n
-                + " channels"
-                + " of "
-                + dims[0]
-                + "×"
-                + dims[1]
-                + "×"
-                + dims[2]
-                + ")");
+    int expected = voxels * n;
+    int g = first / Volume.GROUP;
+    boolean wholeGroup =
+        first % Volume.GROUP == 0 && n == Math.min(Volume.GROUP, h.channels - first);
+    int done;
+    if (wholeGroup) {
+      done = in.readNBytes(groups.get(g), 0, expected);
+    } else {
+      byte[] chunk = new byte[3 << 16]; // a multiple of 1, 2, 3 and 4
+      done = 0;
+      while (done < expected) {
+        int want = Math.min(chunk.length, expected - done);
+        int got = in.readNBytes(chunk, 0, want);
+        spread(chunk, got - got % n, n, first, h.channels, groups, done / n);
+        done += got;
+        if (got < want) {
+          break;
+        }
       }
-      deinterleave(chunk, got, n, dst, (int) (done / n));
-      done += got;
+    }
+    if (done < expected) {
+      throw HttpError.badRequest(
+          String.format(
+              "%s has %d data bytes, %d expected (%d channels of %d×%d×%d)",
+              part, done, expected, n, dims[0], dims[1], dims[2]));
     }
     if (in.read() >= 0) {
       long extra = 1;
@@ -251,42 +260,18 @@ final class LoadfigRequest {
   }
 
   /**
-   * Spreads {@code got} bytes of whole voxels, {@code n} channels interleaved, into the channel
-   * arrays from voxel {@code voxel} on. Each channel count has its own loop, which the JIT turns
-   * into straight-line code.
+   * Spreads {@code bytes} bytes of whole voxels, {@code n} channels from {@code first} interleaved,
+   * into their groups from voxel {@code voxel} on.
    */
-  private static void deinterleave(byte[] chunk, int got, int n, byte[][] dst, int voxel) {
-    switch (n) {
-      case 1 -> System.arraycopy(chunk, 0, dst[0], voxel, got);
-      case 2 -> {
-        byte[] a = dst[0];
-        byte[] b = dst[1];
-        for (int i = 0, v = voxel; i < got; i += 2, v++) {
-          a[v] = chunk[i];
-          b[v] = chunk[i + 1];
-        }
-      }
-      case 3 -> {
-        byte[] a = dst[0];
-        byte[] b = dst[1];
-        byte[] c = dst[2];
-        for (int i = 0, v = voxel; i < got; i += 3, v++) {
-          a[v] = chunk[i];
-          b[v] = chunk[i + 1];
-          c[v] = chunk[i + 2];
-        }
-      }
-      default -> {
-        byte[] a = dst[0];
-        byte[] b = dst[1];
-        byte[] c = dst[2];
-        byte[] d = dst[3];
-        for (int i = 0, v = voxel; i < got; i += 4, v++) {
-          a[v] = chunk[i];
-          b[v] = chunk[i + 1];
-          c[v] = chunk[i + 2];
-          d[v] = chunk[i + 3];
-        }
+  private static void spread(
+      byte[] chunk, int bytes, int n, int first, int channels, List<byte[]> groups, int voxel) {
+    for (int k = 0; k < n; k++) {
+      int c = first + k;
+      int g = c / Volume.GROUP;
+      int stride = Math.min(Volume.GROUP, channels - Volume.GROUP * g);
+      byte[] dst = groups.get(g);
+      for (int i = k, j = c % Volume.GROUP + stride * voxel; i < bytes; i += n, j += stride) {
+        dst[j] = chunk[i];
       }
     }
   }

@@ -73,22 +73,23 @@ final class MultipartReader {
   }
 
   /**
-   * The first index in [from, limit − delimiter.length] where the delimiter starts, or −1.
-   * Horspool's search: large parts move in steps of about the delimiter's length, not byte by byte.
+   * The first index in [from, end − delimiter.length] of {@code a} where the delimiter starts, or
+   * −1. Horspool's search: large parts move in steps of about the delimiter's length, not byte by
+   * byte.
    */
-  private int findDelimiter(int from) {
+  private int findDelimiter(byte[] a, int from, int end) {
     int m = delimiter.length;
-    int last = limit - m;
+    int last = end - m;
     int i = from;
     while (i <= last) {
       int j = m - 1;
-      while (j >= 0 && buf[i + j] == delimiter[j]) {
+      while (j >= 0 && a[i + j] == delimiter[j]) {
         j--;
       }
       if (j < 0) {
         return i;
       }
-      i += shift[buf[i + m - 1] & 0xff];
+      i += shift[a[i + m - 1] & 0xff];
     }
     return -1;
   }
@@ -263,29 +264,82 @@ final class MultipartReader {
       if (limit - pos < BUFFER / 4) {
         topUp();
       }
-      int avail = limit - pos;
-      if (avail < delimiter.length) {
+      if (limit - pos < delimiter.length) {
         throw HttpError.badRequest("multipart body is truncated (no closing boundary)");
       }
-      // Bytes before a delimiter match are part data; keep back a possible partial match.
-      int searchEnd = limit - delimiter.length;
-      int i = findDelimiter(pos);
+      return take(b, off, len);
+    }
+
+    /**
+     * Hands over part data already in the buffer, which holds at least a delimiter's length: up to
+     * the next delimiter, or all but the last delimiter length − 1 bytes (they may start one).
+     */
+    private int take(byte[] b, int off, int len) {
+      int i = findDelimiter(buf, pos, limit);
       if (i == pos) {
         pos += delimiter.length;
         ended = true;
         return -1;
       }
-      if (i > pos) {
-        int n = Math.min(len, i - pos);
-        System.arraycopy(buf, pos, b, off, n);
-        pos += n;
-        return n;
-      }
-      int safe = searchEnd + 1 - pos;
-      int n = Math.min(len, safe);
+      int n = Math.min(len, (i > pos ? i : limit - delimiter.length + 1) - pos);
       System.arraycopy(buf, pos, b, off, n);
       pos += n;
       return n;
+    }
+
+    /**
+     * Large reads bypass the buffer: the request's bytes land in {@code b} itself and are searched
+     * for the delimiter there, so a big part costs the scan but no extra copy. What follows a
+     * delimiter found in {@code b}, and a possible start of one at the end, go back to the buffer.
+     */
+    @Override
+    public int readNBytes(byte[] b, int off, int len) throws IOException {
+      java.util.Objects.checkFromIndexSize(off, len, b.length);
+      int m = delimiter.length;
+      int done = 0;
+      while (done < len && !ended) {
+        int n;
+        if (limit - pos >= m) {
+          n = take(b, off + done, len - done);
+        } else if (len - done < BUFFER) {
+          n = read(b, off + done, len - done);
+        } else {
+          n = readDirect(b, off + done, len - done);
+        }
+        if (n < 0) {
+          break;
+        }
+        done += n;
+      }
+      return done;
+    }
+
+    /** One read from the request into {@code b}; the buffer holds fewer than m bytes. */
+    private int readDirect(byte[] b, int start, int len) throws IOException {
+      int m = delimiter.length;
+      int k = limit - pos;
+      System.arraycopy(buf, pos, b, start, k);
+      pos = 0;
+      limit = 0;
+      // At most a buffer's worth, so what follows a delimiter found here fits the buffer.
+      int r = in.read(b, start + k, Math.min(len, BUFFER) - k);
+      if (r < 0) {
+        System.arraycopy(b, start, buf, 0, k);
+        limit = k;
+        throw HttpError.badRequest("multipart body is truncated (no closing boundary)");
+      }
+      int end = start + k + r;
+      int i = findDelimiter(b, start, end);
+      if (i >= 0) {
+        limit = end - i - m;
+        System.arraycopy(b, i + m, buf, 0, limit);
+        ended = true;
+        return i - start;
+      }
+      int keep = Math.min(m - 1, end - start);
+      System.arraycopy(b, end - keep, buf, 0, keep);
+      limit = keep;
+      return end - keep - start;
     }
 
     void skipRest() throws IOException {

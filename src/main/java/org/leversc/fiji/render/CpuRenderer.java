@@ -186,8 +186,10 @@ public final class CpuRenderer implements Renderer {
     private final int nx;
     private final int ny;
     private final int nz;
-    private final byte[][] bytes;
+    private final byte[][] bytes; // per channel, its group's array
     private final short[][] shorts;
+    private final int[] stride; // per channel, its group's channel count
+    private final int[] offset; // per channel, its place in the group
     private final double scale;
 
     Sampler(Volume volume, int t) {
@@ -197,11 +199,16 @@ public final class CpuRenderer implements Renderer {
       int c = volume.channels();
       bytes = volume.bitDepth() == 8 ? new byte[c][] : null;
       shorts = volume.bitDepth() == 16 ? new short[c][] : null;
+      stride = new int[c];
+      offset = new int[c];
       for (int i = 0; i < c; i++) {
+        int g = i / Volume.GROUP;
+        stride[i] = volume.groupChannels(g);
+        offset[i] = i - Volume.GROUP * g;
         if (bytes != null) {
-          bytes[i] = volume.bytes(t, i);
+          bytes[i] = volume.groupBytes(t, g);
         } else {
-          shorts[i] = volume.shorts(t, i);
+          shorts[i] = volume.groupShorts(t, g);
         }
       }
       scale = 1.0 / volume.maxRaw();
@@ -250,7 +257,8 @@ public final class CpuRenderer implements Renderer {
     }
 
     private double raw(int c, int index) {
-      return bytes != null ? bytes[c][index] & 0xff : shorts[c][index] & 0xffff;
+      int at = offset[c] + stride[c] * index;
+      return bytes != null ? bytes[c][at] & 0xff : shorts[c][at] & 0xffff;
     }
 
     private static double clamp(double v, int n) {

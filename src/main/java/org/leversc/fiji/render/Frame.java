@@ -2,9 +2,9 @@ package org.leversc.fiji.render;
 
 import java.awt.image.BufferedImage;
 import java.io.IOException;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Arrays;
-import javax.imageio.ImageIO;
 
 /**
  * A rendered frame: packed 0xRRGGBB pixels, row-major, top row first.
@@ -36,10 +36,13 @@ public record Frame(int width, int height, int[] rgb) {
     return img;
   }
 
+  /** The frame as a PNG file's bytes ({@link PngEncoder}). */
+  public byte[] png() {
+    return PngEncoder.encode(this);
+  }
+
   public void writePng(Path file) throws IOException {
-    if (!ImageIO.write(toImage(), "png", file.toFile())) {
-      throw new IOException("no PNG writer");
-    }
+    Files.write(file, png());
   }
 
   /** How many pixels differ from the uniform colour of pixel (0, 0). */

@@ -28,28 +28,33 @@ public final class BrickMaxima {
     max = new int[channels][];
     for (int c = 0; c < channels; c++) {
       // Brick b reads voxels 8b … 8b + 8 along each axis (clamped): a separable box maximum,
-      // taken along x, then y, then z.
+      // taken along x, then y, then z. The channel is element k + n·voxel of its group's array.
+      int g = c / Volume.GROUP;
+      int n = v.groupChannels(g);
+      int k = c - Volume.GROUP * g;
       int[] alongX = new int[bricks[0] * ny * nz];
       if (v.bitDepth() == 8) {
-        byte[] raw = v.bytes(t, c);
+        byte[] raw = v.groupBytes(t, g);
         for (int row = 0; row < ny * nz; row++) {
           int base = row * nx;
           for (int bx = 0; bx < bricks[0]; bx++) {
             int m = 0;
-            for (int x = bx * BRICK, end = Math.min(nx - 1, x + BRICK); x <= end; x++) {
-              m = Math.max(m, raw[base + x] & 0xff);
+            int end = n * (base + Math.min(nx - 1, bx * BRICK + BRICK)) + k;
+            for (int i = n * (base + bx * BRICK) + k; i <= end; i += n) {
+              m = Math.max(m, raw[i] & 0xff);
             }
             alongX[row * bricks[0] + bx] = m;
           }
         }
       } else {
-        short[] raw = v.shorts(t, c);
+        short[] raw = v.groupShorts(t, g);
         for (int row = 0; row < ny * nz; row++) {
           int base = row * nx;
           for (int bx = 0; bx < bricks[0]; bx++) {
             int m = 0;
-            for (int x = bx * BRICK, end = Math.min(nx - 1, x + BRICK); x <= end; x++) {
-              m = Math.max(m, raw[base + x] & 0xffff);
+            int end = n * (base + Math.min(nx - 1, bx * BRICK + BRICK)) + k;
+            for (int i = n * (base + bx * BRICK) + k; i <= end; i += n) {
+              m = Math.max(m, raw[i] & 0xffff);
             }
             alongX[row * bricks[0] + bx] = m;
           }

@@ -24,7 +24,7 @@ public final class ImagePlusExport {
       for (int z = 0; z < v.sizeZ(); z++) {
         for (int c = 0; c < v.channels(); c++) {
           byte[] plane = new byte[nx * ny];
-          System.arraycopy(v.bytes(t, c), z * nx * ny, plane, 0, plane.length);
+          v.copyChannel(t, c, z * nx * ny, plane);
           stack.addSlice(v.channelInfo().get(c).name(), new ByteProcessor(nx, ny, plane));
         }
       }

@@ -9,8 +9,11 @@ package org.leversc.fiji.volume;
  */
 public record LoadOptions(int bitDepth, int maxTextureSize, long maxBytes) {
 
-  /** Java arrays are indexed by int; one channel must fit one array. */
-  public static final long MAX_VOXELS_PER_CHANNEL = Integer.MAX_VALUE - 64;
+  /**
+   * Java arrays are indexed by int; one group of channels ({@link Volume#GROUP} interleaved) must
+   * fit one array.
+   */
+  public static final long MAX_ARRAY_ELEMENTS = Integer.MAX_VALUE - 64;
 
   /** 8-bit, no GL limit known yet (2048, the minimum most desktop GPUs exceed), 2 GiB. */
   public static final LoadOptions DEFAULT = new LoadOptions(8, 2048, 2L << 30);

@@ -6,13 +6,20 @@ import org.leversc.fiji.math.VolumeGeometry;
 
 /**
  * A multichannel, multi-time-point volume normalized to [0, 1] per channel and stored as 8-bit
- * ({@code byte[]}) or 16-bit unsigned ({@code short[]}) arrays, one per (time, channel), indexed
- * {@code x + X·(y + Y·z)}: the layout the GPU textures take.
+ * ({@code byte[]}) or 16-bit unsigned ({@code short[]}) arrays. Channels are kept in groups of
+ * {@value #GROUP} (the last group may hold fewer), one array per (time, group), interleaved
+ * fastest: channel {@code c} of group {@code g} at voxel {@code i = x + X·(y + Y·z)} is element
+ * {@code (c − GROUP·g) + n·i}, {@code n} the group's channel count. That is the layout of a {@code
+ * /loadfig} lbin part and of an R/RG/RGB/RGBA texture, so uploads from either end need no
+ * reshuffling.
  *
  * <p>A volume may be a downsampled copy of a larger original; {@link #sourceGeometry()} is then the
  * original grid, in which all coordinates are reported, and both grids span the same world box.
  */
 public final class Volume {
+
+  /** Channels per stored group: an RGBA texture's worth. */
+  public static final int GROUP = 4;
 
   private final VolumeGeometry geometry;
   private final VolumeGeometry sourceGeometry;
@@ -34,8 +41,12 @@ public final class Volume {
     this.sourceGeometry = sourceGeometry;
     this.bitDepth = bitDepth;
     this.frames = data.length;
-    this.channels = data[0].length;
+    this.channels = channelInfo.size();
     this.data = data;
+    if (data[0].length != groupsOf(channels)) {
+      throw new IllegalArgumentException(
+          data[0].length + " arrays for " + channels + " channels in groups of " + GROUP);
+    }
     this.channelInfo = List.copyOf(channelInfo);
     this.note = note;
   }
@@ -102,27 +113,68 @@ public final class Volume {
     return !java.util.Arrays.equals(geometry.dims(), sourceGeometry.dims());
   }
 
-  /** The 8-bit data of one channel at one time point (shared, not copied: do not modify). */
-  public byte[] bytes(int t, int c) {
+  /** Groups of channels stored for {@code channels} channels. */
+  public static int groupsOf(int channels) {
+    return (channels + GROUP - 1) / GROUP;
+  }
+
+  /** Number of channel groups: one array (and one texture) per group and time point. */
+  public int groups() {
+    return data[0].length;
+  }
+
+  /** Channels in group {@code g}: {@value #GROUP}, or fewer in the last group. */
+  public int groupChannels(int g) {
+    return Math.min(GROUP, channels - GROUP * g);
+  }
+
+  /**
+   * The 8-bit data of one group at one time point, its channels interleaved (shared, not copied: do
+   * not modify).
+   */
+  public byte[] groupBytes(int t, int g) {
     if (bitDepth != 8) {
       throw new IllegalStateException("volume is " + bitDepth + "-bit");
     }
-    return (byte[]) data[t][c];
+    return (byte[]) data[t][g];
   }
 
-  /** The 16-bit data of one channel at one time point (shared, not copied: do not modify). */
-  public short[] shorts(int t, int c) {
+  /**
+   * The 16-bit data of one group at one time point, its channels interleaved (shared, not copied:
+   * do not modify).
+   */
+  public short[] groupShorts(int t, int g) {
     if (bitDepth != 16) {
       throw new IllegalStateException("volume is " + bitDepth + "-bit");
     }
-    return (short[]) data[t][c];
+    return (short[]) data[t][g];
   }
 
-  /** Stored value at a flat index, 0…{@link #maxRaw()}. */
+  /** A copy of one 8-bit channel at one time point, indexed {@code x + X·(y + Y·z)}. */
+  public byte[] channelBytes(int t, int c) {
+    byte[] out = new byte[(int) voxelsPerChannel()];
+    copyChannel(t, c, 0, out);
+    return out;
+  }
+
+  /** Copies {@code dest.length} voxels of one 8-bit channel, from voxel index {@code start} on. */
+  public void copyChannel(int t, int c, int start, byte[] dest) {
+    byte[] group = groupBytes(t, c / GROUP);
+    int n = groupChannels(c / GROUP);
+    if (n == 1) {
+      System.arraycopy(group, start, dest, 0, dest.length);
+      return;
+    }
+    for (int i = 0, j = c % GROUP + n * start; i < dest.length; i++, j += n) {
+      dest[i] = group[j];
+    }
+  }
+
+  /** Stored value at a flat voxel index, 0…{@link #maxRaw()}. */
   public int raw(int t, int c, int index) {
-    return bitDepth == 8
-        ? ((byte[]) data[t][c])[index] & 0xff
-        : ((short[]) data[t][c])[index] & 0xffff;
+    int g = c / GROUP;
+    int at = c - GROUP * g + groupChannels(g) * index;
+    return bitDepth == 8 ? ((byte[]) data[t][g])[at] & 0xff : ((short[]) data[t][g])[at] & 0xffff;
   }
 
   /** Normalized value at a voxel of the stored grid. */

@@ -41,15 +41,30 @@ public final class VolumeLoader {
       ranges[c] = fixed != null ? fixed.clone() : measureRange(source, c);
     }
     int maxRaw = options.bitDepth() == 8 ? 255 : 65535;
-    Object[][] data = new Object[frames][channels];
+    int groups = Volume.groupsOf(channels);
+    Object[][] data = new Object[frames][groups];
     boolean sameGrid = java.util.Arrays.equals(dims, target);
+    int voxels = target[0] * target[1] * target[2];
     for (int t = 0; t < frames; t++) {
-      for (int c = 0; c < channels; c++) {
-        byte[] own = sameGrid && options.bitDepth() == 8 ? source.adoptUint8(t, c) : null;
-        data[t][c] =
-            own != null && ranges[c][0] == 0 && ranges[c][1] == 255
-                ? own
-                : resample(source, t, c, dims, target, ranges[c], options.bitDepth(), maxRaw);
+      for (int g = 0; g < groups; g++) {
+        int first = Volume.GROUP * g;
+        int n = Math.min(Volume.GROUP, channels - first);
+        byte[] own = sameGrid && options.bitDepth() == 8 ? source.adoptUint8Group(t, g) : null;
+        boolean passThrough = own != null;
+        for (int k = 0; k < n && passThrough; k++) {
+          passThrough = ranges[first + k][0] == 0 && ranges[first + k][1] == 255;
+        }
+        if (passThrough) {
+          data[t][g] = own;
+          continue;
+        }
+        Object group =
+            options.bitDepth() == 8 ? new byte[voxels * n] : (Object) new short[voxels * n];
+        for (int k = 0; k < n; k++) {
+          int c = first + k;
+          resample(source, t, c, dims, target, ranges[c], maxRaw, group, k, n);
+        }
+        data[t][g] = group;
       }
     }
     List<ChannelInfo> info = new ArrayList<>();
@@ -89,7 +104,7 @@ public final class VolumeLoader {
       double over =
           Math.max(
               (double) voxels * bytesPerVoxel / options.maxBytes(),
-              (double) voxels / LoadOptions.MAX_VOXELS_PER_CHANNEL);
+              (double) voxels * Math.min(channels, Volume.GROUP) / LoadOptions.MAX_ARRAY_ELEMENTS);
       if (over <= 1 || (t[0] == 1 && t[1] == 1 && t[2] == 1)) {
         return t;
       }
@@ -123,16 +138,21 @@ public final class VolumeLoader {
     return new double[] {min, max};
   }
 
-  /** Reads one channel, box-averages it onto the target grid and quantizes it. */
-  private static Object resample(
+  /**
+   * Reads one channel, box-averages it onto the target grid and quantizes it into element {@code
+   * offset + stride·i} of {@code out} (a {@code byte[]} or {@code short[]}) for voxel {@code i}.
+   */
+  private static void resample(
       VoxelSource source,
       int t,
       int c,
       int[] dims,
       int[] target,
       double[] range,
-      int bitDepth,
-      int maxRaw) {
+      int maxRaw,
+      Object out,
+      int offset,
+      int stride) {
     int sx = dims[0];
     int sy = dims[1];
     int tx = target[0];
@@ -142,8 +162,8 @@ public final class VolumeLoader {
     int[] yStart = binStarts(dims[1], ty);
     int[] zStart = binStarts(dims[2], tz);
     int planeOut = tx * ty;
-    byte[] bytes = bitDepth == 8 ? new byte[planeOut * tz] : null;
-    short[] shorts = bitDepth == 16 ? new short[planeOut * tz] : null;
+    byte[] bytes = out instanceof byte[] b ? b : null;
+    short[] shorts = out instanceof short[] s ? s : null;
     float[] plane = new float[sx * sy];
     double[] acc = new double[planeOut];
     double scale = range[1] > range[0] ? maxRaw / (range[1] - range[0]) : 0;
@@ -181,15 +201,15 @@ public final class VolumeLoader {
           double mean = acc[x + tx * y] / n;
           long q = Math.round((mean - range[0]) * scale);
           int raw = (int) Math.max(0, Math.min(maxRaw, q));
+          int at = offset + stride * (base + x + tx * y);
           if (bytes != null) {
-            bytes[base + x + tx * y] = (byte) raw;
+            bytes[at] = (byte) raw;
           } else {
-            shorts[base + x + tx * y] = (short) raw;
+            shorts[at] = (short) raw;
           }
         }
       }
     }
-    return bytes != null ? bytes : shorts;
   }
 
   private static double finite(float v) {

@@ -33,11 +33,12 @@ public interface VoxelSource {
   String channelName(int c);
 
   /**
-   * The channel's uint8 data itself ({@code x + X·(y + Y·z)}), where the source holds it in that
-   * form and hands it over: the loader then stores this array instead of a copy, where no
-   * resampling is needed. Null (the default) where the source has no such array.
+   * The uint8 data of channel group {@code g} itself, laid out as {@link Volume} stores it
+   * (channels {@code Volume.GROUP·g…} interleaved fastest, then {@code x + X·(y + Y·z)}), where the
+   * source holds it in that form and hands it over: the loader then stores this array instead of a
+   * copy, where no resampling is needed. Null (the default) where the source has no such array.
    */
-  default byte[] adoptUint8(int t, int c) {
+  default byte[] adoptUint8Group(int t, int g) {
     return null;
   }
 

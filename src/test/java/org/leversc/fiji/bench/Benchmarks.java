@@ -22,6 +22,7 @@ import org.leversc.fiji.math.TransferFunction;
 import org.leversc.fiji.params.ChannelParams;
 import org.leversc.fiji.params.ParameterModel;
 import org.leversc.fiji.render.CpuRenderer;
+import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.Renderer;
 import org.leversc.fiji.render.Scene;
 import org.leversc.fiji.render.gl.GlRenderer;
@@ -220,7 +221,7 @@ public final class Benchmarks {
     }
     Volume v =
         VolumeLoader.load(
-            new org.leversc.fiji.volume.RawUint8Source(
+            org.leversc.fiji.volume.RawUint8Source.ofChannels(
                 new int[] {n, n, nz},
                 new double[] {1, 1, 1},
                 List.of("a", "b"),
@@ -270,17 +271,17 @@ public final class Benchmarks {
     Volume spheroid = volume(side, depth, 2, 8);
     Volume v =
         VolumeLoader.load(
-            new org.leversc.fiji.volume.RawUint8Source(
+            org.leversc.fiji.volume.RawUint8Source.ofChannels(
                 new int[] {side, side, depth},
                 new double[] {1, 1, 1},
                 List.of("a", "b"),
-                List.of(spheroid.bytes(0, 0), spheroid.bytes(0, 1))));
+                List.of(spheroid.channelBytes(0, 0), spheroid.channelBytes(0, 1))));
     Scene s0 = scene(v, frame, frame);
     Path raw = Files.createTempFile("leversc-bench", ".raw");
     Path tf = Files.createTempFile("leversc-bench", ".json");
     try (var out = Files.newOutputStream(raw)) {
-      out.write(v.bytes(0, 0));
-      out.write(v.bytes(0, 1));
+      out.write(v.channelBytes(0, 0));
+      out.write(v.channelBytes(0, 1));
     }
     // Each channel's colour and its opacity at every 8-bit value, as our transfer function has it.
     StringBuilder json = new StringBuilder("[");
@@ -434,45 +435,92 @@ public final class Benchmarks {
     Figure figure = new Figure(90, "bench", new Shared(gl), 512, 512, m -> {});
     figure.show(new SampleSpheroid());
     FigureServer server = FigureServer.start(figure, 0, ServerOptions.fromEnvironment());
-    HttpClient http = HttpClient.newHttpClient();
+    HttpClient http = HttpClient.newBuilder().version(HttpClient.Version.HTTP_1_1).build();
     String base = "http://localhost:" + server.port();
     int frames = 20;
-    // The pure rate: the same 20 views rendered directly, one after another.
     Scene s = figure.scene(512, 512);
+    // PNG is what the LEVERSC clients capture; raw pixels are this viewer's option for scripts.
+    // Each is timed once warm (one untimed frame first), and the three are taken in turn, three
+    // rounds, so that the machine's drift reaches all alike; medians of the rounds.
+    String[] formats = {"png", "rgb"};
     gl.render(s);
-    long p0 = System.nanoTime();
-    for (int i = 0; i < frames; i++) {
-      gl.render(s.withView(s.view().withWorldRot(rotation(i))));
+    for (String format : formats) {
+      movieFrame(http, base, rotation(frames), format);
     }
-    double pure = (System.nanoTime() - p0) / 1e6 / frames;
-    long t0 = System.nanoTime();
-    for (int i = 0; i < frames; i++) {
-      double[] rot = rotation(i);
-      StringBuilder json = new StringBuilder("{\"worldRot\": [");
-      for (int k = 0; k < 16; k++) {
-        json.append(k > 0 ? "," : "").append(rot[k]);
+    int rounds = 3;
+    double[][] t = new double[3][rounds];
+    for (int r = 0; r < rounds; r++) {
+      // The pure rate: the same views rendered directly, one after another.
+      long p0 = System.nanoTime();
+      for (int i = 0; i < frames; i++) {
+        gl.render(s.withView(s.view().withWorldRot(rotation(i))));
       }
-      post(http, base + "/viewParams", json.append("]}").toString());
-      while (!get(http, base + "/drawComplete").equals("true")) {
-        Thread.sleep(20); // as the Python client polls
+      t[0][r] = (System.nanoTime() - p0) / 1e6 / frames;
+      for (int k = 0; k < 2; k++) {
+        long t0 = System.nanoTime();
+        for (int i = 0; i < frames; i++) {
+          movieFrame(http, base, rotation(i), formats[k]);
+        }
+        t[k + 1][r] = (System.nanoTime() - t0) / 1e6 / frames;
       }
-      http.send(
-          HttpRequest.newBuilder(URI.create(base + "/screenCap?format=rgb")).build(),
-          HttpResponse.BodyHandlers.ofByteArray());
     }
-    double loop = (System.nanoTime() - t0) / 1e6 / frames;
+    for (double[] x : t) {
+      java.util.Arrays.sort(x);
+    }
+    double pure = t[0][rounds / 2];
+    double[] loop = {t[1][rounds / 2], t[2][rounds / 2]};
+    Frame shot = figure.capture();
+    double ours = millis(10, shot::png);
+    double imageio =
+        millis(
+            3,
+            () -> {
+              try {
+                javax.imageio.ImageIO.write(
+                    shot.toImage(), "png", java.io.OutputStream.nullOutputStream());
+              } catch (java.io.IOException e) {
+                throw new java.io.UncheckedIOException(e);
+              }
+            });
     say(
         String.format(
             Locale.ROOT,
             "Sample spheroid (160×160×80, 2 channels), 512² frames, %d views: rendering them"
-                + " directly %.0f ms a frame, set params → drawComplete → screenCap (raw) %.0f ms a frame: the loop"
-                + " runs at **%.0f %%** of the render rate.",
+                + " directly %.0f ms a frame; set params → drawComplete → screenCap %.0f ms a frame"
+                + " with PNG captures, as the LEVERSC clients make them: **%.0f %%** of the render"
+                + " rate; %.0f ms a frame (%.0f %%) with raw captures (`format=rgb`).",
             frames,
             pure,
-            loop,
-            100 * pure / loop));
+            loop[0],
+            100 * pure / loop[0],
+            loop[1],
+            100 * pure / loop[1]));
+    say("");
+    say(
+        String.format(
+            Locale.ROOT,
+            "PNG encoding of one such frame: %.1f ms (ImageIO's writer: %.1f ms, %.1f× as long).",
+            ours,
+            imageio,
+            imageio / ours));
     say("");
     server.close();
+  }
+
+  /** One frame as a script makes it: set the view, wait for the frame, capture it. */
+  private static void movieFrame(HttpClient http, String base, double[] rot, String format)
+      throws Exception {
+    StringBuilder json = new StringBuilder("{\"worldRot\": [");
+    for (int k = 0; k < 16; k++) {
+      json.append(k > 0 ? "," : "").append(rot[k]);
+    }
+    post(http, base + "/viewParams", json.append("]}").toString());
+    while (!get(http, base + "/drawComplete").equals("true")) {
+      Thread.sleep(20); // as the Python client polls
+    }
+    http.send(
+        HttpRequest.newBuilder(URI.create(base + "/screenCap?format=" + format)).build(),
+        HttpResponse.BodyHandlers.ofByteArray());
   }
 
   /** The movie's i-th view: 5° steps about y. */
@@ -502,9 +550,22 @@ public final class Benchmarks {
                   }
                   ctx.result("ok");
                 })
+            .post(
+                "/keep",
+                ctx -> {
+                  // The least a server that keeps the bytes must do: one fresh array, filled.
+                  byte[] all = new byte[(int) ctx.req().getContentLengthLong()];
+                  try (InputStream in = ctx.req().getInputStream()) {
+                    if (in.readNBytes(all, 0, all.length) != all.length) {
+                      throw new IllegalStateException("short body");
+                    }
+                  }
+                  ctx.result(Integer.toString(all[all.length - 1]));
+                })
             .start("127.0.0.1", 0);
     String upload = "http://127.0.0.1:" + server.port() + "/loadfig";
     String plain = "http://127.0.0.1:" + sink.port() + "/sink";
+    String keep = "http://127.0.0.1:" + sink.port() + "/keep";
     // The client is curl in its own process, so the heap measured here is the server's alone.
     curl(body, plain); // warm both paths up once
     List<java.lang.management.MemoryPoolMXBean> pools = new ArrayList<>();
@@ -521,33 +582,56 @@ public final class Benchmarks {
       peak += pool.getPeakUsage().getUsed();
     }
     long after = usedHeap();
-    double[] up = new double[3];
-    double[] loop = new double[3];
-    for (int i = 0; i < 3; i++) {
+    int runs = 5;
+    double[] up = new double[runs];
+    double[] loop = new double[runs];
+    double[] kept = new double[runs];
+    for (int i = 0; i < runs; i++) {
       up[i] = curl(body, upload);
       loop[i] = curl(body, plain);
+      kept[i] = curl(body, keep);
     }
     java.util.Arrays.sort(up);
     java.util.Arrays.sort(loop);
+    java.util.Arrays.sort(kept);
     double mb = bodyBytes / 1e6;
+    double u = up[runs / 2];
+    double l = loop[runs / 2];
+    double k = kept[runs / 2];
     say(
         String.format(
             Locale.ROOT,
-            "%d×%d×%d, %d channels (%.0f MB), sent by curl: /loadfig %.0f ms (%.0f MB/s; the first,"
-                + " into an empty figure, %.0f ms), plain loopback POST of the same bytes to a"
-                + " discarding endpoint of the same server stack %.0f ms (%.0f MB/s): **%.0f %%**"
-                + " of loopback.",
+            "%d×%d×%d, %d channels (%.0f MB), sent by curl, medians of %d taken in turn: /loadfig"
+                + " %.0f ms (%.0f MB/s; the first, into an empty figure, %.0f ms); plain loopback"
+                + " POST of the same bytes to a discarding endpoint of the same server stack %.0f ms"
+                + " (%.0f MB/s): **%.0f %%** of loopback; to an endpoint that only reads them into"
+                + " one fresh array %.0f ms (%.0f MB/s): /loadfig at %.0f %% of that.",
             side,
             side,
             depth,
             channels,
             mb,
-            up[1],
-            mb / up[1] * 1000,
+            runs,
+            u,
+            mb / u * 1000,
             first,
-            loop[1],
-            mb / loop[1] * 1000,
-            100 * loop[1] / up[1]));
+            l,
+            mb / l * 1000,
+            100 * l / u,
+            k,
+            mb / k * 1000,
+            100 * k / u));
+    say("");
+    say(
+        "JVM options: "
+            + String.join(
+                " ",
+                java.lang.management.ManagementFactory.getRuntimeMXBean()
+                    .getInputArguments()
+                    .stream()
+                    .filter(a -> a.startsWith("-XX") || a.startsWith("-Xm"))
+                    .toList())
+            + ".");
     say("");
     say(
         String.format(

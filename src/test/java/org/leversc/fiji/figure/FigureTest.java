@@ -198,7 +198,7 @@ class FigureTest {
     byte[] one = new byte[8];
     Volume shown =
         f.show(
-            new org.leversc.fiji.volume.RawUint8Source(
+            org.leversc.fiji.volume.RawUint8Source.ofChannels(
                 new int[] {2, 2, 2}, new double[] {1, 1, 1}, List.of("a"), List.of(one)));
     var e = assertThrows(IllegalArgumentException.class, () -> f.show(new SampleSpheroid(8, 8, 8)));
     assertTrue(e.getMessage().contains("at most 1"), e.getMessage());

@@ -66,7 +66,7 @@ class FigureServerRoutesTest {
       assertEquals(expected.get("NumberOfChannels").asInt(), v.channels());
       for (int c = 0; c < v.channels(); c++) {
         byte[] want = Files.readAllBytes(dir.resolve(expected.get("files").get(c).asText()));
-        assertArrayEquals(want, v.bytes(0, c), folder + " channel " + c);
+        assertArrayEquals(want, v.channelBytes(0, c), folder + " channel " + c);
       }
     }
     // gray was sent without metadata: the client's defaults arrive.
@@ -97,7 +97,7 @@ class FigureServerRoutesTest {
     assertEquals(6, ServerFixture.json(r).get("NumberOfChannels").asInt());
     Volume v = f.figure.volume();
     for (int c = 0; c < 6; c++) {
-      assertArrayEquals(ch.get(c), v.bytes(0, c), "channel " + c);
+      assertArrayEquals(ch.get(c), v.channelBytes(0, c), "channel " + c);
     }
   }
 

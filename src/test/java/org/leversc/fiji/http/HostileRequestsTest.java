@@ -343,6 +343,6 @@ class HostileRequestsTest {
       assertTrue(System.currentTimeMillis() < deadline);
       Thread.sleep(10);
     }
-    assertArrayEquals(volumeBefore.bytes(0, 0), f.figure.volume().bytes(0, 0));
+    assertArrayEquals(volumeBefore.channelBytes(0, 0), f.figure.volume().channelBytes(0, 0));
   }
 }

@@ -50,8 +50,8 @@ class LoadfigRequestTest {
     byte[] body = Multipart.loadfig(DIMS, ch, new double[] {0.5, 0.5, 2});
     RawUint8Source src = LoadfigRequest.read(trickle(body), Multipart.CONTENT_TYPE, -1, 1 << 20);
     Volume v = VolumeLoader.load(src);
-    assertArrayEquals(ch.get(0), v.bytes(0, 0));
-    assertArrayEquals(ch.get(1), v.bytes(0, 1));
+    assertArrayEquals(ch.get(0), v.channelBytes(0, 0));
+    assertArrayEquals(ch.get(1), v.channelBytes(0, 1));
     assertArrayEquals(new double[] {0.5, 0.5, 2}, src.voxelSize());
     assertEquals("ch1", src.channelName(1));
   }
@@ -71,8 +71,46 @@ class LoadfigRequestTest {
       byte[] body = Multipart.loadfig(dims, ch, new double[] {1, 1, 1});
       Volume v = VolumeLoader.load(read(body));
       for (int c = 0; c < n; c++) {
-        assertArrayEquals(ch.get(c), v.bytes(0, c), n + " channels, channel " + c);
+        assertArrayEquals(ch.get(c), v.channelBytes(0, c), n + " channels, channel " + c);
       }
+    }
+  }
+
+  @Test
+  void partsThatSplitTheStoredGroupsDifferentlyDecodeAlike() throws Exception {
+    // The volume keeps channels four to a group; parts of other sizes are spread into them.
+    int[] dims = {40, 30, 20};
+    List<byte[]> ch = ServerFixture.randomChannels(7, 40 * 30 * 20, 11);
+    for (int[] packs : new int[][] {{4, 3}, {2, 3, 2}, {1, 1, 1, 1, 1, 1, 1}, {3, 4}, {1, 4, 2}}) {
+      byte[] body = Multipart.loadfig(dims, ch, new double[] {1, 1, 1}, packs);
+      Volume v = VolumeLoader.load(read(body));
+      assertEquals(2, v.groups());
+      for (int c = 0; c < 7; c++) {
+        assertArrayEquals(
+            ch.get(c), v.channelBytes(0, c), Arrays.toString(packs) + ", channel " + c);
+      }
+    }
+  }
+
+  @Test
+  void aLargePartCutShortIsNamedAndWhatFollowsIsNotTakenForData() throws Exception {
+    // Large parts are read straight into the volume's array; the delimiter is found there.
+    int[] dims = {70, 60, 50};
+    int voxels = 70 * 60 * 50;
+    List<byte[]> ch = ServerFixture.randomChannels(4, voxels, 5);
+    byte[] full = Multipart.lbin(dims, ch);
+    for (int cut : new int[] {1, 37, 70_000, 4 * voxels - 100}) {
+      byte[] part = Arrays.copyOf(full, full.length - cut);
+      String header =
+          HEADER
+              .replace("\"NumberOfChannels\": 2", "\"NumberOfChannels\": 4")
+              .replace("[5, 4, 3]", "[70, 60, 50]")
+              .replace("[\"a\", \"b\"]", "[\"a\", \"b\", \"c\", \"d\"]");
+      byte[] body = new Multipart().header(header).lbin(0, part).lbin(1, full).close();
+      String e = error(body);
+      assertTrue(
+          e.contains("lbins part 1 has " + (4 * voxels - cut) + " data bytes, " + 4 * voxels),
+          cut + ": " + e);
     }
   }
 
@@ -89,7 +127,7 @@ class LoadfigRequestTest {
             .lbin(0, Multipart.lbin(DIMS, List.of(data)))
             .close();
     RawUint8Source src = LoadfigRequest.read(trickle(body), Multipart.CONTENT_TYPE, -1, 1 << 20);
-    assertArrayEquals(data, VolumeLoader.load(src).bytes(0, 0));
+    assertArrayEquals(data, VolumeLoader.load(src).channelBytes(0, 0));
   }
 
   @Test

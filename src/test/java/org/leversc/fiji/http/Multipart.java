@@ -63,6 +63,15 @@ final class Multipart {
 
   /** A whole /loadfig body for channels packed four to a part. */
   static byte[] loadfig(int[] dims, List<byte[]> channels, double[] voxelSize) {
+    int[] packs = new int[(channels.size() + 3) / 4];
+    for (int p = 0; p < packs.length; p++) {
+      packs[p] = Math.min(4, channels.size() - 4 * p);
+    }
+    return loadfig(dims, channels, voxelSize, packs);
+  }
+
+  /** A whole /loadfig body with the channels split into parts of the given sizes. */
+  static byte[] loadfig(int[] dims, List<byte[]> channels, double[] voxelSize, int... packs) {
     StringBuilder names = new StringBuilder();
     for (int c = 0; c < channels.size(); c++) {
       names.append(c > 0 ? ", " : "").append("\"ch").append(c).append("\"");
@@ -81,8 +90,10 @@ final class Multipart {
             voxelSize[1],
             voxelSize[2]);
     Multipart m = new Multipart().header(header);
-    for (int p = 0; p * 4 < channels.size(); p++) {
-      m.lbin(p, lbin(dims, channels.subList(4 * p, Math.min(channels.size(), 4 * p + 4))));
+    int first = 0;
+    for (int p = 0; p < packs.length; p++) {
+      m.lbin(p, lbin(dims, channels.subList(first, first + packs[p])));
+      first += packs[p];
     }
     return m.close();
   }

@@ -186,7 +186,7 @@ class CpuRendererTest {
     }
     Volume v =
         org.leversc.fiji.volume.VolumeLoader.load(
-            new org.leversc.fiji.volume.RawUint8Source(
+            org.leversc.fiji.volume.RawUint8Source.ofChannels(
                 new int[] {8, 8, 8}, new double[] {1, 1, 1}, List.of("c"), List.of(b)));
     Frame f = CPU.render(whiteScene(v, 0.5, 41));
     int left = 0;

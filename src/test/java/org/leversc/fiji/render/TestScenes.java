@@ -23,7 +23,7 @@ public final class TestScenes {
     byte[] b = new byte[nx * ny * nz];
     java.util.Arrays.fill(b, (byte) value);
     return VolumeLoader.load(
-        new RawUint8Source(new int[] {nx, ny, nz}, voxelSize, List.of("u"), List.of(b)));
+        RawUint8Source.ofChannels(new int[] {nx, ny, nz}, voxelSize, List.of("u"), List.of(b)));
   }
 
   /**
@@ -46,7 +46,7 @@ public final class TestScenes {
       }
     }
     return VolumeLoader.load(
-        new RawUint8Source(
+        RawUint8Source.ofChannels(
             new int[] {nx, ny, nz},
             new double[] {1, 1, 1},
             List.of("x", "y", "z"),

@@ -12,7 +12,7 @@ class BrickMaximaTest {
     byte[] b = new byte[20 * 12 * 9];
     b[x + 20 * (y + 12 * z)] = (byte) value;
     return VolumeLoader.load(
-        new RawUint8Source(
+        RawUint8Source.ofChannels(
             new int[] {20, 12, 9}, new double[] {1, 1, 1}, List.of("c"), List.of(b)));
   }
 

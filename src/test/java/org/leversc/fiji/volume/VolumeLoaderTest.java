@@ -59,6 +59,54 @@ class VolumeLoaderTest {
   }
 
   @Test
+  void channelsAreStoredFourToAGroupInterleavedAtEitherDepth() {
+    // Six channels: one group of four and one of two, channel k of a group at k + n·voxel.
+    int[] dims = {3, 2, 5};
+    FunctionSource src =
+        new FunctionSource(
+            3,
+            2,
+            5,
+            6,
+            2,
+            new double[] {1, 1, 1},
+            (t, c, x, y, z) -> t + c + 2 * x + 6 * y + 12 * z);
+    for (int bits : new int[] {8, 16}) {
+      Volume v = VolumeLoader.load(src, LoadOptions.DEFAULT.withBitDepth(bits));
+      assertEquals(2, v.groups());
+      assertEquals(4, v.groupChannels(0));
+      assertEquals(2, v.groupChannels(1));
+      for (int t = 0; t < 2; t++) {
+        for (int c = 0; c < 6; c++) {
+          int n = v.groupChannels(c / 4);
+          for (int i = 0; i < 30; i++) {
+            int stored =
+                bits == 8
+                    ? v.groupBytes(t, c / 4)[c % 4 + n * i] & 0xff
+                    : v.groupShorts(t, c / 4)[c % 4 + n * i] & 0xffff;
+            assertEquals(v.raw(t, c, i), stored, bits + " bits, t " + t + ", c " + c);
+            int x = i % 3;
+            int y = i / 3 % 2;
+            int z = i / 6;
+            double want = (t + c + 2 * x + 6 * y + 12 * z - c) / (1.0 + 2 * 2 + 6 + 12 * 4);
+            assertEquals(want, v.value(t, c, x, y, z), 0.5 / v.maxRaw() + 1e-12);
+          }
+        }
+      }
+      if (bits == 8) {
+        byte[] plane = new byte[6];
+        v.copyChannel(1, 5, 6 * 3, plane);
+        for (int i = 0; i < 6; i++) {
+          assertEquals(v.raw(1, 5, 18 + i), plane[i] & 0xff);
+        }
+        assertEquals(v.raw(0, 2, 29), v.channelBytes(0, 2)[29] & 0xff);
+      }
+    }
+    assertEquals(3, Volume.groupsOf(9));
+    assertEquals(dims[0], VolumeLoader.load(src).sizeX());
+  }
+
+  @Test
   void rawUint8PassesThroughUnchanged() {
     byte[] a = new byte[2 * 3 * 4];
     for (int i = 0; i < a.length; i++) {
@@ -66,10 +114,10 @@ class VolumeLoaderTest {
     }
     Volume v =
         VolumeLoader.load(
-            new RawUint8Source(
+            RawUint8Source.ofChannels(
                 new int[] {2, 3, 4}, new double[] {1, 1, 1}, List.of("a"), List.of(a)));
-    assertArrayEquals(a, v.bytes(0, 0));
-    assertSame(a, v.bytes(0, 0), "uint8 uploads are adopted, not copied");
+    assertArrayEquals(a, v.groupBytes(0, 0));
+    assertSame(a, v.groupBytes(0, 0), "uint8 uploads are adopted, not copied");
     assertNull(v.note());
     assertEquals("a", v.channelInfo().get(0).name());
     assertArrayEquals(new double[] {1, 1, 1}, v.channelInfo().get(0).color());
@@ -162,7 +210,7 @@ class VolumeLoaderTest {
         assertThrows(
             IllegalArgumentException.class,
             () ->
-                new RawUint8Source(
+                RawUint8Source.ofChannels(
                     new int[] {2, 2, 2},
                     new double[] {1, 1, 1},
                     List.of("a"),
@@ -171,7 +219,7 @@ class VolumeLoaderTest {
     assertThrows(
         IllegalArgumentException.class,
         () ->
-            new RawUint8Source(
+            RawUint8Source.ofChannels(
                 new int[] {2, 2, 2},
                 new double[] {1, 1, 1},
                 List.of("a", "b"),

@@ -1,11 +1,11 @@
 package org.leversc.fiji.render.gl;
 
-import com.jogamp.common.nio.Buffers;
 import com.jogamp.opengl.GL;
 import com.jogamp.opengl.GL2ES2;
 import com.jogamp.opengl.GL2ES3;
 import com.jogamp.opengl.GL2GL3;
 import com.jogamp.opengl.GL3;
+import java.nio.Buffer;
 import java.nio.ByteBuffer;
 import java.nio.ShortBuffer;
 import org.leversc.fiji.volume.Volume;
@@ -17,7 +17,7 @@ import org.leversc.fiji.volume.Volume;
  */
 final class VolumeTextures {
 
-  /** Textures are filled in slabs of about this many bytes to bound the staging memory. */
+  /** Textures are filled in slabs of about this many bytes. */
   private static final int SLAB_BYTES = 16 << 20;
 
   private static final int[] FORMATS = {GL2ES2.GL_RED, GL2ES2.GL_RG, GL.GL_RGB, GL.GL_RGBA};
@@ -49,7 +49,7 @@ final class VolumeTextures {
               + " channels, the volume has "
               + channels);
     }
-    int count = (channels + 3) / 4;
+    int count = volume.groups();
     int[] ids = new int[count];
     gl.glGenTextures(count, ids, 0);
     gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1);
@@ -60,7 +60,7 @@ final class VolumeTextures {
     int type = wide ? GL.GL_UNSIGNED_SHORT : GL.GL_UNSIGNED_BYTE;
     int bytesPerValue = wide ? 2 : 1;
     for (int k = 0; k < count; k++) {
-      int comps = Math.min(4, channels - 4 * k);
+      int comps = volume.groupChannels(k);
       gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, ids[k]);
       gl.glTexParameteri(GL2ES2.GL_TEXTURE_3D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_LINEAR);
       gl.glTexParameteri(GL2ES2.GL_TEXTURE_3D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_LINEAR);
@@ -71,56 +71,22 @@ final class VolumeTextures {
       int internal = (wide ? INTERNAL_16 : INTERNAL_8)[comps - 1];
       int format = FORMATS[comps - 1];
       gl.glTexImage3D(GL2ES2.GL_TEXTURE_3D, 0, internal, nx, ny, nz, 0, format, type, null);
-      long planeBytes = (long) nx * ny * comps * bytesPerValue;
-      int slab = (int) Math.max(1, Math.min(nz, SLAB_BYTES / planeBytes));
-      ByteBuffer staging = Buffers.newDirectByteBuffer((int) (planeBytes * slab));
+      // The volume stores each texture's channels interleaved as the texture takes them: the
+      // arrays go to the GL as they are, in slabs so no single call pins a huge array for long.
+      int planeValues = nx * ny * comps;
+      int slab = (int) Math.max(1, Math.min(nz, SLAB_BYTES / ((long) planeValues * bytesPerValue)));
       for (int z0 = 0; z0 < nz; z0 += slab) {
         int dz = Math.min(slab, nz - z0);
-        staging.clear();
-        fill(staging, volume, t, 4 * k, comps, nx * ny * z0, nx * ny * dz);
-        staging.flip();
-        gl.glTexSubImage3D(GL2ES2.GL_TEXTURE_3D, 0, 0, 0, z0, nx, ny, dz, format, type, staging);
+        Buffer pixels =
+            wide
+                ? ShortBuffer.wrap(volume.groupShorts(t, k), planeValues * z0, planeValues * dz)
+                : ByteBuffer.wrap(volume.groupBytes(t, k), planeValues * z0, planeValues * dz);
+        gl.glTexSubImage3D(GL2ES2.GL_TEXTURE_3D, 0, 0, 0, z0, nx, ny, dz, format, type, pixels);
       }
       GlErrors.check(gl, "uploading volume texture " + k);
     }
     gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, 0);
     return new VolumeTextures(volume, t, ids);
-  }
-
-  /** Interleaves {@code comps} channels from {@code first} over voxels [start, start+n). */
-  private static void fill(
-      ByteBuffer out, Volume v, int t, int first, int comps, int start, int n) {
-    if (v.bitDepth() == 8) {
-      if (comps == 1) {
-        out.put(v.bytes(t, first), start, n);
-        return;
-      }
-      byte[][] src = new byte[comps][];
-      for (int c = 0; c < comps; c++) {
-        src[c] = v.bytes(t, first + c);
-      }
-      for (int i = start; i < start + n; i++) {
-        for (int c = 0; c < comps; c++) {
-          out.put(src[c][i]);
-        }
-      }
-    } else {
-      ShortBuffer s = out.order(java.nio.ByteOrder.nativeOrder()).asShortBuffer();
-      short[][] src = new short[comps][];
-      for (int c = 0; c < comps; c++) {
-        src[c] = v.shorts(t, first + c);
-      }
-      if (comps == 1) {
-        s.put(src[0], start, n);
-      } else {
-        for (int i = start; i < start + n; i++) {
-          for (int c = 0; c < comps; c++) {
-            s.put(src[c][i]);
-          }
-        }
-      }
-      out.position(out.position() + 2 * s.position());
-    }
   }
 
   boolean holds(Volume v, int t) {

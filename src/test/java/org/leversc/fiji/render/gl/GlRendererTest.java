@@ -87,7 +87,7 @@ class GlRendererTest extends GlTestBase {
       }
     }
     return VolumeLoader.load(
-        new org.leversc.fiji.volume.RawUint8Source(
+        org.leversc.fiji.volume.RawUint8Source.ofChannels(
             new int[] {n, n, nz}, new double[] {1, 1, 2}, List.of("a", "b"), List.of(a, b)));
   }
 
