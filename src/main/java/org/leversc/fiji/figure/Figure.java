@@ -29,8 +29,12 @@ import org.leversc.fiji.volume.VoxelSource;
  * writes from many threads never meet inside the renderer.
  *
  * <p>Every accepted change (a parameter update, a new image) counts as one version; {@link
- * #drawComplete()} is true once the frame for the latest version has been drawn. A figure without a
- * window draws its frames offscreen at {@link #viewWidth()}×{@link #viewHeight()}.
+ * #drawComplete()} is true once the frame for the latest version has been drawn. Frames are drawn
+ * at {@link #viewWidth()}×{@link #viewHeight()} by the figure's one renderer, and a window shows
+ * those very frames ({@link FrameListener}): what is on screen, what {@code /screenCap} returns and
+ * what {@code /drawComplete} speaks of are one frame, and the image is on the GPU once. While the
+ * user drags, {@link #setPreviewScale} makes the window's frames coarser; captures and {@code
+ * drawComplete} always mean the full-resolution frame.
  */
 public final class Figure implements AutoCloseable {
 
@@ -54,14 +58,26 @@ public final class Figure implements AutoCloseable {
 
   /**
    * When drawComplete or a capture was last asked for (System.nanoTime). Changes within {@link
-   * #WATCH_NANOS} of it are drawn at once; later ones (e.g. a user dragging the window after a
-   * script ended) are not drawn offscreen beside the window's own frames.
+   * #WATCH_NANOS} of it are drawn at once, so the frame is under way while the client's next
+   * request travels; otherwise only a window (or the next poll) asks for frames, and a figure
+   * nobody looks at draws nothing.
    */
   private static final long WATCH_NANOS = 1_000_000_000L;
 
   private volatile long watchedAt = System.nanoTime() - 2 * WATCH_NANOS; // not watched yet
 
   private volatile long lastFrameVersion = -1;
+  private final java.util.List<FrameListener> frameListeners =
+      new java.util.concurrent.CopyOnWriteArrayList<>();
+  private volatile double previewScale = 1;
+  private volatile long previewVersion = -1;
+
+  /** Set by those who need the full frame (pollers, captures) over a preview. */
+  private final AtomicBoolean fullWanted = new AtomicBoolean();
+
+  /** Set by a window that needs the current frame again, even where it is already drawn. */
+  private final AtomicBoolean redisplay = new AtomicBoolean();
+
   private volatile int viewWidth;
   private volatile int viewHeight;
   private volatile boolean closed;
@@ -192,6 +208,54 @@ public final class Figure implements AutoCloseable {
     listeners.remove(l);
   }
 
+  /** Hears each frame drawn for the view, on the render thread. */
+  public interface FrameListener {
+    /**
+     * @param frame the frame, at the view size or, for a preview, smaller
+     * @param version the {@link #version()} it shows
+     * @param preview whether it is a reduced-resolution frame drawn while the user interacts
+     */
+    void frameDrawn(Frame frame, long version, boolean preview);
+
+    /** Drawing the current state failed; the last frame stays valid. */
+    default void drawFailed(RuntimeException e) {}
+  }
+
+  public void addFrameListener(FrameListener l) {
+    frameListeners.add(l);
+  }
+
+  public void removeFrameListener(FrameListener l) {
+    frameListeners.remove(l);
+  }
+
+  /**
+   * Draws the frames for listeners at this fraction of the view's resolution (e.g. 0.5 while the
+   * user drags, so that large volumes stay responsive); 1 (the default) draws every pixel, and
+   * returning to it draws the full frame.
+   */
+  public void setPreviewScale(double scale) {
+    if (!(scale > 0 && scale <= 1)) {
+      throw new IllegalArgumentException("preview scale must be in (0, 1], got " + scale);
+    }
+    if (scale != previewScale) {
+      previewScale = scale;
+      if (scale == 1) {
+        requestDraw();
+      }
+    }
+  }
+
+  public double previewScale() {
+    return previewScale;
+  }
+
+  /** As {@link #requestDraw()}, and the frame goes to the listeners even where already drawn. */
+  public void requestRedisplay() {
+    redisplay.set(true);
+    requestDraw();
+  }
+
   /** Schedules a redraw of the current state unless one is already waiting. */
   public void requestDraw() {
     if (closed || !drawQueued.compareAndSet(false, true)) {
@@ -201,11 +265,51 @@ public final class Figure implements AutoCloseable {
         () -> {
           drawQueued.set(false);
           try {
-            drawCurrent();
+            boolean full = fullWanted.getAndSet(false) || previewScale >= 1;
+            if (!full) {
+              drawPreview();
+            } else {
+              Frame before = lastFrame;
+              Frame f = drawCurrent();
+              if (f == before && redisplay.getAndSet(false)) {
+                deliver(f, lastFrameVersion, false);
+              }
+            }
           } catch (RuntimeException e) {
             log.accept("figure " + number + ": drawing failed: " + e.getMessage());
+            for (FrameListener l : frameListeners) {
+              l.drawFailed(e);
+            }
           }
         });
+  }
+
+  /** Draws a reduced frame for the listeners, unless the current state is on screen already. */
+  private void drawPreview() {
+    long v = version.get();
+    if (lastFrameVersion == v || previewVersion == v) {
+      if (redisplay.getAndSet(false) && lastFrameVersion == v) {
+        deliver(lastFrame, v, false);
+      }
+      return;
+    }
+    double s = previewScale;
+    int w = Math.max(1, (int) Math.round(viewWidth * s));
+    int h = Math.max(1, (int) Math.round(viewHeight * s));
+    Frame f = renderNow(w, h);
+    previewVersion = v;
+    deliver(f, v, true);
+  }
+
+  private void deliver(Frame f, long v, boolean preview) {
+    for (FrameListener l : frameListeners) {
+      l.frameDrawn(f, v, preview);
+    }
+  }
+
+  /** The number of changes accepted so far (parameters, image, view size). */
+  public long version() {
+    return version.get();
   }
 
   /**
@@ -218,6 +322,7 @@ public final class Figure implements AutoCloseable {
     if (drawnVersion == version.get()) {
       return true;
     }
+    fullWanted.set(true);
     requestDraw();
     return false;
   }
@@ -262,6 +367,8 @@ public final class Figure implements AutoCloseable {
       drawnVersion = v;
       drawn.notifyAll();
     }
+    redisplay.set(false);
+    deliver(f, v, false);
     return f;
   }
 

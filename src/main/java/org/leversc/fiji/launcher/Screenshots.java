@@ -59,8 +59,8 @@ public final class Screenshots {
                       .times(Mat3.rotation(1, 0, 0, Math.toRadians(-25)))
                       .toColumnMajor4x4());
       f.figure().params().setView(v);
-      // Wait until the panel has painted this state, then a little for the screen.
-      w.renderArea().glPanel().captureNextFrame().get(60, TimeUnit.SECONDS);
+      // Wait until the window has painted this state, then a little for the screen.
+      w.renderArea().surface().nextPaintedFrame().get(60, TimeUnit.SECONDS);
       Thread.sleep(500);
       Rectangle[] bounds = new Rectangle[1];
       SwingUtilities.invokeAndWait(() -> bounds[0] = w.getBounds());

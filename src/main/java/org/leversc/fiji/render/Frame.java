@@ -1,6 +1,10 @@
 package org.leversc.fiji.render;
 
 import java.awt.image.BufferedImage;
+import java.awt.image.DataBufferInt;
+import java.awt.image.DirectColorModel;
+import java.awt.image.Raster;
+import java.awt.image.WritableRaster;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -30,10 +34,13 @@ public record Frame(int width, int height, int[] rgb) {
     return (pixel(x, y) >> (16 - 8 * c)) & 0xff;
   }
 
+  /** The frame as an RGB image that shares its pixels (no copy): do not draw into it. */
   public BufferedImage toImage() {
-    BufferedImage img = new BufferedImage(width, height, BufferedImage.TYPE_INT_RGB);
-    img.setRGB(0, 0, width, height, rgb, 0, width);
-    return img;
+    DirectColorModel cm = new DirectColorModel(24, 0xff0000, 0x00ff00, 0x0000ff);
+    WritableRaster raster =
+        Raster.createPackedRaster(
+            new DataBufferInt(rgb, rgb.length), width, height, width, cm.getMasks(), null);
+    return new BufferedImage(cm, raster, false, null);
   }
 
   /** The frame as a PNG file's bytes ({@link PngEncoder}). */

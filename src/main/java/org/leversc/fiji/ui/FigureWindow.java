@@ -114,6 +114,7 @@ public final class FigureWindow extends JFrame {
           public void windowClosed(WindowEvent e) {
             player.stop();
             figure.params().removeListener(refresher);
+            area.dispose();
             actions.closed();
           }
         });

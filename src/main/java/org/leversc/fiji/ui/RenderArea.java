@@ -1,21 +1,15 @@
 package org.leversc.fiji.ui;
 
 import java.awt.Color;
-import java.awt.Component;
 import java.awt.Dimension;
 import java.awt.Font;
-import java.awt.Graphics;
 import java.awt.event.KeyAdapter;
 import java.awt.event.KeyEvent;
 import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
 import java.awt.event.MouseWheelEvent;
-import java.awt.image.BufferedImage;
 import java.util.Locale;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
 import java.util.function.Consumer;
-import javax.swing.JComponent;
 import javax.swing.JLabel;
 import javax.swing.JLayeredPane;
 import javax.swing.SwingUtilities;
@@ -24,18 +18,16 @@ import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.PickResult;
 import org.leversc.fiji.params.ParameterModel;
 import org.leversc.fiji.params.ViewParams;
-import org.leversc.fiji.render.Scene;
-import org.leversc.fiji.render.gl.GlVolumePanel;
 import org.leversc.fiji.volume.Volume;
 
 /**
- * The render area of a figure window: the volume (GL, or CPU frames where GL is missing), the voxel
- * readout at the bottom left, and the mouse and keyboard navigation.
+ * The render area of a figure window: the figure's own frames (drawn by its renderer, GL or CPU, on
+ * its render thread, so the window never blocks on a frame), the voxel readout at the bottom left,
+ * and the mouse and keyboard navigation.
  *
  * <p>Drag rotates (arcball), shift- or right-drag pans, the wheel zooms, ctrl- or alt-wheel (and
  * Page Up/Down) moves the sampling plane, double-click or R resets the view, C cycles the clip
- * mode. While the user drags, the GL view renders at half resolution and refines once the mouse
- * rests.
+ * mode. While the user drags, frames are drawn at half resolution and refined once the mouse rests.
  */
 public final class RenderArea extends JLayeredPane {
 
@@ -46,10 +38,10 @@ public final class RenderArea extends JLayeredPane {
 
   private final transient Figure figure;
   private final transient Consumer<PickResult> onVoxelClick;
-  private final JComponent surface;
-  private final transient GlVolumePanel gl;
+  private final FrameView surface;
   private final JLabel readout = new JLabel();
   private final Timer refine;
+  private final transient Figure.ChangeListener changes = this::sceneChanged;
   private String readoutText = "";
 
   /**
@@ -59,15 +51,7 @@ public final class RenderArea extends JLayeredPane {
   public RenderArea(Figure figure, Consumer<PickResult> onVoxelClick) {
     this.figure = figure;
     this.onVoxelClick = onVoxelClick;
-    GlVolumePanel panel = null;
-    JComponent fallback = null;
-    try {
-      panel = new GlVolumePanel();
-    } catch (RuntimeException | LinkageError e) {
-      fallback = new FramePanel(figure);
-    }
-    gl = panel;
-    surface = panel != null ? panel : fallback;
+    surface = new FrameView(figure);
     surface.setFocusable(true);
     add(surface, JLayeredPane.DEFAULT_LAYER);
     readout.setOpaque(true);
@@ -83,18 +67,13 @@ public final class RenderArea extends JLayeredPane {
     surface.addMouseMotionListener(g);
     surface.addMouseWheelListener(g);
     surface.addKeyListener(new Keys());
-    figure.addChangeListener(this::sceneChanged);
+    figure.addChangeListener(changes);
     sceneChanged();
   }
 
-  /** The component that shows the volume (the GL panel, or the CPU fallback). */
-  public Component surface() {
+  /** The component that shows the figure's frames. */
+  public FrameView surface() {
     return surface;
-  }
-
-  /** The GL panel, or null where GL is missing and CPU frames are shown. */
-  public GlVolumePanel glPanel() {
-    return gl;
   }
 
   /** The readout text currently shown (empty where the mouse is outside the volume). */
@@ -119,20 +98,13 @@ public final class RenderArea extends JLayeredPane {
   }
 
   private void sceneChanged() {
-    if (gl != null) {
-      Scene s = figure.scene(Math.max(1, figure.viewWidth()), Math.max(1, figure.viewHeight()));
-      gl.setScene(s);
-    } else {
-      surface.repaint();
-    }
+    figure.requestDraw();
     SwingUtilities.invokeLater(
         () -> readout.setVisible(figure.isShown("coordinates") && !readoutText.isEmpty()));
   }
 
   private void setResolution(double scale) {
-    if (gl != null) {
-      gl.setResolutionScale(scale);
-    }
+    figure.setPreviewScale(scale);
   }
 
   private void interacting() {
@@ -273,55 +245,10 @@ public final class RenderArea extends JLayeredPane {
     }
   }
 
-  /** CPU frames of the figure, where no GL panel can be had. */
-  static final class FramePanel extends JComponent {
-    private static final long serialVersionUID = 1L;
-    private final transient Figure figure;
-    private final transient ExecutorService worker =
-        Executors.newSingleThreadExecutor(
-            r -> {
-              Thread t = new Thread(r, "figure-frames");
-              t.setDaemon(true);
-              return t;
-            });
-    private transient BufferedImage image;
-    private transient volatile boolean pending;
-
-    FramePanel(Figure figure) {
-      this.figure = figure;
-      setOpaque(true);
-    }
-
-    @Override
-    public void repaint() {
-      super.repaint();
-      if (figure == null || pending) {
-        return;
-      }
-      pending = true;
-      worker.execute(
-          () -> {
-            pending = false;
-            try {
-              BufferedImage img = figure.capture().toImage();
-              SwingUtilities.invokeLater(
-                  () -> {
-                    image = img;
-                    super.repaint();
-                  });
-            } catch (RuntimeException e) {
-              // closed or failed: keep the last frame
-            }
-          });
-    }
-
-    @Override
-    protected void paintComponent(Graphics g) {
-      g.setColor(Color.BLACK);
-      g.fillRect(0, 0, getWidth(), getHeight());
-      if (image != null) {
-        g.drawImage(image, 0, 0, getWidth(), getHeight(), null);
-      }
-    }
+  /** Releases what the area holds on the figure (its listeners). */
+  public void dispose() {
+    figure.removeChangeListener(changes);
+    figure.removeFrameListener(surface);
+    refine.stop();
   }
 }

@@ -2,7 +2,7 @@ package org.leversc.fiji.volume;
 
 /**
  * Image data as the loader reads it: planes of float values, one (time, channel, z) at a time.
- * Adapters exist for ImageJ, imglib2, raw bytes and {@link Volume} itself.
+ * Adapters exist for ImageJ, imglib2, raw bytes and the built-in sample.
  */
 public interface VoxelSource {
 

@@ -148,9 +148,9 @@ public final class Benchmarks {
     say(
         "- The napari run uses napari's own drawing path minus the widget: vispy renders the canvas into an offscreen buffer and reads it back, as our offscreen renderer does (`viewer.screenshot(size=…)` resizes the widget and draws several times, which would be unfair to it). Its stock colormaps are opaque at every value, so each channel gets a colormap holding our opacity curve; napari blends layers one after another, we composite channels per sample.");
     say(
-        "- The movie loop polls `/drawComplete` every 20 ms as the Python client does; the server starts each frame when the parameters arrive and waits up to 250 ms for it before answering false. The remaining overhead (about 35 ms a frame here: three HTTP round trips and the raw capture, on the two cores llvmpipe is also rendering on) weighs more since frames got 2.6× faster; on a GPU the render leaves the cores free.");
+        "- The movie loop polls `/drawComplete` every 20 ms as the Python client does, over HTTP/1.1 with keep-alive as `requests` uses it; the server starts each frame when the parameters arrive and waits up to 250 ms for it before answering false. What remains (a few ms a frame here: three round trips and the capture, on the two cores llvmpipe also renders on) is the HTTP stack's; PNG captures are encoded in parallel bands at the fastest deflate level. On a GPU frames take milliseconds, so the same overhead weighs far more there.");
     say(
-        "- /loadfig: the remaining cost is decoding on the request thread after the bytes arrive (multipart scan and copy, then de-interleaving the lbin's channels into one array each: about 0.8 ns a byte here). Storing channels interleaved as the lbin and the texture have them would remove the de-interleave and the texture staging copy.");
+        "- /loadfig: an lbin part of four channels is read from the request straight into the array the volume keeps (and the GL uploads from), with the multipart delimiter searched for in place, so what remains is the cost of fresh memory: the JVM zeroes a new array and the kernel maps and zeroes its pages (page faults: transparent huge pages, which the launchers ask for where the kernel offers them, cut their number 512-fold). Hence the second baseline, a server that only reads the bytes into one fresh array: /loadfig comes close to it. With the whole heap touched in advance (`-Xms8g -XX:+AlwaysPreTouch`, not a setting for a desktop application) one run here reached 59 % of the discarding loopback.");
     say("- Not measured here: GPU machines (none was lent to this run).");
     Files.writeString(out, String.join("\n", lines) + "\n", StandardCharsets.UTF_8);
     System.out.println("wrote " + out);
@@ -381,9 +381,8 @@ public final class Benchmarks {
   }
 
   /**
-   * The Fiji path: an ImagePlus handed to the service, until the window's GL panel has painted a
-   * frame that shows it (window, contexts, shader compilation, texture upload and brick maxima
-   * included).
+   * The Fiji path: an ImagePlus handed to the service, until the window has painted a frame that
+   * shows it (window, GL context, shader compilation, texture upload and brick maxima included).
    */
   private void firstFrame() throws Exception {
     say("## From an ImagePlus to the first frame on screen");
@@ -397,10 +396,10 @@ public final class Benchmarks {
       var lsc = context.service(org.leversc.fiji.plugin.LeverscService.class);
       long t0 = System.nanoTime();
       var figure = lsc.show(imp);
-      var panel = figure.window().renderArea().glPanel();
+      var view = figure.window().renderArea().surface();
       org.leversc.fiji.render.Frame shown;
       do {
-        shown = panel.captureNextFrame().get(2, java.util.concurrent.TimeUnit.MINUTES);
+        shown = view.nextPaintedFrame().get(2, java.util.concurrent.TimeUnit.MINUTES);
       } while (covered(shown) == 0);
       double ms = (System.nanoTime() - t0) / 1e6;
       say(

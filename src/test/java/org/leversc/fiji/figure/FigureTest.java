@@ -133,6 +133,40 @@ class FigureTest {
   }
 
   @Test
+  void windowsGetEveryFrameCoarseOnesWhileDraggingWhichDoNotCountAsDrawn() throws Exception {
+    Figure f = open();
+    f.show(new SampleSpheroid(24, 24, 12));
+    java.util.concurrent.BlockingQueue<Object[]> frames =
+        new java.util.concurrent.LinkedBlockingQueue<>();
+    f.addFrameListener(
+        (frame, version, preview) -> frames.add(new Object[] {frame, version, preview}));
+    f.requestDraw();
+    Object[] full = frames.poll(20, TimeUnit.SECONDS);
+    assertEquals(40, ((Frame) full[0]).width());
+    assertEquals(false, full[2]);
+    assertEquals(f.version(), full[1]);
+    // Dragging: half-size previews, not the finished frame.
+    f.setPreviewScale(0.5);
+    f.params().setView(f.params().view().withZoom(0.2));
+    f.requestDraw();
+    Object[] coarse = frames.poll(20, TimeUnit.SECONDS);
+    assertEquals(20, ((Frame) coarse[0]).width());
+    assertEquals(15, ((Frame) coarse[0]).height());
+    assertEquals(true, coarse[2]);
+    // A poller still gets the full frame, and the window sees it too.
+    assertTrue(f.drawComplete(20_000));
+    Object[] polled = frames.poll(20, TimeUnit.SECONDS);
+    assertEquals(false, polled[2]);
+    assertEquals(40, ((Frame) polled[0]).width());
+    // Resting: back to full frames; the one drawn already is handed over again on request.
+    f.setPreviewScale(1);
+    f.requestRedisplay();
+    Object[] again = frames.poll(20, TimeUnit.SECONDS);
+    assertSame(polled[0], again[0]);
+    assertThrows(IllegalArgumentException.class, () -> f.setPreviewScale(0));
+  }
+
+  @Test
   void drawCompleteCanWaitBrieflyForTheOutstandingFrame() throws Exception {
     Figure f = open();
     f.show(new SampleSpheroid(24, 24, 12));

@@ -3,7 +3,6 @@ package org.leversc.fiji.ui;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
-import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assertions.fail;
 
@@ -74,7 +73,6 @@ class FigureWindowTest {
           window.setVisible(true);
         });
     surface = window.renderArea().surface();
-    assertNotNull(window.renderArea().glPanel(), "the window renders with GL");
     flush();
   }
 
@@ -159,9 +157,9 @@ class FigureWindowTest {
                     KeyEvent.CHAR_UNDEFINED)));
   }
 
-  /** What the render area shows now (the GL panel's next painted frame). */
+  /** What the render area shows now (its next painted frame of the current state). */
   private Frame shown() throws Exception {
-    return window.renderArea().glPanel().captureNextFrame().get(30, TimeUnit.SECONDS);
+    return window.renderArea().surface().nextPaintedFrame().get(30, TimeUnit.SECONDS);
   }
 
   private int cx() {
@@ -179,7 +177,7 @@ class FigureWindowTest {
     ViewParams v = figure.params().view();
     assertTrue(v.rotation().get(0, 2) != 0, "rotated about y: " + v);
     assertEquals(0, v.rotation().orthonormalityError(), 1e-9);
-    assertEquals(1.0, window.renderArea().glPanel().resolutionScale(), "refined on release");
+    assertEquals(1.0, figure.previewScale(), "refined on release");
     Frame after = shown();
     assertTrue(after.difference(before)[0] > 1, "the picture turned");
   }

@@ -79,8 +79,8 @@ public final class GlRaycaster {
       updateOccupancy(gl, s);
     }
     program = programFor(gl, s.channels, skipEmpty, s.sampleRate != 1);
-    // Whoever owns the context may rely on its bindings (GLJPanel keeps its own vertex array
-    // bound for presenting the frame), so they are restored afterwards.
+    // Whoever owns the context may rely on its bindings (a toolkit's panel keeps its own vertex
+    // array bound for presenting the frame), so they are restored afterwards.
     int[] saved = new int[3];
     gl.glGetIntegerv(GL3.GL_VERTEX_ARRAY_BINDING, saved, 0);
     gl.glGetIntegerv(GL2ES2.GL_CURRENT_PROGRAM, saved, 1);
