@@ -54,6 +54,9 @@ public final class FigureServer implements AutoCloseable {
               config.http.maxRequestSize = options.maxJsonBytes();
               config.http.prefer405over404 = true;
               config.startupWatcherEnabled = false;
+              // Loopback only: compressing costs both ends CPU and saves no time (PNG is
+              // compressed already, raw frames are for speed), and every length stays exact.
+              config.http.disableCompression();
               // Run the checks as soon as the headers arrive, so that an oversized or foreign
               // request is refused without waiting for its body.
               config.jetty.modifyHttpConfiguration(h -> h.setDelayDispatchUntilContent(false));

@@ -205,6 +205,25 @@ class FigureServerRoutesTest {
   }
 
   @Test
+  void capturesGoOutUncompressedWithTheirExactLength() throws Exception {
+    // The Python client asks for gzip; a loopback server gains nothing by it, and the declared
+    // length must be that of the bytes sent.
+    f.postFixture("two");
+    for (String q : List.of("?format=rgb&width=40&height=30", "?width=40&height=30")) {
+      RawHttp.Response r =
+          RawHttp.request(
+              f.port,
+              "GET",
+              "/screenCap" + q,
+              java.util.Map.of("Accept-Encoding", "gzip, deflate"),
+              null);
+      assertEquals(200, r.status());
+      assertEquals(null, r.headers().get("content-encoding"), q);
+      assertEquals(Integer.toString(r.body().length), r.headers().get("content-length"), q);
+    }
+  }
+
+  @Test
   void screenCapRefusesImpossibleSizes() throws Exception {
     for (String q :
         List.of(
