@@ -54,7 +54,12 @@ public final class Figure implements AutoCloseable {
   private volatile Volume volume;
   private volatile long drawnVersion = 0;
   private final Object drawn = new Object();
-  private volatile Frame lastFrame;
+
+  /** A frame and the version it shows. */
+  private record Drawn(Frame frame, long version) {}
+
+  /** The last full frame drawn at the view size, or null. */
+  private volatile Drawn last;
 
   /**
    * When drawComplete or a capture was last asked for (System.nanoTime). Changes within {@link
@@ -66,7 +71,6 @@ public final class Figure implements AutoCloseable {
 
   private volatile long watchedAt = System.nanoTime() - 2 * WATCH_NANOS; // not watched yet
 
-  private volatile long lastFrameVersion = -1;
   private final java.util.List<FrameListener> frameListeners =
       new java.util.concurrent.CopyOnWriteArrayList<>();
   private volatile double previewScale = 1;
@@ -103,14 +107,17 @@ public final class Figure implements AutoCloseable {
     this.viewWidth = viewWidth;
     this.viewHeight = viewHeight;
     this.log = log;
-    this.renderThread =
-        Executors.newSingleThreadExecutor(
-            r -> {
-              Thread t = new Thread(r, "figure-" + number + "-render");
-              t.setDaemon(true);
-              return t;
-            });
+    this.renderThread = daemonThread("figure-" + number + "-render");
     params.addListener(c -> changed());
+  }
+
+  private static ExecutorService daemonThread(String name) {
+    return Executors.newSingleThreadExecutor(
+        r -> {
+          Thread t = new Thread(r, name);
+          t.setDaemon(true);
+          return t;
+        });
   }
 
   public int number() {
@@ -269,10 +276,10 @@ public final class Figure implements AutoCloseable {
             if (!full) {
               drawPreview();
             } else {
-              Frame before = lastFrame;
-              Frame f = drawCurrent();
-              if (f == before && redisplay.getAndSet(false)) {
-                deliver(f, lastFrameVersion, false);
+              Drawn before = last;
+              Drawn d = drawCurrent();
+              if (d == before && redisplay.getAndSet(false)) {
+                deliver(d.frame(), d.version(), false);
               }
             }
           } catch (RuntimeException e) {
@@ -287,9 +294,11 @@ public final class Figure implements AutoCloseable {
   /** Draws a reduced frame for the listeners, unless the current state is on screen already. */
   private void drawPreview() {
     long v = version.get();
-    if (lastFrameVersion == v || previewVersion == v) {
-      if (redisplay.getAndSet(false) && lastFrameVersion == v) {
-        deliver(lastFrame, v, false);
+    Drawn d = last;
+    boolean full = d != null && d.version() == v;
+    if (full || previewVersion == v) {
+      if (full && redisplay.getAndSet(false)) {
+        deliver(d.frame(), v, false);
       }
       return;
     }
@@ -355,21 +364,31 @@ public final class Figure implements AutoCloseable {
   }
 
   /** Renders the current state at the view size (on the render thread). */
-  private Frame drawCurrent() {
+  private Drawn drawCurrent() {
     long v = version.get();
-    if (lastFrame != null && lastFrameVersion == v) {
-      return lastFrame;
+    Drawn d = last;
+    if (d != null && d.version() == v) {
+      return d;
     }
     Frame f = renderNow(viewWidth, viewHeight);
-    lastFrame = f;
-    lastFrameVersion = v;
+    d = new Drawn(f, v);
+    last = d;
     synchronized (drawn) {
       drawnVersion = v;
       drawn.notifyAll();
     }
     redisplay.set(false);
     deliver(f, v, false);
-    return f;
+    return d;
+  }
+
+  /** The full frame of the current state: the one drawn already, or drawn now. */
+  private Drawn current() {
+    Drawn d = last;
+    if (d != null && d.version() == version.get() && !closed) {
+      return d; // no need to queue behind the render thread
+    }
+    return onRenderThread(this::drawCurrent);
   }
 
   private Frame renderNow(int w, int h) {
@@ -401,7 +420,7 @@ public final class Figure implements AutoCloseable {
   /** The current view as shown, reflecting every change accepted before the call. */
   public Frame capture() {
     watchedAt = System.nanoTime();
-    return onRenderThread(this::drawCurrent);
+    return current().frame();
   }
 
   /**
@@ -421,11 +440,11 @@ public final class Figure implements AutoCloseable {
     return onRenderThread(() -> renderNow(width, height));
   }
 
-  private Frame onRenderThread(java.util.function.Supplier<Frame> work) {
+  private <T> T onRenderThread(java.util.function.Supplier<T> work) {
     if (closed) {
       throw new IllegalStateException("figure " + number + " is closed");
     }
-    CompletableFuture<Frame> f = CompletableFuture.supplyAsync(work, renderThread);
+    CompletableFuture<T> f = CompletableFuture.supplyAsync(work, renderThread);
     try {
       return f.get();
     } catch (InterruptedException e) {
