@@ -100,6 +100,12 @@ public final class ImagePlusSource implements VoxelSource {
     }
   }
 
+  /** An 8-bit image's own plane pixels; null for other types. */
+  @Override
+  public byte[] uint8Plane(int t, int c, int z) {
+    return processor(t, c, z).getPixels() instanceof byte[] b ? b : null;
+  }
+
   @Override
   public double[] fixedRange(int c) {
     int bits = imp.getBitDepth();

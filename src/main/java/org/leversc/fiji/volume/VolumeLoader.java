@@ -62,7 +62,15 @@ public final class VolumeLoader {
             options.bitDepth() == 8 ? new byte[voxels * n] : (Object) new short[voxels * n];
         for (int k = 0; k < n; k++) {
           int c = first + k;
-          resample(source, t, c, dims, target, ranges[c], maxRaw, group, k, n);
+          boolean bytesAsThey =
+              sameGrid
+                  && group instanceof byte[] b
+                  && ranges[c][0] == 0
+                  && ranges[c][1] == 255
+                  && copyUint8(source, t, c, b, k, n);
+          if (!bytesAsThey) {
+            resample(source, t, c, dims, target, ranges[c], maxRaw, group, k, n);
+          }
         }
         data[t][g] = group;
       }
@@ -136,6 +144,32 @@ public final class VolumeLoader {
       return new double[] {0, 0};
     }
     return new double[] {min, max};
+  }
+
+  /**
+   * Copies an 8-bit channel plane by plane into element {@code offset + stride·i} of {@code out},
+   * where the source has its planes as bytes; false (nothing copied) where it has not.
+   */
+  private static boolean copyUint8(
+      VoxelSource source, int t, int c, byte[] out, int offset, int stride) {
+    int plane = source.sizeX() * source.sizeY();
+    for (int z = 0; z < source.sizeZ(); z++) {
+      byte[] b = source.uint8Plane(t, c, z);
+      if (b == null) {
+        if (z == 0) {
+          return false;
+        }
+        throw new IllegalStateException("source gave bytes for some planes only");
+      }
+      if (stride == 1) {
+        System.arraycopy(b, 0, out, plane * z, plane);
+      } else {
+        for (int i = 0, j = offset + stride * plane * z; i < plane; i++, j += stride) {
+          out[j] = b[i];
+        }
+      }
+    }
+    return true;
   }
 
   /**

@@ -42,6 +42,16 @@ public interface VoxelSource {
     return null;
   }
 
+  /**
+   * Plane z of channel c at time t as the uint8 values themselves (index x + X·y), where the source
+   * holds them so (the loader then copies bytes instead of converting through floats, for channels
+   * whose {@link #fixedRange} is [0, 255]). Null (the default) where it has no such plane. The
+   * loader only reads the array.
+   */
+  default byte[] uint8Plane(int t, int c, int z) {
+    return null;
+  }
+
   /** The channel's colour (from a LUT), or null to use a default. */
   default double[] channelColor(int c) {
     return null;

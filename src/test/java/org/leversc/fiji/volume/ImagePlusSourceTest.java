@@ -31,6 +31,26 @@ class ImagePlusSourceTest {
   }
 
   @Test
+  void eightBitPlanesAreCopiedByteForByteIntoEveryGroup() {
+    // Six channels (groups of four and two), two time points: each stored channel is the
+    // ImagePlus's planes, in order, whichever group and place it has.
+    ImagePlus imp = hyperstack("8-bit", 6, 3, 2);
+    Volume v = ImagePlusSource.load(imp, LoadOptions.DEFAULT);
+    for (int t = 0; t < 2; t++) {
+      for (int c = 0; c < 6; c++) {
+        byte[] want = new byte[5 * 4 * 3];
+        for (int z = 0; z < 3; z++) {
+          byte[] plane = (byte[]) imp.getStack().getPixels(imp.getStackIndex(c + 1, z + 1, t + 1));
+          System.arraycopy(plane, 0, want, 20 * z, 20);
+        }
+        byte[] got = new byte[want.length];
+        v.copyChannel(t, c, 0, got);
+        assertArrayEquals(want, got, "t " + t + ", c " + c);
+      }
+    }
+  }
+
+  @Test
   void eightBitPassesThroughInStackOrder() {
     ImagePlus imp = hyperstack("8-bit", 2, 3, 2);
     Volume v = ImagePlusSource.load(imp, LoadOptions.DEFAULT);
