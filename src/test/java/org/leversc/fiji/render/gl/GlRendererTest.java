@@ -118,6 +118,65 @@ class GlRendererTest extends GlTestBase {
   }
 
   @Test
+  void texturesFilledInSeveralSlabsMatchTheReference() {
+    // Over 16 MB a texture is filled slab by slab from the volume's arrays (offsets into the
+    // wrapped array): a tall volume whose upper part differs from its lower, viewed from the side.
+    int nx = 128;
+    int ny = 128;
+    int nz = 300;
+    org.leversc.fiji.volume.VoxelSource tall =
+        new org.leversc.fiji.volume.VoxelSource() {
+          public int sizeX() {
+            return nx;
+          }
+
+          public int sizeY() {
+            return ny;
+          }
+
+          public int sizeZ() {
+            return nz;
+          }
+
+          public int channels() {
+            return 5;
+          }
+
+          public int frames() {
+            return 1;
+          }
+
+          public double[] voxelSize() {
+            return new double[] {1, 1, 1};
+          }
+
+          public void readPlane(int t, int c, int z, float[] dest) {
+            for (int y = 0; y < ny; y++) {
+              for (int x = 0; x < nx; x++) {
+                double r = Math.hypot(x - 64, y - 64) / 64;
+                dest[x + nx * y] = (float) (z > 260 + 5 * c ? 1 - r : (z % 40 < 8 + c ? r : 0));
+              }
+            }
+          }
+
+          public String channelName(int c) {
+            return "c" + c;
+          }
+        };
+    for (int bits : new int[] {8, 16}) {
+      Volume v = VolumeLoader.load(tall, LoadOptions.DEFAULT.withBitDepth(bits));
+      Scene s = TestScenes.scene(v, 24, 48);
+      s = s.withView(TestScenes.rotated(s.view(), 1, 0, 0, 90));
+      Frame g = gl.render(s);
+      Frame ref = cpu.render(s);
+      double[] d = g.difference(ref);
+      assertTrue(within(g, ref), bits + "-bit: mean " + d[0] + " p99 " + d[1]);
+      int shown = ref.countDifferentFrom(ref.pixel(0, 0));
+      assertTrue(shown > 150, bits + "-bit: the volume covers " + shown + " pixels");
+    }
+  }
+
+  @Test
   void reportsItsLimitsAndRenderer() {
     RenderLimits lim = gl.limits();
     assertTrue(lim.maxTextureSize() >= 256, "3-D texture limit " + lim.maxTextureSize());
