@@ -14,9 +14,10 @@ import org.leversc.fiji.volume.Volume;
  * parts, each an 8-byte header of four big-endian uint16 (channels in the part, X, Y, Z) and
  * X·Y·Z·channels bytes with the part's channels interleaved fastest. {@link Volume} keeps channels
  * in that layout, four to a group, so a part that holds exactly one group (as the LEVERSC clients
- * send them) is read from the request straight into the array the volume keeps; other splits are
- * spread into the groups voxel by voxel. Every disagreement is an {@link HttpError} 400 that names
- * it.
+ * send them) is read from the request straight into the array the volume keeps, the length its
+ * header declares, and the multipart delimiter is checked where the part should end; other splits
+ * are spread into the groups voxel by voxel. Every disagreement is an {@link HttpError} 400 that
+ * names it.
  */
 final class LoadfigRequest {
 
@@ -179,7 +180,8 @@ final class LoadfigRequest {
    * Reads one lbins part into the group arrays from channel {@code first}; returns its channels.
    */
   private static int readLbin(
-      InputStream in, int partIndex, Header h, List<byte[]> groups, int first) throws IOException {
+      MultipartReader.PartStream in, int partIndex, Header h, List<byte[]> groups, int first)
+      throws IOException {
     String part = "lbins part " + partIndex;
     byte[] head = in.readNBytes(8);
     if (head.length < 8) {
@@ -215,7 +217,7 @@ final class LoadfigRequest {
         first % Volume.GROUP == 0 && n == Math.min(Volume.GROUP, h.channels - first);
     int done;
     if (wholeGroup) {
-      done = in.readNBytes(groups.get(g), 0, expected);
+      done = in.readDeclared(groups.get(g), 0, expected);
     } else {
       byte[] chunk = new byte[3 << 16]; // a multiple of 1, 2, 3 and 4
       done = 0;

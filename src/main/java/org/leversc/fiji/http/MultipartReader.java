@@ -27,7 +27,7 @@ final class MultipartReader {
   private PartStream current;
 
   /** One part: its headers (names in lower case) and its body. */
-  record Part(Map<String, String> headers, InputStream body) {
+  record Part(Map<String, String> headers, PartStream body) {
 
     /** The {@code name} of its Content-Disposition, or null. */
     String name() {
@@ -242,7 +242,7 @@ final class MultipartReader {
   }
 
   /** The body of one part: ends where the next delimiter starts. */
-  private final class PartStream extends InputStream {
+  final class PartStream extends InputStream {
     private boolean ended;
 
     @Override
@@ -340,6 +340,57 @@ final class MultipartReader {
       System.arraycopy(b, end - keep, buf, 0, keep);
       limit = keep;
       return end - keep - start;
+    }
+
+    /**
+     * Reads the {@code len} bytes the part declares it holds (as an lbin header does), straight
+     * from the request, and looks for the delimiter only where the part should end: binary data is
+     * not searched byte by byte, which would cost about a fifth of a large upload. Where the
+     * delimiter does not follow, the part is found to end where a strict reader would end it:
+     * sooner (the return value then says where, and the body is not read further) or later (then
+     * {@code len} is returned and the part's further bytes remain to be read).
+     *
+     * @return the part's length if it is shorter than {@code len}, else {@code len}
+     */
+    int readDeclared(byte[] b, int off, int len) throws IOException {
+      java.util.Objects.checkFromIndexSize(off, len, b.length);
+      if (ended) {
+        return 0;
+      }
+      int m = delimiter.length;
+      int done = Math.min(limit - pos, len);
+      System.arraycopy(buf, pos, b, off, done);
+      pos += done;
+      while (done < len) {
+        int r = in.read(b, off + done, len - done);
+        if (r < 0) {
+          break;
+        }
+        done += r;
+      }
+      ensure(m);
+      if (done == len && limit - pos >= m && startsWith(delimiter, pos)) {
+        pos += m;
+        ended = true;
+        return len;
+      }
+      // Not as declared. A delimiter wholly inside what was read ends the part there; one may
+      // also start in its last m − 1 bytes and go on in the buffer.
+      int i = findDelimiter(b, off, off + done);
+      int tail = Math.min(m - 1, done);
+      byte[] seam = new byte[tail + Math.min(m, limit - pos)];
+      System.arraycopy(b, off + done - tail, seam, 0, tail);
+      System.arraycopy(buf, pos, seam, tail, seam.length - tail);
+      int j = i >= 0 ? -1 : findDelimiter(seam, 0, seam.length);
+      if (i >= 0 || j >= 0) {
+        ended = true;
+        finished = true; // what follows was read as data: nothing more can be parsed
+        return i >= 0 ? i - off : done - tail + j;
+      }
+      if (done < len) {
+        throw HttpError.badRequest("multipart body is truncated (no closing boundary)");
+      }
+      return len; // longer than declared: the rest is read as usual
     }
 
     void skipRest() throws IOException {

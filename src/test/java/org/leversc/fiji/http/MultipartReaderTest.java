@@ -101,6 +101,38 @@ class MultipartReaderTest {
   }
 
   @Test
+  void aDeclaredLengthIsReadWholeAndWherePartsDisagreeTheyEndAsAStrictReaderEndsThem()
+      throws Exception {
+    Random r = new Random(5);
+    for (int round = 0; round < 80; round++) {
+      int actual = r.nextInt(3) == 0 ? r.nextInt(200) : r.nextInt(300_000);
+      byte[] d = data(r, actual);
+      byte[] next = data(r, 1 + r.nextInt(1000));
+      byte[] body = new Multipart().lbin(0, d).lbin(1, next).close();
+      // Declared as it is, or off by a little or a lot either way.
+      int[] offs = {0, 1, -1, 3, -3, 40, -40, 70_000, -70_000};
+      int declared = Math.max(0, actual + offs[r.nextInt(offs.length)]);
+      MultipartReader reader =
+          new MultipartReader(chunked(body, r, r.nextBoolean() ? 9 : 100_000), Multipart.BOUNDARY);
+      MultipartReader.PartStream in = reader.next().body();
+      byte[] got = new byte[declared];
+      int n = in.readDeclared(got, 0, declared);
+      String what = "round " + round + ": " + actual + " bytes declared as " + declared;
+      assertEquals(Math.min(actual, declared), n, what);
+      assertArrayEquals(
+          Arrays.copyOf(d, n), Arrays.copyOf(got, n), what + ": the part's own bytes");
+      if (declared <= actual) {
+        // The rest of the part, then the next part, read as usual.
+        assertArrayEquals(Arrays.copyOfRange(d, declared, actual), in.readAllBytes(), what);
+        assertArrayEquals(next, reader.next().body().readAllBytes(), what + ": next part");
+        assertNull(reader.next(), what);
+      } else {
+        assertEquals(-1, in.read(), what + ": the short part has ended");
+      }
+    }
+  }
+
+  @Test
   void aBodyCutOffInsideALargePartIsRefused() throws Exception {
     byte[] d = data(new Random(8), 300_000);
     byte[] body = new Multipart().lbin(0, d).close();
