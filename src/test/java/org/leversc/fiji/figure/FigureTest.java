@@ -31,6 +31,7 @@ class FigureTest {
     final CpuRenderer cpu = new CpuRenderer(2);
     final RenderLimits limits;
     volatile CountDownLatch gate = new CountDownLatch(0);
+    volatile boolean failing;
     final java.util.concurrent.atomic.AtomicInteger renders =
         new java.util.concurrent.atomic.AtomicInteger();
 
@@ -51,6 +52,9 @@ class FigureTest {
         gate.await(30, TimeUnit.SECONDS);
       } catch (InterruptedException e) {
         Thread.currentThread().interrupt();
+      }
+      if (failing) {
+        throw new IllegalStateException("the GPU went away");
       }
       renders.incrementAndGet();
       return cpu.render(scene);
@@ -164,6 +168,35 @@ class FigureTest {
     Object[] again = frames.poll(20, TimeUnit.SECONDS);
     assertSame(polled[0], again[0]);
     assertThrows(IllegalArgumentException.class, () -> f.setPreviewScale(0));
+  }
+
+  @Test
+  void aFailedDrawIsToldToTheWindowAndTheLastFrameStays() throws Exception {
+    Figure f = open();
+    f.show(new SampleSpheroid(24, 24, 12));
+    Frame good = f.capture();
+    java.util.concurrent.BlockingQueue<RuntimeException> failures =
+        new java.util.concurrent.LinkedBlockingQueue<>();
+    f.addFrameListener(
+        new Figure.FrameListener() {
+          public void frameDrawn(Frame frame, long version, boolean preview) {}
+
+          public void drawFailed(RuntimeException e) {
+            failures.add(e);
+          }
+        });
+    LimitedRenderer r = (LimitedRenderer) rendererOf(f);
+    r.failing = true;
+    f.params().setView(f.params().view().withZoom(0.2));
+    f.requestDraw();
+    RuntimeException e = failures.poll(20, TimeUnit.SECONDS);
+    assertEquals("the GPU went away", e.getMessage());
+    assertTrue(
+        log.stream().anyMatch(m -> m.contains("drawing failed: the GPU went away")), "" + log);
+    assertFalse(f.drawComplete(), "the change is not drawn");
+    r.failing = false;
+    assertTrue(f.drawComplete(20_000), "drawn once the renderer works again");
+    assertTrue(f.capture().difference(good)[0] > 0, "and it shows the change");
   }
 
   @Test
