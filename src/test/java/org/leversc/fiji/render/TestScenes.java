@@ -59,57 +59,77 @@ public final class TestScenes {
         new SampleSpheroid(40, 40, 20), LoadOptions.DEFAULT.withBitDepth(bits));
   }
 
+  /** A voxel's value as a function of where it is. */
+  @FunctionalInterface
+  public interface VoxelFunction {
+    double at(int t, int c, int x, int y, int z);
+  }
+
+  /** A float source of the given shape whose voxels are {@code fn}'s values. */
+  public static VoxelSource function(
+      int nx, int ny, int nz, int channels, int frames, double[] size, VoxelFunction fn) {
+    return new VoxelSource() {
+      public int sizeX() {
+        return nx;
+      }
+
+      public int sizeY() {
+        return ny;
+      }
+
+      public int sizeZ() {
+        return nz;
+      }
+
+      public int channels() {
+        return channels;
+      }
+
+      public int frames() {
+        return frames;
+      }
+
+      public double[] voxelSize() {
+        return size.clone();
+      }
+
+      public void readPlane(int t, int c, int z, float[] dest) {
+        for (int y = 0; y < ny; y++) {
+          for (int x = 0; x < nx; x++) {
+            dest[x + nx * y] = (float) fn.at(t, c, x, y, z);
+          }
+        }
+      }
+
+      public String channelName(int c) {
+        return "c" + c;
+      }
+    };
+  }
+
   /** {@code channels} overlapping smooth blobs, one per channel, on an anisotropic grid. */
   public static Volume blobs(int channels, int bits) {
     int nx = 36;
     int ny = 28;
     int nz = 14;
     VoxelSource src =
-        new VoxelSource() {
-          public int sizeX() {
-            return nx;
-          }
-
-          public int sizeY() {
-            return ny;
-          }
-
-          public int sizeZ() {
-            return nz;
-          }
-
-          public int channels() {
-            return channels;
-          }
-
-          public int frames() {
-            return 2;
-          }
-
-          public double[] voxelSize() {
-            return new double[] {0.4, 0.4, 1.3};
-          }
-
-          public void readPlane(int t, int c, int z, float[] dest) {
-            double cx = nx * (0.3 + 0.4 * ((c * 0.37) % 1.0));
-            double cy = ny * (0.3 + 0.4 * ((c * 0.61) % 1.0));
-            double cz = nz * (0.35 + 0.3 * ((c * 0.23 + 0.5 * t) % 1.0));
-            for (int y = 0; y < ny; y++) {
-              for (int x = 0; x < nx; x++) {
-                double dx = (x - cx) * 0.4;
-                double dy = (y - cy) * 0.4;
-                double dz = (z - cz) * 1.3;
-                double r2 = dx * dx + dy * dy + dz * dz;
-                dest[x + nx * y] =
-                    (float) (Math.exp(-r2 / 18) + 0.15 * Math.sin(0.7 * x + 0.3 * y * c));
-              }
-            }
-          }
-
-          public String channelName(int c) {
-            return "blob " + c;
-          }
-        };
+        function(
+            nx,
+            ny,
+            nz,
+            channels,
+            2,
+            new double[] {0.4, 0.4, 1.3},
+            (t, c, x, y, z) -> {
+              double cx = nx * (0.3 + 0.4 * ((c * 0.37) % 1.0));
+              double cy = ny * (0.3 + 0.4 * ((c * 0.61) % 1.0));
+              double cz = nz * (0.35 + 0.3 * ((c * 0.23 + 0.5 * t) % 1.0));
+              double dx = (x - cx) * 0.4;
+              double dy = (y - cy) * 0.4;
+              double dz = (z - cz) * 1.3;
+              double r2 = dx * dx + dy * dy + dz * dz;
+              return (float) (Math.exp(-r2 / 18) + 0.15 * Math.sin(0.7 * x + 0.3 * y * c));
+            });
     return VolumeLoader.load(src, LoadOptions.DEFAULT.withBitDepth(bits));
   }
 

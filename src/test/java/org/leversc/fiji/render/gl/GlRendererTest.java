@@ -125,44 +125,17 @@ class GlRendererTest extends GlTestBase {
     int ny = 128;
     int nz = 300;
     org.leversc.fiji.volume.VoxelSource tall =
-        new org.leversc.fiji.volume.VoxelSource() {
-          public int sizeX() {
-            return nx;
-          }
-
-          public int sizeY() {
-            return ny;
-          }
-
-          public int sizeZ() {
-            return nz;
-          }
-
-          public int channels() {
-            return 5;
-          }
-
-          public int frames() {
-            return 1;
-          }
-
-          public double[] voxelSize() {
-            return new double[] {1, 1, 1};
-          }
-
-          public void readPlane(int t, int c, int z, float[] dest) {
-            for (int y = 0; y < ny; y++) {
-              for (int x = 0; x < nx; x++) {
-                double r = Math.hypot(x - 64, y - 64) / 64;
-                dest[x + nx * y] = (float) (z > 260 + 5 * c ? 1 - r : (z % 40 < 8 + c ? r : 0));
-              }
-            }
-          }
-
-          public String channelName(int c) {
-            return "c" + c;
-          }
-        };
+        TestScenes.function(
+            nx,
+            ny,
+            nz,
+            5,
+            1,
+            new double[] {1, 1, 1},
+            (t, c, x, y, z) -> {
+              double r = Math.hypot(x - 64, y - 64) / 64;
+              return z > 260 + 5 * c ? 1 - r : (z % 40 < 8 + c ? r : 0);
+            });
     for (int bits : new int[] {8, 16}) {
       Volume v = VolumeLoader.load(tall, LoadOptions.DEFAULT.withBitDepth(bits));
       Scene s = TestScenes.scene(v, 24, 48);
