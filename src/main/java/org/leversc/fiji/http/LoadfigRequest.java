@@ -57,8 +57,8 @@ final class LoadfigRequest {
     }
     List<byte[]> groups = new ArrayList<>();
     int voxels = h.dims[0] * h.dims[1] * h.dims[2];
-    for (int c0 = 0; c0 < h.channels; c0 += Volume.GROUP) {
-      groups.add(new byte[voxels * Math.min(Volume.GROUP, h.channels - c0)]);
+    for (int g = 0; g < Volume.groupsOf(h.channels); g++) {
+      groups.add(new byte[voxels * Volume.channelsInGroup(h.channels, g)]);
     }
     int filled = 0;
     int partIndex = 0;
@@ -129,7 +129,7 @@ final class LoadfigRequest {
               dims[0], dims[1], dims[2], channels, maxImageBytes));
     }
     // A group of up to four channels is one Java array.
-    long groupBytes = voxels * Math.min(channels, Volume.GROUP);
+    long groupBytes = voxels * Volume.channelsInGroup(channels, 0);
     if (groupBytes > Integer.MAX_VALUE - 64) {
       throw new HttpError(
           413,
@@ -213,8 +213,7 @@ final class LoadfigRequest {
     int voxels = dims[0] * dims[1] * dims[2];
     int expected = voxels * n;
     int g = first / Volume.GROUP;
-    boolean wholeGroup =
-        first % Volume.GROUP == 0 && n == Math.min(Volume.GROUP, h.channels - first);
+    boolean wholeGroup = first % Volume.GROUP == 0 && n == Volume.channelsInGroup(h.channels, g);
     int done;
     if (wholeGroup) {
       done = in.readDeclared(groups.get(g), 0, expected);
@@ -270,7 +269,7 @@ final class LoadfigRequest {
     for (int k = 0; k < n; k++) {
       int c = first + k;
       int g = c / Volume.GROUP;
-      int stride = Math.min(Volume.GROUP, channels - Volume.GROUP * g);
+      int stride = Volume.channelsInGroup(channels, g);
       byte[] dst = groups.get(g);
       for (int i = k, j = c % Volume.GROUP + stride * voxel; i < bytes; i += n, j += stride) {
         dst[j] = chunk[i];

@@ -30,7 +30,6 @@ public final class FrameView extends JComponent implements Figure.FrameListener 
   private final transient List<Waiter> waiting = new ArrayList<>();
   private transient Frame frame;
   private transient long frameVersion = -1;
-  private transient BufferedImage image;
   private transient boolean preview;
   private transient String error;
 
@@ -42,7 +41,6 @@ public final class FrameView extends JComponent implements Figure.FrameListener 
 
   @Override
   public void frameDrawn(Frame f, long version, boolean coarse) {
-    BufferedImage img = f.toImage();
     SwingUtilities.invokeLater(
         () -> {
           if (version < frameVersion) {
@@ -50,7 +48,6 @@ public final class FrameView extends JComponent implements Figure.FrameListener 
           }
           frame = f;
           frameVersion = version;
-          image = img;
           preview = coarse;
           error = null;
           repaint();
@@ -88,7 +85,8 @@ public final class FrameView extends JComponent implements Figure.FrameListener 
   protected void paintComponent(Graphics g) {
     g.setColor(Color.BLACK);
     g.fillRect(0, 0, getWidth(), getHeight());
-    if (image != null) {
+    if (frame != null) {
+      BufferedImage image = frame.toImage(); // shares the frame's pixels: no copy
       Graphics2D g2 = (Graphics2D) g.create();
       boolean exact = image.getWidth() == getWidth() && image.getHeight() == getHeight();
       if (!exact) {

@@ -60,7 +60,7 @@ public final class RenderArea extends JLayeredPane {
     readout.setFont(new Font(Font.MONOSPACED, Font.PLAIN, 12));
     add(readout, JLayeredPane.PALETTE_LAYER);
     setPreferredSize(new Dimension(figure.viewWidth(), figure.viewHeight()));
-    refine = new Timer(REFINE_DELAY_MS, e -> setResolution(1));
+    refine = new Timer(REFINE_DELAY_MS, e -> figure.setPreviewScale(1));
     refine.setRepeats(false);
     Gestures g = new Gestures();
     surface.addMouseListener(g);
@@ -103,12 +103,8 @@ public final class RenderArea extends JLayeredPane {
         () -> readout.setVisible(figure.isShown("coordinates") && !readoutText.isEmpty()));
   }
 
-  private void setResolution(double scale) {
-    figure.setPreviewScale(scale);
-  }
-
   private void interacting() {
-    setResolution(0.5);
+    figure.setPreviewScale(0.5);
     refine.restart();
   }
 
@@ -184,7 +180,7 @@ public final class RenderArea extends JLayeredPane {
     @Override
     public void mouseReleased(MouseEvent e) {
       refine.stop();
-      setResolution(1);
+      figure.setPreviewScale(1);
       if (!dragged && SwingUtilities.isLeftMouseButton(e) && e.getClickCount() == 1) {
         PickResult p = figure.pick(e.getX(), e.getY());
         if (p != null && p.inside()) {

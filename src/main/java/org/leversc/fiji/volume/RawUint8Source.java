@@ -38,7 +38,7 @@ public final class RawUint8Source implements VoxelSource {
           groups.size() + " channel groups for " + channels + " channels");
     }
     for (int g = 0; g < groups.size(); g++) {
-      long want = voxels * Math.min(Volume.GROUP, channels - Volume.GROUP * g);
+      long want = voxels * Volume.channelsInGroup(channels, g);
       if (groups.get(g).length != want) {
         throw new IllegalArgumentException(
             "channel group " + (g + 1) + " has " + groups.get(g).length + " bytes, needs " + want);
@@ -76,8 +76,9 @@ public final class RawUint8Source implements VoxelSource {
       }
     }
     List<byte[]> groups = new ArrayList<>();
-    for (int first = 0; first < channels.size(); first += Volume.GROUP) {
-      int n = Math.min(Volume.GROUP, channels.size() - first);
+    for (int g = 0; g < Volume.groupsOf(channels.size()); g++) {
+      int first = Volume.GROUP * g;
+      int n = Volume.channelsInGroup(channels.size(), g);
       if (n == 1) {
         groups.add(channels.get(first));
         continue;
@@ -142,7 +143,7 @@ public final class RawUint8Source implements VoxelSource {
   public void readPlane(int t, int c, int z, float[] dest) {
     int g = c / Volume.GROUP;
     byte[] d = groups.get(g);
-    int n = Math.min(Volume.GROUP, names.size() - Volume.GROUP * g);
+    int n = Volume.channelsInGroup(names.size(), g);
     int plane = dims[0] * dims[1];
     int at = n * plane * z + c % Volume.GROUP;
     for (int i = 0; i < plane; i++, at += n) {

@@ -125,6 +125,11 @@ public final class Volume {
 
   /** Channels in group {@code g}: {@value #GROUP}, or fewer in the last group. */
   public int groupChannels(int g) {
+    return channelsInGroup(channels, g);
+  }
+
+  /** Channels in group {@code g} of an image of {@code channels} channels. */
+  public static int channelsInGroup(int channels, int g) {
     return Math.min(GROUP, channels - GROUP * g);
   }
 

@@ -48,7 +48,7 @@ public final class VolumeLoader {
     for (int t = 0; t < frames; t++) {
       for (int g = 0; g < groups; g++) {
         int first = Volume.GROUP * g;
-        int n = Math.min(Volume.GROUP, channels - first);
+        int n = Volume.channelsInGroup(channels, g);
         byte[] own = sameGrid && options.bitDepth() == 8 ? source.adoptUint8Group(t, g) : null;
         boolean passThrough = own != null;
         for (int k = 0; k < n && passThrough; k++) {
@@ -112,7 +112,9 @@ public final class VolumeLoader {
       double over =
           Math.max(
               (double) voxels * bytesPerVoxel / options.maxBytes(),
-              (double) voxels * Math.min(channels, Volume.GROUP) / LoadOptions.MAX_ARRAY_ELEMENTS);
+              (double) voxels
+                  * Volume.channelsInGroup(channels, 0)
+                  / LoadOptions.MAX_ARRAY_ELEMENTS);
       if (over <= 1 || (t[0] == 1 && t[1] == 1 && t[2] == 1)) {
         return t;
       }
