@@ -1,0 +1,19 @@
+package org.leversc.fiji.figure;
+
+import java.util.function.UnaryOperator;
+import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.params.ViewParams;
+
+/** Applies the pinned tests' edits through the figure's current API. */
+final class PinnedEdits {
+  private PinnedEdits() {}
+
+  static void apply(Figure f, UnaryOperator<ViewParams> view, double alpha) {
+    f.params().setView(view.apply(f.params().view()));
+    java.util.List<ChannelParams> r = new java.util.ArrayList<>();
+    for (ChannelParams c : f.params().render()) {
+      r.add(c.withAlpha(alpha));
+    }
+    f.params().setRender(r);
+  }
+}
