@@ -3,6 +3,7 @@ package org.leversc.fiji.http;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import io.javalin.Javalin;
 import io.javalin.http.Context;
@@ -16,7 +17,9 @@ import java.util.Locale;
 import java.util.Set;
 import org.leversc.fiji.Version;
 import org.leversc.fiji.figure.Figure;
+import org.leversc.fiji.figure.FigureBusyException;
 import org.leversc.fiji.figure.PickResult;
+import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.params.InvalidParameterException;
 import org.leversc.fiji.params.ParamsJson;
 import org.leversc.fiji.render.Frame;
@@ -108,14 +111,18 @@ public final class FigureServer implements AutoCloseable {
         ctx ->
             json(
                 ctx,
-                ParamsJson.MAPPER
-                    .getNodeFactory()
-                    .booleanNode(figure.drawComplete(DRAW_COMPLETE_WAIT_MS))));
+                JsonNodeFactory.instance.booleanNode(figure.drawComplete(DRAW_COMPLETE_WAIT_MS))));
     app.get("/screenCap", this::screenCap);
     app.get("/pick", this::pick);
 
     app.exception(HttpError.class, (e, ctx) -> error(ctx, e.status(), e.getMessage()));
     app.exception(InvalidParameterException.class, (e, ctx) -> error(ctx, 400, e.getMessage()));
+    app.exception(
+        FigureBusyException.class,
+        (e, ctx) -> {
+          ctx.header("Retry-After", "1");
+          error(ctx, 503, e.getMessage());
+        });
     app.exception(
         HttpResponseException.class, (e, ctx) -> error(ctx, e.getStatus(), e.getMessage()));
     app.exception(
@@ -130,12 +137,13 @@ public final class FigureServer implements AutoCloseable {
 
   /** GET answers the set; POST applies a (partial) update, then answers the whole set. */
   private void parameterRoutes(String kind) {
-    app.get("/" + kind, ctx -> json(ctx, ParamsJson.read(figure.params(), kind)));
+    app.get("/" + kind, ctx -> json(ctx, ParamsJson.read(figure.state(), kind)));
     app.post(
         "/" + kind,
         ctx -> {
-          ParamsJson.write(figure.params(), kind, body(ctx));
-          json(ctx, ParamsJson.read(figure.params(), kind));
+          JsonNode update = body(ctx);
+          FigureState now = figure.model().update(s -> ParamsJson.merge(s, kind, update));
+          json(ctx, ParamsJson.read(now, kind));
         });
   }
 
@@ -200,16 +208,14 @@ public final class FigureServer implements AutoCloseable {
       throw HttpError.badRequest("empty body: a JSON value is required");
     }
     try {
-      return ParamsJson.MAPPER.readTree(bytes);
-    } catch (JsonProcessingException e) {
-      throw HttpError.badRequest("body is not valid JSON: " + e.getOriginalMessage());
-    } catch (IOException e) {
-      throw HttpError.badRequest("body cannot be read: " + e.getMessage());
+      return ParamsJson.parse(bytes);
+    } catch (IllegalArgumentException e) {
+      throw HttpError.badRequest("body is " + e.getMessage());
     }
   }
 
   private ObjectNode info() {
-    ObjectNode o = ParamsJson.MAPPER.createObjectNode();
+    ObjectNode o = ParamsJson.object();
     o.put("name", Version.NAME);
     o.put("version", Version.version());
     o.put("figure", figure.number());
@@ -223,7 +229,7 @@ public final class FigureServer implements AutoCloseable {
   }
 
   static ObjectNode imageInfo(Volume v) {
-    ObjectNode img = ParamsJson.MAPPER.createObjectNode();
+    ObjectNode img = ParamsJson.object();
     ArrayNode dims = img.putArray("Dimensions");
     for (int d : v.sourceGeometry().dims()) {
       dims.add(d);
@@ -345,7 +351,7 @@ public final class FigureServer implements AutoCloseable {
     if (p == null) {
       throw new HttpError(409, "no image is shown yet: POST /loadfig first");
     }
-    ObjectNode o = ParamsJson.MAPPER.createObjectNode();
+    ObjectNode o = ParamsJson.object();
     if (p.voxel() == null) {
       o.putNull("voxel");
       o.putNull("position");
@@ -372,11 +378,11 @@ public final class FigureServer implements AutoCloseable {
   }
 
   private static void json(Context ctx, JsonNode node) throws JsonProcessingException {
-    ctx.contentType("application/json").result(ParamsJson.MAPPER.writeValueAsBytes(node));
+    ctx.contentType("application/json").result(ParamsJson.bytes(node));
   }
 
   private static void error(Context ctx, int status, String message) {
-    ObjectNode o = ParamsJson.MAPPER.createObjectNode();
+    ObjectNode o = ParamsJson.object();
     o.put("error", message);
     ctx.status(status).contentType("application/json");
     if (status == 413) {

@@ -85,11 +85,9 @@ final class LoadfigRequest {
   private static Header parseHeader(byte[] json, long maxImageBytes) {
     JsonNode n;
     try {
-      n = ParamsJson.MAPPER.readTree(json);
-    } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
-      throw HttpError.badRequest("header is not valid JSON: " + e.getOriginalMessage());
-    } catch (IOException e) {
-      throw HttpError.badRequest("header cannot be read: " + e.getMessage());
+      n = ParamsJson.parse(json);
+    } catch (IllegalArgumentException e) {
+      throw HttpError.badRequest("header is " + e.getMessage());
     }
     if (n == null || !n.isObject()) {
       throw HttpError.badRequest("header must be a JSON object");

@@ -9,7 +9,6 @@ import java.util.concurrent.TimeUnit;
 import javax.imageio.ImageIO;
 import javax.swing.SwingUtilities;
 import org.leversc.fiji.math.Mat3;
-import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.plugin.LeverscFigure;
 import org.leversc.fiji.plugin.LeverscService;
 import org.leversc.fiji.ui.FigureWindow;
@@ -48,17 +47,17 @@ public final class Screenshots {
         });
     String[] names = {"window-no-clip.png", "window-behind-plane.png", "window-slice.png"};
     for (int mode = 0; mode < 3; mode++) {
-      ViewParams v =
-          f.figure()
-              .params()
-              .view()
-              .withZoom(0.3)
-              .withClipMode(mode)
-              .withWorldRot(
-                  Mat3.rotation(0, 1, 0, Math.toRadians(35))
-                      .times(Mat3.rotation(1, 0, 0, Math.toRadians(-25)))
-                      .toColumnMajor4x4());
-      f.figure().params().setView(v);
+      int clip = mode;
+      f.figure()
+          .model()
+          .updateView(
+              v ->
+                  v.withZoom(0.3)
+                      .withClipMode(clip)
+                      .withWorldRot(
+                          Mat3.rotation(0, 1, 0, Math.toRadians(35))
+                              .times(Mat3.rotation(1, 0, 0, Math.toRadians(-25)))
+                              .toColumnMajor4x4()));
       // Wait until the window has painted this state, then a little for the screen.
       w.renderArea().surface().nextPaintedFrame().get(60, TimeUnit.SECONDS);
       Thread.sleep(500);

@@ -25,6 +25,11 @@ public record Vec3(double x, double y, double z) {
     return new Vec3(y * o.z - z * o.y, z * o.x - x * o.z, x * o.y - y * o.x);
   }
 
+  /** Whether every component is a finite number. */
+  public boolean isFinite() {
+    return Double.isFinite(x) && Double.isFinite(y) && Double.isFinite(z);
+  }
+
   public double length() {
     return Math.sqrt(dot(this));
   }

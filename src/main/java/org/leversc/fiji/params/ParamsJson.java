@@ -1,46 +1,57 @@
 package org.leversc.fiji.params;
 
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.core.type.TypeReference;
+import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 
 /**
- * The JSON wire form of the parameters (SPEC §5). Reading merges a possibly partial object into the
- * current values: fields not named keep their values, unknown fields are ignored, and a value of
- * the wrong type or shape is an {@link InvalidParameterException} naming it.
+ * The JSON wire form of the parameters (SPEC §5), as pure functions: reading a parameter set of a
+ * {@link FigureState}, and merging a possibly partial object into one, which gives a new state
+ * (fields not named keep their values, unknown fields are ignored, and a value of the wrong type or
+ * shape is an {@link InvalidParameterException} naming it). Parsing is strict: one JSON value, no
+ * trailing content.
  */
 public final class ParamsJson {
 
-  /** One shared mapper; Jackson mappers are thread-safe once configured. */
-  public static final ObjectMapper MAPPER = new ObjectMapper();
+  /** Configured once here and never handed out: Jackson mappers are thread-safe once configured. */
+  private static final ObjectMapper MAPPER =
+      new ObjectMapper().enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS);
 
   /** The wire names of the three parameter sets, as in the API paths and snapshots. */
   public static final List<String> KINDS = List.of("viewParams", "renderParams", "uiParams");
 
   private ParamsJson() {}
 
-  /** One parameter set of a model by its wire name. */
-  public static JsonNode read(ParameterModel model, String kind) {
+  /** One parameter set of a state by its wire name. */
+  public static JsonNode read(FigureState state, String kind) {
     return switch (kind) {
-      case "viewParams" -> toJson(model.view());
-      case "renderParams" -> toJson(model.render());
-      case "uiParams" -> toJson(model.ui());
+      case "viewParams" -> toJson(state.view());
+      case "renderParams" -> toJson(state.render());
+      case "uiParams" -> toJson(state.ui());
       default -> throw unknownKind(kind);
     };
   }
 
-  /** Applies a (partial) update to one parameter set by its wire name, atomically. */
-  public static void write(ParameterModel model, String kind, JsonNode value) {
-    switch (kind) {
-      case "viewParams" -> model.postView(value);
-      case "renderParams" -> model.postRender(value);
-      case "uiParams" -> model.postUi(value);
+  /**
+   * {@code state} with a (partial) update of one parameter set applied, validated whole.
+   *
+   * @throws InvalidParameterException naming the first bad field
+   */
+  public static FigureState merge(FigureState state, String kind, JsonNode value) {
+    return switch (kind) {
+      case "viewParams" -> state.withView(mergeView(state.view(), value));
+      case "renderParams" -> state.withRender(mergeRender(state.render(), value));
+      case "uiParams" -> state.withUi(mergeUi(state.ui(), value));
       default -> throw unknownKind(kind);
-    }
+    };
   }
 
   private static IllegalArgumentException unknownKind(String kind) {
@@ -48,30 +59,94 @@ public final class ParamsJson {
         "parameters are viewParams, renderParams or uiParams, not \"" + kind + "\"");
   }
 
-  /** All three sets as one object {viewParams, renderParams, uiParams}, taken together. */
-  public static ObjectNode snapshot(ParameterModel model) {
-    ParameterModel.Snapshot s = model.snapshot();
-    ObjectNode o = MAPPER.createObjectNode();
+  /** All three sets as one object {viewParams, renderParams, uiParams}. */
+  public static ObjectNode snapshot(FigureState s) {
+    ObjectNode o = object();
     o.set("viewParams", toJson(s.view()));
     o.set("renderParams", toJson(s.render()));
     o.set("uiParams", toJson(s.ui()));
     return o;
   }
 
-  /** Applies a {@link #snapshot} (sets it does not name are left alone). */
-  public static void restore(ParameterModel model, JsonNode snapshot) {
+  /** {@code state} with a {@link #snapshot} applied (sets it does not name are left alone). */
+  public static FigureState restore(FigureState state, JsonNode snapshot) {
     if (snapshot == null || !snapshot.isObject()) {
       throw new InvalidParameterException("snapshot", "must be a JSON object");
     }
+    FigureState s = state;
     for (String kind : KINDS) {
       if (snapshot.has(kind)) {
-        write(model, kind, snapshot.get(kind));
+        s = merge(s, kind, snapshot.get(kind));
       }
+    }
+    return s;
+  }
+
+  /**
+   * Parses one JSON value.
+   *
+   * @throws IllegalArgumentException where the text is not exactly one JSON value
+   */
+  public static JsonNode parse(String text) {
+    try {
+      return MAPPER.readTree(text);
+    } catch (JsonProcessingException e) {
+      throw new IllegalArgumentException("not valid JSON: " + e.getOriginalMessage(), e);
     }
   }
 
+  /** As {@link #parse(String)}, from UTF-8 bytes. */
+  public static JsonNode parse(byte[] utf8) {
+    try {
+      return MAPPER.readTree(utf8);
+    } catch (java.io.IOException e) {
+      String m = e instanceof JsonProcessingException j ? j.getOriginalMessage() : e.getMessage();
+      throw new IllegalArgumentException("not valid JSON: " + m, e);
+    }
+  }
+
+  /** As {@link #parse(String)}, from a file. */
+  public static JsonNode parse(java.nio.file.Path file) throws java.io.IOException {
+    return parse(java.nio.file.Files.readAllBytes(file));
+  }
+
+  /** Maps, lists, strings, numbers and booleans (what scripts hold) as a JSON tree. */
+  public static JsonNode tree(Object value) {
+    if (value instanceof JsonNode n) {
+      return n;
+    }
+    if (value instanceof String s) {
+      return parse(s);
+    }
+    return MAPPER.valueToTree(value);
+  }
+
+  /** A JSON object as a plain map (nested maps and lists), for scripts. */
+  public static Map<String, Object> toMap(JsonNode node) {
+    return MAPPER.convertValue(node, new TypeReference<Map<String, Object>>() {});
+  }
+
+  /** A JSON array as a plain list (of maps, lists and values), for scripts. */
+  public static List<Object> toList(JsonNode node) {
+    return MAPPER.convertValue(node, new TypeReference<List<Object>>() {});
+  }
+
+  /** The compact UTF-8 form of a tree. */
+  public static byte[] bytes(JsonNode node) {
+    try {
+      return MAPPER.writeValueAsBytes(node);
+    } catch (JsonProcessingException e) {
+      throw new IllegalStateException(e); // a tree always serializes
+    }
+  }
+
+  /** A new, empty JSON object. */
+  public static ObjectNode object() {
+    return JsonNodeFactory.instance.objectNode();
+  }
+
   public static ObjectNode toJson(ViewParams v) {
-    ObjectNode o = MAPPER.createObjectNode();
+    ObjectNode o = object();
     o.set("worldRot", array(v.worldRot()));
     o.put("zoom", v.zoom());
     o.set("pan", array(v.pan()));
@@ -84,7 +159,7 @@ public final class ParamsJson {
   }
 
   public static ArrayNode toJson(List<ChannelParams> channels) {
-    ArrayNode a = MAPPER.createArrayNode();
+    ArrayNode a = JsonNodeFactory.instance.arrayNode();
     for (ChannelParams c : channels) {
       ObjectNode o = a.addObject();
       o.put("alpha", c.alpha());
@@ -98,7 +173,7 @@ public final class ParamsJson {
   }
 
   public static ObjectNode toJson(UiParams ui) {
-    ObjectNode o = MAPPER.createObjectNode();
+    ObjectNode o = object();
     for (Map.Entry<String, String> e : ui.asMap().entrySet()) {
       o.put(e.getKey(), e.getValue());
     }
@@ -106,7 +181,7 @@ public final class ParamsJson {
   }
 
   private static ArrayNode array(double[] values) {
-    ArrayNode a = MAPPER.createArrayNode();
+    ArrayNode a = JsonNodeFactory.instance.arrayNode();
     for (double v : values) {
       a.add(v);
     }

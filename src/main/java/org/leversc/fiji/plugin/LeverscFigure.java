@@ -1,7 +1,5 @@
 package org.leversc.fiji.plugin;
 
-import com.fasterxml.jackson.core.JsonProcessingException;
-import com.fasterxml.jackson.core.type.TypeReference;
 import com.fasterxml.jackson.databind.JsonNode;
 import ij.ImagePlus;
 import ij.process.ColorProcessor;
@@ -22,7 +20,6 @@ public final class LeverscFigure {
   private final Figure figure;
   private final FigureServer server;
   private volatile FigureWindow window;
-  private volatile ImagePlus source;
 
   LeverscFigure(Figure figure, FigureServer server) {
     this.figure = figure;
@@ -52,13 +49,12 @@ public final class LeverscFigure {
     window = w;
   }
 
-  /** The ImageJ image shown, or null where the image came from elsewhere. */
+  /**
+   * The ImageJ image shown, or null where the image shown came from elsewhere (a script's upload
+   * replaces the link, so the window stops following an ImagePlus it no longer shows).
+   */
   public ImagePlus source() {
-    return source;
-  }
-
-  void setSource(ImagePlus imp) {
-    source = imp;
+    return figure.state().link().source() instanceof ImagePlus imp ? imp : null;
   }
 
   FigureServer server() {
@@ -67,33 +63,32 @@ public final class LeverscFigure {
 
   /** The view parameters as a map (SPEC §5 field names). */
   public Map<String, Object> getViewParams() {
-    return ParamsJson.MAPPER.convertValue(
-        ParamsJson.read(figure.params(), "viewParams"), new TypeReference<>() {});
+    return ParamsJson.toMap(ParamsJson.read(figure.state(), "viewParams"));
   }
 
   /** The render parameters, one map per channel. */
+  @SuppressWarnings("unchecked")
   public List<Map<String, Object>> getRenderParams() {
-    return ParamsJson.MAPPER.convertValue(
-        ParamsJson.read(figure.params(), "renderParams"), new TypeReference<>() {});
+    return (List<Map<String, Object>>)
+        (List<?>) ParamsJson.toList(ParamsJson.read(figure.state(), "renderParams"));
   }
 
   public Map<String, Object> getUiParams() {
-    return ParamsJson.MAPPER.convertValue(
-        ParamsJson.read(figure.params(), "uiParams"), new TypeReference<>() {});
+    return ParamsJson.toMap(ParamsJson.read(figure.state(), "uiParams"));
   }
 
   /** Writes all three parameter sets to a JSON file, to reproduce this view later. */
   public void saveParams(String path) throws java.io.IOException {
     java.nio.file.Files.writeString(
         java.nio.file.Path.of(path),
-        ParamsJson.snapshot(figure.params()).toPrettyString(),
+        ParamsJson.snapshot(figure.state()).toPrettyString(),
         java.nio.charset.StandardCharsets.UTF_8);
   }
 
-  /** Applies a file written by {@link #saveParams} (or by the Python client). */
+  /** Applies a file written by {@link #saveParams} (or by the Python client), atomically. */
   public void loadParams(String path) throws java.io.IOException {
-    ParamsJson.restore(
-        figure.params(), ParamsJson.MAPPER.readTree(java.nio.file.Path.of(path).toFile()));
+    JsonNode snapshot = ParamsJson.parse(java.nio.file.Path.of(path));
+    figure.model().update(s -> ParamsJson.restore(s, snapshot));
   }
 
   /**
@@ -102,27 +97,21 @@ public final class LeverscFigure {
    * @throws org.leversc.fiji.params.InvalidParameterException naming a bad field (nothing changes)
    */
   public void setViewParams(Object mapOrJson) {
-    figure.params().postView(tree(mapOrJson));
+    set("viewParams", mapOrJson);
   }
 
   /** Updates render parameters from a list of maps, one map (channel 1), or JSON. */
   public void setRenderParams(Object listMapOrJson) {
-    figure.params().postRender(tree(listMapOrJson));
+    set("renderParams", listMapOrJson);
   }
 
   public void setUiParams(Object mapOrJson) {
-    figure.params().postUi(tree(mapOrJson));
+    set("uiParams", mapOrJson);
   }
 
-  private static JsonNode tree(Object value) {
-    if (value instanceof String s) {
-      try {
-        return ParamsJson.MAPPER.readTree(s);
-      } catch (JsonProcessingException e) {
-        throw new IllegalArgumentException("not valid JSON: " + e.getOriginalMessage(), e);
-      }
-    }
-    return ParamsJson.MAPPER.valueToTree(value);
+  private void set(String kind, Object value) {
+    JsonNode tree = ParamsJson.tree(value);
+    figure.model().update(s -> ParamsJson.merge(s, kind, tree));
   }
 
   /** True once every accepted change is drawn (asking schedules the drawing). */
@@ -130,7 +119,12 @@ public final class LeverscFigure {
     return figure.drawComplete();
   }
 
-  /** The current view as an RGB ImageJ image (not shown). */
+  /** What lies under a pixel of the render area (see {@link Figure#pick}), or null while empty. */
+  public org.leversc.fiji.figure.PickResult pick(double x, double y) {
+    return figure.pick(x, y);
+  }
+
+  /** The current view as an RGB ImageJ image of its own (not shown). */
   public ImagePlus capture() {
     return toImagePlus(figure.capture());
   }

@@ -1,6 +1,7 @@
 package org.leversc.fiji.plugin;
 
 import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import ij.ImagePlus;
 import ij.ImageStack;
@@ -12,7 +13,6 @@ import ij.macro.MacroExtension;
 import java.io.IOException;
 import org.leversc.fiji.math.Mat3;
 import org.leversc.fiji.params.ParamsJson;
-import org.leversc.fiji.params.ViewParams;
 
 /**
  * Fiji macro functions, available as {@code Ext.leverscXxx(...)} once {@code run("Leversc Viewer")}
@@ -118,18 +118,18 @@ public final class LeverscMacroFunctions implements MacroExtension {
         return v.isTextual() ? v.asText() : v.toString();
       }
       case "leverscSet" -> {
-        set(str(a[0]), ParamsJson.MAPPER.readTree(str(a[1])));
+        set(str(a[0]), ParamsJson.parse(str(a[1])));
         return null;
       }
       case "leverscSetValue" -> {
-        ObjectNode o = ParamsJson.MAPPER.createObjectNode();
+        ObjectNode o = ParamsJson.object();
         o.set(str(a[1]), value(str(a[2])));
         set(str(a[0]), o);
         return null;
       }
       case "leverscSetChannel" -> {
         int channel = num(a[0]);
-        var list = ParamsJson.MAPPER.createArrayNode();
+        var list = JsonNodeFactory.instance.arrayNode();
         for (int c = 1; c < channel; c++) {
           list.addObject();
         }
@@ -138,13 +138,13 @@ public final class LeverscMacroFunctions implements MacroExtension {
         return null;
       }
       case "leverscRotate" -> {
-        ViewParams v = current().figure().params().view();
         Mat3 delta = Mat3.rotation(dbl(a[0]), dbl(a[1]), dbl(a[2]), Math.toRadians(dbl(a[3])));
         current()
             .figure()
-            .params()
-            .setView(
-                v.withWorldRot(delta.times(v.rotation()).orthonormalized().toColumnMajor4x4()));
+            .model()
+            .updateView(
+                v ->
+                    v.withWorldRot(delta.times(v.rotation()).orthonormalized().toColumnMajor4x4()));
         return null;
       }
       case "leverscWaitForDraw" -> {
@@ -186,19 +186,19 @@ public final class LeverscMacroFunctions implements MacroExtension {
   }
 
   private JsonNode params(String kind) {
-    return ParamsJson.read(current().figure().params(), kind);
+    return ParamsJson.read(current().figure().state(), kind);
   }
 
   private void set(String kind, JsonNode value) {
-    ParamsJson.write(current().figure().params(), kind, value);
+    current().figure().model().update(s -> ParamsJson.merge(s, kind, value));
   }
 
   /** A macro value as JSON: numbers, true/false, [lists] and {objects} as such, else text. */
   private static JsonNode value(String text) {
     try {
-      return ParamsJson.MAPPER.readTree(text);
-    } catch (IOException e) {
-      return ParamsJson.MAPPER.getNodeFactory().textNode(text);
+      return ParamsJson.parse(text);
+    } catch (IllegalArgumentException e) {
+      return JsonNodeFactory.instance.textNode(text);
     }
   }
 

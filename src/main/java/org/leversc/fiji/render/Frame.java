@@ -25,6 +25,11 @@ public record Frame(int width, int height, int[] rgb) {
     }
   }
 
+  /** A frame with its own copy of the pixels. */
+  public Frame copy() {
+    return new Frame(width, height, rgb.clone());
+  }
+
   public int pixel(int x, int y) {
     return rgb[x + width * y];
   }

@@ -7,6 +7,7 @@ import org.leversc.fiji.math.SamplingPlane;
 import org.leversc.fiji.math.Vec3;
 import org.leversc.fiji.math.VolumeGeometry;
 import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.params.ViewCamera;
 import org.leversc.fiji.params.ViewParams;
 
 /**
@@ -52,10 +53,8 @@ public final class RaySetup {
     ViewParams v = scene.view();
     VolumeGeometry source = scene.volume().sourceGeometry();
     VolumeGeometry stored = scene.volume().geometry();
-    double[] pan = v.pan();
-    this.camera =
-        new Camera(source, v.rotation(), v.zoom(), pan[0], pan[1], scene.width(), scene.height());
-    this.plane = new SamplingPlane(camera, source, Vec3.of(v.planeCenter()));
+    this.camera = ViewCamera.camera(source, v, scene.width(), scene.height());
+    this.plane = ViewCamera.plane(camera, source, v);
     this.halfExtents = stored.halfExtents();
     this.sampleRate = v.sampleRate();
     this.step = stored.finestSpacingWorld() / sampleRate;

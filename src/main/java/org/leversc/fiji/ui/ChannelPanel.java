@@ -5,6 +5,7 @@ import java.awt.Dimension;
 import java.awt.GridBagConstraints;
 import java.awt.GridBagLayout;
 import java.awt.Insets;
+import java.util.function.UnaryOperator;
 import javax.swing.BorderFactory;
 import javax.swing.JButton;
 import javax.swing.JCheckBox;
@@ -13,7 +14,7 @@ import javax.swing.JLabel;
 import javax.swing.JPanel;
 import javax.swing.JSlider;
 import org.leversc.fiji.params.ChannelParams;
-import org.leversc.fiji.params.ParameterModel;
+import org.leversc.fiji.params.FigureModel;
 
 /**
  * One channel's controls: visibility, colour, opacity and the dark, medium and bright levels, with
@@ -25,7 +26,7 @@ final class ChannelPanel extends JPanel {
   private static final long serialVersionUID = 1L;
   static final int STEPS = 1000;
 
-  private final transient ParameterModel params;
+  private final transient FigureModel model;
   private final int index;
   final JCheckBox visible;
   final JButton color = new JButton();
@@ -36,9 +37,9 @@ final class ChannelPanel extends JPanel {
   private final TransferPlot plot = new TransferPlot();
   private boolean updating;
 
-  ChannelPanel(ParameterModel params, int index, String name) {
+  ChannelPanel(FigureModel model, int index, String name) {
     super(new GridBagLayout());
-    this.params = params;
+    this.model = model;
     this.index = index;
     setBorder(BorderFactory.createEmptyBorder(4, 4, 8, 4));
     visible = new JCheckBox(name, true);
@@ -70,14 +71,22 @@ final class ChannelPanel extends JPanel {
     c.gridwidth = 2;
     add(plot, c);
 
-    visible.addActionListener(e -> edit(current().withVisible(visible.isSelected())));
-    alpha.addChangeListener(e -> edit(current().withAlpha(value(alpha))));
+    visible.addActionListener(
+        e -> {
+          boolean shown = visible.isSelected();
+          edit(p -> p.withVisible(shown));
+        });
+    alpha.addChangeListener(
+        e -> {
+          double a = value(alpha);
+          edit(p -> p.withAlpha(a));
+        });
     dark.addChangeListener(e -> editLevels(value(dark), null));
     bright.addChangeListener(e -> editLevels(null, value(bright)));
     medium.addChangeListener(
         e -> {
-          ChannelParams p = current();
-          edit(p.withLevels(p.dark(), value(medium), p.bright()));
+          double m = value(medium);
+          edit(p -> p.withLevels(p.dark(), m, p.bright()));
         });
     color.addActionListener(
         e -> {
@@ -88,14 +97,11 @@ final class ChannelPanel extends JPanel {
                   "Colour of " + name,
                   new Color((float) rgb[0], (float) rgb[1], (float) rgb[2]));
           if (chosen != null) {
-            edit(
-                current()
-                    .withColor(
-                        new double[] {
-                          chosen.getRed() / 255.0,
-                          chosen.getGreen() / 255.0,
-                          chosen.getBlue() / 255.0
-                        }));
+            double[] rgbChosen =
+                new double[] {
+                  chosen.getRed() / 255.0, chosen.getGreen() / 255.0, chosen.getBlue() / 255.0
+                };
+            edit(p -> p.withColor(rgbChosen));
           }
         });
   }
@@ -126,27 +132,32 @@ final class ChannelPanel extends JPanel {
   }
 
   private ChannelParams current() {
-    return params.render().get(index);
+    return model.state().render().get(index);
   }
 
   /** Dark and bright stay ordered: moving one past the other pushes the other along. */
   private void editLevels(Double newDark, Double newBright) {
-    ChannelParams p = current();
-    double d = newDark != null ? newDark : p.dark();
-    double b = newBright != null ? newBright : p.bright();
-    if (d > b) {
-      if (newDark != null) {
-        b = d;
-      } else {
-        d = b;
-      }
-    }
-    edit(p.withLevels(d, p.medium(), b));
+    edit(
+        p -> {
+          double d = newDark != null ? newDark : p.dark();
+          double b = newBright != null ? newBright : p.bright();
+          if (d > b) {
+            if (newDark != null) {
+              b = d;
+            } else {
+              d = b;
+            }
+          }
+          return p.withLevels(d, p.medium(), b);
+        });
   }
 
-  private void edit(ChannelParams p) {
+  /** Applies an edit of this channel to the model, atomically with every other change. */
+  private void edit(UnaryOperator<ChannelParams> change) {
     if (!updating) {
-      params.setChannel(index, p);
+      model.update(
+          s ->
+              index < s.channels() ? s.withChannel(index, change.apply(s.render().get(index))) : s);
     }
   }
 

@@ -7,6 +7,7 @@ import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.function.UnaryOperator;
 import javax.swing.BoxLayout;
 import javax.swing.JButton;
 import javax.swing.JColorChooser;
@@ -25,8 +26,8 @@ import javax.swing.Timer;
 import javax.swing.WindowConstants;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.PickResult;
-import org.leversc.fiji.params.ChannelParams;
-import org.leversc.fiji.params.ParameterModel;
+import org.leversc.fiji.params.FigureModel;
+import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.volume.Volume;
 
@@ -74,10 +75,17 @@ public final class FigureWindow extends JFrame {
   private final Timer player;
   private final List<ChannelPanel> channels = new ArrayList<>();
   private transient Volume shownVolume;
+  private final String baseTitle;
   private boolean updating;
 
+  /**
+   * @param figure the figure shown
+   * @param title the window's title; the image's own title, where it has one, follows it
+   * @param actions what the window asks of the figure's owner
+   */
   public FigureWindow(Figure figure, String title, Actions actions) {
     super(title);
+    this.baseTitle = title;
     this.figure = figure;
     this.actions = actions;
     setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
@@ -93,27 +101,28 @@ public final class FigureWindow extends JFrame {
     player =
         new Timer(
             250,
-            e -> {
-              int n = figure.params().frames();
-              if (n > 1) {
-                ViewParams v = figure.params().view();
-                figure.params().setView(v.withTime((v.time() + 1) % n));
-              }
-            });
+            e ->
+                figure
+                    .model()
+                    .update(
+                        s ->
+                            s.frames() > 1
+                                ? s.withView(s.view().withTime((s.view().time() + 1) % s.frames()))
+                                : s));
     JPanel content = new JPanel(new BorderLayout());
     content.add(toolbar, BorderLayout.NORTH);
     content.add(area, BorderLayout.CENTER);
     content.add(sidebarScroll, BorderLayout.EAST);
     content.add(timeBar, BorderLayout.SOUTH);
     setContentPane(content);
-    ParameterModel.Listener refresher = c -> SwingUtilities.invokeLater(this::refresh);
-    figure.params().addListener(refresher);
+    FigureModel.Listener refresher = (b, n, c) -> SwingUtilities.invokeLater(this::refresh);
+    figure.model().addListener(refresher);
     addWindowListener(
         new WindowAdapter() {
           @Override
           public void windowClosed(WindowEvent e) {
             player.stop();
-            figure.params().removeListener(refresher);
+            figure.model().removeListener(refresher);
             area.dispose();
             actions.closed();
           }
@@ -146,13 +155,16 @@ public final class FigureWindow extends JFrame {
   private void buildToolbar() {
     toolbar.setFloatable(false);
     JButton reset = new JButton("Reset view");
-    reset.addActionListener(e -> figure.params().resetView());
+    reset.addActionListener(e -> edit(FigureState::withViewReset));
     toolbar.add(reset);
     toolbar.addSeparator();
     clipMode.setName("clipMode");
     clipMode.setMaximumSize(clipMode.getPreferredSize());
     clipMode.addActionListener(
-        e -> editView(figure.params().view().withClipMode(clipMode.getSelectedIndex())));
+        e -> {
+          int mode = clipMode.getSelectedIndex();
+          editView(v -> v.withClipMode(mode));
+        });
     toolbar.add(clipMode);
     toolbar.add(new JLabel(" Plane "));
     plane.setName("plane");
@@ -160,36 +172,29 @@ public final class FigureWindow extends JFrame {
     plane.setMaximumSize(new Dimension(160, 24));
     plane.addChangeListener(
         e -> {
-          Volume v = figure.volume();
-          if (v != null) {
-            double r = v.sourceGeometry().boundingRadius();
-            editView(
-                Navigation.withPlaneOffset(
-                    figure.params().view(),
-                    v.sourceGeometry(),
-                    r * plane.getValue() / (double) PLANE_STEPS));
-          }
+          double fraction = plane.getValue() / (double) PLANE_STEPS;
+          edit(
+              s -> {
+                Volume v = s.volume();
+                double r = v.sourceGeometry().boundingRadius();
+                return s.withView(
+                    Navigation.withPlaneOffset(s.view(), v.sourceGeometry(), r * fraction));
+              });
         });
     toolbar.add(plane);
     toolbar.addSeparator();
     JButton bg = new JButton("Background");
     bg.addActionListener(
         e -> {
-          double[] c = figure.params().view().bgColor();
+          double[] c = figure.state().view().bgColor();
           Color chosen =
               JColorChooser.showDialog(
                   this, "Background", new Color((float) c[0], (float) c[1], (float) c[2]));
           if (chosen != null) {
-            editView(
-                figure
-                    .params()
-                    .view()
-                    .withBgColor(
-                        new double[] {
-                          chosen.getRed() / 255.0,
-                          chosen.getGreen() / 255.0,
-                          chosen.getBlue() / 255.0
-                        }));
+            double[] rgb = {
+              chosen.getRed() / 255.0, chosen.getGreen() / 255.0, chosen.getBlue() / 255.0
+            };
+            editView(v -> v.withBgColor(rgb));
           }
         });
     toolbar.add(bg);
@@ -198,7 +203,10 @@ public final class FigureWindow extends JFrame {
     sampleRate.setMaximumSize(new Dimension(70, 24));
     sampleRate.setToolTipText("samples per finest voxel spacing");
     sampleRate.addChangeListener(
-        e -> editView(figure.params().view().withSampleRate((Double) sampleRate.getValue())));
+        e -> {
+          double rate = (Double) sampleRate.getValue();
+          editView(v -> v.withSampleRate(rate));
+        });
     toolbar.add(sampleRate);
     toolbar.addSeparator();
     JButton snapshot = new JButton("Snapshot");
@@ -223,15 +231,28 @@ public final class FigureWindow extends JFrame {
           }
         });
     time.setName("time");
-    time.addChangeListener(e -> editView(figure.params().view().withTime(time.getValue())));
+    time.addChangeListener(
+        e -> {
+          int t = time.getValue();
+          editView(v -> v.withTime(t));
+        });
     timeBar.add(play, BorderLayout.WEST);
     timeBar.add(time, BorderLayout.CENTER);
     timeBar.add(timeLabel, BorderLayout.EAST);
   }
 
-  private void editView(ViewParams v) {
-    if (!updating && figure.volume() != null) {
-      figure.params().setView(v);
+  private void editView(UnaryOperator<ViewParams> change) {
+    edit(s -> s.withView(change.apply(s.view())));
+  }
+
+  /**
+   * Applies a control's edit to the state current when it lands, atomically with every other change
+   * (a script's POST meanwhile is kept); nothing while the figure is empty or the window is showing
+   * the model's values.
+   */
+  private void edit(UnaryOperator<FigureState> change) {
+    if (!updating) {
+      figure.model().update(s -> s.volume() == null ? s : change.apply(s));
     }
   }
 
@@ -239,8 +260,10 @@ public final class FigureWindow extends JFrame {
   void refresh() {
     updating = true;
     try {
-      ParameterModel.Snapshot s = figure.params().snapshot();
-      Volume v = figure.volume();
+      FigureState s = figure.state();
+      Volume v = s.volume();
+      String imageTitle = s.link().title();
+      setTitle(imageTitle == null ? baseTitle : baseTitle + ": " + imageTitle);
       if (v != shownVolume) {
         rebuildChannels(v);
       }
@@ -255,7 +278,7 @@ public final class FigureWindow extends JFrame {
         double offset = Navigation.planeOffset(view, v.sourceGeometry());
         plane.setValue((int) Math.round(Math.max(-1, Math.min(1, offset / r)) * PLANE_STEPS));
       }
-      int frames = figure.params().frames();
+      int frames = s.frames();
       time.setMaximum(Math.max(0, frames - 1));
       time.setValue(view.time());
       timeLabel.setText("t " + (view.time() + 1) + " / " + frames + " ");
@@ -274,13 +297,9 @@ public final class FigureWindow extends JFrame {
     channels.clear();
     if (v != null) {
       for (int c = 0; c < v.channels(); c++) {
-        ChannelPanel p = new ChannelPanel(figure.params(), c, v.channelInfo().get(c).name());
+        ChannelPanel p = new ChannelPanel(figure.model(), c, v.channelInfo().get(c).name());
         channels.add(p);
         sidebar.add(p);
-      }
-      List<ChannelParams> r = figure.params().render();
-      for (int c = 0; c < channels.size(); c++) {
-        channels.get(c).refresh(r.get(c));
       }
     }
     sidebar.revalidate();

@@ -9,6 +9,7 @@ import java.awt.event.MouseAdapter;
 import java.awt.event.MouseEvent;
 import java.awt.event.MouseWheelEvent;
 import java.util.Locale;
+import java.util.function.BiFunction;
 import java.util.function.Consumer;
 import javax.swing.JLabel;
 import javax.swing.JLayeredPane;
@@ -16,7 +17,8 @@ import javax.swing.SwingUtilities;
 import javax.swing.Timer;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.PickResult;
-import org.leversc.fiji.params.ParameterModel;
+import org.leversc.fiji.math.VolumeGeometry;
+import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.volume.Volume;
 
@@ -120,7 +122,7 @@ public final class RenderArea extends JLayeredPane {
               String.format(
                   Locale.ROOT, " x %d  y %d  z %d", p.voxel()[0], p.voxel()[1], p.voxel()[2]));
       if (v.frames() > 1) {
-        sb.append("  t ").append(figure.params().view().time());
+        sb.append("  t ").append(figure.state().view().time());
       }
       for (int c = 0; c < p.values().length; c++) {
         sb.append(
@@ -133,8 +135,22 @@ public final class RenderArea extends JLayeredPane {
     doLayout();
   }
 
-  private ParameterModel params() {
-    return figure.params();
+  /**
+   * Applies a gesture to the view current when it lands (a script's change meanwhile is kept, the
+   * gesture's delta goes on top); nothing while the figure is empty.
+   */
+  private void gesture(BiFunction<ViewParams, VolumeGeometry, ViewParams> change) {
+    figure
+        .model()
+        .update(
+            s ->
+                s.volume() == null
+                    ? s
+                    : s.withView(change.apply(s.view(), s.volume().sourceGeometry())));
+  }
+
+  private void edit(java.util.function.UnaryOperator<FigureState> change) {
+    figure.model().update(s -> s.volume() == null ? s : change.apply(s));
   }
 
   private final class Gestures extends MouseAdapter {
@@ -160,20 +176,20 @@ public final class RenderArea extends JLayeredPane {
       if (Math.abs(e.getX() - pressX) + Math.abs(e.getY() - pressY) > 2) {
         dragged = true;
       }
-      ViewParams v = params().view();
       int w = getWidth();
       int h = getHeight();
+      int x0 = lastX;
+      int y0 = lastY;
+      int x1 = e.getX();
+      int y1 = e.getY();
       if (e.isShiftDown() || SwingUtilities.isRightMouseButton(e)) {
-        v =
-            Navigation.pan(
-                v, figure.volume().sourceGeometry(), e.getX() - lastX, e.getY() - lastY, w, h);
+        gesture((v, g) -> Navigation.pan(v, g, x1 - x0, y1 - y0, w, h));
       } else {
-        v = Navigation.rotate(v, lastX, lastY, e.getX(), e.getY(), w, h);
+        gesture((v, g) -> Navigation.rotate(v, x0, y0, x1, y1, w, h));
       }
-      lastX = e.getX();
-      lastY = e.getY();
+      lastX = x1;
+      lastY = y1;
       interacting();
-      params().setView(v);
       showReadout(e.getX(), e.getY());
     }
 
@@ -192,7 +208,7 @@ public final class RenderArea extends JLayeredPane {
     @Override
     public void mouseClicked(MouseEvent e) {
       if (e.getClickCount() == 2 && figure.volume() != null) {
-        params().resetView();
+        edit(FigureState::withViewReset);
       }
     }
 
@@ -207,14 +223,12 @@ public final class RenderArea extends JLayeredPane {
         return;
       }
       double clicks = e.getPreciseWheelRotation();
-      ViewParams v = params().view();
       if (e.isControlDown() || e.isAltDown()) {
-        v = Navigation.movePlane(v, figure.volume().sourceGeometry(), clicks);
+        gesture((v, g) -> Navigation.movePlane(v, g, clicks));
       } else {
-        v = Navigation.zoom(v, clicks);
+        gesture((v, g) -> Navigation.zoom(v, clicks));
       }
       interacting();
-      params().setView(v);
       showReadout(e.getX(), e.getY());
     }
   }
@@ -225,14 +239,11 @@ public final class RenderArea extends JLayeredPane {
       if (figure.volume() == null) {
         return;
       }
-      ViewParams v = params().view();
       switch (e.getKeyCode()) {
-        case KeyEvent.VK_R -> params().resetView();
-        case KeyEvent.VK_C -> params().setView(Navigation.nextClipMode(v));
-        case KeyEvent.VK_PAGE_UP ->
-            params().setView(Navigation.movePlane(v, figure.volume().sourceGeometry(), -1));
-        case KeyEvent.VK_PAGE_DOWN ->
-            params().setView(Navigation.movePlane(v, figure.volume().sourceGeometry(), 1));
+        case KeyEvent.VK_R -> edit(FigureState::withViewReset);
+        case KeyEvent.VK_C -> gesture((v, g) -> Navigation.nextClipMode(v));
+        case KeyEvent.VK_PAGE_UP -> gesture((v, g) -> Navigation.movePlane(v, g, -1));
+        case KeyEvent.VK_PAGE_DOWN -> gesture((v, g) -> Navigation.movePlane(v, g, 1));
         default -> {
           return;
         }

@@ -20,7 +20,7 @@ import org.leversc.fiji.http.ServerOptions;
 import org.leversc.fiji.math.Mat3;
 import org.leversc.fiji.math.TransferFunction;
 import org.leversc.fiji.params.ChannelParams;
-import org.leversc.fiji.params.ParameterModel;
+import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.render.CpuRenderer;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.Renderer;
@@ -77,7 +77,7 @@ public final class Benchmarks {
   }
 
   private static Scene scene(Volume v, int w, int h) {
-    ParameterModel m = new ParameterModel(v);
+    FigureState m = FigureState.of(v);
     List<ChannelParams> ch = new ArrayList<>();
     for (ChannelParams c : m.render()) {
       ch.add(c.withAlpha(0.3));
@@ -437,7 +437,7 @@ public final class Benchmarks {
     HttpClient http = HttpClient.newBuilder().version(HttpClient.Version.HTTP_1_1).build();
     String base = "http://localhost:" + server.port();
     int frames = 20;
-    Scene s = figure.scene(512, 512);
+    Scene s = Figure.scene(figure.state(), 512, 512);
     // PNG is what the LEVERSC clients capture; raw pixels are this viewer's option for scripts.
     // Each is timed once warm (one untimed frame first), and the three are taken in turn, three
     // rounds, so that the machine's drift reaches all alike; medians of the rounds.

@@ -88,8 +88,8 @@ class FigureTest {
   void anEmptyFigureShowsItsBackground() {
     Figure f = open();
     assertNull(f.volume());
-    assertEquals(0, f.params().channels());
-    f.params().setView(f.params().view().withBgColor(new double[] {1, 0, 0}));
+    assertEquals(0, f.state().channels());
+    f.model().updateView(v -> v.withBgColor(new double[] {1, 0, 0}));
     assertEquals(0, f.capture().countDifferentFrom(0xff0000));
     assertNull(f.pick(10, 10));
   }
@@ -102,7 +102,7 @@ class FigureTest {
     assertTrue(f.drawComplete());
     LimitedRenderer r = (LimitedRenderer) rendererOf(f);
     r.gate = new CountDownLatch(1);
-    f.params().setView(f.params().view().withZoom(0.3));
+    f.model().updateView(v -> v.withZoom(0.3));
     assertFalse(f.drawComplete(), "not drawn yet");
     r.gate.countDown();
     long deadline = System.currentTimeMillis() + 20_000;
@@ -117,12 +117,12 @@ class FigureTest {
     Figure f = open();
     f.show(new SampleSpheroid(24, 24, 12));
     LimitedRenderer r = (LimitedRenderer) rendererOf(f);
-    f.params().setView(f.params().view().withZoom(0.1));
+    f.model().updateView(v -> v.withZoom(0.1));
     Thread.sleep(300);
     assertEquals(0, r.renders.get(), "nobody asked: nothing drawn");
     assertTrue(f.drawComplete(20_000));
     int drawn = r.renders.get();
-    f.params().setView(f.params().view().withZoom(0.2));
+    f.model().updateView(v -> v.withZoom(0.2));
     long deadline = System.currentTimeMillis() + 20_000;
     while (r.renders.get() == drawn) {
       assertTrue(System.currentTimeMillis() < deadline, "the change was not drawn unasked");
@@ -131,7 +131,7 @@ class FigureTest {
     assertTrue(f.drawComplete(20_000));
     assertEquals(drawn + 1, r.renders.get(), "drawn once, not again when asked");
     Thread.sleep(1_300); // longer than the figure counts a client as watching
-    f.params().setView(f.params().view().withZoom(0.3));
+    f.model().updateView(v -> v.withZoom(0.3));
     Thread.sleep(300);
     assertEquals(drawn + 1, r.renders.get(), "no longer watched: nothing drawn unasked");
   }
@@ -151,7 +151,7 @@ class FigureTest {
     assertEquals(f.version(), full[1]);
     // Dragging: half-size previews, not the finished frame.
     f.setPreviewScale(0.5);
-    f.params().setView(f.params().view().withZoom(0.2));
+    f.model().updateView(v -> v.withZoom(0.2));
     f.requestDraw();
     Object[] coarse = frames.poll(20, TimeUnit.SECONDS);
     assertEquals(20, ((Frame) coarse[0]).width());
@@ -187,7 +187,7 @@ class FigureTest {
         });
     LimitedRenderer r = (LimitedRenderer) rendererOf(f);
     r.failing = true;
-    f.params().setView(f.params().view().withZoom(0.2));
+    f.model().updateView(v -> v.withZoom(0.2));
     f.requestDraw();
     RuntimeException e = failures.poll(20, TimeUnit.SECONDS);
     assertEquals("the GPU went away", e.getMessage());
@@ -205,7 +205,7 @@ class FigureTest {
     f.show(new SampleSpheroid(24, 24, 12));
     LimitedRenderer r = (LimitedRenderer) rendererOf(f);
     r.gate = new CountDownLatch(1);
-    f.params().setView(f.params().view().withZoom(0.2));
+    f.model().updateView(v -> v.withZoom(0.2));
     long t0 = System.nanoTime();
     assertFalse(f.drawComplete(80), "held back by the gate");
     assertTrue((System.nanoTime() - t0) / 1e6 >= 70, "waited before answering false");
@@ -233,7 +233,7 @@ class FigureTest {
     Figure f = open();
     f.show(new SampleSpheroid(24, 24, 12));
     Frame a = f.capture();
-    f.params().setView(f.params().view().withBgColor(new double[] {0, 1, 0}));
+    f.model().updateView(v -> v.withBgColor(new double[] {0, 1, 0}));
     Frame b = f.capture();
     assertEquals(0x000000, a.pixel(0, 0));
     assertEquals(0x00ff00, b.pixel(0, 0));
@@ -248,15 +248,15 @@ class FigureTest {
   void aNewImageKeepsTheViewAndUiAndResetsChannels() {
     Figure f = open();
     f.show(new SampleSpheroid(24, 24, 12));
-    f.params().setView(f.params().view().withZoom(0.4).withClipMode(ViewParams.CLIP_SLICE));
-    f.params().setChannel(0, f.params().render().get(0).withAlpha(0.1));
-    f.params().setUi(f.params().ui().with("sidebar", "none"));
+    f.model().updateView(v -> v.withZoom(0.4).withClipMode(ViewParams.CLIP_SLICE));
+    f.model().update(s -> s.withChannel(0, s.render().get(0).withAlpha(0.1)));
+    f.model().update(s -> s.withUi(s.ui().with("sidebar", "none")));
     f.show(new SampleSpheroid(30, 30, 10));
-    assertEquals(0.4, f.params().view().zoom());
-    assertEquals(ViewParams.CLIP_SLICE, f.params().view().clipMode());
-    assertArrayEquals(new double[] {14.5, 14.5, 4.5}, f.params().view().planeCenter());
-    assertEquals(1, f.params().render().get(0).alpha());
-    assertFalse(f.params().ui().isShown("sidebar"));
+    assertEquals(0.4, f.state().view().zoom());
+    assertEquals(ViewParams.CLIP_SLICE, f.state().view().clipMode());
+    assertArrayEquals(new double[] {14.5, 14.5, 4.5}, f.state().view().planeCenter());
+    assertEquals(1, f.state().render().get(0).alpha());
+    assertFalse(f.state().ui().isShown("sidebar"));
   }
 
   @Test
@@ -279,7 +279,7 @@ class FigureTest {
     assertTrue(v.isDownsampled());
     assertEquals(16, v.sizeX());
     assertTrue(log.stream().anyMatch(m -> m.contains("Downsampled from 48×40×20")), log.toString());
-    f.params().setView(f.params().view().withZoom(0.5).withPlaneCenter(new double[] {30, 10, 5}));
+    f.model().updateView(w -> w.withZoom(0.5).withPlaneCenter(new double[] {30, 10, 5}));
     // The centre of the 40×30 view looks through the volume centre (23.5, 19.5) and meets the
     // plane at its depth, z = 5: coordinates of the 48×40×20 grid, not of the stored 16×13×6.
     PickResult p = f.pick(19.5, 14.5);

@@ -9,11 +9,15 @@ final class PinnedEdits {
   private PinnedEdits() {}
 
   static void apply(Figure f, UnaryOperator<ViewParams> view, double alpha) {
-    f.params().setView(view.apply(f.params().view()));
-    java.util.List<ChannelParams> r = new java.util.ArrayList<>();
-    for (ChannelParams c : f.params().render()) {
-      r.add(c.withAlpha(alpha));
-    }
-    f.params().setRender(r);
+    f.model().updateView(view);
+    f.model()
+        .update(
+            s -> {
+              java.util.List<ChannelParams> r = new java.util.ArrayList<>();
+              for (ChannelParams c : s.render()) {
+                r.add(c.withAlpha(alpha));
+              }
+              return s.withRender(r);
+            });
   }
 }

@@ -32,13 +32,13 @@ final class ServerFixture implements AutoCloseable {
   }
 
   static JsonNode json(RawHttp.Response r) throws IOException {
-    return ParamsJson.MAPPER.readTree(r.body());
+    return ParamsJson.parse(r.body());
   }
 
   /** The captured request of a fixture folder, with its own Content-Type. */
   RawHttp.Response postFixture(String folder) throws IOException {
     Path dir = LBIN.resolve(folder);
-    JsonNode headers = ParamsJson.MAPPER.readTree(dir.resolve("loadfig.headers.json").toFile());
+    JsonNode headers = ParamsJson.parse(dir.resolve("loadfig.headers.json"));
     return RawHttp.post(
         port,
         "/loadfig",

@@ -74,7 +74,7 @@ class LeverscViewerCommandTest {
                 HttpRequest.newBuilder(URI.create("http://localhost:" + f.port() + "/info"))
                     .build(),
                 HttpResponse.BodyHandlers.ofString());
-    JsonNode img = ParamsJson.MAPPER.readTree(r.body()).get("image");
+    JsonNode img = ParamsJson.parse(r.body()).get("image");
     assertEquals("[20,16,6]", img.get("Dimensions").toString());
     assertEquals(4, img.get("NumberOfFrames").asInt());
     f.setViewParams("{\"time\": 3}");

@@ -13,7 +13,7 @@ import org.leversc.fiji.math.SamplingPlane;
 import org.leversc.fiji.math.Vec3;
 import org.leversc.fiji.math.VolumeGeometry;
 import org.leversc.fiji.params.ChannelParams;
-import org.leversc.fiji.params.ParameterModel;
+import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.volume.Volume;
 
@@ -27,7 +27,7 @@ class CpuRendererTest {
   }
 
   private static Scene whiteScene(Volume v, double alpha, int size) {
-    ParameterModel m = new ParameterModel(v);
+    FigureState m = FigureState.of(v);
     ChannelParams c = new ChannelParams(alpha, 0, 0.5, 1, new double[] {1, 1, 1}, true);
     return new Scene(v, m.view(), List.of(c), false, size, size);
   }
@@ -129,7 +129,7 @@ class CpuRendererTest {
   @Test
   void sliceModeShowsTheInterpolatedValueAtThePickedPoint() {
     Volume v = TestScenes.ramps();
-    ParameterModel m = new ParameterModel(v);
+    FigureState m = FigureState.of(v);
     List<ChannelParams> ch = new java.util.ArrayList<>();
     for (ChannelParams c : m.render()) {
       ch.add(c.withLevels(0, 0.5, 1)); // linear, opaque, pure R, G, B

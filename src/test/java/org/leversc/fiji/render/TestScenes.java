@@ -4,7 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.leversc.fiji.math.Mat3;
 import org.leversc.fiji.params.ChannelParams;
-import org.leversc.fiji.params.ParameterModel;
+import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.volume.LoadOptions;
 import org.leversc.fiji.volume.RawUint8Source;
@@ -135,7 +135,7 @@ public final class TestScenes {
 
   /** A scene with the volume's default parameters, translucent channels, no grid. */
   public static Scene scene(Volume v, int w, int h) {
-    ParameterModel m = new ParameterModel(v);
+    FigureState m = FigureState.of(v);
     List<ChannelParams> ch = new ArrayList<>();
     for (ChannelParams c : m.render()) {
       ch.add(c.withAlpha(0.08).withLevels(0.1, 0.6, 0.95));

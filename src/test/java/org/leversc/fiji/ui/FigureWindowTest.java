@@ -174,7 +174,7 @@ class FigureWindowTest {
   void draggingRotatesTheViewAndTheImage() throws Exception {
     Frame before = shown();
     drag(cx() - 20, cy(), cx() + 20, cy(), 0);
-    ViewParams v = figure.params().view();
+    ViewParams v = figure.state().view();
     assertTrue(v.rotation().get(0, 2) != 0, "rotated about y: " + v);
     assertEquals(0, v.rotation().orthonormalityError(), 1e-9);
     assertEquals(1.0, figure.previewScale(), "refined on release");
@@ -185,62 +185,60 @@ class FigureWindowTest {
   @Test
   void shiftDraggingPansAndTheWheelZooms() throws Exception {
     drag(cx(), cy(), cx() + 20, cy() - 10, InputEvent.SHIFT_DOWN_MASK);
-    double[] pan = figure.params().view().pan();
+    double[] pan = figure.state().view().pan();
     assertTrue(pan[0] > 0 && pan[1] < 0, "panned right and up");
-    assertEquals(Mat3.identity().toColumnMajor4x4()[0], figure.params().view().worldRot()[0]);
+    assertEquals(Mat3.identity().toColumnMajor4x4()[0], figure.state().view().worldRot()[0]);
     Frame before = shown();
     wheel(cx(), cy(), -3, 0);
-    assertEquals(1 - Math.pow(Navigation.ZOOM_STEP, -3), figure.params().view().zoom(), 1e-12);
+    assertEquals(1 - Math.pow(Navigation.ZOOM_STEP, -3), figure.state().view().zoom(), 1e-12);
     assertTrue(shown().difference(before)[0] > 1, "the picture grew");
   }
 
   @Test
   void ctrlWheelAndPageKeysMoveThePlane() throws Exception {
-    double z0 = figure.params().view().planeCenter()[2];
+    double z0 = figure.state().view().planeCenter()[2];
     wheel(cx(), cy(), 2, InputEvent.CTRL_DOWN_MASK);
-    double z1 = figure.params().view().planeCenter()[2];
+    double z1 = figure.state().view().planeCenter()[2];
     // Two steps of the finest spacing (x: 80/48 µm) away, in z voxels of 80/24 µm.
     assertEquals(z0 + 2 * (80.0 / 48) / (80.0 / 24), z1, 1e-9, "two finest steps away");
     key(KeyEvent.VK_PAGE_UP);
-    assertTrue(figure.params().view().planeCenter()[2] < z1);
-    assertEquals(0, figure.params().view().zoom(), "ctrl-wheel does not zoom");
+    assertTrue(figure.state().view().planeCenter()[2] < z1);
+    assertEquals(0, figure.state().view().zoom(), "ctrl-wheel does not zoom");
   }
 
   @Test
   void clipModesFromKeysComboAndApiAreOneState() throws Exception {
     Frame off = shown();
     key(KeyEvent.VK_C);
-    assertEquals(ViewParams.CLIP_BEHIND_PLANE, figure.params().view().clipMode());
+    assertEquals(ViewParams.CLIP_BEHIND_PLANE, figure.state().view().clipMode());
     flush();
     assertEquals(1, window.clipMode.getSelectedIndex(), "the combo follows");
     SwingUtilities.invokeAndWait(() -> window.clipMode.setSelectedIndex(2));
-    assertEquals(ViewParams.CLIP_SLICE, figure.params().view().clipMode());
+    assertEquals(ViewParams.CLIP_SLICE, figure.state().view().clipMode());
     Frame slice = shown();
     assertTrue(slice.difference(off)[0] > 1, "the slice looks different");
-    figure.params().setView(figure.params().view().withClipMode(0));
+    figure.model().updateView(v -> v.withClipMode(0));
     flush();
     flush();
     assertEquals(0, window.clipMode.getSelectedIndex(), "an API change shows in the window");
     key(KeyEvent.VK_R);
     assertEquals(
         ViewParams.defaults(figure.volume().sourceGeometry().centreVoxel().toArray()).zoom(),
-        figure.params().view().zoom());
+        figure.state().view().zoom());
   }
 
   @Test
   void channelSlidersEditTheRenderParameters() throws Exception {
     Frame before = shown();
     SwingUtilities.invokeAndWait(() -> window.channelPanel(0).dark.setValue(300));
-    assertEquals(0.3, figure.params().render().get(0).dark(), 1e-12);
+    assertEquals(0.3, figure.state().render().get(0).dark(), 1e-12);
     SwingUtilities.invokeAndWait(() -> window.channelPanel(1).visible.doClick());
-    assertFalse(figure.params().render().get(1).visible());
+    assertFalse(figure.state().render().get(1).visible());
     assertTrue(shown().difference(before)[0] > 1, "the picture changed");
     // Dragging dark past bright pushes bright along.
     SwingUtilities.invokeAndWait(() -> window.channelPanel(0).dark.setValue(900));
-    assertEquals(0.9, figure.params().render().get(0).bright(), 1e-12);
-    figure
-        .params()
-        .postRender(org.leversc.fiji.params.ParamsJson.MAPPER.readTree("[{\"alpha\": 0.25}]"));
+    assertEquals(0.9, figure.state().render().get(0).bright(), 1e-12);
+    post("renderParams", "[{\"alpha\": 0.25}]");
     flush();
     flush();
     assertEquals(250, window.channelPanel(0).alpha.getValue(), "API edits show in the sidebar");
@@ -248,18 +246,12 @@ class FigureWindowTest {
 
   @Test
   void uiParamsHideAndShowTheWindowsParts() throws Exception {
-    figure
-        .params()
-        .postUi(
-            org.leversc.fiji.params.ParamsJson.MAPPER.readTree(
-                "{\"sidebar\": \"none\", \"webToolbar\": \"none\"}"));
+    post("uiParams", "{\"sidebar\": \"none\", \"webToolbar\": \"none\"}");
     flush();
     flush();
     assertFalse(window.sidebar().isVisible());
     assertFalse(window.toolbar().isVisible());
-    figure
-        .params()
-        .postUi(org.leversc.fiji.params.ParamsJson.MAPPER.readTree("{\"sidebar\": \"block\"}"));
+    post("uiParams", "{\"sidebar\": \"block\"}");
     flush();
     flush();
     assertTrue(window.sidebar().isVisible());
@@ -268,9 +260,7 @@ class FigureWindowTest {
 
   @Test
   void theReadoutShowsThePickedVoxelAndAClickReportsIt() throws Exception {
-    figure
-        .params()
-        .setView(figure.params().view().withZoom(0.4).withPlaneCenter(new double[] {30, 20, 10}));
+    figure.model().updateView(v -> v.withZoom(0.4).withPlaneCenter(new double[] {30, 20, 10}));
     int x = cx() + 10;
     int y = cy() - 10;
     mouse(MouseEvent.MOUSE_MOVED, x, y, 0, MouseEvent.NOBUTTON, 0);
@@ -289,9 +279,7 @@ class FigureWindowTest {
     assertEquals(
         List.of(p.voxel()[0], p.voxel()[1], p.voxel()[2]),
         List.of(clicks.get(0).voxel()[0], clicks.get(0).voxel()[1], clicks.get(0).voxel()[2]));
-    figure
-        .params()
-        .postUi(org.leversc.fiji.params.ParamsJson.MAPPER.readTree("{\"coordinates\": \"none\"}"));
+    post("uiParams", "{\"coordinates\": \"none\"}");
     mouse(MouseEvent.MOUSE_MOVED, x + 1, y, 0, MouseEvent.NOBUTTON, 0);
     assertFalse(window.renderArea().readoutLabel().isVisible());
     assertNotEquals("", window.renderArea().readoutText());
@@ -309,5 +297,11 @@ class FigureWindowTest {
     assertEquals(window.renderArea().getHeight(), figure.viewHeight());
     Frame f = shown();
     assertEquals(figure.viewWidth(), f.width());
+  }
+
+  /** A (partial) parameter update as a script sends it. */
+  private void post(String kind, String json) {
+    var update = org.leversc.fiji.params.ParamsJson.parse(json);
+    figure.model().update(s -> org.leversc.fiji.params.ParamsJson.merge(s, kind, update));
   }
 }

@@ -38,14 +38,11 @@ class FrameViewTest {
     Figure figure = new Figure(6, "view test", new GlRenderer(), 96, 72, m -> {});
     figure.show(new SampleSpheroid(40, 40, 20));
     // The plane grid's lines are a pixel wide at any resolution: left out of the comparison.
-    figure.params().setUi(figure.params().ui().with("planeGrid", UiParams.HIDDEN));
+    figure.model().update(s -> s.withUi(s.ui().with("planeGrid", UiParams.HIDDEN)));
     figure
-        .params()
-        .setView(
-            figure
-                .params()
-                .view()
-                .withWorldRot(Mat3.rotation(1, 1, 0, Math.toRadians(30)).toColumnMajor4x4()));
+        .model()
+        .updateView(
+            v -> v.withWorldRot(Mat3.rotation(1, 1, 0, Math.toRadians(30)).toColumnMajor4x4()));
     RenderArea[] area = new RenderArea[1];
     JFrame[] window = new JFrame[1];
     SwingUtilities.invokeAndWait(
@@ -89,7 +86,7 @@ class FrameViewTest {
             }
           });
       figure.setPreviewScale(0.5);
-      figure.params().setView(figure.params().view().withZoom(0.05));
+      figure.model().updateView(v -> v.withZoom(0.05));
       assertTrue(got.await(30, TimeUnit.SECONDS), "a preview frame is drawn");
       assertEquals(48, preview[0].width());
       assertEquals(36, preview[0].height());
@@ -112,7 +109,7 @@ class FrameViewTest {
       double[] dc = new Frame(96, 72, upPx).difference(refined);
       assertTrue(dc[0] > 0 && dc[0] < 6, "half resolution: mean difference " + dc[0]);
       // A new background shows on the next frame.
-      figure.params().setView(figure.params().view().withBgColor(new double[] {0, 0, 1}));
+      figure.model().updateView(v -> v.withBgColor(new double[] {0, 0, 1}));
       assertEquals(0x0000ff, view.nextPaintedFrame().get(30, TimeUnit.SECONDS).pixel(0, 0));
     } finally {
       SwingUtilities.invokeAndWait(

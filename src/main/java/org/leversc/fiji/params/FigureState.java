@@ -1,0 +1,213 @@
+package org.leversc.fiji.params;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Objects;
+import org.leversc.fiji.volume.ChannelInfo;
+import org.leversc.fiji.volume.Volume;
+
+/**
+ * Everything a figure shows, as one immutable value: the image (with where it came from), the view,
+ * render and UI parameters (SPEC §5), and the version the {@link FigureModel} gave it when it was
+ * committed. Every {@code with…} method validates what it changes and returns a new state, so a
+ * state is valid by construction and an update built from them is refused whole or taken whole.
+ */
+public final class FigureState {
+
+  private final long version;
+  private final Volume volume;
+  private final ImageLink link;
+  private final ViewParams view;
+  private final List<ChannelParams> render;
+  private final UiParams ui;
+
+  /**
+   * Where the image shown came from, for those who follow it (a Fiji window moves its ImagePlus to
+   * the clicked slice): a title for the window and the source object itself. A new image from
+   * anywhere else replaces the link, so nothing keeps following an image that is no longer shown.
+   *
+   * @param title the image's title, or null (the figure's own title is shown)
+   * @param source the object the image was read from (e.g. an ImagePlus), or null
+   */
+  public record ImageLink(String title, Object source) {
+    /** No title, no source: an image sent over HTTP. */
+    public static final ImageLink NONE = new ImageLink(null, null);
+  }
+
+  private FigureState(
+      long version,
+      Volume volume,
+      ImageLink link,
+      ViewParams view,
+      List<ChannelParams> render,
+      UiParams ui) {
+    this.version = version;
+    this.volume = volume;
+    this.link = link;
+    this.view = view;
+    this.render = List.copyOf(render);
+    this.ui = ui;
+  }
+
+  /** The state of a figure that shows no image yet: no channels, one time point. */
+  public static FigureState empty() {
+    return new FigureState(
+        0,
+        null,
+        ImageLink.NONE,
+        ViewParams.defaults(new double[3]),
+        List.of(),
+        UiParams.defaults());
+  }
+
+  /** The state of a figure showing {@code volume} with its default parameters. */
+  public static FigureState of(Volume volume) {
+    return empty().withImage(volume, ImageLink.NONE);
+  }
+
+  /** The number the model gave this state; it grows by one with every committed change. */
+  public long version() {
+    return version;
+  }
+
+  /** The image shown, or null while the figure is empty. */
+  public Volume volume() {
+    return volume;
+  }
+
+  /** Where the image came from ({@link ImageLink#NONE} for uploads and empty figures). */
+  public ImageLink link() {
+    return link;
+  }
+
+  public ViewParams view() {
+    return view;
+  }
+
+  /** One entry per channel, in channel order. */
+  public List<ChannelParams> render() {
+    return render;
+  }
+
+  public UiParams ui() {
+    return ui;
+  }
+
+  public int channels() {
+    return volume == null ? 0 : volume.channels();
+  }
+
+  /** Time points of the image (1 while empty). */
+  public int frames() {
+    return volume == null ? 1 : volume.frames();
+  }
+
+  /** The voxel coordinates of the volume's centre (the origin while empty). */
+  public double[] centre() {
+    return volume == null ? new double[3] : volume.sourceGeometry().centreVoxel().toArray();
+  }
+
+  /** Whether the UI element is shown (see {@link UiParams}). */
+  public boolean isShown(String uiField) {
+    return ui.isShown(uiField);
+  }
+
+  /**
+   * A new image: its channels get their default render parameters; the view keeps rotation, zoom,
+   * pan, background, clip mode and sample rate, moves the plane to the new centre where the grid
+   * changed, and clamps the time point; the UI is kept; the link is replaced.
+   */
+  public FigureState withImage(Volume v, ImageLink newLink) {
+    Objects.requireNonNull(v, "volume");
+    double[] newCentre = v.sourceGeometry().centreVoxel().toArray();
+    boolean sameGrid = volume != null && Arrays.equals(centre(), newCentre);
+    ViewParams nv = sameGrid ? view : view.withPlaneCenter(newCentre);
+    nv = nv.withTime(Math.min(nv.time(), v.frames() - 1));
+    return new FigureState(
+        version, v, newLink == null ? ImageLink.NONE : newLink, nv, defaultChannels(v), ui);
+  }
+
+  /**
+   * @throws InvalidParameterException naming the first bad field; nothing changes
+   */
+  public FigureState withView(ViewParams v) {
+    v.validate(frames());
+    return new FigureState(version, volume, link, v, render, ui);
+  }
+
+  /**
+   * All channels' render parameters; the list must hold one entry per channel.
+   *
+   * @throws InvalidParameterException naming the first bad field; nothing changes
+   */
+  public FigureState withRender(List<ChannelParams> channelParams) {
+    if (channelParams.size() != channels()) {
+      throw new InvalidParameterException(
+          "renderParams",
+          "has " + channelParams.size() + " entries, the image has " + channels() + " channels");
+    }
+    for (int i = 0; i < channelParams.size(); i++) {
+      channelParams.get(i).validate(i);
+    }
+    return new FigureState(version, volume, link, view, channelParams, ui);
+  }
+
+  /** One channel's render parameters (0-based index). */
+  public FigureState withChannel(int index, ChannelParams c) {
+    if (index < 0 || index >= channels()) {
+      throw new InvalidParameterException(
+          "renderParams", "no channel " + index + " (the image has " + channels() + ")");
+    }
+    List<ChannelParams> next = new ArrayList<>(render);
+    next.set(index, c);
+    return withRender(next);
+  }
+
+  public FigureState withUi(UiParams u) {
+    return new FigureState(version, volume, link, view, render, Objects.requireNonNull(u, "ui"));
+  }
+
+  /** The default view (rotation, zoom, pan, plane); background, clip, sample rate, time kept. */
+  public FigureState withViewReset() {
+    ViewParams d = ViewParams.defaults(centre());
+    return withView(
+        d.withBgColor(view.bgColor())
+            .withClipMode(view.clipMode())
+            .withSampleRate(view.sampleRate())
+            .withTime(view.time()));
+  }
+
+  /** This state as committed with a version (for the model only). */
+  FigureState withVersion(long v) {
+    return new FigureState(v, volume, link, view, render, ui);
+  }
+
+  /** Whether two states show the same thing (versions aside). */
+  boolean sameContent(FigureState o) {
+    return volume == o.volume
+        && link.equals(o.link)
+        && view.equals(o.view)
+        && render.equals(o.render)
+        && ui.equals(o.ui);
+  }
+
+  /** Default render parameters: opaque, medium 0.5, visible, levels and colour from the data. */
+  public static List<ChannelParams> defaultChannels(Volume v) {
+    return defaultChannels(v.channelInfo());
+  }
+
+  /** Default render parameters for channels described by {@code info}. */
+  public static List<ChannelParams> defaultChannels(List<ChannelInfo> info) {
+    List<ChannelParams> out = new ArrayList<>();
+    for (ChannelInfo ci : info) {
+      out.add(new ChannelParams(1, ci.dark(), 0.5, ci.bright(), ci.color(), true));
+    }
+    return out;
+  }
+
+  @Override
+  public String toString() {
+    return "FigureState[v" + version + ", " + channels() + " channels, " + view + "]";
+  }
+}

@@ -1,0 +1,131 @@
+package org.leversc.fiji.plugin;
+
+import ij.ImagePlus;
+import ij.gui.PointRoi;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.function.Consumer;
+import java.util.function.IntConsumer;
+import javax.swing.SwingUtilities;
+import org.leversc.fiji.figure.PickResult;
+import org.leversc.fiji.ui.FigureWindow;
+
+/**
+ * Opens the window of a figure where there is a display, and carries out what the window asks:
+ * clicks move the source ImagePlus, Snapshot and Re-send run on a worker thread (they wait for a
+ * frame or load an image, which the event thread must never do).
+ */
+final class FigureWindows {
+
+  private final ExecutorService worker =
+      Executors.newSingleThreadExecutor(
+          r -> {
+            Thread t = new Thread(r, "leversc-window-actions");
+            t.setDaemon(true);
+            return t;
+          });
+  private final Consumer<LeverscFigure> resend;
+  private final IntConsumer closed;
+  private final Consumer<String> warn;
+
+  /**
+   * @param resend shows a figure's source image again in that figure
+   * @param closed hears the number of a figure whose window the user closed
+   * @param warn hears failures of window actions
+   */
+  FigureWindows(Consumer<LeverscFigure> resend, IntConsumer closed, Consumer<String> warn) {
+    this.resend = resend;
+    this.closed = closed;
+    this.warn = warn;
+  }
+
+  /** Opens the figure's window (on the event thread, waiting for it where called elsewhere). */
+  void open(LeverscFigure f) {
+    Runnable create =
+        () -> {
+          FigureWindow w = new FigureWindow(f.figure(), "Leversc " + f.number(), actions(f));
+          f.setWindow(w);
+          w.setLocationByPlatform(true);
+          w.setVisible(true);
+        };
+    try {
+      if (SwingUtilities.isEventDispatchThread()) {
+        create.run();
+      } else {
+        SwingUtilities.invokeAndWait(create);
+      }
+    } catch (Exception e) {
+      throw new IllegalStateException("cannot open the viewer window: " + e, e);
+    }
+  }
+
+  /** Closes a figure's window, if it has one. */
+  static void dispose(LeverscFigure f) {
+    FigureWindow w = f.window();
+    if (w != null) {
+      SwingUtilities.invokeLater(w::dispose);
+    }
+  }
+
+  private void offEventThread(String what, Runnable r) {
+    worker.execute(
+        () -> {
+          try {
+            r.run();
+          } catch (RuntimeException e) {
+            warn.accept(what + " failed: " + e.getMessage());
+          }
+        });
+  }
+
+  private FigureWindow.Actions actions(LeverscFigure f) {
+    return new FigureWindow.Actions() {
+      @Override
+      public void voxelClicked(PickResult pick) {
+        moveSourceTo(f, pick);
+      }
+
+      @Override
+      public void snapshot() {
+        offEventThread(
+            "snapshot",
+            () -> {
+              ImagePlus shot = f.capture();
+              shot.setTitle("Snapshot of figure " + f.number());
+              shot.show();
+            });
+      }
+
+      @Override
+      public void resend() {
+        offEventThread("re-send", () -> resend.accept(f));
+      }
+
+      @Override
+      public boolean canResend() {
+        return true;
+      }
+
+      @Override
+      public void closed() {
+        closed.accept(f.number());
+      }
+    };
+  }
+
+  /** Moves the source image to the clicked voxel's slice and time point and marks it. */
+  static void moveSourceTo(LeverscFigure f, PickResult pick) {
+    ImagePlus imp = f.source(); // null once a script replaced the image
+    if (imp == null || pick.voxel() == null) {
+      return;
+    }
+    int[] v = pick.voxel();
+    int t = f.figure().state().view().time();
+    imp.setPosition(imp.getC(), v[2] + 1, Math.min(imp.getNFrames(), t + 1));
+    imp.setRoi(new PointRoi(v[0], v[1]));
+  }
+
+  void shutdown() {
+    worker.shutdown();
+  }
+}
