@@ -1,5 +1,10 @@
 package org.leversc.fiji.figure;
 
+import org.leversc.fiji.math.Pick;
+import org.leversc.fiji.params.FigureState;
+import org.leversc.fiji.params.ViewCamera;
+import org.leversc.fiji.volume.Volume;
+
 /**
  * What lies under a pixel of the render area, where its ray meets the sampling plane.
  *
@@ -9,4 +14,24 @@ package org.leversc.fiji.figure;
  * @param inside whether the point lies inside the volume
  * @param values per-channel normalized values at the voxel, or null where outside
  */
-public record PickResult(int[] voxel, double[] position, boolean inside, double[] values) {}
+public record PickResult(int[] voxel, double[] position, boolean inside, double[] values) {
+
+  /**
+   * The pick under a frame position of a state drawn at W×H (pixel units, pixel (i, j) centred at
+   * (i + 0.5, j + 0.5)), in the image's own voxel grid.
+   *
+   * @return the pick, or null where the state shows no image
+   */
+  public static PickResult of(FigureState s, int width, int height, double px, double py) {
+    Volume v = s.volume();
+    if (v == null) {
+      return null;
+    }
+    Pick pick = ViewCamera.pick(v.sourceGeometry(), s.view(), width, height, px, py);
+    if (pick == null || !pick.position().isFinite()) {
+      return new PickResult(null, null, false, null);
+    }
+    double[] values = pick.inside() ? v.valuesAtSource(s.view().time(), pick.position()) : null;
+    return new PickResult(pick.voxel(), pick.position().toArray(), pick.inside(), values);
+  }
+}

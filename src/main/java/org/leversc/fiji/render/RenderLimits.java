@@ -1,5 +1,10 @@
 package org.leversc.fiji.render;
 
+import org.leversc.fiji.volume.LoadOptions;
+import org.leversc.fiji.volume.Volume;
+import org.leversc.fiji.volume.VolumeLoader;
+import org.leversc.fiji.volume.VoxelSource;
+
 /**
  * What a renderer can hold and draw.
  *
@@ -9,4 +14,22 @@ package org.leversc.fiji.render;
  * @param maxChannels most channels one volume may have
  */
 public record RenderLimits(
-    int maxTextureSize, long maxVolumeBytes, int maxFrameSize, int maxChannels) {}
+    int maxTextureSize, long maxVolumeBytes, int maxFrameSize, int maxChannels) {
+
+  /**
+   * Loads an image as these limits allow (downsampled to fit where it is too large).
+   *
+   * @throws IllegalArgumentException where the image has more channels than a renderer shows
+   */
+  public Volume load(VoxelSource source) {
+    if (source.channels() > maxChannels) {
+      throw new IllegalArgumentException(
+          "the image has "
+              + source.channels()
+              + " channels; the renderer shows at most "
+              + maxChannels);
+    }
+    return VolumeLoader.load(
+        source, LoadOptions.DEFAULT.withLimits(maxTextureSize, maxVolumeBytes));
+  }
+}

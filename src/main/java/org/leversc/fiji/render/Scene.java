@@ -2,6 +2,7 @@ package org.leversc.fiji.render;
 
 import java.util.List;
 import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.volume.Volume;
 
@@ -36,6 +37,12 @@ public record Scene(
       throw new IllegalArgumentException("time " + view.time() + " outside the volume");
     }
     channels = List.copyOf(channels);
+  }
+
+  /** The scene of a figure state at a frame size, or null where the state shows no image. */
+  public static Scene of(FigureState s, int w, int h) {
+    Volume v = s.volume();
+    return v == null ? null : new Scene(v, s.view(), s.render(), s.isShown("planeGrid"), w, h);
   }
 
   public Scene withSize(int w, int h) {

@@ -11,13 +11,14 @@ import java.util.concurrent.CompletableFuture;
 import javax.swing.JComponent;
 import javax.swing.SwingUtilities;
 import org.leversc.fiji.figure.Figure;
+import org.leversc.fiji.figure.FrameListener;
 import org.leversc.fiji.render.Frame;
 
 /**
  * Shows the frames a figure draws, scaled to the component (smoothly for the coarse frames drawn
  * while the user drags). Where drawing fails it says so over the last frame.
  */
-public final class FrameView extends JComponent implements Figure.FrameListener {
+public final class FrameView extends JComponent implements FrameListener {
 
   private static final long serialVersionUID = 1L;
 

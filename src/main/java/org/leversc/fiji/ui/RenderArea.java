@@ -15,6 +15,7 @@ import javax.swing.JLabel;
 import javax.swing.JLayeredPane;
 import javax.swing.SwingUtilities;
 import javax.swing.Timer;
+import org.leversc.fiji.figure.ChangeListener;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.PickResult;
 import org.leversc.fiji.math.VolumeGeometry;
@@ -43,7 +44,7 @@ public final class RenderArea extends JLayeredPane {
   private final FrameView surface;
   private final JLabel readout = new JLabel();
   private final Timer refine;
-  private final transient Figure.ChangeListener changes = this::sceneChanged;
+  private final transient ChangeListener changes = this::sceneChanged;
   private String readoutText = "";
 
   /**

@@ -437,7 +437,7 @@ public final class Benchmarks {
     HttpClient http = HttpClient.newBuilder().version(HttpClient.Version.HTTP_1_1).build();
     String base = "http://localhost:" + server.port();
     int frames = 20;
-    Scene s = Figure.scene(figure.state(), 512, 512);
+    Scene s = Scene.of(figure.state(), 512, 512);
     // PNG is what the LEVERSC clients capture; raw pixels are this viewer's option for scripts.
     // Each is timed once warm (one untimed frame first), and the three are taken in turn, three
     // rounds, so that the machine's drift reaches all alike; medians of the rounds.

@@ -178,7 +178,7 @@ class FigureTest {
     java.util.concurrent.BlockingQueue<RuntimeException> failures =
         new java.util.concurrent.LinkedBlockingQueue<>();
     f.addFrameListener(
-        new Figure.FrameListener() {
+        new FrameListener() {
           public void frameDrawn(Frame frame, long version, boolean preview) {}
 
           public void drawFailed(RuntimeException e) {

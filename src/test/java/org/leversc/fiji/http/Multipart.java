@@ -5,10 +5,10 @@ import java.nio.charset.StandardCharsets;
 import java.util.List;
 
 /** Builds multipart/form-data bodies as the LEVERSC Python client does. */
-final class Multipart {
+public final class Multipart {
 
   static final String BOUNDARY = "7c1f00d5e2b84d6b9a0c3e1f2a4b5c6d";
-  static final String CONTENT_TYPE = "multipart/form-data; boundary=" + BOUNDARY;
+  public static final String CONTENT_TYPE = "multipart/form-data; boundary=" + BOUNDARY;
 
   private final ByteArrayOutputStream out = new ByteArrayOutputStream();
 
@@ -62,7 +62,7 @@ final class Multipart {
   }
 
   /** A whole /loadfig body for channels packed four to a part. */
-  static byte[] loadfig(int[] dims, List<byte[]> channels, double[] voxelSize) {
+  public static byte[] loadfig(int[] dims, List<byte[]> channels, double[] voxelSize) {
     int[] packs = new int[(channels.size() + 3) / 4];
     for (int p = 0; p < packs.length; p++) {
       packs[p] = Math.min(4, channels.size() - 4 * p);

@@ -1,7 +1,10 @@
 package org.leversc.fiji.plugin;
 
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assertions.fail;
 
@@ -11,6 +14,7 @@ import ij.gui.PointRoi;
 import java.awt.GraphicsEnvironment;
 import java.awt.event.InputEvent;
 import java.awt.event.MouseEvent;
+import java.util.concurrent.TimeUnit;
 import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Assumptions;
@@ -111,5 +115,81 @@ class LeverscWindowTest {
     LeverscFigure again = lsc.show(other, f.number());
     assertEquals(port, again.port());
     lsc.close(again.number());
+  }
+
+  /** Clicks the middle of the render area, as a user does. */
+  private static void clickCentre(LeverscFigure f) throws Exception {
+    var surface = f.window().renderArea().surface();
+    int x = surface.getWidth() / 2;
+    int y = surface.getHeight() / 2;
+    SwingUtilities.invokeAndWait(
+        () -> {
+          surface.dispatchEvent(
+              new MouseEvent(
+                  surface,
+                  MouseEvent.MOUSE_PRESSED,
+                  0,
+                  InputEvent.BUTTON1_DOWN_MASK,
+                  x,
+                  y,
+                  1,
+                  false,
+                  MouseEvent.BUTTON1));
+          surface.dispatchEvent(
+              new MouseEvent(
+                  surface, MouseEvent.MOUSE_RELEASED, 0, 0, x, y, 1, false, MouseEvent.BUTTON1));
+        });
+  }
+
+  @Test
+  void aScriptsUploadDetachesTheWindowFromItsImagePlus() throws Exception {
+    ImagePlus imp = IJ.createImage("fiji stack", "8-bit ramp", 40, 30, 12);
+    LeverscService lsc = context.service(LeverscService.class);
+    LeverscFigure f = lsc.show(imp);
+    assertTrue(f.window().getTitle().contains("fiji stack"), f.window().getTitle());
+    assertEquals(imp, f.source());
+    // A script (e.g. the Python client) shows its own array in the same figure.
+    int[] dims = {16, 12, 6};
+    byte[] body =
+        org.leversc.fiji.http.Multipart.loadfig(
+            dims, java.util.List.of(new byte[16 * 12 * 6]), new double[] {1, 1, 1});
+    var r =
+        java.net.http.HttpClient.newHttpClient()
+            .send(
+                java.net.http.HttpRequest.newBuilder(
+                        java.net.URI.create("http://127.0.0.1:" + f.port() + "/loadfig"))
+                    .header("Content-Type", org.leversc.fiji.http.Multipart.CONTENT_TYPE)
+                    .POST(java.net.http.HttpRequest.BodyPublishers.ofByteArray(body))
+                    .build(),
+                java.net.http.HttpResponse.BodyHandlers.ofString());
+    assertEquals(200, r.statusCode(), r.body());
+    assertEquals(null, f.source(), "the window no longer follows the ImagePlus");
+    flushEvents();
+    assertFalse(f.window().getTitle().contains("fiji stack"), f.window().getTitle());
+    imp.setPosition(1, 3, 1);
+    imp.deleteRoi();
+    f.setViewParams("{\"zoom\": 0.4}");
+    clickCentre(f);
+    assertEquals(3, imp.getZ(), "a click no longer moves the unrelated image");
+    assertNull(imp.getRoi(), "nor marks it");
+  }
+
+  @Test
+  void drawingOnASnapshotLeavesTheWindowAndScreenCapAlone() throws Exception {
+    ImagePlus imp = IJ.createImage("snap", "8-bit ramp", 40, 30, 12);
+    LeverscFigure f = context.service(LeverscService.class).show(imp);
+    org.leversc.fiji.render.Frame painted =
+        f.window().renderArea().surface().nextPaintedFrame().get(60, TimeUnit.SECONDS);
+    int[] before = painted.rgb().clone();
+    ImagePlus shot = f.capture();
+    shot.getProcessor().setColor(java.awt.Color.MAGENTA);
+    shot.getProcessor().fill();
+    assertArrayEquals(before, painted.rgb(), "the frame on screen is not the script's image");
+    assertArrayEquals(before, f.figure().capture().rgb(), "nor what /screenCap serves");
+  }
+
+  private static void flushEvents() throws Exception {
+    SwingUtilities.invokeAndWait(() -> {});
+    SwingUtilities.invokeAndWait(() -> {});
   }
 }

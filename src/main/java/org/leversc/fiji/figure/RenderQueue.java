@@ -1,0 +1,437 @@
+package org.leversc.fiji.figure;
+
+import java.util.ArrayDeque;
+import java.util.Arrays;
+import java.util.List;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.function.Consumer;
+import java.util.function.Supplier;
+import org.leversc.fiji.params.FigureState;
+import org.leversc.fiji.render.Frame;
+import org.leversc.fiji.render.Renderer;
+import org.leversc.fiji.render.Scene;
+
+/**
+ * A figure's render thread and the work it does, one frame at a time: frames of the view (full, or
+ * previews while the user drags), then offscreen captures, taking turns while both wait. All of it
+ * draws the target current when the frame starts, so it never draws a state older than the one a
+ * caller waits for. Everything waiting is bounded: at most {@link Figure#MAX_QUEUED_CAPTURES}
+ * captures of distinct sizes (identical ones share one rendering), each waiting at most {@link
+ * Figure#CAPTURE_TIMEOUT_MS}; a capture nobody waits for any more is dropped before it starts.
+ */
+final class RenderQueue {
+
+  /** What to draw: a state at a view size, and the figure version they make together. */
+  record Target(FigureState state, int width, int height, long version) {}
+
+  /** Within this time of a client's poll or capture, changes are drawn at once. */
+  private static final long WATCH_NANOS = 1_000_000_000L;
+
+  private record Drawn(Frame frame, long version) {}
+
+  /** An offscreen capture: its size, its outcome, and how many callers still wait for it. */
+  private static final class Offscreen {
+    final int width;
+    final int height;
+    Frame result;
+    RuntimeException failure;
+    boolean started;
+    boolean done;
+    int waiters = 1;
+
+    Offscreen(int width, int height) {
+      this.width = width;
+      this.height = height;
+    }
+  }
+
+  private final String name;
+  private final Renderer renderer;
+  private final Supplier<Target> target;
+  private final Consumer<String> log;
+  private final Thread thread;
+  final List<FrameListener> frameListeners = new CopyOnWriteArrayList<>();
+
+  /** Guards the fields below it and is notified whenever a frame or capture finishes. */
+  private final Object work = new Object();
+
+  private boolean drawQueued;
+  private boolean fullWanted; // pollers and captures need the full frame over a preview
+  private boolean redisplay; // a window needs the current frame again, even where drawn
+  private boolean captureTurn; // the next turn goes to a waiting capture
+  private final ArrayDeque<Offscreen> captures = new ArrayDeque<>();
+  private long failures; // draws of the view that failed, counted
+  private RuntimeException failure; // the last of them
+  private volatile Drawn last; // the last full frame drawn at the view size
+  private volatile long previewVersion = -1;
+  private volatile double previewScale = 1;
+  private volatile long watchedAt = System.nanoTime() - 2 * WATCH_NANOS;
+  private volatile boolean closed;
+
+  RenderQueue(String name, Renderer renderer, Supplier<Target> target, Consumer<String> log) {
+    this.name = name;
+    this.renderer = renderer;
+    this.target = target;
+    this.log = log;
+    thread = new Thread(this::loop, name + "-render");
+    thread.setDaemon(true);
+  }
+
+  /** Whether a client polled or captured within the last second. */
+  boolean watched() {
+    return System.nanoTime() - watchedAt < WATCH_NANOS;
+  }
+
+  void setPreviewScale(double scale) {
+    if (scale != previewScale) {
+      previewScale = scale;
+      if (scale == 1) {
+        requestDraw();
+      }
+    }
+  }
+
+  double previewScale() {
+    return previewScale;
+  }
+
+  void requestRedisplay() {
+    synchronized (work) {
+      redisplay = true;
+    }
+    requestDraw();
+  }
+
+  void requestDraw() {
+    synchronized (work) {
+      queueDraw(false);
+    }
+  }
+
+  /** Queues a frame of the view (held: {@link #work}); the thread starts with the first. */
+  private void queueDraw(boolean full) {
+    if (closed) {
+      return;
+    }
+    fullWanted |= full;
+    if (!drawQueued) {
+      drawQueued = true;
+      wake();
+    }
+  }
+
+  /** Starts the thread with its first work, or wakes it (held: {@link #work}). */
+  private void wake() {
+    if (thread.getState() == Thread.State.NEW) {
+      thread.start();
+    }
+    work.notifyAll();
+  }
+
+  boolean drawComplete() {
+    watchedAt = System.nanoTime();
+    if (isDrawn(target.get().version())) {
+      return true;
+    }
+    synchronized (work) {
+      queueDraw(true);
+    }
+    return false;
+  }
+
+  private boolean isDrawn(long version) {
+    Drawn d = last;
+    return d != null && d.version() == version;
+  }
+
+  boolean drawComplete(long maxWaitMillis) {
+    if (drawComplete()) {
+      return true;
+    }
+    long deadline = System.nanoTime() + maxWaitMillis * 1_000_000;
+    synchronized (work) {
+      while (!isDrawn(target.get().version())) {
+        long left = (deadline - System.nanoTime()) / 1_000_000;
+        if (left <= 0 || closed) {
+          return false;
+        }
+        try {
+          work.wait(left);
+        } catch (InterruptedException e) {
+          Thread.currentThread().interrupt();
+          return false;
+        }
+      }
+      return true;
+    }
+  }
+
+  /** A copy of the view's frame of a version at least {@code wanted}, drawn if need be. */
+  Frame capture() {
+    watchedAt = System.nanoTime();
+    if (Thread.currentThread() == thread) {
+      return drawCurrent().frame().copy(); // a frame listener capturing: draw inline
+    }
+    long wanted = target.get().version();
+    long deadline = System.nanoTime() + Figure.CAPTURE_TIMEOUT_MS * 1_000_000;
+    synchronized (work) {
+      long failedBefore = failures;
+      while (true) {
+        Drawn d = last;
+        if (d != null && d.version() >= wanted) {
+          return d.frame().copy();
+        }
+        if (failures > failedBefore) { // a draw made for this call failed
+          throw new IllegalStateException("drawing failed: " + failure.getMessage(), failure);
+        }
+        requireOpen();
+        queueDraw(true);
+        awaitWork(deadline);
+      }
+    }
+  }
+
+  /** The current state rendered offscreen at a size other than the view's. */
+  Frame capture(int width, int height) {
+    watchedAt = System.nanoTime();
+    if (Thread.currentThread() == thread) {
+      return renderNow(target.get().state(), width, height);
+    }
+    long deadline = System.nanoTime() + Figure.CAPTURE_TIMEOUT_MS * 1_000_000;
+    synchronized (work) {
+      requireOpen();
+      Offscreen job = join(width, height);
+      try {
+        while (!job.done) {
+          awaitWork(deadline);
+        }
+      } catch (RuntimeException e) {
+        if (--job.waiters == 0 && !job.started) {
+          captures.remove(job); // nobody waits for it any more: never draw it
+        }
+        throw e;
+      }
+      if (job.failure != null) {
+        throw job.failure;
+      }
+      return --job.waiters == 0 ? job.result : job.result.copy();
+    }
+  }
+
+  /** A waiting capture of this size to share, or a new one (held: {@link #work}). */
+  private Offscreen join(int width, int height) {
+    for (Offscreen c : captures) {
+      if (!c.started && c.width == width && c.height == height) {
+        c.waiters++; // not started, so it will draw a state at least as new as the caller's
+        return c;
+      }
+    }
+    if (captures.size() >= Figure.MAX_QUEUED_CAPTURES) {
+      throw new FigureBusyException(
+          name + " has " + captures.size() + " captures waiting; try again when they are done");
+    }
+    Offscreen job = new Offscreen(width, height);
+    captures.add(job);
+    wake();
+    return job;
+  }
+
+  /** Waits on {@link #work} (held by the caller) until notified or the deadline. */
+  private void awaitWork(long deadline) {
+    long left = (deadline - System.nanoTime()) / 1_000_000;
+    if (left <= 0) {
+      throw new IllegalStateException(
+          name + ": no frame within " + Figure.CAPTURE_TIMEOUT_MS / 1000 + " s");
+    }
+    try {
+      work.wait(left);
+    } catch (InterruptedException e) {
+      Thread.currentThread().interrupt();
+      throw new IllegalStateException("interrupted while waiting for a frame", e);
+    }
+    requireOpen();
+  }
+
+  private void requireOpen() {
+    if (closed) {
+      throw new IllegalStateException(name + " is closed");
+    }
+  }
+
+  private void loop() {
+    while (true) {
+      Offscreen job = null;
+      synchronized (work) {
+        while (!closed && !drawQueued && captures.isEmpty()) {
+          try {
+            work.wait();
+          } catch (InterruptedException e) {
+            return;
+          }
+        }
+        if (closed) {
+          return;
+        }
+        if (drawQueued && !(captureTurn && !captures.isEmpty())) {
+          drawQueued = false;
+          captureTurn = true;
+        } else {
+          job = captures.peek();
+          job.started = true;
+          captureTurn = false;
+        }
+      }
+      if (job == null) {
+        drawForView();
+      } else {
+        runCapture(job);
+      }
+    }
+  }
+
+  private void runCapture(Offscreen job) {
+    Frame f = null;
+    RuntimeException err = null;
+    try {
+      f = renderNow(target.get().state(), job.width, job.height);
+    } catch (RuntimeException e) {
+      err = e;
+    }
+    synchronized (work) {
+      captures.remove(job);
+      job.result = f;
+      job.failure = err;
+      job.done = true;
+      work.notifyAll();
+    }
+  }
+
+  /** One turn of drawing for the view: the full frame, or a preview while the user drags. */
+  private void drawForView() {
+    boolean full;
+    boolean again;
+    synchronized (work) {
+      full = fullWanted || previewScale >= 1;
+      fullWanted = false;
+      again = redisplay;
+      redisplay = false;
+    }
+    try {
+      if (full) {
+        Drawn before = last;
+        Drawn d = drawCurrent();
+        if (d == before && again) {
+          deliver(d.frame(), d.version(), false);
+        }
+      } else {
+        drawPreview(again);
+      }
+    } catch (RuntimeException e) {
+      synchronized (work) {
+        failure = e;
+        failures++;
+        work.notifyAll();
+      }
+      log.accept(name + ": drawing failed: " + e.getMessage());
+      for (FrameListener l : frameListeners) {
+        l.drawFailed(e);
+      }
+    }
+  }
+
+  /** Draws a reduced frame for the listeners, unless the current state is on screen already. */
+  private void drawPreview(boolean again) {
+    Target t = target.get();
+    Drawn d = last;
+    if (d != null && d.version() == t.version()) {
+      if (again) {
+        deliver(d.frame(), d.version(), false);
+      }
+      return;
+    }
+    if (previewVersion == t.version()) {
+      return;
+    }
+    double scale = previewScale;
+    int w = Math.max(1, (int) Math.round(t.width() * scale));
+    int h = Math.max(1, (int) Math.round(t.height() * scale));
+    Frame f = renderNow(t.state(), w, h);
+    previewVersion = t.version();
+    deliver(f, t.version(), true);
+  }
+
+  /** Draws the current target at the view size, unless drawn already (on the render thread). */
+  private Drawn drawCurrent() {
+    Target t = target.get();
+    Drawn d = last;
+    if (d != null && d.version() == t.version()) {
+      return d;
+    }
+    d = new Drawn(renderNow(t.state(), t.width(), t.height()), t.version());
+    synchronized (work) {
+      last = d;
+      work.notifyAll();
+    }
+    deliver(d.frame(), d.version(), false);
+    return d;
+  }
+
+  private void deliver(Frame f, long version, boolean preview) {
+    for (FrameListener l : frameListeners) {
+      l.frameDrawn(f, version, preview);
+    }
+  }
+
+  private Frame renderNow(FigureState s, int w, int h) {
+    Scene scene = Scene.of(s, w, h);
+    if (scene != null) {
+      return renderer.render(scene);
+    }
+    int packed = 0;
+    for (double c : s.view().bgColor()) {
+      packed = (packed << 8) | (int) Math.round(c * 255);
+    }
+    int[] px = new int[w * h];
+    Arrays.fill(px, packed);
+    return new Frame(w, h, px);
+  }
+
+  /**
+   * Stops the thread after the frame it draws; captures not started fail.
+   *
+   * @return whether this call closed it (false where it was closed already)
+   */
+  boolean close() {
+    synchronized (work) {
+      if (closed) {
+        return false;
+      }
+      closed = true;
+      for (Offscreen c : captures) {
+        if (!c.started) {
+          c.failure = new IllegalStateException(name + " is closed");
+          c.done = true;
+        }
+      }
+      work.notifyAll();
+    }
+    if (Thread.currentThread() != thread && thread.isAlive()) {
+      try {
+        thread.join(10_000);
+      } catch (InterruptedException e) {
+        Thread.currentThread().interrupt();
+      }
+    }
+    return true;
+  }
+
+  int capturesQueued() {
+    synchronized (work) {
+      return captures.size();
+    }
+  }
+
+  boolean isClosed() {
+    return closed;
+  }
+}
