@@ -12,7 +12,6 @@
 import ij.ImagePlus
 import ij.ImageStack
 import ij.plugin.filter.AVI_Writer
-import org.leversc.fiji.math.Mat3
 
 def figure = lsc.show(imp)
 figure.setUiParams([sidebar: "none", webToolbar: "none", clockButton: "none", planeGrid: "none"])
@@ -20,10 +19,8 @@ def (cx, cy, cz) = [(imp.width - 1) / 2, (imp.height - 1) / 2, (imp.NSlices - 1)
 def frames = new ImageStack(width, height)
 def capture = { frames.addSlice(figure.capture(width, height).getProcessor()) }
 def turn = { double degrees, int steps ->
-  def delta = Mat3.rotation(0, 1, 0, Math.toRadians(degrees / steps))
   steps.times {
-    def r = figure.figure().params().view().rotation()
-    figure.setViewParams([worldRot: delta.times(r).orthonormalized().toColumnMajor4x4() as List])
+    figure.rotate(0, 1, 0, degrees / steps)  // about the screen's y axis, from the current view
     capture()
   }
 }

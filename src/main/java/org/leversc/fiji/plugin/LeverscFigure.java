@@ -7,6 +7,7 @@ import java.util.List;
 import java.util.Map;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.http.FigureServer;
+import org.leversc.fiji.math.Mat3;
 import org.leversc.fiji.params.ParamsJson;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.ui.FigureWindow;
@@ -107,6 +108,18 @@ public final class LeverscFigure {
 
   public void setUiParams(Object mapOrJson) {
     set("uiParams", mapOrJson);
+  }
+
+  /**
+   * Turns the view by {@code degrees} about an axis of the screen (x right, y down, z into the
+   * screen), from whatever view is current, in one atomic step.
+   */
+  public void rotate(double ax, double ay, double az, double degrees) {
+    Mat3 delta = Mat3.rotation(ax, ay, az, Math.toRadians(degrees));
+    figure
+        .model()
+        .updateView(
+            v -> v.withWorldRot(delta.times(v.rotation()).orthonormalized().toColumnMajor4x4()));
   }
 
   private void set(String kind, Object value) {

@@ -11,7 +11,6 @@ import ij.macro.Functions;
 import ij.macro.Interpreter;
 import ij.macro.MacroExtension;
 import java.io.IOException;
-import org.leversc.fiji.math.Mat3;
 import org.leversc.fiji.params.ParamsJson;
 
 /**
@@ -138,13 +137,7 @@ public final class LeverscMacroFunctions implements MacroExtension {
         return null;
       }
       case "leverscRotate" -> {
-        Mat3 delta = Mat3.rotation(dbl(a[0]), dbl(a[1]), dbl(a[2]), Math.toRadians(dbl(a[3])));
-        current()
-            .figure()
-            .model()
-            .updateView(
-                v ->
-                    v.withWorldRot(delta.times(v.rotation()).orthonormalized().toColumnMajor4x4()));
+        current().rotate(dbl(a[0]), dbl(a[1]), dbl(a[2]), dbl(a[3]));
         return null;
       }
       case "leverscWaitForDraw" -> {
