@@ -32,6 +32,7 @@ classdef leversc < handle
     figNumber     % figure number; the viewer listens on port 3000 + figNumber
     url           % http://localhost:<port>
     timeout = 60  % seconds to wait for a viewer to start, for a request, for drawing
+    pixelFormat = ''  % the PixelFormat the last image was sent in ('uint8' or 'uint16')
   end
 
   properties (Dependent)
@@ -216,6 +217,7 @@ classdef leversc < handle
       [chunks, contentType] = leversc.encode_loadfig(im, imD, format);
       r = obj.request('POST', '/loadfig', chunks, contentType);
       image = leversc.decode_json(r.body);
+      obj.pixelFormat = format;
     end
 
     function ok = answers(obj)
@@ -233,7 +235,18 @@ classdef leversc < handle
 
     function start_viewer(obj)
       command = leversc.find_leverjs();
+      % The JVM's environment is a copy taken when it started, and Java's own map of it is
+      % out of reach here (module rules): `env` hands over what may have changed since (a
+      % PATH set in this session; the token, which the viewer then demands).
       args = javaObject('java.util.ArrayList');
+      args.add('env');
+      if isempty(obj.token)
+        args.add('-u');
+        args.add('LEVERSC_TOKEN');
+      else
+        args.add(['LEVERSC_TOKEN=' obj.token]);
+      end
+      args.add(['PATH=' getenv('PATH')]);
       args.add(command);
       args.add(sprintf('--port=%d', leversc.BASE_PORT + obj.figNumber));
       args.add(sprintf('--title=figure %d', obj.figNumber));
@@ -242,15 +255,6 @@ classdef leversc < handle
       end
       obj.logFile = [tempname() '-leverjs.log'];
       pb = javaObject('java.lang.ProcessBuilder', args);
-      % The JVM's environment is a copy taken when it started: hand over what may have
-      % changed since (a PATH set in this session; the token, which the viewer then demands).
-      env = pb.environment();
-      env.put('PATH', getenv('PATH'));
-      if isempty(obj.token)
-        env.remove('LEVERSC_TOKEN');
-      else
-        env.put('LEVERSC_TOKEN', obj.token);
-      end
       pb.redirectErrorStream(true);
       pb.redirectOutput(javaObject('java.io.File', obj.logFile));
       obj.process = pb.start();
