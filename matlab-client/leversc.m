@@ -292,7 +292,8 @@ classdef leversc < handle
       % Octave, for binary bodies too, and the error body (the viewer's message) is readable.
       if nargin < 4, chunks = {}; end
       if nargin < 6, timeoutSeconds = obj.timeout; end
-      conn = javaObject('java.net.URL', [obj.url path]).openConnection();
+      address = javaObject('java.net.URL', [obj.url path]);  % (MATLAB indexes no call's result)
+      conn = address.openConnection();
       conn.setRequestMethod(method);
       conn.setConnectTimeout(round(1000 * min(timeoutSeconds, 5)));
       conn.setReadTimeout(round(1000 * timeoutSeconds));
@@ -457,6 +458,49 @@ classdef leversc < handle
     end
   end
 
+  methods (Static, Hidden)
+    function ensure_java()
+      %ENSURE_JAVA  In Octave, points JAVA_HOME at a JDK before the JVM starts, if needed.
+      % Octave loads the JVM from JAVA_HOME (default: /usr/lib/jvm/default-java), which a JDK
+      % installed without Debian's default-java does not provide: take the `java` on PATH.
+      persistent checked
+      if ~isempty(checked) || ~exist('OCTAVE_VERSION', 'builtin')
+        return;
+      end
+      checked = true;
+      home = getenv('JAVA_HOME');
+      if isempty(home)
+        home = '/usr/lib/jvm/default-java';
+      end
+      if leversc.has_jvm(home)
+        return;
+      end
+      [status, java] = system('command -v java');
+      if status == 0
+        resolved = canonicalize_file_name(strtrim(java));
+        candidate = fileparts(fileparts(resolved));  % .../bin/java → the JDK
+        if leversc.has_jvm(candidate)
+          setenv('JAVA_HOME', candidate);
+        end
+      end
+    end
+
+    function bytes = read_stream_through_file(stream)
+      % Java 8's way to drain a stream into an array MATLAB can read (a Java array passed
+      % to read(byte[]) comes back as a copy, unfilled): copy it to a temporary file.
+      leversc.ensure_java();
+      tmp = [tempname() '.leversc'];
+      cleanup = onCleanup(@() leversc.delete_quietly(tmp));
+      file = javaObject('java.io.File', tmp);
+      javaMethod('copy', 'java.nio.file.Files', stream, file.toPath(), ...
+                 javaArray('java.nio.file.CopyOption', 0));
+      stream.close();
+      fid = fopen(tmp, 'r');
+      bytes = fread(fid, Inf, '*uint8');
+      fclose(fid);
+    end
+  end
+
   methods (Static, Access = private)
     function out = normalize(im, top, cls)
       if isa(im, cls)
@@ -604,31 +648,6 @@ classdef leversc < handle
              '(set LEVERSC_LEVERJS to the viewer''s scripts/leverjs)']);
     end
 
-    function ensure_java()
-      % Octave loads the JVM from JAVA_HOME (default: /usr/lib/jvm/default-java), which a JDK
-      % installed without Debian's default-java does not provide: take the `java` on PATH.
-      persistent checked
-      if ~isempty(checked) || ~exist('OCTAVE_VERSION', 'builtin')
-        return;
-      end
-      checked = true;
-      home = getenv('JAVA_HOME');
-      if isempty(home)
-        home = '/usr/lib/jvm/default-java';
-      end
-      if leversc.has_jvm(home)
-        return;
-      end
-      [status, java] = system('command -v java');
-      if status == 0
-        resolved = canonicalize_file_name(strtrim(java));
-        candidate = fileparts(fileparts(resolved));  % .../bin/java → the JDK
-        if leversc.has_jvm(candidate)
-          setenv('JAVA_HOME', candidate);
-        end
-      end
-    end
-
     function ok = has_jvm(home)
       ok = exist(fullfile(home, 'lib', 'server', 'libjvm.so'), 'file') == 2 ...
            || exist(fullfile(home, 'jre', 'lib', 'amd64', 'server', 'libjvm.so'), 'file') == 2 ...
@@ -654,15 +673,7 @@ classdef leversc < handle
           hasReadAll = false;
         end
       end
-      tmp = [tempname() '.leversc'];
-      cleanup = onCleanup(@() leversc.delete_quietly(tmp));
-      javaMethod('copy', 'java.nio.file.Files', stream, ...
-                 javaObject('java.io.File', tmp).toPath(), ...
-                 javaArray('java.nio.file.CopyOption', 0));
-      stream.close();
-      fid = fopen(tmp, 'r');
-      bytes = fread(fid, Inf, '*uint8');
-      fclose(fid);
+      bytes = leversc.read_stream_through_file(stream);
     end
 
     function v = decode_json(bytes)

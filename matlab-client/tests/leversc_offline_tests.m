@@ -13,6 +13,7 @@ function failed = leversc_offline_tests(lbinDir)
     'other types are mapped per channel from min…max, over all time points', @normalization
     'bad images and imD fields are refused with a message naming them', @bad_input
     'nested assignment of a dependent property reads once and writes once', @nested_assignment
+    'the Java 8 way of reading an answer gives its bytes unchanged', @stream_through_file
   };
   [~, failed] = run_cases(cases);
 end
@@ -210,4 +211,12 @@ function nested_assignment()
   check(isequal(o.stored.planeCenter, [1; 2; 85]), 'planeCenter %s', mat2str(o.stored.planeCenter));
   check(isequal([o.stored.list.alpha], [0.5 1]), 'alpha %s', mat2str([o.stored.list.alpha]));
   check(o.gets == 2 && o.sets == 2, '%d gets and %d sets for two assignments', o.gets, o.sets);
+end
+
+function stream_through_file()
+  leversc.ensure_java();
+  sent = uint8([0 1 127 128 200 255 10 13 0]);
+  stream = javaObject('java.io.ByteArrayInputStream', typecast(sent, 'int8'));
+  got = leversc.read_stream_through_file(stream);
+  check(isequal(got(:)', sent), 'read %s', mat2str(got(:)'));
 end

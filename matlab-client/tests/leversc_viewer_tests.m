@@ -252,7 +252,8 @@ function rendered_frame(ctx)
   g = get_rendered_frame(lsc, 40, 30);
   check(isequal(size(g), [30 40 3]), 'offscreen %s', mat2str(size(g)));
   lsc.viewParams.bgColor = [0; 0; 0];
-  check(isequal(squeeze(get_rendered_frame(lsc)(1, 1, :))', uint8([0 0 0])), 'each frame after its change');
+  f = get_rendered_frame(lsc);
+  check(isequal(squeeze(f(1, 1, :))', uint8([0 0 0])), 'each frame after its change');
 end
 
 function uint16_upload(ctx)
@@ -270,7 +271,8 @@ function uint16_upload(ctx)
   v = p.voxel(:)' + 1;
   raw = double(im(v(2), v(1), v(3)));
   if eightBit
-    expected = double(leversc.to_uint8(im)(v(2), v(1), v(3))) / 255;
+    u8 = leversc.to_uint8(im);
+    expected = double(u8(v(2), v(1), v(3))) / 255;
     tolerance = 1e-6;
   else
     expected = raw / 17700;
