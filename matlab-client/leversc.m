@@ -452,13 +452,35 @@ classdef leversc < handle
     end
 
     function out = to_uint16(im)
-      %TO_UINT16  uint16 as it is (raw values kept); logical as 0/65535; other types each
-      %   channel's min…max → 0…65535 over all time points.
+      %TO_UINT16  uint16 as it is, and any array of whole numbers in 0…65535 (camera counts
+      %   held as double, say) as those numbers: raw values kept. Logical as 0/65535; other
+      %   arrays each channel's min…max → 0…65535 over all time points.
+      if ~isa(im, 'uint16') && ~islogical(im) && isnumeric(im) && ~isempty(im)
+        v = im(:);
+        if all(v >= 0 & v <= 65535 & v == round(v))  % false for NaN and Inf
+          out = uint16(im);
+          return;
+        end
+      end
       out = leversc.normalize(im, 65535, 'uint16');
     end
   end
 
   methods (Static, Hidden)
+    function frame = decode_png(bytes)
+      %DECODE_PNG  An H×W×3 uint8 frame from PNG bytes (imread reads files only).
+      tmp = [tempname() '.png'];
+      cleanup = onCleanup(@() leversc.delete_quietly(tmp));
+      fid = fopen(tmp, 'w');
+      fwrite(fid, bytes, 'uint8');
+      fclose(fid);
+      frame = imread(tmp);
+      if size(frame, 3) == 1
+        frame = repmat(frame, [1 1 3]);
+      end
+      frame = uint8(frame(:, :, 1:3));
+    end
+
     function ensure_java()
       %ENSURE_JAVA  In Octave, points JAVA_HOME at a JDK before the JVM starts, if needed.
       % Octave loads the JVM from JAVA_HOME (default: /usr/lib/jvm/default-java), which a JDK
@@ -683,19 +705,6 @@ classdef leversc < handle
       else
         v = jsondecode(text);
       end
-    end
-
-    function frame = decode_png(bytes)
-      tmp = [tempname() '.png'];
-      cleanup = onCleanup(@() leversc.delete_quietly(tmp));
-      fid = fopen(tmp, 'w');
-      fwrite(fid, bytes, 'uint8');
-      fclose(fid);
-      frame = imread(tmp);
-      if size(frame, 3) == 1
-        frame = repmat(frame, [1 1 3]);
-      end
-      frame = uint8(frame(:, :, 1:3));
     end
 
     function text = read_text(path)

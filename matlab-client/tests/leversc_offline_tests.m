@@ -14,6 +14,7 @@ function failed = leversc_offline_tests(lbinDir)
     'bad images and imD fields are refused with a message naming them', @bad_input
     'nested assignment of a dependent property reads once and writes once', @nested_assignment
     'the Java 8 way of reading an answer gives its bytes unchanged', @stream_through_file
+    'a PNG answer (viewers without the raw form) is decoded to H×W×3 uint8', @png_frame
   };
   [~, failed] = run_cases(cases);
 end
@@ -150,13 +151,20 @@ function uint16_layout()
       end
     end
   end
-  % 'auto' sends non-8-bit types at 16 bits, and a double image mapped to 0…65535.
+  % 'auto' sends non-8-bit types at 16 bits: whole numbers in 0…65535 as they are, other
+  % arrays mapped to 0…65535.
   [chunks, contentType] = leversc.encode_loadfig(double(im), struct());
   [header, lbins] = decode(chunks, contentType);
   check(strcmp(header.PixelFormat, 'uint16'), 'auto for double: %s', header.PixelFormat);
   d = double(lbins(1).data(9:end));
+  check(isequal(d(1:2:end) + 256 * d(2:2:end), data(1:2:end) + 256 * data(2:2:end)), ...
+        'whole numbers in a double array are sent as they are');
+  [chunks, contentType] = leversc.encode_loadfig(double(im) - 0.5, struct());
+  [~, lbins] = decode(chunks, contentType);
+  d = double(lbins(1).data(9:end));
   values = d(1:2:end) + 256 * d(2:2:end);
-  check(min(values) == 0 && max(values) == 65535, 'double → 0…65535, got %d…%d', min(values), max(values));
+  check(min(values) == 0 && max(values) == 65535, 'fractions → 0…65535, got %d…%d', min(values), max(values));
+  check(isequal(leversc.to_uint16(int32([-1 5])), uint16([0 65535])), 'negative whole numbers are mapped');
 end
 
 function one_channel_header()
@@ -219,4 +227,15 @@ function stream_through_file()
   stream = javaObject('java.io.ByteArrayInputStream', typecast(sent, 'int8'));
   got = leversc.read_stream_through_file(stream);
   check(isequal(got(:)', sent), 'read %s', mat2str(got(:)'));
+end
+
+function png_frame()
+  frame = uint8(reshape(mod(0:(5 * 7 * 3 - 1), 256), 5, 7, 3));
+  tmp = [tempname() '.png'];
+  imwrite(frame, tmp);
+  fid = fopen(tmp, 'r');
+  bytes = fread(fid, Inf, '*uint8');
+  fclose(fid);
+  delete(tmp);
+  check(isequal(leversc.decode_png(bytes), frame), 'the decoded frame differs');
 end
