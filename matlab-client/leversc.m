@@ -237,16 +237,23 @@ classdef leversc < handle
       command = leversc.find_leverjs();
       % The JVM's environment is a copy taken when it started, and Java's own map of it is
       % out of reach here (module rules): `env` hands over what may have changed since (a
-      % PATH set in this session; the token, which the viewer then demands).
+      % PATH set in this session; the token, which the viewer then demands). A token the JVM
+      % does not hold already goes through the child's stdin, never its command line.
+      inherited = javaMethod('getenv', 'java.lang.System', 'LEVERSC_TOKEN');
+      viaStdin = ~isempty(obj.token) && ~strcmp(char(inherited), obj.token);
       args = javaObject('java.util.ArrayList');
       args.add('env');
       if isempty(obj.token)
         args.add('-u');
         args.add('LEVERSC_TOKEN');
-      else
-        args.add(['LEVERSC_TOKEN=' obj.token]);
       end
       args.add(['PATH=' getenv('PATH')]);
+      if viaStdin
+        args.add('sh');
+        args.add('-c');
+        args.add('IFS= read -r LEVERSC_TOKEN; export LEVERSC_TOKEN; exec "$@" </dev/null');
+        args.add('sh');
+      end
       args.add(command);
       args.add(sprintf('--port=%d', leversc.BASE_PORT + obj.figNumber));
       args.add(sprintf('--title=figure %d', obj.figNumber));
@@ -258,6 +265,11 @@ classdef leversc < handle
       pb.redirectErrorStream(true);
       pb.redirectOutput(javaObject('java.io.File', obj.logFile));
       obj.process = pb.start();
+      in = obj.process.getOutputStream();
+      if viaStdin
+        in.write(typecast(unicode2native([obj.token sprintf('\n')], 'UTF-8'), 'int8'));
+      end
+      in.close();
       t0 = tic;
       while toc(t0) < obj.timeout
         if ~obj.process.isAlive()

@@ -60,7 +60,7 @@ function starts_viewer(ctx)
     check(strcmp(err.identifier, 'leversc:noViewer'), 'before starting: %s', err.message);
   end
   lsc = viewer(ctx);
-  s = lsc.info();
+  s = info(lsc);  % the function form of each method too: info, pick, close
   check(s.figure == ctx.figNumber && s.port == 3000 + ctx.figNumber, 'figure %d port %d', s.figure, s.port);
   check(strcmp(s.title, sprintf('figure %d', ctx.figNumber)), 'title %s', s.title);
   check(isempty(s.image), 'a fresh viewer shows no image');
@@ -108,7 +108,7 @@ function pick_matches_array(ctx)
         'the picks do not cover the volume');
   % Screen right is +x, screen down is +y (SPEC §3): the columns and rows of im.
   lsc.viewParams.clipMode = 2;
-  a = lsc.pick(20, 36); b = lsc.pick(76, 36); c = lsc.pick(48, 10); d = lsc.pick(48, 62);
+  a = pick(lsc, 20, 36); b = lsc.pick(76, 36); c = lsc.pick(48, 10); d = lsc.pick(48, 62);
   check(b.voxel(1) > a.voxel(1) && a.voxel(2) == b.voxel(2), 'right is not +x: %s %s', mat2str(a.voxel'), mat2str(b.voxel'));
   check(d.voxel(2) > c.voxel(2) && c.voxel(1) == d.voxel(1), 'down is not +y: %s %s', mat2str(c.voxel'), mat2str(d.voxel'));
 end
@@ -288,6 +288,8 @@ function token(ctx)
   secret = token_for(ctx, ctx.tokenFigure);
   withToken = leversc(uint8(magic(4)), [], ctx.tokenFigure, 'Token', secret, ctx.start{:});
   check(withToken.info().image.NumberOfChannels == 1, 'with the token');
+  cmdline = fileread(sprintf('/proc/%d/cmdline', withToken.info().pid));
+  check(isempty(strfind(cmdline, secret)), 'the token is on the viewer''s command line');
   check_error(@() leversc([], [], ctx.tokenFigure, 'Token', '', 'Start', false), ...
               'leversc:refused', 'HTTP 401');
   check_error(@() leversc([], [], ctx.tokenFigure, 'Token', 'wrong', 'Start', false), ...
@@ -297,6 +299,6 @@ end
 
 function closes(ctx)
   lsc = viewer(ctx);
-  lsc.close();
+  close(lsc);
   check_error(@() leversc([], [], ctx.figNumber, 'Start', false), 'leversc:noViewer', 'no viewer answers');
 end
