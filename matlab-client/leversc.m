@@ -11,7 +11,8 @@ classdef leversc < handle
   %   im is indexed as MATLAB images are: im(y, x, z, c) or im(y, x, z, c, t), so the voxel
   %   (x, y, z) of the viewer (0-based) is im(y+1, x+1, z+1, c). uint8 is sent as it is;
   %   logicals become 0/255; other types are sent at 16 bits where the viewer takes them and
-  %   at 8 bits otherwise (imD.PixelFormat, below), each channel mapped from its own min…max.
+  %   at 8 bits otherwise (imD.PixelFormat, below): uint16 and whole numbers in 0…65535 as
+  %   they are, other arrays each channel mapped from its own min…max.
   %   imD (optional struct): PixelPhysicalSize [sx sy sz], ChannelNames (cell of strings),
   %   PixelFormat ('auto', 'uint8' or 'uint16'), ValueRange (C×2, 16-bit uploads).
   %
@@ -104,7 +105,8 @@ classdef leversc < handle
             return;
           catch err
             % A viewer that takes only uint8 names the field it refused.
-            if ~strcmp(err.identifier, 'leversc:refused') || isempty(strfind(err.message, 'PixelFormat'))
+            if ~strcmp(err.identifier, 'leversc:refused') ...
+                || isempty(strfind(err.message, 'PixelFormat'))
               rethrow(err);
             end
             obj.uint16Refused = true;
@@ -343,7 +345,8 @@ classdef leversc < handle
         status = conn.getResponseCode();
       catch err
         msg = err.message;
-        if ~isempty(strfind(msg, 'Connection refused')) || ~isempty(strfind(msg, 'ConnectException'))
+        if ~isempty(strfind(msg, 'Connection refused')) ...
+            || ~isempty(strfind(msg, 'ConnectException'))
           error('leversc:noViewer', 'no viewer answers on %s', obj.url);
         end
         error('leversc:noViewer', 'request to %s%s failed: %s', obj.url, path, msg);
@@ -389,7 +392,8 @@ classdef leversc < handle
         error('leversc:badImage', 'im must be a real numeric or logical array, got %s', class(im));
       end
       if ndims(im) > 5
-        error('leversc:badImage', 'im must be (y, x, z, c) or (y, x, z, c, t), got %d dimensions', ...
+        error('leversc:badImage', ...
+              'im must be (y, x, z, c) or (y, x, z, c, t), got %d dimensions', ...
               ndims(im));
       end
       sz = [size(im), ones(1, 5)];
@@ -398,7 +402,8 @@ classdef leversc < handle
         error('leversc:badImage', 'im has an empty axis: size %s', mat2str(size(im)));
       end
       if any([X Y Z] > 65535)
-        error('leversc:badImage', 'each of x, y, z must be at most 65535 voxels, got %d×%d×%d', ...
+        error('leversc:badImage', ...
+              'each of x, y, z must be at most 65535 voxels, got %d×%d×%d', ...
               X, Y, Z);
       end
       header = struct();
@@ -422,7 +427,8 @@ classdef leversc < handle
             header.ValueRange = num2cell(vr, 2);  % a list of pairs, one channel too
           end
         otherwise
-          error('leversc:badImage', 'imD.PixelFormat must be ''auto'', ''uint8'' or ''uint16'', got ''%s''', ...
+          error('leversc:badImage', ...
+                'imD.PixelFormat must be ''auto'', ''uint8'' or ''uint16'', got ''%s''', ...
                 format);
       end
       boundary = sprintf('%02x', floor(rand(1, 16) * 256));
@@ -445,8 +451,9 @@ classdef leversc < handle
           else
             block = block(:)';
           end
-          chunks{end + 1} = text([sprintf('--%s%s', boundary, crlf) ...
-                                  sprintf('Content-Disposition: form-data; name="lbins"; filename="lbin%d"', part) crlf ...
+          disposition = sprintf('form-data; name="lbins"; filename="lbin%d"', part);
+          chunks{end + 1} = text(['--' boundary crlf ...
+                                  'Content-Disposition: ' disposition crlf ...
                                   'Content-Type: application/octet-stream' crlf crlf]); %#ok<AGROW>
           chunks{end + 1} = leversc.big_endian_u16([n X Y Z]); %#ok<AGROW>
           chunks{end + 1} = block; %#ok<AGROW>

@@ -142,7 +142,10 @@ for k = 1:size(nuclei, 1)
   zs = ((lo(3):hi(3)) - 0.5) * vox(3) - c(3);
   [X, Y, Z] = meshgrid(xs, ys, zs);  % (y, x, z), as im is indexed
   r2 = X .^ 2 + Y .^ 2 + Z .^ 2;
-  response(lo(2):hi(2), lo(1):hi(1), lo(3):hi(3)) = response(lo(2):hi(2), lo(1):hi(1), lo(3):hi(3)) ...
+  rows = lo(2):hi(2);
+  cols = lo(1):hi(1);
+  slices = lo(3):hi(3);
+  response(rows, cols, slices) = response(rows, cols, slices) ...
       + nuclei(k, 5) * exp(-r2 / (2 * s2)) .* (3 - r2 / s2);
 end
 im = cat(4, max(response, 0), max(-response, 0));

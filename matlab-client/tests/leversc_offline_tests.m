@@ -59,12 +59,14 @@ function fixture_two(lbinDir)
   theirs = parse_multipart(body, headers.Content_Type);
   theirHeader = jsondecode(native2unicode(theirs(1).data, 'UTF-8'));
   for f = {'Dimensions', 'NumberOfChannels', 'ChannelNames', 'PixelPhysicalSize', 'PixelFormat'}
-    check(isequal(header.(f{1}), theirHeader.(f{1})), 'header.%s differs from the fixture''s', f{1});
+    check(isequal(header.(f{1}), theirHeader.(f{1})), 'header.%s differs from the fixture''s', ...
+        f{1});
   end
   check(numel(lbins) == numel(theirs) - 1, '%d lbin parts, the fixture has %d', numel(lbins), ...
         numel(theirs) - 1);
   for k = 1:numel(lbins)
-    check(isequal(lbins(k).data, theirs(k + 1).data), 'lbin part %d differs from the fixture''s', k);
+    check(isequal(lbins(k).data, theirs(k + 1).data), ...
+        'lbin part %d differs from the fixture''s', k);
   end
   % The ramp channel tells where each voxel is: x + 10y + 100z before scaling.
   check(im(3, 5, 4, 1) == floor(255 * (4 + 10 * 2 + 100 * 3) / (8 + 60 + 400)), ...
@@ -79,16 +81,20 @@ function uint8_layout()
   [header, lbins] = decode(chunks, contentType);
   check(isequal(header.Dimensions(:)', [X Y Z]), 'Dimensions %s', mat2str(header.Dimensions));
   check(header.NumberOfChannels == C && strcmp(header.PixelFormat, 'uint8'), 'channels or format');
-  check(isequal(header.ChannelNames(:)', arrayfun(@(c) sprintf('Channel %d', c), 1:C, 'UniformOutput', false)), ...
+  check(isequal(header.ChannelNames(:)', arrayfun(@(c) sprintf('Channel %d', c), 1:C, ...
+      'UniformOutput', false)), ...
         'default names');
   check(isequal(header.PixelPhysicalSize(:)', [1 1 1]), 'default voxel size');
-  check(isequal(sent, struct('Dimensions', [X Y Z], 'NumberOfChannels', C, 'ChannelNames', {header.ChannelNames(:)'}, ...
-        'PixelPhysicalSize', [1 1 1], 'PixelFormat', 'uint8', 'NumberOfFrames', 1)), 'the header returned');
+  check(isequal(sent, struct('Dimensions', [X Y Z], 'NumberOfChannels', C, 'ChannelNames', ...
+      {header.ChannelNames(:)'}, ...
+        'PixelPhysicalSize', [1 1 1], 'PixelFormat', 'uint8', 'NumberOfFrames', 1)), ...
+        'the header returned');
   check(numel(lbins) == 2, '6 channels go in 2 parts (4 + 2), got %d', numel(lbins));
   firsts = [1 5];
   for k = 1:2
     n = min(4, C - firsts(k) + 1);
-    check(isequal(lbin_header(lbins(k)), [n X Y Z]), 'part %d header %s', k, mat2str(lbin_header(lbins(k))));
+    check(isequal(lbin_header(lbins(k)), [n X Y Z]), 'part %d header %s', k, ...
+        mat2str(lbin_header(lbins(k))));
     data = lbins(k).data(9:end);
     check(numel(data) == n * X * Y * Z, 'part %d has %d data bytes', k, numel(data));
     for z = 0:Z - 1
@@ -145,7 +151,8 @@ function uint16_layout()
         for c = 0:C - 1
           offset = c + C * (x + X * (y + Y * z));
           value = data(2 * offset + 1) + 256 * data(2 * offset + 2);  % little-endian
-          check(value == double(im(y + 1, x + 1, z + 1, c + 1)), 'voxel (%d,%d,%d) channel %d: %d', ...
+          check(value == double(im(y + 1, x + 1, z + 1, c + 1)), ...
+              'voxel (%d,%d,%d) channel %d: %d', ...
                 x, y, z, c, value);
         end
       end
@@ -163,8 +170,10 @@ function uint16_layout()
   [~, lbins] = decode(chunks, contentType);
   d = double(lbins(1).data(9:end));
   values = d(1:2:end) + 256 * d(2:2:end);
-  check(min(values) == 0 && max(values) == 65535, 'fractions → 0…65535, got %d…%d', min(values), max(values));
-  check(isequal(leversc.to_uint16(int32([-1 5])), uint16([0 65535])), 'negative whole numbers are mapped');
+  check(min(values) == 0 && max(values) == 65535, 'fractions → 0…65535, got %d…%d', min(values), ...
+      max(values));
+  check(isequal(leversc.to_uint16(int32([-1 5])), uint16([0 65535])), ...
+      'negative whole numbers are mapped');
 end
 
 function one_channel_header()
@@ -183,10 +192,13 @@ end
 function normalization()
   a = reshape([-2 NaN 0 6 Inf 2], 1, 3, 1, 2);  % channel 1: -2 NaN 0, channel 2: 6 Inf 2
   u8 = leversc.to_uint8(a);
-  check(isequal(reshape(u8(:, :, 1, 1), 1, []), uint8([0 0 255])), 'channel 1 %s', mat2str(u8(:, :, 1, 1)));
-  check(isequal(reshape(u8(:, :, 1, 2), 1, []), uint8([255 0 0])), 'channel 2 %s', mat2str(u8(:, :, 1, 2)));
+  check(isequal(reshape(u8(:, :, 1, 1), 1, []), uint8([0 0 255])), 'channel 1 %s', mat2str(u8(:, ...
+      :, 1, 1)));
+  check(isequal(reshape(u8(:, :, 1, 2), 1, []), uint8([255 0 0])), 'channel 2 %s', mat2str(u8(:, ...
+      :, 1, 2)));
   check(isequal(leversc.to_uint8(true(2)), uint8(255 * ones(2))), 'logical → 255');
-  check(isequal(leversc.to_uint8(5 * ones(2, 2)), zeros(2, 2, 'uint8')), 'a constant channel → 0');
+  check(isequal(leversc.to_uint8(5 * ones(2, 2)), zeros(2, 2, 'uint8')), ...
+        'a constant channel → 0');
   check(isequal(leversc.to_uint16(uint16([7 70000])), uint16([7 65535])), 'uint16 kept as it is');
   % Over all time points: channel 1 spans 0…10 over t = 1, 2.
   t = cat(5, [0 5], [10 10]);
@@ -196,17 +208,24 @@ end
 
 function bad_input()
   im = zeros(2, 3, 4, 'uint8');
-  check_error(@() leversc.encode_loadfig(im, struct('PixelPhysicalSize', [1 2])), 'leversc:badImage', 'PixelPhysicalSize');
-  check_error(@() leversc.encode_loadfig(im, struct('PixelPhysicalSize', [1 0 1])), 'leversc:badImage', 'PixelPhysicalSize');
-  check_error(@() leversc.encode_loadfig(im, struct('ChannelNames', {{'a', 'b'}})), 'leversc:badImage', '2 names for 1 channels');
-  check_error(@() leversc.encode_loadfig(im, struct('Dimensions', [2 3 4])), 'leversc:badImage', 'Dimensions');
-  check_error(@() leversc.encode_loadfig(im, struct('PixelFormat', 'float32')), 'leversc:badImage', 'PixelFormat');
-  check_error(@() leversc.encode_loadfig(zeros(2, 2, 2, 2, 2, 2)), 'leversc:badImage', '6 dimensions');
+  check_error(@() leversc.encode_loadfig(im, struct('PixelPhysicalSize', [1 2])), ...
+      'leversc:badImage', 'PixelPhysicalSize');
+  check_error(@() leversc.encode_loadfig(im, struct('PixelPhysicalSize', [1 0 1])), ...
+      'leversc:badImage', 'PixelPhysicalSize');
+  check_error(@() leversc.encode_loadfig(im, struct('ChannelNames', {{'a', 'b'}})), ...
+      'leversc:badImage', '2 names for 1 channels');
+  check_error(@() leversc.encode_loadfig(im, struct('Dimensions', [2 3 4])), 'leversc:badImage', ...
+      'Dimensions');
+  check_error(@() leversc.encode_loadfig(im, struct('PixelFormat', 'float32')), ...
+      'leversc:badImage', 'PixelFormat');
+  check_error(@() leversc.encode_loadfig(zeros(2, 2, 2, 2, 2, 2)), 'leversc:badImage', ...
+      '6 dimensions');
   check_error(@() leversc.encode_loadfig(zeros(2, 0, 2)), 'leversc:badImage', 'empty axis');
   check_error(@() leversc.encode_loadfig(complex(ones(2), ones(2))), 'leversc:badImage', 'real');
   check_error(@() leversc.encode_loadfig({1}), 'leversc:badImage', 'cell');
   check_error(@() leversc.encode_loadfig(zeros(1, 65536, 'uint8')), 'leversc:badImage', '65535');
-  check_error(@() leversc.encode_loadfig(im, struct('PixelFormat', 'uint16', 'ValueRange', [5 1])), ...
+  check_error(@() leversc.encode_loadfig(im, struct('PixelFormat', 'uint16', 'ValueRange', ...
+      [5 1])), ...
               'leversc:badImage', 'ValueRange');
 end
 

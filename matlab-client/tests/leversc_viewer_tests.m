@@ -61,7 +61,8 @@ function starts_viewer(ctx)
   end
   lsc = viewer(ctx);
   s = info(lsc);  % the function form of each method too: info, pick, close
-  check(s.figure == ctx.figNumber && s.port == 3000 + ctx.figNumber, 'figure %d port %d', s.figure, s.port);
+  check(s.figure == ctx.figNumber && s.port == 3000 + ctx.figNumber, 'figure %d port %d', ...
+      s.figure, s.port);
   check(strcmp(s.title, sprintf('figure %d', ctx.figNumber)), 'title %s', s.title);
   check(isempty(s.image), 'a fresh viewer shows no image');
   check(strcmp(lsc.url, sprintf('http://localhost:%d', 3000 + ctx.figNumber)), 'url %s', lsc.url);
@@ -78,7 +79,8 @@ function pick_matches_array(ctx)
   im = test_image();
   names = {'a', 'b', 'c', 'd', 'e'};
   image = lsc.show(im, struct('PixelPhysicalSize', [1 1 1], 'ChannelNames', {names}));
-  check(isequal(image.Dimensions(:)', [9 7 5]), 'Dimensions %s: x is size(im, 2)', mat2str(image.Dimensions));
+  check(isequal(image.Dimensions(:)', [9 7 5]), 'Dimensions %s: x is size(im, 2)', ...
+      mat2str(image.Dimensions));
   check(image.NumberOfChannels == 5 && isequal(image.ChannelNames(:)', names), 'channels');
   seen = zeros(0, 3);
   for clip = [0 2]
@@ -104,13 +106,16 @@ function pick_matches_array(ctx)
     end
   end
   check(size(seen, 1) >= 40, 'only %d picks inside the volume', size(seen, 1));
-  check(numel(unique(seen(:, 1))) >= 6 && numel(unique(seen(:, 2))) >= 5 && numel(unique(seen(:, 3))) == 3, ...
+  check(numel(unique(seen(:, 1))) >= 6 && numel(unique(seen(:, 2))) >= 5 && numel(unique(seen(:, ...
+      3))) == 3, ...
         'the picks do not cover the volume');
   % Screen right is +x, screen down is +y (SPEC §3): the columns and rows of im.
   lsc.viewParams.clipMode = 2;
   a = pick(lsc, 20, 36); b = lsc.pick(76, 36); c = lsc.pick(48, 10); d = lsc.pick(48, 62);
-  check(b.voxel(1) > a.voxel(1) && a.voxel(2) == b.voxel(2), 'right is not +x: %s %s', mat2str(a.voxel'), mat2str(b.voxel'));
-  check(d.voxel(2) > c.voxel(2) && c.voxel(1) == d.voxel(1), 'down is not +y: %s %s', mat2str(c.voxel'), mat2str(d.voxel'));
+  check(b.voxel(1) > a.voxel(1) && a.voxel(2) == b.voxel(2), 'right is not +x: %s %s', ...
+      mat2str(a.voxel'), mat2str(b.voxel'));
+  check(d.voxel(2) > c.voxel(2) && c.voxel(1) == d.voxel(1), 'down is not +y: %s %s', ...
+      mat2str(c.voxel'), mat2str(d.voxel'));
 end
 
 function view_round_trip(ctx)
@@ -127,7 +132,8 @@ function view_round_trip(ctx)
     before = lsc.viewParams;
     lsc.viewParams.(f) = values.(f);
     after = lsc.viewParams;
-    check(isequal(after.(f), values.(f)) || (isnumeric(values.(f)) && max(abs(after.(f) - values.(f))) < 1e-12), ...
+    check(isequal(after.(f), ...
+        values.(f)) || (isnumeric(values.(f)) && max(abs(after.(f) - values.(f))) < 1e-12), ...
           'viewParams.%s is %s after setting %s', f, mat2str(after.(f)), mat2str(values.(f)));
     others = setdiff(fields, {f});
     for o = others'
@@ -139,18 +145,22 @@ function view_round_trip(ctx)
   lsc.viewParams.bgColor(1) = 0.9;
   lsc.viewParams.planeCenter(3) = 4;
   v = lsc.viewParams;
-  check(isequal(v.pan, [0.1; 0.05]) && isequal(v.bgColor, [0.9; 0.2; 0.3]) && isequal(v.planeCenter, [3; 2.5; 4]), ...
-        'indexed assignments: pan %s bgColor %s planeCenter %s', mat2str(v.pan), mat2str(v.bgColor), mat2str(v.planeCenter));
+  check(isequal(v.pan, [0.1; 0.05]) && isequal(v.bgColor, ...
+      [0.9; 0.2; 0.3]) && isequal(v.planeCenter, [3; 2.5; 4]), ...
+        'indexed assignments: pan %s bgColor %s planeCenter %s', mat2str(v.pan), ...
+        mat2str(v.bgColor), mat2str(v.planeCenter));
   % A 4×4 matrix is accepted as well as its 16 numbers.
   lsc.viewParams.worldRot = rot';
-  check(max(abs(lsc.viewParams.worldRot - reshape(rot', 16, 1))) < 1e-12, 'worldRot as a 4×4 matrix');
+  check(max(abs(lsc.viewParams.worldRot - reshape(rot', 16, 1))) < 1e-12, ...
+      'worldRot as a 4×4 matrix');
 end
 
 function render_round_trip(ctx)
   lsc = viewer(ctx);
   values = struct('alpha', 0.3, 'dark', 0.1, 'medium', 0.4, 'bright', 0.8, ...
                   'color_', [0.2; 0.4; 0.6], 'visible', false);
-  check(numel(lsc.renderParams) == 5, 'five channels, %d render parameter sets', numel(lsc.renderParams));
+  check(numel(lsc.renderParams) == 5, 'five channels, %d render parameter sets', ...
+      numel(lsc.renderParams));
   fields = fieldnames(lsc.renderParams);
   for k = 1:numel(fields)
     f = fields{k};
@@ -158,7 +168,8 @@ function render_round_trip(ctx)
     before = lsc.renderParams;
     lsc.renderParams(3).(f) = values.(f);
     after = lsc.renderParams;
-    check(isequal(after(3).(f), values.(f)) || (isnumeric(values.(f)) && max(abs(after(3).(f) - values.(f))) < 1e-12), ...
+    check(isequal(after(3).(f), ...
+        values.(f)) || (isnumeric(values.(f)) && max(abs(after(3).(f) - values.(f))) < 1e-12), ...
           'renderParams(3).%s is %s', f, mat2str(after(3).(f)));
     for c = [1 2 4 5]
       check(isequal(after(c), before(c)), 'setting channel 3 changed channel %d', c);
@@ -198,14 +209,16 @@ function paper_assignments(ctx)
   lsc.renderParams(1).alpha = 1;
   lsc.viewParams.planeCenter(3) = 3;
   lsc.viewParams.worldRot = reshape(eye(4), 16, 1);
-  check(lsc.renderParams(1).alpha == 1 && lsc.viewParams.planeCenter(3) == 3, 'alpha or planeCenter');
+  check(lsc.renderParams(1).alpha == 1 && lsc.viewParams.planeCenter(3) == 3, ...
+      'alpha or planeCenter');
   check(isequal(lsc.viewParams.worldRot, reshape(eye(4), 16, 1)), 'worldRot');
   % One channel: renderParams is a 1×1 struct, sent as one object (channel 1).
   lsc.show(uint8(magic(6)), struct('ChannelNames', {{'only'}}));
   lsc.renderParams(1).alpha = 0.5;
   lsc.renderParams.dark = 0.2;
   r = lsc.renderParams;
-  check(numel(r) == 1 && r.alpha == 0.5 && r.dark == 0.2, 'one channel: alpha %g dark %g', r.alpha, r.dark);
+  check(numel(r) == 1 && r.alpha == 0.5 && r.dark == 0.2, 'one channel: alpha %g dark %g', ...
+      r.alpha, r.dark);
   lsc.show(test_image());
 end
 
@@ -215,17 +228,21 @@ function refusals(ctx)
   check_error(@() set_field(lsc, 'viewParams', 'zoom', 5), 'leversc:refused', 'zoom');
   check(lsc.viewParams.zoom == 0.1, 'a refused zoom changed the zoom');
   check_error(@() set_field(lsc, 'viewParams', 'clipMode', 7), 'leversc:refused', 'clipMode');
-  check_error(@() set_field(lsc, 'viewParams', 'planeCenter', [1 2]), 'leversc:refused', 'planeCenter');
-  check_error(@() set_field(lsc, 'viewParams', 'worldRot', reshape(2 * eye(4), 16, 1)), 'leversc:refused', 'worldRot');
+  check_error(@() set_field(lsc, 'viewParams', 'planeCenter', [1 2]), 'leversc:refused', ...
+      'planeCenter');
+  check_error(@() set_field(lsc, 'viewParams', 'worldRot', reshape(2 * eye(4), 16, 1)), ...
+      'leversc:refused', 'worldRot');
   r = lsc.renderParams;
   r(6) = r(5);
   check_error(@() set_whole(lsc, 'renderParams', r), 'leversc:refused', 'renderParams');
   check_error(@() set_channel(lsc, 2, 'alpha', 3), 'leversc:refused', 'alpha');
   check(numel(lsc.renderParams) == 5, 'a refused update changed the channels');
   check_error(@() lsc.get_rendered_frame(0, 10), 'leversc:refused', 'width');
-  err = check_error(@() lsc.show(uint8(ones(3, 3, 3)), struct('PixelFormat', 'uint16', 'ChannelNames', {{'x', 'y'}})), ...
+  err = check_error(@() lsc.show(uint8(ones(3, 3, 3)), struct('PixelFormat', 'uint16', ...
+      'ChannelNames', {{'x', 'y'}})), ...
                     'leversc:badImage', 'ChannelNames');
-  check(lsc.info().image.NumberOfChannels == 5, 'a refused upload replaced the image (%s)', err.message);
+  check(lsc.info().image.NumberOfChannels == 5, 'a refused upload replaced the image (%s)', ...
+      err.message);
 end
 
 function set_field(lsc, kind, field, value)
@@ -247,7 +264,8 @@ function rendered_frame(ctx)
   lsc.viewParams.clipMode = 0;
   f = get_rendered_frame(lsc);
   check(isa(f, 'uint8') && isequal(size(f), [72 96 3]), 'frame %s %s', class(f), mat2str(size(f)));
-  check(isequal(squeeze(f(1, 1, :))', uint8([255 0 0])), 'corner %s, background red', mat2str(squeeze(f(1, 1, :))'));
+  check(isequal(squeeze(f(1, 1, :))', uint8([255 0 0])), 'corner %s, background red', ...
+      mat2str(squeeze(f(1, 1, :))'));
   check(any(any(f(:, :, 2) > 0 | f(:, :, 3) > 0)), 'the volume is not in the frame');
   g = get_rendered_frame(lsc, 40, 30);
   check(isequal(size(g), [30 40 3]), 'offscreen %s', mat2str(size(g)));
@@ -300,5 +318,6 @@ end
 function closes(ctx)
   lsc = viewer(ctx);
   close(lsc);
-  check_error(@() leversc([], [], ctx.figNumber, 'Start', false), 'leversc:noViewer', 'no viewer answers');
+  check_error(@() leversc([], [], ctx.figNumber, 'Start', false), 'leversc:noViewer', ...
+      'no viewer answers');
 end

@@ -21,7 +21,8 @@ function parts = parse_multipart(body, contentType)
     p.name = '';
     p.filename = '';
     p.type = '';
-    m = regexp(head, 'Content-Disposition: form-data; name="([^"]*)"(?:; filename="([^"]*)")?', 'tokens', 'once');
+    m = regexp(head, 'Content-Disposition: form-data; name="([^"]*)"(?:; filename="([^"]*)")?', ...
+        'tokens', 'once');
     check(~isempty(m), 'part %d lacks Content-Disposition: %s', k, head);
     p.name = m{1};
     if numel(m) > 1, p.filename = m{2}; end
@@ -31,5 +32,6 @@ function parts = parse_multipart(body, contentType)
     parts(end + 1) = p; %#ok<AGROW>
   end
   last = starts(end) + numel(delim);
-  check(isequal(body(last:end), [uint8('--') 13 10]), 'the body does not end with the closing delimiter');
+  check(isequal(body(last:end), [uint8('--') 13 10]), ...
+      'the body does not end with the closing delimiter');
 end
