@@ -57,23 +57,7 @@ class LeverscWindowTest {
     var surface = f.window().renderArea().surface();
     int x = surface.getWidth() / 2;
     int y = surface.getHeight() / 2;
-    SwingUtilities.invokeAndWait(
-        () -> {
-          surface.dispatchEvent(
-              new MouseEvent(
-                  surface,
-                  MouseEvent.MOUSE_PRESSED,
-                  0,
-                  InputEvent.BUTTON1_DOWN_MASK,
-                  x,
-                  y,
-                  1,
-                  false,
-                  MouseEvent.BUTTON1));
-          surface.dispatchEvent(
-              new MouseEvent(
-                  surface, MouseEvent.MOUSE_RELEASED, 0, 0, x, y, 1, false, MouseEvent.BUTTON1));
-        });
+    clickCentre(f);
     PickResult p = f.figure().pick(x, y);
     assertEquals(8, p.voxel()[2]);
     assertEquals(9, imp.getZ(), "moved to slice z + 1");
