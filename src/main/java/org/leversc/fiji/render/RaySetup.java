@@ -19,6 +19,15 @@ public final class RaySetup {
   /** Rays stop once the accumulated opacity reaches this. */
   public static final double TERMINATION_OPACITY = 0.99;
 
+  /**
+   * The sample budget: no ray takes more samples than this, so a W×H frame takes at most W·H times
+   * this many (SPEC §6: each frame's sample count is bounded). It binds only where SPEC §4's Δ
+   * would put more samples than this on the box's diagonal (e.g. a 2048³ image at sampleRate ≥ 2.3,
+   * or a thin, very anisotropic one); then Δ grows to diagonal / budget and the opacity correction
+   * follows the coarser step, so the image keeps its look at fewer samples.
+   */
+  public static final int MAX_SAMPLES_PER_RAY = 8192;
+
   public final Scene scene;
   public final Camera camera;
   public final SamplingPlane plane;
@@ -26,10 +35,18 @@ public final class RaySetup {
   /** Half sides of the volume box in world units. */
   public final Vec3 halfExtents;
 
-  /** Δ: the step between samples in world units. */
+  /** Δ: the step between samples in world units, within the sample budget. */
   public final double step;
 
+  /**
+   * The sample rate the step amounts to: viewParams' sampleRate, or less where the sample budget
+   * binds. Opacity correction uses this one.
+   */
   public final double sampleRate;
+
+  /** Whether the sample budget made Δ coarser than SPEC §4's. */
+  public final boolean budgetBinds;
+
   public final int clipMode;
   public final double[] background;
   public final boolean grid;
@@ -57,8 +74,12 @@ public final class RaySetup {
         new Camera(source, v.rotation(), v.zoom(), pan[0], pan[1], scene.width(), scene.height());
     this.plane = new SamplingPlane(camera, source, Vec3.of(v.planeCenter()));
     this.halfExtents = stored.halfExtents();
-    this.sampleRate = v.sampleRate();
-    this.step = stored.finestSpacingWorld() / sampleRate;
+    double specStep = stored.finestSpacingWorld() / v.sampleRate();
+    // No segment inside the box is longer than its diagonal, so this bounds every ray.
+    double budgetStep = 2 * stored.boundingRadius() / MAX_SAMPLES_PER_RAY;
+    this.budgetBinds = budgetStep > specStep;
+    this.step = budgetBinds ? budgetStep : specStep;
+    this.sampleRate = budgetBinds ? v.sampleRate() * specStep / budgetStep : v.sampleRate();
     this.clipMode = v.clipMode();
     this.background = v.bgColor();
     this.grid = scene.planeGrid();
