@@ -11,7 +11,43 @@ import org.leversc.fiji.math.VolumeGeometry;
  */
 public final class VolumeLoader {
 
+  /**
+   * Largest ratio of the largest voxel side to the smallest. Past it the volume box is a sliver
+   * that single-precision GL cannot place samples in, and no microscope makes such voxels; SPEC §6
+   * wants no image to buy unbounded render time, so such images are refused where they are loaded.
+   */
+  public static final double MAX_ANISOTROPY = 1e4;
+
   private VolumeLoader() {}
+
+  /**
+   * Checks a voxel size (PixelPhysicalSize) before anything is allocated for it.
+   *
+   * @throws IllegalArgumentException naming PixelPhysicalSize where a side is not a finite number
+   *     &gt; 0 or the sides differ by more than {@link #MAX_ANISOTROPY}
+   */
+  public static void checkVoxelSize(double[] size) {
+    if (size.length != 3) {
+      throw new IllegalArgumentException("PixelPhysicalSize needs 3 entries, got " + size.length);
+    }
+    double min = Double.POSITIVE_INFINITY;
+    double max = 0;
+    for (int a = 0; a < 3; a++) {
+      if (!(size[a] > 0) || Double.isInfinite(size[a])) {
+        throw new IllegalArgumentException(
+            "PixelPhysicalSize[" + a + "] must be a finite number > 0, got " + size[a]);
+      }
+      min = Math.min(min, size[a]);
+      max = Math.max(max, size[a]);
+    }
+    if (max / min > MAX_ANISOTROPY) {
+      throw new IllegalArgumentException(
+          String.format(
+              "PixelPhysicalSize %s: the largest voxel side is %.3g times the smallest; at most"
+                  + " %.0f is shown",
+              java.util.Arrays.toString(size), max / min, MAX_ANISOTROPY));
+    }
+  }
 
   /** Loads with {@link LoadOptions#DEFAULT}. */
   public static Volume load(VoxelSource source) {
@@ -25,8 +61,9 @@ public final class VolumeLoader {
     if (channels < 1 || frames < 1) {
       throw new IllegalArgumentException("a volume needs at least one channel and one time point");
     }
-    int[] target = fittedDims(dims, channels, options);
     double[] size = source.voxelSize();
+    checkVoxelSize(size);
+    int[] target = fittedDims(dims, channels, options);
     double[] storedSize = new double[3];
     for (int a = 0; a < 3; a++) {
       // N'·s' = N·s exactly, so both grids span the same world box.

@@ -225,4 +225,26 @@ class VolumeLoaderTest {
                 List.of("a", "b"),
                 List.of(new byte[8])));
   }
+
+  @Test
+  void absurdlyAnisotropicVoxelsAreRefusedNamingPixelPhysicalSize() {
+    for (double[] size :
+        new double[][] {{1, 1, 1e-300}, {1e300, 1, 1}, {1, 2.0001e4, 2}, {1, Double.NaN, 1}}) {
+      FunctionSource s = new FunctionSource(4, 4, 4, 1, 1, size, (t, c, x, y, z) -> x + y + z);
+      IllegalArgumentException e =
+          assertThrows(IllegalArgumentException.class, () -> VolumeLoader.load(s));
+      assertTrue(e.getMessage().startsWith("PixelPhysicalSize"), e.getMessage());
+    }
+    // At the limit, an image loads.
+    FunctionSource ok =
+        new FunctionSource(
+            4,
+            4,
+            4,
+            1,
+            1,
+            new double[] {1, 1, 1 / VolumeLoader.MAX_ANISOTROPY},
+            (t, c, x, y, z) -> x);
+    assertEquals(4, VolumeLoader.load(ok).sizeZ());
+  }
 }
