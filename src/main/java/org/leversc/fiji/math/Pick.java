@@ -13,7 +13,8 @@ public record Pick(Vec3 position, int[] voxel, boolean inside) {
    * Picks the point under a pixel position (pixel units, (0, 0) the top-left corner; pixel (i, j)
    * has its centre at (i + 0.5, j + 0.5)).
    *
-   * @return the pick, or null where the ray does not meet the plane in front of the camera
+   * @return the pick, or null where the ray does not meet the plane in front of the camera, or
+   *     meets it so far away that the point is not a finite voxel coordinate within int range
    */
   public static Pick at(
       Camera camera, SamplingPlane plane, VolumeGeometry geometry, double px, double py) {
@@ -23,6 +24,12 @@ public record Pick(Vec3 position, int[] voxel, boolean inside) {
       return null;
     }
     Vec3 v = geometry.worldToVoxel(ray.at(t));
+    for (int a = 0; a < 3; a++) {
+      // NaN fails both tests; ±Infinity and what would round to a voxel past int range too.
+      if (!(Math.abs(v.get(a)) < Integer.MAX_VALUE - 1)) {
+        return null;
+      }
+    }
     int[] voxel = {
       (int) Math.floor(v.x() + 0.5), (int) Math.floor(v.y() + 0.5), (int) Math.floor(v.z() + 0.5)
     };

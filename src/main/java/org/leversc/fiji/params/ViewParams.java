@@ -38,6 +38,13 @@ public record ViewParams(
    */
   public static final double MAX_SAMPLE_RATE = 64;
 
+  /**
+   * Bound on |pan_x| and |pan_y| in world units. The volume spans [-1, 1]; a pan of a thousand such
+   * units already puts it a fraction of a pixel in size far off screen, and a bound keeps every
+   * camera position and picked point finite.
+   */
+  public static final double MAX_PAN = 1e3;
+
   /** How far RᵀR may stray from I before worldRot is refused as not a rotation. */
   public static final double ROTATION_TOLERANCE = 1e-3;
 
@@ -138,6 +145,12 @@ public record ViewParams(
           p + "zoom", "must be between " + MIN_ZOOM + " and " + MAX_ZOOM + ", got " + zoom);
     }
     requireFinite(p + "pan", pan, 2);
+    for (double v : pan) {
+      if (Math.abs(v) > MAX_PAN) {
+        throw new InvalidParameterException(
+            p + "pan", "values must be within ±" + MAX_PAN + " world units, got " + v);
+      }
+    }
     requireUnit(p + "bgColor", bgColor, 3);
     if (clipMode < 0 || clipMode > 2) {
       throw new InvalidParameterException(p + "clipMode", "must be 0, 1 or 2, got " + clipMode);

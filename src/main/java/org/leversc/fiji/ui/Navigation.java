@@ -58,7 +58,10 @@ public final class Navigation {
     double d = Camera.fitDistance(g, w, h) * (1 - v.zoom());
     double perPixel = 2 * Camera.TAN_HALF_FOV * d / h;
     double[] p = v.pan();
-    return v.withPan(p[0] + dx * perPixel, p[1] + dy * perPixel);
+    double m = ViewParams.MAX_PAN;
+    return v.withPan(
+        Math.max(-m, Math.min(m, p[0] + dx * perPixel)),
+        Math.max(-m, Math.min(m, p[1] + dy * perPixel)));
   }
 
   /** The viewing direction in world space (eye +z). */

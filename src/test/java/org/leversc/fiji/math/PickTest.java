@@ -49,4 +49,22 @@ class PickTest {
     assertTrue(PlaneGrid.onLine(0.05, PlaneGrid.SPACING * 3 + 0.0005, 0.001));
     assertFalse(PlaneGrid.onLine(0.05, 0.05, 0.001));
   }
+
+  @Test
+  void aPointTooFarToBeAVoxelIsNoPick() {
+    // A plane at a depth the doubles only just hold: the meeting point overflows to ±Infinity.
+    Camera cam = new Camera(g, Mat3.identity(), 0, 0, 0, 40, 30);
+    SamplingPlane far = new SamplingPlane(cam, g, new Vec3(0, 0, 1e307));
+    for (double[] px : new double[][] {{0.5, 0.5}, {39.5, 29.5}, {20, 15}}) {
+      assertEquals(null, Pick.at(cam, far, g, px[0], px[1]), "pixel " + px[0] + ", " + px[1]);
+    }
+    // Finite, but past int range: no INT_MIN or INT_MAX voxel either.
+    SamplingPlane beyond = new SamplingPlane(cam, g, new Vec3(0, 0, 1e12));
+    assertEquals(null, Pick.at(cam, beyond, g, 0.5, 0.5));
+    // A far point within int range is still reported, outside.
+    SamplingPlane deep = new SamplingPlane(cam, g, new Vec3(0, 0, 1e6));
+    Pick p = Pick.at(cam, deep, g, 0.5, 0.5);
+    assertFalse(p.inside());
+    assertTrue(Math.abs(p.voxel()[0]) < Integer.MAX_VALUE);
+  }
 }

@@ -82,6 +82,8 @@ class ParameterModelTest {
       {"{\"zoom\": -10.5}", "viewParams.zoom"},
       {"{\"zoom\": \"near\"}", "viewParams.zoom"},
       {"{\"pan\": [1]}", "viewParams.pan"},
+      {"{\"pan\": [1e308, -1e308]}", "viewParams.pan"},
+      {"{\"pan\": [0, 1000.5]}", "viewParams.pan"},
       {"{\"bgColor\": [0, 0, 2]}", "viewParams.bgColor"},
       {"{\"clipMode\": 3}", "viewParams.clipMode"},
       {"{\"clipMode\": 1.5}", "viewParams.clipMode"},
@@ -101,6 +103,13 @@ class ParameterModelTest {
       assertTrue(e.field().startsWith(c[1]), c[0] + " → " + e.field());
       assertEquals(before, m.view());
     }
+  }
+
+  @Test
+  void panIsBoundedButReachesItsBound() throws Exception {
+    ParameterModel m = model();
+    m.postView(json("{\"pan\": [-1000, 1000]}"));
+    assertArrayEquals(new double[] {-ViewParams.MAX_PAN, ViewParams.MAX_PAN}, m.view().pan());
   }
 
   @Test
