@@ -6,14 +6,13 @@ import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import io.javalin.Javalin;
 import io.javalin.http.Context;
+import io.javalin.http.Handler;
 import io.javalin.http.HttpResponseException;
 import io.javalin.util.JavalinBindException;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
-import java.security.MessageDigest;
-import java.util.Locale;
-import java.util.Set;
+import org.eclipse.jetty.http.BadMessageException;
 import org.leversc.fiji.Version;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.PickResult;
@@ -37,16 +36,16 @@ public final class FigureServer implements AutoCloseable {
   /** How long /drawComplete waits for an outstanding frame before answering false. */
   static final long DRAW_COMPLETE_WAIT_MS = 250;
 
-  private static final Set<String> LOOPBACK_HOSTS = Set.of("localhost", "127.0.0.1", "[::1]");
-
   private final Figure figure;
   private final ServerOptions options;
+  private final RequestBodies bodies;
   private final Javalin app;
   private final int port;
 
   private FigureServer(Figure figure, ServerOptions options, int requestedPort) {
     this.figure = figure;
     this.options = options;
+    this.bodies = new RequestBodies(options.maxConcurrentBodies());
     this.app =
         Javalin.create(
             config -> {
@@ -59,7 +58,18 @@ public final class FigureServer implements AutoCloseable {
               config.http.disableCompression();
               // Run the checks as soon as the headers arrive, so that an oversized or foreign
               // request is refused without waiting for its body.
-              config.jetty.modifyHttpConfiguration(h -> h.setDelayDispatchUntilContent(false));
+              config.jetty.modifyHttpConfiguration(
+                  h -> {
+                    h.setDelayDispatchUntilContent(false);
+                    // A blocked read gives up after this long without a byte (408); with the
+                    // bound on bodies read at once and their least rate (MinRateInputStream),
+                    // slow senders cannot hold the threads others need.
+                    h.setIdleTimeout(options.bodyIdleTimeoutMillis());
+                  });
+              // Errors Jetty answers itself (bad request lines, 414, 431, …) are JSON too.
+              config.jetty.modifyServer(server -> server.setErrorHandler(new JsonErrorHandler()));
+              config.jetty.modifyServletContextHandler(
+                  handler -> handler.setErrorHandler(new JsonErrorHandler()));
             });
     routes();
     try {
@@ -98,26 +108,30 @@ public final class FigureServer implements AutoCloseable {
 
   private void routes() {
     app.before(this::checkAccess);
-    app.get("/info", ctx -> json(ctx, info()));
-    app.post("/loadfig", this::loadfig);
+    app.get("/info", guarded(ctx -> json(ctx, info())));
+    app.post("/loadfig", guarded(this::loadfig));
     for (String kind : ParamsJson.KINDS) {
       parameterRoutes(kind);
     }
     app.get(
         "/drawComplete",
-        ctx ->
-            json(
-                ctx,
-                ParamsJson.MAPPER
-                    .getNodeFactory()
-                    .booleanNode(figure.drawComplete(DRAW_COMPLETE_WAIT_MS))));
-    app.get("/screenCap", this::screenCap);
-    app.get("/pick", this::pick);
+        guarded(
+            ctx ->
+                json(
+                    ctx,
+                    ParamsJson.MAPPER
+                        .getNodeFactory()
+                        .booleanNode(figure.drawComplete(DRAW_COMPLETE_WAIT_MS)))));
+    app.get("/screenCap", guarded(this::screenCap));
+    app.get("/pick", guarded(this::pick));
 
     app.exception(HttpError.class, (e, ctx) -> error(ctx, e.status(), e.getMessage()));
     app.exception(InvalidParameterException.class, (e, ctx) -> error(ctx, 400, e.getMessage()));
     app.exception(
         HttpResponseException.class, (e, ctx) -> error(ctx, e.getStatus(), e.getMessage()));
+    app.exception(
+        BadMessageException.class,
+        (e, ctx) -> error(ctx, e.getCode(), RequestBodies.unreadable(e).getMessage()));
     app.exception(
         Exception.class,
         (e, ctx) -> {
@@ -130,31 +144,50 @@ public final class FigureServer implements AutoCloseable {
 
   /** GET answers the set; POST applies a (partial) update, then answers the whole set. */
   private void parameterRoutes(String kind) {
-    app.get("/" + kind, ctx -> json(ctx, ParamsJson.read(figure.params(), kind)));
+    app.get("/" + kind, guarded(ctx -> json(ctx, ParamsJson.read(figure.params(), kind))));
     app.post(
         "/" + kind,
-        ctx -> {
-          ParamsJson.write(figure.params(), kind, body(ctx));
-          json(ctx, ParamsJson.read(figure.params(), kind));
-        });
+        guarded(
+            ctx -> {
+              ParamsJson.write(figure.params(), kind, body(ctx));
+              json(ctx, ParamsJson.read(figure.params(), kind));
+            }));
   }
 
-  /** Host, Origin, token and size checks, in that order, before any route runs. */
+  /**
+   * A route whose running out of memory is answered as JSON (Javalin maps exceptions, not errors,
+   * and would answer an empty 500); the image shown stays, since nothing is replaced before a new
+   * image is whole.
+   */
+  private Handler guarded(Handler h) {
+    return ctx -> {
+      try {
+        h.handle(ctx);
+      } catch (OutOfMemoryError e) {
+        System.err.println("figure " + figure.number() + ": " + ctx.path() + " ran out of memory");
+        throw new HttpError(
+            500, "the viewer ran out of memory serving " + ctx.path() + ": " + e.getMessage());
+      }
+    };
+  }
+
+  /** Host, Origin, fetch site, token and size checks, in that order, before any route runs. */
   private void checkAccess(Context ctx) {
     String host = ctx.header("Host");
-    if (host == null || !LOOPBACK_HOSTS.contains(hostName(host))) {
+    if (!LoopbackAccess.isLoopbackHost(host)) {
       throw new HttpError(403, "requests must be addressed to localhost, got Host " + host);
     }
     String origin = ctx.header("Origin");
-    if (origin != null && !isLoopbackOrigin(origin)) {
+    if (origin != null && !LoopbackAccess.isLoopbackOrigin(origin)) {
       throw new HttpError(403, "cross-origin requests are refused (Origin " + origin + ")");
     }
+    String site = ctx.header("Sec-Fetch-Site");
+    if (LoopbackAccess.isFromAnotherSite(site)) {
+      throw new HttpError(
+          403, "requests made by another site's page are refused (Sec-Fetch-Site " + site + ")");
+    }
     if (options.token() != null) {
-      String auth = ctx.header("Authorization");
-      String expected = "Bearer " + options.token();
-      if (auth == null
-          || !MessageDigest.isEqual(
-              auth.getBytes(StandardCharsets.UTF_8), expected.getBytes(StandardCharsets.UTF_8))) {
+      if (!LoopbackAccess.carriesToken(ctx.header("Authorization"), options.token())) {
         throw new HttpError(
             401,
             "this viewer requires Authorization: Bearer <" + ServerOptions.TOKEN_VARIABLE + ">");
@@ -168,43 +201,26 @@ public final class FigureServer implements AutoCloseable {
     }
   }
 
-  /** The host part of a Host header value, lower case, without the port. */
-  static String hostName(String hostHeader) {
-    String h = hostHeader.trim().toLowerCase(Locale.ROOT);
-    if (h.startsWith("[")) {
-      int end = h.indexOf(']');
-      return end < 0 ? h : h.substring(0, end + 1);
-    }
-    int colon = h.indexOf(':');
-    return colon < 0 ? h : h.substring(0, colon);
-  }
-
-  static boolean isLoopbackOrigin(String origin) {
-    String o = origin.trim().toLowerCase(Locale.ROOT);
-    for (String scheme : new String[] {"http://", "https://"}) {
-      if (o.startsWith(scheme)) {
-        String rest = o.substring(scheme.length());
-        int slash = rest.indexOf('/');
-        if (slash >= 0) {
-          rest = rest.substring(0, slash);
-        }
-        return LOOPBACK_HOSTS.contains(hostName(rest));
-      }
-    }
-    return false;
-  }
-
-  private static JsonNode body(Context ctx) {
-    byte[] bytes = ctx.bodyAsBytes();
-    if (bytes.length == 0) {
+  /** A JSON body: one at a time per permit, at most the limit, strictly one value. */
+  private JsonNode body(Context ctx) {
+    long declared = ctx.req().getContentLengthLong();
+    if (declared == 0) {
       throw HttpError.badRequest("empty body: a JSON value is required");
     }
+    byte[] bytes;
+    try (RequestBodies.Permit p = bodies.enter()) {
+      bytes = RequestBodies.readCapped(body(ctx, Long.MAX_VALUE), declared, options.maxJsonBytes());
+    }
+    return RequestBodies.parseJson(bytes);
+  }
+
+  /** The body as a stream, refused (413) past {@code max} bytes or (408) when it arrives slowly. */
+  private InputStream body(Context ctx, long max) {
     try {
-      return ParamsJson.MAPPER.readTree(bytes);
-    } catch (JsonProcessingException e) {
-      throw HttpError.badRequest("body is not valid JSON: " + e.getOriginalMessage());
+      return new LimitedInputStream(
+          new MinRateInputStream(ctx.req().getInputStream(), options.minBodyBytesPerSecond()), max);
     } catch (IOException e) {
-      throw HttpError.badRequest("body cannot be read: " + e.getMessage());
+      throw RequestBodies.unreadable(e);
     }
   }
 
@@ -250,12 +266,12 @@ public final class FigureServer implements AutoCloseable {
 
   private void loadfig(Context ctx) throws IOException {
     long length = ctx.req().getContentLengthLong();
-    InputStream in = new LimitedInputStream(ctx.req().getInputStream(), options.maxUploadBytes());
+    InputStream in = body(ctx, options.maxUploadBytes());
     RawUint8Source source;
-    try {
+    try (RequestBodies.Permit p = bodies.enter()) {
       source = LoadfigRequest.read(in, ctx.contentType(), length, options.maxUploadBytes());
     } catch (IOException e) {
-      throw HttpError.badRequest("the request body could not be read: " + e);
+      throw RequestBodies.unreadable(e);
     }
     Volume v;
     try {
@@ -379,8 +395,12 @@ public final class FigureServer implements AutoCloseable {
     ObjectNode o = ParamsJson.MAPPER.createObjectNode();
     o.put("error", message);
     ctx.status(status).contentType("application/json");
-    if (status == 413) {
-      // Answer at once and close: the server would otherwise wait for the refused body.
+    if (status == 401) {
+      ctx.header("WWW-Authenticate", "Bearer realm=\"leversc\"");
+    }
+    if (status == 413 || status == 408 || status == 503) {
+      // The body was refused unread (or stopped arriving): answer at once and close, as the
+      // server would otherwise wait for it.
       ctx.header("Connection", "close");
       try {
         ctx.res().getOutputStream().write(o.toString().getBytes(StandardCharsets.UTF_8));
