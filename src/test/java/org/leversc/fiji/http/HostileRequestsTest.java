@@ -16,6 +16,12 @@ import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.figure.Figure;
+import org.leversc.fiji.render.CpuRenderer;
+import org.leversc.fiji.render.Frame;
+import org.leversc.fiji.render.RenderLimits;
+import org.leversc.fiji.render.Renderer;
+import org.leversc.fiji.render.Scene;
 import org.leversc.fiji.volume.Volume;
 
 /** Requests a web page, a broken client or a crowd of scripts could send; nothing may break. */
@@ -344,5 +350,196 @@ class HostileRequestsTest {
       Thread.sleep(10);
     }
     assertArrayEquals(volumeBefore.channelBytes(0, 0), f.figure.volume().channelBytes(0, 0));
+  }
+
+  private RawHttp.Response postView(Map<String, String> h, String json) throws Exception {
+    Map<String, String> all = new java.util.LinkedHashMap<>(h);
+    all.put("Content-Type", "application/json");
+    return RawHttp.request(
+        f.port, "POST", "/viewParams", all, json.getBytes(StandardCharsets.UTF_8));
+  }
+
+  @Test
+  void originsAreParsedAsUrlsNotMatchedAsText() throws Exception {
+    for (String origin :
+        List.of(
+            "http://localhost:80@evil.com",
+            "http://[::1]evil.com",
+            "http://127.0.0.1@evil.com:3001",
+            "http://localhost:3001/../@evil.com",
+            "http://localhost:99999",
+            "ftp://localhost",
+            "http://localhost%2e")) {
+      RawHttp.Response r = postView(headers("Origin", origin), "{\"zoom\": 0.5}");
+      assertEquals(403, r.status(), origin);
+      assertTrue(ServerFixture.json(r).get("error").asText().contains("Origin"), r.text());
+    }
+    for (String origin :
+        List.of("http://LOCALHOST:8080", "https://127.0.0.1", "http://[::1]:3001")) {
+      assertEquals(
+          200,
+          RawHttp.request(f.port, "GET", "/info", headers("Origin", origin), null).status(),
+          origin);
+    }
+    // A Host header is an authority too: user info in it is not loopback (Jetty itself refuses
+    // it as a bad Host, 400, before the server's check would, 403).
+    RawHttp.Response h =
+        RawHttp.request(f.port, "GET", "/info", headers("Host", "localhost:80@evil.com"), null);
+    assertTrue(h.status() == 400 || h.status() == 403, h.status() + " " + h.text());
+    assertTrue(ServerFixture.json(h).has("error"));
+    assertUnchanged();
+  }
+
+  @Test
+  void requestsAnotherSiteMadeABrowserSendAreRefused() throws Exception {
+    // An <img src=http://localhost:3001/screenCap> carries no Origin, but fetch metadata.
+    for (String site : List.of("cross-site", "same-site", "Cross-Site")) {
+      RawHttp.Response r =
+          RawHttp.request(f.port, "GET", "/screenCap", headers("Sec-Fetch-Site", site), null);
+      assertEquals(403, r.status(), site);
+      assertTrue(ServerFixture.json(r).get("error").asText().contains("Sec-Fetch-Site"));
+      assertEquals(403, postView(headers("Sec-Fetch-Site", site), "{\"zoom\": 0.5}").status());
+    }
+    for (String site : List.of("same-origin", "none")) {
+      assertEquals(
+          200,
+          RawHttp.request(f.port, "GET", "/screenCap", headers("Sec-Fetch-Site", site), null)
+              .status(),
+          site);
+    }
+    assertUnchanged();
+  }
+
+  @Test
+  void trailingContentAfterTheJsonIsRefused() throws Exception {
+    for (String json :
+        List.of("{\"zoom\":0.15}{\"clipMode\":9}", "{\"zoom\":0.15} x", "{\"zoom\":0.15}]")) {
+      RawHttp.Response r = postView(Map.of(), json);
+      assertEquals(400, r.status(), json);
+      assertTrue(ServerFixture.json(r).has("error"));
+    }
+    // Whitespace after the value is not content.
+    assertEquals(200, postView(Map.of(), "{\"zoom\": 0.15}\n\n").status());
+    RawHttp.postJson(f.port, "/viewParams", viewBefore);
+    assertUnchanged();
+  }
+
+  @Test
+  void jettysOwnErrorsAreJson() throws Exception {
+    String longPath = "/info?" + "x".repeat(20_000);
+    String bigHeader = "X-Big: " + "y".repeat(20_000) + "\r\n";
+    String[][] cases = {
+      {"400", "NONSENSE\r\n\r\n"},
+      {"400", "GET /info HTTP/1.1\r\nHost: localhost\r\nContent-Length: x\r\n\r\n"},
+      {"414", "GET " + longPath + " HTTP/1.1\r\nHost: localhost\r\n\r\n"},
+      {"431", "GET /info HTTP/1.1\r\nHost: localhost\r\n" + bigHeader + "\r\n"},
+    };
+    for (String[] c : cases) {
+      RawHttp.Response r = RawHttp.raw(f.port, c[1].getBytes(StandardCharsets.ISO_8859_1), false);
+      assertEquals(Integer.parseInt(c[0]), r.status(), r.text());
+      assertTrue(
+          r.headers().getOrDefault("content-type", "").startsWith("application/json"),
+          c[0] + ": " + r.headers());
+      assertTrue(ServerFixture.json(r).get("error").asText().length() > 0, r.text());
+    }
+    assertUnchanged();
+  }
+
+  /** A renderer that runs out of memory when asked what it can hold, as a huge upload would. */
+  private static final class OutOfMemoryRenderer implements Renderer {
+    private final CpuRenderer cpu = new CpuRenderer(1);
+
+    public String description() {
+      return "out of memory";
+    }
+
+    public RenderLimits limits() {
+      throw new OutOfMemoryError("Java heap space");
+    }
+
+    public Frame render(Scene scene) {
+      return cpu.render(scene);
+    }
+
+    public void close() {
+      cpu.close();
+    }
+  }
+
+  @Test
+  void runningOutOfMemoryIsAJsonErrorAndTheServerGoesOn() throws Exception {
+    Figure fig = new Figure(9, "oom", new OutOfMemoryRenderer(), 32, 24, msg -> {});
+    try (FigureServer s = FigureServer.start(fig, 0, ServerOptions.fromEnvironment())) {
+      byte[] body =
+          Multipart.loadfig(
+              new int[] {4, 4, 4}, ServerFixture.randomChannels(1, 64, 2), new double[] {1, 1, 1});
+      RawHttp.Response r = RawHttp.post(s.port(), "/loadfig", Multipart.CONTENT_TYPE, body);
+      assertEquals(500, r.status(), r.text());
+      assertTrue(r.headers().get("content-type").startsWith("application/json"));
+      assertTrue(ServerFixture.json(r).get("error").asText().contains("out of memory"), r.text());
+      assertEquals(200, RawHttp.get(s.port(), "/info").status());
+    } finally {
+      fig.close();
+    }
+  }
+
+  @Test
+  void a401SaysBearerAndTheSchemeIsCaseInsensitive() throws Exception {
+    try (ServerFixture t = new ServerFixture(ServerOptions.fromEnvironment().withToken("s3cret"))) {
+      RawHttp.Response r = RawHttp.get(t.port, "/info");
+      assertEquals(401, r.status());
+      assertTrue(
+          r.headers().getOrDefault("www-authenticate", "").startsWith("Bearer"),
+          r.headers().toString());
+      for (String auth : List.of("bearer s3cret", "BEARER s3cret", "Bearer  s3cret")) {
+        assertEquals(
+            200,
+            RawHttp.request(t.port, "GET", "/info", headers("Authorization", auth), null).status(),
+            auth);
+      }
+      for (String auth : List.of("Bearer S3CRET", "Basic s3cret", "Bearers3cret", "s3cret")) {
+        assertEquals(
+            401,
+            RawHttp.request(t.port, "GET", "/info", headers("Authorization", auth), null).status(),
+            auth);
+      }
+    }
+  }
+
+  @Test
+  void panIsBoundedAndPickNeverReportsInfiniteVoxels() throws Exception {
+    RawHttp.Response r = postView(Map.of(), "{\"pan\": [1e308, -1e308]}");
+    assertEquals(400, r.status(), r.text());
+    assertTrue(ServerFixture.json(r).get("error").asText().contains("pan"), r.text());
+    assertUnchanged();
+    // The farthest pan and a far plane: what /pick says is finite or null.
+    assertEquals(
+        200,
+        postView(Map.of(), "{\"pan\": [1000, -1000], \"planeCenter\": [0, 0, 1e300]}").status());
+    for (String q : List.of("?x=0&y=0", "?x=63.9&y=47.9", "?x=32&y=24")) {
+      RawHttp.Response p = RawHttp.get(f.port, "/pick" + q);
+      assertEquals(200, p.status(), p.text());
+      String text = p.text();
+      assertTrue(!text.contains("Infinity") && !text.contains("NaN"), text);
+      assertTrue(!text.contains(Integer.toString(Integer.MIN_VALUE)), text);
+      assertTrue(!text.contains(Integer.toString(Integer.MAX_VALUE)), text);
+      com.fasterxml.jackson.databind.JsonNode j = ServerFixture.json(p);
+      if (j.get("voxel").isNull()) {
+        assertTrue(!j.get("inside").asBoolean());
+      }
+    }
+  }
+
+  @Test
+  void absurdlyAnisotropicVoxelsAreRefusedOnUpload() throws Exception {
+    byte[] body =
+        Multipart.loadfig(
+            new int[] {4, 4, 4},
+            ServerFixture.randomChannels(1, 64, 5),
+            new double[] {1, 1, 1e-300});
+    RawHttp.Response r = RawHttp.post(f.port, "/loadfig", Multipart.CONTENT_TYPE, body);
+    assertEquals(400, r.status(), r.text());
+    assertTrue(ServerFixture.json(r).get("error").asText().contains("PixelPhysicalSize"), r.text());
+    assertUnchanged();
   }
 }
