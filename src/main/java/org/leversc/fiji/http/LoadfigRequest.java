@@ -5,9 +5,9 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.util.ArrayList;
 import java.util.List;
-import org.leversc.fiji.params.ParamsJson;
 import org.leversc.fiji.volume.RawUint8Source;
 import org.leversc.fiji.volume.Volume;
+import org.leversc.fiji.volume.VolumeLoader;
 
 /**
  * Decodes a {@code POST /loadfig} body (SPEC §6): a JSON {@code header} part, then {@code lbins}
@@ -85,7 +85,7 @@ final class LoadfigRequest {
   private static Header parseHeader(byte[] json, long maxImageBytes) {
     JsonNode n;
     try {
-      n = ParamsJson.MAPPER.readTree(json);
+      n = RequestBodies.STRICT_JSON.readTree(json);
     } catch (com.fasterxml.jackson.core.JsonProcessingException e) {
       throw HttpError.badRequest("header is not valid JSON: " + e.getOriginalMessage());
     } catch (IOException e) {
@@ -167,6 +167,11 @@ final class LoadfigRequest {
               "header.PixelPhysicalSize[" + a + "] must be a number > 0, got " + v);
         }
         size[a] = v.asDouble();
+      }
+      try {
+        VolumeLoader.checkVoxelSize(size); // before any voxel array is allocated
+      } catch (IllegalArgumentException e) {
+        throw HttpError.badRequest("header." + e.getMessage());
       }
     }
     JsonNode pf = n.get("PixelFormat");

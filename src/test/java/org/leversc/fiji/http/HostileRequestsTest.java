@@ -418,6 +418,15 @@ class HostileRequestsTest {
       assertEquals(400, r.status(), json);
       assertTrue(ServerFixture.json(r).has("error"));
     }
+    // The same holds for the upload's header part.
+    byte[] upload =
+        new Multipart()
+            .header("{\"Dimensions\": [2, 2, 2], \"NumberOfChannels\": 1}{\"Dimensions\": 0}")
+            .lbin(0, Multipart.lbin(new int[] {2, 2, 2}, List.of(new byte[8])))
+            .close();
+    RawHttp.Response u = RawHttp.post(f.port, "/loadfig", Multipart.CONTENT_TYPE, upload);
+    assertEquals(400, u.status(), u.text());
+    assertTrue(ServerFixture.json(u).get("error").asText().contains("header"), u.text());
     // Whitespace after the value is not content.
     assertEquals(200, postView(Map.of(), "{\"zoom\": 0.15}\n\n").status());
     RawHttp.postJson(f.port, "/viewParams", viewBefore);
