@@ -398,6 +398,9 @@ public final class FigureServer implements AutoCloseable {
     if (status == 401) {
       ctx.header("WWW-Authenticate", "Bearer realm=\"leversc\"");
     }
+    if (status == 503) {
+      ctx.header("Retry-After", "1");
+    }
     if (status == 413 || status == 408 || status == 503) {
       // The body was refused unread (or stopped arriving): answer at once and close, as the
       // server would otherwise wait for it.
