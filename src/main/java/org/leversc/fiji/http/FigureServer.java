@@ -201,7 +201,7 @@ public final class FigureServer implements AutoCloseable {
     }
   }
 
-  /** A JSON body: one at a time per permit, at most the limit, strictly one value. */
+  /** A JSON body, read under a permit and the cap, and parsed strictly (one value). */
   private JsonNode body(Context ctx) {
     long declared = ctx.req().getContentLengthLong();
     if (declared == 0) {
