@@ -28,7 +28,7 @@ public record PickResult(int[] voxel, double[] position, boolean inside, double[
       return null;
     }
     Pick pick = ViewCamera.pick(v.sourceGeometry(), s.view(), width, height, px, py);
-    if (pick == null || !pick.position().isFinite()) {
+    if (pick == null) {
       return new PickResult(null, null, false, null);
     }
     double[] values = pick.inside() ? v.valuesAtSource(s.view().time(), pick.position()) : null;

@@ -8,6 +8,7 @@ import java.util.List;
 import org.leversc.fiji.params.ParamsJson;
 import org.leversc.fiji.volume.RawUint8Source;
 import org.leversc.fiji.volume.Volume;
+import org.leversc.fiji.volume.VolumeLoader;
 
 /**
  * Decodes a {@code POST /loadfig} body (SPEC §6): a JSON {@code header} part, then {@code lbins}
@@ -165,6 +166,11 @@ final class LoadfigRequest {
               "header.PixelPhysicalSize[" + a + "] must be a number > 0, got " + v);
         }
         size[a] = v.asDouble();
+      }
+      try {
+        VolumeLoader.checkVoxelSize(size); // before any voxel array is allocated
+      } catch (IllegalArgumentException e) {
+        throw HttpError.badRequest("header." + e.getMessage());
       }
     }
     JsonNode pf = n.get("PixelFormat");
