@@ -3,7 +3,8 @@
 #include "../common/transfer.glsl"
 
 // Compiled in by the loader (render.gl.GlRaycaster), one program per combination:
-// CHANNELS (1…16), SKIP_EMPTY (0/1: empty-space skipping), CORRECT_OPACITY (0/1: sampleRate ≠ 1).
+// CHANNELS (1…16), SKIP_EMPTY (0/1: empty-space skipping), CORRECT_OPACITY (0/1: sampleRate ≠ 1),
+// MIP (0/1: maximum intensity projection instead of compositing).
 const int MAX_CHANNELS = 16;
 
 uniform vec2 uViewport;          // frame width, height in pixels
@@ -72,6 +73,27 @@ vec4 sampleAt(vec3 tc) {
 #endif
   return vec4(min(rgb, vec3(1.0)), 1.0 - transparency);
 }
+
+#if MIP
+// C and A of a maximum intensity projection from each texture's per-component maximum over the
+// ray's samples. The transfer function is monotonic (non-decreasing), so the largest output of
+// the samples is the output of the largest value: one transfer function per pixel, not per sample.
+vec4 projection(vec4 m0, vec4 m1, vec4 m2, vec4 m3) {
+  vec3 rgb = vec3(0.0);
+  float transparency = 1.0;
+  accumulate(m0, 0, rgb, transparency);
+#if CHANNELS > 4
+  accumulate(m1, 4, rgb, transparency);
+#endif
+#if CHANNELS > 8
+  accumulate(m2, 8, rgb, transparency);
+#endif
+#if CHANNELS > 12
+  accumulate(m3, 12, rgb, transparency);
+#endif
+  return vec4(min(rgb, vec3(1.0)), 1.0 - transparency);
+}
+#endif
 
 vec3 toTexture(vec3 world) {
   return world / (2.0 * uHalfExtents) + 0.5;
@@ -142,13 +164,21 @@ void main() {
       vec3 vDir = tcDir * uVoxels;
       vec3 invDir = mix(vec3(0.0), 1.0 / vDir, notEqual(vDir, vec3(0.0)));
       float occupiedUntil = -1.0; // samples before this distance lie in a known occupied brick
+#if MIP
+      vec4 m0 = vec4(0.0);
+      vec4 m1 = vec4(0.0);
+      vec4 m2 = vec4(0.0);
+      vec4 m3 = vec4(0.0);
+#endif
       for (int k = 0; k < n; k++) {
         float t = t0 + (float(k) + 0.5) * uStep;
+#if !MIP
         if (gridPending && t >= tPlane) {
           acc.rgb += (1.0 - acc.a) * uGridOpacity * uGridColor;
           acc.a += (1.0 - acc.a) * uGridOpacity;
           gridPending = false;
         }
+#endif
         if (uClipMode == 1 && ez0 + t * ezd < uPlaneDepth) {
           continue;
         }
@@ -168,6 +198,26 @@ void main() {
           }
         }
 #endif
+#if MIP
+        vec3 tc = tcOrigin + t * tcDir;
+        m0 = max(m0, texture(uVolume0, tc));
+#if CHANNELS > 4
+        m1 = max(m1, texture(uVolume1, tc));
+#endif
+#if CHANNELS > 8
+        m2 = max(m2, texture(uVolume2, tc));
+#endif
+#if CHANNELS > 12
+        m3 = max(m3, texture(uVolume3, tc));
+#endif
+      }
+      // No depth order in a projection: the grid lies over it, as over the slice sample.
+      acc = projection(m0, m1, m2, m3);
+      if (gridHere) {
+        acc.rgb = uGridOpacity * uGridColor + (1.0 - uGridOpacity) * acc.rgb;
+        acc.a = uGridOpacity + (1.0 - uGridOpacity) * acc.a;
+      }
+#else
         vec4 s = sampleAt(tcOrigin + t * tcDir);
 #if CORRECT_OPACITY
         float a = 1.0 - pow(1.0 - s.a, 1.0 / uSampleRate);
@@ -187,6 +237,7 @@ void main() {
         acc.rgb += (1.0 - acc.a) * uGridOpacity * uGridColor;
         acc.a += (1.0 - acc.a) * uGridOpacity;
       }
+#endif
     }
   }
   fragColor = vec4(clamp(acc.rgb + (1.0 - acc.a) * uBackground, 0.0, 1.0), 1.0);

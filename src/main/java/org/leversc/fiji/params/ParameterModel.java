@@ -169,7 +169,7 @@ public final class ParameterModel {
     fire(Change.UI);
   }
 
-  /** Back to the default view (rotation, zoom, pan, plane; colour, clip and time kept). */
+  /** Back to the default view (rotation, zoom, pan, plane; colour, clip, time and mode kept). */
   public void resetView() {
     synchronized (this) {
       ViewParams d = ViewParams.defaults(centre);
@@ -177,7 +177,8 @@ public final class ParameterModel {
           d.withBgColor(view.bgColor())
               .withClipMode(view.clipMode())
               .withSampleRate(view.sampleRate())
-              .withTime(view.time());
+              .withTime(view.time())
+              .withRenderMode(view.renderMode());
     }
     fire(Change.VIEW);
   }

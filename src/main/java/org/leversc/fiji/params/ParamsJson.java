@@ -80,6 +80,7 @@ public final class ParamsJson {
     o.set("planeCenter", array(v.planeCenter()));
     o.put("sampleRate", v.sampleRate());
     o.put("time", v.time());
+    o.put("renderMode", v.renderMode().wireName());
     return o;
   }
 
@@ -142,6 +143,14 @@ public final class ParamsJson {
     }
     if (node.has("time")) {
       v = v.withTime(integer(p + ".time", node.get("time")));
+    }
+    if (node.has("renderMode")) {
+      JsonNode m = node.get("renderMode");
+      String field = p + ".renderMode";
+      if (!m.isTextual()) {
+        throw new InvalidParameterException(field, "must be \"composite\" or \"mip\", got " + m);
+      }
+      v = v.withRenderMode(RenderMode.parse(field, m.asText()));
     }
     return v;
   }

@@ -14,6 +14,7 @@ import org.leversc.fiji.math.Mat3;
  * @param planeCenter a point of the sampling plane, in voxel coordinates of the original grid
  * @param sampleRate samples per finest voxel spacing, > 0
  * @param time the time point shown, 0-based
+ * @param renderMode compositing or maximum intensity projection
  */
 public record ViewParams(
     double[] worldRot,
@@ -23,7 +24,8 @@ public record ViewParams(
     int clipMode,
     double[] planeCenter,
     double sampleRate,
-    int time) {
+    int time,
+    RenderMode renderMode) {
 
   public static final int CLIP_OFF = 0;
   public static final int CLIP_BEHIND_PLANE = 1;
@@ -46,9 +48,35 @@ public record ViewParams(
     pan = pan.clone();
     bgColor = bgColor.clone();
     planeCenter = planeCenter.clone();
+    java.util.Objects.requireNonNull(renderMode, "renderMode");
   }
 
-  /** The defaults: identity, zoom 0, no pan, black, clip off, plane at the centre, rate 1. */
+  /** The view in the default render mode (composite). */
+  public ViewParams(
+      double[] worldRot,
+      double zoom,
+      double[] pan,
+      double[] bgColor,
+      int clipMode,
+      double[] planeCenter,
+      double sampleRate,
+      int time) {
+    this(
+        worldRot,
+        zoom,
+        pan,
+        bgColor,
+        clipMode,
+        planeCenter,
+        sampleRate,
+        time,
+        RenderMode.COMPOSITE);
+  }
+
+  /**
+   * The defaults: identity, zoom 0, no pan, black, clip off, plane at the centre, rate 1,
+   * compositing.
+   */
   public static ViewParams defaults(double[] volumeCentre) {
     return new ViewParams(
         Mat3.identity().toColumnMajor4x4(),
@@ -87,36 +115,55 @@ public record ViewParams(
   }
 
   public ViewParams withWorldRot(double[] m16) {
-    return new ViewParams(m16, zoom, pan, bgColor, clipMode, planeCenter, sampleRate, time);
+    return new ViewParams(
+        m16, zoom, pan, bgColor, clipMode, planeCenter, sampleRate, time, renderMode);
   }
 
   public ViewParams withZoom(double z) {
-    return new ViewParams(worldRot, z, pan, bgColor, clipMode, planeCenter, sampleRate, time);
+    return new ViewParams(
+        worldRot, z, pan, bgColor, clipMode, planeCenter, sampleRate, time, renderMode);
   }
 
   public ViewParams withPan(double x, double y) {
     return new ViewParams(
-        worldRot, zoom, new double[] {x, y}, bgColor, clipMode, planeCenter, sampleRate, time);
+        worldRot,
+        zoom,
+        new double[] {x, y},
+        bgColor,
+        clipMode,
+        planeCenter,
+        sampleRate,
+        time,
+        renderMode);
   }
 
   public ViewParams withBgColor(double[] rgb) {
-    return new ViewParams(worldRot, zoom, pan, rgb, clipMode, planeCenter, sampleRate, time);
+    return new ViewParams(
+        worldRot, zoom, pan, rgb, clipMode, planeCenter, sampleRate, time, renderMode);
   }
 
   public ViewParams withClipMode(int mode) {
-    return new ViewParams(worldRot, zoom, pan, bgColor, mode, planeCenter, sampleRate, time);
+    return new ViewParams(
+        worldRot, zoom, pan, bgColor, mode, planeCenter, sampleRate, time, renderMode);
   }
 
   public ViewParams withPlaneCenter(double[] p) {
-    return new ViewParams(worldRot, zoom, pan, bgColor, clipMode, p, sampleRate, time);
+    return new ViewParams(worldRot, zoom, pan, bgColor, clipMode, p, sampleRate, time, renderMode);
   }
 
   public ViewParams withSampleRate(double rate) {
-    return new ViewParams(worldRot, zoom, pan, bgColor, clipMode, planeCenter, rate, time);
+    return new ViewParams(
+        worldRot, zoom, pan, bgColor, clipMode, planeCenter, rate, time, renderMode);
   }
 
   public ViewParams withTime(int t) {
-    return new ViewParams(worldRot, zoom, pan, bgColor, clipMode, planeCenter, sampleRate, t);
+    return new ViewParams(
+        worldRot, zoom, pan, bgColor, clipMode, planeCenter, sampleRate, t, renderMode);
+  }
+
+  public ViewParams withRenderMode(RenderMode mode) {
+    return new ViewParams(
+        worldRot, zoom, pan, bgColor, clipMode, planeCenter, sampleRate, time, mode);
   }
 
   /**
@@ -183,7 +230,8 @@ public record ViewParams(
         && clipMode == v.clipMode
         && Arrays.equals(planeCenter, v.planeCenter)
         && sampleRate == v.sampleRate
-        && time == v.time;
+        && time == v.time
+        && renderMode == v.renderMode;
   }
 
   @Override
@@ -209,6 +257,8 @@ public record ViewParams(
         + sampleRate
         + ", time="
         + time
+        + ", renderMode="
+        + renderMode.wireName()
         + "]";
   }
 }

@@ -109,6 +109,13 @@ public final class CpuRenderer implements Renderer {
         zRowX * ray.direction().x() + zRowY * ray.direction().y() + zRowZ * ray.direction().z();
     double zPlane = s.plane.depth();
     int n = s.sampleCount(t1 - t0);
+    if (s.mip) {
+      project(s, sampler, ray, t0, n, ez0, ezd, zPlane, values, acc);
+      if (gridHere) {
+        over(acc, PlaneGrid.COLOR, PlaneGrid.OPACITY, true);
+      }
+      return;
+    }
     boolean gridPending = gridHere;
     for (int k = 0; k < n; k++) {
       double t = t0 + (k + 0.5) * s.step;
@@ -133,6 +140,61 @@ public final class CpuRenderer implements Renderer {
     if (gridPending) {
       over(acc, PlaneGrid.COLOR, PlaneGrid.OPACITY, false);
     }
+  }
+
+  /**
+   * Maximum intensity projection over the samples k = 0…n−1 that compositing would take (the same
+   * positions and behind-plane test): per visible channel the largest transfer-function output m_c,
+   * then C = clamp(Σ colour·alpha·m_c), A = 1 − Π(1 − alpha·m_c), into acc.
+   */
+  private static void project(
+      RaySetup s,
+      Sampler sampler,
+      Ray ray,
+      double t0,
+      int n,
+      double ez0,
+      double ezd,
+      double zPlane,
+      double[] values,
+      double[] acc) {
+    double[] max = new double[s.channels];
+    for (int k = 0; k < n; k++) {
+      double t = t0 + (k + 0.5) * s.step;
+      if (s.clipMode == 1 && ez0 + t * ezd < zPlane) {
+        continue;
+      }
+      sampler.sample(ray.at(t), s.halfExtents, values);
+      for (int c = 0; c < s.channels; c++) {
+        if (s.alpha[c] != 0) {
+          double i = TransferFunction.intensity(values[c], s.dark[c], s.medium[c], s.bright[c]);
+          max[c] = Math.max(max[c], i);
+        }
+      }
+    }
+    combine(s, max, acc);
+  }
+
+  /** C and A of SPEC §4 from per-channel transfer-function outputs, into out = {r, g, b, a}. */
+  private static void combine(RaySetup s, double[] intensity, double[] out) {
+    double r = 0;
+    double g = 0;
+    double b = 0;
+    double transparency = 1;
+    for (int c = 0; c < s.channels; c++) {
+      if (s.alpha[c] == 0) {
+        continue;
+      }
+      double ai = s.alpha[c] * intensity[c];
+      r += s.color[c][0] * ai;
+      g += s.color[c][1] * ai;
+      b += s.color[c][2] * ai;
+      transparency *= 1 - ai;
+    }
+    out[0] = Math.min(1, r);
+    out[1] = Math.min(1, g);
+    out[2] = Math.min(1, b);
+    out[3] = 1 - transparency;
   }
 
   /** Composites a colour of the given opacity in front of (true) or behind (false) acc. */
@@ -160,25 +222,13 @@ public final class CpuRenderer implements Renderer {
   private static void composite(
       RaySetup s, Sampler sampler, Vec3 world, double[] values, double[] out) {
     sampler.sample(world, s.halfExtents, values);
-    double r = 0;
-    double g = 0;
-    double b = 0;
-    double transparency = 1;
     for (int c = 0; c < s.channels; c++) {
-      if (s.alpha[c] == 0) {
-        continue;
-      }
-      double ai =
-          s.alpha[c] * TransferFunction.intensity(values[c], s.dark[c], s.medium[c], s.bright[c]);
-      r += s.color[c][0] * ai;
-      g += s.color[c][1] * ai;
-      b += s.color[c][2] * ai;
-      transparency *= 1 - ai;
+      values[c] =
+          s.alpha[c] == 0
+              ? 0
+              : TransferFunction.intensity(values[c], s.dark[c], s.medium[c], s.bright[c]);
     }
-    out[0] = Math.min(1, r);
-    out[1] = Math.min(1, g);
-    out[2] = Math.min(1, b);
-    out[3] = 1 - transparency;
+    combine(s, values, out);
   }
 
   /** Trilinear interpolation between voxel centres, clamped at the border. */

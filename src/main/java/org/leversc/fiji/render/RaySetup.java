@@ -7,6 +7,7 @@ import org.leversc.fiji.math.SamplingPlane;
 import org.leversc.fiji.math.Vec3;
 import org.leversc.fiji.math.VolumeGeometry;
 import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.params.ViewParams;
 
 /**
@@ -31,6 +32,10 @@ public final class RaySetup {
 
   public final double sampleRate;
   public final int clipMode;
+
+  /** Maximum intensity projection (SPEC §4 "Render modes") rather than compositing. */
+  public final boolean mip;
+
   public final double[] background;
   public final boolean grid;
 
@@ -60,6 +65,7 @@ public final class RaySetup {
     this.sampleRate = v.sampleRate();
     this.step = stored.finestSpacingWorld() / sampleRate;
     this.clipMode = v.clipMode();
+    this.mip = v.renderMode() == RenderMode.MIP;
     this.background = v.bgColor();
     this.grid = scene.planeGrid();
     this.gridHalfWidth = PlaneGrid.halfWidthWorld(plane.depth(), scene.height());

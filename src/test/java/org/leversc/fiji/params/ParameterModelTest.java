@@ -41,6 +41,7 @@ class ParameterModelTest {
     assertArrayEquals(new double[] {4.5, 3, 1.5}, v.planeCenter());
     assertEquals(1, v.sampleRate());
     assertEquals(0, v.time());
+    assertEquals(RenderMode.COMPOSITE, v.renderMode());
     ChannelParams c = m.render().get(0);
     assertEquals(1, c.alpha());
     assertEquals(0.1, c.dark());
@@ -216,5 +217,35 @@ class ParameterModelTest {
     assertEquals(0, m.view().zoom());
     assertArrayEquals(new double[] {4.5, 3, 1.5}, m.view().planeCenter());
     assertArrayEquals(new double[] {1, 1, 1}, m.view().bgColor());
+  }
+
+  @Test
+  void renderModeIsCompositeOrMipAndRoundTrips() throws Exception {
+    ParameterModel m = model();
+    assertEquals("composite", ParamsJson.read(m, "viewParams").get("renderMode").asText());
+    m.postView(json("{\"renderMode\": \"mip\", \"zoom\": 0.2}"));
+    assertEquals(RenderMode.MIP, m.view().renderMode());
+    assertEquals("mip", ParamsJson.toJson(m.view()).get("renderMode").asText());
+    m.postView(json("{\"zoom\": 0.3}"));
+    assertEquals(RenderMode.MIP, m.view().renderMode(), "a partial post keeps the mode");
+    m.resetView();
+    assertEquals(RenderMode.MIP, m.view().renderMode(), "resetting the camera keeps the mode");
+    for (String bad : new String[] {"\"max\"", "1", "null", "true", "[\"mip\"]"}) {
+      InvalidParameterException e =
+          assertThrows(
+              InvalidParameterException.class,
+              () -> m.postView(json("{\"zoom\": 0.1, \"renderMode\": " + bad + "}")));
+      assertEquals("viewParams.renderMode", e.field(), bad);
+      assertTrue(e.getMessage().contains("\"composite\" or \"mip\""), e.getMessage());
+    }
+    assertEquals(0, m.view().zoom(), "a refused post changes nothing");
+    assertEquals(RenderMode.MIP, m.view().renderMode());
+    m.postView(json("{\"renderMode\": \"COMPOSITE\"}"));
+    assertEquals(RenderMode.COMPOSITE, m.view().renderMode());
+    // A snapshot carries it: restored into a fresh model, the view is the same.
+    m.postView(json("{\"renderMode\": \"mip\"}"));
+    ParameterModel fresh = model();
+    ParamsJson.restore(fresh, json(ParamsJson.snapshot(m).toString()));
+    assertEquals(m.view(), fresh.view());
   }
 }

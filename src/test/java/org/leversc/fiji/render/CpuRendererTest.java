@@ -14,6 +14,7 @@ import org.leversc.fiji.math.Vec3;
 import org.leversc.fiji.math.VolumeGeometry;
 import org.leversc.fiji.params.ChannelParams;
 import org.leversc.fiji.params.ParameterModel;
+import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.volume.Volume;
 
@@ -206,5 +207,99 @@ class CpuRendererTest {
       leftTurned += g.component(12, j, 0);
     }
     assertTrue(leftTurned < left / 10, "rotated 180° about y it moves right");
+  }
+
+  private static Scene mip(Scene s) {
+    return s.withView(s.view().withRenderMode(RenderMode.MIP));
+  }
+
+  @Test
+  void aUniformVolumeProjectsToOneSampleWhateverTheRayLength() {
+    // MIP keeps the largest transfer-function output: alpha·i(v) wherever a ray meets the box,
+    // with no opacity accumulated along it and none corrected for sampleRate.
+    Volume v = TestScenes.uniform(10, 10, 10, 200, new double[] {1, 1, 1});
+    long expected = Math.round(255 * 0.05 * 200 / 255.0);
+    for (double rate : new double[] {1, 2.5}) {
+      Scene s = mip(whiteScene(v, 0.05, 33));
+      Frame f = CPU.render(s.withView(s.view().withSampleRate(rate)));
+      assertEquals(expected, f.component(16, 16, 0), "centre, sampleRate " + rate);
+      // A ray near the silhouette crosses far less of the volume, and looks the same.
+      int edge = 0;
+      while (f.component(edge, 16, 0) == 0) {
+        edge++;
+      }
+      assertEquals(expected, f.component(edge, 16, 0), "edge, sampleRate " + rate);
+    }
+    // Compositing the same volume accumulates: the test tells the two modes apart.
+    assertTrue(CPU.render(whiteScene(v, 0.05, 33)).component(16, 16, 0) > 3 * expected);
+  }
+
+  @Test
+  void projectionCombinesEachChannelsMaximumAsSpecified() {
+    // Channel 0 is bright in the near half (z < 5), channel 1 in the far half: each keeps its own
+    // maximum along the centre ray, then C = Σ colour·alpha·m_c and A = 1 − Π(1 − alpha·m_c).
+    int n = 10;
+    byte[] a = new byte[n * n * n];
+    byte[] b = new byte[n * n * n];
+    for (int i = 0; i < a.length; i++) {
+      boolean near = i / (n * n) < 5;
+      a[i] = (byte) (near ? 240 : 30);
+      b[i] = (byte) (near ? 20 : 160);
+    }
+    Volume v =
+        org.leversc.fiji.volume.VolumeLoader.load(
+            org.leversc.fiji.volume.RawUint8Source.ofChannels(
+                new int[] {n, n, n}, new double[] {1, 1, 1}, List.of("a", "b"), List.of(a, b)));
+    ParameterModel m = new ParameterModel(v);
+    List<ChannelParams> ch =
+        List.of(
+            new ChannelParams(0.5, 0, 0.5, 1, new double[] {1, 0, 0}, true),
+            new ChannelParams(0.8, 0, 0.5, 1, new double[] {0.5, 1, 0}, true));
+    Scene s = new Scene(v, m.view().withRenderMode(RenderMode.MIP), ch, false, 33, 33);
+    s = s.withView(s.view().withBgColor(new double[] {0, 0, 1}));
+    Frame f = CPU.render(s);
+    double m0 = 0.5 * 240 / 255.0;
+    double m1 = 0.8 * 160 / 255.0;
+    double alpha = 1 - (1 - m0) * (1 - m1);
+    assertEquals(Math.round(255 * Math.min(1, m0 + 0.5 * m1)), f.component(16, 16, 0));
+    assertEquals(Math.round(255 * m1), f.component(16, 16, 1));
+    assertEquals(Math.round(255 * (1 - alpha)), f.component(16, 16, 2));
+    // Seen from behind, compositing would change (the near half now lies behind); MIP does not.
+    Scene back = s.withView(TestScenes.rotated(s.view(), 0, 1, 0, 180));
+    assertEquals(f.pixel(16, 16), CPU.render(back).pixel(16, 16));
+    Scene composite = s.withView(s.view().withRenderMode(RenderMode.COMPOSITE));
+    assertTrue(
+        CPU.render(composite).pixel(16, 16)
+            != CPU.render(composite.withView(TestScenes.rotated(composite.view(), 0, 1, 0, 180)))
+                .pixel(16, 16));
+  }
+
+  @Test
+  void projectionTakesOnlyTheSamplesTheClipModeKeeps() {
+    // Bright near half, dim far half. Behind-plane clip at the middle leaves only the dim part;
+    // slice mode the one sample on the plane, as in compositing.
+    int n = 10;
+    byte[] a = new byte[n * n * n];
+    for (int i = 0; i < a.length; i++) {
+      a[i] = (byte) (i / (n * n) < 5 ? 250 : 100);
+    }
+    Volume v =
+        org.leversc.fiji.volume.VolumeLoader.load(
+            org.leversc.fiji.volume.RawUint8Source.ofChannels(
+                new int[] {n, n, n}, new double[] {1, 1, 1}, List.of("a"), List.of(a)));
+    Scene s = mip(whiteScene(v, 1, 33));
+    assertEquals(250, CPU.render(s).component(16, 16, 0));
+    Scene behind =
+        s.withView(
+            s.view()
+                .withClipMode(ViewParams.CLIP_BEHIND_PLANE)
+                .withPlaneCenter(new double[] {4.5, 4.5, 6}));
+    assertEquals(100, CPU.render(behind).component(16, 16, 0));
+    Scene slice = behind.withView(behind.view().withClipMode(ViewParams.CLIP_SLICE));
+    Scene sliceComposite = slice.withView(slice.view().withRenderMode(RenderMode.COMPOSITE));
+    assertEquals(100, CPU.render(slice).component(16, 16, 0));
+    assertTrue(
+        java.util.Arrays.equals(CPU.render(slice).rgb(), CPU.render(sliceComposite).rgb()),
+        "slice mode: the one sample, either way");
   }
 }

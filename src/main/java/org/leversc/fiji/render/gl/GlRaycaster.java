@@ -42,7 +42,7 @@ public final class GlRaycaster {
    * @throws ShaderException where they do not compile or link
    */
   public GlRaycaster(GL3 gl) {
-    programFor(gl, 1, true, false);
+    programFor(gl, 1, true, false, false);
     int[] vao = new int[1];
     gl.glGenVertexArrays(1, vao, 0);
     vertexArray = vao[0];
@@ -78,7 +78,7 @@ public final class GlRaycaster {
     if (skipEmpty) {
       updateOccupancy(gl, s);
     }
-    program = programFor(gl, s.channels, skipEmpty, s.sampleRate != 1);
+    program = programFor(gl, s.channels, skipEmpty, s.sampleRate != 1, s.mip);
     // Whoever owns the context may rely on its bindings (a toolkit's panel keeps its own vertex
     // array bound for presenting the frame), so they are restored afterwards.
     int[] saved = new int[3];
@@ -114,19 +114,22 @@ public final class GlRaycaster {
 
   /**
    * The program specialized to a channel count, with or without empty-space skipping and opacity
-   * correction for sampleRate ≠ 1. Settings that hold for a whole frame are compiled in rather than
-   * tested per sample: software rasterizers (Mesa llvmpipe) execute both sides of every branch,
-   * uniform or not, so each texture fetch written in the loop is paid for.
+   * correction for sampleRate ≠ 1, compositing or projecting (MIP). Settings that hold for a whole
+   * frame are compiled in rather than tested per sample: software rasterizers (Mesa llvmpipe)
+   * execute both sides of every branch, uniform or not, so each texture fetch written in the loop
+   * is paid for.
    */
-  private ShaderProgram programFor(GL3 gl, int channels, boolean skip, boolean correct) {
-    String key = channels + "/" + skip + "/" + correct;
+  private ShaderProgram programFor(
+      GL3 gl, int channels, boolean skip, boolean correct, boolean mip) {
+    String key = channels + "/" + skip + "/" + correct + "/" + mip;
     ShaderProgram p = programs.get(key);
     if (p == null) {
       Map<String, String> defines =
           Map.of(
               "CHANNELS", Integer.toString(channels),
               "SKIP_EMPTY", skip ? "1" : "0",
-              "CORRECT_OPACITY", correct ? "1" : "0");
+              "CORRECT_OPACITY", correct ? "1" : "0",
+              "MIP", mip ? "1" : "0");
       p = ShaderProgram.build(gl, ShaderSource.load(VERTEX), ShaderSource.load(FRAGMENT, defines));
       programs.put(key, p);
     }

@@ -9,6 +9,7 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.Scene;
@@ -176,5 +177,107 @@ class GlRendererMatchesCpuTest extends GlTestBase {
         String.format(
             "%s: mean %.3f (≤ %.1f), p99 %.0f (≤ %.0f), max %.0f",
             name, d[0], MEAN_LEVELS, d[1], P99_LEVELS, d[2]));
+  }
+
+  /** MIP scenes: every clip mode with 1, 2 and 5 channels, and the other specializations. */
+  static Stream<Arguments> projections() {
+    List<Arguments> out = new java.util.ArrayList<>();
+    String[] clips = {"no clip", "behind-plane", "slice"};
+    for (int channels : new int[] {1, 2, 5}) {
+      for (int clip = 0; clip <= 2; clip++) {
+        int n = channels;
+        int mode = clip;
+        out.add(
+            c(
+                n + " channels, " + clips[clip],
+                () -> {
+                  Scene s = TestScenes.scene(TestScenes.blobs(n, 8), 80, 64);
+                  List<ChannelParams> ch =
+                      s.channels().stream().map(p -> p.withAlpha(0.7)).toList();
+                  return s.withChannels(ch)
+                      .withView(
+                          TestScenes.rotated(s.view(), 1, 0.4, 0, 35)
+                              .withClipMode(mode)
+                              .withPlaneCenter(new double[] {17, 14, 8}));
+                }));
+      }
+    }
+    out.add(
+        c(
+            "sample spheroid, sampleRate 2.5",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64);
+              return s.withView(TestScenes.rotated(s.view(), 0, 1, 0, 30).withSampleRate(2.5));
+            }));
+    out.add(
+        c(
+            "16 channels, 16-bit, zoomed",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(16, 16), 64, 48);
+              // Faint enough that sixteen channels do not saturate every pixel.
+              return s.withChannels(s.channels().stream().map(p -> p.withAlpha(0.12)).toList())
+                  .withView(s.view().withZoom(0.3));
+            }));
+    out.add(
+        c(
+            "hidden channel, curved transfer, background",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(3, 8), 80, 64);
+              List<ChannelParams> ch =
+                  List.of(
+                      s.channels().get(0).withLevels(0.2, 0.85, 0.7).withAlpha(0.9),
+                      s.channels().get(1).withVisible(false),
+                      s.channels().get(2).withLevels(0.3, 0.1, 0.3).withAlpha(0.5));
+              return s.withChannels(ch)
+                  .withView(s.view().withBgColor(new double[] {0.2, 0.3, 0.5}));
+            }));
+    out.add(
+        c(
+            "plane grid, behind-plane",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64).withPlaneGrid(true);
+              return s.withView(
+                  TestScenes.rotated(s.view(), 0, 1, 0, 25)
+                      .withClipMode(ViewParams.CLIP_BEHIND_PLANE));
+            }));
+    out.add(
+        c(
+            "plane grid, no clip, camera inside",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(2, 8), 80, 64).withPlaneGrid(true);
+              return s.withView(TestScenes.rotated(s.view(), 1, 0, 0, 35).withZoom(0.9));
+            }));
+    return out.stream();
+  }
+
+  @ParameterizedTest(name = "MIP: {0}")
+  @MethodSource("projections")
+  void glProjectsAsTheCpuReference(String name, Supplier<Scene> make) {
+    Scene composite = make.get();
+    if (composite.channels().stream().allMatch(p -> p.alpha() < 0.1)) {
+      // The shared scenes are faint (alpha 0.08), which suits compositing, not a projection.
+      composite =
+          composite.withChannels(composite.channels().stream().map(p -> p.withAlpha(0.6)).toList());
+    }
+    Scene scene = composite.withView(composite.view().withRenderMode(RenderMode.MIP));
+    Frame ref = cpu.render(scene);
+    Frame out = gl.render(scene);
+    double[] d = out.difference(ref);
+    System.out.printf("MIP %-41s mean %.3f  p99 %.0f  max %.0f%n", name, d[0], d[1], d[2]);
+    assertTrue(
+        ref.countDifferentFrom(ref.pixel(0, 0)) > ref.rgb().length / 20,
+        "the reference shows something: " + name);
+    assertTrue(
+        d[0] <= MEAN_LEVELS && d[1] <= P99_LEVELS,
+        String.format(
+            "%s: mean %.3f (≤ %.1f), p99 %.0f (≤ %.0f), max %.0f",
+            name, d[0], MEAN_LEVELS, d[1], P99_LEVELS, d[2]));
+    if (scene.view().clipMode() != ViewParams.CLIP_SLICE) {
+      // A projection that composited instead would fail: the two are far apart here.
+      double[] modes = cpu.render(composite).difference(ref);
+      assertTrue(
+          modes[0] > 2 * MEAN_LEVELS || modes[1] > 4 * P99_LEVELS,
+          name + ": compositing differs from MIP by mean " + modes[0] + ", p99 " + modes[1]);
+    }
   }
 }

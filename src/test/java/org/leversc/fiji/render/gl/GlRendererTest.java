@@ -8,6 +8,7 @@ import com.jogamp.opengl.GL2ES2;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.RenderLimits;
 import org.leversc.fiji.render.Scene;
@@ -59,6 +60,12 @@ class GlRendererTest extends GlTestBase {
         Frame without = gl.render(s);
         assertEquals(0, with.difference(without)[2], n + " channels: skipping changed the frame");
         assertTrue(within(with, cpu.render(s)), n + " channels against the CPU reference");
+        Scene p = s.withView(s.view().withRenderMode(RenderMode.MIP));
+        gl.setEmptySpaceSkipping(true);
+        Frame projected = gl.render(p);
+        gl.setEmptySpaceSkipping(false);
+        assertEquals(0, projected.difference(gl.render(p))[2], n + " channels, MIP: skipping");
+        assertTrue(within(projected, cpu.render(p)), n + " channels, MIP, against the reference");
       }
     } finally {
       gl.setEmptySpaceSkipping(true);
@@ -107,6 +114,11 @@ class GlRendererTest extends GlTestBase {
                 List.of(
                     base.channels().get(0).withLevels(0.4, 0.5, 0.9).withAlpha(0.6),
                     base.channels().get(1).withVisible(false))));
+    List<Scene> all = new java.util.ArrayList<>(scenes);
+    for (Scene s : scenes) {
+      all.add(s.withView(s.view().withRenderMode(RenderMode.MIP)));
+    }
+    scenes = all;
     for (int i = 0; i < scenes.size(); i++) {
       gl.setEmptySpaceSkipping(false);
       Frame full = gl.render(scenes.get(i));
