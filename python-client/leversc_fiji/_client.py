@@ -202,6 +202,16 @@ class Viewer:
     def ui(self, fields):
         self._post("/uiParams", fields)
 
+    @property
+    def render_mode(self):
+        """``"composite"`` (front-to-back compositing, the default) or ``"mip"`` (maximum
+        intensity projection); assign either to change it."""
+        return self.view["renderMode"]
+
+    @render_mode.setter
+    def render_mode(self, mode):
+        self._post("/viewParams", {"renderMode": mode})
+
     def set_view(self, **fields):
         """Changes some view fields: ``v.set_view(zoom=0.4, clipMode=1)``."""
         return self._post("/viewParams", fields)

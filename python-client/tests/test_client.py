@@ -126,10 +126,26 @@ class TestParameters:
         p = viewer.pick(400, 300)
         assert p["inside"] and len(p["values"]) == 2
 
+    def test_render_mode_switches_to_a_projection_and_back(self, viewer):
+        viewer.set_view(zoom=0.3, clipMode=0, renderMode="composite")
+        assert viewer.render_mode == "composite"
+        viewer.set_channel(0, alpha=0.6)
+        viewer.set_channel(1, alpha=0.6)
+        composite = viewer.capture(64, 48)
+        viewer.render_mode = "mip"
+        assert viewer.view["renderMode"] == "mip"
+        mip = viewer.capture(64, 48)
+        assert np.abs(mip.astype(int) - composite.astype(int)).mean() > 1
+        with pytest.raises(ViewerError, match="viewParams.renderMode") as e:
+            viewer.render_mode = "maximum"
+        assert e.value.status == 400 and viewer.render_mode == "mip"
+        viewer.set_view(renderMode="composite")
+        assert np.array_equal(viewer.capture(64, 48), composite)
+
     def test_a_saved_snapshot_reproduces_the_frame_in_a_fresh_figure(self, viewer, tmp_path):
         image = blobs(c=2, seed=3)
         viewer.show(image, names=["a", "b"])
-        viewer.set_view(zoom=0.35, clipMode=1, bgColor=[0.1, 0, 0.2],
+        viewer.set_view(zoom=0.35, clipMode=1, bgColor=[0.1, 0, 0.2], renderMode="mip",
                         worldRot=[0.8, 0, -0.6, 0, 0, 1, 0, 0, 0.6, 0, 0.8, 0, 0, 0, 0, 1])
         viewer.set_channel(0, alpha=0.3, medium=0.7)
         expected = viewer.capture(96, 72)
@@ -139,7 +155,9 @@ class TestParameters:
         with Viewer(figure=72) as fresh:
             fresh.show(image, names=["a", "b"])
             fresh.load_params(path)
+            assert fresh.render_mode == "mip"
             assert np.array_equal(fresh.capture(96, 72), expected)
+        viewer.render_mode = "composite"
 
 
 class TestMovies:

@@ -93,15 +93,18 @@ def test_macro_params_snapshots_round_trip(tmp_path):
 run("Leversc Viewer");
 Ext.leverscSet("viewParams", "{{\\"zoom\\": 0.25, \\"clipMode\\": 2}}");
 Ext.leverscSetChannel(2, "alpha", "0.5");
+Ext.leverscSetValue("viewParams", "renderMode", "mip");
 Ext.leverscSaveParams("{saved}");
 Ext.leverscSet("viewParams", "{{\\"zoom\\": 0, \\"clipMode\\": 0}}");
+Ext.leverscSetValue("viewParams", "renderMode", "composite");
 Ext.leverscLoadParams("{saved}");
 print("zoom=" + Ext.leverscGetValue("viewParams", "zoom") + " clip="
-  + Ext.leverscGetValue("viewParams", "clipMode"));
+  + Ext.leverscGetValue("viewParams", "clipMode") + " mode="
+  + Ext.leverscGetValue("viewParams", "renderMode"));
 print("render=" + Ext.leverscGet("renderParams"));
 ''')
     text = run("bash", "scripts/run-script", str(macro))
-    assert "zoom=0.25 clip=2" in text
+    assert "zoom=0.25 clip=2 mode=mip" in text
     assert '"alpha":0.5' in text
 
 

@@ -60,9 +60,9 @@ public final class ParameterModel {
 
   /**
    * Adopts a new image: its channels get their default render parameters; the view keeps rotation,
-   * zoom, pan, background, clip mode and sample rate, moves the plane to the new centre where the
-   * grid changed, and clamps the time point; the UI is kept. Listeners hear of both the view and
-   * the render change.
+   * zoom, pan, background, clip mode, sample rate and render mode, moves the plane to the new
+   * centre where the grid changed, and clamps the time point; the UI is kept. Listeners hear of
+   * both the view and the render change.
    */
   public void replaceImage(List<ChannelInfo> channelInfo, int frameCount, double[] volumeCentre) {
     synchronized (this) {

@@ -23,6 +23,7 @@ import org.leversc.fiji.params.ViewParams;
  * <pre>
  * Ext.leverscSet("viewParams", "{\"zoom\": 0.4, \"clipMode\": 1}");
  * Ext.leverscSetValue("viewParams", "zoom", "0.4");
+ * Ext.leverscSetValue("viewParams", "renderMode", "mip"); // maximum intensity projection
  * Ext.leverscSetChannel(2, "alpha", "0.3");          // channels from 1, as in ImageJ
  * zoom = parseFloat(Ext.leverscGetValue("viewParams", "zoom"));
  * Ext.leverscRotate(0, 1, 0, 10);                    // 10° about the screen's y axis

@@ -27,6 +27,7 @@ import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.PickResult;
 import org.leversc.fiji.params.ChannelParams;
 import org.leversc.fiji.params.ParameterModel;
+import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.volume.Volume;
 
@@ -66,6 +67,7 @@ public final class FigureWindow extends JFrame {
   private final JPanel timeBar = new JPanel(new BorderLayout(6, 0));
   final JComboBox<String> clipMode =
       new JComboBox<>(new String[] {"No clip", "Behind plane", "Slice"});
+  final JComboBox<String> renderMode = new JComboBox<>(new String[] {"Composite", "MIP"});
   final JSlider plane = new JSlider(-PLANE_STEPS, PLANE_STEPS, 0);
   final JSpinner sampleRate = new JSpinner(new SpinnerNumberModel(1.0, 0.25, 8.0, 0.25));
   final JSlider time = new JSlider(0, 0, 0);
@@ -154,6 +156,17 @@ public final class FigureWindow extends JFrame {
     clipMode.addActionListener(
         e -> editView(figure.params().view().withClipMode(clipMode.getSelectedIndex())));
     toolbar.add(clipMode);
+    renderMode.setName("renderMode");
+    renderMode.setToolTipText("compositing or maximum intensity projection");
+    renderMode.setMaximumSize(renderMode.getPreferredSize());
+    renderMode.addActionListener(
+        e ->
+            editView(
+                figure
+                    .params()
+                    .view()
+                    .withRenderMode(RenderMode.values()[renderMode.getSelectedIndex()])));
+    toolbar.add(renderMode);
     toolbar.add(new JLabel(" Plane "));
     plane.setName("plane");
     plane.setToolTipText("sampling plane depth (ctrl+wheel, Page Up/Down)");
@@ -249,6 +262,7 @@ public final class FigureWindow extends JFrame {
       }
       ViewParams view = s.view();
       clipMode.setSelectedIndex(view.clipMode());
+      renderMode.setSelectedIndex(view.renderMode().ordinal());
       sampleRate.setValue(Math.max(0.25, Math.min(8.0, view.sampleRate())));
       if (v != null) {
         double r = v.sourceGeometry().boundingRadius();

@@ -97,6 +97,8 @@ class LeverscViewerCommandTest {
     LeverscFigure f = lsc.show(hyperstack16());
     f.setRenderParams(java.util.List.of(java.util.Map.of("alpha", 0.5)));
     assertEquals(0.5, f.getRenderParams().get(0).get("alpha"));
+    f.setViewParams(java.util.Map.of("renderMode", "mip"));
+    assertEquals("mip", f.getViewParams().get("renderMode"));
     f.setUiParams(java.util.Map.of("sidebar", "none"));
     assertEquals("none", f.getUiParams().get("sidebar"));
     var e =
@@ -112,13 +114,14 @@ class LeverscViewerCommandTest {
     LeverscService lsc = context.service(LeverscService.class);
     ImagePlus imp = hyperstack16();
     LeverscFigure a = lsc.show(imp);
-    a.setViewParams(java.util.Map.of("zoom", 0.3, "clipMode", 1, "time", 2));
+    a.setViewParams(java.util.Map.of("zoom", 0.3, "clipMode", 1, "time", 2, "renderMode", "mip"));
     a.setRenderParams(java.util.List.of(java.util.Map.of("alpha", 0.4, "medium", 0.7)));
     String file = dir.resolve("view.json").toString();
     a.saveParams(file);
     LeverscFigure b = lsc.show(imp);
     b.loadParams(file);
     assertEquals(a.getViewParams(), b.getViewParams());
+    assertEquals("mip", b.getViewParams().get("renderMode"));
     assertEquals(a.getRenderParams(), b.getRenderParams());
     assertTrue(
         java.util.Arrays.equals(

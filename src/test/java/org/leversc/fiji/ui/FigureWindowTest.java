@@ -24,6 +24,7 @@ import org.junit.jupiter.api.Test;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.PickResult;
 import org.leversc.fiji.math.Mat3;
+import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.render.CpuRenderer;
 import org.leversc.fiji.render.Frame;
@@ -225,6 +226,19 @@ class FigureWindowTest {
     assertEquals(
         ViewParams.defaults(figure.volume().sourceGeometry().centreVoxel().toArray()).zoom(),
         figure.params().view().zoom());
+  }
+
+  @Test
+  void theRenderModeComboAndTheApiAreOneState() throws Exception {
+    Frame composite = shown();
+    SwingUtilities.invokeAndWait(() -> window.renderMode.setSelectedIndex(1));
+    assertEquals(RenderMode.MIP, figure.params().view().renderMode());
+    Frame mip = shown();
+    assertTrue(mip.difference(composite)[0] > 1, "the projection looks different");
+    figure.params().setView(figure.params().view().withRenderMode(RenderMode.COMPOSITE));
+    flush();
+    flush();
+    assertEquals(0, window.renderMode.getSelectedIndex(), "an API change shows in the window");
   }
 
   @Test
