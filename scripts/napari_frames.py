@@ -7,9 +7,11 @@ opaque at every value, which hides everything behind the first sample), samples 
 voxel as the viewer does, and prints one JSON line: median frame milliseconds, covered pixel
 fraction and the versions involved.
 
-    python napari_frames.py RAW X Y Z CHANNELS FRAME TRANSFER_JSON REPS [FRAME_PNG]
+    python napari_frames.py RAW X Y Z CHANNELS FRAME TRANSFER_JSON REPS [FRAME_PNG [STEP]]
 
-TRANSFER_JSON lists, a channel each, {"color": [r, g, b], "alpha": [256 opacities]}.
+TRANSFER_JSON lists, a channel each, {"color": [r, g, b], "alpha": [256 opacities]} (the
+opacity of one sample at STEP, which vispy does not correct for its step). STEP is the sample
+spacing in voxels (vispy's relative_step_size), 1 by default.
 """
 
 import json
@@ -50,9 +52,10 @@ def main(argv):
             )
         )
     canvas = viewer.window._qt_viewer.canvas
+    step = float(argv[9]) if len(argv) > 9 else 1.0
     for layer in layers:
-        # One sample per voxel step, as the viewer's sampleRate 1 on unit voxels.
-        canvas.layer_to_visual[layer].node.relative_step_size = 1.0
+        # The viewer's step: 1 / sampleRate voxels on unit voxels.
+        canvas.layer_to_visual[layer].node.relative_step_size = step
 
     camera = viewer.scene.camera if hasattr(viewer, "scene") else viewer.camera
 

@@ -4,7 +4,14 @@
 
 // Compiled in by the loader (render.gl.GlRaycaster), one program per combination:
 // CHANNELS (1…16), SKIP_EMPTY (0/1: empty-space skipping), CORRECT_OPACITY (0/1: sampleRate ≠ 1),
-// MIP (0/1: maximum intensity projection instead of compositing).
+// MIP (0/1: maximum intensity projection instead of compositing), FETCH_ONLY (0/1: the cost
+// floor the benchmarks measure against: the same rays and steps, one fetch a sample, no shading).
+//
+// Mesa's llvmpipe runs a shader on 8 pixels at once and executes every side of every branch
+// (masked), so the loop body is what each step costs whatever its conditions: it holds the
+// fetch, the transfer functions and the compositing. Per-ray work (the clip range, where the
+// plane grid lies along the ray) is done once, outside it; empty-space skipping looks a brick up
+// once every two samples, and GlRaycaster uses it only where enough bricks are empty to pay.
 const int MAX_CHANNELS = 16;
 
 uniform vec2 uViewport;          // frame width, height in pixels
@@ -15,7 +22,7 @@ uniform vec3 uTranslation;       // (pan_x, pan_y, d)
 uniform vec3 uCameraWorld;       // camera position in world space
 uniform vec3 uHalfExtents;       // volume box [-h, h]
 uniform float uStep;             // Δ
-uniform float uSampleRate;
+uniform float uInvSampleRate;    // 1 / sampleRate
 uniform int uClipMode;           // 0 off, 1 behind-plane, 2 slice
 uniform float uPlaneDepth;       // z_p
 uniform vec2 uPlaneCentreXY;     // plane centre, eye x and y
@@ -25,9 +32,9 @@ uniform float uGridHalfWidth;
 uniform float uGridOpacity;
 uniform vec3 uGridColor;
 uniform vec3 uBackground;
-uniform float uTermination;
-uniform vec4 uColorAlpha[MAX_CHANNELS];  // colour, effective opacity
-uniform vec3 uLevels[MAX_CHANNELS];      // dark, medium, bright
+uniform float uTermination;      // rays stop once the transmittance is at most 1 − 0.99
+uniform vec4 uColorAlpha[MAX_CHANNELS];  // colour, effective opacity (0 for hidden channels)
+uniform vec4 uTransfer[MAX_CHANNELS];    // transfer coefficients times opacity (transfer.glsl)
 uniform sampler3D uVolume0;
 uniform sampler3D uVolume1;
 uniform sampler3D uVolume2;
@@ -36,31 +43,32 @@ uniform usampler3D uOccupancy;   // per brick: 0 where every sample is transpare
 uniform vec3 uVoxels;            // volume size in voxels
 
 const float BRICK = 8.0;
+#ifndef RUN
+#define RUN 8
+#endif
 
 out vec4 fragColor;
 
+// Adds the channels of one texture to C_s (rgb) and to Π(1 − alpha·i) (transparency). The loop
+// is unrolled and the channels past CHANNELS dropped at compile time; hidden channels have
+// opacity 0 and add nothing.
 void accumulate(vec4 values, int base, inout vec3 rgb, inout float transparency) {
   for (int k = 0; k < 4; k++) {
     int c = base + k;
-    if (c >= CHANNELS) {
-      return;
+    if (c < CHANNELS) {
+      float ai = transferOpacity(values[k], uTransfer[c], uColorAlpha[c].a);
+      rgb += uColorAlpha[c].rgb * ai;
+      transparency -= transparency * ai;  // · (1 − ai)
     }
-    float a = uColorAlpha[c].a;
-    if (a == 0.0) {
-      continue;
-    }
-    float ai = a * transferIntensity(values[k], uLevels[c]);
-    rgb += uColorAlpha[c].rgb * ai;
-    transparency *= 1.0 - ai;
   }
 }
 
-// C_s and A_s at a point in texture coordinates. texture() rather than textureLod(): the
-// textures have one level and linear min and mag filters, so the level chosen cannot matter,
-// and Mesa's llvmpipe samples far faster without an explicit level.
-vec4 sampleAt(vec3 tc) {
-  vec3 rgb = vec3(0.0);
-  float transparency = 1.0;
+// C_s (unclamped) and 1 − A_s at a point in texture coordinates. texture() rather than
+// textureLod(): the textures have one level and linear min and mag filters, so the level chosen
+// cannot matter, and Mesa's llvmpipe samples far faster without an explicit level.
+void sampleAt(vec3 tc, out vec3 rgb, out float transparency) {
+  rgb = vec3(0.0);
+  transparency = 1.0;
   accumulate(texture(uVolume0, tc), 0, rgb, transparency);
 #if CHANNELS > 4  // 4 channels per texture
   accumulate(texture(uVolume1, tc), 4, rgb, transparency);
@@ -71,8 +79,58 @@ vec4 sampleAt(vec3 tc) {
 #if CHANNELS > 12
   accumulate(texture(uVolume3, tc), 12, rgb, transparency);
 #endif
-  return vec4(min(rgb, vec3(1.0)), 1.0 - transparency);
 }
+
+vec3 toTexture(vec3 world) {
+  return world / (2.0 * uHalfExtents) + 0.5;
+}
+
+float distanceToLine(float q) {
+  float cells = q / uGridSpacing;
+  return abs(cells - floor(cells + 0.5)) * uGridSpacing;
+}
+
+bool onGrid(vec3 world) {
+  vec3 e = uWorldToEye * world + uTranslation;
+  vec2 d = e.xy - uPlaneCentreXY;
+  return distanceToLine(d.x) <= uGridHalfWidth || distanceToLine(d.y) <= uGridHalfWidth;
+}
+
+// One ray's samples in texture coordinates: sample k (at t0 + (k + 0.5)Δ) is at tcStart +
+// k·tcStep. Kept this small on purpose: under llvmpipe every value live across the loop holds a
+// vector register of 8 pixels, and more than the registers spill to memory on every step.
+struct Ray {
+  vec3 tcStart;
+  vec3 tcStep;
+};
+
+vec3 sampleTc(Ray r, int k) {
+  return r.tcStart + float(k) * r.tcStep;
+}
+
+#if SKIP_EMPTY
+// Whether the brick holding sample k may hold a visible sample, and the first sample index past
+// it (kNext), rounded so that an occupied brick's range never ends before its last sample and an
+// empty brick's never reaches into the next brick.
+bool brickAt(Ray r, int k, out int kNext) {
+  vec3 p = sampleTc(r, k) * uVoxels - 0.5;  // voxel coordinates
+  vec3 b = floor(clamp(p, vec3(0.0), uVoxels - 1.0) * (1.0 / BRICK));
+  // Brick b spans voxel coordinates [8b, 8b + 8]; the ray leaves it through its far faces,
+  // steps[axis] samples from here. Everything that does not depend on k is computed off the
+  // chain from one sample's position to the next (the loop's latency).
+  vec3 dp = r.tcStep * uVoxels;  // the voxel coordinates' change from one sample to the next
+  bvec3 moving = notEqual(dp, vec3(0.0));
+  vec3 invDp = mix(vec3(0.0), 1.0 / dp, moving);
+  vec3 farSide = step(0.0, dp) * BRICK;
+  vec3 steps = mix(vec3(1e9), (b * BRICK + farSide - p) * invDp, moving);
+  float exit = min(min(min(steps.x, steps.y), steps.z), 1e9);
+  bool occupied = texelFetch(uOccupancy, ivec3(b), 0).r != 0u;
+  // A margin of a hundredth of a step against rounding: an occupied brick takes one sample too
+  // many rather than one too few, an empty one skips one too few rather than one too many.
+  kNext = k + max(1, int(ceil(exit + (occupied ? 0.01 : -0.01))));
+  return occupied;
+}
+#endif
 
 #if MIP
 // C and A of a maximum intensity projection from each texture's per-component maximum over the
@@ -93,34 +151,89 @@ vec4 projection(vec4 m0, vec4 m1, vec4 m2, vec4 m3) {
 #endif
   return vec4(min(rgb, vec3(1.0)), 1.0 - transparency);
 }
+
+// Each texture component's largest value over samples kFrom ≤ k < kTo (or those of them in
+// occupied bricks: the others have transfer-function output 0, which cannot raise a maximum).
+void project(Ray r, int kFrom, int kTo, inout vec4 m0, inout vec4 m1, inout vec4 m2,
+    inout vec4 m3) {
+#if SKIP_EMPTY
+  // Two samples a brick lookup (see composite); past the end, the second is sample kTo − 1 again.
+  for (int k = kFrom; k < kTo;) {
+    int kNext;
+    bool occupied = brickAt(r, k, kNext);
+    for (int j = 0; j < 2; j++) {
+      vec3 tc = sampleTc(r, min(k + j, kTo - 1));
+#else
+  for (int k = kFrom; k < kTo; k++) {
+    {
+      vec3 tc = sampleTc(r, k);
 #endif
-
-vec3 toTexture(vec3 world) {
-  return world / (2.0 * uHalfExtents) + 0.5;
+      m0 = max(m0, texture(uVolume0, tc));
+#if CHANNELS > 4
+      m1 = max(m1, texture(uVolume1, tc));
+#endif
+#if CHANNELS > 8
+      m2 = max(m2, texture(uVolume2, tc));
+#endif
+#if CHANNELS > 12
+      m3 = max(m3, texture(uVolume3, tc));
+#endif
+    }
+#if SKIP_EMPTY
+    k = occupied ? k + 2 : max(kNext, k + 2);
+#endif
+  }
+}
+#else
+// One sample composited front to back into rgb and the transmittance.
+void compositeSample(Ray r, int k, inout vec3 rgb, inout float transmittance) {
+  vec3 cs;
+  float ts;
+  sampleAt(sampleTc(r, k), cs, ts);
+  cs = min(cs, vec3(1.0));
+#if CORRECT_OPACITY
+  // A_s' = 1 − (1 − A_s)^(1/sampleRate), C_s' = C_s·A_s'/A_s; a transparent sample stays so
+  // exactly (where C_s = 0 the scale does not matter).
+  float tc = ts < 1.0 ? pow(ts, uInvSampleRate) : 1.0;
+  rgb += (transmittance * (1.0 - tc) / max(1.0 - ts, 1e-30)) * cs;
+  transmittance *= tc;
+#else
+  rgb += transmittance * cs;
+  transmittance *= ts;
+#endif
 }
 
-float distanceToLine(float q) {
-  float cells = q / uGridSpacing;
-  return abs(cells - floor(cells + 0.5)) * uGridSpacing;
+// Composites samples kFrom ≤ k < kTo front to back into rgb and the transmittance (1 − A),
+// stopping once A reaches the termination opacity.
+void composite(Ray r, int kFrom, int kTo, inout vec3 rgb, inout float transmittance) {
+#if SKIP_EMPTY
+  // One brick lookup every two samples. Both are taken (the second unless the ray ended or
+  // stopped); where the brick of the first is empty, the march then jumps to its far side, so
+  // only samples of empty bricks are left out, and those add exactly nothing. The lookup's
+  // result decides where the next step starts, a chain of dependent operations that one sample
+  // a lookup would make the loop wait on.
+  for (int k = kFrom; k < kTo;) {
+    int kNext;
+    bool occupied = brickAt(r, k, kNext);
+    compositeSample(r, k, rgb, transmittance);
+    if (k + 1 < kTo && transmittance > uTermination) {
+      compositeSample(r, k + 1, rgb, transmittance);
+    }
+    if (transmittance <= uTermination) {
+      break;
+    }
+    k = occupied ? k + 2 : max(kNext, k + 2);
+  }
+#else
+  for (int k = kFrom; k < kTo; k++) {
+    compositeSample(r, k, rgb, transmittance);
+    if (transmittance <= uTermination) {
+      break;
+    }
+  }
+#endif
 }
-
-bool onGrid(vec3 world) {
-  vec3 e = uWorldToEye * world + uTranslation;
-  vec2 d = e.xy - uPlaneCentreXY;
-  return distanceToLine(d.x) <= uGridHalfWidth || distanceToLine(d.y) <= uGridHalfWidth;
-}
-
-// The brick holding the sample at ray distance t, the ray being vOrigin + t·vDir in voxel
-// coordinates (invDir = 1 / vDir, 0 where vDir is 0): whether it is occupied (some sample in it
-// may be visible), and the ray distance at which the ray leaves it.
-bool brickAt(vec3 vOrigin, vec3 vDir, vec3 invDir, float t, out float exit) {
-  vec3 b = floor(clamp(vOrigin + t * vDir, vec3(0.0), uVoxels - 1.0) / BRICK);
-  // Brick b spans voxel coordinates [8b, 8b + 8]; the ray leaves it through its far faces.
-  vec3 far = (b + step(0.0, vDir)) * BRICK;
-  vec3 tFar = mix(vec3(1e30), (far - vOrigin) * invDir, notEqual(vDir, vec3(0.0)));
-  exit = min(min(tFar.x, tFar.y), tFar.z);
-  return texelFetch(uOccupancy, ivec3(b), 0).r != 0u;
-}
+#endif
 
 void main() {
   // Pixel (i, j) counted from the top-left; gl_FragCoord counts rows from the bottom.
@@ -137,7 +250,8 @@ void main() {
   float t0 = max(max(tmin.x, tmin.y), max(tmin.z, 0.0));
   float t1 = min(min(tmax.x, tmax.y), tmax.z);
 
-  vec4 acc = vec4(0.0);
+  vec3 rgb = vec3(0.0);
+  float transmittance = 1.0;  // 1 − A
   if (t1 > t0) {
     vec3 zRow = vec3(uWorldToEye[0][2], uWorldToEye[1][2], uWorldToEye[2][2]);
     float ez0 = dot(zRow, origin) + uTranslation.z;
@@ -148,97 +262,69 @@ void main() {
 
     if (uClipMode == 2) {
       if (planeInside) {
-        acc = sampleAt(toTexture(origin + tPlane * dir));
+        float ts;
+        sampleAt(toTexture(origin + tPlane * dir), rgb, ts);
+        rgb = min(rgb, vec3(1.0));
+        transmittance = ts;
       }
       if (gridHere) {
-        acc.rgb = uGridOpacity * uGridColor + (1.0 - uGridOpacity) * acc.rgb;
-        acc.a = uGridOpacity + (1.0 - uGridOpacity) * acc.a;
+        rgb = uGridOpacity * uGridColor + (1.0 - uGridOpacity) * rgb;
+        transmittance *= 1.0 - uGridOpacity;
       }
     } else {
-      int n = int(floor((t1 - t0) / uStep + 0.5));
-      bool gridPending = gridHere;
-      bool stopped = false;
-      vec3 tcOrigin = toTexture(origin);
+      Ray r;
       vec3 tcDir = dir / (2.0 * uHalfExtents);
-      vec3 vOrigin = tcOrigin * uVoxels - 0.5;
-      vec3 vDir = tcDir * uVoxels;
-      vec3 invDir = mix(vec3(0.0), 1.0 / vDir, notEqual(vDir, vec3(0.0)));
-      float occupiedUntil = -1.0; // samples before this distance lie in a known occupied brick
+      r.tcStart = toTexture(origin) + (t0 + 0.5 * uStep) * tcDir;
+      r.tcStep = uStep * tcDir;
+      int n = int(floor((t1 - t0) / uStep + 0.5));
+#if FETCH_ONLY
+      float sum = 0.0;
+      for (int k = 0; k < n; k++) {
+        sum += dot(texture(uVolume0, sampleTc(r, k)), vec4(1.0));
+      }
+      rgb = vec3(sum / float(max(n, 1)));
+#else
+      // The samples the clip mode keeps, kFrom ≤ k < kTo: behind-plane keeps those with
+      // ez0 + t·ezd ≥ z_p, one end of the ray, found once per ray.
+      int kFrom = 0;
+      int kTo = n;
+      if (uClipMode == 1) {
+        float kPlane = (tPlane - t0) / uStep - 0.5;  // where sample k meets the plane
+        if (ezd > 0.0) {
+          kFrom = clamp(int(ceil(kPlane)), 0, n);
+        } else if (ezd < 0.0) {
+          kTo = clamp(int(floor(kPlane)) + 1, 0, n);
+        } else if (ez0 < uPlaneDepth) {
+          kTo = 0;
+        }
+      }
 #if MIP
       vec4 m0 = vec4(0.0);
       vec4 m1 = vec4(0.0);
       vec4 m2 = vec4(0.0);
       vec4 m3 = vec4(0.0);
-#endif
-      for (int k = 0; k < n; k++) {
-        float t = t0 + (float(k) + 0.5) * uStep;
-#if !MIP
-        if (gridPending && t >= tPlane) {
-          acc.rgb += (1.0 - acc.a) * uGridOpacity * uGridColor;
-          acc.a += (1.0 - acc.a) * uGridOpacity;
-          gridPending = false;
-        }
-#endif
-        if (uClipMode == 1 && ez0 + t * ezd < uPlaneDepth) {
-          continue;
-        }
-#if SKIP_EMPTY
-        if (t >= occupiedUntil) {
-          float exit;
-          if (brickAt(vOrigin, vDir, invDir, t, exit)) {
-            occupiedUntil = exit; // look again only once past this brick
-          } else {
-            // Jump to the first sample past the brick; a small margin keeps rounding from
-            // skipping a sample of the next brick. Skipped samples are all transparent.
-            int next = int(ceil((exit - t0) / uStep - 0.5 - 0.01));
-            if (next > k) {
-              k = next - 1;
-            }
-            continue;
-          }
-        }
-#endif
-#if MIP
-        vec3 tc = tcOrigin + t * tcDir;
-        m0 = max(m0, texture(uVolume0, tc));
-#if CHANNELS > 4
-        m1 = max(m1, texture(uVolume1, tc));
-#endif
-#if CHANNELS > 8
-        m2 = max(m2, texture(uVolume2, tc));
-#endif
-#if CHANNELS > 12
-        m3 = max(m3, texture(uVolume3, tc));
-#endif
-      }
+      project(r, kFrom, kTo, m0, m1, m2, m3);
+      vec4 p = projection(m0, m1, m2, m3);
+      rgb = p.rgb;
+      transmittance = 1.0 - p.a;
       // No depth order in a projection: the grid lies over it, as over the slice sample.
-      acc = projection(m0, m1, m2, m3);
       if (gridHere) {
-        acc.rgb = uGridOpacity * uGridColor + (1.0 - uGridOpacity) * acc.rgb;
-        acc.a = uGridOpacity + (1.0 - uGridOpacity) * acc.a;
+        rgb = uGridOpacity * uGridColor + (1.0 - uGridOpacity) * rgb;
+        transmittance *= 1.0 - uGridOpacity;
       }
 #else
-        vec4 s = sampleAt(tcOrigin + t * tcDir);
-#if CORRECT_OPACITY
-        float a = 1.0 - pow(1.0 - s.a, 1.0 / uSampleRate);
-        vec3 rgb = s.a > 0.0 ? s.rgb * (a / s.a) : vec3(0.0);
-#else
-        float a = s.a;
-        vec3 rgb = s.rgb;
+      // The grid is composited where the march passes the plane: before the first sample at
+      // or beyond it, unless the ray stopped first.
+      int kGrid = gridHere ? clamp(int(ceil((tPlane - t0) / uStep - 0.5)), kFrom, kTo) : kTo;
+      composite(r, kFrom, kGrid, rgb, transmittance);
+      if (gridHere && transmittance > uTermination) {
+        rgb += transmittance * uGridOpacity * uGridColor;
+        transmittance *= 1.0 - uGridOpacity;
+        composite(r, kGrid, kTo, rgb, transmittance);
+      }
 #endif
-        acc.rgb += (1.0 - acc.a) * rgb;
-        acc.a += (1.0 - acc.a) * a;
-        if (acc.a >= uTermination) {
-          stopped = true;
-          break;
-        }
-      }
-      if (gridPending && !stopped) {
-        acc.rgb += (1.0 - acc.a) * uGridOpacity * uGridColor;
-        acc.a += (1.0 - acc.a) * uGridOpacity;
-      }
 #endif
     }
   }
-  fragColor = vec4(clamp(acc.rgb + (1.0 - acc.a) * uBackground, 0.0, 1.0), 1.0);
+  fragColor = vec4(clamp(rgb + transmittance * uBackground, 0.0, 1.0), 1.0);
 }

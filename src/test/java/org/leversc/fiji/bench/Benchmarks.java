@@ -128,6 +128,9 @@ public final class Benchmarks {
     if (wanted("napari")) {
       napari(gl);
     }
+    if (wanted("persample")) {
+      perSample(gl);
+    }
     if (wanted("firstframe")) {
       firstFrame();
     }
@@ -251,9 +254,37 @@ public final class Benchmarks {
   }
 
   /**
-   * The peer run: napari (vispy) in a subprocess on the same display renders the same volume with
-   * the same colours and opacity curves at the same frame size; ours is then zoomed until it covers
-   * as many pixels as napari's frame did, and timed.
+   * The sample spheroid's channels on a side × side × depth grid of unit voxels (so that a step in
+   * voxels means the same to every viewer), 8-bit; with {@code floor}, every voxel at least 1 and
+   * up to 4 above zero (seeded noise), the dense case: a noise floor above dark (0) in every brick,
+   * as fluorescence stacks have, so that nothing can be skipped.
+   */
+  private static Volume spheroidVoxels(int side, int depth, int channels, boolean floor) {
+    Volume spheroid = volume(side, depth, Math.min(channels, 2), 8);
+    List<byte[]> data = new ArrayList<>();
+    List<String> names = new ArrayList<>();
+    java.util.Random rnd = new java.util.Random(11);
+    for (int c = 0; c < channels; c++) {
+      byte[] b = spheroid.channelBytes(0, c % spheroid.channels()).clone();
+      if (floor) {
+        for (int i = 0; i < b.length; i++) {
+          b[i] = (byte) Math.max(b[i] & 0xff, 1 + rnd.nextInt(4));
+        }
+      }
+      data.add(b);
+      names.add("c" + c);
+    }
+    return VolumeLoader.load(
+        org.leversc.fiji.volume.RawUint8Source.ofChannels(
+            new int[] {side, side, depth}, new double[] {1, 1, 1}, names, data));
+  }
+
+  /**
+   * The peer runs: napari (vispy) in a subprocess on the same display renders the same volume with
+   * the same colours and opacity curves at the same frame size and step; ours is then zoomed until
+   * it covers as many pixels as napari's frame did, and timed. The sparse case is the sample
+   * spheroid (where skipping removes most samples), the dense one the same with a noise floor that
+   * leaves nothing to skip.
    */
   private void napari(GlRenderer gl) throws Exception {
     say("## Side by side with napari");
@@ -264,26 +295,105 @@ public final class Benchmarks {
       say("");
       return;
     }
-    int side = 256;
-    int depth = 128;
     int frame = 512;
-    // The spheroid on unit voxels, so that one sample per voxel step means the same in both.
-    Volume spheroid = volume(side, depth, 2, 8);
-    Volume v =
-        VolumeLoader.load(
-            org.leversc.fiji.volume.RawUint8Source.ofChannels(
-                new int[] {side, side, depth},
-                new double[] {1, 1, 1},
-                List.of("a", "b"),
-                List.of(spheroid.channelBytes(0, 0), spheroid.channelBytes(0, 1))));
-    Scene s0 = scene(v, frame, frame);
+    List<String[]> rows = new ArrayList<>();
+    String glName = "";
+    String[] versions = new String[2];
+    double[][] ratios = new double[2][];
+    for (int dense = 0; dense < 2; dense++) {
+      Volume v = spheroidVoxels(256, 128, 2, dense == 1);
+      double rate = dense == 1 ? 1.25 : 1;
+      Scene s0 = scene(v, frame, frame);
+      s0 = s0.withView(s0.view().withSampleRate(rate));
+      String label = dense == 1 ? "dense" : "sparse";
+      com.fasterxml.jackson.databind.JsonNode n = napariFrames(python, v, s0, label);
+      double theirs = n.get("ms").asDouble();
+      double target = n.get("covered").asDouble();
+      glName = n.get("gl").asText();
+      versions[0] = n.get("napari").asText();
+      versions[1] = n.get("vispy").asText();
+      // Covered area goes as 1 / distance², and the distance as 1 − zoom.
+      Scene s = s0;
+      double zoom = 0;
+      for (int i = 0; i < 3; i++) {
+        double got = covered(gl.render(s));
+        zoom = 1 - (1 - zoom) * Math.sqrt(got / target);
+        s = s0.withView(s0.view().withZoom(zoom));
+      }
+      Scene fitted = s;
+      double ours = millis(5, () -> gl.render(fitted));
+      gl.setEmptySpaceSkipping(false);
+      org.leversc.fiji.render.Frame full = gl.render(fitted);
+      double plain = millis(5, () -> gl.render(fitted));
+      gl.setEmptySpaceSkipping(true);
+      org.leversc.fiji.render.Frame last = gl.render(fitted);
+      last.writePng(Path.of("target", "bench-leversc-" + label + ".png"));
+      double mine = covered(last);
+      String what =
+          dense == 1
+              ? "dense: spheroid + noise floor, sampleRate 1.25 (step 0.8 voxel)"
+              : "sparse: sample spheroid, sampleRate 1 (step 1 voxel)";
+      rows.add(
+          new String[] {
+            what,
+            String.format(Locale.ROOT, "%.0f", theirs),
+            String.format(Locale.ROOT, "%.0f", ours),
+            String.format(Locale.ROOT, "%.0f", plain),
+            String.format(Locale.ROOT, "%.0f %% / %.0f %%", 100 * target, 100 * mine),
+            String.format(Locale.ROOT, "**%.2f×**", ours / theirs),
+            String.format(Locale.ROOT, "%.2f×", plain / theirs),
+            last.difference(full)[2] == 0 ? "identical" : "DIFFERENT"
+          });
+      ratios[dense] = new double[] {ours / theirs, plain / theirs};
+    }
+    say(
+        String.format(
+            Locale.ROOT,
+            "The sample spheroid on a 256×256×128 grid of unit voxels, 2 channels, %d² frame, the"
+                + " same colours and opacity curves (our transfer function with opacity 0.3,"
+                + " tabulated into napari colormaps, corrected for the step as our sampleRate"
+                + " correction does, since vispy does not), translucent, the same step, both on"
+                + " `%s` in the same display, napari %s (vispy %s) with one translucent layer a"
+                + " channel. Our zoom is set so that both frames cover the same pixels. The dense"
+                + " case adds a noise floor of 1–4 (of 255) to every voxel, above dark (0), so"
+                + " every brick is occupied.",
+            frame,
+            glName,
+            versions[0],
+            versions[1]));
+    say("");
+    say(
+        "| scene | napari ms | Leversc GL ms | without skipping ms | pixels covered (napari /"
+            + " ours) | Leversc / napari | without skipping | frames with / without skipping |");
+    say("| --- | --- | --- | --- | --- | --- | --- | --- |");
+    for (String[] r : rows) {
+      say("| " + String.join(" | ", r) + " |");
+    }
+    say("");
+    say(
+        String.format(
+            Locale.ROOT,
+            "Leversc takes **%.2f×** napari's frame time on the dense scene and **%.2f×** on the"
+                + " sparse one (%.2f× there without empty-space skipping).",
+            ratios[1][0],
+            ratios[0][0],
+            ratios[0][1]));
+    say("");
+  }
+
+  /** napari's median frame on a scene's volume, colours, opacity curves and step. */
+  private static com.fasterxml.jackson.databind.JsonNode napariFrames(
+      String python, Volume v, Scene s0, String label) throws Exception {
     Path raw = Files.createTempFile("leversc-bench", ".raw");
     Path tf = Files.createTempFile("leversc-bench", ".json");
     try (var out = Files.newOutputStream(raw)) {
-      out.write(v.channelBytes(0, 0));
-      out.write(v.channelBytes(0, 1));
+      for (int c = 0; c < v.channels(); c++) {
+        out.write(v.channelBytes(0, c));
+      }
     }
-    // Each channel's colour and its opacity at every 8-bit value, as our transfer function has it.
+    double rate = s0.view().sampleRate();
+    // Each channel's colour and its opacity at every 8-bit value, as our transfer function has it,
+    // corrected for the step (1 − (1 − a)^(1/sampleRate)) since vispy composites uncorrected.
     StringBuilder json = new StringBuilder("[");
     for (ChannelParams c : s0.channels()) {
       double[] rgb = c.color();
@@ -294,25 +404,27 @@ public final class Benchmarks {
       for (int i = 0; i < 256; i++) {
         double a =
             c.alpha() * TransferFunction.intensity(i / 255.0, c.dark(), c.medium(), c.bright());
-        json.append(i > 0 ? "," : "").append(String.format(Locale.ROOT, "%.5f", a));
+        a = 1 - Math.pow(1 - a, 1 / rate);
+        json.append(i > 0 ? "," : "").append(String.format(Locale.ROOT, "%.6f", a));
       }
       json.append("]}");
     }
     Files.writeString(tf, json.append("]").toString());
-    Path log = Path.of("target", "napari-bench.log");
+    Path log = Path.of("target", "napari-bench-" + label + ".log");
     Process p =
         new ProcessBuilder(
                 python,
                 "scripts/napari_frames.py",
                 raw.toString(),
-                "" + side,
-                "" + side,
-                "" + depth,
-                "2",
-                "" + frame,
+                "" + v.sizeX(),
+                "" + v.sizeY(),
+                "" + v.sizeZ(),
+                "" + v.channels(),
+                "" + s0.width(),
                 tf.toString(),
                 "7",
-                "target/bench-napari.png")
+                "target/bench-napari-" + label + ".png",
+                String.format(Locale.ROOT, "%.6f", 1 / rate))
             .redirectError(log.toFile())
             .start();
     String result = new String(p.getInputStream().readAllBytes(), StandardCharsets.UTF_8);
@@ -321,63 +433,97 @@ public final class Benchmarks {
     }
     Files.delete(raw);
     Files.delete(tf);
-    com.fasterxml.jackson.databind.JsonNode n =
-        new com.fasterxml.jackson.databind.ObjectMapper()
-            .readTree(result.substring(result.lastIndexOf("\n{") + 1));
-    double theirs = n.get("ms").asDouble();
-    double target = n.get("covered").asDouble();
-    // Covered area goes as 1 / distance², and the distance as 1 − zoom.
-    Scene s = s0;
-    double zoom = 0;
-    for (int i = 0; i < 3; i++) {
-      double got = covered(gl.render(s));
-      zoom = 1 - (1 - zoom) * Math.sqrt(got / target);
-      s = new Scene(v, s0.view().withZoom(zoom), s0.channels(), false, frame, frame);
+    return new com.fasterxml.jackson.databind.ObjectMapper()
+        .readTree(result.substring(result.lastIndexOf("\n{") + 1));
+  }
+
+  /**
+   * What one sample costs the raycaster on the dense volume, where every sample is taken: frame
+   * time over the samples the rays take (counted on the CPU from the same ray setup), for 1, 2 and
+   * 4 channels, compositing and MIP, against the floor: the same rays and steps with one texture
+   * fetch a sample and nothing else.
+   */
+  private void perSample(GlRenderer gl) {
+    say("## Cost per sample on a dense volume");
+    say("");
+    int frame = 384;
+    say(
+        String.format(
+            Locale.ROOT,
+            "The dense scene of the napari comparison (256×256×128 unit voxels with a noise floor in"
+                + " every brick, opacity 0.02 so that no ray stops early, sampleRate 1.25, no clip), %d² frame, 1, 2 and 4"
+                + " channels in one texture; ns a sample = frame time (the fastest of five renders, each variant in turn) / samples taken (every"
+                + " ray's samples, counted from the same ray setup). The floor is the same rays and"
+                + " steps with one texture fetch a sample and nothing else (no transfer function,"
+                + " no compositing, no clip test).",
+            frame));
+    say("");
+    say(
+        "| channels | samples | floor ns/sample | composite ns/sample | MIP ns/sample | composite"
+            + " ns/sample/channel | MIP ns/sample/channel | composite / floor | MIP / floor |");
+    say("| --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+    for (int channels : new int[] {1, 2, 4}) {
+      Volume v = spheroidVoxels(256, 128, channels, true);
+      Scene base = scene(v, frame, frame);
+      // Faint, so that no ray stops early and every sample counted is taken.
+      Scene s =
+          base.withChannels(base.channels().stream().map(ch -> ch.withAlpha(0.02)).toList())
+              .withView(base.view().withSampleRate(1.25));
+      Scene mip = s.withView(s.view().withRenderMode(org.leversc.fiji.params.RenderMode.MIP));
+      long samples = samplesTaken(s);
+      // The three in turn, the fastest of each: the least disturbed by other load.
+      double floor = Double.MAX_VALUE;
+      double c = Double.MAX_VALUE;
+      double m = Double.MAX_VALUE;
+      for (int round = 0; round <= 5; round++) {
+        gl.setFetchOnly(true);
+        double f = time(() -> gl.render(s));
+        gl.setFetchOnly(false);
+        double ci = time(() -> gl.render(s));
+        double mi = time(() -> gl.render(mip));
+        if (round > 0) { // the first compiles the programs
+          floor = Math.min(floor, f);
+          c = Math.min(c, ci);
+          m = Math.min(m, mi);
+        }
+      }
+      double ns = 1e6 / samples;
+      say(
+          String.format(
+              Locale.ROOT,
+              "| %d | %.1f M | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |",
+              channels,
+              samples / 1e6,
+              floor * ns,
+              c * ns,
+              m * ns,
+              c * ns / channels,
+              m * ns / channels,
+              c / floor,
+              m / floor));
     }
-    Scene fitted = s;
-    double ours = millis(5, () -> gl.render(fitted));
-    gl.setEmptySpaceSkipping(false);
-    double plain = millis(5, () -> gl.render(fitted));
-    gl.setEmptySpaceSkipping(true);
-    org.leversc.fiji.render.Frame last = gl.render(fitted);
-    last.writePng(Path.of("target", "bench-leversc.png"));
-    double mine = covered(last);
-    say(
-        String.format(
-            Locale.ROOT,
-            "The sample spheroid on a 256×256×128 grid of unit voxels, 2 channels, %d² frame, the"
-                + " same colours and opacity curves (our transfer function with opacity 0.3,"
-                + " tabulated into napari colormaps), translucent, one sample per voxel step, both"
-                + " on `%s` in the same display. Our zoom is set so that both frames cover the same"
-                + " pixels.",
-            frame,
-            n.get("gl").asText()));
     say("");
-    say("| viewer | ms a frame | pixels covered |");
-    say("| --- | --- | --- |");
-    say(
-        String.format(
-            Locale.ROOT,
-            "| napari %s (vispy %s), one translucent layer a channel | %.0f | %.0f %% |",
-            n.get("napari").asText(),
-            n.get("vispy").asText(),
-            theirs,
-            100 * target));
-    say(String.format(Locale.ROOT, "| Leversc GL | %.0f | %.0f %% |", ours, 100 * mine));
-    say(
-        String.format(
-            Locale.ROOT,
-            "| Leversc GL without empty-space skipping | %.0f | %.0f %% |",
-            plain,
-            100 * mine));
-    say("");
-    say(
-        String.format(
-            Locale.ROOT,
-            "Leversc takes **%.2f×** napari's frame time (%.2f× without empty-space skipping).",
-            ours / theirs,
-            plain / theirs));
-    say("");
+  }
+
+  private static double time(Runnable r) {
+    long t0 = System.nanoTime();
+    r.run();
+    return (System.nanoTime() - t0) / 1e6;
+  }
+
+  /** The samples every ray of a scene takes without clipping, as the raycaster counts them. */
+  private static long samplesTaken(Scene s) {
+    org.leversc.fiji.render.RaySetup setup = new org.leversc.fiji.render.RaySetup(s);
+    long total = 0;
+    for (int j = 0; j < s.height(); j++) {
+      for (int i = 0; i < s.width(); i++) {
+        double[] span = setup.camera.pixelRay(i, j).clipToBox(setup.halfExtents);
+        if (span != null) {
+          total += Math.max(0, setup.sampleCount(span[1] - span[0]));
+        }
+      }
+    }
+    return total;
   }
 
   /**

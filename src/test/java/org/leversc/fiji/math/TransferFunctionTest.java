@@ -53,4 +53,29 @@ class TransferFunctionTest {
     assertEquals(1, TransferFunction.intensity(0.41, 0.4, 0.5, 0.4));
     assertEquals(0, TransferFunction.intensity(0.39, 0.4, 0.5, 0.4));
   }
+
+  /** The raycaster's branch-free form, evaluated in float as the shader does. */
+  private static double branchFree(double v, double dark, double medium, double bright) {
+    double[] q = TransferFunction.shaderCoefficients(dark, medium, bright);
+    float u = Math.max(0f, Math.min(1f, (float) v * (float) q[0] + (float) q[1]));
+    return Math.max(0f, Math.min(1f, u * ((float) q[2] * u + (float) q[3])));
+  }
+
+  @Test
+  void theShaderCoefficientsGiveTheSameFunctionWithoutBranches() {
+    double[][] levels = {
+      {0, 0.5, 1}, {0.1, 0.9, 0.6}, {0.2, 0.05, 0.3}, {0.4, 0.5, 0.4}, {0, 0, 0}
+    };
+    for (double[] l : levels) {
+      for (int k = 0; k <= 1000; k++) {
+        double v = k / 1000.0;
+        double expected = TransferFunction.intensity(v, l[0], l[1], l[2]);
+        assertEquals(expected, branchFree(v, l[0], l[1], l[2]), 1e-5, v + " " + l[0] + "/" + l[2]);
+      }
+      // At and just below dark exactly 0 (empty-space skipping relies on it), just above a step 1.
+      assertEquals(0, branchFree(l[0], l[0], l[1], l[2]));
+      assertEquals(0, branchFree(Math.max(0, l[0] - 1e-6), l[0], l[1], l[2]));
+    }
+    assertEquals(1, branchFree(0.4 + 1e-6, 0.4, 0.5, 0.4));
+  }
 }

@@ -8,6 +8,7 @@ import java.util.Map;
 import org.leversc.fiji.math.Camera;
 import org.leversc.fiji.math.Mat3;
 import org.leversc.fiji.math.PlaneGrid;
+import org.leversc.fiji.math.TransferFunction;
 import org.leversc.fiji.math.Vec3;
 import org.leversc.fiji.render.RaySetup;
 import org.leversc.fiji.render.Scene;
@@ -34,6 +35,17 @@ public final class GlRaycaster {
   private int occupancyTexture;
   private String occupancyKey;
   private boolean skipEmpty = true;
+  private boolean fetchOnly;
+  private double occupiedFraction = 1;
+  private double skipMaxOccupied = SKIP_MAX_OCCUPIED;
+
+  /**
+   * Skipping is used only where at most this fraction of the bricks is occupied. Its brick lookups
+   * lengthen the chain of dependent operations from one sample to the next (under llvmpipe a dense
+   * frame took 1.7× as long with them), so where little can be skipped they cost more than they
+   * save; frames are the same either way.
+   */
+  static final double SKIP_MAX_OCCUPIED = 0.5;
 
   /**
    * Compiles the shaders in the current context (the single-channel variant at once, so that a
@@ -42,7 +54,7 @@ public final class GlRaycaster {
    * @throws ShaderException where they do not compile or link
    */
   public GlRaycaster(GL3 gl) {
-    programFor(gl, 1, true, false, false);
+    programFor(gl, 1, true, false, false, false);
     int[] vao = new int[1];
     gl.glGenVertexArrays(1, vao, 0);
     vertexArray = vao[0];
@@ -55,6 +67,19 @@ public final class GlRaycaster {
    */
   public void setEmptySpaceSkipping(boolean on) {
     skipEmpty = on;
+  }
+
+  /** Tests: skip empty bricks where at most this fraction is occupied (1: always). */
+  void setSkipMaxOccupied(double fraction) {
+    skipMaxOccupied = fraction;
+  }
+
+  /**
+   * For measurements only: draw with the cost floor instead (the same rays and steps, one texture
+   * fetch a sample and no shading; the frame is not an image of the scene).
+   */
+  public void setFetchOnly(boolean on) {
+    fetchOnly = on;
   }
 
   /**
@@ -78,7 +103,11 @@ public final class GlRaycaster {
     if (skipEmpty) {
       updateOccupancy(gl, s);
     }
-    program = programFor(gl, s.channels, skipEmpty, s.sampleRate != 1, s.mip);
+    boolean skip = skipEmpty && occupiedFraction <= skipMaxOccupied;
+    program =
+        fetchOnly
+            ? programFor(gl, s.channels, false, false, false, true)
+            : programFor(gl, s.channels, skip, s.sampleRate != 1, s.mip, false);
     // Whoever owns the context may rely on its bindings (a toolkit's panel keeps its own vertex
     // array bound for presenting the frame), so they are restored afterwards.
     int[] saved = new int[3];
@@ -94,7 +123,7 @@ public final class GlRaycaster {
       gl.glUniform1i(program.uniform(gl, "uVolume" + k), k);
     }
     gl.glActiveTexture(GL.GL_TEXTURE0 + OCCUPANCY_UNIT);
-    gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, skipEmpty ? occupancyTexture : 0);
+    gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, skip ? occupancyTexture : 0);
     gl.glUniform1i(program.uniform(gl, "uOccupancy"), OCCUPANCY_UNIT);
     gl.glUniform3f(program.uniform(gl, "uVoxels"), volume.sizeX(), volume.sizeY(), volume.sizeZ());
     gl.glViewport(0, 0, scene.width(), scene.height());
@@ -120,8 +149,8 @@ public final class GlRaycaster {
    * is paid for.
    */
   private ShaderProgram programFor(
-      GL3 gl, int channels, boolean skip, boolean correct, boolean mip) {
-    String key = channels + "/" + skip + "/" + correct + "/" + mip;
+      GL3 gl, int channels, boolean skip, boolean correct, boolean mip, boolean fetchOnly) {
+    String key = channels + "/" + skip + "/" + correct + "/" + mip + "/" + fetchOnly;
     ShaderProgram p = programs.get(key);
     if (p == null) {
       Map<String, String> defines =
@@ -129,7 +158,8 @@ public final class GlRaycaster {
               "CHANNELS", Integer.toString(channels),
               "SKIP_EMPTY", skip ? "1" : "0",
               "CORRECT_OPACITY", correct ? "1" : "0",
-              "MIP", mip ? "1" : "0");
+              "MIP", mip ? "1" : "0",
+              "FETCH_ONLY", fetchOnly ? "1" : "0");
       p = ShaderProgram.build(gl, ShaderSource.load(VERTEX), ShaderSource.load(FRAGMENT, defines));
       programs.put(key, p);
     }
@@ -146,6 +176,7 @@ public final class GlRaycaster {
       return;
     }
     byte[] occ = maxima.occupancy(s.dark, s.alpha);
+    occupiedFraction = BrickMaxima.occupiedFraction(occ);
     int[] n = maxima.bricks();
     if (occupancyTexture == 0) {
       int[] id = new int[1];
@@ -183,7 +214,7 @@ public final class GlRaycaster {
     vec3(gl, "uCameraWorld", cam.positionWorld());
     vec3(gl, "uHalfExtents", s.halfExtents);
     gl.glUniform1f(u(gl, "uStep"), (float) s.step);
-    gl.glUniform1f(u(gl, "uSampleRate"), (float) s.sampleRate);
+    gl.glUniform1f(u(gl, "uInvSampleRate"), (float) (1 / s.sampleRate));
     gl.glUniform1i(u(gl, "uClipMode"), s.clipMode);
     gl.glUniform1f(u(gl, "uPlaneDepth"), (float) s.plane.depth());
     Vec3 pc = s.plane.centreEye();
@@ -196,20 +227,24 @@ public final class GlRaycaster {
     gl.glUniform3f(u(gl, "uGridColor"), (float) g[0], (float) g[1], (float) g[2]);
     double[] bg = s.background;
     gl.glUniform3f(u(gl, "uBackground"), (float) bg[0], (float) bg[1], (float) bg[2]);
-    gl.glUniform1f(u(gl, "uTermination"), (float) RaySetup.TERMINATION_OPACITY);
+    // The shader tracks the transmittance 1 − A.
+    gl.glUniform1f(u(gl, "uTermination"), (float) (1 - RaySetup.TERMINATION_OPACITY));
     float[] colorAlpha = new float[4 * VolumeTextures.MAX_CHANNELS];
-    float[] levels = new float[3 * VolumeTextures.MAX_CHANNELS];
+    float[] transfer = new float[4 * VolumeTextures.MAX_CHANNELS];
     for (int c = 0; c < s.channels; c++) {
       for (int k = 0; k < 3; k++) {
         colorAlpha[4 * c + k] = (float) s.color[c][k];
       }
       colorAlpha[4 * c + 3] = (float) s.alpha[c];
-      levels[3 * c] = (float) s.dark[c];
-      levels[3 * c + 1] = (float) s.medium[c];
-      levels[3 * c + 2] = (float) s.bright[c];
+      double[] q = TransferFunction.shaderCoefficients(s.dark[c], s.medium[c], s.bright[c]);
+      // The quadratic's coefficients times the opacity (transfer.glsl).
+      transfer[4 * c] = (float) q[0];
+      transfer[4 * c + 1] = (float) q[1];
+      transfer[4 * c + 2] = (float) (s.alpha[c] * q[2]);
+      transfer[4 * c + 3] = (float) (s.alpha[c] * q[3]);
     }
     gl.glUniform4fv(u(gl, "uColorAlpha"), VolumeTextures.MAX_CHANNELS, colorAlpha, 0);
-    gl.glUniform3fv(u(gl, "uLevels"), VolumeTextures.MAX_CHANNELS, levels, 0);
+    gl.glUniform4fv(u(gl, "uTransfer"), VolumeTextures.MAX_CHANNELS, transfer, 0);
   }
 
   private int u(GL3 gl, String name) {

@@ -150,6 +150,19 @@ public final class GlRenderer implements Renderer {
     withContext(gl -> raycaster.setEmptySpaceSkipping(on));
   }
 
+  /** Tests: skip empty bricks where at most this fraction is occupied (1: always). */
+  synchronized void setSkipMaxOccupied(double fraction) {
+    withContext(gl -> raycaster.setSkipMaxOccupied(fraction));
+  }
+
+  /**
+   * For measurements only (the benchmarks' per-sample floor): draw the same rays and steps with one
+   * texture fetch a sample and no shading. Off by default; frames drawn with it are not images.
+   */
+  public synchronized void setFetchOnly(boolean on) {
+    withContext(gl -> raycaster.setFetchOnly(on));
+  }
+
   /** Compiles one shader resource in this context, then deletes it: a check for shader files. */
   void compileShader(int type, String resource) {
     withContext(

@@ -49,7 +49,9 @@ class GlRendererTest extends GlTestBase {
 
   @Test
   void everyChannelCountsProgramMatchesTheReferenceWithAndWithoutSkipping() {
-    // The raycaster compiles one program per channel count and skipping setting.
+    // The raycaster compiles one program per channel count and skipping setting; skipping is
+    // forced on here, where it would not pay.
+    gl.setSkipMaxOccupied(1);
     try {
       for (int n = 1; n <= 16; n++) {
         Scene s = TestScenes.scene(TestScenes.blobs(n, 8), 24, 20);
@@ -69,6 +71,7 @@ class GlRendererTest extends GlTestBase {
       }
     } finally {
       gl.setEmptySpaceSkipping(true);
+      gl.setSkipMaxOccupied(GlRaycaster.SKIP_MAX_OCCUPIED);
     }
   }
 
@@ -119,13 +122,18 @@ class GlRendererTest extends GlTestBase {
       all.add(s.withView(s.view().withRenderMode(RenderMode.MIP)));
     }
     scenes = all;
-    for (int i = 0; i < scenes.size(); i++) {
-      gl.setEmptySpaceSkipping(false);
-      Frame full = gl.render(scenes.get(i));
-      gl.setEmptySpaceSkipping(true);
-      Frame skipped = gl.render(scenes.get(i));
-      assertEquals(0, skipped.difference(full)[2], "scene " + i + ": identical pixels");
-      assertTrue(full.countDifferentFrom(full.pixel(0, 0)) > 20, "scene " + i + " shows blobs");
+    gl.setSkipMaxOccupied(1); // whatever the share of occupied bricks
+    try {
+      for (int i = 0; i < scenes.size(); i++) {
+        gl.setEmptySpaceSkipping(false);
+        Frame full = gl.render(scenes.get(i));
+        gl.setEmptySpaceSkipping(true);
+        Frame skipped = gl.render(scenes.get(i));
+        assertEquals(0, skipped.difference(full)[2], "scene " + i + ": identical pixels");
+        assertTrue(full.countDifferentFrom(full.pixel(0, 0)) > 20, "scene " + i + " shows blobs");
+      }
+    } finally {
+      gl.setSkipMaxOccupied(GlRaycaster.SKIP_MAX_OCCUPIED);
     }
   }
 
