@@ -145,7 +145,13 @@ public final class Benchmarks {
     say("## Reading these numbers");
     say("");
     say(
-        "- Where the GL is Mesa llvmpipe, \"GL\" is itself a CPU rasterizer sharing the same cores; on a real GPU the GL column drops by orders of magnitude. llvmpipe runs both sides of every branch, so the raycaster is compiled per channel count, with or without skipping and opacity correction, instead of testing uniforms per sample (2.6× on this machine).");
+        "- Where the GL is Mesa llvmpipe, \"GL\" is itself a CPU rasterizer sharing the same cores; on a real GPU the GL column drops by orders of magnitude. llvmpipe runs both sides of every branch, so the raycaster is compiled per channel count, with or without skipping and opacity correction, compositing or MIP, instead of testing uniforms per sample (2.6× on this machine). For the same reason its loop holds only what every step needs: the transfer function is evaluated without branches from per-frame coefficients, the clip range and the grid's place along the ray are found once per ray, and the ray's state is two vectors (every value live across the loop holds a register of 8 pixels, and more than there are registers spill on every step).");
+    say(
+        "- Empty-space skipping costs a brick lookup whose result decides where the next step starts, a chain of dependent operations the loop waits on: on the dense volume, one lookup a sample made frames 1.7× as long. The raycaster therefore looks up once every two samples, and uses skipping only where at most half of the bricks are occupied (a per-frame choice; frames are identical either way). On the dense scene every brick is occupied, so skipping is off there and the two napari columns differ only by noise.");
+    say(
+        "- The per-sample table divides by the samples the rays hold, so it is the cost of a sample that is taken; its floor fetches one texel (all its channels) a sample and sums them, with the same rays, steps and loop. MIP applies the transfer function once per pixel (it is non-decreasing, so the largest output is the output of the largest value), so its loop is the fetch and a max.");
+    say(
+        "- This machine is shared with other jobs: each ratio comes from one run with both sides timed in it, and the run-to-run spread is 10–20 %.");
     say(
         "- The frame-time table renders with empty-space skipping on (the default), as users get it; the CPU reference samples every step.");
     say(
