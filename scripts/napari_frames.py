@@ -3,8 +3,8 @@
 Run by `bash scripts/bench` (through the Java benchmarks, so that both viewers are timed in one
 run on one display). Reads the raw channels the benchmark wrote, shows each as a translucent
 3-D layer whose colormap carries the viewer's opacity curve (napari's stock colormaps are
-opaque at every value, which hides everything behind the first sample), samples one step per
-voxel as the viewer does, and prints one JSON line: median frame milliseconds, covered pixel
+opaque at every value, which hides everything behind the first sample), samples at the
+viewer's step (STEP voxels), and prints one JSON line: median frame milliseconds, covered pixel
 fraction and the versions involved.
 
     python napari_frames.py RAW X Y Z CHANNELS FRAME TRANSFER_JSON REPS [FRAME_PNG [STEP]]
