@@ -115,8 +115,8 @@ public final class FigureState {
 
   /**
    * A new image: its channels get their default render parameters; the view keeps rotation, zoom,
-   * pan, background, clip mode and sample rate, moves the plane to the new centre where the grid
-   * changed, and clamps the time point; the UI is kept; the link is replaced.
+   * pan, background, clip mode, sample rate and render mode, moves the plane to the new centre
+   * where the grid changed, and clamps the time point; the UI is kept; the link is replaced.
    */
   public FigureState withImage(Volume v, ImageLink newLink) {
     Objects.requireNonNull(v, "volume");
@@ -168,14 +168,15 @@ public final class FigureState {
     return new FigureState(version, volume, link, view, render, Objects.requireNonNull(u, "ui"));
   }
 
-  /** The default view (rotation, zoom, pan, plane); background, clip, sample rate, time kept. */
+  /** The default camera and plane; background, clip, sample rate, time and render mode kept. */
   public FigureState withViewReset() {
     ViewParams d = ViewParams.defaults(centre());
     return withView(
         d.withBgColor(view.bgColor())
             .withClipMode(view.clipMode())
             .withSampleRate(view.sampleRate())
-            .withTime(view.time()));
+            .withTime(view.time())
+            .withRenderMode(view.renderMode()));
   }
 
   /** This state as committed with a version (for the model only). */

@@ -100,6 +100,7 @@ class FigureStateTest {
     assertArrayEquals(new double[] {4.5, 3, 1.5}, v.planeCenter());
     assertEquals(1, v.sampleRate());
     assertEquals(0, v.time());
+    assertEquals(RenderMode.COMPOSITE, v.renderMode());
     ChannelParams c = m.state().render().get(0);
     assertEquals(1, c.alpha());
     assertEquals(0.1, c.dark());
@@ -286,5 +287,36 @@ class FigureStateTest {
     assertEquals(0, m.state().view().zoom());
     assertArrayEquals(new double[] {4.5, 3, 1.5}, m.state().view().planeCenter());
     assertArrayEquals(new double[] {1, 1, 1}, m.state().view().bgColor());
+  }
+
+  @Test
+  void renderModeIsCompositeOrMipAndRoundTrips() throws Exception {
+    FigureModel m = model();
+    assertEquals("composite", ParamsJson.read(m.state(), "viewParams").get("renderMode").asText());
+    postView(m, json("{\"renderMode\": \"mip\", \"zoom\": 0.2}"));
+    assertEquals(RenderMode.MIP, m.state().view().renderMode());
+    assertEquals("mip", ParamsJson.toJson(m.state().view()).get("renderMode").asText());
+    postView(m, json("{\"zoom\": 0.3}"));
+    assertEquals(RenderMode.MIP, m.state().view().renderMode(), "a partial post keeps the mode");
+    m.update(FigureState::withViewReset);
+    assertEquals(RenderMode.MIP, m.state().view().renderMode(), "a view reset keeps the mode");
+    for (String bad : new String[] {"\"max\"", "1", "null", "true", "[\"mip\"]"}) {
+      InvalidParameterException e =
+          assertThrows(
+              InvalidParameterException.class,
+              () -> postView(m, json("{\"zoom\": 0.1, \"renderMode\": " + bad + "}")));
+      assertEquals("viewParams.renderMode", e.field(), bad);
+      assertTrue(e.getMessage().contains("\"composite\" or \"mip\""), e.getMessage());
+    }
+    assertEquals(0, m.state().view().zoom(), "a refused post changes nothing");
+    assertEquals(RenderMode.MIP, m.state().view().renderMode());
+    postView(m, json("{\"renderMode\": \"COMPOSITE\"}"));
+    assertEquals(RenderMode.COMPOSITE, m.state().view().renderMode());
+    // A snapshot carries it: restored into a fresh model, the view is the same.
+    postView(m, json("{\"renderMode\": \"mip\"}"));
+    FigureModel fresh = model();
+    JsonNode snap = json(ParamsJson.snapshot(m.state()).toString());
+    fresh.update(s -> ParamsJson.restore(s, snap));
+    assertEquals(m.state().view(), fresh.state().view());
   }
 }

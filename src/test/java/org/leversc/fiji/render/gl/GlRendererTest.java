@@ -8,6 +8,7 @@ import com.jogamp.opengl.GL2ES2;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.RenderLimits;
 import org.leversc.fiji.render.Scene;
@@ -48,7 +49,9 @@ class GlRendererTest extends GlTestBase {
 
   @Test
   void everyChannelCountsProgramMatchesTheReferenceWithAndWithoutSkipping() {
-    // The raycaster compiles one program per channel count and skipping setting.
+    // The raycaster compiles one program per channel count and skipping setting; skipping is
+    // forced on here, where it would not pay.
+    gl.setSkipMaxOccupied(1);
     try {
       for (int n = 1; n <= 16; n++) {
         Scene s = TestScenes.scene(TestScenes.blobs(n, 8), 24, 20);
@@ -59,9 +62,16 @@ class GlRendererTest extends GlTestBase {
         Frame without = gl.render(s);
         assertEquals(0, with.difference(without)[2], n + " channels: skipping changed the frame");
         assertTrue(within(with, cpu.render(s)), n + " channels against the CPU reference");
+        Scene p = s.withView(s.view().withRenderMode(RenderMode.MIP));
+        gl.setEmptySpaceSkipping(true);
+        Frame projected = gl.render(p);
+        gl.setEmptySpaceSkipping(false);
+        assertEquals(0, projected.difference(gl.render(p))[2], n + " channels, MIP: skipping");
+        assertTrue(within(projected, cpu.render(p)), n + " channels, MIP, against the reference");
       }
     } finally {
       gl.setEmptySpaceSkipping(true);
+      gl.setSkipMaxOccupied(GlRaycaster.SKIP_MAX_OCCUPIED);
     }
   }
 
@@ -107,13 +117,23 @@ class GlRendererTest extends GlTestBase {
                 List.of(
                     base.channels().get(0).withLevels(0.4, 0.5, 0.9).withAlpha(0.6),
                     base.channels().get(1).withVisible(false))));
-    for (int i = 0; i < scenes.size(); i++) {
-      gl.setEmptySpaceSkipping(false);
-      Frame full = gl.render(scenes.get(i));
-      gl.setEmptySpaceSkipping(true);
-      Frame skipped = gl.render(scenes.get(i));
-      assertEquals(0, skipped.difference(full)[2], "scene " + i + ": identical pixels");
-      assertTrue(full.countDifferentFrom(full.pixel(0, 0)) > 20, "scene " + i + " shows blobs");
+    List<Scene> all = new java.util.ArrayList<>(scenes);
+    for (Scene s : scenes) {
+      all.add(s.withView(s.view().withRenderMode(RenderMode.MIP)));
+    }
+    scenes = all;
+    gl.setSkipMaxOccupied(1); // whatever the share of occupied bricks
+    try {
+      for (int i = 0; i < scenes.size(); i++) {
+        gl.setEmptySpaceSkipping(false);
+        Frame full = gl.render(scenes.get(i));
+        gl.setEmptySpaceSkipping(true);
+        Frame skipped = gl.render(scenes.get(i));
+        assertEquals(0, skipped.difference(full)[2], "scene " + i + ": identical pixels");
+        assertTrue(full.countDifferentFrom(full.pixel(0, 0)) > 20, "scene " + i + " shows blobs");
+      }
+    } finally {
+      gl.setSkipMaxOccupied(GlRaycaster.SKIP_MAX_OCCUPIED);
     }
   }
 
