@@ -134,7 +134,7 @@ function view_round_trip(ctx)
     after = lsc.viewParams;
     check(isequal(after.(f), ...
         values.(f)) || (isnumeric(values.(f)) && max(abs(after.(f) - values.(f))) < 1e-12), ...
-          'viewParams.%s is %s after setting %s', f, mat2str(after.(f)), mat2str(values.(f)));
+          'viewParams.%s is %s after setting %s', f, as_text(after.(f)), as_text(values.(f)));
     others = setdiff(fields, {f});
     for o = others'
       check(isequal(after.(o{1}), before.(o{1})), 'setting %s changed %s', f, o{1});
@@ -320,4 +320,13 @@ function closes(ctx)
   close(lsc);
   check_error(@() leversc([], [], ctx.figNumber, 'Start', false), 'leversc:noViewer', ...
       'no viewer answers');
+end
+
+function s = as_text(x)
+  % mat2str for numbers and logicals; Octave's refuses text, which some fields hold.
+  if ischar(x)
+    s = ['"' x '"'];
+  else
+    s = mat2str(x);
+  end
 end
