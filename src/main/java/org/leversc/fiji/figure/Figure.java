@@ -488,10 +488,12 @@ public final class Figure implements AutoCloseable {
     SamplingPlane plane = new SamplingPlane(cam, v.sourceGeometry(), Vec3.of(view.planeCenter()));
     Pick pick = Pick.at(cam, plane, v.sourceGeometry(), x + 0.5, y + 0.5);
     if (pick == null) {
-      return new PickResult(null, null, false, null);
+      return new PickResult(null, null, false, null, null, view.time());
     }
     double[] values = pick.inside() ? v.valuesAtSource(view.time(), pick.position()) : null;
-    return new PickResult(pick.voxel(), pick.position().toArray(), pick.inside(), values);
+    double[] raw = pick.inside() ? v.rawAtSource(view.time(), pick.position()) : null;
+    return new PickResult(
+        pick.voxel(), pick.position().toArray(), pick.inside(), values, raw, view.time());
   }
 
   /** Whether the UI element is shown (see {@link UiParams}). */

@@ -8,5 +8,14 @@ package org.leversc.fiji.figure;
  * @param position the continuous voxel coordinate of the meeting point, or null as above
  * @param inside whether the point lies inside the volume
  * @param values per-channel normalized values at the voxel, or null where outside
+ * @param raw per-channel raw values (the source's own, SPEC §2) at the voxel, or null where outside
+ * @param time the time point the values were read from (0-based)
  */
-public record PickResult(int[] voxel, double[] position, boolean inside, double[] values) {}
+public record PickResult(
+    int[] voxel, double[] position, boolean inside, double[] values, double[] raw, int time) {
+
+  /** A pick without raw values, at time 0. */
+  public PickResult(int[] voxel, double[] position, boolean inside, double[] values) {
+    this(voxel, position, inside, values, null, 0);
+  }
+}

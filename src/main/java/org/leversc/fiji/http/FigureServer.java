@@ -243,6 +243,15 @@ public final class FigureServer implements AutoCloseable {
       for (int d : v.geometry().dims()) {
         stored.add(d);
       }
+    }
+    img.put("StoredBits", v.bitDepth());
+    ArrayNode ranges = img.putArray("ValueRange");
+    ArrayNode exact = img.putArray("ExactValues");
+    for (ChannelInfo c : v.channelInfo()) {
+      ranges.addArray().add(c.min()).add(c.max());
+      exact.add(c.exact());
+    }
+    if (v.note() != null) {
       img.put("Note", v.note());
     }
     return img;
@@ -368,6 +377,19 @@ public final class FigureServer implements AutoCloseable {
         vals.add(c);
       }
     }
+    if (p.raw() == null) {
+      o.putNull("raw");
+    } else {
+      ArrayNode raw = o.putArray("raw");
+      for (double c : p.raw()) {
+        if (c == Math.rint(c) && Math.abs(c) < 1e15) {
+          raw.add((long) c); // integer data reads back as integers
+        } else {
+          raw.add(c);
+        }
+      }
+    }
+    o.put("time", p.time());
     json(ctx, o);
   }
 

@@ -39,7 +39,11 @@ public final class RaySetup {
 
   public final int channels;
 
-  /** Per channel: RGB colour, effective opacity (0 when hidden), dark, medium, bright. */
+  /**
+   * Per channel: RGB colour, effective opacity (0 when hidden), dark, medium, bright. Dark and
+   * bright are in texture units (stored value / largest stored value): the channel's levels times
+   * {@link org.leversc.fiji.volume.Volume#textureFraction}, which is 1 unless storage is exact.
+   */
   public final double[][] color;
 
   public final double[] alpha;
@@ -74,9 +78,10 @@ public final class RaySetup {
       ChannelParams p = cp.get(c);
       color[c] = p.color();
       alpha[c] = p.effectiveAlpha();
-      dark[c] = p.dark();
+      double f = scene.volume().textureFraction(c);
+      dark[c] = p.dark() * f;
       medium[c] = p.medium();
-      bright[c] = p.bright();
+      bright[c] = p.bright() * f;
     }
   }
 

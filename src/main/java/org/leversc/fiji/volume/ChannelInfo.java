@@ -1,21 +1,65 @@
 package org.leversc.fiji.volume;
 
 /**
- * What a volume says about one channel, used for the initial render parameters.
+ * What a volume says about one channel: its initial render parameters and how its stored values map
+ * back to the source's own (raw) values (SPEC §2).
  *
  * @param name channel name
  * @param color RGB in [0, 1]
  * @param dark initial dark level, normalized to [0, 1]
  * @param bright initial bright level, normalized to [0, 1], ≥ dark
+ * @param min raw value that normalizes to 0 ({@code min_c})
+ * @param max raw value that normalizes to 1 ({@code max_c}); equal to min for a constant channel
+ * @param full the stored value that means 1 (v = stored / full): {@code max − min} where storage is
+ *     exact, else the storage's largest value (255 or 65535)
+ * @param exact whether raw = min + stored holds exactly at every voxel centre (integer data whose
+ *     range fits the storage)
+ * @param rangeFixed whether min and max were given (lbin {@code ValueRange}, 8-bit data) rather
+ *     than measured, so that a replaced time point is clamped to them instead of widening them
  */
-public record ChannelInfo(String name, double[] color, double dark, double bright) {
+public record ChannelInfo(
+    String name,
+    double[] color,
+    double dark,
+    double bright,
+    double min,
+    double max,
+    int full,
+    boolean exact,
+    boolean rangeFixed) {
 
   public ChannelInfo {
     color = color.clone();
+    if (full < 1) {
+      throw new IllegalArgumentException("full must be ≥ 1, got " + full);
+    }
+  }
+
+  /** A channel of 8-bit data passed through as it is: raw 0…255, v = raw / 255. */
+  public ChannelInfo(String name, double[] color, double dark, double bright) {
+    this(name, color, dark, bright, 0, 255, 255, true, true);
   }
 
   @Override
   public double[] color() {
     return color.clone();
+  }
+
+  /** Whether every voxel of the channel has the same value (v = 0 throughout). */
+  public boolean constant() {
+    return !(max > min);
+  }
+
+  /** The raw value of a stored one: exact where {@link #exact()}, else within one stored level. */
+  public double rawOf(double stored) {
+    if (exact) {
+      return min + stored;
+    }
+    return constant() ? min : min + stored * (max - min) / full;
+  }
+
+  /** The same channel with other initial levels. */
+  public ChannelInfo withLevels(double newDark, double newBright) {
+    return new ChannelInfo(name, color, newDark, newBright, min, max, full, exact, rangeFixed);
   }
 }

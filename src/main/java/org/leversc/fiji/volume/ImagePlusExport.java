@@ -16,7 +16,9 @@ public final class ImagePlusExport {
 
   /** An 8-bit (C, Z, T) hyperstack of a source's values, normalized as the loader does. */
   public static ImagePlus toImagePlus(VoxelSource source, String title) {
-    Volume v = VolumeLoader.load(source, LoadOptions.DEFAULT.withLimits(65535, Long.MAX_VALUE));
+    Volume v =
+        VolumeLoader.load(
+            source, LoadOptions.DEFAULT.withBitDepth(8).withLimits(65535, Long.MAX_VALUE));
     int nx = v.sizeX();
     int ny = v.sizeY();
     ImageStack stack = new ImageStack(nx, ny);

@@ -106,6 +106,18 @@ public final class ImagePlusSource implements VoxelSource {
     return processor(t, c, z).getPixels() instanceof byte[] b ? b : null;
   }
 
+  /** 8 for 8-bit and RGB images, 16 or 32 for the others. */
+  @Override
+  public int bitsPerValue() {
+    int bits = imp.getBitDepth();
+    return bits == 24 ? 8 : bits;
+  }
+
+  @Override
+  public boolean integerValues() {
+    return imp.getBitDepth() != 32;
+  }
+
   @Override
   public double[] fixedRange(int c) {
     int bits = imp.getBitDepth();

@@ -60,6 +60,21 @@ public final class ImgLib2Source<T extends RealType<T>> implements VoxelSource {
     }
   }
 
+  /** 8 for types of at most 256 values (uint8, bits), else 32. */
+  @Override
+  public int bitsPerValue() {
+    T t = image.getType();
+    return t instanceof net.imglib2.type.numeric.IntegerType<?>
+            && t.getMaxValue() - t.getMinValue() <= 255
+        ? 8
+        : 32;
+  }
+
+  @Override
+  public boolean integerValues() {
+    return image.getType() instanceof net.imglib2.type.numeric.IntegerType<?>;
+  }
+
   /** Loads an image whose axes are named by {@code axes}. */
   public static <T extends RealType<T>> Volume load(
       RandomAccessibleInterval<T> image, String axes, double[] voxelSize, LoadOptions options) {

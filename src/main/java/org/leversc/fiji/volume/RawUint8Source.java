@@ -158,6 +158,16 @@ public final class RawUint8Source implements VoxelSource {
   }
 
   @Override
+  public int bitsPerValue() {
+    return 8;
+  }
+
+  @Override
+  public boolean integerValues() {
+    return true;
+  }
+
+  @Override
   public double[] fixedRange(int c) {
     return new double[] {0, 255};
   }

@@ -5,13 +5,15 @@ import org.leversc.fiji.math.Vec3;
 import org.leversc.fiji.math.VolumeGeometry;
 
 /**
- * A multichannel, multi-time-point volume normalized to [0, 1] per channel and stored as 8-bit
- * ({@code byte[]}) or 16-bit unsigned ({@code short[]}) arrays. Channels are kept in groups of
- * {@value #GROUP} (the last group may hold fewer), one array per (time, group), interleaved
- * fastest: channel {@code c} of group {@code g} at voxel {@code i = x + X·(y + Y·z)} is element
- * {@code (c − GROUP·g) + n·i}, {@code n} the group's channel count. That is the layout of a {@code
- * /loadfig} lbin part and of an R/RG/RGB/RGBA texture, so uploads from either end need no
- * reshuffling.
+ * A multichannel, multi-time-point volume stored as 8-bit ({@code byte[]}) or 16-bit unsigned
+ * ({@code short[]}) arrays. A stored value s of channel c means the normalized value {@code v = s /
+ * full_c} and the raw value {@link ChannelInfo#rawOf} (SPEC §2); {@code full_c} is the storage's
+ * largest value, or {@code max_c − min_c} where 16-bit storage holds integer data exactly. Channels
+ * are kept in groups of {@value #GROUP} (the last group may hold fewer), one array per (time,
+ * group), interleaved fastest: channel {@code c} of group {@code g} at voxel {@code i = x + X·(y +
+ * Y·z)} is element {@code (c − GROUP·g) + n·i}, {@code n} the group's channel count. That is the
+ * layout of a {@code /loadfig} lbin part and of an R/RG/RGB/RGBA texture, so uploads from either
+ * end need no reshuffling.
  *
  * <p>A volume may be a downsampled copy of a larger original; {@link #sourceGeometry()} is then the
  * original grid, in which all coordinates are reported, and both grids span the same world box.
@@ -184,7 +186,30 @@ public final class Volume {
 
   /** Normalized value at a voxel of the stored grid. */
   public double value(int t, int c, int x, int y, int z) {
-    return raw(t, c, x + sizeX() * (y + sizeY() * z)) / (double) maxRaw();
+    return Math.min(1, raw(t, c, x + sizeX() * (y + sizeY() * z)) / (double) full(c));
+  }
+
+  /** The source's own (raw) value at a voxel of the stored grid (SPEC §2). */
+  public double sourceValue(int t, int c, int x, int y, int z) {
+    return channelInfo.get(c).rawOf(raw(t, c, x + sizeX() * (y + sizeY() * z)));
+  }
+
+  private int full(int c) {
+    return channelInfo.get(c).full();
+  }
+
+  /**
+   * What part of the texture range channel c's normalized range [0, 1] spans: {@code full_c /}
+   * {@link #maxRaw()}. A renderer that samples {@code s / maxRaw} compares it with levels scaled by
+   * this, so exact storage needs no other change to the ray march.
+   */
+  public double textureFraction(int c) {
+    return full(c) / (double) maxRaw();
+  }
+
+  /** Whether channel c's raw values are stored exactly (SPEC §2). */
+  public boolean isExact(int c) {
+    return channelInfo.get(c).exact();
   }
 
   /**
@@ -204,6 +229,40 @@ public final class Volume {
       out[c] = value(t, c, x, y, z);
     }
     return out;
+  }
+
+  /**
+   * Raw value of each channel at the nearest stored voxel to a position in the original grid, or
+   * null where the position is outside the volume.
+   */
+  public double[] rawAtSource(int t, Vec3 sourceVoxel) {
+    if (!sourceGeometry.containsVoxel(sourceVoxel)) {
+      return null;
+    }
+    Vec3 v = sourceToStored(sourceVoxel);
+    int x = clampRound(v.x(), sizeX());
+    int y = clampRound(v.y(), sizeY());
+    int z = clampRound(v.z(), sizeZ());
+    double[] out = new double[channels];
+    for (int c = 0; c < channels; c++) {
+      out[c] = sourceValue(t, c, x, y, z);
+    }
+    return out;
+  }
+
+  /**
+   * This volume with time point t's arrays replaced and the channels described anew (the caller has
+   * already rewritten what the new description changes). The other time points' arrays are shared.
+   */
+  Volume withFrame(int t, Object[] groups, List<ChannelInfo> info, Object[][] others) {
+    Object[][] d = others != null ? others : data.clone();
+    d[t] = groups;
+    return new Volume(geometry, sourceGeometry, bitDepth, d, info, note);
+  }
+
+  /** The arrays of one time point (shared). */
+  Object[] frameArrays(int t) {
+    return data[t];
   }
 
   private static int clampRound(double v, int n) {

@@ -25,7 +25,31 @@ public final class VolumeLoader {
     if (channels < 1 || frames < 1) {
       throw new IllegalArgumentException("a volume needs at least one channel and one time point");
     }
-    int[] target = fittedDims(dims, channels, options);
+    int[] at8 = fittedDims(dims, channels, options, 8);
+    int bits = options.bitDepth();
+    String bitsNote = null;
+    if (bits == LoadOptions.AUTO) {
+      bits = source.bitsPerValue() <= 8 ? 8 : 16;
+      if (bits == 16) {
+        long wide = (long) at8[0] * at8[1] * at8[2] * channels * 2;
+        if (!java.util.Arrays.equals(fittedDims(dims, channels, options, 16), at8)) {
+          bits = 8;
+          bitsNote =
+              String.format(
+                  "Stored at 8 bits: 16 would need %d MiB per time point, more than the budget"
+                      + " of %d MiB; values are within one 8-bit level of their range.",
+                  wide >> 20, options.maxBytes() >> 20);
+        } else if (wide * frames > heapLeft()) {
+          bits = 8;
+          bitsNote =
+              String.format(
+                  "Stored at 8 bits: 16 would need %d MiB for %d time points, more than the"
+                      + " memory left (%d MiB); values are within one 8-bit level of their range.",
+                  (wide * frames) >> 20, frames, heapLeft() >> 20);
+        }
+      }
+    }
+    int[] target = bits == 8 ? at8 : fittedDims(dims, channels, options, 16);
     double[] size = source.voxelSize();
     double[] storedSize = new double[3];
     for (int a = 0; a < 3; a++) {
@@ -35,52 +59,25 @@ public final class VolumeLoader {
     VolumeGeometry stored = new VolumeGeometry(target, storedSize);
     VolumeGeometry original = new VolumeGeometry(dims, size);
 
-    double[][] ranges = new double[channels][];
+    int maxRaw = bits == 8 ? 255 : 65535;
+    Mapping[] maps = new Mapping[channels];
     for (int c = 0; c < channels; c++) {
       double[] fixed = source.fixedRange(c);
-      ranges[c] = fixed != null ? fixed.clone() : measureRange(source, c);
+      double[] range = fixed != null ? fixed.clone() : rangeOf(source, c);
+      boolean integral = source.integerValues() || (fixed == null && range[2] != 0);
+      maps[c] = Mapping.of(range[0], range[1], integral, bits, maxRaw, fixed != null);
     }
-    int maxRaw = options.bitDepth() == 8 ? 255 : 65535;
     int groups = Volume.groupsOf(channels);
-    Object[][] data = new Object[frames][groups];
-    boolean sameGrid = java.util.Arrays.equals(dims, target);
-    int voxels = target[0] * target[1] * target[2];
+    Object[][] data = new Object[frames][];
     for (int t = 0; t < frames; t++) {
-      for (int g = 0; g < groups; g++) {
-        int first = Volume.GROUP * g;
-        int n = Volume.channelsInGroup(channels, g);
-        byte[] own = sameGrid && options.bitDepth() == 8 ? source.adoptUint8Group(t, g) : null;
-        boolean passThrough = own != null;
-        for (int k = 0; k < n && passThrough; k++) {
-          passThrough = ranges[first + k][0] == 0 && ranges[first + k][1] == 255;
-        }
-        if (passThrough) {
-          data[t][g] = own;
-          continue;
-        }
-        Object group =
-            options.bitDepth() == 8 ? new byte[voxels * n] : (Object) new short[voxels * n];
-        for (int k = 0; k < n; k++) {
-          int c = first + k;
-          boolean bytesAsThey =
-              sameGrid
-                  && group instanceof byte[] b
-                  && ranges[c][0] == 0
-                  && ranges[c][1] == 255
-                  && copyUint8(source, t, c, b, k, n);
-          if (!bytesAsThey) {
-            resample(source, t, c, dims, target, ranges[c], maxRaw, group, k, n);
-          }
-        }
-        data[t][g] = group;
-      }
+      data[t] = frame(source, t, dims, target, bits, maps);
     }
     List<ChannelInfo> info = new ArrayList<>();
     for (int c = 0; c < channels; c++) {
-      info.add(channelInfo(source, c, channels, ranges[c]));
+      info.add(channelInfo(source, c, channels, maps[c]));
     }
     String note = null;
-    if (!sameGrid) {
+    if (!java.util.Arrays.equals(dims, target)) {
       note =
           String.format(
               "Downsampled from %d×%d×%d to %d×%d×%d to fit the GPU (largest 3-D texture %d,"
@@ -94,7 +91,254 @@ public final class VolumeLoader {
               options.maxTextureSize(),
               options.maxBytes() >> 20);
     }
-    return new Volume(stored, original, options.bitDepth(), data, info, note);
+    if (bitsNote != null) {
+      note = note == null ? bitsNote : note + " " + bitsNote;
+    }
+    assert data[0].length == groups;
+    return new Volume(stored, original, bits, data, info, note);
+  }
+
+  /** Heap the JVM may still allocate. */
+  private static long heapLeft() {
+    Runtime rt = Runtime.getRuntime();
+    return rt.maxMemory() - (rt.totalMemory() - rt.freeMemory());
+  }
+
+  /**
+   * How one channel's raw values become stored ones: {@code stored = round((raw − min)·scale)},
+   * clamped to [0, full]; scale is 1 where storage is exact.
+   */
+  record Mapping(double min, double max, int full, boolean exact, boolean fixed) {
+
+    static Mapping of(
+        double min, double max, boolean integral, int bits, int maxRaw, boolean fixed) {
+      boolean exact =
+          integral
+              && min == Math.rint(min)
+              && max == Math.rint(max)
+              && (bits == 16 || (min == 0 && max == 255))
+              && max - min <= maxRaw;
+      int full = exact ? (int) Math.max(1, max - min) : maxRaw;
+      if (bits == 8 && exact) {
+        full = maxRaw; // 8-bit data passes through as the original viewer stores it
+      }
+      return new Mapping(min, max, full, exact, fixed);
+    }
+
+    double scale() {
+      return exact ? 1 : max > min ? full / (max - min) : 0;
+    }
+
+    int store(double raw) {
+      long q = Math.round((raw - min) * scale());
+      return (int) Math.max(0, Math.min(full, q));
+    }
+  }
+
+  /** The stored arrays of one time point. */
+  private static Object[] frame(
+      VoxelSource source, int t, int[] dims, int[] target, int bits, Mapping[] maps) {
+    int channels = maps.length;
+    int groups = Volume.groupsOf(channels);
+    Object[] out = new Object[groups];
+    boolean sameGrid = java.util.Arrays.equals(dims, target);
+    int voxels = target[0] * target[1] * target[2];
+    int maxRaw = bits == 8 ? 255 : 65535;
+    for (int g = 0; g < groups; g++) {
+      int first = Volume.GROUP * g;
+      int n = Volume.channelsInGroup(channels, g);
+      if (sameGrid && bits == 16) {
+        short[] own = source.adoptUint16Group(t, g);
+        if (own != null) {
+          for (int k = 0; k < n; k++) {
+            storeInPlace(own, k, n, maps[first + k]);
+          }
+          out[g] = own;
+          continue;
+        }
+      }
+      byte[] own = sameGrid && bits == 8 ? source.adoptUint8Group(t, g) : null;
+      boolean passThrough = own != null;
+      for (int k = 0; k < n && passThrough; k++) {
+        passThrough = maps[first + k].min() == 0 && maps[first + k].max() == 255;
+      }
+      if (passThrough) {
+        out[g] = own;
+        continue;
+      }
+      Object group = bits == 8 ? new byte[voxels * n] : (Object) new short[voxels * n];
+      for (int k = 0; k < n; k++) {
+        int c = first + k;
+        Mapping m = maps[c];
+        boolean bytesAsThey =
+            sameGrid
+                && group instanceof byte[] b
+                && m.min() == 0
+                && m.max() == 255
+                && copyUint8(source, t, c, b, k, n);
+        if (!bytesAsThey) {
+          resample(source, t, c, dims, target, m, group, k, n);
+        }
+      }
+      assert maxRaw > 0;
+      out[g] = group;
+    }
+    return out;
+  }
+
+  /** Turns channel k of an adopted uint16 group (raw values) into stored values. */
+  private static void storeInPlace(short[] a, int k, int n, Mapping m) {
+    if (m.exact() && m.min() == 0 && m.max() >= 65535) {
+      return; // raw = stored
+    }
+    if (m.exact()) {
+      int lo = (int) m.min();
+      int hi = (int) m.max();
+      for (int i = k; i < a.length; i += n) {
+        int r = Math.max(lo, Math.min(hi, a[i] & 0xffff));
+        a[i] = (short) (r - lo);
+      }
+      return;
+    }
+    for (int i = k; i < a.length; i += n) {
+      a[i] = (short) m.store(a[i] & 0xffff);
+    }
+  }
+
+  /**
+   * Replaces time point t of a volume by time point 0 of {@code one} (same grid and channels), for
+   * {@code /loadfig?time=t}. Channels whose range was fixed keep it (values outside are clamped);
+   * the others widen where the new time point needs it, and every other time point is then
+   * re-stored under the new range into new arrays (shifted exactly where storage stays exact, else
+   * requantized), so the volume shown until now is not changed under a renderer reading it. Initial
+   * levels keep their raw values.
+   *
+   * @throws IllegalArgumentException naming what disagrees with the volume
+   */
+  public static Volume replaceFrame(Volume v, VoxelSource one, int t) {
+    if (t < 0 || t >= v.frames()) {
+      throw new IllegalArgumentException(
+          "time "
+              + t
+              + " is outside the image's "
+              + v.frames()
+              + " time points (0…"
+              + (v.frames() - 1)
+              + ")");
+    }
+    int[] dims = v.sourceGeometry().dims();
+    int[] got = {one.sizeX(), one.sizeY(), one.sizeZ()};
+    if (!java.util.Arrays.equals(dims, got)) {
+      throw new IllegalArgumentException(
+          String.format(
+              "time point is %d×%d×%d, the image shown is %d×%d×%d",
+              got[0], got[1], got[2], dims[0], dims[1], dims[2]));
+    }
+    if (one.channels() != v.channels()) {
+      throw new IllegalArgumentException(
+          "time point has " + one.channels() + " channels, the image shown " + v.channels());
+    }
+    if (one.frames() != 1) {
+      throw new IllegalArgumentException(
+          "a replacement carries one time point, this one " + one.frames());
+    }
+    int channels = v.channels();
+    int bits = v.bitDepth();
+    int maxRaw = v.maxRaw();
+    Mapping[] old = new Mapping[channels];
+    Mapping[] maps = new Mapping[channels];
+    boolean widened = false;
+    for (int c = 0; c < channels; c++) {
+      ChannelInfo ci = v.channelInfo().get(c);
+      old[c] = new Mapping(ci.min(), ci.max(), ci.full(), ci.exact(), ci.rangeFixed());
+      if (ci.rangeFixed()) {
+        maps[c] = old[c];
+        continue;
+      }
+      double[] fixed = one.fixedRange(c);
+      double[] r = fixed != null ? fixed : rangeOf(one, c);
+      double min = Math.min(ci.min(), r[0]);
+      double max = Math.max(ci.max(), r[1]);
+      boolean integral = ci.exact() && (one.integerValues() || (fixed == null && r[2] != 0));
+      if (min == ci.min() && max == ci.max()) {
+        maps[c] = old[c];
+      } else {
+        maps[c] = Mapping.of(min, max, integral, bits, maxRaw, false);
+        widened = true;
+      }
+    }
+    Object[][] data = new Object[v.frames()][];
+    for (int s = 0; s < v.frames(); s++) {
+      data[s] = s == t ? null : widened ? restore(v, s, old, maps) : v.frameArrays(s);
+    }
+    data[t] = frame(one, 0, dims, v.geometry().dims(), bits, maps);
+    List<ChannelInfo> info = new ArrayList<>();
+    for (int c = 0; c < channels; c++) {
+      ChannelInfo ci = v.channelInfo().get(c);
+      Mapping m = maps[c];
+      double dark = relevel(ci.dark(), old[c], m);
+      double bright = Math.max(dark, relevel(ci.bright(), old[c], m));
+      info.add(
+          new ChannelInfo(
+              ci.name(),
+              ci.color(),
+              dark,
+              bright,
+              m.min(),
+              m.max(),
+              m.full(),
+              m.exact(),
+              m.fixed()));
+    }
+    return v.withFrame(t, data[t], info, data);
+  }
+
+  /** A normalized level under one mapping, as the same raw value under another. */
+  public static double relevel(double level, double oldMin, double oldMax, double min, double max) {
+    if (!(max > min)) {
+      return 0;
+    }
+    return clamp01((oldMin + level * (oldMax - oldMin) - min) / (max - min));
+  }
+
+  private static double relevel(double level, Mapping from, Mapping to) {
+    return relevel(level, from.min(), from.max(), to.min(), to.max());
+  }
+
+  /** Time point s of a volume re-stored under new mappings, into new arrays. */
+  private static Object[] restore(Volume v, int s, Mapping[] from, Mapping[] to) {
+    Object[] src = v.frameArrays(s);
+    Object[] out = new Object[src.length];
+    for (int g = 0; g < src.length; g++) {
+      int n = v.groupChannels(g);
+      if (src[g] instanceof short[] a) {
+        short[] b = new short[a.length];
+        for (int k = 0; k < n; k++) {
+          Mapping f = from[Volume.GROUP * g + k];
+          Mapping m = to[Volume.GROUP * g + k];
+          ChannelInfo ci = v.channelInfo().get(Volume.GROUP * g + k);
+          boolean shift = f.exact() && m.exact();
+          int d = (int) (f.min() - m.min());
+          for (int i = k; i < a.length; i += n) {
+            int st = a[i] & 0xffff;
+            b[i] = (short) (shift ? st + d : m.store(ci.rawOf(st)));
+          }
+        }
+        out[g] = b;
+      } else {
+        byte[] a = (byte[]) src[g];
+        byte[] b = new byte[a.length];
+        for (int k = 0; k < n; k++) {
+          Mapping m = to[Volume.GROUP * g + k];
+          ChannelInfo ci = v.channelInfo().get(Volume.GROUP * g + k);
+          for (int i = k; i < a.length; i += n) {
+            b[i] = (byte) m.store(ci.rawOf(a[i] & 0xff));
+          }
+        }
+        out[g] = b;
+      }
+    }
+    return out;
   }
 
   /**
@@ -102,11 +346,15 @@ public final class VolumeLoader {
    * by one factor until a time point fits the byte budget and a channel fits an array.
    */
   public static int[] fittedDims(int[] dims, int channels, LoadOptions options) {
+    return fittedDims(dims, channels, options, options.bitDepth() == 16 ? 16 : 8);
+  }
+
+  private static int[] fittedDims(int[] dims, int channels, LoadOptions options, int bits) {
     int[] t = new int[3];
     for (int a = 0; a < 3; a++) {
       t[a] = Math.min(dims[a], options.maxTextureSize());
     }
-    long bytesPerVoxel = (long) channels * (options.bitDepth() / 8);
+    long bytesPerVoxel = (long) channels * (bits / 8);
     while (true) {
       long voxels = (long) t[0] * t[1] * t[2];
       double over =
@@ -125,10 +373,20 @@ public final class VolumeLoader {
     }
   }
 
+  /** [min, max, 1 if all values are integers else 0] of a channel, known or measured. */
+  private static double[] rangeOf(VoxelSource source, int c) {
+    double[] known = source.knownRange(c);
+    if (known != null) {
+      return new double[] {known[0], known[1], source.integerValues() ? 1 : 0};
+    }
+    return measureRange(source, c);
+  }
+
   private static double[] measureRange(VoxelSource source, int c) {
     float[] plane = new float[source.sizeX() * source.sizeY()];
     double min = Double.POSITIVE_INFINITY;
     double max = Double.NEGATIVE_INFINITY;
+    boolean integral = true;
     for (int t = 0; t < source.frames(); t++) {
       for (int z = 0; z < source.sizeZ(); z++) {
         source.readPlane(t, c, z, plane);
@@ -139,13 +397,16 @@ public final class VolumeLoader {
           if (v > max) {
             max = v;
           }
+          if (integral && v != Math.rint(v)) {
+            integral = Float.isNaN(v); // NaN is stored as 0 and does not spoil exactness
+          }
         }
       }
     }
     if (min > max) { // all NaN
-      return new double[] {0, 0};
+      return new double[] {0, 0, 1};
     }
-    return new double[] {min, max};
+    return new double[] {min, max, integral ? 1 : 0};
   }
 
   /**
@@ -184,8 +445,7 @@ public final class VolumeLoader {
       int c,
       int[] dims,
       int[] target,
-      double[] range,
-      int maxRaw,
+      Mapping map,
       Object out,
       int offset,
       int stride) {
@@ -202,7 +462,6 @@ public final class VolumeLoader {
     short[] shorts = out instanceof short[] s ? s : null;
     float[] plane = new float[sx * sy];
     double[] acc = new double[planeOut];
-    double scale = range[1] > range[0] ? maxRaw / (range[1] - range[0]) : 0;
     boolean identityXy = tx == sx && ty == sy;
     for (int z = 0; z < tz; z++) {
       java.util.Arrays.fill(acc, 0);
@@ -234,9 +493,7 @@ public final class VolumeLoader {
         int count = (yStart[y + 1] - yStart[y]) * (z1 - z0);
         for (int x = 0; x < tx; x++) {
           int n = count * (xStart[x + 1] - xStart[x]);
-          double mean = acc[x + tx * y] / n;
-          long q = Math.round((mean - range[0]) * scale);
-          int raw = (int) Math.max(0, Math.min(maxRaw, q));
+          int raw = map.store(acc[x + tx * y] / n);
           int at = offset + stride * (base + x + tx * y);
           if (bytes != null) {
             bytes[at] = (byte) raw;
@@ -261,7 +518,8 @@ public final class VolumeLoader {
     return s;
   }
 
-  private static ChannelInfo channelInfo(VoxelSource source, int c, int channels, double[] range) {
+  private static ChannelInfo channelInfo(VoxelSource source, int c, int channels, Mapping m) {
+    double[] range = {m.min(), m.max()};
     double[] color = source.channelColor(c);
     if (color == null) {
       color = ChannelColors.defaultColor(c, channels);
@@ -277,7 +535,16 @@ public final class VolumeLoader {
       }
     }
     String name = source.channelName(c);
-    return new ChannelInfo(name != null ? name : "Channel " + (c + 1), color, dark, bright);
+    return new ChannelInfo(
+        name != null ? name : "Channel " + (c + 1),
+        color,
+        dark,
+        bright,
+        m.min(),
+        m.max(),
+        m.full(),
+        m.exact(),
+        m.fixed());
   }
 
   private static double clamp01(double v) {

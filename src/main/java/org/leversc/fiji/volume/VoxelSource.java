@@ -33,6 +33,41 @@ public interface VoxelSource {
   String channelName(int c);
 
   /**
+   * The channel's min and max over all time points where the source already knows them (an upload
+   * measured them as it arrived), or null (the default) to have the loader measure them. Unlike
+   * {@link #fixedRange}, a known range is the data's own and widens when a time point is replaced.
+   */
+  default double[] knownRange(int c) {
+    return null;
+  }
+
+  /**
+   * Bits of the source's own values: 8 for uint8 data (stored at 8 bits), more for anything wider
+   * (stored at 16 bits by default, SPEC §2). The default, 32, suits float planes.
+   */
+  default int bitsPerValue() {
+    return 32;
+  }
+
+  /**
+   * Whether every value is an integer (uint8/16, int16/32), so that 16-bit storage of a range of at
+   * most 65535 is exact. False (the default) makes the loader check the values as it measures them.
+   */
+  default boolean integerValues() {
+    return false;
+  }
+
+  /**
+   * The uint16 data of channel group {@code g} at time t, laid out as {@link Volume} stores it,
+   * where the source holds it so and hands it over: the loader then turns it into stored values in
+   * place (subtracting each channel's min, clamping to {@link #fixedRange}) instead of copying it.
+   * Null (the default) where the source has no such array.
+   */
+  default short[] adoptUint16Group(int t, int g) {
+    return null;
+  }
+
+  /**
    * The uint8 data of channel group {@code g} itself, laid out as {@link Volume} stores it
    * (channels {@code Volume.GROUP·g…} interleaved fastest, then {@code x + X·(y + Y·z)}), where the
    * source holds it in that form and hands it over: the loader then stores this array instead of a

@@ -2,6 +2,8 @@ package org.leversc.fiji.volume;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import ij.CompositeImage;
 import ij.IJ;
@@ -66,10 +68,18 @@ class ImagePlusSourceTest {
   void sixteenBitNormalizesPerChannelOverAllTimePoints() {
     ImagePlus imp = hyperstack("16-bit", 2, 2, 3);
     Volume v = ImagePlusSource.load(imp, LoadOptions.DEFAULT.withBitDepth(16));
-    // channel 1 spans 7 … 4+15+20+7+100 = 146
+    // channel 1 spans 7 … 4+15+20+7+100 = 146, stored exactly as raw − 7
     assertEquals(0, v.raw(0, 0, 0));
-    assertEquals(65535, v.raw(2, 0, 5 * 4 * 2 - 1));
-    assertEquals(Math.round((57.0 - 7) / (146 - 7) * 65535), v.raw(1, 0, 0));
+    assertEquals(146 - 7, v.raw(2, 0, 5 * 4 * 2 - 1));
+    assertEquals(1, v.value(2, 0, 4, 3, 1));
+    assertEquals(57 - 7, v.raw(1, 0, 0));
+    assertEquals(57, v.sourceValue(1, 0, 0, 0, 0));
+    assertEquals((57.0 - 7) / (146 - 7), v.value(1, 0, 0, 0, 0), 1e-15);
+    assertTrue(v.isExact(0));
+    assertEquals(16, ImagePlusSource.load(imp, LoadOptions.DEFAULT).bitDepth(), "16 by default");
+    Volume eight = ImagePlusSource.load(imp, LoadOptions.DEFAULT.withBitDepth(8));
+    assertEquals(Math.round((57.0 - 7) / (146 - 7) * 255), eight.raw(1, 0, 0));
+    assertFalse(eight.isExact(0));
   }
 
   @Test
@@ -81,8 +91,9 @@ class ImagePlusSourceTest {
     cal.pixelDepth = 1.5;
     Volume v = ImagePlusSource.load(imp, LoadOptions.DEFAULT);
     assertArrayEquals(new double[] {0.2, 0.3, 1.5}, v.sourceGeometry().voxelSize(), 1e-12);
-    assertEquals(0, v.raw(0, 0, 0));
-    assertEquals(255, v.raw(0, 0, 39));
+    assertEquals(0, v.value(0, 0, 0, 0, 0));
+    assertEquals(1, v.value(0, 0, 4, 3, 1));
+    assertEquals(16, v.bitDepth());
   }
 
   @Test

@@ -26,8 +26,10 @@ class ImgLib2SourceTest {
     }
     Volume v = ImgLib2Source.load(img, "XYZ", new double[] {1, 1, 2}, LoadOptions.DEFAULT);
     assertEquals(1, v.channels());
-    assertEquals(0, v.raw(0, 0, 0));
-    assertEquals(255, v.raw(0, 0, 3 + 4 * (2 + 3 * 1)));
+    assertEquals(16, v.bitDepth(), "uint16 data is stored at 16 bits");
+    assertEquals(0, v.value(0, 0, 0, 0, 0));
+    assertEquals(1, v.value(0, 0, 3, 2, 1));
+    assertEquals(13, v.sourceValue(0, 0, 3, 2, 1), "raw values are kept exactly");
     assertEquals(2.0, v.sourceGeometry().voxelSize(2));
   }
 
@@ -47,10 +49,12 @@ class ImgLib2SourceTest {
     assertEquals(2, v.channels());
     assertEquals(2, v.frames());
     assertEquals(2, v.sizeZ());
-    assertEquals(0, v.raw(0, 0, 0));
-    assertEquals(255, v.raw(1, 0, 6 + 5)); // z=1, t=1 → 3, the maximum
-    assertEquals(255, v.raw(0, 1, 0)); // −x is largest at x=0
-    assertEquals(0, v.raw(0, 1, 2));
+    assertEquals(0, v.value(0, 0, 0, 0, 0));
+    assertEquals(1, v.value(1, 0, 2, 1, 1)); // z=1, t=1 → 3, the maximum
+    assertEquals(3, v.sourceValue(1, 0, 2, 1, 1));
+    assertEquals(1, v.value(0, 1, 0, 0, 0)); // −x is largest at x=0
+    assertEquals(0, v.value(0, 1, 2, 0, 0));
+    assertEquals(-2, v.sourceValue(0, 1, 2, 0, 0));
   }
 
   @Test
@@ -64,8 +68,9 @@ class ImgLib2SourceTest {
     var view = Views.interval(img, new long[] {2, 0, 0}, new long[] {4, 5, 5});
     Volume v = ImgLib2Source.load(view, "XYZ", new double[] {1, 1, 1}, LoadOptions.DEFAULT);
     assertEquals(3, v.sizeX());
-    assertEquals(0, v.raw(0, 0, 0));
-    assertEquals(255, v.raw(0, 0, 2));
+    assertEquals(0, v.value(0, 0, 0, 0, 0));
+    assertEquals(1, v.value(0, 0, 2, 0, 0));
+    assertEquals(4, v.sourceValue(0, 0, 2, 0, 0));
   }
 
   @Test

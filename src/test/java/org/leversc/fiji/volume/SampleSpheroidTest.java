@@ -12,8 +12,7 @@ class SampleSpheroidTest {
   void isDeterministic() {
     Volume a = VolumeLoader.load(new SampleSpheroid(48, 48, 24));
     Volume b = VolumeLoader.load(new SampleSpheroid(48, 48, 24));
-    assertArrayEquals(a.channelBytes(0, 0), b.channelBytes(0, 0));
-    assertArrayEquals(a.channelBytes(0, 1), b.channelBytes(0, 1));
+    assertArrayEquals(a.groupShorts(0, 0), b.groupShorts(0, 0));
   }
 
   @Test

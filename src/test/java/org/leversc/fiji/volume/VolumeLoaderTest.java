@@ -135,7 +135,7 @@ class VolumeLoaderTest {
             2,
             new double[] {1, 1, 1},
             (t, c, x, y, z) -> c == 0 ? 100 + 100 * t + 33.3f * x : (x - 1.5f) / 1.5f);
-    Volume v = VolumeLoader.load(src);
+    Volume v = VolumeLoader.load(src, LoadOptions.DEFAULT.withBitDepth(8));
     assertEquals(0, v.raw(0, 0, 0));
     assertEquals(255, v.raw(1, 0, 3)); // 300 is only reached at t = 1
     assertEquals(Math.round(99.9 / (299.9 - 100) * 255), v.raw(0, 0, 3));
@@ -177,8 +177,10 @@ class VolumeLoaderTest {
     assertEquals(0, v.storedToSource(v.sourceToStored(p)).minus(p).length(), 1e-12);
     // Stored voxel i covers source voxels [2.5 i, 2.5 (i+1)): its centre maps to 2.5 i + 0.75.
     assertEquals(2.5 * 3 + 0.75, v.storedToSource(new Vec3(3, 0, 0)).x(), 1e-12);
-    // Box averaging of a ramp keeps the ramp: stored x=3 averages source x 7…9.
-    assertEquals(Math.round(8.0 / 39 * 255), v.raw(0, 0, 3));
+    // Box averaging of a ramp keeps the ramp: stored x=3 averages source x 7…9 (integer data at
+    // 16 bits is stored as raw − min).
+    assertEquals(8, v.raw(0, 0, 3));
+    assertEquals(8.0 / 39, v.value(0, 0, 3, 0, 0), 1e-15);
   }
 
   @Test
@@ -197,10 +199,7 @@ class VolumeLoaderTest {
     FunctionSource src =
         new FunctionSource(8, 8, 8, 1, 1, new double[] {1, 1, 1}, (t, c, x, y, z) -> z);
     Volume v = VolumeLoader.load(src);
-    assertArrayEquals(
-        new double[] {v.raw(0, 0, 8 * 8 * 5) / 255.0},
-        v.valuesAtSource(0, new Vec3(2, 3, 4.6)),
-        1e-12);
+    assertArrayEquals(new double[] {5 / 7.0}, v.valuesAtSource(0, new Vec3(2, 3, 4.6)), 1e-12);
     assertNull(v.valuesAtSource(0, new Vec3(-1, 0, 0)));
   }
 
