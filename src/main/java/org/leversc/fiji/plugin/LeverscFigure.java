@@ -149,4 +149,23 @@ public final class LeverscFigure {
   public String toString() {
     return "LeverscFigure[" + number() + ", port " + port() + ", " + figure.title() + "]";
   }
+
+  /**
+   * What lies under a pixel of the render area (as {@code GET /pick}): {@code voxel}, {@code
+   * inside}, {@code time}, {@code values} (normalized) and {@code raw} (the image's own values), or
+   * null while no image is shown.
+   */
+  public Map<String, Object> pick(double x, double y) {
+    org.leversc.fiji.figure.PickResult p = figure.pick(x, y);
+    if (p == null) {
+      return null;
+    }
+    Map<String, Object> out = new java.util.LinkedHashMap<>();
+    out.put("voxel", p.voxel() == null ? null : p.voxel().clone());
+    out.put("inside", p.inside());
+    out.put("time", p.time());
+    out.put("values", p.values() == null ? null : p.values().clone());
+    out.put("raw", p.raw() == null ? null : p.raw().clone());
+    return out;
+  }
 }

@@ -115,16 +115,24 @@ public final class RenderArea extends JLayeredPane {
     if (p == null || v == null || !p.inside()) {
       readoutText = "";
     } else {
+      // Voxel indices are 0-based; slice and frame as ImageJ labels them, 1-based (SPEC §2).
+      int z = p.voxel()[2];
       StringBuilder sb =
           new StringBuilder(
               String.format(
-                  Locale.ROOT, " x %d  y %d  z %d", p.voxel()[0], p.voxel()[1], p.voxel()[2]));
+                  Locale.ROOT,
+                  " x %d  y %d  slice %d (z %d)",
+                  p.voxel()[0],
+                  p.voxel()[1],
+                  z + 1,
+                  z));
       if (v.frames() > 1) {
-        sb.append("  t ").append(figure.params().view().time());
+        sb.append(String.format(Locale.ROOT, "  frame %d (t %d)", p.time() + 1, p.time()));
       }
       for (int c = 0; c < p.values().length; c++) {
-        sb.append(
-            String.format(Locale.ROOT, "  %s %.3f", v.channelInfo().get(c).name(), p.values()[c]));
+        sb.append("  ").append(v.channelInfo().get(c).name()).append(' ');
+        sb.append(ReadoutFormat.raw(p.raw()[c]));
+        sb.append(String.format(Locale.ROOT, " (%.3f)", p.values()[c]));
       }
       readoutText = sb.append(' ').toString();
     }

@@ -279,8 +279,15 @@ class FigureWindowTest {
     String text = window.renderArea().readoutText();
     assertTrue(
         text.startsWith(
-            String.format(" x %d  y %d  z %d", p.voxel()[0], p.voxel()[1], p.voxel()[2])),
+            String.format(
+                " x %d  y %d  slice %d (z %d)",
+                p.voxel()[0], p.voxel()[1], p.voxel()[2] + 1, p.voxel()[2])),
         text);
+    // Raw value first, normalized second, after the channel's name.
+    String name = figure.volume().channelInfo().get(0).name();
+    String raw = ReadoutFormat.raw(p.raw()[0]);
+    String norm = String.format(java.util.Locale.ROOT, "%.3f", p.values()[0]);
+    assertTrue(text.contains("  " + name + " " + raw + " (" + norm + ")"), text);
     assertTrue(window.renderArea().readoutLabel().isVisible());
     assertEquals(10, p.voxel()[2], "on the plane");
     mouse(MouseEvent.MOUSE_PRESSED, x, y, InputEvent.BUTTON1_DOWN_MASK, MouseEvent.BUTTON1, 1);
