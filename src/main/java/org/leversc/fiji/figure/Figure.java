@@ -189,6 +189,76 @@ public final class Figure implements AutoCloseable {
     return v;
   }
 
+  private final Object timePoints = new Object();
+
+  /**
+   * Shows one time point of an image of {@code frames} time points ({@code /loadfig?time=t}): where
+   * the image shown has the same dimensions, channels, format and number of time points, point t is
+   * replaced (ranges widen where it needs it, render levels keep their raw values); otherwise time
+   * 0 starts a new image, its other points blank until they are sent. The image shown before stays
+   * where the point is refused.
+   *
+   * @throws IllegalArgumentException naming what disagrees
+   */
+  public Volume showTimePoint(VoxelSource one, int t, int frames) {
+    if (t >= frames) {
+      throw new IllegalArgumentException(
+          "time "
+              + t
+              + " is outside the header's NumberOfFrames "
+              + frames
+              + " (0…"
+              + (frames - 1)
+              + ")");
+    }
+    synchronized (timePoints) { // one replacement at a time, so none is lost
+      Volume cur;
+      synchronized (this) {
+        cur = volume;
+      }
+      String differs = cur == null ? "no image is shown" : TimePoints.mismatch(cur, one, frames);
+      if (differs != null) {
+        if (t != 0) {
+          throw new IllegalArgumentException(
+              "time="
+                  + t
+                  + " replaces a time point of the image shown, but "
+                  + differs
+                  + "; time=0 starts a new image");
+        }
+        RenderLimits lim = renderer.limits();
+        if (one.channels() > lim.maxChannels()) {
+          throw new IllegalArgumentException(
+              "the image has "
+                  + one.channels()
+                  + " channels; the renderer shows at most "
+                  + lim.maxChannels());
+        }
+        Volume v =
+            VolumeLoader.loadFirstOf(
+                one,
+                frames,
+                LoadOptions.DEFAULT.withLimits(lim.maxTextureSize(), lim.maxVolumeBytes()));
+        synchronized (this) {
+          volume = v;
+          params.replaceImage(v);
+        }
+        return v;
+      }
+      Volume v = VolumeLoader.replaceFrame(cur, one, t);
+      java.util.List<org.leversc.fiji.params.ChannelParams> levels =
+          TimePoints.relevel(params.render(), cur, v);
+      synchronized (this) {
+        volume = v;
+        if (levels != null) {
+          params.setRender(levels);
+        }
+      }
+      changed();
+      return v;
+    }
+  }
+
   private void changed() {
     version.incrementAndGet();
     if (System.nanoTime() - watchedAt < WATCH_NANOS) {

@@ -21,7 +21,6 @@ import org.leversc.fiji.params.InvalidParameterException;
 import org.leversc.fiji.params.ParamsJson;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.volume.ChannelInfo;
-import org.leversc.fiji.volume.RawUint8Source;
 import org.leversc.fiji.volume.Volume;
 
 /**
@@ -40,6 +39,10 @@ public final class FigureServer implements AutoCloseable {
   private static final Set<String> LOOPBACK_HOSTS = Set.of("localhost", "127.0.0.1", "[::1]");
 
   private final Figure figure;
+
+  /** Memory that unfinished uploads may hold (SPEC §6). */
+  private final UploadBudget uploads = UploadBudget.ofHeapShare();
+
   private final ServerOptions options;
   private final Javalin app;
   private final int port;
@@ -259,18 +262,30 @@ public final class FigureServer implements AutoCloseable {
 
   private void loadfig(Context ctx) throws IOException {
     long length = ctx.req().getContentLengthLong();
-    InputStream in = new LimitedInputStream(ctx.req().getInputStream(), options.maxUploadBytes());
-    RawUint8Source source;
-    try {
-      source = LoadfigRequest.read(in, ctx.contentType(), length, options.maxUploadBytes());
-    } catch (IOException e) {
-      throw HttpError.badRequest("the request body could not be read: " + e);
+    String time = ctx.queryParam("time");
+    int t = time == null ? -1 : intParam("time", time);
+    if (time != null && t < 0) {
+      throw HttpError.badRequest("time must be ≥ 0, got " + t);
     }
+    InputStream in = new LimitedInputStream(ctx.req().getInputStream(), options.maxUploadBytes());
     Volume v;
-    try {
-      v = figure.show(source);
-    } catch (IllegalArgumentException e) {
-      throw HttpError.badRequest(e.getMessage());
+    try (UploadBudget.Lease lease = uploads.lease()) {
+      LoadfigRequest.Upload up;
+      try {
+        up =
+            LoadfigRequest.read(
+                in, ctx.contentType(), length, options.maxUploadBytes(), lease, time != null);
+      } catch (IOException e) {
+        throw HttpError.badRequest("the request body could not be read: " + e);
+      }
+      try {
+        v =
+            time == null
+                ? figure.show(up.source())
+                : figure.showTimePoint(up.source(), t, up.frames());
+      } catch (IllegalArgumentException e) {
+        throw HttpError.badRequest(e.getMessage());
+      }
     }
     json(ctx, imageInfo(v));
   }

@@ -31,6 +31,7 @@ public final class Volume {
   private final Object[][] data;
   private final List<ChannelInfo> channelInfo;
   private final String note;
+  private int sourceBits = 8;
 
   Volume(
       VolumeGeometry geometry,
@@ -257,7 +258,39 @@ public final class Volume {
   Volume withFrame(int t, Object[] groups, List<ChannelInfo> info, Object[][] others) {
     Object[][] d = others != null ? others : data.clone();
     d[t] = groups;
-    return new Volume(geometry, sourceGeometry, bitDepth, d, info, note);
+    return new Volume(geometry, sourceGeometry, bitDepth, d, info, note).fromBits(sourceBits);
+  }
+
+  /**
+   * This one-time-point volume as the first of {@code frames}: the others hold stored 0 (each
+   * channel's min) until replaced, in one array per group that they share and nothing writes.
+   */
+  Volume padded(int frames) {
+    if (frames == this.frames) {
+      return this;
+    }
+    Object[][] d = new Object[frames][];
+    d[0] = data[0];
+    Object[] zeros = new Object[data[0].length];
+    for (int g = 0; g < zeros.length; g++) {
+      int len = java.lang.reflect.Array.getLength(data[0][g]);
+      zeros[g] = bitDepth == 8 ? new byte[len] : (Object) new short[len];
+    }
+    for (int t = 1; t < frames; t++) {
+      d[t] = zeros;
+    }
+    return new Volume(geometry, sourceGeometry, bitDepth, d, channelInfo, note)
+        .fromBits(sourceBits);
+  }
+
+  Volume fromBits(int bits) {
+    sourceBits = bits;
+    return this;
+  }
+
+  /** Bits of the source's own values: 8 (uint8) or more (stored at 16 unless memory forbids). */
+  public int sourceBits() {
+    return sourceBits;
   }
 
   /** The arrays of one time point (shared). */

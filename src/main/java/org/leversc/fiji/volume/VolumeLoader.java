@@ -13,6 +13,18 @@ public final class VolumeLoader {
 
   private VolumeLoader() {}
 
+  /**
+   * Loads time point 0 of an image of {@code frames} time points, the others blank (each channel's
+   * min) until {@link #replaceFrame} fills them: the start of a time-lapse streamed a point at a
+   * time.
+   */
+  public static Volume loadFirstOf(VoxelSource one, int frames, LoadOptions options) {
+    if (one.frames() != 1) {
+      throw new IllegalArgumentException("one time point expected, got " + one.frames());
+    }
+    return load(one, options).padded(frames);
+  }
+
   /** Loads with {@link LoadOptions#DEFAULT}. */
   public static Volume load(VoxelSource source) {
     return load(source, LoadOptions.DEFAULT);
@@ -95,7 +107,7 @@ public final class VolumeLoader {
       note = note == null ? bitsNote : note + " " + bitsNote;
     }
     assert data[0].length == groups;
-    return new Volume(stored, original, bits, data, info, note);
+    return new Volume(stored, original, bits, data, info, note).fromBits(source.bitsPerValue());
   }
 
   /** Heap the JVM may still allocate. */
@@ -242,12 +254,19 @@ public final class VolumeLoader {
       throw new IllegalArgumentException(
           "a replacement carries one time point, this one " + one.frames());
     }
+    if ((one.bitsPerValue() <= 8) != (v.sourceBits() <= 8)) {
+      throw new IllegalArgumentException(
+          "time point is "
+              + (one.bitsPerValue() <= 8 ? "8" : "16")
+              + "-bit, the image shown "
+              + (v.sourceBits() <= 8 ? "8" : "16")
+              + "-bit");
+    }
     int channels = v.channels();
     int bits = v.bitDepth();
     int maxRaw = v.maxRaw();
     Mapping[] old = new Mapping[channels];
     Mapping[] maps = new Mapping[channels];
-    boolean widened = false;
     for (int c = 0; c < channels; c++) {
       ChannelInfo ci = v.channelInfo().get(c);
       old[c] = new Mapping(ci.min(), ci.max(), ci.full(), ci.exact(), ci.rangeFixed());
@@ -264,12 +283,24 @@ public final class VolumeLoader {
         maps[c] = old[c];
       } else {
         maps[c] = Mapping.of(min, max, integral, bits, maxRaw, false);
-        widened = true;
       }
     }
+    boolean rewrite = false;
+    for (int c = 0; c < channels; c++) {
+      // Exact storage keeps raw − min: a larger max changes only what "full" means.
+      boolean same =
+          maps[c] == old[c] || (old[c].exact() && maps[c].exact() && old[c].min() == maps[c].min());
+      rewrite |= !same;
+    }
+    java.util.Map<Object[], Object[]> restored = new java.util.IdentityHashMap<>();
     Object[][] data = new Object[v.frames()][];
     for (int s = 0; s < v.frames(); s++) {
-      data[s] = s == t ? null : widened ? restore(v, s, old, maps) : v.frameArrays(s);
+      Object[] arrays = v.frameArrays(s);
+      // Time points not sent yet share their arrays: re-store them once.
+      data[s] =
+          s == t
+              ? null
+              : rewrite ? restored.computeIfAbsent(arrays, a -> restore(v, a, old, maps)) : arrays;
     }
     data[t] = frame(one, 0, dims, v.geometry().dims(), bits, maps);
     List<ChannelInfo> info = new ArrayList<>();
@@ -306,8 +337,7 @@ public final class VolumeLoader {
   }
 
   /** Time point s of a volume re-stored under new mappings, into new arrays. */
-  private static Object[] restore(Volume v, int s, Mapping[] from, Mapping[] to) {
-    Object[] src = v.frameArrays(s);
+  private static Object[] restore(Volume v, Object[] src, Mapping[] from, Mapping[] to) {
     Object[] out = new Object[src.length];
     for (int g = 0; g < src.length; g++) {
       int n = v.groupChannels(g);

@@ -11,7 +11,7 @@ import java.io.InputStream;
 import java.util.Arrays;
 import java.util.List;
 import org.junit.jupiter.api.Test;
-import org.leversc.fiji.volume.RawUint8Source;
+import org.leversc.fiji.volume.UploadSource;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.VolumeLoader;
 
@@ -22,7 +22,7 @@ class LoadfigRequestTest {
       "{\"Dimensions\": [5, 4, 3], \"NumberOfChannels\": 2, \"ChannelNames\": [\"a\", \"b\"],"
           + " \"PixelPhysicalSize\": [1, 1, 1], \"PixelFormat\": \"uint8\"}";
 
-  private static RawUint8Source read(byte[] body) throws IOException {
+  private static UploadSource read(byte[] body) throws IOException {
     return LoadfigRequest.read(
         new ByteArrayInputStream(body), Multipart.CONTENT_TYPE, body.length, 1 << 30);
   }
@@ -48,7 +48,7 @@ class LoadfigRequestTest {
   void decodesInterleavedChannelsEvenWhenTheBodyTrickles() throws Exception {
     List<byte[]> ch = ServerFixture.randomChannels(2, 60, 1);
     byte[] body = Multipart.loadfig(DIMS, ch, new double[] {0.5, 0.5, 2});
-    RawUint8Source src = LoadfigRequest.read(trickle(body), Multipart.CONTENT_TYPE, -1, 1 << 20);
+    UploadSource src = LoadfigRequest.read(trickle(body), Multipart.CONTENT_TYPE, -1, 1 << 20);
     Volume v = VolumeLoader.load(src);
     assertArrayEquals(ch.get(0), v.channelBytes(0, 0));
     assertArrayEquals(ch.get(1), v.channelBytes(0, 1));
@@ -126,7 +126,7 @@ class LoadfigRequestTest {
                     "2, \"ChannelNames\": [\"a\", \"b\"]", "1, \"ChannelNames\": [\"a\"]"))
             .lbin(0, Multipart.lbin(DIMS, List.of(data)))
             .close();
-    RawUint8Source src = LoadfigRequest.read(trickle(body), Multipart.CONTENT_TYPE, -1, 1 << 20);
+    UploadSource src = LoadfigRequest.read(trickle(body), Multipart.CONTENT_TYPE, -1, 1 << 20);
     assertArrayEquals(data, VolumeLoader.load(src).channelBytes(0, 0));
   }
 
@@ -240,7 +240,7 @@ class LoadfigRequestTest {
     byte[] withPreamble = new byte[preamble.length + body.length];
     System.arraycopy(preamble, 0, withPreamble, 0, preamble.length);
     System.arraycopy(body, 0, withPreamble, preamble.length, body.length);
-    RawUint8Source src =
+    UploadSource src =
         LoadfigRequest.read(
             new ByteArrayInputStream(withPreamble), Multipart.CONTENT_TYPE, -1, 1 << 20);
     assertEquals(2, src.channels());

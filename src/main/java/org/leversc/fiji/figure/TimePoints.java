@@ -1,0 +1,64 @@
+package org.leversc.fiji.figure;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.volume.ChannelInfo;
+import org.leversc.fiji.volume.Volume;
+import org.leversc.fiji.volume.VolumeLoader;
+import org.leversc.fiji.volume.VoxelSource;
+
+/** What replacing one time point of a figure's image checks and changes. */
+final class TimePoints {
+
+  private TimePoints() {}
+
+  /** How one time point disagrees with the image shown, or null where it fits. */
+  static String mismatch(Volume v, VoxelSource one, int frames) {
+    int[] dims = v.sourceGeometry().dims();
+    int[] got = {one.sizeX(), one.sizeY(), one.sizeZ()};
+    if (!Arrays.equals(dims, got)) {
+      return String.format(
+          "its Dimensions are %d×%d×%d, this one's %d×%d×%d",
+          dims[0], dims[1], dims[2], got[0], got[1], got[2]);
+    }
+    if (v.channels() != one.channels()) {
+      return "it has " + v.channels() + " channels, this one " + one.channels();
+    }
+    if (v.frames() != frames) {
+      return "it has " + v.frames() + " time points, this header's NumberOfFrames is " + frames;
+    }
+    boolean wide = one.bitsPerValue() > 8;
+    if (wide != (v.sourceBits() > 8)) {
+      return "it is "
+          + (v.sourceBits() > 8 ? "uint16" : "uint8")
+          + ", this one "
+          + (wide ? "uint16" : "uint8");
+    }
+    return null;
+  }
+
+  /**
+   * The render parameters with each channel's dark and bright re-expressed where its range changed,
+   * so they keep their raw values; null where no range changed.
+   */
+  static List<ChannelParams> relevel(List<ChannelParams> current, Volume before, Volume after) {
+    List<ChannelParams> out = new ArrayList<>();
+    boolean changed = false;
+    for (int c = 0; c < current.size(); c++) {
+      ChannelParams p = current.get(c);
+      ChannelInfo a = before.channelInfo().get(c);
+      ChannelInfo b = after.channelInfo().get(c);
+      if (a.min() == b.min() && a.max() == b.max()) {
+        out.add(p);
+        continue;
+      }
+      changed = true;
+      double dark = VolumeLoader.relevel(p.dark(), a.min(), a.max(), b.min(), b.max());
+      double bright = VolumeLoader.relevel(p.bright(), a.min(), a.max(), b.min(), b.max());
+      out.add(p.withLevels(dark, p.medium(), Math.max(dark, bright)));
+    }
+    return changed ? out : null;
+  }
+}

@@ -1,0 +1,162 @@
+package org.leversc.fiji.volume;
+
+import java.util.List;
+
+/**
+ * An uploaded image (SPEC §6 {@code /loadfig}): uint8 or uint16 channels held as {@link Volume}
+ * stores them, one array per (time point, group of {@link Volume#GROUP} channels), interleaved
+ * fastest. The loader adopts the arrays: uint8 ones unchanged, uint16 ones turned into stored
+ * values in place.
+ */
+public final class UploadSource implements VoxelSource {
+
+  private final int[] dims;
+  private final double[] voxelSize;
+  private final List<String> names;
+  private final Object[][] groups; // [t][g]: byte[] or short[]
+  private final int bits;
+  private final double[][] known; // measured [min, max] per channel (uint16), or null
+  private final double[][] fixed; // ValueRange per channel, or null
+
+  /**
+   * @param bits 8 or 16
+   * @param groups [t][g] arrays: {@code byte[]} for 8 bits, {@code short[]} for 16
+   * @param known per channel the [min, max] of the values sent, or null (8 bits: 0…255)
+   * @param fixed per channel the range the header fixed ({@code ValueRange}), or null
+   * @throws IllegalArgumentException naming what disagrees with the dimensions
+   */
+  public UploadSource(
+      int[] dims,
+      double[] voxelSize,
+      List<String> names,
+      int bits,
+      Object[][] groups,
+      double[][] known,
+      double[][] fixed) {
+    if (bits != 8 && bits != 16) {
+      throw new IllegalArgumentException("bits must be 8 or 16, got " + bits);
+    }
+    long voxels = (long) dims[0] * dims[1] * dims[2];
+    int channels = names.size();
+    for (int t = 0; t < groups.length; t++) {
+      if (groups[t].length != Volume.groupsOf(channels)) {
+        throw new IllegalArgumentException(
+            groups[t].length + " channel groups for " + channels + " channels");
+      }
+      for (int g = 0; g < groups[t].length; g++) {
+        long want = voxels * Volume.channelsInGroup(channels, g);
+        Object a = groups[t][g];
+        long len =
+            a instanceof byte[] b && bits == 8
+                ? b.length
+                : a instanceof short[] s && bits == 16 ? s.length : -1;
+        if (len != want) {
+          throw new IllegalArgumentException(
+              "time point "
+                  + t
+                  + ", channel group "
+                  + (g + 1)
+                  + " has "
+                  + len
+                  + " values, needs "
+                  + want);
+        }
+      }
+    }
+    this.dims = dims.clone();
+    this.voxelSize = voxelSize.clone();
+    this.names = List.copyOf(names);
+    this.groups = groups;
+    this.bits = bits;
+    this.known = known;
+    this.fixed = fixed;
+  }
+
+  @Override
+  public int sizeX() {
+    return dims[0];
+  }
+
+  @Override
+  public int sizeY() {
+    return dims[1];
+  }
+
+  @Override
+  public int sizeZ() {
+    return dims[2];
+  }
+
+  @Override
+  public int channels() {
+    return names.size();
+  }
+
+  @Override
+  public int frames() {
+    return groups.length;
+  }
+
+  @Override
+  public double[] voxelSize() {
+    return voxelSize.clone();
+  }
+
+  @Override
+  public int bitsPerValue() {
+    return bits;
+  }
+
+  @Override
+  public boolean integerValues() {
+    return true;
+  }
+
+  @Override
+  public void readPlane(int t, int c, int z, float[] dest) {
+    int g = c / Volume.GROUP;
+    int n = Volume.channelsInGroup(names.size(), g);
+    int plane = dims[0] * dims[1];
+    int at = n * plane * z + c % Volume.GROUP;
+    if (groups[t][g] instanceof byte[] d) {
+      for (int i = 0; i < plane; i++, at += n) {
+        dest[i] = d[at] & 0xff;
+      }
+    } else {
+      short[] d = (short[]) groups[t][g];
+      for (int i = 0; i < plane; i++, at += n) {
+        dest[i] = d[at] & 0xffff;
+      }
+    }
+  }
+
+  /** Hands the group's array to the loader, which keeps it: the caller must not change it. */
+  @Override
+  public byte[] adoptUint8Group(int t, int g) {
+    return groups[t][g] instanceof byte[] b ? b : null;
+  }
+
+  /** Hands the group's array to the loader, which rewrites it in place and keeps it. */
+  @Override
+  public short[] adoptUint16Group(int t, int g) {
+    return groups[t][g] instanceof short[] s ? s : null;
+  }
+
+  @Override
+  public double[] fixedRange(int c) {
+    if (fixed != null) {
+      return fixed[c].clone();
+    }
+    return bits == 8 ? new double[] {0, 255} : null;
+  }
+
+  @Override
+  public double[] knownRange(int c) {
+    return known == null ? null : known[c].clone();
+  }
+
+  @Override
+  public String channelName(int c) {
+    return names.get(c);
+  }
+}
