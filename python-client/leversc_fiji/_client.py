@@ -10,6 +10,8 @@ import time
 import numpy as np
 import requests
 
+from ._arrays import Encoding, axes_of, channel_ranges, is_lazy, saturated_levels, sizes, time_point
+
 BASE_PORT = 3000
 CHANNELS_PER_PART = 4
 
@@ -146,14 +148,22 @@ class Viewer:
         """What the viewer says about itself and its image (``/info``)."""
         return self._get("/info")
 
-    def show(self, image, voxel_size=(1.0, 1.0, 1.0), names=None):
-        """Shows a (c, z, y, x) or (z, y, x) array of any numeric or boolean dtype.
+    def show(self, image, voxel_size=(1.0, 1.0, 1.0), names=None, axes=None, levels="auto"):
+        """Shows an array: (t, c, z, y, x), (c, z, y, x) or (z, y, x), or any layout named by
+        ``axes`` (e.g. ``"tzyx"``; an xarray's own ``dims`` are used where it has them).
 
-        Each channel is normalized to uint8 as :func:`normalize_channels` says.
+        uint8 and bool are sent at 8 bits; every other dtype at 16 (SPEC §2): uint16 as it is,
+        int8/int16 shifted by the dtype's minimum, other integers by each channel's minimum
+        where their range fits, floats quantized over each channel's range. ``pick`` maps raw
+        values back to the array's own. A time series goes in one request; a zarr, dask or
+        other lazy array is read and sent one time point at a time (``/loadfig?time=t``), never
+        as a whole. ``levels="auto"`` sets each channel's dark and bright from its histogram
+        (ImageJ's Auto: 0.35 % saturated); ``levels=None`` keeps the viewer's defaults.
         Returns the viewer's description of the image.
         """
-        data = normalize_channels(image)
-        c, z, y, x = data.shape
+        axes = axes_of(image, axes)
+        n = sizes(image, axes)
+        t_count, c, z, y, x = (n[a] for a in "tczyx")
         if names is None:
             names = [f"Channel {i + 1}" for i in range(c)]
         names = list(names)
@@ -161,16 +171,88 @@ class Viewer:
             raise ValueError(f"{len(names)} names for {c} channels")
         if len(voxel_size) != 3 or not all(float(s) > 0 for s in voxel_size):
             raise ValueError(f"voxel_size must be three numbers > 0, got {voxel_size}")
+        if levels not in ("auto", None):
+            raise ValueError(f'levels must be "auto" or None, got {levels!r}')
+        lazy = is_lazy(image)
+        source = image if lazy else np.asarray(image)
+        dtype = np.dtype(source.dtype)
+        if dtype == np.bool_ or not (np.issubdtype(dtype, np.integer)
+                                     or np.issubdtype(dtype, np.floating)):
+            if dtype != np.bool_:
+                raise TypeError(f"cannot show an image of dtype {dtype}")
+        lo = hi = None
+        if Encoding.needs_range(dtype):
+            lo, hi = channel_ranges(source, axes, t_count)
+        enc = Encoding(dtype, lo, hi)
         header = {"Dimensions": [x, y, z], "NumberOfChannels": c, "ChannelNames": names,
-                  "PixelPhysicalSize": [float(s) for s in voxel_size], "PixelFormat": "uint8"}
+                  "PixelPhysicalSize": [float(s) for s in voxel_size],
+                  "PixelFormat": "uint8" if enc.bits == 8 else "uint16"}
+        if t_count > 1:
+            header["NumberOfFrames"] = t_count
+        vr = enc.value_range(c)
+        if vr is not None:
+            header["ValueRange"] = vr
+        hist = np.zeros((c, 256 if enc.bits == 8 else 65536), np.int64)
+
+        def encoded(t):
+            data = enc.encode(time_point(source, axes, t))
+            if levels == "auto":
+                for i in range(c):
+                    hist[i] += np.bincount(data[i].ravel(), minlength=hist.shape[1])
+            return data
+
+        if lazy and t_count > 1:
+            for t in range(t_count):
+                img = self._post_loadfig(header, [encoded(t)], time=t)
+        else:
+            img = self._post_loadfig(header, [encoded(t) for t in range(t_count)])
+        self._encoding = enc
+        if levels == "auto":
+            self._auto_levels(hist, img)
+        return img
+
+    def _post_loadfig(self, header, points, time=None):
         files = [("header", (None, json.dumps(header), "application/json"))]
-        for p, first in enumerate(range(0, c, CHANNELS_PER_PART)):
-            part = data[first:first + CHANNELS_PER_PART]
-            n = part.shape[0]
-            # (z, y, x, n): channels fastest, then x, y, z, as the lbin format wants.
-            body = struct.pack(">HHHH", n, x, y, z) + np.moveaxis(part, 0, -1).tobytes()
-            files.append(("lbins", (f"lbin{p}", body, "application/octet-stream")))
-        return self._request("POST", "/loadfig", files=files).json()
+        k = 0
+        for data in points:
+            c, z, y, x = data.shape
+            for first in range(0, c, CHANNELS_PER_PART):
+                part = data[first:first + CHANNELS_PER_PART]
+                n = part.shape[0]
+                # (z, y, x, n): channels fastest, then x, y, z, as the lbin format wants;
+                # uint16 little-endian.
+                values = np.moveaxis(part, 0, -1)
+                if values.dtype == np.uint16:
+                    values = values.astype("<u2")
+                body = struct.pack(">HHHH", n, x, y, z) + values.tobytes()
+                files.append(("lbins", (f"lbin{k}", body, "application/octet-stream")))
+                k += 1
+        path = "/loadfig" if time is None else f"/loadfig?time={int(time)}"
+        return self._request("POST", path, files=files).json()
+
+    def _auto_levels(self, hist, img):
+        ranges = img.get("ValueRange")
+        if not ranges:
+            return
+        fields = []
+        for i, (lo, hi) in enumerate(ranges):
+            if not hi > lo:
+                fields.append({})
+                continue
+            a, b = saturated_levels(hist[i])
+            dark = min(1.0, max(0.0, (a - lo) / (hi - lo)))
+            bright = min(1.0, max(dark, (b - lo) / (hi - lo)))
+            fields.append({"dark": dark, "bright": bright})
+        self._post("/renderParams", fields)
+
+    @property
+    def time(self):
+        """The time point shown (0-based); assign to change it."""
+        return self.view["time"]
+
+    @time.setter
+    def time(self, t):
+        self._post("/viewParams", {"time": int(t)})
 
     # -- parameters -------------------------------------------------------------------
 
@@ -262,8 +344,15 @@ class Viewer:
 
     def pick(self, x, y):
         """What lies under pixel (x, y) of the render area, on the sampling plane:
-        ``{"voxel": [x, y, z], "inside": bool, "values": [...], "position": [...]}``."""
-        return self._get("/pick", x=x, y=y)
+        ``{"voxel": [x, y, z], "inside": bool, "time": t, "values": [...], "raw": [...],
+        "position": [...]}``; ``values`` normalized to [0, 1], ``raw`` the array's own values
+        (mapped back from what was sent: exact for integers, within one 16-bit level of the
+        channel's range for floats)."""
+        p = self._get("/pick", x=x, y=y)
+        enc = getattr(self, "_encoding", None)
+        if enc is not None and p.get("raw") is not None:
+            p["raw"] = enc.decode(p["raw"])
+        return p
 
     def movie(self, path, fps=10, width=None, height=None):
         """A :class:`~leversc_fiji.Movie` that writes frames of this figure to ``path``

@@ -75,7 +75,9 @@ class TestShow:
         assert img["NumberOfChannels"] == 6  # sent as two lbin parts, 4 + 2
         assert img["ChannelNames"] == [f"c{i}" for i in range(6)]
         expected = normalize_channels(a)
-        assert value_at(viewer, 11, 9, 5) == expected[:, 5, 9, 11].tolist()
+        got = value_at(viewer, 11, 9, 5)
+        # Sent at 16 bits (8 for uint8 and bool): within one 8-bit level of the 8-bit reference.
+        assert np.all(np.abs(np.array(got) - expected[:, 5, 9, 11].astype(int)) <= 1)
 
     def test_mismatched_names_and_sizes_are_refused_locally(self, viewer):
         with pytest.raises(ValueError, match="names"):
