@@ -293,6 +293,14 @@ public final class Volume {
     return sourceBits;
   }
 
+  /**
+   * An opaque token for time point t's stored data: equal (identical) for two volumes exactly where
+   * they share that data, so a renderer can keep what it made from it across volumes.
+   */
+  public Object frameIdentity(int t) {
+    return data[t];
+  }
+
   /** The arrays of one time point (shared). */
   Object[] frameArrays(int t) {
     return data[t];

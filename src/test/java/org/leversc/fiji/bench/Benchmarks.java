@@ -137,6 +137,9 @@ public final class Benchmarks {
     if (wanted("loadfig")) {
       loadfig(gl);
     }
+    if (wanted("time")) {
+      timeSteps(gl);
+    }
     gl.close();
     cpu.close();
     say("## Reading these numbers");
@@ -193,6 +196,82 @@ public final class Benchmarks {
               cpuToo ? String.format(Locale.ROOT, "%.0f", p) : "–",
               cpuToo ? String.format(Locale.ROOT, "%.1f", p / g) : "–"));
     }
+    say("");
+  }
+
+  /**
+   * Stepping {@code time} through a series that fits the GPU against a still frame: each time point
+   * keeps its textures and brick maxima, so a step should cost what a still frame costs.
+   */
+  private void timeSteps(GlRenderer gl) {
+    say("## Stepping time against a still frame");
+    say("");
+    int frames = 8;
+    SampleSpheroid one = new SampleSpheroid(256, 256, 128);
+    org.leversc.fiji.volume.VoxelSource series =
+        new org.leversc.fiji.volume.VoxelSource() {
+          public int sizeX() {
+            return 256;
+          }
+
+          public int sizeY() {
+            return 256;
+          }
+
+          public int sizeZ() {
+            return 128;
+          }
+
+          public int channels() {
+            return 2;
+          }
+
+          public int frames() {
+            return frames;
+          }
+
+          public double[] voxelSize() {
+            return one.voxelSize();
+          }
+
+          public String channelName(int c) {
+            return one.channelName(c);
+          }
+
+          public void readPlane(int t, int c, int z, float[] dest) {
+            // Each time point the spheroid moved by 3 voxels in x.
+            float[] plane = new float[256 * 256];
+            one.readPlane(0, c, z, plane);
+            for (int y = 0; y < 256; y++) {
+              for (int x = 0; x < 256; x++) {
+                dest[x + 256 * y] = plane[Math.floorMod(x - 3 * t, 256) + 256 * y];
+              }
+            }
+          }
+        };
+    Volume v = VolumeLoader.load(series, LoadOptions.DEFAULT.withBitDepth(16));
+    Scene s = scene(v, 512, 512);
+    for (int t = 0; t < frames; t++) {
+      gl.render(s.withView(s.view().withTime(t))); // each point uploaded once
+    }
+    int[] k = {0};
+    double still = millis(9, () -> gl.render(s));
+    double step = millis(9, () -> gl.render(s.withView(s.view().withTime(k[0]++ % frames))));
+    double again = millis(9, () -> gl.render(s));
+    double stillMean = (still + again) / 2;
+    int[] resident = gl.residentTimePoints();
+    say(
+        String.format(
+            Locale.ROOT,
+            "256×256×128, 2 channels, 16-bit, %d time points (%d MiB on the GPU, %d resident), 512²"
+                + " frame: a still frame %.0f ms (median, measured before and after), a frame"
+                + " that steps time %.0f ms: **%.2f×** a still frame.",
+            frames,
+            (v.bytesPerFrame() * frames) >> 20,
+            resident[0],
+            stillMean,
+            step,
+            step / stillMean));
     say("");
   }
 

@@ -29,6 +29,8 @@ public final class GlRaycaster {
 
   private ShaderProgram program;
   private final int vertexArray;
+  private final TimePointTextures resident =
+      new TimePointTextures(TimePointTextures.DEFAULT_BUDGET);
   private VolumeTextures textures;
   private BrickMaxima maxima;
   private int occupancyTexture;
@@ -65,13 +67,10 @@ public final class GlRaycaster {
     GlErrors.check(gl, "entering the raycaster (an earlier call failed)");
     Volume volume = scene.volume();
     int t = scene.view().time();
-    if (textures == null || !textures.holds(volume, t)) {
-      if (textures != null) {
-        textures.dispose(gl);
-        textures = null;
-      }
-      textures = VolumeTextures.upload(gl, volume, t);
-      maxima = new BrickMaxima(volume, t);
+    TimePointTextures.Entry e = resident.get(gl, volume, t);
+    if (e.textures() != textures) {
+      textures = e.textures();
+      maxima = e.maxima();
       occupancyKey = null;
     }
     RaySetup s = new RaySetup(scene);
@@ -228,16 +227,19 @@ public final class GlRaycaster {
 
   /** Drops the volume textures (e.g. when the figure shows another image). */
   public void releaseVolume(GL3 gl) {
-    if (textures != null) {
-      textures.dispose(gl);
-      textures = null;
-    }
+    resident.clear(gl);
+    textures = null;
     if (occupancyTexture != 0) {
       gl.glDeleteTextures(1, new int[] {occupancyTexture}, 0);
       occupancyTexture = 0;
     }
     maxima = null;
     occupancyKey = null;
+  }
+
+  /** Time points on the GPU now, and texture sets uploaded so far (tests and benchmarks). */
+  int[] residentTimePoints() {
+    return new int[] {resident.resident(), resident.uploads()};
   }
 
   /** Releases every GL resource; the context must be current. */

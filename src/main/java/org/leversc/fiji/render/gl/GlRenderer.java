@@ -110,6 +110,13 @@ public final class GlRenderer implements Renderer {
     return limits;
   }
 
+  /** Time points on the GPU now, and texture sets uploaded so far (tests and benchmarks). */
+  public synchronized int[] residentTimePoints() {
+    int[][] out = new int[1][];
+    withContext(gl -> out[0] = raycaster.residentTimePoints());
+    return out[0];
+  }
+
   @Override
   public synchronized Frame render(Scene scene) {
     int w = scene.width();
