@@ -14,6 +14,7 @@ import javax.swing.JPanel;
 import javax.swing.JSlider;
 import org.leversc.fiji.params.ChannelParams;
 import org.leversc.fiji.params.ParameterModel;
+import org.leversc.fiji.volume.ChannelInfo;
 
 /**
  * One channel's controls: visibility, colour, opacity and the dark, medium and bright levels, with
@@ -34,6 +35,12 @@ final class ChannelPanel extends JPanel {
   final JSlider medium = slider();
   final JSlider bright = slider();
   private final TransferPlot plot = new TransferPlot();
+  final JLabel darkRaw = new JLabel(" ");
+  final JLabel brightRaw = new JLabel(" ");
+  final JButton auto = new JButton("Auto");
+  final JLabel note = new JLabel();
+  private transient ChannelInfo info;
+  private transient java.util.function.Supplier<double[]> autoLevels;
   private boolean updating;
 
   ChannelPanel(ParameterModel params, int index, String name) {
@@ -61,14 +68,31 @@ final class ChannelPanel extends JPanel {
     c.gridx = 1;
     c.weightx = 0;
     add(color, c);
-    row(c, 1, "opacity", alpha);
-    row(c, 2, "dark", dark);
-    row(c, 3, "medium", medium);
-    row(c, 4, "bright", bright);
+    row(c, 1, "opacity", alpha, null);
+    row(c, 2, "dark", dark, darkRaw);
+    row(c, 3, "medium", medium, null);
+    row(c, 4, "bright", bright, brightRaw);
     c.gridx = 0;
     c.gridy = 5;
     c.gridwidth = 2;
     add(plot, c);
+    c.gridy = 6;
+    JPanel autoRow = new JPanel(new java.awt.BorderLayout(4, 0));
+    auto.setName("auto" + index);
+    auto.setToolTipText("dark and bright from the histogram (0.35 % saturated, as ImageJ's Auto)");
+    auto.setEnabled(false);
+    note.setName("note" + index);
+    autoRow.add(auto, java.awt.BorderLayout.WEST);
+    autoRow.add(note, java.awt.BorderLayout.CENTER);
+    add(autoRow, c);
+    auto.addActionListener(
+        e -> {
+          if (autoLevels != null) {
+            double[] l = autoLevels.get();
+            ChannelParams p = current();
+            edit(p.withLevels(l[0], p.medium(), Math.max(l[0], l[1])));
+          }
+        });
 
     visible.addActionListener(e -> edit(current().withVisible(visible.isSelected())));
     alpha.addChangeListener(e -> edit(current().withAlpha(value(alpha))));
@@ -100,7 +124,25 @@ final class ChannelPanel extends JPanel {
         });
   }
 
-  private void row(GridBagConstraints c, int y, String label, JSlider s) {
+  /**
+   * Tells the panel what its channel's values are: dark and bright are then shown in raw units
+   * beside their sliders, a constant channel says so, and Auto sets the levels from {@code
+   * autoLevels} (normalized [dark, bright]).
+   */
+  void describe(ChannelInfo channel, java.util.function.Supplier<double[]> autoLevels) {
+    this.info = channel;
+    this.autoLevels = autoLevels;
+    auto.setEnabled(autoLevels != null && !channel.constant());
+    note.setText(
+        channel.constant() ? "constant: " + ReadoutFormat.raw(channel.min()) + " everywhere" : "");
+    refresh(current());
+  }
+
+  private String rawLevel(double level) {
+    return info == null ? " " : ReadoutFormat.raw(info.min() + level * (info.max() - info.min()));
+  }
+
+  private void row(GridBagConstraints c, int y, String label, JSlider s, JLabel after) {
     c.gridy = y;
     c.gridx = 0;
     c.gridwidth = 1;
@@ -110,6 +152,11 @@ final class ChannelPanel extends JPanel {
     l.setPreferredSize(new Dimension(56, 16));
     p.add(l, java.awt.BorderLayout.WEST);
     p.add(s, java.awt.BorderLayout.CENTER);
+    if (after != null) {
+      after.setName(s.getName() + "Raw");
+      after.setPreferredSize(new Dimension(52, 16));
+      p.add(after, java.awt.BorderLayout.EAST);
+    }
     c.gridwidth = 2;
     add(p, c);
     c.gridwidth = 1;
@@ -161,6 +208,8 @@ final class ChannelPanel extends JPanel {
       dark.setValue((int) Math.round(p.dark() * STEPS));
       medium.setValue((int) Math.round(p.medium() * STEPS));
       bright.setValue((int) Math.round(p.bright() * STEPS));
+      darkRaw.setText(rawLevel(p.dark()));
+      brightRaw.setText(rawLevel(p.bright()));
       plot.show(p);
     } finally {
       updating = false;

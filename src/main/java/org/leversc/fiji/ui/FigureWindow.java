@@ -28,6 +28,7 @@ import org.leversc.fiji.figure.PickResult;
 import org.leversc.fiji.params.ChannelParams;
 import org.leversc.fiji.params.ParameterModel;
 import org.leversc.fiji.params.ViewParams;
+import org.leversc.fiji.volume.AutoLevels;
 import org.leversc.fiji.volume.Volume;
 
 /**
@@ -258,7 +259,9 @@ public final class FigureWindow extends JFrame {
       int frames = figure.params().frames();
       time.setMaximum(Math.max(0, frames - 1));
       time.setValue(view.time());
-      timeLabel.setText("t " + (view.time() + 1) + " / " + frames + " ");
+      // 1-based as ImageJ's frame slider, with the 0-based index scripts use (SPEC §2).
+      timeLabel.setText(
+          "frame " + (view.time() + 1) + " / " + frames + " (t " + view.time() + ") ");
       toolbar.setVisible(s.ui().isShown("webToolbar"));
       sidebarScroll.setVisible(s.ui().isShown("sidebar"));
       timeBar.setVisible(frames > 1 && s.ui().isShown("clockButton"));
@@ -275,6 +278,11 @@ public final class FigureWindow extends JFrame {
     if (v != null) {
       for (int c = 0; c < v.channels(); c++) {
         ChannelPanel p = new ChannelPanel(figure.params(), c, v.channelInfo().get(c).name());
+        int ch = c;
+        p.describe(
+            v.channelInfo().get(c),
+            () ->
+                AutoLevels.of(v, figure.params().view().time(), ch, AutoLevels.SATURATED_PERCENT));
         channels.add(p);
         sidebar.add(p);
       }
