@@ -71,7 +71,7 @@ def sizes(image, axes):
 def time_point(image, axes, t):
     """Time point t as a numpy (c, z, y, x) array: only that point is read from a lazy array."""
     index = tuple(t if a == "t" else slice(None) for a in axes)
-    a = np.asarray(image[index]) if "t" in axes else np.asarray(image)
+    a = np.asarray(image[index])
     rest = [x for x in axes if x != "t"]
     for missing in "czyx":
         if missing not in rest:

@@ -115,6 +115,9 @@ class TestTimeLapse:
         viewer.time = 2
         raw = pick_voxel(viewer, 3, 4, 2)["raw"]
         assert np.allclose(raw, data[2, :, 2, 4, 3] / 7, atol=40000 / 7 / 65535)
+        still = LazyArray(data[0, 0])  # (z, y, x): one read of the whole, as an index
+        viewer.show(still, levels=None)
+        assert still.reads == [data[0, 0].size]
 
 
 class TestAutoLevels:
