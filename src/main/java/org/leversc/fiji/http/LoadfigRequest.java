@@ -19,10 +19,11 @@ import org.leversc.fiji.volume.Volume;
  * the multipart delimiter is checked where the part should end; other parts are spread into the
  * groups as they arrive. Every disagreement is an {@link HttpError} 400 that names it.
  *
- * <p>Memory is committed as data arrives (SPEC §6): a part's arrays are allocated only once half of
- * its bytes are in (until then they wait in small slabs), and everything allocated is reserved from
- * the server's {@link UploadBudget} first, so a stalled upload holds at most about twice what it
- * has sent.
+ * <p>Memory is committed as data arrives (SPEC §6): a large part's arrays are allocated only once
+ * {@link #STAGE_BYTES} (or half the part, if less) have arrived (until then they wait in small
+ * slabs), and everything allocated is reserved from the server's {@link UploadBudget} first, so a
+ * stalled upload holds what it sent until it has sent that much, and all unfinished uploads
+ * together never more than the budget.
  */
 final class LoadfigRequest {
 
@@ -31,6 +32,13 @@ final class LoadfigRequest {
 
   /** Parts up to this size are allocated at once: their staging would cost more than it saves. */
   static final int DIRECT_BYTES = 16 << 20;
+
+  /**
+   * Bytes of a large part staged before its arrays are committed. Staging more would tie a stalled
+   * upload's memory closer to what it sent, but costs a copy and, on a fresh heap, collections
+   * (staging half of a 268 MB part made the first upload into a new figure 6× slower).
+   */
+  static final int STAGE_BYTES = 32 << 20;
 
   private static final int CHUNK = 3 << 16; // a multiple of 1…4 channels of 1 or 2 bytes
   private static final int SLAB = 16 * CHUNK;
@@ -413,7 +421,7 @@ final class LoadfigRequest {
 
     /**
      * A uint8 part that is one whole group, read into the array the volume will keep; from its
-     * declared length where it is small, else once half of it has arrived.
+     * declared length where it is small, else once its staged bytes have arrived.
      */
     private long readWholeGroup(MultipartReader.PartStream in, int t, int g, int expected)
         throws IOException {
@@ -423,7 +431,7 @@ final class LoadfigRequest {
         groups[t][g] = dst;
         return in.readDeclared(dst, 0, expected);
       }
-      int half = expected / 2;
+      int half = Math.min(expected / 2, STAGE_BYTES);
       Staging st = new Staging();
       long got = st.fill(in, half);
       if (got < half) {
@@ -439,12 +447,15 @@ final class LoadfigRequest {
 
     /**
      * Any other part: read in chunks and spread into the groups of its channels, decoding uint16;
-     * the groups are allocated once half of the part has arrived (at once for small parts).
+     * the groups are allocated once its staged bytes have arrived (at once for small parts).
      */
     private long readSpread(MultipartReader.PartStream in, int t, int first, int n, long expected)
         throws IOException {
       int voxelBytes = n * h.bytes();
-      long commitAt = expected <= DIRECT_BYTES ? 0 : expected / 2 / voxelBytes * voxelBytes;
+      long commitAt =
+          expected <= DIRECT_BYTES
+              ? 0
+              : Math.min(expected / 2, STAGE_BYTES) / voxelBytes * voxelBytes;
       Staging st = new Staging();
       long staged = st.fill(in, commitAt);
       if (staged < commitAt) {
