@@ -35,8 +35,8 @@ final class LoadfigRequest {
 
   /**
    * Bytes of a large part staged before its arrays are committed. Staging more would tie a stalled
-   * upload's memory closer to what it sent, but costs a copy and, on a fresh heap, collections
-   * (staging half of a 268 MB part made the first upload into a new figure 6× slower).
+   * upload's memory closer to what it sent, but costs a copy and heap: staging half of a 268 MB
+   * part peaked at 1.7× its bytes, 32 MiB at 1.2×.
    */
   static final int STAGE_BYTES = 32 << 20;
 
