@@ -86,6 +86,17 @@ def test_macro_errors_stop_the_macro_with_the_viewers_message(tmp_path):
     assert "not reached" not in p.stdout
 
 
+def test_macro_channels_count_from_one_and_zero_is_refused(tmp_path):
+    macro = tmp_path / "zero.ijm"
+    macro.write_text('setBatchMode(true);\nrun("Leversc Viewer");\n'
+                     'Ext.leverscSetChannel(0, "alpha", "0.5");\nprint("not reached");\n')
+    p = subprocess.run(["bash", "scripts/run-script", str(macro)], cwd=ROOT,
+                       capture_output=True, text=True, timeout=300)
+    assert p.returncode == 1
+    assert "macros number channels 1…2" in p.stdout + p.stderr
+    assert "not reached" not in p.stdout
+
+
 def test_macro_params_snapshots_round_trip(tmp_path):
     saved = tmp_path / "view.json"
     macro = tmp_path / "snap.ijm"
@@ -99,10 +110,12 @@ Ext.leverscLoadParams("{saved}");
 print("zoom=" + Ext.leverscGetValue("viewParams", "zoom") + " clip="
   + Ext.leverscGetValue("viewParams", "clipMode"));
 print("render=" + Ext.leverscGet("renderParams"));
+print("pick=" + Ext.leverscPick(400, 300));
 ''')
     text = run("bash", "scripts/run-script", str(macro))
     assert "zoom=0.25 clip=2" in text
     assert '"alpha":0.5' in text
+    assert '"time":0' in text and '"raw":[' in text
 
 
 def test_the_imglib2_groovy_example_captures_a_frame(tmp_path):

@@ -77,6 +77,7 @@ public final class LeverscMacroFunctions implements MacroExtension {
       ExtensionDescriptor.newDescriptor("leverscSaveParams", this, s),
       ExtensionDescriptor.newDescriptor("leverscLoadParams", this, s),
       ExtensionDescriptor.newDescriptor("leverscClose", this),
+      ExtensionDescriptor.newDescriptor("leverscPick", this, n, n),
     };
   }
 
@@ -129,6 +130,12 @@ public final class LeverscMacroFunctions implements MacroExtension {
       }
       case "leverscSetChannel" -> {
         int channel = num(a[0]);
+        int count = current().figure().params().channels();
+        if (channel < 1 || channel > count) {
+          // One numbering per language: macros count channels from 1, as ImageJ does.
+          throw new IllegalArgumentException(
+              "channel " + channel + ": macros number channels 1…" + count + " (as ImageJ)");
+        }
         var list = ParamsJson.MAPPER.createArrayNode();
         for (int c = 1; c < channel; c++) {
           list.addObject();
@@ -168,6 +175,10 @@ public final class LeverscMacroFunctions implements MacroExtension {
       case "leverscLoadParams" -> {
         current().loadParams(str(a[0]));
         return null;
+      }
+      case "leverscPick" -> {
+        // JSON: voxel (0-based), inside, time (0-based), values (normalized) and raw.
+        return ParamsJson.MAPPER.writeValueAsString(current().pick(dbl(a[0]), dbl(a[1])));
       }
       case "leverscClose" -> {
         service.close(figure);
