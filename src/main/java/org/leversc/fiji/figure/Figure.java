@@ -153,6 +153,19 @@ public final class Figure implements AutoCloseable {
     return v;
   }
 
+  /**
+   * Shows one time point of an image of {@code frames} time points ({@code /loadfig?time=t}): where
+   * the image shown has the same dimensions, channels, format and number of time points, point t is
+   * replaced (ranges widen where it needs it, render levels keep their raw values); otherwise time
+   * 0 starts a new image, its other points blank until they are sent. The image shown before stays
+   * where the point is refused.
+   *
+   * @throws IllegalArgumentException naming what disagrees
+   */
+  public Volume showTimePoint(VoxelSource one, int t, int frames) {
+    return TimePoints.show(model, renderer.limits(), one, t, frames);
+  }
+
   private void changed() {
     if (queue.watched()) {
       queue.requestDraw(); // a client polls: start the frame while its next request travels

@@ -13,12 +13,15 @@ import org.leversc.fiji.volume.Volume;
  * @param position the continuous voxel coordinate of the meeting point, or null as above
  * @param inside whether the point lies inside the volume
  * @param values per-channel normalized values at the voxel, or null where outside
+ * @param raw per-channel raw values (the source's own, SPEC §2) at the voxel, or null where outside
+ * @param time the time point the values were read from (0-based)
  */
-public record PickResult(int[] voxel, double[] position, boolean inside, double[] values) {
+public record PickResult(
+    int[] voxel, double[] position, boolean inside, double[] values, double[] raw, int time) {
 
   /**
    * The pick under a frame position of a state drawn at W×H (pixel units, pixel (i, j) centred at
-   * (i + 0.5, j + 0.5)), in the image's own voxel grid.
+   * (i + 0.5, j + 0.5)), in the image's own voxel grid, at the time point shown.
    *
    * @return the pick, or null where the state shows no image
    */
@@ -27,11 +30,13 @@ public record PickResult(int[] voxel, double[] position, boolean inside, double[
     if (v == null) {
       return null;
     }
+    int t = s.view().time();
     Pick pick = ViewCamera.pick(v.sourceGeometry(), s.view(), width, height, px, py);
     if (pick == null) {
-      return new PickResult(null, null, false, null);
+      return new PickResult(null, null, false, null, null, t);
     }
-    double[] values = pick.inside() ? v.valuesAtSource(s.view().time(), pick.position()) : null;
-    return new PickResult(pick.voxel(), pick.position().toArray(), pick.inside(), values);
+    double[] values = pick.inside() ? v.valuesAtSource(t, pick.position()) : null;
+    double[] raw = pick.inside() ? v.rawAtSource(t, pick.position()) : null;
+    return new PickResult(pick.voxel(), pick.position().toArray(), pick.inside(), values, raw, t);
   }
 }

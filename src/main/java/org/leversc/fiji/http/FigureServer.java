@@ -23,7 +23,6 @@ import org.leversc.fiji.params.InvalidParameterException;
 import org.leversc.fiji.params.ParamsJson;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.volume.ChannelInfo;
-import org.leversc.fiji.volume.RawUint8Source;
 import org.leversc.fiji.volume.Volume;
 
 /**
@@ -40,6 +39,10 @@ public final class FigureServer implements AutoCloseable {
   static final long DRAW_COMPLETE_WAIT_MS = 250;
 
   private final Figure figure;
+
+  /** Memory that unfinished uploads may hold (SPEC §6). */
+  private final UploadBudget uploads = UploadBudget.ofHeapShare();
+
   private final ServerOptions options;
   private final RequestBodies bodies;
   private final Javalin app;
@@ -268,6 +271,15 @@ public final class FigureServer implements AutoCloseable {
       for (int d : v.geometry().dims()) {
         stored.add(d);
       }
+    }
+    img.put("StoredBits", v.bitDepth());
+    ArrayNode ranges = img.putArray("ValueRange");
+    ArrayNode exact = img.putArray("ExactValues");
+    for (ChannelInfo c : v.channelInfo()) {
+      ranges.addArray().add(c.min()).add(c.max());
+      exact.add(c.exact());
+    }
+    if (v.note() != null) {
       img.put("Note", v.note());
     }
     return img;
@@ -275,18 +287,30 @@ public final class FigureServer implements AutoCloseable {
 
   private void loadfig(Context ctx) throws IOException {
     long length = ctx.req().getContentLengthLong();
-    InputStream in = body(ctx, options.maxUploadBytes());
-    RawUint8Source source;
-    try (RequestBodies.Permit p = bodies.enter()) {
-      source = LoadfigRequest.read(in, ctx.contentType(), length, options.maxUploadBytes());
-    } catch (IOException e) {
-      throw RequestBodies.unreadable(e);
+    String time = ctx.queryParam("time");
+    int t = time == null ? -1 : intParam("time", time);
+    if (time != null && t < 0) {
+      throw HttpError.badRequest("time must be ≥ 0, got " + t);
     }
+    InputStream in = body(ctx, options.maxUploadBytes());
     Volume v;
-    try {
-      v = figure.show(source);
-    } catch (IllegalArgumentException e) {
-      throw HttpError.badRequest(e.getMessage());
+    try (UploadBudget.Lease lease = uploads.lease()) {
+      LoadfigRequest.Upload up;
+      try (RequestBodies.Permit p = bodies.enter()) {
+        up =
+            LoadfigRequest.read(
+                in, ctx.contentType(), length, options.maxUploadBytes(), lease, time != null);
+      } catch (IOException e) {
+        throw RequestBodies.unreadable(e);
+      }
+      try {
+        v =
+            time == null
+                ? figure.show(up.source())
+                : figure.showTimePoint(up.source(), t, up.frames());
+      } catch (IllegalArgumentException e) {
+        throw HttpError.badRequest(e.getMessage());
+      }
     }
     json(ctx, imageInfo(v));
   }
@@ -393,6 +417,19 @@ public final class FigureServer implements AutoCloseable {
         vals.add(c);
       }
     }
+    if (p.raw() == null) {
+      o.putNull("raw");
+    } else {
+      ArrayNode raw = o.putArray("raw");
+      for (double c : p.raw()) {
+        if (c == Math.rint(c) && Math.abs(c) < 1e15) {
+          raw.add((long) c); // integer data reads back as integers
+        } else {
+          raw.add(c);
+        }
+      }
+    }
+    o.put("time", p.time());
     json(ctx, o);
   }
 

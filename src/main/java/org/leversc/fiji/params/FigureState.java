@@ -129,6 +129,20 @@ public final class FigureState {
   }
 
   /**
+   * The same image with new voxel data (a time point replaced): the same grid, channels and time
+   * points, so the link, view and render parameters stay.
+   */
+  public FigureState withVolumeData(Volume v) {
+    if (volume == null
+        || v.channels() != volume.channels()
+        || v.frames() != volume.frames()
+        || !Arrays.equals(v.sourceGeometry().dims(), volume.sourceGeometry().dims())) {
+      throw new IllegalArgumentException("new voxel data must have the shape of the image shown");
+    }
+    return new FigureState(version, v, link, view, render, ui);
+  }
+
+  /**
    * @throws InvalidParameterException naming the first bad field; nothing changes
    */
   public FigureState withView(ViewParams v) {

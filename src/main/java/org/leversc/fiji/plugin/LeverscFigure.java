@@ -132,11 +132,6 @@ public final class LeverscFigure {
     return figure.drawComplete();
   }
 
-  /** What lies under a pixel of the render area (see {@link Figure#pick}), or null while empty. */
-  public org.leversc.fiji.figure.PickResult pick(double x, double y) {
-    return figure.pick(x, y);
-  }
-
   /** The current view as an RGB ImageJ image of its own (not shown). */
   public ImagePlus capture() {
     return toImagePlus(figure.capture());
@@ -155,5 +150,24 @@ public final class LeverscFigure {
   @Override
   public String toString() {
     return "LeverscFigure[" + number() + ", port " + port() + ", " + figure.title() + "]";
+  }
+
+  /**
+   * What lies under a pixel of the render area (as {@code GET /pick}): {@code voxel}, {@code
+   * inside}, {@code time}, {@code values} (normalized) and {@code raw} (the image's own values), or
+   * null while no image is shown.
+   */
+  public Map<String, Object> pick(double x, double y) {
+    org.leversc.fiji.figure.PickResult p = figure.pick(x, y);
+    if (p == null) {
+      return null;
+    }
+    Map<String, Object> out = new java.util.LinkedHashMap<>();
+    out.put("voxel", p.voxel() == null ? null : p.voxel().clone());
+    out.put("inside", p.inside());
+    out.put("time", p.time());
+    out.put("values", p.values() == null ? null : p.values().clone());
+    out.put("raw", p.raw() == null ? null : p.raw().clone());
+    return out;
   }
 }

@@ -5,13 +5,15 @@ import org.leversc.fiji.math.Vec3;
 import org.leversc.fiji.math.VolumeGeometry;
 
 /**
- * A multichannel, multi-time-point volume normalized to [0, 1] per channel and stored as 8-bit
- * ({@code byte[]}) or 16-bit unsigned ({@code short[]}) arrays. Channels are kept in groups of
- * {@value #GROUP} (the last group may hold fewer), one array per (time, group), interleaved
- * fastest: channel {@code c} of group {@code g} at voxel {@code i = x + X·(y + Y·z)} is element
- * {@code (c − GROUP·g) + n·i}, {@code n} the group's channel count. That is the layout of a {@code
- * /loadfig} lbin part and of an R/RG/RGB/RGBA texture, so uploads from either end need no
- * reshuffling.
+ * A multichannel, multi-time-point volume stored as 8-bit ({@code byte[]}) or 16-bit unsigned
+ * ({@code short[]}) arrays. A stored value s of channel c means the normalized value {@code v = s /
+ * full_c} and the raw value {@link ChannelInfo#rawOf} (SPEC §2); {@code full_c} is the storage's
+ * largest value, or {@code max_c − min_c} where 16-bit storage holds integer data exactly. Channels
+ * are kept in groups of {@value #GROUP} (the last group may hold fewer), one array per (time,
+ * group), interleaved fastest: channel {@code c} of group {@code g} at voxel {@code i = x + X·(y +
+ * Y·z)} is element {@code (c − GROUP·g) + n·i}, {@code n} the group's channel count. That is the
+ * layout of a {@code /loadfig} lbin part and of an R/RG/RGB/RGBA texture, so uploads from either
+ * end need no reshuffling.
  *
  * <p>A volume may be a downsampled copy of a larger original; {@link #sourceGeometry()} is then the
  * original grid, in which all coordinates are reported, and both grids span the same world box.
@@ -29,6 +31,7 @@ public final class Volume {
   private final Object[][] data;
   private final List<ChannelInfo> channelInfo;
   private final String note;
+  private int sourceBits = 8;
 
   Volume(
       VolumeGeometry geometry,
@@ -184,7 +187,30 @@ public final class Volume {
 
   /** Normalized value at a voxel of the stored grid. */
   public double value(int t, int c, int x, int y, int z) {
-    return raw(t, c, x + sizeX() * (y + sizeY() * z)) / (double) maxRaw();
+    return Math.min(1, raw(t, c, x + sizeX() * (y + sizeY() * z)) / (double) full(c));
+  }
+
+  /** The source's own (raw) value at a voxel of the stored grid (SPEC §2). */
+  public double sourceValue(int t, int c, int x, int y, int z) {
+    return channelInfo.get(c).rawOf(raw(t, c, x + sizeX() * (y + sizeY() * z)));
+  }
+
+  private int full(int c) {
+    return channelInfo.get(c).full();
+  }
+
+  /**
+   * What part of the texture range channel c's normalized range [0, 1] spans: {@code full_c /}
+   * {@link #maxRaw()}. A renderer that samples {@code s / maxRaw} compares it with levels scaled by
+   * this, so exact storage needs no other change to the ray march.
+   */
+  public double textureFraction(int c) {
+    return full(c) / (double) maxRaw();
+  }
+
+  /** Whether channel c's raw values are stored exactly (SPEC §2). */
+  public boolean isExact(int c) {
+    return channelInfo.get(c).exact();
   }
 
   /**
@@ -204,6 +230,80 @@ public final class Volume {
       out[c] = value(t, c, x, y, z);
     }
     return out;
+  }
+
+  /**
+   * Raw value of each channel at the nearest stored voxel to a position in the original grid, or
+   * null where the position is outside the volume.
+   */
+  public double[] rawAtSource(int t, Vec3 sourceVoxel) {
+    if (!sourceGeometry.containsVoxel(sourceVoxel)) {
+      return null;
+    }
+    Vec3 v = sourceToStored(sourceVoxel);
+    int x = clampRound(v.x(), sizeX());
+    int y = clampRound(v.y(), sizeY());
+    int z = clampRound(v.z(), sizeZ());
+    double[] out = new double[channels];
+    for (int c = 0; c < channels; c++) {
+      out[c] = sourceValue(t, c, x, y, z);
+    }
+    return out;
+  }
+
+  /**
+   * This volume with time point t's arrays replaced and the channels described anew (the caller has
+   * already rewritten what the new description changes). The other time points' arrays are shared.
+   */
+  Volume withFrame(int t, Object[] groups, List<ChannelInfo> info, Object[][] others) {
+    Object[][] d = others != null ? others : data.clone();
+    d[t] = groups;
+    return new Volume(geometry, sourceGeometry, bitDepth, d, info, note).fromBits(sourceBits);
+  }
+
+  /**
+   * This one-time-point volume as the first of {@code frames}: the others hold stored 0 (each
+   * channel's min) until replaced, in one array per group that they share and nothing writes.
+   */
+  Volume padded(int frames) {
+    if (frames == this.frames) {
+      return this;
+    }
+    Object[][] d = new Object[frames][];
+    d[0] = data[0];
+    Object[] zeros = new Object[data[0].length];
+    for (int g = 0; g < zeros.length; g++) {
+      int len = java.lang.reflect.Array.getLength(data[0][g]);
+      zeros[g] = bitDepth == 8 ? new byte[len] : (Object) new short[len];
+    }
+    for (int t = 1; t < frames; t++) {
+      d[t] = zeros;
+    }
+    return new Volume(geometry, sourceGeometry, bitDepth, d, channelInfo, note)
+        .fromBits(sourceBits);
+  }
+
+  Volume fromBits(int bits) {
+    sourceBits = bits;
+    return this;
+  }
+
+  /** Bits of the source's own values: 8 (uint8) or more (stored at 16 unless memory forbids). */
+  public int sourceBits() {
+    return sourceBits;
+  }
+
+  /**
+   * An opaque token for time point t's stored data: equal (identical) for two volumes exactly where
+   * they share that data, so a renderer can keep what it made from it across volumes.
+   */
+  public Object frameIdentity(int t) {
+    return data[t];
+  }
+
+  /** The arrays of one time point (shared). */
+  Object[] frameArrays(int t) {
+    return data[t];
   }
 
   private static int clampRound(double v, int n) {
