@@ -71,10 +71,14 @@ class FigureFramesPinnedTest {
     assertEquals(PINNED[i], hash, "frame " + i + " changed");
   }
 
-  /** Hashes of the frames drawn before the figure state was refactored (issue 11). */
+  /**
+   * Hashes of the frames: pinned before the figure state was refactored (issue 11, unchanged by
+   * it), then again when the sample's float data came to be stored at 16 bits by default (issue
+   * 13; forced to 8 bits, the earlier hashes still held).
+   */
   static final String[] PINNED = {
-    "617879a35a7f4df50a75775bfd5b2baa088ca22f6c2f0af45faa1f35655daa49",
-    "aa795aa03cdebb3ccc160ebe8fe6b59f330c4f12c3522380000907acd54ca709",
-    "3a0f1fc8c84e6cb859c05cd44e5b859f514f649d1f2f719de3d1d65c2be33131"
+    "b93fb5d09653a2b8aec6cc490dbc731346cffd94a88f835079d626c8189f0664",
+    "788ac35e4c44aeb3da2b09775275b006c0e1cfe9a53d3e33cfd1165c3a04262f",
+    "d9395173a4e7253274d9858fc14ecca05dc4f09713ca72f18e98c2578b14e28b"
   };
 }
