@@ -9,6 +9,7 @@ import java.util.function.IntConsumer;
 import javax.swing.SwingUtilities;
 import org.leversc.fiji.figure.PickResult;
 import org.leversc.fiji.ui.FigureWindow;
+import org.leversc.fiji.ui.WindowPlacement;
 
 /**
  * Opens the window of a figure where there is a display, and carries out what the window asks:
@@ -45,7 +46,7 @@ final class FigureWindows {
         () -> {
           FigureWindow w = new FigureWindow(f.figure(), "Leversc " + f.number(), actions(f));
           f.setWindow(w);
-          w.setLocationByPlatform(true);
+          w.setLocation(placement(f, w));
           w.setVisible(true);
         };
     try {
@@ -57,6 +58,30 @@ final class FigureWindows {
     } catch (Exception e) {
       throw new IllegalStateException("cannot open the viewer window: " + e, e);
     }
+  }
+
+  /** Beside the source image's window (or below ImageJ's), on the screen the window is on. */
+  private static java.awt.Point placement(LeverscFigure f, FigureWindow w) {
+    ImagePlus imp = f.source();
+    java.awt.Window source = imp == null ? null : imp.getWindow();
+    java.awt.Window anchor = ij.IJ.getInstance();
+    java.awt.GraphicsConfiguration gc =
+        source != null && source.isShowing()
+            ? source.getGraphicsConfiguration()
+            : w.getGraphicsConfiguration();
+    java.awt.Rectangle screen = gc.getBounds();
+    java.awt.Insets in = java.awt.Toolkit.getDefaultToolkit().getScreenInsets(gc);
+    screen =
+        new java.awt.Rectangle(
+            screen.x + in.left,
+            screen.y + in.top,
+            screen.width - in.left - in.right,
+            screen.height - in.top - in.bottom);
+    return WindowPlacement.place(
+        source != null && source.isShowing() ? source.getBounds() : null,
+        anchor != null && anchor.isShowing() ? anchor.getBounds() : null,
+        w.getSize(),
+        screen);
   }
 
   /** Closes a figure's window, if it has one. */

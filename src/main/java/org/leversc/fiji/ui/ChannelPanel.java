@@ -43,6 +43,8 @@ final class ChannelPanel extends JPanel {
     this.index = index;
     setBorder(BorderFactory.createEmptyBorder(4, 4, 8, 4));
     visible = new JCheckBox(name, true);
+    visible.setToolTipText(name);
+    visible.setMinimumSize(new Dimension(40, visible.getPreferredSize().height)); // long names
     visible.setName("visible" + index);
     color.setName("color" + index);
     alpha.setName("alpha" + index);

@@ -92,9 +92,10 @@ public final class FigureWindow extends JFrame {
     area = new RenderArea(figure, actions::voxelClicked);
     buildToolbar();
     sidebar.setLayout(new BoxLayout(sidebar, BoxLayout.Y_AXIS));
-    JPanel sidebarTop = new JPanel(new BorderLayout());
+    JPanel sidebarTop = new SidebarColumn();
     sidebarTop.add(sidebar, BorderLayout.NORTH); // channels stack at the top, unstretched
     sidebarScroll = new JScrollPane(sidebarTop);
+    SidebarColumn.configure(sidebarScroll);
     sidebarScroll.setPreferredSize(new Dimension(240, 300));
     sidebarScroll.setBorder(null);
     buildTimeBar();
@@ -229,6 +230,7 @@ public final class FigureWindow extends JFrame {
           } else {
             player.stop();
           }
+          play.setText(play.isSelected() ? "Pause" : "Play");
         });
     time.setName("time");
     time.addChangeListener(

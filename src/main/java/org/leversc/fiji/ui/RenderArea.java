@@ -46,6 +46,9 @@ public final class RenderArea extends JLayeredPane {
   private final Timer refine;
   private final transient ChangeListener changes = this::sceneChanged;
   private String readoutText = "";
+  // The mouse position the readout speaks of (event thread), or x < 0 while outside.
+  private int mouseX = -1;
+  private int mouseY = -1;
 
   /**
    * @param figure the figure shown
@@ -102,8 +105,15 @@ public final class RenderArea extends JLayeredPane {
 
   private void sceneChanged() {
     figure.requestDraw();
+    // The voxel under a resting mouse changes with the view (Page Up/Down) and the image.
     SwingUtilities.invokeLater(
-        () -> readout.setVisible(figure.isShown("coordinates") && !readoutText.isEmpty()));
+        () -> {
+          if (mouseX >= 0) {
+            showReadout(mouseX, mouseY);
+          } else {
+            readout.setVisible(figure.isShown("coordinates") && !readoutText.isEmpty());
+          }
+        });
   }
 
   private void interacting() {
@@ -113,6 +123,8 @@ public final class RenderArea extends JLayeredPane {
 
   /** Updates the readout for a mouse position. */
   void showReadout(int x, int y) {
+    mouseX = x;
+    mouseY = y;
     PickResult p = figure.pick(x, y);
     Volume v = figure.volume();
     if (p == null || v == null || !p.inside()) {
@@ -131,7 +143,8 @@ public final class RenderArea extends JLayeredPane {
       }
       readoutText = sb.append(' ').toString();
     }
-    readout.setText(readoutText);
+    readout.setText(
+        ReadoutText.wrap(readoutText, getFontMetrics(readout.getFont()), getWidth() - 8));
     readout.setVisible(figure.isShown("coordinates") && !readoutText.isEmpty());
     doLayout();
   }
@@ -216,6 +229,18 @@ public final class RenderArea extends JLayeredPane {
     @Override
     public void mouseMoved(MouseEvent e) {
       showReadout(e.getX(), e.getY());
+    }
+
+    @Override
+    public void mouseEntered(MouseEvent e) {
+      surface.requestFocusInWindow(); // keys work without a click (which would also pick)
+    }
+
+    @Override
+    public void mouseExited(MouseEvent e) {
+      if (!SwingUtilities.isLeftMouseButton(e) && !SwingUtilities.isRightMouseButton(e)) {
+        mouseX = -1;
+      }
     }
 
     @Override
