@@ -8,6 +8,7 @@ import java.util.function.Consumer;
 import java.util.function.Supplier;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.render.Frame;
+import org.leversc.fiji.render.Overlays;
 import org.leversc.fiji.render.Renderer;
 import org.leversc.fiji.render.Scene;
 
@@ -385,7 +386,7 @@ final class RenderQueue {
   private Frame renderNow(FigureState s, int w, int h) {
     Scene scene = Scene.of(s, w, h);
     if (scene != null) {
-      return renderer.render(scene);
+      return Overlays.draw(renderer.render(scene), s); // on every frame, GL or CPU alike
     }
     int packed = 0;
     for (double c : s.view().bgColor()) {

@@ -12,7 +12,8 @@ public final class UiParams {
 
   /** The elements, in wire order. */
   public static final List<String> FIELDS =
-      List.of("sidebar", "webToolbar", "clockButton", "planeGrid", "coordinates");
+      List.of(
+          "sidebar", "webToolbar", "clockButton", "planeGrid", "coordinates", "scaleBar", "axes");
 
   /** The value a shown element reads back as by default. */
   public static final String SHOWN = "block";

@@ -1,0 +1,62 @@
+package org.leversc.fiji.ui;
+
+import java.util.LinkedHashMap;
+import java.util.Map;
+import javax.swing.JToggleButton;
+import javax.swing.JToolBar;
+import javax.swing.SwingUtilities;
+import org.leversc.fiji.params.FigureModel;
+import org.leversc.fiji.params.UiParams;
+
+/**
+ * Toolbar toggles for what is drawn over the volume: the plane grid, the scale bar and the axes
+ * triad, each one {@code uiParams} field, so a script's change shows in the button and back.
+ */
+final class OverlayToggles {
+
+  private final FigureModel model;
+  final Map<String, JToggleButton> buttons = new LinkedHashMap<>();
+  private final FigureModel.Listener listener;
+  private boolean updating;
+
+  /** Adds the toggles to {@code toolbar}; {@link #dispose()} stops them following the model. */
+  OverlayToggles(FigureModel model, JToolBar toolbar) {
+    this.model = model;
+    add(toolbar, "planeGrid", "Grid", "the yellow grid on the sampling plane");
+    add(toolbar, "scaleBar", "Scale bar", "a scale bar at the plane's depth (in captures too)");
+    add(toolbar, "axes", "Axes", "the x/y/z orientation triad (in captures too)");
+    listener = (b, n, c) -> SwingUtilities.invokeLater(this::refresh);
+    model.addListener(listener);
+    refresh();
+  }
+
+  private void add(JToolBar toolbar, String field, String label, String tip) {
+    JToggleButton b = new JToggleButton(label);
+    b.setName(field);
+    b.setToolTipText("show " + tip);
+    b.setFocusable(false);
+    b.addActionListener(
+        e -> {
+          if (!updating) {
+            String value = b.isSelected() ? UiParams.SHOWN : UiParams.HIDDEN;
+            model.update(s -> s.withUi(s.ui().with(field, value)));
+          }
+        });
+    buttons.put(field, b);
+    toolbar.add(b);
+  }
+
+  void refresh() {
+    updating = true;
+    try {
+      UiParams ui = model.state().ui();
+      buttons.forEach((field, b) -> b.setSelected(ui.isShown(field)));
+    } finally {
+      updating = false;
+    }
+  }
+
+  void dispose() {
+    model.removeListener(listener);
+  }
+}
