@@ -76,6 +76,8 @@ public final class FigureWindow extends JFrame {
   private final List<ChannelPanel> channels = new ArrayList<>();
   private transient Volume shownVolume;
   private final String baseTitle;
+  final OverlayToggles overlayToggles;
+  final ViewHistory history;
   private boolean updating;
 
   /**
@@ -91,6 +93,10 @@ public final class FigureWindow extends JFrame {
     setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
     area = new RenderArea(figure, actions::voxelClicked);
     buildToolbar();
+    toolbar.addSeparator();
+    overlayToggles = new OverlayToggles(figure.model(), toolbar);
+    history = new ViewHistory(figure.model());
+    area.surface().addKeyListener(history.keys());
     sidebar.setLayout(new BoxLayout(sidebar, BoxLayout.Y_AXIS));
     JPanel sidebarTop = new SidebarColumn();
     sidebarTop.add(sidebar, BorderLayout.NORTH); // channels stack at the top, unstretched
@@ -124,6 +130,8 @@ public final class FigureWindow extends JFrame {
           public void windowClosed(WindowEvent e) {
             player.stop();
             figure.model().removeListener(refresher);
+            overlayToggles.dispose();
+            history.dispose();
             area.dispose();
             actions.closed();
           }
