@@ -35,12 +35,14 @@ final class ChannelPanel extends JPanel {
   final JSlider medium = slider();
   final JSlider bright = slider();
   private final TransferPlot plot = new TransferPlot();
+  final LevelFields levels;
   private boolean updating;
 
   ChannelPanel(FigureModel model, int index, String name) {
     super(new GridBagLayout());
     this.model = model;
     this.index = index;
+    levels = new LevelFields(model, index);
     setBorder(BorderFactory.createEmptyBorder(4, 4, 8, 4));
     visible = new JCheckBox(name, true);
     visible.setToolTipText(name);
@@ -118,6 +120,7 @@ final class ChannelPanel extends JPanel {
     l.setPreferredSize(new Dimension(56, 16));
     p.add(l, java.awt.BorderLayout.WEST);
     p.add(s, java.awt.BorderLayout.CENTER);
+    p.add(levels.field(label), java.awt.BorderLayout.EAST); // the level as a number
     c.gridwidth = 2;
     add(p, c);
     c.gridwidth = 1;
@@ -175,6 +178,7 @@ final class ChannelPanel extends JPanel {
       medium.setValue((int) Math.round(p.medium() * STEPS));
       bright.setValue((int) Math.round(p.bright() * STEPS));
       plot.show(p);
+      levels.refresh(p);
     } finally {
       updating = false;
     }

@@ -31,6 +31,8 @@ class FigureFramesPinnedTest {
       throws Exception {
     try (Figure f = new Figure(9, "pinned", new CpuRenderer(2), 48, 36, s -> {})) {
       f.show(new SampleSpheroid());
+      // The pinned frames are the renderer's: the 2-D overlays (drawn after it) are off.
+      f.model().update(s -> s.withUi(s.ui().with("scaleBar", "none").with("axes", "none")));
       PinnedEdits.apply(f, view, alpha);
       return hash(f.capture());
     }

@@ -37,6 +37,8 @@ class FrameViewTest {
     }
     Figure figure = new Figure(6, "view test", new GlRenderer(), 96, 72, m -> {});
     figure.show(new SampleSpheroid(40, 40, 20));
+    // Previews are compared to full frames: no overlay text, which does not scale.
+    figure.model().update(s -> s.withUi(s.ui().with("scaleBar", "none").with("axes", "none")));
     // The plane grid's lines are a pixel wide at any resolution: left out of the comparison.
     figure.model().update(s -> s.withUi(s.ui().with("planeGrid", UiParams.HIDDEN)));
     figure
