@@ -132,6 +132,11 @@ final class FigureWindows {
       }
 
       @Override
+      public org.leversc.fiji.ui.MovieOutput movieOutput() {
+        return new ImageJMovies();
+      }
+
+      @Override
       public void closed() {
         closed.accept(f.number());
       }

@@ -70,6 +70,10 @@ public final class Overlays {
     } finally {
       g.dispose();
     }
+    int[] px = frame.rgb();
+    for (int i = 0; i < px.length; i++) {
+      px[i] &= 0xffffff; // Java 2D writes an opaque alpha byte into the packed pixels it draws
+    }
     return frame;
   }
 

@@ -56,6 +56,11 @@ public final class FigureWindow extends JFrame {
 
     /** The window was closed by the user. */
     void closed();
+
+    /** Where the Movie panel writes AVI files and stacks; null: preview and keyframes only. */
+    default MovieOutput movieOutput() {
+      return null;
+    }
   }
 
   private final transient Figure figure;
@@ -78,6 +83,7 @@ public final class FigureWindow extends JFrame {
   private final String baseTitle;
   final OverlayToggles overlayToggles;
   final ViewHistory history;
+  final MoviePanel movies;
   private boolean updating;
 
   /**
@@ -97,6 +103,8 @@ public final class FigureWindow extends JFrame {
     overlayToggles = new OverlayToggles(figure.model(), toolbar);
     history = new ViewHistory(figure.model());
     area.surface().addKeyListener(history.keys());
+    movies = new MoviePanel(figure, actions.movieOutput());
+    toolbar.add(MovieDialog.button(this, movies));
     sidebar.setLayout(new BoxLayout(sidebar, BoxLayout.Y_AXIS));
     JPanel sidebarTop = new SidebarColumn();
     sidebarTop.add(sidebar, BorderLayout.NORTH); // channels stack at the top, unstretched
@@ -132,6 +140,7 @@ public final class FigureWindow extends JFrame {
             figure.model().removeListener(refresher);
             overlayToggles.dispose();
             history.dispose();
+            movies.dispose();
             area.dispose();
             actions.closed();
           }
