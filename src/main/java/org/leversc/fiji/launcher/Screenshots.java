@@ -1,12 +1,16 @@
 package org.leversc.fiji.launcher;
 
+import java.awt.Component;
+import java.awt.Container;
 import java.awt.Rectangle;
 import java.awt.Robot;
+import java.awt.Window;
 import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.TimeUnit;
 import javax.imageio.ImageIO;
+import javax.swing.AbstractButton;
 import javax.swing.SwingUtilities;
 import org.leversc.fiji.math.Mat3;
 import org.leversc.fiji.plugin.LeverscFigure;
@@ -25,6 +29,50 @@ public final class Screenshots {
 
   private Screenshots() {}
 
+  /** The window with its Movie panel open and three keyframes listed. */
+  private static void movieShot(LeverscFigure f, FigureWindow w, Path file) throws Exception {
+    SwingUtilities.invokeAndWait(() -> click(w, "Movie…"));
+    for (int k = 0; k < 3; k++) {
+      double deg = 60 * k;
+      f.figure()
+          .model()
+          .updateView(
+              v ->
+                  v.withZoom(0.2 + 0.1 * deg / 60)
+                      .withClipMode(0)
+                      .withWorldRot(
+                          Mat3.rotation(0, 1, 0, Math.toRadians(deg)).toColumnMajor4x4()));
+      SwingUtilities.invokeAndWait(() -> click(w.moviePanel(), "Add keyframe"));
+    }
+    Rectangle[] bounds = new Rectangle[1];
+    SwingUtilities.invokeAndWait(
+        () -> {
+          Window d = SwingUtilities.getWindowAncestor(w.moviePanel());
+          w.setSize(1280 - d.getWidth() - 4, w.getHeight());
+          w.validate();
+          d.setLocation(w.getX() + w.getWidth() + 4, w.getY());
+          bounds[0] = w.getBounds().union(d.getBounds());
+        });
+    w.renderArea().surface().nextPaintedFrame().get(60, TimeUnit.SECONDS);
+    Thread.sleep(500);
+    ImageIO.write(new Robot().createScreenCapture(bounds[0]), "png", file.toFile());
+    System.out.println("wrote " + file);
+  }
+
+  /** Clicks the first button under {@code c} labelled {@code text}. */
+  private static boolean click(Container c, String text) {
+    for (Component k : c.getComponents()) {
+      if (k instanceof AbstractButton b && text.equals(b.getText())) {
+        b.doClick();
+        return true;
+      }
+      if (k instanceof Container inner && click(inner, text)) {
+        return true;
+      }
+    }
+    return false;
+  }
+
   public static void main(String[] args) throws Exception {
     System.setProperty("org.slf4j.simpleLogger.defaultLogLevel", "warn");
     Path out = Path.of("docs", "images");
@@ -42,7 +90,7 @@ public final class Screenshots {
     SwingUtilities.invokeAndWait(
         () -> {
           w.setLocation(0, 0);
-          w.setSize(1100, 640);
+          w.setSize(1280, 700);
           w.validate();
         });
     String[] names = {"window-no-clip.png", "window-behind-plane.png", "window-slice.png"};
@@ -67,6 +115,7 @@ public final class Screenshots {
       ImageIO.write(shot, "png", out.resolve(names[mode]).toFile());
       System.out.println("wrote " + out.resolve(names[mode]));
     }
+    movieShot(f, w, out.resolve("window-movie.png"));
     lsc.closeAll();
     context.dispose();
     System.exit(0);

@@ -161,6 +161,11 @@ public final class FigureWindow extends JFrame {
     return sidebarScroll;
   }
 
+  /** The Movie panel (for scripts and screenshots; the toolbar's "Movie…" opens it). */
+  public JPanel moviePanel() {
+    return movies;
+  }
+
   public JPanel timeControl() {
     return timeBar;
   }

@@ -17,6 +17,7 @@ final class MovieDialog {
     JDialog[] dialog = new JDialog[1];
     b.addActionListener(
         e -> {
+          // one dialog per window, made on first use
           if (dialog[0] == null) {
             JDialog d = new JDialog(owner, "Movie: " + owner.getTitle(), false);
             d.setContentPane(panel);
