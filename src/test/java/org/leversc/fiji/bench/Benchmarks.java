@@ -134,6 +134,9 @@ public final class Benchmarks {
     if (wanted("movie")) {
       movieLoop(gl);
     }
+    if (wanted("drag")) {
+      dragPreview();
+    }
     if (wanted("loadfig")) {
       loadfig(gl);
     }
@@ -384,6 +387,76 @@ public final class Benchmarks {
    * The Fiji path: an ImagePlus handed to the service, until the window has painted a frame that
    * shows it (window, GL context, shader compilation, texture upload and brick maxima included).
    */
+  /**
+   * The preview rate while the user drags: the sample at 800×600 with previews at half resolution,
+   * one small rotation after another, each waited for until its preview is delivered, with the
+   * scale bar and axes drawn and without them.
+   */
+  private void dragPreview() throws Exception {
+    say("## Drag preview rate");
+    say("");
+    double[] fps = new double[2];
+    for (int k = 0; k < 2; k++) {
+      boolean overlays = k == 0;
+      try (org.leversc.fiji.figure.Figure f =
+          new org.leversc.fiji.figure.Figure(9, "drag", new GlRenderer(), 800, 600, m -> {})) {
+        f.show(new SampleSpheroid());
+        if (!overlays) {
+          f.model().update(s -> s.withUi(s.ui().with("scaleBar", "none").with("axes", "none")));
+        }
+        f.setPreviewScale(0.5);
+        java.util.concurrent.atomic.AtomicLong shown =
+            new java.util.concurrent.atomic.AtomicLong(-1);
+        Object lock = new Object();
+        f.addFrameListener(
+            (frame, version, preview) -> {
+              if (preview) {
+                synchronized (lock) {
+                  shown.set(version);
+                  lock.notifyAll();
+                }
+              }
+            });
+        int warm = 3;
+        int steps = 30;
+        long t0 = 0;
+        for (int i = 0; i < warm + steps; i++) {
+          if (i == warm) {
+            t0 = System.nanoTime();
+          }
+          f.model()
+              .update(
+                  s ->
+                      s.withView(
+                          s.view()
+                              .withWorldRot(
+                                  Mat3.rotation(0, 1, 0, 0.03)
+                                      .times(s.view().rotation())
+                                      .toColumnMajor4x4())));
+          long v = f.version();
+          f.requestDraw();
+          synchronized (lock) {
+            long deadline = System.currentTimeMillis() + 30_000;
+            while (shown.get() < v && System.currentTimeMillis() < deadline) {
+              lock.wait(100);
+            }
+          }
+        }
+        fps[k] = steps / ((System.nanoTime() - t0) / 1e9);
+      }
+    }
+    say(
+        String.format(
+            java.util.Locale.ROOT,
+            "The sample spheroid (160×160×80, 2 channels) in an 800×600 view, previews at half"
+                + " resolution (400×300) as while dragging, 30 rotations each waited for until its"
+                + " preview is delivered: **%.1f fps** with the scale bar and axes drawn over each"
+                + " frame, %.1f fps without them.",
+            fps[0],
+            fps[1]));
+    say("");
+  }
+
   private void firstFrame() throws Exception {
     say("## From an ImagePlus to the first frame on screen");
     say("");
