@@ -9,5 +9,7 @@
 
 from ._client import Viewer, ViewerError, normalize_channels
 from ._movie import Movie, write_tiff, read_tiff
+from ._keyframes import load_keyframes, frame_count, keyframe_params
 
-__all__ = ["Viewer", "ViewerError", "Movie", "normalize_channels", "write_tiff", "read_tiff"]
+__all__ = ["Viewer", "ViewerError", "Movie", "normalize_channels", "write_tiff", "read_tiff",
+           "load_keyframes", "frame_count", "keyframe_params"]

@@ -271,6 +271,27 @@ class Viewer:
         from ._movie import Movie
         return Movie(self, path, fps=fps, width=width, height=height)
 
+    def render_keyframes(self, keyframes, path, width=None, height=None):
+        """Renders a keyframe movie saved by the window's Movie panel (a path, JSON text or a
+        dict) into ``path`` (``.mp4`` or ``.tif``), frame by frame with the window's
+        interpolation, at the movie's own frame rate; the view is restored afterwards.
+        Returns the path."""
+        from ._keyframes import frame_count, keyframe_params, load_keyframes
+        movie = load_keyframes(keyframes)
+        before = self.snapshot()
+        try:
+            with self.movie(path, fps=movie["fps"], width=width, height=height) as m:
+                for k in range(frame_count(movie)):
+                    view, render = keyframe_params(movie, k)
+                    if view:
+                        self.view = view
+                    if render:
+                        self.render = render
+                    m.capture()
+        finally:
+            self.restore(before)
+        return path
+
     def close(self):
         """Stops the viewer process this client started, if any."""
         if self.process is not None and self.process.poll() is None:
