@@ -76,6 +76,7 @@ public final class LeverscMacroFunctions implements MacroExtension {
       ExtensionDescriptor.newDescriptor("leverscSaveParams", this, s),
       ExtensionDescriptor.newDescriptor("leverscLoadParams", this, s),
       ExtensionDescriptor.newDescriptor("leverscClose", this),
+      ExtensionDescriptor.newDescriptor("leverscRenderKeyframes", this, s, s, n, n),
     };
   }
 
@@ -162,12 +163,34 @@ public final class LeverscMacroFunctions implements MacroExtension {
         current().loadParams(str(a[0]));
         return null;
       }
+      case "leverscRenderKeyframes" -> {
+        return renderKeyframes(str(a[0]), str(a[1]), num(a[2]), num(a[3]));
+      }
       case "leverscClose" -> {
         service.close(figure);
         return null;
       }
       default -> throw new IllegalArgumentException("unknown function " + name);
     }
+  }
+
+  /**
+   * Renders a keyframe movie saved by the window's Movie panel: to an AVI file where {@code out}
+   * ends in .avi, else into a stack of that title (shown); size 0×0 is the view's.
+   */
+  private String renderKeyframes(String json, String out, int w, int h) throws IOException {
+    org.leversc.fiji.figure.Figure f = current().figure();
+    org.leversc.fiji.params.Movie movie =
+        org.leversc.fiji.params.Movie.fromJson(
+            ParamsJson.parse(java.nio.file.Path.of(json)), f.state());
+    boolean avi = out.toLowerCase(java.util.Locale.ROOT).endsWith(".avi");
+    int width = w > 0 && h > 0 ? w : f.viewWidth();
+    int height = w > 0 && h > 0 ? h : f.viewHeight();
+    var sink =
+        new ImageJMovies()
+            .open(avi ? java.nio.file.Path.of(out) : null, width, height, movie.fps(), out);
+    org.leversc.fiji.ui.MovieRecorder.record(f, movie, width, height, sink, k -> {}, () -> false);
+    return Integer.toString(movie.frames());
   }
 
   private LeverscFigure current() {

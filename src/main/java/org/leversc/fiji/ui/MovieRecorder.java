@@ -14,7 +14,7 @@ import org.leversc.fiji.params.Movie;
  * records, and its view and render parameters are restored afterwards. Runs on the caller's thread,
  * never the event thread.
  */
-final class MovieRecorder {
+public final class MovieRecorder {
 
   private MovieRecorder() {}
 
@@ -23,7 +23,7 @@ final class MovieRecorder {
    *
    * @throws CancellationException where {@code cancelled} turned true (the sink was aborted)
    */
-  static void record(
+  public static void record(
       Figure figure,
       Movie movie,
       int width,

@@ -93,4 +93,32 @@ class FramesLeaveAsCopiesTest {
       }
     }
   }
+
+  @Test
+  void aMacroRendersTheWindowsKeyframesToAnAvi(
+      @org.junit.jupiter.api.io.TempDir java.nio.file.Path dir) throws Exception {
+    LeverscMacroFunctions ext =
+        new LeverscMacroFunctions(context.service(LeverscService.class), figure.number());
+    java.nio.file.Path json = dir.resolve("keys.json");
+    java.nio.file.Files.writeString(
+        json,
+        "{\"fps\": 5, \"keyframes\": [{\"seconds\": 1, \"viewParams\": {\"zoom\": 0}},"
+            + " {\"seconds\": 1, \"viewParams\": {\"zoom\": 0.5}}]}");
+    java.nio.file.Path avi = dir.resolve("keys.avi");
+    Object frames =
+        ext.handleExtension(
+            "leverscRenderKeyframes", new Object[] {json.toString(), avi.toString(), 40d, 30d});
+    assertEquals("6", frames, LeverscMacroFunctions.takeLastError());
+    ImagePlus back = ij.plugin.AVI_Reader.open(avi.toString(), false);
+    assertEquals(6, back.getStackSize());
+    assertEquals(40, back.getWidth());
+    assertEquals(0.3, figure.figure().state().view().zoom(), 1e-12, "the view is restored");
+    figure.setViewParams("{\"zoom\": 0.5}");
+    int[] last = figure.figure().capture(40, 30).rgb();
+    int[] read = ((int[]) back.getStack().getProcessor(6).getPixels()).clone();
+    for (int i = 0; i < read.length; i++) {
+      read[i] &= 0xffffff;
+    }
+    assertArrayEquals(last, read);
+  }
 }
