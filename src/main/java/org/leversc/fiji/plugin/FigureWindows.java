@@ -46,8 +46,10 @@ final class FigureWindows {
         () -> {
           FigureWindow w = new FigureWindow(f.figure(), "Leversc " + f.number(), actions(f));
           f.setWindow(w);
-          w.setLocation(placement(f, w));
+          java.awt.Rectangle at = placement(f, w);
+          w.setBounds(at);
           w.setVisible(true);
+          w.setLocation(at.getLocation()); // again once mapped: X11 may map it at its own place
         };
     try {
       if (SwingUtilities.isEventDispatchThread()) {
@@ -61,7 +63,7 @@ final class FigureWindows {
   }
 
   /** Beside the source image's window (or below ImageJ's), on the screen the window is on. */
-  private static java.awt.Point placement(LeverscFigure f, FigureWindow w) {
+  private static java.awt.Rectangle placement(LeverscFigure f, FigureWindow w) {
     ImagePlus imp = f.source();
     java.awt.Window source = imp == null ? null : imp.getWindow();
     java.awt.Window anchor = ij.IJ.getInstance();
@@ -77,7 +79,7 @@ final class FigureWindows {
             screen.y + in.top,
             screen.width - in.left - in.right,
             screen.height - in.top - in.bottom);
-    return WindowPlacement.place(
+    return WindowPlacement.bounds(
         source != null && source.isShowing() ? source.getBounds() : null,
         anchor != null && anchor.isShowing() ? anchor.getBounds() : null,
         w.getSize(),

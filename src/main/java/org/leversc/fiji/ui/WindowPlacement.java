@@ -13,7 +13,29 @@ public final class WindowPlacement {
   /** The gap between the source window and the new one. */
   static final int GAP = 8;
 
+  /** The narrowest a window is made to fit beside its source. */
+  static final int MIN_WIDTH = 640;
+
   private WindowPlacement() {}
+
+  /**
+   * The bounds of a window of {@code size}: as {@link #place}, but where it fits beside the source
+   * on neither side at full width, narrowed (to at least {@link #MIN_WIDTH}) to fit on the roomier
+   * side, as ImageJ shrinks windows to the screen.
+   */
+  public static Rectangle bounds(
+      Rectangle source, Rectangle anchor, Dimension size, Rectangle screen) {
+    if (source != null) {
+      int right = screen.x + screen.width - (source.x + source.width + GAP);
+      int left = source.x - GAP - screen.x;
+      int room = Math.max(right, left);
+      if (size.width > room && room >= Math.min(MIN_WIDTH, size.width)) {
+        Dimension narrowed = new Dimension(room, size.height);
+        return new Rectangle(place(source, anchor, narrowed, screen), narrowed);
+      }
+    }
+    return new Rectangle(place(source, anchor, size, screen), size);
+  }
 
   /**
    * The top-left corner of a window of {@code size}: right of {@code source} where it fits on

@@ -47,6 +47,54 @@ class LeverscWindowTest {
   }
 
   @Test
+  void theWindowOpensBesideTheSourceImagesWindowNotAtTheOrigin() throws Exception {
+    ImagePlus imp = IJ.createImage("placed", "8-bit ramp", 60, 40, 4);
+    imp.show();
+    try {
+      java.awt.Window source = imp.getWindow();
+      long deadline = System.currentTimeMillis() + 10_000;
+      while ((source == null || !source.isShowing()) && System.currentTimeMillis() < deadline) {
+        Thread.sleep(20);
+        source = imp.getWindow();
+      }
+      assertNotNull(source);
+      java.awt.Window placed = source;
+      SwingUtilities.invokeAndWait(() -> placed.setLocation(0, 100)); // room to its right
+      java.awt.Rectangle src = source.getBounds();
+      LeverscFigure f = context.service(LeverscService.class).show(imp);
+      java.awt.Rectangle[] w = new java.awt.Rectangle[1];
+      long settle = System.currentTimeMillis() + 3000;
+      do {
+        Thread.sleep(50); // the X server reports where it mapped the window
+        SwingUtilities.invokeAndWait(() -> w[0] = f.window().getBounds());
+      } while (w[0].x < src.x + src.width && System.currentTimeMillis() < settle);
+      assertFalse(w[0].intersects(src), w[0] + " over " + src);
+      assertTrue(w[0].x >= src.x + src.width, w[0] + " right of " + src);
+      assertEquals(src.y, w[0].y, "level with it");
+    } finally {
+      imp.changes = false;
+      imp.close();
+    }
+  }
+
+  @Test
+  void theMovieButtonOpensTheMoviePanel() throws Exception {
+    LeverscFigure f =
+        context.service(LeverscService.class).show(IJ.createImage("m", "8-bit ramp", 20, 20, 4));
+    SwingUtilities.invokeAndWait(
+        () -> {
+          for (java.awt.Component c : f.window().toolbar().getComponents()) {
+            if ("movie".equals(c.getName())) {
+              ((javax.swing.AbstractButton) c).doClick();
+            }
+          }
+        });
+    SwingUtilities.invokeAndWait(() -> {});
+    assertTrue(f.window().moviePanel().isShowing(), "the panel is on screen");
+    assertNotNull(SwingUtilities.getWindowAncestor(f.window().moviePanel()));
+  }
+
+  @Test
   void clickingAVoxelMovesTheImageToItsSliceAndMarksIt() throws Exception {
     ImagePlus imp = IJ.createImage("stack", "8-bit ramp", 40, 30, 12);
     LeverscService lsc = context.service(LeverscService.class);

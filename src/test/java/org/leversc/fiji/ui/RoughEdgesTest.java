@@ -119,6 +119,14 @@ class RoughEdgesTest {
         WindowPlacement.place(null, new Rectangle(0, 0, 600, 100), size, screen),
         "below ImageJ's bar");
     assertEquals(new Point(390, 200), WindowPlacement.place(null, null, size, screen), "centred");
+    assertEquals(
+        new Rectangle(0, 50, 1000 - 8, 400),
+        WindowPlacement.bounds(
+            new Rectangle(1000, 50, 280, 300), null, new Dimension(1100, 400), screen),
+        "narrowed to fit on the roomier side");
+    assertEquals(
+        new Rectangle(new Point(308, 50), size),
+        WindowPlacement.bounds(new Rectangle(0, 50, 300, 300), null, size, screen));
     Point p = WindowPlacement.place(new Rectangle(100, 600, 1100, 300), null, size, screen);
     assertTrue(screen.contains(new Rectangle(p, size)), "on the screen: " + p);
   }
