@@ -49,6 +49,7 @@ public final class RenderArea extends JLayeredPane {
   // The mouse position the readout speaks of (event thread), or x < 0 while outside.
   private int mouseX = -1;
   private int mouseY = -1;
+  private double deviceScale; // 0: the screen's
 
   /**
    * @param figure the figure shown
@@ -77,6 +78,25 @@ public final class RenderArea extends JLayeredPane {
     sceneChanged();
   }
 
+  /**
+   * Device pixels per pixel of the area: the screen's scale (2 on a HiDPI screen scaled 200 %), or
+   * the one set by {@link #setDeviceScale}.
+   */
+  double deviceScale() {
+    if (deviceScale > 0) {
+      return deviceScale;
+    }
+    java.awt.GraphicsConfiguration gc = getGraphicsConfiguration();
+    return gc == null ? 1 : Math.max(1, gc.getDefaultTransform().getScaleX());
+  }
+
+  /** Overrides the screen's scale (0: the screen's again), e.g. to test HiDPI on any screen. */
+  void setDeviceScale(double scale) {
+    deviceScale = scale;
+    revalidate();
+    doLayout();
+  }
+
   /** The component that shows the figure's frames. */
   public FrameView surface() {
     return surface;
@@ -98,8 +118,12 @@ public final class RenderArea extends JLayeredPane {
     surface.setBounds(0, 0, w, h);
     Dimension d = readout.getPreferredSize();
     readout.setBounds(4, h - d.height - 4, d.width, d.height);
-    if (w > 0 && h > 0 && (w != figure.viewWidth() || h != figure.viewHeight())) {
-      figure.setViewSize(w, h);
+    // Frames at device pixels: on a screen scaled by s (HiDPI), the view is s times the area.
+    double scale = deviceScale();
+    int dw = (int) Math.round(w * scale);
+    int dh = (int) Math.round(h * scale);
+    if (w > 0 && h > 0 && (dw != figure.viewWidth() || dh != figure.viewHeight())) {
+      figure.setViewSize(dw, dh);
     }
   }
 
@@ -125,7 +149,8 @@ public final class RenderArea extends JLayeredPane {
   void showReadout(int x, int y) {
     mouseX = x;
     mouseY = y;
-    PickResult p = figure.pick(x, y);
+    double scale = deviceScale();
+    PickResult p = figure.pick(x * scale, y * scale);
     Volume v = figure.volume();
     if (p == null || v == null || !p.inside()) {
       readoutText = "";
@@ -212,7 +237,7 @@ public final class RenderArea extends JLayeredPane {
       refine.stop();
       figure.setPreviewScale(1);
       if (!dragged && SwingUtilities.isLeftMouseButton(e) && e.getClickCount() == 1) {
-        PickResult p = figure.pick(e.getX(), e.getY());
+        PickResult p = figure.pick(e.getX() * deviceScale(), e.getY() * deviceScale());
         if (p != null && p.inside()) {
           onVoxelClick.accept(p);
         }
