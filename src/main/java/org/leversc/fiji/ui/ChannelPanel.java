@@ -42,14 +42,18 @@ final class ChannelPanel extends JPanel {
   final JLabel note = new JLabel();
   private transient ChannelInfo info;
   private transient java.util.function.Supplier<double[]> autoLevels;
+  final LevelFields levels;
   private boolean updating;
 
   ChannelPanel(FigureModel model, int index, String name) {
     super(new GridBagLayout());
     this.model = model;
     this.index = index;
+    levels = new LevelFields(model, index);
     setBorder(BorderFactory.createEmptyBorder(4, 4, 8, 4));
     visible = new JCheckBox(name, true);
+    visible.setToolTipText(name);
+    visible.setMinimumSize(new Dimension(40, visible.getPreferredSize().height)); // long names
     visible.setName("visible" + index);
     color.setName("color" + index);
     alpha.setName("alpha" + index);
@@ -157,11 +161,14 @@ final class ChannelPanel extends JPanel {
     l.setPreferredSize(new Dimension(56, 16));
     p.add(l, java.awt.BorderLayout.WEST);
     p.add(s, java.awt.BorderLayout.CENTER);
-    if (after != null) {
+    JPanel east = new JPanel(new java.awt.BorderLayout(2, 0));
+    east.add(levels.field(label), java.awt.BorderLayout.WEST); // the level as a number
+    if (after != null) { // and, for dark and bright, in the image's own units
       after.setName(s.getName() + "Raw");
       after.setPreferredSize(new Dimension(52, 16));
-      p.add(after, java.awt.BorderLayout.EAST);
+      east.add(after, java.awt.BorderLayout.EAST);
     }
+    p.add(east, java.awt.BorderLayout.EAST);
     c.gridwidth = 2;
     add(p, c);
     c.gridwidth = 1;
@@ -221,6 +228,7 @@ final class ChannelPanel extends JPanel {
       darkRaw.setText(rawLevel(p.dark()));
       brightRaw.setText(rawLevel(p.bright()));
       plot.show(p);
+      levels.refresh(p);
     } finally {
       updating = false;
     }

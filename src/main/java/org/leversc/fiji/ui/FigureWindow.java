@@ -58,6 +58,11 @@ public final class FigureWindow extends JFrame {
 
     /** The window was closed by the user. */
     void closed();
+
+    /** Where the Movie panel writes AVI files and stacks; null: preview and keyframes only. */
+    default MovieOutput movieOutput() {
+      return null;
+    }
   }
 
   private final transient Figure figure;
@@ -79,6 +84,9 @@ public final class FigureWindow extends JFrame {
   private final List<ChannelPanel> channels = new ArrayList<>();
   private transient Volume shownVolume;
   private final String baseTitle;
+  final OverlayToggles overlayToggles;
+  final ViewHistory history;
+  final MoviePanel movies;
   private boolean updating;
 
   /**
@@ -94,10 +102,17 @@ public final class FigureWindow extends JFrame {
     setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
     area = new RenderArea(figure, actions::voxelClicked);
     buildToolbar();
+    toolbar.addSeparator();
+    overlayToggles = new OverlayToggles(figure.model(), toolbar);
+    history = new ViewHistory(figure.model());
+    area.surface().addKeyListener(history.keys());
+    movies = new MoviePanel(figure, actions.movieOutput());
+    toolbar.add(MovieDialog.button(this, movies));
     sidebar.setLayout(new BoxLayout(sidebar, BoxLayout.Y_AXIS));
-    JPanel sidebarTop = new JPanel(new BorderLayout());
+    JPanel sidebarTop = new SidebarColumn();
     sidebarTop.add(sidebar, BorderLayout.NORTH); // channels stack at the top, unstretched
     sidebarScroll = new JScrollPane(sidebarTop);
+    SidebarColumn.configure(sidebarScroll);
     sidebarScroll.setPreferredSize(new Dimension(240, 300));
     sidebarScroll.setBorder(null);
     buildTimeBar();
@@ -126,6 +141,9 @@ public final class FigureWindow extends JFrame {
           public void windowClosed(WindowEvent e) {
             player.stop();
             figure.model().removeListener(refresher);
+            overlayToggles.dispose();
+            history.dispose();
+            movies.dispose();
             area.dispose();
             actions.closed();
           }
@@ -144,6 +162,11 @@ public final class FigureWindow extends JFrame {
 
   public JScrollPane sidebar() {
     return sidebarScroll;
+  }
+
+  /** The Movie panel (for scripts and screenshots; the toolbar's "Movie…" opens it). */
+  public JPanel moviePanel() {
+    return movies;
   }
 
   public JPanel timeControl() {
@@ -241,6 +264,7 @@ public final class FigureWindow extends JFrame {
           } else {
             player.stop();
           }
+          play.setText(play.isSelected() ? "Pause" : "Play");
         });
     time.setName("time");
     time.addChangeListener(

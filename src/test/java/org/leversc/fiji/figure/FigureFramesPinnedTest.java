@@ -31,6 +31,8 @@ class FigureFramesPinnedTest {
       throws Exception {
     try (Figure f = new Figure(9, "pinned", new CpuRenderer(2), 48, 36, s -> {})) {
       f.show(new SampleSpheroid());
+      // The pinned frames are the renderer's: the 2-D overlays (drawn after it) are off.
+      f.model().update(s -> s.withUi(s.ui().with("scaleBar", "none").with("axes", "none")));
       PinnedEdits.apply(f, view, alpha);
       return hash(f.capture());
     }
@@ -73,8 +75,8 @@ class FigureFramesPinnedTest {
 
   /**
    * Hashes of the frames: pinned before the figure state was refactored (issue 11, unchanged by
-   * it), then again when the sample's float data came to be stored at 16 bits by default (issue
-   * 13; forced to 8 bits, the earlier hashes still held).
+   * it), then again when the sample's float data came to be stored at 16 bits by default (issue 13;
+   * forced to 8 bits, the earlier hashes still held).
    */
   static final String[] PINNED = {
     "b93fb5d09653a2b8aec6cc490dbc731346cffd94a88f835079d626c8189f0664",
