@@ -39,14 +39,14 @@ class RoughEdgesTest {
       h.figure.model().updateView(v -> v.withZoom(0.4));
       h.mouse(MouseEvent.MOUSE_MOVED, h.cx() + 5, h.cy() - 5, 0, MouseEvent.NOBUTTON, 0);
       String before = h.window.renderArea().readoutText();
-      assertTrue(before.contains(" z 12 "), before);
+      assertTrue(before.contains("(z 12)"), before);
       for (int i = 0; i < 6; i++) {
         h.key(KeyEvent.VK_PAGE_DOWN, 0); // half a z voxel each
       }
       WindowHarness.settle();
       String after = h.window.renderArea().readoutText();
       assertNotEquals(before, after);
-      assertFalse(after.contains(" z 12 "), after);
+      assertFalse(after.contains("(z 12)"), after);
       h.figure.show(new ManyChannels(1));
       WindowHarness.settle();
       String single = h.window.renderArea().readoutText();
