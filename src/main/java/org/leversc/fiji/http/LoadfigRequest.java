@@ -6,6 +6,7 @@ import java.io.InputStream;
 import java.util.ArrayList;
 import java.util.List;
 import org.leversc.fiji.params.ParamsJson;
+import org.leversc.fiji.volume.ChannelLayout;
 import org.leversc.fiji.volume.UploadSource;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.VolumeLoader;
@@ -388,9 +389,11 @@ final class LoadfigRequest {
       }
       int voxels = dims[0] * dims[1] * dims[2];
       long expected = (long) voxels * n * h.bytes();
-      int g = first / Volume.GROUP;
+      int g = ChannelLayout.group(first);
       boolean wholeGroup =
-          h.bits == 8 && first % Volume.GROUP == 0 && n == Volume.channelsInGroup(h.channels, g);
+          h.bits == 8
+              && ChannelLayout.slot(first) == 0
+              && n == new ChannelLayout(h.channels).groupChannels(g);
       long done =
           wholeGroup
               ? readWholeGroup(in, t, g, (int) expected)
@@ -484,7 +487,7 @@ final class LoadfigRequest {
     }
 
     private void allocate(int t, int first, int n) {
-      for (int g = first / Volume.GROUP; g <= (first + n - 1) / Volume.GROUP; g++) {
+      for (int g = ChannelLayout.group(first); g <= ChannelLayout.group(first + n - 1); g++) {
         if (groups[t][g] == null) {
           long len =
               (long) h.dims[0] * h.dims[1] * h.dims[2] * Volume.channelsInGroup(h.channels, g);
@@ -502,11 +505,12 @@ final class LoadfigRequest {
       int voxel = (int) (at / (n * h.bytes()));
       for (int k = 0; k < n; k++) {
         int c = first + k;
-        int g = c / Volume.GROUP;
-        int stride = Volume.channelsInGroup(h.channels, g);
+        ChannelLayout layout = new ChannelLayout(h.channels);
+        int g = ChannelLayout.group(c);
+        int stride = layout.stride(c);
         if (h.bits == 8) {
           byte[] dst = (byte[]) groups[t][g];
-          for (int i = k, j = c % Volume.GROUP + stride * voxel; i < bytes; i += n, j += stride) {
+          for (int i = k, j = layout.index(c, voxel); i < bytes; i += n, j += stride) {
             dst[j] = chunk[i];
           }
         } else {
@@ -514,9 +518,7 @@ final class LoadfigRequest {
           int lo = min[c];
           int hi = max[c];
           int step = 2 * n;
-          for (int i = 2 * k, j = c % Volume.GROUP + stride * voxel;
-              i < bytes;
-              i += step, j += stride) {
+          for (int i = 2 * k, j = layout.index(c, voxel); i < bytes; i += step, j += stride) {
             int v = (chunk[i] & 0xff) | (chunk[i + 1] & 0xff) << 8; // little-endian
             dst[j] = (short) v;
             if (v < lo) {

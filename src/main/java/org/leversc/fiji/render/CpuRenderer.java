@@ -6,6 +6,7 @@ import org.leversc.fiji.math.PlaneGrid;
 import org.leversc.fiji.math.Ray;
 import org.leversc.fiji.math.TransferFunction;
 import org.leversc.fiji.math.Vec3;
+import org.leversc.fiji.volume.ChannelLayout;
 import org.leversc.fiji.volume.Volume;
 
 /**
@@ -251,10 +252,11 @@ public final class CpuRenderer implements Renderer {
       shorts = volume.bitDepth() == 16 ? new short[c][] : null;
       stride = new int[c];
       offset = new int[c];
+      ChannelLayout layout = volume.layout();
       for (int i = 0; i < c; i++) {
-        int g = i / Volume.GROUP;
-        stride[i] = volume.groupChannels(g);
-        offset[i] = i - Volume.GROUP * g;
+        int g = ChannelLayout.group(i);
+        stride[i] = layout.stride(i);
+        offset[i] = layout.index(i, 0);
         if (bytes != null) {
           bytes[i] = volume.groupBytes(t, g);
         } else {

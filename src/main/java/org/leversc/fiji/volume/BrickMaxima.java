@@ -29,9 +29,9 @@ public final class BrickMaxima {
     for (int c = 0; c < channels; c++) {
       // Brick b reads voxels 8b … 8b + 8 along each axis (clamped): a separable box maximum,
       // taken along x, then y, then z. The channel is element k + n·voxel of its group's array.
-      int g = c / Volume.GROUP;
-      int n = v.groupChannels(g);
-      int k = c - Volume.GROUP * g;
+      int g = ChannelLayout.group(c);
+      int n = v.layout().stride(c);
+      int k = v.layout().index(c, 0);
       int[] alongX = new int[bricks[0] * ny * nz];
       if (v.bitDepth() == 8) {
         byte[] raw = v.groupBytes(t, g);

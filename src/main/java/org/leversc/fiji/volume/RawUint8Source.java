@@ -77,7 +77,7 @@ public final class RawUint8Source implements VoxelSource {
     }
     List<byte[]> groups = new ArrayList<>();
     for (int g = 0; g < Volume.groupsOf(channels.size()); g++) {
-      int first = Volume.GROUP * g;
+      int first = ChannelLayout.first(g);
       int n = Volume.channelsInGroup(channels.size(), g);
       if (n == 1) {
         groups.add(channels.get(first));
@@ -141,11 +141,11 @@ public final class RawUint8Source implements VoxelSource {
 
   @Override
   public void readPlane(int t, int c, int z, float[] dest) {
-    int g = c / Volume.GROUP;
-    byte[] d = groups.get(g);
-    int n = Volume.channelsInGroup(names.size(), g);
+    ChannelLayout l = new ChannelLayout(names.size());
+    byte[] d = groups.get(ChannelLayout.group(c));
+    int n = l.stride(c);
     int plane = dims[0] * dims[1];
-    int at = n * plane * z + c % Volume.GROUP;
+    int at = l.index(c, plane * z);
     for (int i = 0; i < plane; i++, at += n) {
       dest[i] = d[at] & 0xff;
     }

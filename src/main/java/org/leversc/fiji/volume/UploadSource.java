@@ -114,10 +114,11 @@ public final class UploadSource implements VoxelSource {
 
   @Override
   public void readPlane(int t, int c, int z, float[] dest) {
-    int g = c / Volume.GROUP;
-    int n = Volume.channelsInGroup(names.size(), g);
+    ChannelLayout l = new ChannelLayout(names.size());
+    int g = ChannelLayout.group(c);
+    int n = l.stride(c);
     int plane = dims[0] * dims[1];
-    int at = n * plane * z + c % Volume.GROUP;
+    int at = l.index(c, plane * z);
     if (groups[t][g] instanceof byte[] d) {
       for (int i = 0; i < plane; i++, at += n) {
         dest[i] = d[at] & 0xff;

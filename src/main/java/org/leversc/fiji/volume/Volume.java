@@ -21,7 +21,7 @@ import org.leversc.fiji.math.VolumeGeometry;
 public final class Volume {
 
   /** Channels per stored group: an RGBA texture's worth. */
-  public static final int GROUP = 4;
+  public static final int GROUP = ChannelLayout.GROUP;
 
   private final VolumeGeometry geometry;
   private final VolumeGeometry sourceGeometry;
@@ -118,7 +118,12 @@ public final class Volume {
 
   /** Groups of channels stored for {@code channels} channels. */
   public static int groupsOf(int channels) {
-    return (channels + GROUP - 1) / GROUP;
+    return new ChannelLayout(channels).groups();
+  }
+
+  /** How this volume's channels are laid out in its arrays. */
+  public ChannelLayout layout() {
+    return new ChannelLayout(channels);
   }
 
   /** Number of channel groups: one array (and one texture) per group and time point. */
@@ -133,7 +138,7 @@ public final class Volume {
 
   /** Channels in group {@code g} of an image of {@code channels} channels. */
   public static int channelsInGroup(int channels, int g) {
-    return Math.min(GROUP, channels - GROUP * g);
+    return new ChannelLayout(channels).groupChannels(g);
   }
 
   /**
@@ -167,21 +172,22 @@ public final class Volume {
 
   /** Copies {@code dest.length} voxels of one 8-bit channel, from voxel index {@code start} on. */
   public void copyChannel(int t, int c, int start, byte[] dest) {
-    byte[] group = groupBytes(t, c / GROUP);
-    int n = groupChannels(c / GROUP);
+    ChannelLayout l = layout();
+    byte[] group = groupBytes(t, ChannelLayout.group(c));
+    int n = l.stride(c);
     if (n == 1) {
       System.arraycopy(group, start, dest, 0, dest.length);
       return;
     }
-    for (int i = 0, j = c % GROUP + n * start; i < dest.length; i++, j += n) {
+    for (int i = 0, j = l.index(c, start); i < dest.length; i++, j += n) {
       dest[i] = group[j];
     }
   }
 
   /** Stored value at a flat voxel index, 0…{@link #maxRaw()}. */
   public int raw(int t, int c, int index) {
-    int g = c / GROUP;
-    int at = c - GROUP * g + groupChannels(g) * index;
+    int g = ChannelLayout.group(c);
+    int at = layout().index(c, index);
     return bitDepth == 8 ? ((byte[]) data[t][g])[at] & 0xff : ((short[]) data[t][g])[at] & 0xffff;
   }
 

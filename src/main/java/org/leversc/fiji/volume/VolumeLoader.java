@@ -194,8 +194,8 @@ public final class VolumeLoader {
     int voxels = target[0] * target[1] * target[2];
     int maxRaw = bits == 8 ? 255 : 65535;
     for (int g = 0; g < groups; g++) {
-      int first = Volume.GROUP * g;
-      int n = Volume.channelsInGroup(channels, g);
+      int first = ChannelLayout.first(g);
+      int n = new ChannelLayout(channels).groupChannels(g);
       if (sameGrid && bits == 16) {
         short[] own = source.adoptUint16Group(t, g);
         if (own != null) {
@@ -381,9 +381,9 @@ public final class VolumeLoader {
       if (src[g] instanceof short[] a) {
         short[] b = new short[a.length];
         for (int k = 0; k < n; k++) {
-          Mapping f = from[Volume.GROUP * g + k];
-          Mapping m = to[Volume.GROUP * g + k];
-          ChannelInfo ci = v.channelInfo().get(Volume.GROUP * g + k);
+          Mapping f = from[ChannelLayout.first(g) + k];
+          Mapping m = to[ChannelLayout.first(g) + k];
+          ChannelInfo ci = v.channelInfo().get(ChannelLayout.first(g) + k);
           boolean shift = f.exact() && m.exact();
           int d = (int) (f.min() - m.min());
           for (int i = k; i < a.length; i += n) {
@@ -396,8 +396,8 @@ public final class VolumeLoader {
         byte[] a = (byte[]) src[g];
         byte[] b = new byte[a.length];
         for (int k = 0; k < n; k++) {
-          Mapping m = to[Volume.GROUP * g + k];
-          ChannelInfo ci = v.channelInfo().get(Volume.GROUP * g + k);
+          Mapping m = to[ChannelLayout.first(g) + k];
+          ChannelInfo ci = v.channelInfo().get(ChannelLayout.first(g) + k);
           for (int i = k; i < a.length; i += n) {
             b[i] = (byte) m.store(ci.rawOf(a[i] & 0xff));
           }
