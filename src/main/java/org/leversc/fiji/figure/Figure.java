@@ -259,15 +259,9 @@ public final class Figure implements AutoCloseable {
    * @throws FigureBusyException where too many other captures wait already
    */
   public Frame capture(int width, int height) {
-    int max = Math.min(MAX_CAPTURE_SIZE, renderer.limits().maxFrameSize());
-    if (width < 1 || height < 1 || width > max || height > max) {
-      throw new IllegalArgumentException(
-          "width and height must be 1…" + max + ", got " + width + "×" + height);
-    }
-    if (width == viewWidth() && height == viewHeight()) {
-      return capture();
-    }
-    return queue.capture(width, height);
+    return width == viewWidth() && height == viewHeight()
+        ? capture()
+        : queue.capture(width, height);
   }
 
   /**
@@ -277,11 +271,6 @@ public final class Figure implements AutoCloseable {
   public PickResult pick(double x, double y) {
     RenderQueue.Target t = target();
     return PickResult.of(t.state(), t.width(), t.height(), x + 0.5, y + 0.5);
-  }
-
-  /** Whether the UI element is shown (see {@link org.leversc.fiji.params.UiParams}). */
-  public boolean isShown(String uiField) {
-    return model.state().isShown(uiField);
   }
 
   /** Offscreen captures waiting or being drawn (for tests). */

@@ -194,6 +194,11 @@ final class RenderQueue {
 
   /** The current state rendered offscreen at a size other than the view's. */
   Frame capture(int width, int height) {
+    int max = Math.min(Figure.MAX_CAPTURE_SIZE, renderer.limits().maxFrameSize());
+    if (width < 1 || height < 1 || width > max || height > max) {
+      throw new IllegalArgumentException(
+          "width and height must be 1…" + max + ", got " + width + "×" + height);
+    }
     watchedAt = System.nanoTime();
     if (Thread.currentThread() == thread) {
       return renderNow(target.get().state(), width, height);

@@ -135,7 +135,7 @@ public final class RenderArea extends JLayeredPane {
           if (mouseX >= 0) {
             showReadout(mouseX, mouseY);
           } else {
-            readout.setVisible(figure.isShown("coordinates") && !readoutText.isEmpty());
+            readout.setVisible(figure.state().isShown("coordinates") && !readoutText.isEmpty());
           }
         });
   }
@@ -178,7 +178,7 @@ public final class RenderArea extends JLayeredPane {
     }
     readout.setText(
         ReadoutText.wrap(readoutText, getFontMetrics(readout.getFont()), getWidth() - 8));
-    readout.setVisible(figure.isShown("coordinates") && !readoutText.isEmpty());
+    readout.setVisible(figure.state().isShown("coordinates") && !readoutText.isEmpty());
     doLayout();
   }
 

@@ -18,10 +18,10 @@ class OverlayTogglesTest {
       assertTrue(b.get("scaleBar").isSelected() && b.get("axes").isSelected());
       Frame all = h.shown();
       SwingUtilities.invokeAndWait(b.get("scaleBar")::doClick);
-      assertFalse(h.figure.isShown("scaleBar"));
+      assertFalse(h.figure.state().isShown("scaleBar"));
       SwingUtilities.invokeAndWait(b.get("axes")::doClick);
       SwingUtilities.invokeAndWait(b.get("planeGrid")::doClick);
-      assertFalse(h.figure.isShown("axes") || h.figure.isShown("planeGrid"));
+      assertFalse(h.figure.state().isShown("axes") || h.figure.state().isShown("planeGrid"));
       Frame bare = h.shown();
       assertTrue(bare.difference(all)[2] > 0, "the overlays went away");
       h.figure.model().update(s -> s.withUi(s.ui().with("axes", "block")));
