@@ -104,30 +104,21 @@ final class TimePoints {
       model.update(s -> s.withImage(v, FigureState.ImageLink.NONE));
       return v;
     }
-    while (true) { // optimistic: built on the image shown, committed only if it still is
-      Volume base = cur;
-      Volume v = VolumeLoader.replaceFrame(base, one, t);
-      boolean[] stale = {false};
-      model.update(
-          s -> {
-            if (s.volume() != base) {
-              stale[0] = true; // another point landed meanwhile: build on that one
-              return s;
-            }
-            stale[0] = false;
-            List<ChannelParams> levels = relevel(s.render(), base, v);
-            FigureState next = s.withVolumeData(v);
-            return levels != null ? next.withRender(levels) : next;
-          });
-      if (!stale[0]) {
-        return v;
-      }
-      cur = model.state().volume();
-      String now = cur == null ? "no image is shown" : mismatch(cur, one, frames);
-      if (now != null) {
-        throw new IllegalArgumentException(
-            "time=" + t + " replaces a time point of the image shown, but " + now);
-      }
-    }
+    // Built on the image shown, committed only if it still is: a point sent at the same moment as
+    // another (of the same series) is refused rather than rebuilt, since building adopts (and may
+    // rewrite) the upload's arrays.
+    Volume base = cur;
+    Volume v = VolumeLoader.replaceFrame(base, one, t);
+    model.update(
+        s -> {
+          if (s.volume() != base) {
+            throw new IllegalArgumentException(
+                "time=" + t + " arrived while another upload changed the image; send it again");
+          }
+          List<ChannelParams> levels = relevel(s.render(), base, v);
+          FigureState next = s.withVolumeData(v);
+          return levels != null ? next.withRender(levels) : next;
+        });
+    return v;
   }
 }

@@ -4,23 +4,13 @@ import java.util.ArrayList;
 import java.util.List;
 
 /**
- * Channels already scaled to uint8, held as {@link Volume} stores them: groups of up to {@link
- * Volume#GROUP} channels, interleaved fastest, then {@code x + X·(y + Y·z)}. That is what {@code
- * /loadfig} delivers; the loader adopts the arrays unchanged.
+ * Images of one time point whose channels are already uint8, as {@link UploadSource}s: either
+ * grouped and interleaved as {@link Volume} stores them ({@link ChannelLayout}), which the loader
+ * adopts unchanged, or one array per channel, interleaved here.
  */
-public final class RawUint8Source implements VoxelSource {
+public final class RawUint8Source {
 
-  private final int[] dims;
-  private final double[] voxelSize;
-  private final List<String> names;
-  private final List<byte[]> groups;
-
-  private RawUint8Source(int[] dims, double[] voxelSize, List<String> names, List<byte[]> groups) {
-    this.dims = dims.clone();
-    this.voxelSize = voxelSize.clone();
-    this.names = List.copyOf(names);
-    this.groups = List.copyOf(groups);
-  }
+  private RawUint8Source() {}
 
   /**
    * Adopts arrays already grouped and interleaved: one per group of {@link Volume#GROUP} channels
@@ -29,7 +19,7 @@ public final class RawUint8Source implements VoxelSource {
    * @throws IllegalArgumentException naming what disagrees, where the arrays, names or sizes do not
    *     match the dimensions
    */
-  public static RawUint8Source ofGroups(
+  public static UploadSource ofGroups(
       int[] dims, double[] voxelSize, List<String> names, List<byte[]> groups) {
     long voxels = checkShape(dims, voxelSize, names);
     int channels = names.size();
@@ -44,7 +34,7 @@ public final class RawUint8Source implements VoxelSource {
             "channel group " + (g + 1) + " has " + groups.get(g).length + " bytes, needs " + want);
       }
     }
-    return new RawUint8Source(dims, voxelSize, names, groups);
+    return uint8(dims, voxelSize, names, groups);
   }
 
   /**
@@ -54,7 +44,7 @@ public final class RawUint8Source implements VoxelSource {
    * @throws IllegalArgumentException naming what disagrees, where the arrays, names or sizes do not
    *     match the dimensions
    */
-  public static RawUint8Source ofChannels(
+  public static UploadSource ofChannels(
       int[] dims, double[] voxelSize, List<String> names, List<byte[]> channels) {
     long voxels = checkShape(dims, voxelSize, names);
     if (channels.isEmpty()) {
@@ -92,7 +82,7 @@ public final class RawUint8Source implements VoxelSource {
       }
       groups.add(group);
     }
-    return new RawUint8Source(dims, voxelSize, names, groups);
+    return uint8(dims, voxelSize, names, groups);
   }
 
   private static long checkShape(int[] dims, double[] voxelSize, List<String> names) {
@@ -109,71 +99,9 @@ public final class RawUint8Source implements VoxelSource {
     return (long) dims[0] * dims[1] * dims[2];
   }
 
-  @Override
-  public int sizeX() {
-    return dims[0];
-  }
-
-  @Override
-  public int sizeY() {
-    return dims[1];
-  }
-
-  @Override
-  public int sizeZ() {
-    return dims[2];
-  }
-
-  @Override
-  public int channels() {
-    return names.size();
-  }
-
-  @Override
-  public int frames() {
-    return 1;
-  }
-
-  @Override
-  public double[] voxelSize() {
-    return voxelSize.clone();
-  }
-
-  @Override
-  public void readPlane(int t, int c, int z, float[] dest) {
-    ChannelLayout l = new ChannelLayout(names.size());
-    byte[] d = groups.get(ChannelLayout.group(c));
-    int n = l.stride(c);
-    int plane = dims[0] * dims[1];
-    int at = l.index(c, plane * z);
-    for (int i = 0; i < plane; i++, at += n) {
-      dest[i] = d[at] & 0xff;
-    }
-  }
-
-  /** Hands the group's array to the loader, which keeps it: the caller must not change it. */
-  @Override
-  public byte[] adoptUint8Group(int t, int g) {
-    return groups.get(g);
-  }
-
-  @Override
-  public int bitsPerValue() {
-    return 8;
-  }
-
-  @Override
-  public boolean integerValues() {
-    return true;
-  }
-
-  @Override
-  public double[] fixedRange(int c) {
-    return new double[] {0, 255};
-  }
-
-  @Override
-  public String channelName(int c) {
-    return names.get(c);
+  private static UploadSource uint8(
+      int[] dims, double[] voxelSize, List<String> names, List<byte[]> groups) {
+    return new UploadSource(
+        dims, voxelSize, names, 8, new Object[][] {groups.toArray()}, null, null);
   }
 }

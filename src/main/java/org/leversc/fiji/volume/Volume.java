@@ -219,11 +219,14 @@ public final class Volume {
     return channelInfo.get(c).exact();
   }
 
-  /**
-   * Normalized value of each channel at the nearest stored voxel to a position in the original
-   * grid, or null where the position is outside the volume.
-   */
-  public double[] valuesAtSource(int t, Vec3 sourceVoxel) {
+  /** A value of one channel at a stored voxel. */
+  @FunctionalInterface
+  private interface VoxelValue {
+    double at(int t, int c, int x, int y, int z);
+  }
+
+  /** Each channel's value at the stored voxel nearest a source position, or null outside. */
+  private double[] atSource(int t, Vec3 sourceVoxel, VoxelValue value) {
     if (!sourceGeometry.containsVoxel(sourceVoxel)) {
       return null;
     }
@@ -233,9 +236,17 @@ public final class Volume {
     int z = clampRound(v.z(), sizeZ());
     double[] out = new double[channels];
     for (int c = 0; c < channels; c++) {
-      out[c] = value(t, c, x, y, z);
+      out[c] = value.at(t, c, x, y, z);
     }
     return out;
+  }
+
+  /**
+   * Normalized value of each channel at the nearest stored voxel to a position in the original
+   * grid, or null where the position is outside the volume.
+   */
+  public double[] valuesAtSource(int t, Vec3 sourceVoxel) {
+    return atSource(t, sourceVoxel, this::value);
   }
 
   /**
@@ -243,18 +254,7 @@ public final class Volume {
    * null where the position is outside the volume.
    */
   public double[] rawAtSource(int t, Vec3 sourceVoxel) {
-    if (!sourceGeometry.containsVoxel(sourceVoxel)) {
-      return null;
-    }
-    Vec3 v = sourceToStored(sourceVoxel);
-    int x = clampRound(v.x(), sizeX());
-    int y = clampRound(v.y(), sizeY());
-    int z = clampRound(v.z(), sizeZ());
-    double[] out = new double[channels];
-    for (int c = 0; c < channels; c++) {
-      out[c] = sourceValue(t, c, x, y, z);
-    }
-    return out;
+    return atSource(t, sourceVoxel, this::sourceValue);
   }
 
   /**
