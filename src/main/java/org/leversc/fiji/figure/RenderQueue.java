@@ -324,6 +324,7 @@ final class RenderQueue {
         if (d == before && again) {
           deliver(d.frame(), d.version(), false);
         }
+        prefetchNext(); // also after a turn that found the frame drawn: it may have been skipped
       } else {
         drawPreview(again);
       }
@@ -375,6 +376,30 @@ final class RenderQueue {
     }
     deliver(d.frame(), d.version(), false);
     return d;
+  }
+
+  /**
+   * While nothing else waits, hints the renderer at the next time point (wrapping, as Play steps),
+   * so that a series larger than the GPU's budget finds it resident when Play gets there.
+   */
+  private void prefetchNext() {
+    synchronized (work) {
+      if (closed || drawQueued || !captures.isEmpty()) {
+        return; // busy: the next frame comes first
+      }
+    }
+    Target t = target.get();
+    FigureState s = t.state();
+    if (s.volume() == null || s.frames() < 2) {
+      return;
+    }
+    int next = (s.view().time() + 1) % s.frames();
+    Scene scene = Scene.of(s, t.width(), t.height()).withView(s.view().withTime(next));
+    try {
+      renderer.prefetch(scene);
+    } catch (RuntimeException e) {
+      log.accept(name + ": uploading time point " + next + " ahead failed: " + e.getMessage());
+    }
   }
 
   private void deliver(Frame f, long version, boolean preview) {

@@ -19,6 +19,14 @@ public interface Renderer extends AutoCloseable {
    */
   Frame render(Scene scene);
 
+  /**
+   * A hint that this scene will likely be drawn next (the figure's next time point while it plays):
+   * a renderer may prepare its resources now, e.g. upload that time point, without giving up what
+   * the last frame drew. Called on the render thread while it is idle; does nothing by default, and
+   * never changes a frame.
+   */
+  default void prefetch(Scene scene) {}
+
   @Override
   void close();
 }

@@ -30,8 +30,7 @@ public final class GlRaycaster {
 
   private ShaderProgram program;
   private final int vertexArray;
-  private final TimePointTextures resident =
-      new TimePointTextures(TimePointTextures.DEFAULT_BUDGET);
+  private TimePointTextures resident = new TimePointTextures(TimePointTextures.DEFAULT_BUDGET);
   private VolumeTextures textures;
   private BrickMaxima maxima;
   private int occupancyTexture;
@@ -82,6 +81,21 @@ public final class GlRaycaster {
    */
   public void setFetchOnly(boolean on) {
     fetchOnly = on;
+  }
+
+  /** Replaces the time points' byte budget, deleting what is resident. */
+  void setTimePointBudget(GL3 gl, long bytes) {
+    resident.clear(gl);
+    resident = new TimePointTextures(bytes);
+    textures = null;
+    maxima = null;
+    occupancyKey = null;
+  }
+
+  /** Uploads the scene's time point ahead of its frame where the budget allows (see prefetch). */
+  void prefetch(GL3 gl, Scene scene) {
+    resident.prefetch(gl, scene.volume(), scene.view().time());
+    GlErrors.check(gl, "uploading a time point ahead");
   }
 
   /**
@@ -277,7 +291,7 @@ public final class GlRaycaster {
 
   /** Time points on the GPU now, and texture sets uploaded so far (tests and benchmarks). */
   int[] residentTimePoints() {
-    return new int[] {resident.resident(), resident.uploads()};
+    return new int[] {resident.resident(), resident.uploads(), resident.drawUploads()};
   }
 
   /** Releases every GL resource; the context must be current. */

@@ -110,7 +110,10 @@ public final class GlRenderer implements Renderer {
     return limits;
   }
 
-  /** Time points on the GPU now, and texture sets uploaded so far (tests and benchmarks). */
+  /**
+   * Time points on the GPU now, texture sets uploaded so far, and of those the ones a frame had to
+   * upload itself (not prefetched) (tests and benchmarks).
+   */
   public synchronized int[] residentTimePoints() {
     int[][] out = new int[1][];
     withContext(gl -> out[0] = raycaster.residentTimePoints());
@@ -150,6 +153,31 @@ public final class GlRenderer implements Renderer {
           }
         });
     return out[0];
+  }
+
+  /**
+   * Uploads the scene's time point now where it fits the time points' budget beside the one drawn
+   * last, so that its frame finds it resident; where it does not fit, nothing happens.
+   */
+  @Override
+  public synchronized void prefetch(Scene scene) {
+    Volume v = scene.volume();
+    int largest = Math.max(v.sizeX(), Math.max(v.sizeY(), v.sizeZ()));
+    if (largest > limits.maxTextureSize() || v.bytesPerFrame() > limits.maxVolumeBytes()) {
+      return; // its frame will say why it cannot be drawn
+    }
+    withContext(gl -> raycaster.prefetch(gl, scene));
+  }
+
+  /**
+   * The bytes of time points kept on the GPU (by default {@link TimePointTextures#DEFAULT_BUDGET});
+   * setting it deletes what is resident. For tests and measurements of series that do not fit.
+   */
+  public synchronized void setTimePointBudget(long bytes) {
+    if (bytes < 1) {
+      throw new IllegalArgumentException("time point budget must be positive, got " + bytes);
+    }
+    withContext(gl -> raycaster.setTimePointBudget(gl, bytes));
   }
 
   /** Empty-space skipping on (the default) or off; frames are the same either way. */

@@ -23,10 +23,12 @@ final class TimePointTextures {
   record Entry(VolumeTextures textures, BrickMaxima maxima, long bytes) {}
 
   private final long budget;
+  private Object shown; // the key of the time point drawn last: a prefetch never evicts it
   private final Map<Object, Entry> entries = new LinkedHashMap<>(16, 0.75f, true);
   private long bytes;
   private Volume lastVolume;
   private int uploads;
+  private int drawUploads;
 
   TimePointTextures(long budget) {
     this.budget = budget;
@@ -39,20 +41,56 @@ final class TimePointTextures {
       lastVolume = volume;
     }
     Object key = volume.frameIdentity(t);
+    shown = key;
     Entry e = entries.get(key);
     if (e != null) {
       return e;
     }
-    long size = volume.bytesPerFrame();
     // Keep the current one at least, whatever the budget.
+    drawUploads++;
+    return upload(gl, volume, t, key, null);
+  }
+
+  /**
+   * Uploads time point t ahead of its frame where it fits the budget beside the one drawn last
+   * (evicting others, least recently drawn first, never that one).
+   *
+   * @return whether t is resident now
+   */
+  boolean prefetch(GL3 gl, Volume volume, int t) {
+    if (volume != lastVolume) {
+      return false; // the volume drawn last is gone; its successor's first frame decides
+    }
+    Object key = volume.frameIdentity(t);
+    if (entries.containsKey(key)) { // containsKey leaves the order of use alone
+      return true;
+    }
+    Entry kept = shown == null ? null : entries.get(shown);
+    long keptBytes = kept == null ? 0 : kept.bytes();
+    if (keptBytes + volume.bytesPerFrame() > budget) {
+      return false;
+    }
+    upload(gl, volume, t, key, shown);
+    if (kept != null) {
+      entries.get(shown); // the shown point stays the most recently drawn: evicted last
+    }
+    return true;
+  }
+
+  /** Uploads time point t, evicting the least recently drawn but {@code keep} until it fits. */
+  private Entry upload(GL3 gl, Volume volume, int t, Object key, Object keep) {
+    long size = volume.bytesPerFrame();
     Iterator<Map.Entry<Object, Entry>> it = entries.entrySet().iterator();
     while (bytes + size > budget && it.hasNext()) {
-      Entry old = it.next().getValue();
-      old.textures().dispose(gl);
-      bytes -= old.bytes();
+      Map.Entry<Object, Entry> m = it.next();
+      if (m.getKey() == keep) {
+        continue;
+      }
+      m.getValue().textures().dispose(gl);
+      bytes -= m.getValue().bytes();
       it.remove();
     }
-    e = new Entry(VolumeTextures.upload(gl, volume, t), new BrickMaxima(volume, t), size);
+    Entry e = new Entry(VolumeTextures.upload(gl, volume, t), new BrickMaxima(volume, t), size);
     uploads++;
     entries.put(key, e);
     bytes += size;
@@ -87,6 +125,11 @@ final class TimePointTextures {
     return uploads;
   }
 
+  /** Time points a frame had to upload itself, not found resident (tests and benchmarks). */
+  int drawUploads() {
+    return drawUploads;
+  }
+
   /** Deletes every texture; the context must be current. */
   void clear(GL3 gl) {
     for (Entry e : entries.values()) {
@@ -95,5 +138,6 @@ final class TimePointTextures {
     entries.clear();
     bytes = 0;
     lastVolume = null;
+    shown = null;
   }
 }

@@ -65,4 +65,41 @@ class TimePointTexturesTest extends GlTestBase {
     }
     assertEquals(5, gl.residentTimePoints()[1] - before[1]);
   }
+
+  @Test
+  void aSeriesBeyondTheBudgetFindsThePrefetchedPointResidentAndMatchesTheReference() {
+    Volume v = VolumeLoader.load(series(4, 0), LoadOptions.DEFAULT);
+    Scene base = TestScenes.scene(v, 48, 40);
+    gl.setTimePointBudget(2 * v.bytesPerFrame()); // two of the four points fit
+    try {
+      for (int round = 0; round < 2; round++) {
+        for (int t = 0; t < 4; t++) {
+          Scene s = base.withView(base.view().withTime(t));
+          int[] before = gl.residentTimePoints();
+          Frame f = gl.render(s);
+          int[] drawn = gl.residentTimePoints();
+          if (round > 0 || t > 0) {
+            assertEquals(before[2], drawn[2], "time " + t + " was uploaded ahead of its frame");
+          }
+          assertTrue(within(f, cpu.render(s)), "time " + t + " against the reference");
+          Scene next = base.withView(base.view().withTime((t + 1) % 4));
+          gl.prefetch(next);
+          int[] after = gl.residentTimePoints();
+          assertEquals(drawn[1] + 1, after[1], "time " + (t + 1) % 4 + " uploaded ahead");
+          assertEquals(2, after[0], "the budget holds two points");
+          // The point shown stayed resident: drawing it again uploads nothing.
+          assertArrayEquals(f.rgb(), gl.render(s).rgb(), "time " + t + " drawn again");
+          assertEquals(after[1], gl.residentTimePoints()[1], "time " + t + " kept");
+        }
+      }
+      // A budget that holds one point only: prefetching would evict the point shown, so it waits.
+      gl.setTimePointBudget(v.bytesPerFrame());
+      gl.render(base);
+      int[] one = gl.residentTimePoints();
+      gl.prefetch(base.withView(base.view().withTime(1)));
+      assertArrayEquals(one, gl.residentTimePoints(), "nothing evicted for a prefetch");
+    } finally {
+      gl.setTimePointBudget(TimePointTextures.DEFAULT_BUDGET);
+    }
+  }
 }
