@@ -146,6 +146,9 @@ public final class Benchmarks {
     if (wanted("time")) {
       timeSteps(gl);
     }
+    if (wanted("play")) {
+      play();
+    }
     gl.close();
     cpu.close();
     say("## Reading these numbers");
@@ -219,48 +222,7 @@ public final class Benchmarks {
     say("## Stepping time against a still frame");
     say("");
     int frames = 8;
-    SampleSpheroid one = new SampleSpheroid(256, 256, 128);
-    org.leversc.fiji.volume.VoxelSource series =
-        new org.leversc.fiji.volume.VoxelSource() {
-          public int sizeX() {
-            return 256;
-          }
-
-          public int sizeY() {
-            return 256;
-          }
-
-          public int sizeZ() {
-            return 128;
-          }
-
-          public int channels() {
-            return 2;
-          }
-
-          public int frames() {
-            return frames;
-          }
-
-          public double[] voxelSize() {
-            return one.voxelSize();
-          }
-
-          public String channelName(int c) {
-            return one.channelName(c);
-          }
-
-          public void readPlane(int t, int c, int z, float[] dest) {
-            // Each time point the spheroid moved by 3 voxels in x.
-            float[] plane = new float[256 * 256];
-            one.readPlane(0, c, z, plane);
-            for (int y = 0; y < 256; y++) {
-              for (int x = 0; x < 256; x++) {
-                dest[x + 256 * y] = plane[Math.floorMod(x - 3 * t, 256) + 256 * y];
-              }
-            }
-          }
-        };
+    org.leversc.fiji.volume.VoxelSource series = movingSpheroid(256, 128, frames);
     Volume v = VolumeLoader.load(series, LoadOptions.DEFAULT.withBitDepth(16));
     Scene s = scene(v, 512, 512);
     for (int t = 0; t < frames; t++) {
@@ -285,6 +247,223 @@ public final class Benchmarks {
             step,
             step / stillMean));
     say("");
+  }
+
+  /** The sample spheroid as a time series: each time point it moved by 3 voxels in x. */
+  private static org.leversc.fiji.volume.VoxelSource movingSpheroid(int n, int nz, int frames) {
+    SampleSpheroid one = new SampleSpheroid(n, n, nz);
+    return new org.leversc.fiji.volume.VoxelSource() {
+      public int sizeX() {
+        return n;
+      }
+
+      public int sizeY() {
+        return n;
+      }
+
+      public int sizeZ() {
+        return nz;
+      }
+
+      public int channels() {
+        return 2;
+      }
+
+      public int frames() {
+        return frames;
+      }
+
+      public double[] voxelSize() {
+        return one.voxelSize();
+      }
+
+      public String channelName(int c) {
+        return one.channelName(c);
+      }
+
+      public void readPlane(int t, int c, int z, float[] dest) {
+        float[] plane = new float[n * n];
+        one.readPlane(0, c, z, plane);
+        for (int y = 0; y < n; y++) {
+          for (int x = 0; x < n; x++) {
+            dest[x + n * y] = plane[Math.floorMod(x - 3 * t, n) + n * y];
+          }
+        }
+      }
+    };
+  }
+
+  /**
+   * Play against a still frame through a figure's render path, frames delivered as the window gets
+   * them: stepping {@code time} as Play does against redrawing one time point (a tiny rotation back
+   * and forth), first as fast as frames come, then paced by the window's Play timer with a series
+   * that does not fit the GPU budget, with and without prefetching the next point.
+   */
+  private void play() throws Exception {
+    say("## Play against a still frame");
+    say("");
+    int frames = 8;
+    int n = 160;
+    int nz = 80;
+    Volume v;
+    java.util.function.UnaryOperator<FigureState> play =
+        s -> s.withView(s.view().withTime((s.view().time() + 1) % s.frames()));
+    int[] turn = {0};
+    java.util.function.UnaryOperator<FigureState> still =
+        s ->
+            s.withView(
+                s.view()
+                    .withWorldRot(
+                        Mat3.rotation(0, 1, 0, (turn[0]++ % 2 == 0 ? 1 : -1) * 0.002)
+                            .times(s.view().rotation())
+                            .toColumnMajor4x4()));
+    GlRenderer gl = new GlRenderer();
+    double[] fast;
+    double[] paced;
+    int[] fitResident;
+    try (Figure f = new Figure(9, "play", gl, 512, 512, m -> {})) {
+      v = f.show(movingSpheroid(n, nz, frames));
+      fast = new double[2];
+      double[] a = drive(f, still, 24, 0);
+      double[] b = drive(f, play, 24, 0);
+      double[] c = drive(f, still, 24, 0);
+      fast[0] = (a[0] + c[0]) / 2;
+      fast[1] = b[0];
+      fitResident = gl.residentTimePoints();
+      // A budget of two time points: the window's Play timer (250 ms), with the prefetch.
+      gl.setTimePointBudget(2 * f.volume().bytesPerFrame());
+      drive(f, play, frames, 0); // reach a steady state of the cache
+      paced = new double[3];
+      paced[0] = drive(f, still, 16, 250)[1];
+      int[] before = gl.residentTimePoints();
+      paced[1] = drive(f, play, 16, 250)[1];
+      int[] after = gl.residentTimePoints();
+      paced[2] = after[2] - before[2]; // frames that had to upload their point
+    }
+    // The same without the hint: a renderer that forwards everything but the prefetch.
+    GlRenderer bare = new GlRenderer();
+    double noPrefetch;
+    double noPrefetchStill;
+    Renderer forwarding =
+        new Renderer() {
+          public String description() {
+            return bare.description();
+          }
+
+          public org.leversc.fiji.render.RenderLimits limits() {
+            return bare.limits();
+          }
+
+          public Frame render(Scene scene) {
+            return bare.render(scene);
+          }
+
+          public void close() {
+            bare.close();
+          }
+        };
+    try (Figure f = new Figure(9, "play", forwarding, 512, 512, m -> {})) {
+      f.show(movingSpheroid(n, nz, frames));
+      bare.setTimePointBudget(2 * f.volume().bytesPerFrame());
+      drive(f, play, frames, 0);
+      noPrefetchStill = drive(f, still, 16, 250)[1];
+      noPrefetch = drive(f, play, 16, 250)[1];
+    }
+    say(
+        String.format(
+            Locale.ROOT,
+            "%d×%d×%d, 2 channels, %d-bit, %d time points (%d MiB), a 512×512 view; each step"
+                + " waits until its full frame is delivered to the figure's frame listeners, as the"
+                + " window's view gets it.",
+            n,
+            n,
+            nz,
+            v.bitDepth(),
+            frames,
+            (v.bytesPerFrame() * frames) >> 20));
+    say("");
+    say(
+        String.format(
+            Locale.ROOT,
+            "- As fast as frames come, the series on the GPU (%d resident): still %.1f fps (before"
+                + " and after), Play %.1f fps: **%.0f %%** of the still frame rate.",
+            fitResident[0],
+            fast[0],
+            fast[1],
+            100 * fast[1] / fast[0]));
+    say(
+        String.format(
+            Locale.ROOT,
+            "- Paced by the window's Play timer (a step every 250 ms), a GPU budget of 2 of the %d"
+                + " time points: from a step to its frame %.0f ms still, %.0f ms playing with the"
+                + " next point prefetched (%.0f of 16 frames uploaded their own point); without the"
+                + " prefetch (another renderer, same run) %.0f ms still, %.0f ms playing.",
+            frames,
+            paced[0],
+            paced[1],
+            paced[2],
+            noPrefetchStill,
+            noPrefetch));
+    say("");
+  }
+
+  /**
+   * Applies {@code step} {@code count} times after two warm-ups, each waited for until its full
+   * frame is delivered, one every {@code periodMs} (0: at once).
+   *
+   * @return frames a second over the timed steps, and the median milliseconds from a step to its
+   *     frame
+   */
+  private static double[] drive(
+      Figure f, java.util.function.UnaryOperator<FigureState> step, int count, long periodMs)
+      throws InterruptedException {
+    java.util.concurrent.atomic.AtomicLong shown = new java.util.concurrent.atomic.AtomicLong(-1);
+    Object lock = new Object();
+    org.leversc.fiji.figure.FrameListener l =
+        (frame, version, preview) -> {
+          if (!preview) {
+            synchronized (lock) {
+              shown.set(version);
+              lock.notifyAll();
+            }
+          }
+        };
+    f.addFrameListener(l);
+    try {
+      int warm = 2;
+      double[] latency = new double[count];
+      long t0 = 0;
+      long next = System.nanoTime();
+      for (int i = 0; i < warm + count; i++) {
+        if (periodMs > 0) {
+          long wait = (next - System.nanoTime()) / 1_000_000;
+          if (wait > 0) {
+            Thread.sleep(wait);
+          }
+          next = Math.max(next, System.nanoTime()) + periodMs * 1_000_000;
+        }
+        if (i == warm) {
+          t0 = System.nanoTime();
+        }
+        long s0 = System.nanoTime();
+        f.model().update(step);
+        long v = f.version();
+        f.requestDraw(); // as the window's view asks for each change
+        synchronized (lock) {
+          long deadline = System.currentTimeMillis() + 20_000;
+          while (shown.get() < v && System.currentTimeMillis() < deadline) {
+            lock.wait(100);
+          }
+        }
+        if (i >= warm) {
+          latency[i - warm] = (System.nanoTime() - s0) / 1e6;
+        }
+      }
+      java.util.Arrays.sort(latency);
+      return new double[] {count / ((System.nanoTime() - t0) / 1e9), latency[count / 2]};
+    } finally {
+      f.removeFrameListener(l);
+    }
   }
 
   private void emptySpace(GlRenderer gl) {
