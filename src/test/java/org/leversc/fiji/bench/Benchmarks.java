@@ -344,6 +344,7 @@ public final class Benchmarks {
     GlRenderer bare = new GlRenderer();
     double noPrefetch;
     double noPrefetchStill;
+    int noPrefetchUploads;
     Renderer forwarding =
         new Renderer() {
           public String description() {
@@ -367,7 +368,9 @@ public final class Benchmarks {
       bare.setTimePointBudget(2 * f.volume().bytesPerFrame());
       drive(f, play, frames, 0);
       noPrefetchStill = drive(f, still, 16, 250)[1];
+      int before = bare.residentTimePoints()[2];
       noPrefetch = drive(f, play, 16, 250)[1];
+      noPrefetchUploads = bare.residentTimePoints()[2] - before;
     }
     say(
         String.format(
@@ -396,14 +399,16 @@ public final class Benchmarks {
             Locale.ROOT,
             "- Paced by the window's Play timer (a step every 250 ms), a GPU budget of 2 of the %d"
                 + " time points: from a step to its frame %.0f ms still, %.0f ms playing with the"
-                + " next point prefetched (%.0f of 16 frames uploaded their own point); without the"
-                + " prefetch (another renderer, same run) %.0f ms still, %.0f ms playing.",
+                + " next point prefetched (%.0f of the 18 steps, 2 warm-ups included, uploaded"
+                + " their own point); without the prefetch (another renderer, same run) %.0f ms"
+                + " still, %.0f ms playing (%d of the 18 steps).",
             frames,
             paced[0],
             paced[1],
             paced[2],
             noPrefetchStill,
-            noPrefetch));
+            noPrefetch,
+            noPrefetchUploads));
     say("");
   }
 
