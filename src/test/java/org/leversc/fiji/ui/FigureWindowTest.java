@@ -4,21 +4,14 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
-import static org.junit.jupiter.api.Assertions.fail;
 
-import java.awt.Component;
-import java.awt.Dimension;
-import java.awt.GraphicsEnvironment;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.awt.event.MouseEvent;
-import java.awt.event.MouseWheelEvent;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.TimeUnit;
 import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.AfterEach;
-import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.leversc.fiji.figure.Figure;
@@ -26,149 +19,62 @@ import org.leversc.fiji.figure.PickResult;
 import org.leversc.fiji.math.Mat3;
 import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.params.ViewParams;
-import org.leversc.fiji.render.CpuRenderer;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.volume.SampleSpheroid;
 
 /** The real window under Xvfb, driven by synthetic mouse and key events. */
 class FigureWindowTest {
 
+  private final List<PickResult> clicks = new ArrayList<>();
+  private WindowHarness h;
   private Figure figure;
   private FigureWindow window;
-  private Component surface;
-  private final List<PickResult> clicks = new ArrayList<>();
 
   @BeforeEach
   void open() throws Exception {
-    if (GraphicsEnvironment.isHeadless()) {
-      if (Boolean.getBoolean("leversc.requireGL")) {
-        fail("a display is required for the window tests");
-      }
-      Assumptions.abort("no display");
-    }
-    figure = new Figure(5, "window test", new CpuRenderer(2), 160, 120, m -> {});
-    figure.show(new SampleSpheroid(48, 48, 24));
-    SwingUtilities.invokeAndWait(
-        () -> {
-          window =
-              new FigureWindow(
-                  figure,
-                  "window test",
-                  new FigureWindow.Actions() {
-                    public void voxelClicked(PickResult pick) {
-                      clicks.add(pick);
-                    }
-
-                    public void snapshot() {}
-
-                    public void resend() {}
-
-                    public boolean canResend() {
-                      return false;
-                    }
-
-                    public void closed() {}
-                  });
-          window.renderArea().setPreferredSize(new Dimension(160, 120));
-          window.pack();
-          window.setVisible(true);
-        });
-    surface = window.renderArea().surface();
-    flush();
+    h = new WindowHarness(160, 120, new SampleSpheroid(48, 48, 24), clicks::add);
+    figure = h.figure;
+    window = h.window;
   }
 
   @AfterEach
   void close() throws Exception {
-    if (window != null) {
-      SwingUtilities.invokeAndWait(window::dispose);
-    }
-    if (figure != null) {
-      figure.close();
+    if (h != null) {
+      h.close();
     }
   }
 
   private static void flush() throws Exception {
-    SwingUtilities.invokeAndWait(() -> {});
+    WindowHarness.flush();
   }
 
   private void mouse(int id, int x, int y, int modifiers, int button, int clicks) throws Exception {
-    SwingUtilities.invokeAndWait(
-        () ->
-            surface.dispatchEvent(
-                new MouseEvent(
-                    surface,
-                    id,
-                    System.currentTimeMillis(),
-                    modifiers,
-                    x,
-                    y,
-                    clicks,
-                    false,
-                    button)));
+    h.mouse(id, x, y, modifiers, button, clicks);
   }
 
   private void drag(int x0, int y0, int x1, int y1, int modifiers) throws Exception {
-    mouse(
-        MouseEvent.MOUSE_PRESSED,
-        x0,
-        y0,
-        modifiers | InputEvent.BUTTON1_DOWN_MASK,
-        MouseEvent.BUTTON1,
-        1);
-    for (int k = 1; k <= 4; k++) {
-      mouse(
-          MouseEvent.MOUSE_DRAGGED,
-          x0 + (x1 - x0) * k / 4,
-          y0 + (y1 - y0) * k / 4,
-          modifiers | InputEvent.BUTTON1_DOWN_MASK,
-          MouseEvent.NOBUTTON,
-          0);
-    }
-    mouse(MouseEvent.MOUSE_RELEASED, x1, y1, modifiers, MouseEvent.BUTTON1, 1);
+    h.drag(x0, y0, x1, y1, modifiers);
   }
 
   private void wheel(int x, int y, int clicks, int modifiers) throws Exception {
-    SwingUtilities.invokeAndWait(
-        () ->
-            surface.dispatchEvent(
-                new MouseWheelEvent(
-                    surface,
-                    MouseEvent.MOUSE_WHEEL,
-                    System.currentTimeMillis(),
-                    modifiers,
-                    x,
-                    y,
-                    0,
-                    false,
-                    MouseWheelEvent.WHEEL_UNIT_SCROLL,
-                    1,
-                    clicks)));
+    h.wheel(x, y, clicks, modifiers);
   }
 
   private void key(int code) throws Exception {
-    SwingUtilities.invokeAndWait(
-        () ->
-            surface.dispatchEvent(
-                new KeyEvent(
-                    surface,
-                    KeyEvent.KEY_PRESSED,
-                    System.currentTimeMillis(),
-                    0,
-                    code,
-                    KeyEvent.CHAR_UNDEFINED)));
+    h.key(code, 0);
   }
 
   /** What the render area shows now (its next painted frame of the current state). */
   private Frame shown() throws Exception {
-    return window.renderArea().surface().nextPaintedFrame().get(30, TimeUnit.SECONDS);
+    return h.shown();
   }
 
   private int cx() {
-    return surface.getWidth() / 2;
+    return h.cx();
   }
 
   private int cy() {
-    return surface.getHeight() / 2;
+    return h.cy();
   }
 
   @Test

@@ -8,7 +8,9 @@ import java.awt.GraphicsEnvironment;
 import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.awt.event.MouseEvent;
+import java.awt.event.MouseWheelEvent;
 import java.util.concurrent.TimeUnit;
+import java.util.function.Consumer;
 import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.Assumptions;
 import org.leversc.fiji.figure.Figure;
@@ -30,6 +32,12 @@ final class WindowHarness implements AutoCloseable {
   }
 
   WindowHarness(int width, int height, VoxelSource source) throws Exception {
+    this(width, height, source, pick -> {});
+  }
+
+  /** A window on {@code source} whose voxel clicks go to {@code clicked}. */
+  WindowHarness(int width, int height, VoxelSource source, Consumer<PickResult> clicked)
+      throws Exception {
     if (GraphicsEnvironment.isHeadless()) {
       if (Boolean.getBoolean("leversc.requireGL")) {
         fail("a display is required for the window tests");
@@ -45,7 +53,9 @@ final class WindowHarness implements AutoCloseable {
                   figure,
                   "window test",
                   new FigureWindow.Actions() {
-                    public void voxelClicked(PickResult pick) {}
+                    public void voxelClicked(PickResult pick) {
+                      clicked.accept(pick);
+                    }
 
                     public void snapshot() {}
 
@@ -101,7 +111,12 @@ final class WindowHarness implements AutoCloseable {
   }
 
   void drag(int x0, int y0, int x1, int y1) throws Exception {
-    int down = InputEvent.BUTTON1_DOWN_MASK;
+    drag(x0, y0, x1, y1, 0);
+  }
+
+  /** A left-button drag in four steps, with modifier keys held (e.g. shift to pan). */
+  void drag(int x0, int y0, int x1, int y1, int modifiers) throws Exception {
+    int down = modifiers | InputEvent.BUTTON1_DOWN_MASK;
     mouse(MouseEvent.MOUSE_PRESSED, x0, y0, down, MouseEvent.BUTTON1, 1);
     for (int k = 1; k <= 4; k++) {
       mouse(
@@ -112,7 +127,25 @@ final class WindowHarness implements AutoCloseable {
           MouseEvent.NOBUTTON,
           0);
     }
-    mouse(MouseEvent.MOUSE_RELEASED, x1, y1, 0, MouseEvent.BUTTON1, 1);
+    mouse(MouseEvent.MOUSE_RELEASED, x1, y1, modifiers, MouseEvent.BUTTON1, 1);
+  }
+
+  void wheel(int x, int y, int clicks, int modifiers) throws Exception {
+    SwingUtilities.invokeAndWait(
+        () ->
+            surface.dispatchEvent(
+                new MouseWheelEvent(
+                    surface,
+                    MouseEvent.MOUSE_WHEEL,
+                    System.currentTimeMillis(),
+                    modifiers,
+                    x,
+                    y,
+                    0,
+                    false,
+                    MouseWheelEvent.WHEEL_UNIT_SCROLL,
+                    1,
+                    clicks)));
   }
 
   void key(int code, int modifiers) throws Exception {
