@@ -8,7 +8,6 @@ import org.leversc.fiji.params.FigureModel;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.render.RenderLimits;
 import org.leversc.fiji.volume.ChannelInfo;
-import org.leversc.fiji.volume.LoadOptions;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.VolumeLoader;
 import org.leversc.fiji.volume.VoxelSource;
@@ -89,18 +88,7 @@ final class TimePoints {
                 + differs
                 + "; time=0 starts a new image");
       }
-      if (one.channels() > lim.maxChannels()) {
-        throw new IllegalArgumentException(
-            "the image has "
-                + one.channels()
-                + " channels; the renderer shows at most "
-                + lim.maxChannels());
-      }
-      Volume v =
-          VolumeLoader.loadFirstOf(
-              one,
-              frames,
-              LoadOptions.DEFAULT.withLimits(lim.maxTextureSize(), lim.maxVolumeBytes()));
+      Volume v = lim.loadFirstOf(one, frames);
       model.update(s -> s.withImage(v, FigureState.ImageLink.NONE));
       return v;
     }

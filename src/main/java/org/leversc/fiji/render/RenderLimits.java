@@ -22,6 +22,18 @@ public record RenderLimits(
    * @throws IllegalArgumentException where the image has more channels than a renderer shows
    */
   public Volume load(VoxelSource source) {
+    return VolumeLoader.load(source, optionsFor(source));
+  }
+
+  /**
+   * Loads the first time point of a series of {@code frames}, streamed a point at a time, as {@link
+   * #load} does; the other points are blank until they are sent.
+   */
+  public Volume loadFirstOf(VoxelSource one, int frames) {
+    return VolumeLoader.loadFirstOf(one, frames, optionsFor(one));
+  }
+
+  private LoadOptions optionsFor(VoxelSource source) {
     if (source.channels() > maxChannels) {
       throw new IllegalArgumentException(
           "the image has "
@@ -29,7 +41,6 @@ public record RenderLimits(
               + " channels; the renderer shows at most "
               + maxChannels);
     }
-    return VolumeLoader.load(
-        source, LoadOptions.DEFAULT.withLimits(maxTextureSize, maxVolumeBytes));
+    return LoadOptions.DEFAULT.withLimits(maxTextureSize, maxVolumeBytes);
   }
 }
