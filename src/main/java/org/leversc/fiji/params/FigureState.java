@@ -208,14 +208,9 @@ public final class FigureState {
   }
 
   /** Default render parameters: opaque, medium 0.5, visible, levels and colour from the data. */
-  public static List<ChannelParams> defaultChannels(Volume v) {
-    return defaultChannels(v.channelInfo());
-  }
-
-  /** Default render parameters for channels described by {@code info}. */
-  public static List<ChannelParams> defaultChannels(List<ChannelInfo> info) {
+  private static List<ChannelParams> defaultChannels(Volume v) {
     List<ChannelParams> out = new ArrayList<>();
-    for (ChannelInfo ci : info) {
+    for (ChannelInfo ci : v.channelInfo()) {
       out.add(new ChannelParams(1, ci.dark(), 0.5, ci.bright(), ci.color(), true));
     }
     return out;

@@ -159,6 +159,11 @@ public final class VolumeLoader {
    */
   record Mapping(double min, double max, int full, boolean exact, boolean fixed) {
 
+    /** A channel's description stored under this mapping. */
+    ChannelInfo info(String name, double[] color, double dark, double bright) {
+      return new ChannelInfo(name, color, dark, bright, min, max, full, exact, fixed);
+    }
+
     static Mapping of(
         double min, double max, boolean integral, int bits, int maxRaw, boolean fixed) {
       boolean exact =
@@ -346,17 +351,7 @@ public final class VolumeLoader {
       Mapping m = maps[c];
       double dark = relevel(ci.dark(), old[c], m);
       double bright = Math.max(dark, relevel(ci.bright(), old[c], m));
-      info.add(
-          new ChannelInfo(
-              ci.name(),
-              ci.color(),
-              dark,
-              bright,
-              m.min(),
-              m.max(),
-              m.full(),
-              m.exact(),
-              m.fixed()));
+      info.add(m.info(ci.name(), ci.color(), dark, bright));
     }
     return v.withFrame(t, data[t], info, data);
   }
@@ -602,16 +597,7 @@ public final class VolumeLoader {
       }
     }
     String name = source.channelName(c);
-    return new ChannelInfo(
-        name != null ? name : "Channel " + (c + 1),
-        color,
-        dark,
-        bright,
-        m.min(),
-        m.max(),
-        m.full(),
-        m.exact(),
-        m.fixed());
+    return m.info(name != null ? name : "Channel " + (c + 1), color, dark, bright);
   }
 
   private static double clamp01(double v) {
