@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from leversc_fiji import Viewer, ViewerError, normalize_channels, read_tiff
+from voxel_pick import pick_voxel
 
 
 def blobs(c=2, z=12, y=20, x=24, seed=0):
@@ -19,18 +20,8 @@ def blobs(c=2, z=12, y=20, x=24, seed=0):
 
 
 def value_at(viewer, x, y, z):
-    """Channel values at a voxel, read back through pick: the plane goes through the voxel
-    and the view is panned so that the centre pixel's ray passes through it."""
-    img = viewer.info["image"]
-    dims = np.array(img["Dimensions"], float)
-    size = np.array(img["PixelPhysicalSize"], float)
-    extent = (dims * size).max()
-    world = (np.array([x, y, z]) + 0.5 - dims / 2) * size * 2 / extent
-    viewer.set_view(planeCenter=[x, y, z], zoom=0.0, worldRot=np.eye(4).ravel().tolist(),
-                    pan=[-world[0], -world[1]])
-    p = viewer.pick(399.5, 299.5)  # the centre of the 800×600 view
-    assert p["voxel"] == [x, y, z] and p["inside"]
-    return [round(v * 255) for v in p["values"]]
+    """Channel values at a voxel (0…255), read back through pick."""
+    return [round(v * 255) for v in pick_voxel(viewer, x, y, z)["values"]]
 
 
 class TestNormalization:
