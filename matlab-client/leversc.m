@@ -211,6 +211,10 @@ classdef leversc < handle
         end
         obj.process = [];
       end
+      if ~isempty(obj.logFile) && exist(obj.logFile, 'file')
+        delete(obj.logFile);  % the stopped viewer's output is no longer needed
+      end
+      obj.logFile = '';
     end
   end
 
