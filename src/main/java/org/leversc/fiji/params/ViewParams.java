@@ -15,6 +15,8 @@ import org.leversc.fiji.math.Mat3;
  * @param sampleRate samples per finest voxel spacing, > 0
  * @param time the time point shown, 0-based
  * @param renderMode compositing or maximum intensity projection
+ * @param level the resolution level of a multiresolution image (SPEC §2a): {@link #LEVEL_AUTO}, or
+ *     a fixed level ≥ 0 (0 the finest); in-core images have one level, so only auto or 0 apply
  */
 public record ViewParams(
     double[] worldRot,
@@ -25,7 +27,11 @@ public record ViewParams(
     double[] planeCenter,
     double sampleRate,
     int time,
-    RenderMode renderMode) {
+    RenderMode renderMode,
+    int level) {
+
+  /** {@code level} "auto": each brick from the coarsest level that is fine enough (SPEC §2a). */
+  public static final int LEVEL_AUTO = -1;
 
   public static final int CLIP_OFF = 0;
   public static final int CLIP_BEHIND_PLANE = 1;
@@ -56,6 +62,30 @@ public record ViewParams(
     bgColor = bgColor.clone();
     planeCenter = planeCenter.clone();
     java.util.Objects.requireNonNull(renderMode, "renderMode");
+  }
+
+  /** The view at level "auto". */
+  public ViewParams(
+      double[] worldRot,
+      double zoom,
+      double[] pan,
+      double[] bgColor,
+      int clipMode,
+      double[] planeCenter,
+      double sampleRate,
+      int time,
+      RenderMode renderMode) {
+    this(
+        worldRot,
+        zoom,
+        pan,
+        bgColor,
+        clipMode,
+        planeCenter,
+        sampleRate,
+        time,
+        renderMode,
+        LEVEL_AUTO);
   }
 
   /** The view in the default render mode (composite). */
@@ -123,12 +153,12 @@ public record ViewParams(
 
   public ViewParams withWorldRot(double[] m16) {
     return new ViewParams(
-        m16, zoom, pan, bgColor, clipMode, planeCenter, sampleRate, time, renderMode);
+        m16, zoom, pan, bgColor, clipMode, planeCenter, sampleRate, time, renderMode, level);
   }
 
   public ViewParams withZoom(double z) {
     return new ViewParams(
-        worldRot, z, pan, bgColor, clipMode, planeCenter, sampleRate, time, renderMode);
+        worldRot, z, pan, bgColor, clipMode, planeCenter, sampleRate, time, renderMode, level);
   }
 
   public ViewParams withPan(double x, double y) {
@@ -141,36 +171,48 @@ public record ViewParams(
         planeCenter,
         sampleRate,
         time,
-        renderMode);
+        renderMode,
+        level);
   }
 
   public ViewParams withBgColor(double[] rgb) {
     return new ViewParams(
-        worldRot, zoom, pan, rgb, clipMode, planeCenter, sampleRate, time, renderMode);
+        worldRot, zoom, pan, rgb, clipMode, planeCenter, sampleRate, time, renderMode, level);
   }
 
   public ViewParams withClipMode(int mode) {
     return new ViewParams(
-        worldRot, zoom, pan, bgColor, mode, planeCenter, sampleRate, time, renderMode);
+        worldRot, zoom, pan, bgColor, mode, planeCenter, sampleRate, time, renderMode, level);
   }
 
   public ViewParams withPlaneCenter(double[] p) {
-    return new ViewParams(worldRot, zoom, pan, bgColor, clipMode, p, sampleRate, time, renderMode);
+    return new ViewParams(
+        worldRot, zoom, pan, bgColor, clipMode, p, sampleRate, time, renderMode, level);
   }
 
   public ViewParams withSampleRate(double rate) {
     return new ViewParams(
-        worldRot, zoom, pan, bgColor, clipMode, planeCenter, rate, time, renderMode);
+        worldRot, zoom, pan, bgColor, clipMode, planeCenter, rate, time, renderMode, level);
   }
 
   public ViewParams withTime(int t) {
     return new ViewParams(
-        worldRot, zoom, pan, bgColor, clipMode, planeCenter, sampleRate, t, renderMode);
+        worldRot, zoom, pan, bgColor, clipMode, planeCenter, sampleRate, t, renderMode, level);
   }
 
   public ViewParams withRenderMode(RenderMode mode) {
     return new ViewParams(
-        worldRot, zoom, pan, bgColor, clipMode, planeCenter, sampleRate, time, mode);
+        worldRot, zoom, pan, bgColor, clipMode, planeCenter, sampleRate, time, mode, level);
+  }
+
+  public ViewParams withLevel(int l) {
+    return new ViewParams(
+        worldRot, zoom, pan, bgColor, clipMode, planeCenter, sampleRate, time, renderMode, l);
+  }
+
+  /** Whether {@code level} is "auto". */
+  public boolean autoLevel() {
+    return level == LEVEL_AUTO;
   }
 
   /**
@@ -244,7 +286,8 @@ public record ViewParams(
         && Arrays.equals(planeCenter, v.planeCenter)
         && sampleRate == v.sampleRate
         && time == v.time
-        && renderMode == v.renderMode;
+        && renderMode == v.renderMode
+        && level == v.level;
   }
 
   @Override
@@ -272,6 +315,8 @@ public record ViewParams(
         + time
         + ", renderMode="
         + renderMode.wireName()
+        + ", level="
+        + (level == LEVEL_AUTO ? "auto" : Integer.toString(level))
         + "]";
   }
 }

@@ -5,6 +5,7 @@ import org.leversc.fiji.params.ChannelParams;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.volume.Volume;
+import org.leversc.fiji.volume.multires.BrickView;
 
 /**
  * Everything that defines one frame: the volume, its parameters and the frame size.
@@ -15,6 +16,8 @@ import org.leversc.fiji.volume.Volume;
  * @param planeGrid whether the yellow sampling-plane grid is drawn
  * @param width frame width in pixels
  * @param height frame height in pixels
+ * @param bricks for a multiresolution image, the finer bricks this frame draws over the volume
+ *     (which then holds the coarsest level); null for an in-core image
  */
 public record Scene(
     Volume volume,
@@ -22,7 +25,8 @@ public record Scene(
     List<ChannelParams> channels,
     boolean planeGrid,
     int width,
-    int height) {
+    int height,
+    BrickView bricks) {
 
   public Scene {
     if (channels.size() != volume.channels()) {
@@ -39,6 +43,17 @@ public record Scene(
     channels = List.copyOf(channels);
   }
 
+  /** The scene of an in-core image. */
+  public Scene(
+      Volume volume,
+      ViewParams view,
+      List<ChannelParams> channels,
+      boolean planeGrid,
+      int width,
+      int height) {
+    this(volume, view, channels, planeGrid, width, height, null);
+  }
+
   /** The scene of a figure state at a frame size, or null where the state shows no image. */
   public static Scene of(FigureState s, int w, int h) {
     Volume v = s.volume();
@@ -46,18 +61,23 @@ public record Scene(
   }
 
   public Scene withSize(int w, int h) {
-    return new Scene(volume, view, channels, planeGrid, w, h);
+    return new Scene(volume, view, channels, planeGrid, w, h, bricks);
   }
 
   public Scene withView(ViewParams v) {
-    return new Scene(volume, v, channels, planeGrid, width, height);
+    return new Scene(volume, v, channels, planeGrid, width, height, bricks);
   }
 
   public Scene withChannels(List<ChannelParams> c) {
-    return new Scene(volume, view, c, planeGrid, width, height);
+    return new Scene(volume, view, c, planeGrid, width, height, bricks);
+  }
+
+  /** The same frame drawing these bricks (null: none). */
+  public Scene withBricks(BrickView b) {
+    return new Scene(volume, view, channels, planeGrid, width, height, b);
   }
 
   public Scene withPlaneGrid(boolean grid) {
-    return new Scene(volume, view, channels, grid, width, height);
+    return new Scene(volume, view, channels, grid, width, height, bricks);
   }
 }

@@ -1,0 +1,57 @@
+package org.leversc.fiji.volume.multires;
+
+import java.io.IOException;
+import java.util.List;
+
+/**
+ * A multichannel, multi-time-point image stored as resolution levels, finest (0) first, read a box
+ * at a time: an OME-Zarr pyramid, a list of imglib2 images, an ImageJ virtual stack. Nothing here
+ * holds the image in memory; {@link #read} may do I/O and is called from background threads, so
+ * implementations are thread-safe.
+ *
+ * <p>Level L's voxel i (per axis) has its centre at level-0 voxel coordinate {@code (i + 0.5) · f −
+ * 0.5} with {@code f = voxelSize(L)[axis] / voxelSize(0)[axis]}: a level spans the same box as
+ * level 0 where level 0's size is a multiple of f.
+ */
+public interface MultiResolutionSource extends AutoCloseable {
+
+  /** A title for the window and {@code /info}. */
+  String title();
+
+  /** Number of resolution levels, ≥ 1. */
+  int levels();
+
+  /** [X, Y, Z] of a level, each 1…65535. */
+  int[] dims(int level);
+
+  /** Physical voxel size [sx, sy, sz] of a level (> 0); level 0's is {@code PixelPhysicalSize}. */
+  double[] voxelSize(int level);
+
+  /** Number of channels, ≥ 1. */
+  int channels();
+
+  /** Number of time points, ≥ 1. */
+  int frames();
+
+  /** What the source says about each channel, in channel order. */
+  List<SourceChannel> channelInfo();
+
+  /**
+   * Whether every raw value is an integer (uint8, uint16, int16 data), so 16 bits hold it exactly.
+   */
+  boolean integer();
+
+  /**
+   * Reads the raw values of a box of one level, channel and time point into {@code out}, x fastest,
+   * then y, then z ({@code out[x + sx·(y + sy·z)]}, box-relative). The box lies inside the level.
+   * Parts that the store does not hold (a missing chunk) read as the store's fill value.
+   *
+   * @throws IOException naming the chunk or file that could not be read or decoded
+   */
+  void read(int level, int time, int channel, int[] min, int[] size, float[] out)
+      throws IOException;
+
+  /** Releases files, connections and threads. Does nothing by default. */
+  @Override
+  default void close() {}
+}

@@ -1,0 +1,30 @@
+package org.leversc.fiji.volume.multires;
+
+/**
+ * What a multiresolution source's metadata says about one channel (OME-Zarr {@code omero}); NaN or
+ * null where it says nothing.
+ *
+ * @param name channel name, or null
+ * @param color RGB in [0, 1], or null
+ * @param min the raw value that normalizes to 0 ({@code window.min}), or NaN
+ * @param max the raw value that normalizes to 1 ({@code window.max}), or NaN
+ * @param start the initial dark level as a raw value ({@code window.start}), or NaN
+ * @param end the initial bright level as a raw value ({@code window.end}), or NaN
+ */
+public record SourceChannel(
+    String name, double[] color, double min, double max, double start, double end) {
+
+  public SourceChannel {
+    color = color == null ? null : color.clone();
+  }
+
+  /** A channel the metadata says nothing about. */
+  public static SourceChannel unknown() {
+    return new SourceChannel(null, null, Double.NaN, Double.NaN, Double.NaN, Double.NaN);
+  }
+
+  @Override
+  public double[] color() {
+    return color == null ? null : color.clone();
+  }
+}
