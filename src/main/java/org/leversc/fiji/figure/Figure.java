@@ -10,6 +10,7 @@ import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.Renderer;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.VoxelSource;
+import org.leversc.fiji.volume.multires.MultiResolutionImage;
 
 /**
  * One figure: state → scheduler → renderer. Every change is an update of the figure's {@link
@@ -70,7 +71,12 @@ public final class Figure implements AutoCloseable {
     this.log = log;
     this.size = new AtomicReference<>(new ViewSize(viewWidth, viewHeight, 0));
     this.queue = new RenderQueue("figure " + number, renderer, this::target, log);
-    model.addListener((before, now, what) -> changed());
+    BrickArrivals arrivals = new BrickArrivals(queue);
+    model.addListener(
+        (before, now, what) -> {
+          arrivals.follow(before.multiResolution(), now.multiResolution());
+          changed();
+        });
   }
 
   /** The state and view size to draw now, read together. */
@@ -166,6 +172,16 @@ public final class Figure implements AutoCloseable {
     return TimePoints.show(model, renderer.limits(), one, t, frames);
   }
 
+  /**
+   * Shows a multiresolution image (SPEC §2a): its coarsest level at once, finer bricks as they
+   * load. The figure owns the image from here and closes it once another image replaces it.
+   */
+  public void show(MultiResolutionImage image, FigureState.ImageLink link) {
+    queue.setGpuBudget(image.budgets().gpuBytes());
+    renderer.setBrickBudget(image.budgets().gpuBytes());
+    model.update(s -> s.withImage(image, link));
+  }
+
   private void changed() {
     if (queue.watched()) {
       queue.requestDraw(); // a client polls: start the frame while its next request travels
@@ -247,7 +263,22 @@ public final class Figure implements AutoCloseable {
    *     {@value #CAPTURE_TIMEOUT_MS} ms
    */
   public Frame capture() {
+    return queue.capture().frame();
+  }
+
+  /**
+   * As {@link #capture()}, for a multiresolution image waiting for the bricks of the complete frame
+   * (SPEC §2a): up to the capture timeout, after which the latest preview answers, marked so.
+   */
+  public Capture screenCap() {
     return queue.capture();
+  }
+
+  /** As {@link #capture(int, int)}, waiting for the complete frame as {@link #screenCap()} does. */
+  public Capture screenCap(int width, int height) {
+    return width == viewWidth() && height == viewHeight()
+        ? queue.capture()
+        : queue.capture(width, height);
   }
 
   /**
@@ -259,9 +290,7 @@ public final class Figure implements AutoCloseable {
    * @throws FigureBusyException where too many other captures wait already
    */
   public Frame capture(int width, int height) {
-    return width == viewWidth() && height == viewHeight()
-        ? capture()
-        : queue.capture(width, height);
+    return screenCap(width, height).frame();
   }
 
   /**
@@ -287,6 +316,10 @@ public final class Figure implements AutoCloseable {
   public void close() {
     if (queue.close()) {
       renderer.close();
+      MultiResolutionImage image = model.state().multiResolution();
+      if (image != null) {
+        image.close();
+      }
     }
   }
 }

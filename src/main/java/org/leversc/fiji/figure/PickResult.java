@@ -3,7 +3,9 @@ package org.leversc.fiji.figure;
 import org.leversc.fiji.math.Pick;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.params.ViewCamera;
+import org.leversc.fiji.volume.ChannelInfo;
 import org.leversc.fiji.volume.Volume;
+import org.leversc.fiji.volume.multires.MultiResolutionImage;
 
 /**
  * What lies under a pixel of the render area, where its ray meets the sampling plane.
@@ -37,6 +39,19 @@ public record PickResult(
     }
     double[] values = pick.inside() ? v.valuesAtSource(t, pick.position()) : null;
     double[] raw = pick.inside() ? v.rawAtSource(t, pick.position()) : null;
+    MultiResolutionImage image = s.multiResolution();
+    if (image != null && pick.inside()) { // raw values from level 0, whatever level is shown
+      int[] p = pick.voxel();
+      for (int c = 0; c < raw.length; c++) {
+        raw[c] = image.raw(t, c, p[0], p[1], p[2]);
+        values[c] = normalized(v.channelInfo().get(c), raw[c]);
+      }
+    }
     return new PickResult(pick.voxel(), pick.position().toArray(), pick.inside(), values, raw, t);
+  }
+
+  /** v of SPEC §2 for a raw value: (raw − min) / (max − min), clamped to [0, 1]; 0 if constant. */
+  private static double normalized(ChannelInfo c, double raw) {
+    return c.constant() ? 0 : Math.max(0, Math.min(1, (raw - c.min()) / (c.max() - c.min())));
   }
 }

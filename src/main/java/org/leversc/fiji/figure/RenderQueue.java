@@ -25,10 +25,14 @@ final class RenderQueue {
   /** What to draw: a state at a view size, and the figure version they make together. */
   record Target(FigureState state, int width, int height, long version) {}
 
+  /** How long before its caller's deadline a capture waiting for bricks answers its preview. */
+  private static final long GIVE_UP_MARGIN_MS = 1_000;
+
   /** Within this time of a client's poll or capture, changes are drawn at once. */
   private static final long WATCH_NANOS = 1_000_000_000L;
 
-  private record Drawn(Frame frame, long version) {}
+  /** A frame of the view; {@code complete} is false for a preview of a half-loaded image. */
+  private record Drawn(Frame frame, long version, boolean complete) {}
 
   /** An offscreen capture: its size, its outcome, and how many callers still wait for it. */
   private static final class Offscreen {
@@ -36,13 +40,21 @@ final class RenderQueue {
     final int height;
     Frame result;
     RuntimeException failure;
+    boolean complete = true;
     boolean started;
     boolean done;
+    boolean awaitingBricks; // drawn before its bricks arrived: runs again once more arrive
+    final long giveUpAt; // past this, a preview answers rather than nothing
     int waiters = 1;
 
     Offscreen(int width, int height) {
       this.width = width;
       this.height = height;
+      giveUpAt = System.nanoTime() + (Figure.CAPTURE_TIMEOUT_MS - GIVE_UP_MARGIN_MS) * 1_000_000;
+    }
+
+    boolean runnable() {
+      return !started && !awaitingBricks;
     }
   }
 
@@ -65,6 +77,8 @@ final class RenderQueue {
   private RuntimeException failure; // the last of them
   private volatile Drawn last; // the last full frame drawn at the view size
   private volatile long previewVersion = -1;
+  private volatile boolean previewComplete = true;
+  private volatile long gpuBudget = org.leversc.fiji.volume.multires.CacheBudgets.DEFAULT_GPU_BYTES;
   private volatile double previewScale = 1;
   private volatile long watchedAt = System.nanoTime() - 2 * WATCH_NANOS;
   private volatile boolean closed;
@@ -131,18 +145,48 @@ final class RenderQueue {
 
   boolean drawComplete() {
     watchedAt = System.nanoTime();
-    if (isDrawn(target.get().version())) {
+    long version = target.get().version();
+    if (isDrawn(version)) {
       return true;
     }
-    synchronized (work) {
-      queueDraw(true);
+    Drawn d = last;
+    if (d == null || d.version() != version) { // a preview redraws itself as its bricks arrive
+      synchronized (work) {
+        queueDraw(true);
+      }
     }
     return false;
   }
 
+  /** Whether the complete frame of a version is drawn. */
   private boolean isDrawn(long version) {
     Drawn d = last;
-    return d != null && d.version() == version;
+    return d != null && d.version() == version && d.complete();
+  }
+
+  /** The byte budget of the renderer's brick pool, which bounds each frame's brick selection. */
+  void setGpuBudget(long bytes) {
+    gpuBudget = bytes;
+  }
+
+  /**
+   * Bricks of the image shown arrived: a frame drawn without them is drawn again, and captures
+   * waiting for bricks try again.
+   */
+  void bricksArrived() {
+    synchronized (work) {
+      boolean wake = false;
+      for (Offscreen c : captures) {
+        wake |= c.awaitingBricks;
+        c.awaitingBricks = false;
+      }
+      Drawn d = last;
+      if ((d != null && !d.complete()) || !previewComplete) {
+        queueDraw(false);
+      } else if (wake) {
+        wake();
+      }
+    }
   }
 
   boolean drawComplete(long maxWaitMillis) {
@@ -167,33 +211,43 @@ final class RenderQueue {
     }
   }
 
-  /** A copy of the view's frame of a version at least {@code wanted}, drawn if need be. */
-  Frame capture() {
+  /**
+   * A copy of the view's frame of a version at least {@code wanted}, drawn if need be: the complete
+   * frame, or where its bricks do not all arrive in time, the latest preview of that version.
+   */
+  Capture capture() {
     watchedAt = System.nanoTime();
     if (Thread.currentThread() == thread) {
-      return drawCurrent().frame().copy(); // a frame listener capturing: draw inline
+      Drawn d = drawCurrent(); // a frame listener capturing: draw inline
+      return new Capture(d.frame().copy(), d.complete());
     }
     long wanted = target.get().version();
     long deadline = System.nanoTime() + Figure.CAPTURE_TIMEOUT_MS * 1_000_000;
+    long giveUp = deadline - GIVE_UP_MARGIN_MS * 1_000_000;
     synchronized (work) {
       long failedBefore = failures;
       while (true) {
         Drawn d = last;
-        if (d != null && d.version() >= wanted) {
-          return d.frame().copy();
+        if (d != null && d.version() >= wanted && (d.complete() || System.nanoTime() > giveUp)) {
+          return new Capture(d.frame().copy(), d.complete());
         }
         if (failures > failedBefore) { // a draw made for this call failed
           throw new IllegalStateException("drawing failed: " + failure.getMessage(), failure);
         }
         requireOpen();
-        queueDraw(true);
-        awaitWork(deadline);
+        if (d == null || d.version() < wanted) {
+          queueDraw(true); // else a preview of it redraws itself as bricks arrive
+        }
+        awaitWork(System.nanoTime() < giveUp ? giveUp + 1_000_000 : deadline, deadline);
       }
     }
   }
 
-  /** The current state rendered offscreen at a size other than the view's. */
-  Frame capture(int width, int height) {
+  /**
+   * The current state rendered offscreen at a size other than the view's: complete, or where its
+   * bricks do not all arrive in time, the latest preview.
+   */
+  Capture capture(int width, int height) {
     int max = Math.min(Figure.MAX_CAPTURE_SIZE, renderer.limits().maxFrameSize());
     if (width < 1 || height < 1 || width > max || height > max) {
       throw new IllegalArgumentException(
@@ -209,7 +263,15 @@ final class RenderQueue {
       Offscreen job = join(width, height);
       try {
         while (!job.done) {
-          awaitWork(deadline);
+          if (job.awaitingBricks && System.nanoTime() > job.giveUpAt) {
+            captures.remove(job); // its bricks did not all come in time: answer the preview
+            job.complete = false;
+            job.done = true;
+            work.notifyAll();
+            break;
+          }
+          awaitWork(
+              System.nanoTime() < job.giveUpAt ? job.giveUpAt + 1_000_000 : deadline, deadline);
         }
       } catch (RuntimeException e) {
         if (--job.waiters == 0 && !job.started) {
@@ -220,7 +282,8 @@ final class RenderQueue {
       if (job.failure != null) {
         throw job.failure;
       }
-      return --job.waiters == 0 ? job.result : job.result.copy();
+      Frame f = --job.waiters == 0 ? job.result : job.result.copy();
+      return new Capture(f, job.complete);
     }
   }
 
@@ -242,13 +305,17 @@ final class RenderQueue {
     return job;
   }
 
-  /** Waits on {@link #work} (held by the caller) until notified or the deadline. */
-  private void awaitWork(long deadline) {
-    long left = (deadline - System.nanoTime()) / 1_000_000;
-    if (left <= 0) {
+  /**
+   * Waits on {@link #work} (held by the caller) until notified, or until {@code wakeAt} at the
+   * latest (at least a millisecond); fails once the deadline has passed.
+   */
+  private void awaitWork(long wakeAt, long deadline) {
+    long now = System.nanoTime();
+    if (now >= deadline) {
       throw new IllegalStateException(
           name + ": no frame within " + Figure.CAPTURE_TIMEOUT_MS / 1000 + " s");
     }
+    long left = Math.max(1, (Math.min(wakeAt, deadline) - now) / 1_000_000);
     try {
       work.wait(left);
     } catch (InterruptedException e) {
@@ -268,7 +335,7 @@ final class RenderQueue {
     while (true) {
       Offscreen job = null;
       synchronized (work) {
-        while (!closed && !drawQueued && captures.isEmpty()) {
+        while (!closed && !drawQueued && nextCapture() == null) {
           try {
             work.wait();
           } catch (InterruptedException e) {
@@ -278,11 +345,12 @@ final class RenderQueue {
         if (closed) {
           return;
         }
-        if (drawQueued && !(captureTurn && !captures.isEmpty())) {
+        Offscreen next = nextCapture();
+        if (drawQueued && !(captureTurn && next != null)) {
           drawQueued = false;
           captureTurn = true;
         } else {
-          job = captures.peek();
+          job = next;
           job.started = true;
           captureTurn = false;
         }
@@ -295,17 +363,34 @@ final class RenderQueue {
     }
   }
 
+  /** The first capture that can be drawn now (held: {@link #work}), or null. */
+  private Offscreen nextCapture() {
+    for (Offscreen c : captures) {
+      if (c.runnable()) {
+        return c;
+      }
+    }
+    return null;
+  }
+
   private void runCapture(Offscreen job) {
-    Frame f = null;
+    Capture r = null;
     RuntimeException err = null;
     try {
-      f = renderNow(target.get().state(), job.width, job.height);
+      r = renderNow(target.get().state(), job.width, job.height);
     } catch (RuntimeException e) {
       err = e;
     }
     synchronized (work) {
+      if (r != null && !r.complete() && System.nanoTime() < job.giveUpAt && !closed) {
+        job.result = r.frame(); // the preview so far; drawn again as bricks arrive
+        job.started = false;
+        job.awaitingBricks = true;
+        return;
+      }
       captures.remove(job);
-      job.result = f;
+      job.result = r == null ? null : r.frame();
+      job.complete = r == null || r.complete();
       job.failure = err;
       job.done = true;
       work.notifyAll();
@@ -356,25 +441,27 @@ final class RenderQueue {
       }
       return;
     }
-    if (previewVersion == t.version()) {
+    if (previewVersion == t.version() && previewComplete) {
       return;
     }
     double scale = previewScale;
     int w = Math.max(1, (int) Math.round(t.width() * scale));
     int h = Math.max(1, (int) Math.round(t.height() * scale));
-    Frame f = renderNow(t.state(), w, h);
+    Capture r = renderNow(t.state(), w, h);
     previewVersion = t.version();
-    deliver(f, t.version(), true);
+    previewComplete = r.complete();
+    deliver(r.frame(), t.version(), true);
   }
 
   /** Draws the current target at the view size, unless drawn already (on the render thread). */
   private Drawn drawCurrent() {
     Target t = target.get();
     Drawn d = last;
-    if (d != null && d.version() == t.version()) {
+    if (d != null && d.version() == t.version() && d.complete()) {
       return d;
     }
-    d = new Drawn(renderNow(t.state(), t.width(), t.height()), t.version());
+    Capture r = renderNow(t.state(), t.width(), t.height());
+    d = new Drawn(r.frame(), t.version(), r.complete());
     synchronized (work) {
       last = d;
       work.notifyAll();
@@ -395,7 +482,7 @@ final class RenderQueue {
     }
     Target t = target.get();
     FigureState s = t.state();
-    if (s.volume() == null || s.frames() < 2) {
+    if (s.volume() == null || s.frames() < 2 || s.multiResolution() != null) {
       return;
     }
     int next = (s.view().time() + 1) % s.frames();
@@ -413,10 +500,12 @@ final class RenderQueue {
     }
   }
 
-  private Frame renderNow(FigureState s, int w, int h) {
-    Scene scene = Scene.of(s, w, h);
+  /** Renders a state at a size; for a multiresolution image with the bricks loaded so far. */
+  private Capture renderNow(FigureState s, int w, int h) {
+    Scene scene = BrickFrames.of(s, Scene.of(s, w, h), gpuBudget);
     if (scene != null) {
-      return Overlays.draw(renderer.render(scene), s); // on every frame, GL or CPU alike
+      Frame f = Overlays.draw(renderer.render(scene), s); // on every frame, GL or CPU alike
+      return new Capture(f, BrickFrames.complete(scene));
     }
     int packed = 0;
     for (double c : s.view().bgColor()) {
@@ -424,7 +513,7 @@ final class RenderQueue {
     }
     int[] px = new int[w * h];
     Arrays.fill(px, packed);
-    return new Frame(w, h, px);
+    return new Capture(new Frame(w, h, px), true);
   }
 
   /**

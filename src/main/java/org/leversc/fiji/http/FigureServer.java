@@ -15,6 +15,7 @@ import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
 import org.eclipse.jetty.http.BadMessageException;
 import org.leversc.fiji.Version;
+import org.leversc.fiji.figure.Capture;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.FigureBusyException;
 import org.leversc.fiji.figure.PickResult;
@@ -322,18 +323,22 @@ public final class FigureServer implements AutoCloseable {
     }
     String w = ctx.queryParam("width");
     String h = ctx.queryParam("height");
-    Frame f;
+    Capture cap;
     if (w == null && h == null) {
-      f = figure.capture();
+      cap = figure.screenCap();
     } else {
       int width = intParam("width", w == null ? Integer.toString(figure.viewWidth()) : w);
       int height = intParam("height", h == null ? Integer.toString(figure.viewHeight()) : h);
       try {
-        f = figure.capture(width, height);
+        cap = figure.screenCap(width, height);
       } catch (IllegalArgumentException e) {
         throw HttpError.badRequest(e.getMessage());
       }
     }
+    if (!cap.complete()) { // a multiresolution image's bricks did not all arrive in time (§2a)
+      ctx.header("X-Leversc-Complete", "false");
+    }
+    Frame f = cap.frame();
     if ("rgb".equals(format)) {
       // Raw pixels for scripts: rows top-down, 3 bytes a pixel, no encoding cost.
       byte[] rgb = new byte[f.width() * f.height() * 3];

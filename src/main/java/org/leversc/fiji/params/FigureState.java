@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.Objects;
 import org.leversc.fiji.volume.ChannelInfo;
 import org.leversc.fiji.volume.Volume;
+import org.leversc.fiji.volume.multires.MultiResolutionImage;
 
 /**
  * Everything a figure shows, as one immutable value: the image (with where it came from), the view,
@@ -17,6 +18,7 @@ public final class FigureState {
 
   private final long version;
   private final Volume volume;
+  private final MultiResolutionImage multiResolution;
   private final ImageLink link;
   private final ViewParams view;
   private final List<ChannelParams> render;
@@ -38,12 +40,14 @@ public final class FigureState {
   private FigureState(
       long version,
       Volume volume,
+      MultiResolutionImage multiResolution,
       ImageLink link,
       ViewParams view,
       List<ChannelParams> render,
       UiParams ui) {
     this.version = version;
     this.volume = volume;
+    this.multiResolution = multiResolution;
     this.link = link;
     this.view = view;
     this.render = List.copyOf(render);
@@ -54,6 +58,7 @@ public final class FigureState {
   public static FigureState empty() {
     return new FigureState(
         0,
+        null,
         null,
         ImageLink.NONE,
         ViewParams.defaults(new double[3]),
@@ -74,6 +79,19 @@ public final class FigureState {
   /** The image shown, or null while the figure is empty. */
   public Volume volume() {
     return volume;
+  }
+
+  /**
+   * The multiresolution image shown (SPEC §2a), whose coarsest level is {@link #volume()}; null for
+   * an in-core image.
+   */
+  public MultiResolutionImage multiResolution() {
+    return multiResolution;
+  }
+
+  /** Resolution levels of the image shown: the multiresolution image's, else 1. */
+  public int levels() {
+    return multiResolution == null ? 1 : multiResolution.grid().levels();
   }
 
   /** Where the image came from ({@link ImageLink#NONE} for uploads and empty figures). */
@@ -125,7 +143,17 @@ public final class FigureState {
     ViewParams nv = sameGrid ? view : view.withPlaneCenter(newCentre);
     nv = nv.withTime(Math.min(nv.time(), v.frames() - 1));
     return new FigureState(
-        version, v, newLink == null ? ImageLink.NONE : newLink, nv, defaultChannels(v), ui);
+        version, v, null, newLink == null ? ImageLink.NONE : newLink, nv, defaultChannels(v), ui);
+  }
+
+  /**
+   * A new multiresolution image, as {@link #withImage} shows its coarsest level; a fixed {@code
+   * level} the new image does not have becomes "auto".
+   */
+  public FigureState withImage(MultiResolutionImage image, ImageLink newLink) {
+    FigureState s = withImage(image.volume(), newLink);
+    ViewParams nv = s.view.level() >= image.grid().levels() ? s.view.withLevel(-1) : s.view;
+    return new FigureState(version, s.volume, image, s.link, nv, s.render, ui);
   }
 
   /**
@@ -139,7 +167,11 @@ public final class FigureState {
         || !Arrays.equals(v.sourceGeometry().dims(), volume.sourceGeometry().dims())) {
       throw new IllegalArgumentException("new voxel data must have the shape of the image shown");
     }
-    return new FigureState(version, v, link, view, render, ui);
+    if (multiResolution != null) {
+      throw new IllegalArgumentException(
+          "the image shown is multiresolution; its time points cannot be replaced one at a time");
+    }
+    return new FigureState(version, v, null, link, view, render, ui);
   }
 
   /**
@@ -147,7 +179,12 @@ public final class FigureState {
    */
   public FigureState withView(ViewParams v) {
     v.validate(frames());
-    return new FigureState(version, volume, link, v, render, ui);
+    if (v.level() >= levels()) {
+      throw new InvalidParameterException(
+          "viewParams.level",
+          "must be \"auto\" or a level from 0 to " + (levels() - 1) + ", got " + v.level());
+    }
+    return new FigureState(version, volume, multiResolution, link, v, render, ui);
   }
 
   /**
@@ -164,7 +201,7 @@ public final class FigureState {
     for (int i = 0; i < channelParams.size(); i++) {
       channelParams.get(i).validate(i);
     }
-    return new FigureState(version, volume, link, view, channelParams, ui);
+    return new FigureState(version, volume, multiResolution, link, view, channelParams, ui);
   }
 
   /** One channel's render parameters (0-based index). */
@@ -179,7 +216,8 @@ public final class FigureState {
   }
 
   public FigureState withUi(UiParams u) {
-    return new FigureState(version, volume, link, view, render, Objects.requireNonNull(u, "ui"));
+    return new FigureState(
+        version, volume, multiResolution, link, view, render, Objects.requireNonNull(u, "ui"));
   }
 
   /** The default camera and plane; background, clip, sample rate, time and render mode kept. */
@@ -190,17 +228,19 @@ public final class FigureState {
             .withClipMode(view.clipMode())
             .withSampleRate(view.sampleRate())
             .withTime(view.time())
-            .withRenderMode(view.renderMode()));
+            .withRenderMode(view.renderMode())
+            .withLevel(view.level()));
   }
 
   /** This state as committed with a version (for the model only). */
   FigureState withVersion(long v) {
-    return new FigureState(v, volume, link, view, render, ui);
+    return new FigureState(v, volume, multiResolution, link, view, render, ui);
   }
 
   /** Whether two states show the same thing (versions aside). */
   boolean sameContent(FigureState o) {
     return volume == o.volume
+        && multiResolution == o.multiResolution
         && link.equals(o.link)
         && view.equals(o.view)
         && render.equals(o.render)

@@ -249,6 +249,10 @@ public record ViewParams(
       throw new InvalidParameterException(
           p + "sampleRate", "must be > 0 and ≤ " + MAX_SAMPLE_RATE + ", got " + sampleRate);
     }
+    if (level < LEVEL_AUTO) {
+      throw new InvalidParameterException(
+          p + "level", "must be \"auto\" or an integer ≥ 0, got " + level);
+    }
     if (time < 0 || time >= frames) {
       throw new InvalidParameterException(
           p + "time", "must be between 0 and " + (frames - 1) + ", got " + time);

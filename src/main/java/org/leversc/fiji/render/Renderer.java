@@ -27,6 +27,12 @@ public interface Renderer extends AutoCloseable {
    */
   default void prefetch(Scene scene) {}
 
+  /**
+   * The byte budget of the renderer's brick pool for multiresolution images (SPEC §2a {@code
+   * --gpu-cache}); renderers that keep no bricks ignore it.
+   */
+  default void setBrickBudget(long bytes) {}
+
   @Override
   void close();
 }

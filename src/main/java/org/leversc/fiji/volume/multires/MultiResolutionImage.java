@@ -33,6 +33,10 @@ public final class MultiResolutionImage implements AutoCloseable {
     throw new UnsupportedOperationException();
   }
 
+  public CacheBudgets budgets() {
+    throw new UnsupportedOperationException();
+  }
+
   @Override
   public void close() {}
 }

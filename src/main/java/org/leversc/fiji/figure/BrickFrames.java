@@ -1,0 +1,61 @@
+package org.leversc.fiji.figure;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.leversc.fiji.params.FigureState;
+import org.leversc.fiji.render.BrickSelection;
+import org.leversc.fiji.render.Scene;
+import org.leversc.fiji.volume.multires.Brick;
+import org.leversc.fiji.volume.multires.BrickCache;
+import org.leversc.fiji.volume.multires.BrickKey;
+import org.leversc.fiji.volume.multires.BrickView;
+import org.leversc.fiji.volume.multires.MultiResolutionImage;
+
+/**
+ * The bricks a frame of a multiresolution image draws (SPEC §2a): the selection for the frame's
+ * view and size, requested from the image's cache nearest first, and whatever of it is loaded now.
+ * Nothing here waits for I/O; a frame drawn before every brick arrived is a preview.
+ */
+final class BrickFrames {
+
+  private BrickFrames() {}
+
+  /**
+   * The scene with the bricks loaded so far, or the scene itself for an in-core image.
+   *
+   * @param gpuBudget bytes the renderer's brick pool holds, which bounds the selection
+   */
+  static Scene of(FigureState state, Scene scene, long gpuBudget) {
+    MultiResolutionImage image = state.multiResolution();
+    if (image == null || scene == null) {
+      return scene;
+    }
+    BrickSelection.Result wanted = BrickSelection.select(scene, image.grid(), gpuBudget);
+    BrickCache cache = image.cache();
+    int coarsest = image.grid().levels() - 1;
+    List<BrickKey> load = new ArrayList<>();
+    for (BrickKey k : wanted.keys()) {
+      if (k.level() < coarsest) { // the coarsest level is the in-core volume
+        load.add(k);
+      }
+    }
+    cache.request(load);
+    List<Brick> loaded = new ArrayList<>(load.size());
+    boolean complete = true;
+    for (BrickKey k : load) {
+      Brick b = cache.peek(k);
+      if (b != null) {
+        loaded.add(b);
+      } else if (!cache.failed(k)) { // a brick that cannot be read is drawn from the volume
+        complete = false;
+      }
+    }
+    int level = Math.min(wanted.samplingLevel(), coarsest);
+    return scene.withBricks(new BrickView(image.grid(), loaded, level, complete));
+  }
+
+  /** Whether a scene drew everything it needs: always for an in-core image. */
+  static boolean complete(Scene scene) {
+    return scene == null || scene.bricks() == null || scene.bricks().complete();
+  }
+}
