@@ -47,8 +47,8 @@ public final class RenderArea extends JLayeredPane {
   private final transient ChangeListener changes = this::sceneChanged;
   private String readoutText = "";
   // The mouse position the readout speaks of (event thread), or x < 0 while outside.
-  private int mouseX = -1;
-  private int mouseY = -1;
+  private volatile int mouseX = -1;
+  private volatile int mouseY = -1;
   private double deviceScale; // 0: the screen's
 
   /**
@@ -145,12 +145,50 @@ public final class RenderArea extends JLayeredPane {
     refine.restart();
   }
 
-  /** Updates the readout for a mouse position. */
+  /**
+   * Updates the readout for a mouse position. A multiresolution image's raw values come from its
+   * finest level, which may mean I/O: that pick runs off the event thread and the readout follows
+   * when it answers, if the mouse has not moved on.
+   */
   void showReadout(int x, int y) {
     mouseX = x;
     mouseY = y;
     double scale = deviceScale();
-    PickResult p = figure.pick(x * scale, y * scale);
+    if (figure.state().multiResolution() == null) {
+      applyReadout(figure.pick(x * scale, y * scale));
+      return;
+    }
+    picks.execute(
+        () -> {
+          if (mouseX != x || mouseY != y) {
+            return; // moved on before this pick started
+          }
+          PickResult p;
+          try {
+            p = figure.pick(x * scale, y * scale);
+          } catch (RuntimeException e) {
+            p = null; // a chunk that cannot be read: no readout, the view stays
+          }
+          PickResult done = p;
+          SwingUtilities.invokeLater(
+              () -> {
+                if (mouseX == x && mouseY == y) {
+                  applyReadout(done);
+                }
+              });
+        });
+  }
+
+  /** Picks that may read the disk, one at a time, off the event thread. */
+  private final transient java.util.concurrent.ExecutorService picks =
+      java.util.concurrent.Executors.newSingleThreadExecutor(
+          r -> {
+            Thread t = new Thread(r, "leversc-readout");
+            t.setDaemon(true);
+            return t;
+          });
+
+  private void applyReadout(PickResult p) {
     Volume v = figure.volume();
     if (p == null || v == null || !p.inside()) {
       readoutText = "";
@@ -313,6 +351,7 @@ public final class RenderArea extends JLayeredPane {
 
   /** Releases what the area holds on the figure (its listeners). */
   public void dispose() {
+    picks.shutdownNow();
     figure.removeChangeListener(changes);
     figure.removeFrameListener(surface);
     refine.stop();
