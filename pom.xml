@@ -25,6 +25,10 @@
     <!-- Bundled (and relocated in the plugin jar): Fiji does not ship these. -->
     <javalin.version>6.7.0</javalin.version>
     <slf4j.version>2.0.16</slf4j.version>
+    <!-- OME-Zarr chunk codecs (volume.zarr): zstd through JNI (bundled as it is, not relocated:
+         its native methods are bound to its package name), LZ4 in pure Java (relocated). -->
+    <zstd-jni.version>1.5.7-28</zstd-jni.version>
+    <lz4-java.version>1.14.1</lz4-java.version>
     <junit.version>5.10.2</junit.version>
     <!-- Set by scripts/test so that GL tests fail, rather than skip, where no GL can be had. -->
     <leversc.requireGL>false</leversc.requireGL>
@@ -78,6 +82,17 @@
       <groupId>io.javalin</groupId>
       <artifactId>javalin</artifactId>
       <version>${javalin.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>com.github.luben</groupId>
+      <artifactId>zstd-jni</artifactId>
+      <version>${zstd-jni.version}</version>
+    </dependency>
+    <dependency>
+      <!-- The maintained continuation of org.lz4:lz4-java (same packages). -->
+      <groupId>at.yawk.lz4</groupId>
+      <artifactId>lz4-java</artifactId>
+      <version>${lz4-java.version}</version>
     </dependency>
     <dependency>
       <groupId>org.slf4j</groupId>
