@@ -32,6 +32,9 @@
     <junit.version>5.10.2</junit.version>
     <!-- Set by scripts/test so that GL tests fail, rather than skip, where no GL can be had. -->
     <leversc.requireGL>false</leversc.requireGL>
+    <!-- Set by scripts/test so that the zarr-python fixture test fails, rather than skips, where
+         .venv has no zarr. -->
+    <leversc.requireZarrPython>false</leversc.requireZarrPython>
   </properties>
 
   <dependencies>
@@ -154,6 +157,7 @@
         <configuration>
           <systemPropertyVariables>
             <leversc.requireGL>${leversc.requireGL}</leversc.requireGL>
+            <leversc.requireZarrPython>${leversc.requireZarrPython}</leversc.requireZarrPython>
             <java.awt.headless>false</java.awt.headless>
           </systemPropertyVariables>
           <argLine>-Xmx4g</argLine>
