@@ -228,7 +228,10 @@
       </plugin>
       <plugin>
         <!-- One plugin jar for Fiji.app/plugins: our classes plus Javalin, Jetty and Kotlin,
-             relocated so they cannot clash with anything Fiji or another plugin brings. -->
+             relocated so they cannot clash with anything Fiji or another plugin brings; LZ4
+             relocated too (used in pure Java, its native libraries left out). zstd-jni is
+             bundled as it is: its JNI methods are bound to the package com.github.luben.zstd,
+             so a relocated copy could not load its native library. -->
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-shade-plugin</artifactId>
         <version>3.5.3</version>
@@ -262,6 +265,10 @@
                   <shadedPattern>org.leversc.fiji.shaded.jetbrains.annotations</shadedPattern>
                 </relocation>
                 <relocation>
+                  <pattern>net.jpountz</pattern>
+                  <shadedPattern>org.leversc.fiji.shaded.lz4</shadedPattern>
+                </relocation>
+                <relocation>
                   <pattern>org.intellij.lang.annotations</pattern>
                   <shadedPattern>org.leversc.fiji.shaded.intellij.annotations</shadedPattern>
                 </relocation>
@@ -283,6 +290,32 @@
                     <!-- Servlet and JSP schemas and Jetty's directory-listing style: unused. -->
                     <exclude>javax/servlet/**</exclude>
                     <exclude>jetty-dir.css</exclude>
+                  </excludes>
+                </filter>
+                <filter>
+                  <!-- LZ4's JNI libraries: never loaded (the reader uses its Java decoder). -->
+                  <artifact>at.yawk.lz4:lz4-java</artifact>
+                  <excludes>
+                    <exclude>net/jpountz/util/darwin/**</exclude>
+                    <exclude>net/jpountz/util/linux/**</exclude>
+                    <exclude>net/jpountz/util/windows/**</exclude>
+                  </excludes>
+                </filter>
+                <filter>
+                  <!-- zstd-jni's native libraries for the platforms Fiji runs on, only. -->
+                  <artifact>com.github.luben:zstd-jni</artifact>
+                  <excludes>
+                    <exclude>aix/**</exclude>
+                    <exclude>freebsd/**</exclude>
+                    <exclude>linux/arm/**</exclude>
+                    <exclude>linux/i386/**</exclude>
+                    <exclude>linux/loongarch64/**</exclude>
+                    <exclude>linux/mips64/**</exclude>
+                    <exclude>linux/ppc64/**</exclude>
+                    <exclude>linux/ppc64le/**</exclude>
+                    <exclude>linux/riscv64/**</exclude>
+                    <exclude>linux/s390x/**</exclude>
+                    <exclude>win/x86/**</exclude>
                   </excludes>
                 </filter>
               </filters>

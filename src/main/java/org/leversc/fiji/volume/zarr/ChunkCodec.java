@@ -99,6 +99,9 @@ public interface ChunkCodec {
         n = Zstd.decompressByteArray(out, 0, size, src, offset, length);
       } catch (RuntimeException e) {
         throw new IOException("zstd: " + e.getMessage(), e);
+      } catch (LinkageError e) {
+        // zstd-jni's native library is not there for this platform, or did not load.
+        throw new IOException("zstd is not available on this platform: " + e, e);
       }
       if (Zstd.isError(n)) {
         throw new IOException("zstd: " + Zstd.getErrorName(n));
