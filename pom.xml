@@ -25,9 +25,16 @@
     <!-- Bundled (and relocated in the plugin jar): Fiji does not ship these. -->
     <javalin.version>6.7.0</javalin.version>
     <slf4j.version>2.0.16</slf4j.version>
+    <!-- OME-Zarr chunk codecs (volume.zarr): zstd through JNI (bundled as it is, not relocated:
+         its native methods are bound to its package name), LZ4 in pure Java (relocated). -->
+    <zstd-jni.version>1.5.7-28</zstd-jni.version>
+    <lz4-java.version>1.14.1</lz4-java.version>
     <junit.version>5.10.2</junit.version>
     <!-- Set by scripts/test so that GL tests fail, rather than skip, where no GL can be had. -->
     <leversc.requireGL>false</leversc.requireGL>
+    <!-- Set by scripts/test so that the zarr-python fixture test fails, rather than skips, where
+         .venv has no zarr. -->
+    <leversc.requireZarrPython>false</leversc.requireZarrPython>
   </properties>
 
   <dependencies>
@@ -78,6 +85,17 @@
       <groupId>io.javalin</groupId>
       <artifactId>javalin</artifactId>
       <version>${javalin.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>com.github.luben</groupId>
+      <artifactId>zstd-jni</artifactId>
+      <version>${zstd-jni.version}</version>
+    </dependency>
+    <dependency>
+      <!-- The maintained continuation of org.lz4:lz4-java (same packages). -->
+      <groupId>at.yawk.lz4</groupId>
+      <artifactId>lz4-java</artifactId>
+      <version>${lz4-java.version}</version>
     </dependency>
     <dependency>
       <groupId>org.slf4j</groupId>
@@ -139,6 +157,7 @@
         <configuration>
           <systemPropertyVariables>
             <leversc.requireGL>${leversc.requireGL}</leversc.requireGL>
+            <leversc.requireZarrPython>${leversc.requireZarrPython}</leversc.requireZarrPython>
             <java.awt.headless>false</java.awt.headless>
           </systemPropertyVariables>
           <argLine>-Xmx4g</argLine>
@@ -209,7 +228,10 @@
       </plugin>
       <plugin>
         <!-- One plugin jar for Fiji.app/plugins: our classes plus Javalin, Jetty and Kotlin,
-             relocated so they cannot clash with anything Fiji or another plugin brings. -->
+             relocated so they cannot clash with anything Fiji or another plugin brings; LZ4
+             relocated too (used in pure Java, its native libraries left out). zstd-jni is
+             bundled as it is: its JNI methods are bound to the package com.github.luben.zstd,
+             so a relocated copy could not load its native library. -->
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-shade-plugin</artifactId>
         <version>3.5.3</version>
@@ -243,6 +265,10 @@
                   <shadedPattern>org.leversc.fiji.shaded.jetbrains.annotations</shadedPattern>
                 </relocation>
                 <relocation>
+                  <pattern>net.jpountz</pattern>
+                  <shadedPattern>org.leversc.fiji.shaded.lz4</shadedPattern>
+                </relocation>
+                <relocation>
                   <pattern>org.intellij.lang.annotations</pattern>
                   <shadedPattern>org.leversc.fiji.shaded.intellij.annotations</shadedPattern>
                 </relocation>
@@ -264,6 +290,32 @@
                     <!-- Servlet and JSP schemas and Jetty's directory-listing style: unused. -->
                     <exclude>javax/servlet/**</exclude>
                     <exclude>jetty-dir.css</exclude>
+                  </excludes>
+                </filter>
+                <filter>
+                  <!-- LZ4's JNI libraries: never loaded (the reader uses its Java decoder). -->
+                  <artifact>at.yawk.lz4:lz4-java</artifact>
+                  <excludes>
+                    <exclude>net/jpountz/util/darwin/**</exclude>
+                    <exclude>net/jpountz/util/linux/**</exclude>
+                    <exclude>net/jpountz/util/windows/**</exclude>
+                  </excludes>
+                </filter>
+                <filter>
+                  <!-- zstd-jni's native libraries for the platforms Fiji runs on, only. -->
+                  <artifact>com.github.luben:zstd-jni</artifact>
+                  <excludes>
+                    <exclude>aix/**</exclude>
+                    <exclude>freebsd/**</exclude>
+                    <exclude>linux/arm/**</exclude>
+                    <exclude>linux/i386/**</exclude>
+                    <exclude>linux/loongarch64/**</exclude>
+                    <exclude>linux/mips64/**</exclude>
+                    <exclude>linux/ppc64/**</exclude>
+                    <exclude>linux/ppc64le/**</exclude>
+                    <exclude>linux/riscv64/**</exclude>
+                    <exclude>linux/s390x/**</exclude>
+                    <exclude>win/x86/**</exclude>
                   </excludes>
                 </filter>
               </filters>
