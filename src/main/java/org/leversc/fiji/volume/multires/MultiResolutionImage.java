@@ -1,0 +1,325 @@
+package org.leversc.fiji.volume.multires;
+
+import java.io.IOException;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.function.DoubleToIntFunction;
+import org.leversc.fiji.math.VolumeGeometry;
+import org.leversc.fiji.volume.ChannelColors;
+import org.leversc.fiji.volume.ChannelInfo;
+import org.leversc.fiji.volume.ChannelLayout;
+import org.leversc.fiji.volume.StoredVolumes;
+import org.leversc.fiji.volume.Volume;
+import org.leversc.fiji.volume.VolumeLoader;
+
+/**
+ * A multiresolution image opened for showing (SPEC §2a): its source (with coarser levels derived
+ * where its own coarsest is too large, {@link DownsampledLevels}), the brick grid, the figure's
+ * in-core {@link Volume} built from the coarsest level, and the RAM brick cache that loads finer
+ * bricks in the background under the same 16-bit mapping as that volume.
+ *
+ * <p>The volume holds the coarsest level in full, all channels and time points, at 16 bits; its
+ * {@link Volume#sourceGeometry()} is level 0's grid, so every coordinate shown, reported and picked
+ * is a level-0 voxel, and its stored grid spans the same world box (voxel size level 0's box over
+ * the coarsest dims, which is the coarsest level's own voxel size wherever level 0's sides are
+ * multiples of the factor). Each channel's range is the metadata's {@code window.min/max} where
+ * both are given, else the min and max over the coarsest level (all time points); finer values
+ * outside it are clamped. Initial dark/bright are {@code window.start/end} normalized, else 0 and
+ * 1; names and colours the metadata's, else the in-core loader's defaults.
+ */
+public final class MultiResolutionImage implements AutoCloseable {
+
+  /** Largest side of the coarsest level shown in core; coarser levels are derived past it. */
+  public static final int MAX_COARSE_SIDE = 256;
+
+  /** Most bytes the in-core coarsest level may take, at least. */
+  public static final long MIN_COARSE_BYTES = 16L << 20;
+
+  /** Most bytes the in-core coarsest level may take, at most. */
+  public static final long MAX_COARSE_BYTES = 512L << 20;
+
+  private final MultiResolutionSource source;
+  private final BrickGrid grid;
+  private final Volume volume;
+  private final BrickCache cache;
+
+  private MultiResolutionImage(
+      MultiResolutionSource source, BrickGrid grid, Volume volume, BrickCache cache) {
+    this.source = source;
+    this.grid = grid;
+    this.volume = volume;
+    this.cache = cache;
+  }
+
+  /**
+   * The bytes the in-core coarsest level may take under a RAM budget: half of it, within {@link
+   * #MIN_COARSE_BYTES}…{@link #MAX_COARSE_BYTES}.
+   */
+  public static long coarseBytes(CacheBudgets budgets) {
+    return Math.max(MIN_COARSE_BYTES, Math.min(MAX_COARSE_BYTES, budgets.ramBytes() / 2));
+  }
+
+  /**
+   * Opens a source: reads its coarsest level (deriving coarser ones first where it is larger than
+   * {@link #MAX_COARSE_SIDE} a side or {@link #coarseBytes}) and starts the brick cache. The image
+   * owns the source from here on: {@link #close()} closes it, as does a failed open.
+   *
+   * @throws IOException where the coarsest level cannot be read
+   * @throws IllegalArgumentException where the source's shape or metadata is invalid
+   */
+  public static MultiResolutionImage open(MultiResolutionSource source, CacheBudgets budgets)
+      throws IOException {
+    try {
+      return build(source, budgets);
+    } catch (IOException | RuntimeException e) {
+      source.close();
+      throw e;
+    }
+  }
+
+  private static MultiResolutionImage build(MultiResolutionSource given, CacheBudgets budgets)
+      throws IOException {
+    check(given);
+    MultiResolutionSource source =
+        DownsampledLevels.toFit(given, MAX_COARSE_SIDE, coarseBytes(budgets));
+    BrickGrid grid = new BrickGrid(source);
+    int coarsest = source.levels() - 1;
+    int[] dc = source.dims(coarsest);
+    int channels = source.channels();
+    int frames = source.frames();
+    long voxels = (long) dc[0] * dc[1] * dc[2];
+    if (voxels * Math.max(ChannelLayout.GROUP, frames) > Integer.MAX_VALUE - 64) {
+      throw new IllegalArgumentException(
+          "coarsest level " + dc[0] + "×" + dc[1] + "×" + dc[2] + " is too large to show");
+    }
+    List<SourceChannel> meta = source.channelInfo();
+    ChannelLayout layout = new ChannelLayout(channels);
+    short[][][] data = new short[frames][layout.groups()][];
+    for (int t = 0; t < frames; t++) {
+      for (int g = 0; g < layout.groups(); g++) {
+        data[t][g] = new short[(int) layout.groupLength(g, voxels)];
+      }
+    }
+    int[] origin = new int[3];
+    List<ChannelInfo> info = new ArrayList<>();
+    for (int c = 0; c < channels; c++) {
+      SourceChannel m =
+          c < meta.size() && meta.get(c) != null ? meta.get(c) : SourceChannel.unknown();
+      float[][] values = new float[frames][(int) voxels];
+      for (int t = 0; t < frames; t++) {
+        source.read(coarsest, t, c, origin, dc, values[t]);
+      }
+      double min = m.min();
+      double max = m.max();
+      if (!(Double.isFinite(min) && Double.isFinite(max) && max >= min)) {
+        double[] r = range(values);
+        min = r[0];
+        max = r[1];
+      }
+      double dark = 0;
+      double bright = 1;
+      if (max > min) {
+        if (Double.isFinite(m.start())) {
+          dark = clamp01((m.start() - min) / (max - min));
+        }
+        if (Double.isFinite(m.end())) {
+          bright = clamp01((m.end() - min) / (max - min));
+        }
+        bright = Math.max(dark, bright);
+      }
+      double[] color = m.color();
+      if (color == null || color.length != 3) {
+        color = ChannelColors.defaultColor(c, channels);
+      }
+      String name = m.name() != null && !m.name().isBlank() ? m.name() : "Channel " + (c + 1);
+      ChannelInfo ci =
+          StoredVolumes.channel16(name, color, dark, bright, min, max, source.integer());
+      info.add(ci);
+      DoubleToIntFunction store = StoredVolumes.storing(ci);
+      int g = ChannelLayout.group(c);
+      int n = layout.stride(c);
+      int slot = ChannelLayout.slot(c);
+      for (int t = 0; t < frames; t++) {
+        short[] out = data[t][g];
+        float[] in = values[t];
+        for (int i = 0, j = slot; i < in.length; i++, j += n) {
+          out[j] = (short) store.applyAsInt(in[i]);
+        }
+      }
+    }
+    int[] d0 = source.dims(0);
+    double[] s0 = source.voxelSize(0);
+    VolumeLoader.checkVoxelSize(s0);
+    double[] sc = new double[3];
+    for (int a = 0; a < 3; a++) {
+      sc[a] = s0[a] * d0[a] / dc[a]; // N'·s' = N·s: the same world box as level 0
+    }
+    VolumeGeometry level0 = new VolumeGeometry(d0, s0);
+    VolumeGeometry stored = new VolumeGeometry(dc, sc);
+    String note = note(source, given);
+    Volume volume = StoredVolumes.volume16(stored, level0, data, info, note);
+    BrickCache cache = new BrickCache(new BrickReader(source, grid, info), budgets.ramBytes());
+    return new MultiResolutionImage(source, grid, volume, cache);
+  }
+
+  private static String note(MultiResolutionSource source, MultiResolutionSource given) {
+    int[] d0 = source.dims(0);
+    int[] dc = source.dims(source.levels() - 1);
+    String s =
+        String.format(
+            "Multiresolution: %d levels, %d×%d×%d at level 0; the preview is level %d (%d×%d×%d)"
+                + " and finer bricks load as the view needs them; coordinates stay level-0"
+                + " voxels.",
+            source.levels(), d0[0], d0[1], d0[2], source.levels() - 1, dc[0], dc[1], dc[2]);
+    if (source != given) {
+      s +=
+          String.format(
+              " Levels %d…%d are derived by 2× averaging.", given.levels(), source.levels() - 1);
+    }
+    return s;
+  }
+
+  private static void check(MultiResolutionSource s) {
+    if (s.levels() < 1) {
+      throw new IllegalArgumentException("a multiresolution image needs at least one level");
+    }
+    if (s.channels() < 1 || s.frames() < 1) {
+      throw new IllegalArgumentException(
+          "a multiresolution image needs at least one channel and one time point, got "
+              + s.channels()
+              + " and "
+              + s.frames());
+    }
+    for (int l = 0; l < s.levels(); l++) {
+      int[] d = s.dims(l);
+      for (int a = 0; a < 3; a++) {
+        if (d[a] < 1 || d[a] > 65535) {
+          throw new IllegalArgumentException(
+              "level " + l + " has " + d[a] + " voxels along " + "xyz".charAt(a) + "; 1…65535");
+        }
+      }
+      VolumeLoader.checkVoxelSize(s.voxelSize(l));
+    }
+  }
+
+  /** [min, max] over arrays, NaN ignored; [0, 0] where there is no number. */
+  private static double[] range(float[][] values) {
+    double min = Double.POSITIVE_INFINITY;
+    double max = Double.NEGATIVE_INFINITY;
+    for (float[] a : values) {
+      for (float v : a) {
+        if (v < min) {
+          min = v;
+        }
+        if (v > max) {
+          max = v;
+        }
+      }
+    }
+    return min > max ? new double[] {0, 0} : new double[] {min, max};
+  }
+
+  private static double clamp01(double v) {
+    return Double.isNaN(v) ? 0 : Math.max(0, Math.min(1, v));
+  }
+
+  /** The source, with any derived levels. */
+  public MultiResolutionSource source() {
+    return source;
+  }
+
+  /** The bricks of every level, derived ones included. */
+  public BrickGrid grid() {
+    return grid;
+  }
+
+  /** The figure's in-core volume: the coarsest level, in level 0's grid. */
+  public Volume volume() {
+    return volume;
+  }
+
+  /** The RAM brick cache. */
+  public BrickCache cache() {
+    return cache;
+  }
+
+  /** [X, Y, Z] of each level, finest first (SPEC §2a {@code ResolutionLevels}). */
+  public List<int[]> resolutionLevels() {
+    List<int[]> out = new ArrayList<>();
+    for (int l = 0; l < grid.levels(); l++) {
+      out.add(grid.level(l).dims());
+    }
+    return out;
+  }
+
+  /**
+   * The raw value of one channel at a level-0 voxel, read from the source (not the cache).
+   *
+   * @throws IOException where the source cannot read it
+   * @throws IllegalArgumentException where the voxel, channel or time point is outside the image
+   */
+  public double raw(int time, int channel, int x, int y, int z) throws IOException {
+    checkVoxel(time, x, y, z);
+    if (channel < 0 || channel >= source.channels()) {
+      throw new IllegalArgumentException(
+          "channel " + channel + " outside 0…" + (source.channels() - 1));
+    }
+    float[] v = new float[1];
+    source.read(0, time, channel, new int[] {x, y, z}, new int[] {1, 1, 1}, v);
+    return v[0];
+  }
+
+  /** Raw values of every channel at a level-0 voxel. */
+  public double[] raw(int time, int x, int y, int z) throws IOException {
+    checkVoxel(time, x, y, z);
+    double[] out = new double[source.channels()];
+    for (int c = 0; c < out.length; c++) {
+      out[c] = raw(time, c, x, y, z);
+    }
+    return out;
+  }
+
+  private void checkVoxel(int time, int x, int y, int z) {
+    int[] d = grid.level(0).dims();
+    if (x < 0 || y < 0 || z < 0 || x >= d[0] || y >= d[1] || z >= d[2]) {
+      throw new IllegalArgumentException(
+          "voxel ("
+              + x
+              + ", "
+              + y
+              + ", "
+              + z
+              + ") outside level 0 "
+              + java.util.Arrays.toString(d));
+    }
+    if (time < 0 || time >= source.frames()) {
+      throw new IllegalArgumentException("time " + time + " outside 0…" + (source.frames() - 1));
+    }
+  }
+
+  /** Bricks whose last read failed, oldest first. */
+  public List<BrickCache.Failure> errors() {
+    return cache.errors();
+  }
+
+  /**
+   * One line for {@code /info} and the window: how many bricks failed and the first failure's
+   * message, or null where none did.
+   */
+  public String errorSummary() {
+    List<BrickCache.Failure> f = cache.errors();
+    if (f.isEmpty()) {
+      return null;
+    }
+    return f.size() == 1
+        ? "A brick failed to load: " + f.get(0).message()
+        : f.size() + " bricks failed to load; the first: " + f.get(0).message();
+  }
+
+  /** Stops the loaders and closes the source. */
+  @Override
+  public void close() {
+    cache.close();
+    source.close();
+  }
+}

@@ -1,0 +1,190 @@
+package org.leversc.fiji.volume.multires;
+
+import ij.ImagePlus;
+import ij.ImageStack;
+import ij.process.ImageProcessor;
+import java.io.IOException;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import org.leversc.fiji.volume.ImagePlusSource;
+
+/**
+ * An ImageJ image whose stack is virtual ({@link ImageStack#isVirtual()}: planes read from disk on
+ * demand) as a one-level source; {@link MultiResolutionImage} derives the coarser levels ({@link
+ * DownsampledLevels}). Planes are read through {@link ImageStack#getProcessor} one at a time, never
+ * the whole stack: virtual stacks are not guaranteed thread-safe, so the reads of one stack are
+ * serialized, and the planes read last are kept (up to {@link #planeCacheBytes()}, as the stack
+ * gives them: 8/16/32-bit or RGB) because neighbouring bricks read the same planes. Channels,
+ * calibration, names, colours and display ranges are read as {@link ImagePlusSource} reads them
+ * (RGB becomes three channels); 8-bit and RGB data keep the range 0…255 (SPEC §2), wider data is
+ * normalized over the coarsest level.
+ */
+public final class VirtualStackSource implements MultiResolutionSource {
+
+  private final ImagePlus imp;
+  private final ImageStack stack;
+  private final ImagePlusSource meta;
+  private final int[] dims;
+  private final double[] voxelSize;
+  private final boolean rgb;
+  private final int bits;
+  private final List<SourceChannel> info = new ArrayList<>();
+  private final long cacheBytes;
+  private final LinkedHashMap<Integer, Object> planes = new LinkedHashMap<>(16, 0.75f, true);
+  private long cachedBytes;
+
+  /** A source reading {@code imp}'s stack plane by plane. */
+  public VirtualStackSource(ImagePlus imp) {
+    if (imp == null || imp.getStack() == null) {
+      throw new IllegalArgumentException("no image");
+    }
+    this.imp = imp;
+    this.stack = imp.getStack();
+    this.meta = new ImagePlusSource(imp);
+    this.dims = new int[] {imp.getWidth(), imp.getHeight(), imp.getNSlices()};
+    this.voxelSize = meta.voxelSize();
+    this.rgb = imp.getType() == ImagePlus.COLOR_RGB;
+    this.bits = imp.getBitDepth();
+    long plane = 4L * dims[0] * dims[1];
+    this.cacheBytes = Math.max(plane, Math.min(64L << 20, Runtime.getRuntime().maxMemory() / 16));
+    boolean bytes = bits == 8 || bits == 24;
+    for (int c = 0; c < meta.channels(); c++) {
+      double[] display = meta.displayRange(c);
+      info.add(
+          new SourceChannel(
+              meta.channelName(c),
+              meta.channelColor(c),
+              bytes ? 0 : Double.NaN,
+              bytes ? 255 : Double.NaN,
+              display != null ? display[0] : Double.NaN,
+              display != null ? display[1] : Double.NaN));
+    }
+  }
+
+  /** Bytes of planes kept: 64 MiB or a sixteenth of the heap, whichever is less, ≥ one plane. */
+  public long planeCacheBytes() {
+    return cacheBytes;
+  }
+
+  @Override
+  public String title() {
+    return imp.getTitle();
+  }
+
+  @Override
+  public int levels() {
+    return 1;
+  }
+
+  @Override
+  public int[] dims(int level) {
+    return dims.clone();
+  }
+
+  @Override
+  public double[] voxelSize(int level) {
+    return voxelSize.clone();
+  }
+
+  @Override
+  public int channels() {
+    return meta.channels();
+  }
+
+  @Override
+  public int frames() {
+    return imp.getNFrames();
+  }
+
+  @Override
+  public List<SourceChannel> channelInfo() {
+    return List.copyOf(info);
+  }
+
+  @Override
+  public boolean integer() {
+    return bits != 32;
+  }
+
+  @Override
+  public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
+      throws IOException {
+    Boxes.check(this, level, time, channel, min, size, out);
+    int w = dims[0];
+    int i = 0;
+    int shift = rgb ? 16 - 8 * (channel % 3) : 0;
+    for (int z = 0; z < size[2]; z++) {
+      int n = imp.getStackIndex((rgb ? channel / 3 : channel) + 1, min[2] + z + 1, time + 1);
+      Object px = plane(n);
+      for (int y = 0; y < size[1]; y++) {
+        int row = w * (min[1] + y) + min[0];
+        if (px instanceof byte[] b) {
+          for (int x = 0; x < size[0]; x++) {
+            out[i++] = b[row + x] & 0xff;
+          }
+        } else if (px instanceof short[] s) {
+          for (int x = 0; x < size[0]; x++) {
+            out[i++] = s[row + x] & 0xffff;
+          }
+        } else if (px instanceof float[] f) {
+          System.arraycopy(f, row, out, i, size[0]);
+          i += size[0];
+        } else {
+          int[] argb = (int[]) px;
+          for (int x = 0; x < size[0]; x++) {
+            out[i++] = (argb[row + x] >> shift) & 0xff;
+          }
+        }
+      }
+    }
+  }
+
+  /** The pixels of stack plane n (1-based), from the kept planes or read now. */
+  private Object plane(int n) throws IOException {
+    synchronized (planes) {
+      Object px = planes.get(n);
+      if (px != null) {
+        return px;
+      }
+      ImageProcessor ip;
+      try {
+        ip = stack.getProcessor(n);
+      } catch (RuntimeException e) {
+        throw new IOException("could not read plane " + n + " of " + imp.getTitle() + ": " + e, e);
+      }
+      px = ip == null ? null : ip.getPixels();
+      if (!(px instanceof byte[]
+              || px instanceof short[]
+              || px instanceof float[]
+              || px instanceof int[])
+          || java.lang.reflect.Array.getLength(px) < dims[0] * dims[1]) {
+        throw new IOException("plane " + n + " of " + imp.getTitle() + " could not be read");
+      }
+      long bytes = bytesOf(px);
+      planes.put(n, px);
+      cachedBytes += bytes;
+      var it = planes.entrySet().iterator();
+      while (cachedBytes > cacheBytes && planes.size() > 1) {
+        Map.Entry<Integer, Object> e = it.next();
+        cachedBytes -= bytesOf(e.getValue());
+        it.remove();
+      }
+      return px;
+    }
+  }
+
+  private static long bytesOf(Object px) {
+    int n = java.lang.reflect.Array.getLength(px);
+    return px instanceof byte[] ? n : px instanceof short[] ? 2L * n : 4L * n;
+  }
+
+  @Override
+  public void close() {
+    synchronized (planes) {
+      planes.clear();
+      cachedBytes = 0;
+    }
+  }
+}
