@@ -1,0 +1,169 @@
+package org.leversc.fiji.volume.multires;
+
+import java.io.IOException;
+import java.util.List;
+import java.util.Map;
+import java.util.Random;
+import java.util.Set;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicInteger;
+
+/** Generated pyramids and an instrumented source for the multiresolution tests. */
+final class TestPyramids {
+
+  private TestPyramids() {}
+
+  /**
+   * Level-0 arrays (per time·channels + channel) of smooth integer blobs plus noise in 0…4000, zero
+   * where x ≥ 3/4 of the width (so bricks there are empty).
+   */
+  static float[][] blobs(int[] d, int channels, int frames, long seed, boolean integer) {
+    Random r = new Random(seed);
+    float[][] out = new float[channels * frames][d[0] * d[1] * d[2]];
+    for (int i = 0; i < out.length; i++) {
+      double cx = r.nextDouble() * d[0] / 2;
+      double cy = r.nextDouble() * d[1];
+      double cz = r.nextDouble() * d[2];
+      int v = 0;
+      for (int z = 0; z < d[2]; z++) {
+        for (int y = 0; y < d[1]; y++) {
+          for (int x = 0; x < d[0]; x++, v++) {
+            if (4 * x >= 3 * d[0]) {
+              continue;
+            }
+            double q = ((x - cx) * (x - cx) + (y - cy) * (y - cy) + (z - cz) * (z - cz)) / 200.0;
+            double val = 3000 * Math.exp(-q) + 1000 * r.nextDouble();
+            out[i][v] = integer ? (float) Math.floor(val) : (float) val;
+          }
+        }
+      }
+    }
+    return out;
+  }
+
+  static InMemoryLevels pyramid(int[] d, int channels, int frames, int levels, boolean integer) {
+    return InMemoryLevels.pyramid(
+        "test",
+        d,
+        new double[] {1, 1, 2},
+        channels,
+        frames,
+        blobs(d, channels, frames, 7, integer),
+        levels,
+        integer,
+        null);
+  }
+
+  /**
+   * Wraps a source: counts reads per level and box origin, can hold reads until released, and fails
+   * reads whose box contains a named voxel.
+   */
+  static final class Instrumented implements MultiResolutionSource {
+    final MultiResolutionSource inner;
+    final AtomicInteger reads = new AtomicInteger();
+    final Map<String, AtomicInteger> readsByBox = new ConcurrentHashMap<>();
+    final List<String> order = new CopyOnWriteArrayList<>();
+    final Set<String> failing = ConcurrentHashMap.newKeySet(); // "level:x,y,z" voxels
+    volatile CountDownLatch gate;
+    volatile boolean closed;
+
+    Instrumented(MultiResolutionSource inner) {
+      this.inner = inner;
+    }
+
+    /** The name a read of brick k's box is counted under. */
+    static String box(BrickKey k) {
+      return k.level() + ":" + k.time() + ":" + k.bx() + "," + k.by() + "," + k.bz();
+    }
+
+    @Override
+    public String title() {
+      return inner.title();
+    }
+
+    @Override
+    public int levels() {
+      return inner.levels();
+    }
+
+    @Override
+    public int[] dims(int level) {
+      return inner.dims(level);
+    }
+
+    @Override
+    public double[] voxelSize(int level) {
+      return inner.voxelSize(level);
+    }
+
+    @Override
+    public int channels() {
+      return inner.channels();
+    }
+
+    @Override
+    public int frames() {
+      return inner.frames();
+    }
+
+    @Override
+    public List<SourceChannel> channelInfo() {
+      return inner.channelInfo();
+    }
+
+    @Override
+    public boolean integer() {
+      return inner.integer();
+    }
+
+    @Override
+    public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
+        throws IOException {
+      // A brick's box starts one voxel before its origin (or at 0): name it by its brick.
+      String name =
+          level
+              + ":"
+              + time
+              + ":"
+              + (min[0] + 1) / BrickGrid.SIZE
+              + ","
+              + (min[1] + 1) / BrickGrid.SIZE
+              + ","
+              + (min[2] + 1) / BrickGrid.SIZE;
+      if (channel == 0) {
+        reads.incrementAndGet();
+        readsByBox.computeIfAbsent(name, k -> new AtomicInteger()).incrementAndGet();
+        order.add(name);
+      }
+      CountDownLatch g = gate;
+      if (g != null) {
+        try {
+          if (!g.await(20, TimeUnit.SECONDS)) {
+            throw new IOException("gate never opened");
+          }
+        } catch (InterruptedException e) {
+          Thread.currentThread().interrupt();
+          throw new IOException("interrupted", e);
+        }
+      }
+      if (failing.contains(name)) {
+        throw new IOException("chunk " + name + " is corrupt");
+      }
+      inner.read(level, time, channel, min, size, out);
+    }
+
+    int readsOf(BrickKey k) {
+      AtomicInteger n = readsByBox.get(box(k));
+      return n == null ? 0 : n.get();
+    }
+
+    @Override
+    public void close() {
+      closed = true;
+      inner.close();
+    }
+  }
+}
