@@ -163,6 +163,7 @@ public final class DownsampledLevels implements MultiResolutionSource {
       base.read(level, time, channel, min, size, out);
       return;
     }
+    Boxes.check(this, level, time, channel, min, size, out);
     boolean[] h = halved.get(level - baseLevels);
     int[] pd = dims.get(level - 1);
     int[] f = new int[3];

@@ -1,0 +1,146 @@
+package org.leversc.fiji.volume.multires;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import ij.ImagePlus;
+import ij.VirtualStack;
+import ij.process.ByteProcessor;
+import ij.process.ImageProcessor;
+import ij.process.ShortProcessor;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.concurrent.atomic.AtomicInteger;
+import org.junit.jupiter.api.Test;
+
+class VirtualStackSourceTest {
+
+  /** A virtual stack that makes its planes on demand and counts (and checks) the reads. */
+  static final class Generated extends VirtualStack {
+    final int w;
+    final int h;
+    final boolean bytes;
+    final AtomicInteger reads = new AtomicInteger();
+    final AtomicInteger inside = new AtomicInteger();
+    volatile boolean overlapped;
+
+    Generated(int w, int h, int n, boolean bytes) {
+      super(w, h, n);
+      this.w = w;
+      this.h = h;
+      this.bytes = bytes;
+    }
+
+    static int value(int n, int x, int y) {
+      return (n * 7 + x * 3 + y * 11) % 250;
+    }
+
+    @Override
+    public ImageProcessor getProcessor(int n) {
+      if (inside.incrementAndGet() > 1) {
+        overlapped = true;
+      }
+      try {
+        Thread.onSpinWait();
+        reads.incrementAndGet();
+        ImageProcessor ip = bytes ? new ByteProcessor(w, h) : new ShortProcessor(w, h);
+        for (int y = 0; y < h; y++) {
+          for (int x = 0; x < w; x++) {
+            ip.set(x, y, value(n, x, y) + (bytes ? 0 : 1000));
+          }
+        }
+        return ip;
+      } finally {
+        inside.decrementAndGet();
+      }
+    }
+  }
+
+  private static ImagePlus image(Generated stack, int c, int z, int t) {
+    ImagePlus imp = new ImagePlus("virtual", stack);
+    imp.setDimensions(c, z, t);
+    imp.getCalibration().pixelWidth = 0.5;
+    imp.getCalibration().pixelHeight = 0.5;
+    imp.getCalibration().pixelDepth = 2;
+    return imp;
+  }
+
+  @Test
+  void boxesReadTheRightPlanesOfChannelsAndTimePoints() throws Exception {
+    Generated stack = new Generated(40, 30, 2 * 5 * 3, false);
+    ImagePlus imp = image(stack, 2, 5, 3);
+    assertTrue(imp.getStack().isVirtual());
+    VirtualStackSource s = new VirtualStackSource(imp);
+    assertEquals(1, s.levels());
+    assertArrayEquals(new int[] {40, 30, 5}, s.dims(0));
+    assertArrayEquals(new double[] {0.5, 0.5, 2}, s.voxelSize(0));
+    assertEquals(2, s.channels());
+    assertEquals(3, s.frames());
+    assertTrue(s.integer());
+    int[] min = {3, 4, 1};
+    int[] size = {20, 10, 3};
+    float[] out = new float[20 * 10 * 3];
+    s.read(0, 2, 1, min, size, out);
+    int i = 0;
+    for (int z = 0; z < 3; z++) {
+      int n = imp.getStackIndex(2, z + 2, 3);
+      for (int y = 0; y < 10; y++) {
+        for (int x = 0; x < 20; x++) {
+          assertEquals(1000 + Generated.value(n, x + 3, y + 4), out[i++]);
+        }
+      }
+    }
+  }
+
+  @Test
+  void planesAreReadOnceForNeighbouringBoxesAndNeverConcurrently() throws Exception {
+    Generated stack = new Generated(64, 64, 16, false);
+    VirtualStackSource s = new VirtualStackSource(image(stack, 1, 16, 1));
+    stack.reads.set(0); // ImagePlus reads a plane of its own when it is made
+    ExecutorService pool = Executors.newFixedThreadPool(4);
+    try {
+      List<Future<?>> f = new ArrayList<>();
+      for (int k = 0; k < 8; k++) {
+        int x0 = 8 * k;
+        f.add(
+            pool.submit(
+                () -> {
+                  float[] out = new float[8 * 64 * 16];
+                  s.read(0, 0, 0, new int[] {x0, 0, 0}, new int[] {8, 64, 16}, out);
+                  return null;
+                }));
+      }
+      for (Future<?> r : f) {
+        r.get();
+      }
+    } finally {
+      pool.shutdownNow();
+    }
+    assertEquals(16, stack.reads.get(), "each plane read once: the planes read last are kept");
+    assertTrue(!stack.overlapped, "reads of one virtual stack are serialized");
+  }
+
+  @Test
+  void eightBitStacksKeepTheirRangeAndGetDerivedLevels() throws Exception {
+    Generated stack = new Generated(300, 20, 10, true);
+    ImagePlus imp = image(stack, 1, 10, 1);
+    VirtualStackSource s = new VirtualStackSource(imp);
+    assertEquals(0, s.channelInfo().get(0).min());
+    assertEquals(255, s.channelInfo().get(0).max());
+    try (MultiResolutionImage img =
+        MultiResolutionImage.open(s, new CacheBudgets(1 << 20, 16L << 20))) {
+      assertEquals(2, img.grid().levels(), "300 wide: one derived level");
+      // 0.5 × 0.5 × 2 µm voxels: x and y are halved, z (already coarser) is not.
+      assertArrayEquals(new int[] {150, 10, 10}, img.volume().geometry().dims());
+      var ci = img.volume().channelInfo().get(0);
+      assertEquals(0, ci.min());
+      assertEquals(255, ci.max());
+      int n = imp.getStackIndex(1, 4, 1);
+      assertEquals(Generated.value(n, 17, 9), img.raw(0, 0, 17, 9, 3));
+    }
+  }
+}
