@@ -39,11 +39,14 @@ public final class StoredVolumes {
         .info(name, color, dark, bright);
   }
 
-  /** The stored value of a raw one under a channel's mapping, as {@link VolumeLoader} stores it. */
+  /**
+   * The stored value of a raw one under a channel's mapping, as {@link VolumeLoader} stores it (NaN
+   * as 0, as the loader reads it).
+   */
   public static DoubleToIntFunction storing(ChannelInfo c) {
     VolumeLoader.Mapping m =
         new VolumeLoader.Mapping(c.min(), c.max(), c.full(), c.exact(), c.rangeFixed());
-    return m::store;
+    return raw -> m.store(Double.isNaN(raw) ? 0 : raw);
   }
 
   /**

@@ -19,7 +19,7 @@ import java.util.List;
 public final class DownsampledLevels implements MultiResolutionSource {
 
   /** Parent values one slab of a derived read may hold at once (floats). */
-  static final int SLAB_VALUES = 1 << 21;
+  static final int SLAB_VALUES = 1 << 20;
 
   private final MultiResolutionSource base;
   private final int baseLevels;

@@ -12,7 +12,10 @@ import java.util.List;
 import java.util.Random;
 import org.junit.jupiter.api.Test;
 import org.leversc.fiji.volume.ChannelInfo;
+import org.leversc.fiji.volume.LoadOptions;
 import org.leversc.fiji.volume.Volume;
+import org.leversc.fiji.volume.VolumeLoader;
+import org.leversc.fiji.volume.VoxelSource;
 
 class MultiResolutionImageTest {
 
@@ -188,5 +191,77 @@ class MultiResolutionImageTest {
     assertEquals(16L << 20, MultiResolutionImage.coarseBytes(new CacheBudgets(1, 1 << 20)));
     assertEquals(128L << 20, MultiResolutionImage.coarseBytes(new CacheBudgets(1, 256L << 20)));
     assertEquals(512L << 20, MultiResolutionImage.coarseBytes(new CacheBudgets(1, 8L << 30)));
+  }
+
+  @Test
+  void theCoarseVolumeStoresTheCoarsestLevelAsTheInCoreLoaderWould() throws IOException {
+    int[] d = {48, 40, 36};
+    for (boolean integer : new boolean[] {true, false}) {
+      float[][] data = TestPyramids.blobs(d, 2, 1, 8, integer);
+      if (!integer) {
+        for (int i = 0; i < data[1].length; i += 97) {
+          data[1][i] = Float.NaN;
+        }
+        for (int i = 5; i < data[1].length; i += 89) {
+          data[1][i] = -250.5f; // a negative min: NaN stores as raw 0 would
+        }
+      }
+      InMemoryLevels src =
+          InMemoryLevels.pyramid("c", d, new double[] {1, 1, 1}, 2, 1, data, 2, integer, null);
+      try (MultiResolutionImage img = MultiResolutionImage.open(src, BUDGETS)) {
+        int[] dc = src.dims(1);
+        Volume inCore =
+            VolumeLoader.load(
+                new VoxelSource() {
+                  public int sizeX() {
+                    return dc[0];
+                  }
+
+                  public int sizeY() {
+                    return dc[1];
+                  }
+
+                  public int sizeZ() {
+                    return dc[2];
+                  }
+
+                  public int channels() {
+                    return 2;
+                  }
+
+                  public int frames() {
+                    return 1;
+                  }
+
+                  public double[] voxelSize() {
+                    return src.voxelSize(1);
+                  }
+
+                  public void readPlane(int t, int c, int z, float[] dest) {
+                    System.arraycopy(src.array(1, t, c), z * dc[0] * dc[1], dest, 0, dc[0] * dc[1]);
+                  }
+
+                  public String channelName(int c) {
+                    return null;
+                  }
+
+                  @Override
+                  public boolean integerValues() {
+                    return integer;
+                  }
+                },
+                LoadOptions.DEFAULT.withBitDepth(16));
+        Volume v = img.volume();
+        for (int c = 0; c < 2; c++) {
+          assertEquals(inCore.channelInfo().get(c).min(), v.channelInfo().get(c).min());
+          assertEquals(inCore.channelInfo().get(c).max(), v.channelInfo().get(c).max());
+          assertEquals(inCore.channelInfo().get(c).full(), v.channelInfo().get(c).full());
+          assertEquals(inCore.isExact(c), v.isExact(c));
+        }
+        for (int g = 0; g < v.groups(); g++) {
+          assertArrayEquals(inCore.groupShorts(0, g), v.groupShorts(0, g), "integer " + integer);
+        }
+      }
+    }
   }
 }
