@@ -46,7 +46,8 @@ final class BrickFrames {
       Brick b = cache.peek(k);
       if (b != null) {
         loaded.add(b);
-      } else if (!cache.failed(k)) { // a brick that cannot be read is drawn from the volume
+      } else if (cache.state(k)
+          != BrickCache.State.FAILED) { // a brick that cannot be read is drawn from the volume
         complete = false;
       }
     }

@@ -42,8 +42,12 @@ public record PickResult(
     MultiResolutionImage image = s.multiResolution();
     if (image != null && pick.inside()) { // raw values from level 0, whatever level is shown
       int[] p = pick.voxel();
+      try {
+        raw = image.raw(t, p[0], p[1], p[2]);
+      } catch (java.io.IOException e) {
+        throw new java.io.UncheckedIOException("reading level 0: " + e.getMessage(), e);
+      }
       for (int c = 0; c < raw.length; c++) {
-        raw[c] = image.raw(t, c, p[0], p[1], p[2]);
         values[c] = normalized(v.channelInfo().get(c), raw[c]);
       }
     }
