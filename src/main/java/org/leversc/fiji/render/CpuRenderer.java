@@ -43,7 +43,10 @@ public final class CpuRenderer implements Renderer {
     int w = scene.width();
     int h = scene.height();
     int[] out = new int[w * h];
-    Sampler sampler = new Sampler(scene.volume(), scene.view().time());
+    Sampler sampler =
+        scene.bricks() == null
+            ? new Sampler(scene.volume(), scene.view().time())
+            : new BrickSampler(scene);
     try {
       pool.submit(
               () ->
@@ -232,8 +235,11 @@ public final class CpuRenderer implements Renderer {
     combine(s, values, out);
   }
 
-  /** Trilinear interpolation between voxel centres, clamped at the border. */
-  static final class Sampler {
+  /**
+   * Trilinear interpolation between voxel centres, clamped at the border ({@link BrickSampler}
+   * samples a scene's bricks over it).
+   */
+  static class Sampler {
     private final int nx;
     private final int ny;
     private final int nz;

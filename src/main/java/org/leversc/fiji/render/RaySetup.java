@@ -82,9 +82,15 @@ public final class RaySetup {
     this.camera = ViewCamera.camera(source, v, scene.width(), scene.height());
     this.plane = ViewCamera.plane(camera, source, v);
     this.halfExtents = stored.halfExtents();
-    double specStep = stored.finestSpacingWorld() / v.sampleRate();
+    // A multiresolution frame steps at its sampling level's voxel size (SPEC §2a), so a fixed
+    // level's frame is that level's in-core frame.
+    VolumeGeometry stepping =
+        scene.bricks() == null
+            ? stored
+            : scene.bricks().grid().level(scene.bricks().samplingLevel());
+    double specStep = stepping.finestSpacingWorld() / v.sampleRate();
     // No segment inside the box is longer than its diagonal, so this bounds every ray.
-    double budgetStep = 2 * stored.boundingRadius() / MAX_SAMPLES_PER_RAY;
+    double budgetStep = 2 * stepping.boundingRadius() / MAX_SAMPLES_PER_RAY;
     this.budgetBinds = budgetStep > specStep;
     this.step = budgetBinds ? budgetStep : specStep;
     this.sampleRate = budgetBinds ? v.sampleRate() * specStep / budgetStep : v.sampleRate();
