@@ -5,7 +5,9 @@
 // Compiled in by the loader (render.gl.GlRaycaster), one program per combination:
 // CHANNELS (1…16), SKIP_EMPTY (0/1: empty-space skipping), CORRECT_OPACITY (0/1: sampleRate ≠ 1),
 // MIP (0/1: maximum intensity projection instead of compositing), FETCH_ONLY (0/1: the cost
-// floor the benchmarks measure against: the same rays and steps, one fetch a sample, no shading).
+// floor the benchmarks measure against: the same rays and steps, one fetch a sample, no shading),
+// BRICKED (0/1: a multiresolution frame, sampling bricks of finer levels from an atlas where its
+// page table has one, bricked.glsl; without it the code compiled is that of an in-core image).
 //
 // Mesa's llvmpipe runs a shader on 8 pixels at once and executes every side of every branch
 // (masked), so the loop body is what each step costs whatever its conditions: it holds the
@@ -46,6 +48,20 @@ const float BRICK = 8.0;
 #ifndef RUN
 #define RUN 8
 #endif
+#ifndef BRICKED
+#define BRICKED 0
+#endif
+
+#if BRICKED
+#include "bricked.glsl"
+// A fetch of one texture's channels at a sample: from the brick the lookup found, else the
+// in-core volume.
+#define FETCH(volume, atlas, tc) fetchBricked(volume, atlas, tc, brick)
+#define LOOKUP(tc) BrickSample brick = brickLookup(tc)
+#else
+#define FETCH(volume, atlas, tc) texture(volume, tc)
+#define LOOKUP(tc)
+#endif
 
 out vec4 fragColor;
 
@@ -69,15 +85,16 @@ void accumulate(vec4 values, int base, inout vec3 rgb, inout float transparency)
 void sampleAt(vec3 tc, out vec3 rgb, out float transparency) {
   rgb = vec3(0.0);
   transparency = 1.0;
-  accumulate(texture(uVolume0, tc), 0, rgb, transparency);
+  LOOKUP(tc);
+  accumulate(FETCH(uVolume0, uAtlas0, tc), 0, rgb, transparency);
 #if CHANNELS > 4  // 4 channels per texture
-  accumulate(texture(uVolume1, tc), 4, rgb, transparency);
+  accumulate(FETCH(uVolume1, uAtlas1, tc), 4, rgb, transparency);
 #endif
 #if CHANNELS > 8
-  accumulate(texture(uVolume2, tc), 8, rgb, transparency);
+  accumulate(FETCH(uVolume2, uAtlas2, tc), 8, rgb, transparency);
 #endif
 #if CHANNELS > 12
-  accumulate(texture(uVolume3, tc), 12, rgb, transparency);
+  accumulate(FETCH(uVolume3, uAtlas3, tc), 12, rgb, transparency);
 #endif
 }
 
@@ -168,15 +185,16 @@ void project(Ray r, int kFrom, int kTo, inout vec4 m0, inout vec4 m1, inout vec4
     {
       vec3 tc = sampleTc(r, k);
 #endif
-      m0 = max(m0, texture(uVolume0, tc));
+      LOOKUP(tc);
+      m0 = max(m0, FETCH(uVolume0, uAtlas0, tc));
 #if CHANNELS > 4
-      m1 = max(m1, texture(uVolume1, tc));
+      m1 = max(m1, FETCH(uVolume1, uAtlas1, tc));
 #endif
 #if CHANNELS > 8
-      m2 = max(m2, texture(uVolume2, tc));
+      m2 = max(m2, FETCH(uVolume2, uAtlas2, tc));
 #endif
 #if CHANNELS > 12
-      m3 = max(m3, texture(uVolume3, tc));
+      m3 = max(m3, FETCH(uVolume3, uAtlas3, tc));
 #endif
     }
 #if SKIP_EMPTY

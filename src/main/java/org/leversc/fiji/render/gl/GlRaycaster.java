@@ -14,6 +14,7 @@ import org.leversc.fiji.render.RaySetup;
 import org.leversc.fiji.render.Scene;
 import org.leversc.fiji.volume.BrickMaxima;
 import org.leversc.fiji.volume.Volume;
+import org.leversc.fiji.volume.multires.CacheBudgets;
 
 /**
  * The GL resources of one context (shader program, vertex array, volume textures) and the draw call
@@ -39,6 +40,9 @@ public final class GlRaycaster {
   private boolean fetchOnly;
   private double occupiedFraction = 1;
   private double skipMaxOccupied = SKIP_MAX_OCCUPIED;
+  private final int maxTexture;
+  private BrickPool brickPool;
+  private long brickBudget = CacheBudgets.DEFAULT_GPU_BYTES;
 
   /**
    * Skipping is used only where at most this fraction of the bricks is occupied. Its brick lookups
@@ -55,10 +59,13 @@ public final class GlRaycaster {
    * @throws ShaderException where they do not compile or link
    */
   public GlRaycaster(GL3 gl) {
-    programFor(gl, 1, true, false, false, false);
+    programFor(gl, 1, true, false, false, false, false);
     int[] vao = new int[1];
     gl.glGenVertexArrays(1, vao, 0);
     vertexArray = vao[0];
+    int[] max = new int[1];
+    gl.glGetIntegerv(GL3.GL_MAX_3D_TEXTURE_SIZE, max, 0);
+    maxTexture = max[0];
     GlErrors.check(gl, "creating the raycaster");
   }
 
@@ -92,6 +99,20 @@ public final class GlRaycaster {
     occupancyKey = null;
   }
 
+  /** Replaces the brick pool's byte budget, deleting the bricks on the GPU. */
+  void setBrickBudget(GL3 gl, long bytes) {
+    if (brickPool != null) {
+      brickPool.dispose(gl);
+      brickPool = null;
+    }
+    brickBudget = bytes;
+  }
+
+  /** Bricks on the GPU now and bricks uploaded so far, or zeros before any (tests). */
+  int[] brickCounts() {
+    return brickPool == null ? new int[2] : brickPool.counts();
+  }
+
   /** Uploads the scene's time point ahead of its frame where the budget allows (see prefetch). */
   void prefetch(GL3 gl, Scene scene) {
     resident.prefetch(gl, scene.volume(), scene.view().time());
@@ -101,8 +122,12 @@ public final class GlRaycaster {
   /**
    * Draws the scene into the currently bound framebuffer over a viewport of the scene's size at (0,
    * 0).
+   *
+   * @return false where the scene's bricks did not all fit the brick budget, so that some were
+   *     drawn from the in-core volume instead ({@link
+   *     org.leversc.fiji.render.Frame#allBricksDrawn})
    */
-  public void draw(GL3 gl, Scene scene) {
+  public boolean draw(GL3 gl, Scene scene) {
     GlErrors.check(gl, "entering the raycaster (an earlier call failed)");
     Volume volume = scene.volume();
     int t = scene.view().time();
@@ -113,14 +138,24 @@ public final class GlRaycaster {
       occupancyKey = null;
     }
     RaySetup s = new RaySetup(scene);
-    if (skipEmpty) {
+    boolean bricked = scene.bricks() != null;
+    BrickPool.Frame brickFrame = null;
+    if (bricked) {
+      if (brickPool == null) {
+        brickPool = new BrickPool(brickBudget, maxTexture);
+      }
+      brickFrame = brickPool.prepare(gl, scene.bricks(), volume.channels());
+    }
+    // The bricked path does not skip empty space yet: the in-core volume's brick maxima do not
+    // describe the finer bricks drawn over it.
+    if (skipEmpty && !bricked) {
       updateOccupancy(gl, s);
     }
-    boolean skip = skipEmpty && occupiedFraction <= skipMaxOccupied;
+    boolean skip = skipEmpty && !bricked && occupiedFraction <= skipMaxOccupied;
     program =
-        fetchOnly
-            ? programFor(gl, s.channels, false, false, false, true)
-            : programFor(gl, s.channels, skip, s.sampleRate != 1, s.mip, false);
+        fetchOnly && !bricked
+            ? programFor(gl, s.channels, false, false, false, true, false)
+            : programFor(gl, s.channels, skip, s.sampleRate != 1, s.mip, false, bricked);
     // Whoever owns the context may rely on its bindings (a toolkit's panel keeps its own vertex
     // array bound for presenting the frame), so they are restored afterwards.
     int[] saved = new int[3];
@@ -139,19 +174,23 @@ public final class GlRaycaster {
     gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, skip ? occupancyTexture : 0);
     gl.glUniform1i(program.uniform(gl, "uOccupancy"), OCCUPANCY_UNIT);
     gl.glUniform3f(program.uniform(gl, "uVoxels"), volume.sizeX(), volume.sizeY(), volume.sizeZ());
+    if (bricked) {
+      BrickUniforms.set(gl, program, brickPool, brickFrame.pages(), s, ATLAS_UNIT, PAGES_UNIT);
+    }
     gl.glViewport(0, 0, scene.width(), scene.height());
     gl.glDisable(GL.GL_DEPTH_TEST);
     gl.glDisable(GL.GL_BLEND);
     gl.glBindVertexArray(vertexArray);
     gl.glDrawArrays(GL.GL_TRIANGLES, 0, 3);
     gl.glBindVertexArray(saved[0]);
-    for (int k = OCCUPANCY_UNIT; k >= 0; k--) {
+    for (int k = bricked ? PAGES_UNIT : OCCUPANCY_UNIT; k >= 0; k--) {
       gl.glActiveTexture(GL.GL_TEXTURE0 + k);
       gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, 0);
     }
     gl.glActiveTexture(saved[2]);
     gl.glUseProgram(saved[1]);
     GlErrors.check(gl, "drawing the volume");
+    return brickFrame == null || brickFrame.missing() == 0;
   }
 
   /**
@@ -162,17 +201,27 @@ public final class GlRaycaster {
    * is paid for.
    */
   private ShaderProgram programFor(
-      GL3 gl, int channels, boolean skip, boolean correct, boolean mip, boolean fetchOnly) {
-    String key = channels + "/" + skip + "/" + correct + "/" + mip + "/" + fetchOnly;
+      GL3 gl,
+      int channels,
+      boolean skip,
+      boolean correct,
+      boolean mip,
+      boolean fetchOnly,
+      boolean bricked) {
+    String key =
+        channels + "/" + skip + "/" + correct + "/" + mip + "/" + fetchOnly + "/" + bricked;
     ShaderProgram p = programs.get(key);
     if (p == null) {
-      Map<String, String> defines =
-          Map.of(
-              "CHANNELS", Integer.toString(channels),
-              "SKIP_EMPTY", skip ? "1" : "0",
-              "CORRECT_OPACITY", correct ? "1" : "0",
-              "MIP", mip ? "1" : "0",
-              "FETCH_ONLY", fetchOnly ? "1" : "0");
+      Map<String, String> defines = new HashMap<>();
+      defines.put("CHANNELS", Integer.toString(channels));
+      defines.put("SKIP_EMPTY", skip ? "1" : "0");
+      defines.put("CORRECT_OPACITY", correct ? "1" : "0");
+      defines.put("MIP", mip ? "1" : "0");
+      defines.put("FETCH_ONLY", fetchOnly ? "1" : "0");
+      if (bricked) {
+        // Only then: an in-core image's programs are compiled from the same text as before.
+        defines.put("BRICKED", "1");
+      }
       p = ShaderProgram.build(gl, ShaderSource.load(VERTEX), ShaderSource.load(FRAGMENT, defines));
       programs.put(key, p);
     }
@@ -181,6 +230,12 @@ public final class GlRaycaster {
 
   /** Texture unit of the occupancy grid (units 0–3 hold the volume). */
   private static final int OCCUPANCY_UNIT = 4;
+
+  /** First of the four texture units of the brick atlas. */
+  private static final int ATLAS_UNIT = 5;
+
+  /** Texture unit of the page table. */
+  private static final int PAGES_UNIT = 9;
 
   /** Re-uploads the brick occupancy where the dark levels or opacities changed. */
   private void updateOccupancy(GL3 gl, RaySetup s) {
@@ -277,8 +332,12 @@ public final class GlRaycaster {
     gl.glUniform3f(u(gl, name), (float) v.x(), (float) v.y(), (float) v.z());
   }
 
-  /** Drops the volume textures (e.g. when the figure shows another image). */
+  /** Drops the volume textures and bricks (e.g. when the figure shows another image). */
   public void releaseVolume(GL3 gl) {
+    if (brickPool != null) {
+      brickPool.dispose(gl);
+      brickPool = null;
+    }
     resident.clear(gl);
     textures = null;
     if (occupancyTexture != 0) {

@@ -146,8 +146,8 @@ public final class GlRenderer implements Renderer {
         gl -> {
           gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, framebuffer.ensure(gl, w, h));
           try {
-            raycaster.draw(gl, scene);
-            out[0] = GlFrames.read(gl, w, h);
+            boolean all = raycaster.draw(gl, scene);
+            out[0] = GlFrames.read(gl, w, h).withAllBricksDrawn(all);
           } finally {
             gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0);
           }
@@ -178,6 +178,27 @@ public final class GlRenderer implements Renderer {
       throw new IllegalArgumentException("time point budget must be positive, got " + bytes);
     }
     withContext(gl -> raycaster.setTimePointBudget(gl, bytes));
+  }
+
+  /**
+   * The bytes of bricks kept on the GPU for multiresolution frames (SPEC §2a's GPU cache, {@link
+   * org.leversc.fiji.volume.multires.CacheBudgets#gpuBytes}; by default {@link
+   * org.leversc.fiji.volume.multires.CacheBudgets#DEFAULT_GPU_BYTES}). Setting it deletes the
+   * bricks on the GPU. Where a frame's view names more bricks than it holds, the farthest are drawn
+   * from the in-core volume and the frame says so ({@link Frame#allBricksDrawn}).
+   */
+  public synchronized void setBrickBudget(long bytes) {
+    if (bytes < 1) {
+      throw new IllegalArgumentException("brick budget must be positive, got " + bytes);
+    }
+    withContext(gl -> raycaster.setBrickBudget(gl, bytes));
+  }
+
+  /** Bricks on the GPU now and bricks uploaded so far (tests and benchmarks). */
+  public synchronized int[] brickCounts() {
+    int[][] out = new int[1][];
+    withContext(gl -> out[0] = raycaster.brickCounts());
+    return out[0];
   }
 
   /** Empty-space skipping on (the default) or off; frames are the same either way. */

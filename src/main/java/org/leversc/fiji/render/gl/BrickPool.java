@@ -1,0 +1,330 @@
+package org.leversc.fiji.render.gl;
+
+import com.jogamp.opengl.GL;
+import com.jogamp.opengl.GL2ES2;
+import com.jogamp.opengl.GL2ES3;
+import com.jogamp.opengl.GL2GL3;
+import com.jogamp.opengl.GL3;
+import java.nio.IntBuffer;
+import java.nio.ShortBuffer;
+import java.util.ArrayDeque;
+import java.util.HashSet;
+import java.util.Iterator;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import org.leversc.fiji.render.BrickPages;
+import org.leversc.fiji.volume.ChannelLayout;
+import org.leversc.fiji.volume.multires.Brick;
+import org.leversc.fiji.volume.multires.BrickGrid;
+import org.leversc.fiji.volume.multires.BrickKey;
+import org.leversc.fiji.volume.multires.BrickView;
+
+/**
+ * The GPU brick pool of one context: a 3-D texture atlas of {@link BrickGrid#PADDED}³ slots per
+ * group of four channels (16-bit normalized R/RG/RGB/RGBA, linear filtering), bricks uploaded once
+ * by key and kept across frames, the least recently drawn evicted first once the slots the byte
+ * budget allows are taken; and the page table texture of each frame.
+ *
+ * <p>The atlas grows as frames need more slots (doubling, up to the budget); growing drops what it
+ * held, which the frame then uploads again. A frame never evicts a brick it draws itself: where the
+ * budget holds fewer bricks than a view names, the ones named last (the farthest, in a {@link
+ * org.leversc.fiji.render.BrickSelection}'s order) get no slot and are drawn from the in-core
+ * volume instead, and {@link Frame#missing} says how many.
+ */
+final class BrickPool {
+
+  private static final int[] FORMATS = {GL2ES2.GL_RED, GL2ES2.GL_RG, GL.GL_RGB, GL.GL_RGBA};
+  private static final int[] INTERNAL = {
+    GL2GL3.GL_R16, GL2GL3.GL_RG16, GL2GL3.GL_RGB16, GL2GL3.GL_RGBA16
+  };
+
+  /** Page entry: sample the in-core volume. */
+  static final int ENTRY_NONE = 0;
+
+  /** Page entry: an empty brick, every value 0. */
+  static final int ENTRY_EMPTY = 1;
+
+  /** The most slots an entry can name (24 bits, less the two codes). */
+  static final int MAX_SLOTS = (1 << 24) - 2;
+
+  private final long budget;
+  private final int maxTexture;
+  private BrickGrid grid;
+  private int channels;
+  private int[] atlas; // texture per channel group, null until first needed
+  private int slotsX;
+  private int slotsY;
+  private int slotsZ;
+  private final Map<BrickKey, Integer> resident = new LinkedHashMap<>(64, 0.75f, true);
+  private final ArrayDeque<Integer> free = new ArrayDeque<>();
+  private int pageTexture;
+  private int uploads;
+
+  /**
+   * @param budget bytes of brick data the atlas may hold
+   * @param maxTexture the context's largest 3-D texture side
+   */
+  BrickPool(long budget, int maxTexture) {
+    this.budget = budget;
+    this.maxTexture = maxTexture;
+  }
+
+  /** What one frame samples: the page table's geometry and whether some brick had no slot. */
+  record Frame(BrickPages pages, int missing) {}
+
+  /** Bytes one slot takes for this many channels. */
+  static long slotBytes(int channels) {
+    return (long) BrickGrid.PADDED * BrickGrid.PADDED * BrickGrid.PADDED * channels * 2;
+  }
+
+  /** The most slots the budget and the texture size allow for this many channels. */
+  long maxSlots(int channels) {
+    long perAxis = maxTexture / BrickGrid.PADDED;
+    return Math.min(Math.min(MAX_SLOTS, perAxis * perAxis * perAxis), budget / slotBytes(channels));
+  }
+
+  /**
+   * Makes every non-empty brick of the view resident where slots allow (uploading the new ones) and
+   * uploads the frame's page table; binds nothing.
+   */
+  Frame prepare(GL3 gl, BrickView view, int volumeChannels) {
+    if (view.grid() != grid || volumeChannels != channels) {
+      clear(gl);
+      grid = view.grid();
+      channels = volumeChannels;
+    }
+    List<Brick> bricks = view.bricks();
+    int needed = 0;
+    for (Brick b : bricks) {
+      if (!b.empty()) {
+        needed++;
+      }
+    }
+    long most = maxSlots(channels);
+    int capacity = slotsX * slotsY * slotsZ;
+    if (needed > capacity && capacity < most) {
+      grow(gl, (int) Math.min(most, Math.max(needed, Math.max(16L, 2L * capacity))));
+    }
+    BrickPages pages = new BrickPages(view);
+    int[] entry = new int[bricks.size()];
+    Set<BrickKey> drawn = new HashSet<>();
+    int missing = 0;
+    for (int i = 0; i < bricks.size(); i++) {
+      Brick b = bricks.get(i);
+      if (b.empty()) {
+        entry[i] = ENTRY_EMPTY;
+        continue;
+      }
+      int slot = slotFor(gl, b, drawn);
+      if (slot < 0) {
+        entry[i] = ENTRY_NONE;
+        missing++;
+      } else {
+        entry[i] = (b.key().level() << 24) | (slot + 2);
+      }
+    }
+    uploadPages(gl, pages, entry);
+    return new Frame(pages, missing);
+  }
+
+  /** The brick's slot, uploading it where it is new; −1 where no slot can be had. */
+  private int slotFor(GL3 gl, Brick b, Set<BrickKey> drawn) {
+    BrickKey k = b.key();
+    Integer slot = resident.get(k); // touches it: most recently used
+    if (slot != null) {
+      drawn.add(k);
+      return slot;
+    }
+    if (free.isEmpty()) {
+      // The least recently used brick not drawn in this frame gives up its slot.
+      Iterator<Map.Entry<BrickKey, Integer>> it = resident.entrySet().iterator();
+      if (!it.hasNext()) {
+        return -1;
+      }
+      Map.Entry<BrickKey, Integer> eldest = it.next();
+      if (drawn.contains(eldest.getKey())) {
+        return -1; // every slot holds a brick of this frame
+      }
+      free.add(eldest.getValue());
+      it.remove();
+    }
+    int s = free.poll();
+    upload(gl, b, s);
+    resident.put(k, s);
+    drawn.add(k);
+    return s;
+  }
+
+  private void upload(GL3 gl, Brick b, int slot) {
+    int n = BrickGrid.PADDED;
+    int x = n * (slot % slotsX);
+    int y = n * ((slot / slotsX) % slotsY);
+    int z = n * (slot / (slotsX * slotsY));
+    ChannelLayout layout = new ChannelLayout(channels);
+    gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1);
+    for (int g = 0; g < atlas.length; g++) {
+      int comps = layout.groupChannels(g);
+      short[] d = b.data()[g];
+      if (d.length != comps * n * n * n) {
+        throw new IllegalArgumentException(
+            "brick "
+                + b.key()
+                + " group "
+                + g
+                + " holds "
+                + d.length
+                + " values, not "
+                + comps
+                + "·"
+                + n
+                + "³");
+      }
+      gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, atlas[g]);
+      gl.glTexSubImage3D(
+          GL2ES2.GL_TEXTURE_3D,
+          0,
+          x,
+          y,
+          z,
+          n,
+          n,
+          n,
+          FORMATS[comps - 1],
+          GL.GL_UNSIGNED_SHORT,
+          ShortBuffer.wrap(d));
+    }
+    gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, 0);
+    GlErrors.check(gl, "uploading brick " + b.key());
+    uploads++;
+  }
+
+  /** Replaces the atlas by one of at least {@code slots} slots (at most the budget's), emptied. */
+  private void grow(GL3 gl, int slots) {
+    deleteAtlas(gl);
+    int perAxis = maxTexture / BrickGrid.PADDED;
+    slotsX = Math.max(1, Math.min(perAxis, slots));
+    slotsY = Math.max(1, Math.min(perAxis, slots / slotsX));
+    slotsZ = Math.max(1, Math.min(perAxis, slots / (slotsX * slotsY)));
+    ChannelLayout layout = new ChannelLayout(channels);
+    atlas = new int[layout.groups()];
+    gl.glGenTextures(atlas.length, atlas, 0);
+    int n = BrickGrid.PADDED;
+    for (int g = 0; g < atlas.length; g++) {
+      int comps = layout.groupChannels(g);
+      gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, atlas[g]);
+      linear(gl, GL.GL_LINEAR);
+      gl.glTexImage3D(
+          GL2ES2.GL_TEXTURE_3D,
+          0,
+          INTERNAL[comps - 1],
+          n * slotsX,
+          n * slotsY,
+          n * slotsZ,
+          0,
+          FORMATS[comps - 1],
+          GL.GL_UNSIGNED_SHORT,
+          null);
+    }
+    gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, 0);
+    GlErrors.check(gl, "allocating the brick atlas");
+    for (int s = 0; s < slotsX * slotsY * slotsZ; s++) {
+      free.add(s);
+    }
+  }
+
+  private static void linear(GL3 gl, int filter) {
+    gl.glTexParameteri(GL2ES2.GL_TEXTURE_3D, GL.GL_TEXTURE_MIN_FILTER, filter);
+    gl.glTexParameteri(GL2ES2.GL_TEXTURE_3D, GL.GL_TEXTURE_MAG_FILTER, filter);
+    gl.glTexParameteri(GL2ES2.GL_TEXTURE_3D, GL.GL_TEXTURE_WRAP_S, GL.GL_CLAMP_TO_EDGE);
+    gl.glTexParameteri(GL2ES2.GL_TEXTURE_3D, GL.GL_TEXTURE_WRAP_T, GL.GL_CLAMP_TO_EDGE);
+    gl.glTexParameteri(GL2ES2.GL_TEXTURE_3D, GL2ES2.GL_TEXTURE_WRAP_R, GL.GL_CLAMP_TO_EDGE);
+    gl.glTexParameteri(GL2ES2.GL_TEXTURE_3D, GL2ES3.GL_TEXTURE_MAX_LEVEL, 0);
+  }
+
+  private void uploadPages(GL3 gl, BrickPages pages, int[] entry) {
+    int[] cells = pages.cells();
+    int[] out = new int[cells.length];
+    for (int i = 0; i < cells.length; i++) {
+      out[i] = cells[i] == BrickPages.NONE ? ENTRY_NONE : entry[cells[i]];
+    }
+    if (pageTexture == 0) {
+      int[] id = new int[1];
+      gl.glGenTextures(1, id, 0);
+      pageTexture = id[0];
+    }
+    int[] d = pages.dims();
+    gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, pageTexture);
+    linear(gl, GL.GL_NEAREST);
+    gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 4);
+    gl.glTexImage3D(
+        GL2ES2.GL_TEXTURE_3D,
+        0,
+        GL3.GL_R32UI,
+        d[0],
+        d[1],
+        d[2],
+        0,
+        GL3.GL_RED_INTEGER,
+        GL.GL_UNSIGNED_INT,
+        IntBuffer.wrap(out));
+    gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, 0);
+    GlErrors.check(gl, "uploading the page table");
+  }
+
+  /** The atlas texture of channel group g (group 0's where there are fewer groups). */
+  int atlas(int g) {
+    return atlas == null ? 0 : atlas[Math.min(g, atlas.length - 1)];
+  }
+
+  int pageTexture() {
+    return pageTexture;
+  }
+
+  int slotsX() {
+    return slotsX;
+  }
+
+  int slotsY() {
+    return slotsY;
+  }
+
+  /** Atlas texels along x, y, z. */
+  int[] atlasSize() {
+    int n = BrickGrid.PADDED;
+    return new int[] {n * slotsX, n * slotsY, n * slotsZ};
+  }
+
+  /** Bricks resident now, and bricks uploaded so far (tests and benchmarks). */
+  int[] counts() {
+    return new int[] {resident.size(), uploads};
+  }
+
+  private void deleteAtlas(GL3 gl) {
+    if (atlas != null) {
+      gl.glDeleteTextures(atlas.length, atlas, 0);
+      atlas = null;
+    }
+    resident.clear();
+    free.clear();
+    slotsX = 0;
+    slotsY = 0;
+    slotsZ = 0;
+  }
+
+  /** Deletes the atlas and every resident brick (another image, another budget). */
+  void clear(GL3 gl) {
+    deleteAtlas(gl);
+    grid = null;
+  }
+
+  /** Releases every GL resource. */
+  void dispose(GL3 gl) {
+    clear(gl);
+    if (pageTexture != 0) {
+      gl.glDeleteTextures(1, new int[] {pageTexture}, 0);
+      pageTexture = 0;
+    }
+  }
+}
