@@ -30,7 +30,9 @@ final class BrickFrames {
     if (image == null || scene == null) {
       return scene;
     }
-    BrickSelection.Result wanted = BrickSelection.select(scene, image.grid(), gpuBudget);
+    BrickSelection wanted =
+        BrickSelection.select(
+            scene, image.grid(), BrickSelection.bricksWithin(gpuBudget, scene.channels().size()));
     BrickCache cache = image.cache();
     int coarsest = image.grid().levels() - 1;
     List<BrickKey> load = new ArrayList<>();

@@ -504,8 +504,9 @@ final class RenderQueue {
   private Capture renderNow(FigureState s, int w, int h) {
     Scene scene = BrickFrames.of(s, Scene.of(s, w, h), gpuBudget);
     if (scene != null) {
-      Frame f = Overlays.draw(renderer.render(scene), s); // on every frame, GL or CPU alike
-      return new Capture(f, BrickFrames.complete(scene));
+      Frame drawn = renderer.render(scene);
+      boolean complete = BrickFrames.complete(scene) && drawn.allBricksDrawn();
+      return new Capture(Overlays.draw(drawn, s), complete); // overlays on GL and CPU alike
     }
     int packed = 0;
     for (double c : s.view().bgColor()) {
