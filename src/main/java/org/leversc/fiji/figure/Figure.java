@@ -316,6 +316,11 @@ public final class Figure implements AutoCloseable {
     return PickResult.of(t.state(), t.width(), t.height(), x + 0.5, y + 0.5);
   }
 
+  /** Shortens how long captures wait, for tests. */
+  void setCaptureTimeout(long ms) {
+    queue.setCaptureTimeout(ms);
+  }
+
   /** Offscreen captures waiting or being drawn (for tests). */
   int capturesQueued() {
     return queue.capturesQueued();

@@ -47,10 +47,10 @@ final class RenderQueue {
     final long giveUpAt; // past this, a preview answers rather than nothing
     int waiters = 1;
 
-    Offscreen(int width, int height) {
+    Offscreen(int width, int height, long timeoutMs) {
       this.width = width;
       this.height = height;
-      giveUpAt = System.nanoTime() + (Figure.CAPTURE_TIMEOUT_MS - GIVE_UP_MARGIN_MS) * 1_000_000;
+      giveUpAt = System.nanoTime() + (timeoutMs - GIVE_UP_MARGIN_MS) * 1_000_000;
     }
 
     boolean runnable() {
@@ -78,6 +78,8 @@ final class RenderQueue {
   private volatile Drawn last; // the last full frame drawn at the view size
   private volatile long previewVersion = -1;
   private volatile boolean previewComplete = true;
+  private volatile long timeoutMs = Figure.CAPTURE_TIMEOUT_MS;
+  private volatile long arrivals; // bricks that arrived, counted (written holding work)
   private volatile long gpuBudget = org.leversc.fiji.volume.multires.CacheBudgets.DEFAULT_GPU_BYTES;
   private volatile double previewScale = 1;
   private volatile long watchedAt = System.nanoTime() - 2 * WATCH_NANOS;
@@ -164,6 +166,11 @@ final class RenderQueue {
     return d != null && d.version() == version && d.complete();
   }
 
+  /** How long captures wait (tests shorten it). */
+  void setCaptureTimeout(long ms) {
+    timeoutMs = ms;
+  }
+
   /** The byte budget of the renderer's brick pool, which bounds each frame's brick selection. */
   void setGpuBudget(long bytes) {
     gpuBudget = bytes;
@@ -175,6 +182,7 @@ final class RenderQueue {
    */
   void bricksArrived() {
     synchronized (work) {
+      arrivals++;
       boolean wake = false;
       for (Offscreen c : captures) {
         wake |= c.awaitingBricks;
@@ -222,7 +230,7 @@ final class RenderQueue {
       return new Capture(d.frame().copy(), d.complete());
     }
     long wanted = target.get().version();
-    long deadline = System.nanoTime() + Figure.CAPTURE_TIMEOUT_MS * 1_000_000;
+    long deadline = System.nanoTime() + timeoutMs * 1_000_000;
     long giveUp = deadline - GIVE_UP_MARGIN_MS * 1_000_000;
     synchronized (work) {
       long failedBefore = failures;
@@ -257,7 +265,7 @@ final class RenderQueue {
     if (Thread.currentThread() == thread) {
       return renderNow(target.get().state(), width, height);
     }
-    long deadline = System.nanoTime() + Figure.CAPTURE_TIMEOUT_MS * 1_000_000;
+    long deadline = System.nanoTime() + timeoutMs * 1_000_000;
     synchronized (work) {
       requireOpen();
       Offscreen job = join(width, height);
@@ -299,7 +307,7 @@ final class RenderQueue {
       throw new FigureBusyException(
           name + " has " + captures.size() + " captures waiting; try again when they are done");
     }
-    Offscreen job = new Offscreen(width, height);
+    Offscreen job = new Offscreen(width, height, timeoutMs);
     captures.add(job);
     wake();
     return job;
@@ -312,8 +320,7 @@ final class RenderQueue {
   private void awaitWork(long wakeAt, long deadline) {
     long now = System.nanoTime();
     if (now >= deadline) {
-      throw new IllegalStateException(
-          name + ": no frame within " + Figure.CAPTURE_TIMEOUT_MS / 1000 + " s");
+      throw new IllegalStateException(name + ": no frame within " + timeoutMs / 1000 + " s");
     }
     long left = Math.max(1, (Math.min(wakeAt, deadline) - now) / 1_000_000);
     try {
@@ -374,6 +381,7 @@ final class RenderQueue {
   }
 
   private void runCapture(Offscreen job) {
+    long arrivedBefore = arrivals;
     Capture r = null;
     RuntimeException err = null;
     try {
@@ -385,7 +393,7 @@ final class RenderQueue {
       if (r != null && !r.complete() && System.nanoTime() < job.giveUpAt && !closed) {
         job.result = r.frame(); // the preview so far; drawn again as bricks arrive
         job.started = false;
-        job.awaitingBricks = true;
+        job.awaitingBricks = arrivals == arrivedBefore; // else some came while it was drawn
         return;
       }
       captures.remove(job);
@@ -447,9 +455,11 @@ final class RenderQueue {
     double scale = previewScale;
     int w = Math.max(1, (int) Math.round(t.width() * scale));
     int h = Math.max(1, (int) Math.round(t.height() * scale));
+    long arrivedBefore = arrivals;
     Capture r = renderNow(t.state(), w, h);
     previewVersion = t.version();
     previewComplete = r.complete();
+    redrawIfBricksCame(r, arrivedBefore);
     deliver(r.frame(), t.version(), true);
   }
 
@@ -460,14 +470,23 @@ final class RenderQueue {
     if (d != null && d.version() == t.version() && d.complete()) {
       return d;
     }
+    long arrivedBefore = arrivals;
     Capture r = renderNow(t.state(), t.width(), t.height());
     d = new Drawn(r.frame(), t.version(), r.complete());
+    redrawIfBricksCame(r, arrivedBefore);
     synchronized (work) {
       last = d;
       work.notifyAll();
     }
     deliver(d.frame(), d.version(), false);
     return d;
+  }
+
+  /** Queues the next frame where this one lacked bricks and some arrived while it was drawn. */
+  private void redrawIfBricksCame(Capture drawn, long arrivedBefore) {
+    if (!drawn.complete() && arrivals != arrivedBefore) {
+      requestDraw();
+    }
   }
 
   /**
