@@ -174,8 +174,11 @@ class FigureMultiResolutionTest {
     Gated gated = new Gated(pyramid());
     MultiResolutionImage image = show(gated);
     assertFalse(figure.drawComplete(500), "no brick finer than the coarsest has arrived");
-    Frame preview = figure.screenCap().frame(); // nothing waits for it: see the next test
-    assertNotNull(preview);
+    figure.setCaptureTimeout(1_500);
+    Capture preview = figure.screenCap();
+    assertFalse(preview.complete());
+    assertNotNull(preview.frame());
+    figure.setCaptureTimeout(Figure.CAPTURE_TIMEOUT_MS);
     gated.open.countDown();
     assertTrue(figure.drawComplete(20_000), "drawn again, complete, once the bricks came");
     assertArrayEquals(everyBrickLoaded(figure.state(), image).rgb(), figure.capture().rgb());
