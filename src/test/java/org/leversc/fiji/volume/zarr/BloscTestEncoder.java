@@ -11,9 +11,9 @@ import net.jpountz.lz4.LZ4Factory;
  * offsets, each block shuffled and split into streams as c-blosc splits it, a stream stored raw
  * where compressing does not make it smaller.
  */
-final class BloscTestEncoder {
+public final class BloscTestEncoder {
 
-  enum Compressor {
+  public enum Compressor {
     BLOSCLZ(0),
     LZ4(1),
     ZLIB(3),

@@ -18,26 +18,26 @@ import java.util.zip.GZIPOutputStream;
  * takes, C order, either separator, each compressor (Blosc frames through {@link
  * BloscTestEncoder}), edge chunks padded to full size as zarr stores them.
  */
-final class ZarrTestWriter {
+public final class ZarrTestWriter {
 
   static final ObjectMapper JSON = new ObjectMapper();
 
   /** How chunks are compressed, with the {@code .zarray} compressor it declares. */
-  interface Codec {
+  public interface Codec {
     byte[] encode(byte[] raw, int typesize);
 
     String json();
   }
 
-  static final Codec NONE = codec(null, (raw, ts) -> raw);
-  static final Codec ZLIB =
+  public static final Codec NONE = codec(null, (raw, ts) -> raw);
+  public static final Codec ZLIB =
       codec("{\"id\":\"zlib\",\"level\":6}", (raw, ts) -> BloscTestEncoder.deflate(raw));
-  static final Codec GZIP = codec("{\"id\":\"gzip\",\"level\":5}", (raw, ts) -> gzip(raw));
-  static final Codec ZSTD =
+  public static final Codec GZIP = codec("{\"id\":\"gzip\",\"level\":5}", (raw, ts) -> gzip(raw));
+  public static final Codec ZSTD =
       codec("{\"id\":\"zstd\",\"level\":3}", (raw, ts) -> Zstd.compress(raw, 3));
 
   /** A Blosc codec: shuffle 0/1/2, the block size in bytes, memcpyed or not, split or not. */
-  static Codec blosc(
+  public static Codec blosc(
       BloscTestEncoder.Compressor c,
       int shuffle,
       int blocksize,
@@ -81,28 +81,28 @@ final class ZarrTestWriter {
   }
 
   /** One array to write. */
-  static final class Spec {
-    String dtype = "<u2";
-    long[] shape;
-    int[] chunks;
-    String separator = ".";
-    Codec codec = NONE;
-    String fill = "0";
+  public static final class Spec {
+    public String dtype = "<u2";
+    public long[] shape;
+    public int[] chunks;
+    public String separator = ".";
+    public Codec codec = NONE;
+    public String fill = "0";
 
     /** Value at an index (array axis order); stored as the dtype (cast). */
-    ToDoubleFunction<long[]> values = p -> 0;
+    public ToDoubleFunction<long[]> values = p -> 0;
 
     /** Chunks (by chunk index) not written: they read as the fill value. */
-    Predicate<long[]> skip = c -> false;
+    public Predicate<long[]> skip = c -> false;
 
-    Spec(long[] shape, int[] chunks) {
+    public Spec(long[] shape, int[] chunks) {
       this.shape = shape;
       this.chunks = chunks;
     }
   }
 
   /** Writes the array's {@code .zarray} and chunks under {@code dir}. */
-  static void write(Path dir, Spec s) throws IOException {
+  public static void write(Path dir, Spec s) throws IOException {
     Files.createDirectories(dir);
     int n = s.shape.length;
     ObjectNode meta = JSON.createObjectNode();
