@@ -10,7 +10,7 @@ public final class Sources {
 
   /**
    * Opens the multiresolution image at a local directory or an http(s) URL: an OME-Zarr image
-   * (OME-NGFF 0.4, Zarr v2) or a plain Zarr v2 array ({@link OmeZarrSource}).
+   * (OME-NGFF 0.4 on Zarr v2, 0.5 on Zarr v3) or a plain Zarr array ({@link OmeZarrSource}).
    *
    * @throws IOException where nothing there can be read as a multiresolution image, saying why
    */

@@ -1,9 +1,12 @@
 package org.leversc.fiji.volume.zarr;
 
 import java.io.IOException;
+import java.nio.ByteBuffer;
+import java.nio.channels.FileChannel;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
+import java.nio.file.StandardOpenOption;
 
 /** A Zarr hierarchy in a local directory: a key is a file below it. */
 public final class DirectoryStore implements ZarrStore {
@@ -38,6 +41,42 @@ public final class DirectoryStore implements ZarrStore {
         return null;
       }
       throw new IOException("cannot read " + file + ": " + e.getMessage(), e);
+    }
+  }
+
+  @Override
+  public byte[] getRange(String key, long offset, int length) throws IOException {
+    return read(key, offset, length, false);
+  }
+
+  @Override
+  public byte[] getSuffix(String key, int length) throws IOException {
+    return read(key, 0, length, true);
+  }
+
+  private byte[] read(String key, long offset, int length, boolean suffix) throws IOException {
+    Path file = resolve(key);
+    try (FileChannel channel = FileChannel.open(file, StandardOpenOption.READ)) {
+      long size = channel.size();
+      long at = suffix ? size - length : offset;
+      if (at < 0 || length < 0 || at + length > size) {
+        throw new IOException(
+            file
+                + " holds "
+                + size
+                + " bytes, not "
+                + (suffix ? "a suffix of " : at + " + ")
+                + length);
+      }
+      ByteBuffer buffer = ByteBuffer.allocate(length);
+      while (buffer.hasRemaining()) {
+        if (channel.read(buffer, at + buffer.position()) < 0) {
+          throw new IOException(file + " ended early");
+        }
+      }
+      return buffer.array();
+    } catch (NoSuchFileException e) {
+      return null;
     }
   }
 

@@ -43,9 +43,31 @@ public final class HttpStore implements ZarrStore {
 
   @Override
   public byte[] get(String key) throws IOException {
+    return fetch(key, null, -1);
+  }
+
+  @Override
+  public byte[] getRange(String key, long offset, int length) throws IOException {
+    return fetch(key, "bytes=" + offset + "-" + (offset + length - 1), length);
+  }
+
+  @Override
+  public byte[] getSuffix(String key, int length) throws IOException {
+    return fetch(key, "bytes=-" + length, length);
+  }
+
+  /**
+   * GET, with a Range header where {@code range} is not null: 206 answers the part; a server that
+   * ignores the header (200) answers the whole value, and the part is cut from it.
+   */
+  private byte[] fetch(String key, String range, int length) throws IOException {
     String url = describe(key);
-    HttpRequest request =
-        HttpRequest.newBuilder(URI.create(url)).timeout(REQUEST_TIMEOUT).GET().build();
+    HttpRequest.Builder builder =
+        HttpRequest.newBuilder(URI.create(url)).timeout(REQUEST_TIMEOUT).GET();
+    if (range != null) {
+      builder.header("Range", range);
+    }
+    HttpRequest request = builder.build();
     HttpResponse<byte[]> response;
     try {
       response = client.send(request, HttpResponse.BodyHandlers.ofByteArray());
@@ -61,10 +83,36 @@ public final class HttpStore implements ZarrStore {
     if (status == 404 || status == 410) {
       return null;
     }
-    if (status != 200) {
-      throw new IOException("HTTP " + status + " reading " + url);
+    byte[] body = response.body();
+    if (range != null && status == 206) {
+      if (body.length != length) {
+        throw new IOException(
+            url
+                + " answered "
+                + body.length
+                + " bytes for the range "
+                + range
+                + " ("
+                + length
+                + ")");
+      }
+      return body;
     }
-    return response.body();
+    if (status != 200) {
+      throw new IOException(
+          "HTTP " + status + " reading " + url + (range == null ? "" : " (" + range + ")"));
+    }
+    if (range == null) {
+      return body;
+    }
+    long from =
+        range.startsWith("bytes=-")
+            ? body.length - length
+            : Long.parseLong(range.substring(6, range.indexOf('-')));
+    if (from < 0 || from + length > body.length) {
+      throw new IOException(url + " holds " + body.length + " bytes, not the range " + range);
+    }
+    return java.util.Arrays.copyOfRange(body, (int) from, (int) from + length);
   }
 
   @Override

@@ -15,8 +15,8 @@ import org.leversc.fiji.volume.multires.MultiResolutionSource;
 import org.leversc.fiji.volume.multires.SourceChannel;
 
 /**
- * An OME-Zarr image (OME-NGFF 0.4 {@code multiscales}, Zarr v2 arrays) or a plain Zarr v2 array, in
- * a local directory or at an http(s) URL, as a {@link MultiResolutionSource}.
+ * An OME-Zarr image (OME-NGFF 0.4 {@code multiscales} on Zarr v2 arrays, 0.5 on Zarr v3) or a plain
+ * Zarr array, in a local directory or at an http(s) URL, as a {@link MultiResolutionSource}.
  *
  * <p>The first multiscale's axes may be any subset and order of t, c, z, y, x (y and x required); a
  * missing axis has size 1. Its datasets are the levels, finest first (sorted by size where the
@@ -136,7 +136,7 @@ public final class OmeZarrSource implements MultiResolutionSource {
   /**
    * Opens the image at a local directory or an http(s) URL: an OME-Zarr group with {@code
    * multiscales} (also below a {@code bioformats2raw.layout} root, whose image 0 is opened), or a
-   * plain Zarr v2 array.
+   * plain Zarr array.
    *
    * @throws IOException saying what is there and why it cannot be read
    */
@@ -172,29 +172,53 @@ public final class OmeZarrSource implements MultiResolutionSource {
    */
   public static OmeZarrSource open(ZarrStore store, String title) throws IOException {
     ChunkCache cache = new ChunkCache(ChunkCache.defaultBudget());
-    JsonNode attrs = readJson(store, ".zattrs");
     String group = "";
-    if (attrs != null && !attrs.has("multiscales") && attrs.has("bioformats2raw.layout")) {
+    Metadata meta = metadata(store, group);
+    if (meta != null && !meta.attrs.has("multiscales") && meta.attrs.has("bioformats2raw.layout")) {
       group = "0";
-      attrs = readJson(store, "0/.zattrs");
+      meta = metadata(store, group);
     }
-    if (attrs == null || !attrs.has("multiscales")) {
-      String arrayKey = ZarrArray.join(group, ".zarray");
-      if (store.get(arrayKey) != null) {
+    if (meta == null || !meta.attrs.has("multiscales")) {
+      if (store.get(ZarrArray.join(group, ".zarray")) != null || (meta != null && meta.array)) {
         return plainArray(store, ZarrArray.open(store, group, cache), title);
-      }
-      if (store.get("zarr.json") != null) {
-        throw new IOException(
-            "Zarr v3 / OME-NGFF 0.5 is not supported yet (" + store.describe("zarr.json") + ")");
       }
       throw new IOException(
           "no OME-Zarr multiscales and no Zarr array at "
               + store.describe(group)
-              + (attrs == null
-                  ? " (no .zattrs or .zarray there)"
-                  : " (.zattrs has no multiscales)"));
+              + (meta == null
+                  ? " (no .zattrs, .zarray or zarr.json there)"
+                  : " (" + meta.file + " has no multiscales)"));
     }
-    return multiscales(store, group, attrs, cache, title);
+    return multiscales(store, group, meta, cache, title);
+  }
+
+  /**
+   * A node's attributes: Zarr v2 {@code .zattrs}, or Zarr v3 {@code zarr.json}'s {@code attributes}
+   * (OME-NGFF 0.5 keeps its metadata under {@code attributes.ome}).
+   */
+  private record Metadata(JsonNode attrs, String file, boolean array) {}
+
+  private static Metadata metadata(ZarrStore store, String group) throws IOException {
+    String v2 = ZarrArray.join(group, ".zattrs");
+    JsonNode attrs = readJson(store, v2);
+    if (attrs != null) {
+      return new Metadata(attrs, store.describe(v2), false);
+    }
+    String v3 = ZarrArray.join(group, "zarr.json");
+    JsonNode node = readJson(store, v3);
+    if (node == null) {
+      return null;
+    }
+    if (node.path("zarr_format").asInt(-1) != 3) {
+      throw new IOException(
+          store.describe(v3) + ": zarr_format " + node.path("zarr_format") + " is not 3");
+    }
+    JsonNode a = node.path("attributes");
+    JsonNode ome = a.has("ome") ? a.get("ome") : a;
+    if (!ome.isObject()) {
+      ome = ZarrArray.JSON.createObjectNode();
+    }
+    return new Metadata(ome, store.describe(v3), node.path("node_type").asText("").equals("array"));
   }
 
   private static OmeZarrSource plainArray(ZarrStore store, ZarrArray array, String title)
@@ -224,9 +248,10 @@ public final class OmeZarrSource implements MultiResolutionSource {
   }
 
   private static OmeZarrSource multiscales(
-      ZarrStore store, String group, JsonNode attrs, ChunkCache cache, String fallbackTitle)
+      ZarrStore store, String group, Metadata meta, ChunkCache cache, String fallbackTitle)
       throws IOException {
-    String where = store.describe(ZarrArray.join(group, ".zattrs"));
+    JsonNode attrs = meta.attrs;
+    String where = meta.file;
     JsonNode ms = attrs.path("multiscales");
     if (!ms.isArray() || ms.isEmpty()) {
       throw new IOException(where + ": multiscales is not a non-empty list");

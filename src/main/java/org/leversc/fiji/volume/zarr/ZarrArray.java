@@ -21,13 +21,47 @@ public final class ZarrArray {
   private final ZarrDataType dtype;
   private final boolean fortranOrder;
   private final float fill;
-  private final String separator;
+  private final ChunkLocator locator;
   private final ChunkCodec codec;
   private final int chunkElements;
   private final int[] chunkStrides;
   private final ChunkCache cache;
 
-  private ZarrArray(
+  /**
+   * Where a chunk's stored bytes are: one store key per chunk (Zarr v2, Zarr v3 unsharded), or a
+   * byte range of a shard (Zarr v3 {@code sharding_indexed}).
+   */
+  interface ChunkLocator {
+    /** The chunk's name in messages and its cache key: a store key, or a shard key and place. */
+    String name(long[] index);
+
+    /** The chunk's stored (encoded) bytes, or null where the store holds none. */
+    byte[] fetch(long[] index) throws IOException;
+  }
+
+  /** One store key per chunk: the indices joined by the separator after a prefix. */
+  static ChunkLocator keys(ZarrStore store, String path, String prefix, String separator) {
+    return new ChunkLocator() {
+      @Override
+      public String name(long[] index) {
+        StringBuilder key = new StringBuilder(prefix);
+        for (int k = 0; k < index.length; k++) {
+          if (k > 0) {
+            key.append(separator);
+          }
+          key.append(index[k]);
+        }
+        return join(path, key.toString());
+      }
+
+      @Override
+      public byte[] fetch(long[] index) throws IOException {
+        return store.get(name(index));
+      }
+    };
+  }
+
+  ZarrArray(
       ZarrStore store,
       String path,
       long[] shape,
@@ -35,7 +69,7 @@ public final class ZarrArray {
       ZarrDataType dtype,
       boolean fortranOrder,
       float fill,
-      String separator,
+      ChunkLocator locator,
       ChunkCodec codec,
       ChunkCache cache) {
     this.store = store;
@@ -45,7 +79,7 @@ public final class ZarrArray {
     this.dtype = dtype;
     this.fortranOrder = fortranOrder;
     this.fill = fill;
-    this.separator = separator;
+    this.locator = locator;
     this.codec = codec;
     this.cache = cache;
     int n = shape.length;
@@ -70,9 +104,9 @@ public final class ZarrArray {
     String key = join(path, ".zarray");
     byte[] bytes = store.get(key);
     if (bytes == null) {
-      if (store.get(join(path, "zarr.json")) != null) {
-        throw new IOException(
-            "Zarr v3 is not supported yet (" + store.describe(join(path, "zarr.json")) + ")");
+      byte[] v3 = store.get(join(path, "zarr.json"));
+      if (v3 != null) {
+        return ZarrV3.array(store, path, v3, cache);
       }
       throw new IOException("no Zarr array at " + store.describe(key));
     }
@@ -142,10 +176,19 @@ public final class ZarrArray {
     float fill = fillValue(meta.get("fill_value"));
     ChunkCodec codec = ChunkCodec.of(meta.get("compressor"));
     return new ZarrArray(
-        store, path, shape, chunks, dtype, order.equals("F"), fill, separator, codec, cache);
+        store,
+        path,
+        shape,
+        chunks,
+        dtype,
+        order.equals("F"),
+        fill,
+        keys(store, path, "", separator),
+        codec,
+        cache);
   }
 
-  private static float fillValue(JsonNode node) throws IOException {
+  static float fillValue(JsonNode node) throws IOException {
     if (node == null || node.isNull()) {
       return 0f;
     }
@@ -161,6 +204,11 @@ public final class ZarrArray {
         case "-Infinity":
           return Float.NEGATIVE_INFINITY;
         default:
+          // Zarr v3 writes a float's bits as a hex string, e.g. "0x7fc00000".
+          String text = node.asText();
+          if (text.matches("0x[0-9a-fA-F]{8}")) {
+            return Float.intBitsToFloat(Integer.parseUnsignedInt(text.substring(2), 16));
+          }
           break;
       }
     }
@@ -192,16 +240,9 @@ public final class ZarrArray {
     return fill;
   }
 
-  /** The store key of a chunk, e.g. {@code "0/0.1.2"}. */
+  /** The name of a chunk: its store key, e.g. {@code "0/0.1.2"}, or its shard key and place. */
   public String chunkKey(long[] index) {
-    StringBuilder key = new StringBuilder();
-    for (int k = 0; k < index.length; k++) {
-      if (k > 0) {
-        key.append(separator);
-      }
-      key.append(index[k]);
-    }
-    return join(path, key.toString());
+    return locator.name(index);
   }
 
   /**
@@ -256,7 +297,13 @@ public final class ZarrArray {
     if (cached != null) {
       return cached;
     }
-    byte[] stored = store.get(key);
+    byte[] stored;
+    try {
+      stored = locator.fetch(index);
+    } catch (IOException e) {
+      throw new IOException(
+          "chunk " + key + " of array " + describePath() + " cannot be read: " + e.getMessage(), e);
+    }
     byte[] decoded;
     if (stored == null) {
       decoded = ChunkCache.MISSING;

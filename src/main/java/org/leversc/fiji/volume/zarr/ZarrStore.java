@@ -15,6 +15,41 @@ public interface ZarrStore extends AutoCloseable {
    */
   byte[] get(String key) throws IOException;
 
+  /**
+   * {@code length} bytes from {@code offset} of the value under a key (a part of a Zarr v3 shard),
+   * or null where the store holds nothing there. This default reads the whole value.
+   *
+   * @throws IOException where the value is shorter or cannot be read
+   */
+  default byte[] getRange(String key, long offset, int length) throws IOException {
+    byte[] all = get(key);
+    if (all == null) {
+      return null;
+    }
+    if (offset < 0 || offset + length > all.length) {
+      throw new IOException(
+          describe(key) + " holds " + all.length + " bytes, not " + offset + " + " + length);
+    }
+    return java.util.Arrays.copyOfRange(all, (int) offset, (int) offset + length);
+  }
+
+  /**
+   * The last {@code length} bytes of the value under a key (a shard's index), or null where the
+   * store holds nothing there. This default reads the whole value.
+   *
+   * @throws IOException where the value is shorter or cannot be read
+   */
+  default byte[] getSuffix(String key, int length) throws IOException {
+    byte[] all = get(key);
+    if (all == null) {
+      return null;
+    }
+    if (length > all.length) {
+      throw new IOException(describe(key) + " holds " + all.length + " bytes, not " + length);
+    }
+    return java.util.Arrays.copyOfRange(all, all.length - length, all.length);
+  }
+
   /** Where a key lives, for messages: a file path or a URL. */
   String describe(String key);
 

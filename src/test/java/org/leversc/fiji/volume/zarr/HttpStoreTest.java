@@ -30,6 +30,9 @@ class HttpStoreTest {
   HttpServer server;
   String base;
   final Set<String> failing = ConcurrentHashMap.newKeySet();
+  volatile boolean ranges;
+  final java.util.concurrent.atomic.AtomicInteger partial =
+      new java.util.concurrent.atomic.AtomicInteger();
 
   @BeforeEach
   void serve() throws IOException {
@@ -49,6 +52,20 @@ class HttpStoreTest {
               return;
             }
             byte[] body = Files.readAllBytes(file);
+            String range = exchange.getRequestHeaders().getFirst("Range");
+            if (ranges && range != null && range.startsWith("bytes=")) {
+              String[] ab = range.substring(6).split("-", -1);
+              int from =
+                  ab[0].isEmpty() ? body.length - Integer.parseInt(ab[1]) : Integer.parseInt(ab[0]);
+              int to = ab[0].isEmpty() ? body.length - 1 : Integer.parseInt(ab[1]);
+              body = java.util.Arrays.copyOfRange(body, from, to + 1);
+              partial.incrementAndGet();
+              exchange.sendResponseHeaders(206, body.length);
+              try (OutputStream out = exchange.getResponseBody()) {
+                out.write(body);
+              }
+              return;
+            }
             exchange.sendResponseHeaders(200, body.length);
             try (OutputStream out = exchange.getResponseBody()) {
               out.write(body);
@@ -131,6 +148,35 @@ class HttpStoreTest {
     assertTrue(
         e.getMessage().contains("no OME-Zarr multiscales and no Zarr array"), e.getMessage());
     assertTrue(e.getMessage().contains(base + "/nothing.zarr"), e.getMessage());
+  }
+
+  @Test
+  void aShardedV3PyramidOverHttpReadsByRangesOrWholeShards() throws Exception {
+    Path from = ZarrV3FixturesTest.fixtures().resolve("v3-sharded-blosc");
+    try (var files = Files.walk(from)) {
+      for (Path p : (Iterable<Path>) files::iterator) {
+        Path target = dir.resolve("v3").resolve(from.relativize(p).toString());
+        if (Files.isDirectory(p)) {
+          Files.createDirectories(target);
+        } else {
+          Files.copy(p, target);
+        }
+      }
+    }
+    for (boolean withRanges : new boolean[] {true, false}) {
+      ranges = withRanges;
+      partial.set(0);
+      try (MultiResolutionSource local = Sources.open(dir.resolve("v3").toString());
+          MultiResolutionSource remote = Sources.open(base + "/v3")) {
+        int[] d = remote.dims(0);
+        float[] a = new float[d[0] * d[1] * d[2]];
+        float[] b = new float[a.length];
+        local.read(0, 0, 0, new int[3], d, a);
+        remote.read(0, 0, 0, new int[3], d, b);
+        assertArrayEquals(a, b, "ranges " + withRanges);
+      }
+      assertEquals(withRanges, partial.get() > 0, "206 answers");
+    }
   }
 
   @Test

@@ -205,7 +205,16 @@ class OmeZarrMetadataTest {
     Path v3 = dir.resolve("v3");
     Files.createDirectories(v3);
     Files.writeString(v3.resolve("zarr.json"), "{\"zarr_format\": 3, \"node_type\": \"group\"}");
-    assertTrue(refused(v3).getMessage().contains("Zarr v3"), refused(v3).getMessage());
+    assertTrue(
+        refused(v3).getMessage().contains("zarr.json has no multiscales"),
+        refused(v3).getMessage());
+    Files.writeString(
+        v3.resolve("zarr.json"),
+        "{\"zarr_format\": 3, \"node_type\": \"array\", \"shape\": [4, 4],"
+            + " \"data_type\": \"uint32\", \"chunk_grid\": {\"name\": \"regular\","
+            + " \"configuration\": {\"chunk_shape\": [2, 2]}}, \"fill_value\": 0,"
+            + " \"codecs\": [{\"name\": \"bytes\"}]}");
+    assertTrue(refused(v3).getMessage().contains("data_type \"uint32\""), refused(v3).getMessage());
 
     Path empty = dir.resolve("empty");
     Files.createDirectories(empty);

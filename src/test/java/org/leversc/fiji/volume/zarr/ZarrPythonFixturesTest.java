@@ -95,13 +95,14 @@ class ZarrPythonFixturesTest {
   List<DynamicTest> everyVoxelOfEveryFixtureEqualsWhatZarrPythonWrote() {
     List<DynamicTest> tests = new ArrayList<>();
     for (JsonNode f : manifest.get("fixtures")) {
-      tests.add(DynamicTest.dynamicTest(f.get("name").asText(), () -> checkFixture(f)));
+      tests.add(DynamicTest.dynamicTest(f.get("name").asText(), () -> checkFixture(dir, f)));
     }
     assertTrue(tests.size() >= 15, "one fixture per codec");
     return tests;
   }
 
-  private static void checkFixture(JsonNode f) throws IOException {
+  /** Checks one fixture of a write_fixtures.py manifest against the formula. */
+  static void checkFixture(Path dir, JsonNode f) throws IOException {
     String name = f.get("name").asText();
     String kind = f.get("kind").asText();
     String axes = f.get("axes").asText();
