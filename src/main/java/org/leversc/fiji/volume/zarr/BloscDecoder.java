@@ -62,6 +62,17 @@ public final class BloscDecoder {
    *     (snappy) or a stream does not decode to its size
    */
   public static byte[] decode(byte[] src) throws IOException {
+    return decode(src, -1);
+  }
+
+  /**
+   * Decodes a Blosc1 chunk that must hold {@code expected} bytes (checked before anything is
+   * allocated; −1: any size).
+   *
+   * @throws IOException as {@link #decode(byte[])}, and where the header's size is not {@code
+   *     expected}
+   */
+  public static byte[] decode(byte[] src, int expected) throws IOException {
     if (src.length < HEADER) {
       throw new IOException("blosc: " + src.length + " bytes, shorter than the 16-byte header");
     }
@@ -86,6 +97,9 @@ public final class BloscDecoder {
               + " decoded, but the chunk holds "
               + src.length);
     }
+    if (expected >= 0 && nbytes != expected) {
+      throw new IOException("blosc: header says " + nbytes + " bytes, the chunk holds " + expected);
+    }
     byte[] out = new byte[nbytes];
     if (nbytes == 0) {
       return out;
@@ -97,7 +111,7 @@ public final class BloscDecoder {
       System.arraycopy(src, HEADER, out, 0, nbytes);
       return out;
     }
-    if (typesize < 1 || blocksize <= 0) {
+    if (typesize < 1 || blocksize <= 0 || blocksize > nbytes) {
       throw new IOException("blosc: typesize " + typesize + ", blocksize " + blocksize);
     }
     int compressor = flags >>> 5;

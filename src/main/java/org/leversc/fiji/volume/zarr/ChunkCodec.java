@@ -31,7 +31,7 @@ public interface ChunkCodec {
     String id = compressor.path("id").asText("");
     switch (id) {
       case "blosc":
-        return (encoded, size) -> BloscDecoder.decode(encoded);
+        return BloscDecoder::decode;
       case "zlib":
         return (encoded, size) -> inflate(encoded, size, false);
       case "gzip":

@@ -82,12 +82,18 @@ public final class DirectoryStore implements ZarrStore {
 
   @Override
   public String describe(String key) {
-    return resolve(key).toString();
+    return key.isEmpty() ? root.toString() : root + "/" + key;
   }
 
-  private Path resolve(String key) {
-    if (key.startsWith("/") || key.contains("..") || key.contains("\\")) {
-      throw new IllegalArgumentException("not a store key: " + key);
+  /** A key's file: keys never leave the root (no "..", no absolute paths). */
+  private Path resolve(String key) throws IOException {
+    for (String part : key.split("/", -1)) {
+      if (part.equals("..") || part.contains("\\") || part.contains(":")) {
+        throw new IOException("not a key inside " + root + ": " + key);
+      }
+    }
+    if (key.startsWith("/")) {
+      throw new IOException("not a key inside " + root + ": " + key);
     }
     return key.isEmpty() ? root : root.resolve(key);
   }

@@ -62,8 +62,13 @@ public final class HttpStore implements ZarrStore {
    */
   private byte[] fetch(String key, String range, int length) throws IOException {
     String url = describe(key);
-    HttpRequest.Builder builder =
-        HttpRequest.newBuilder(URI.create(url)).timeout(REQUEST_TIMEOUT).GET();
+    URI uri;
+    try {
+      uri = URI.create(url);
+    } catch (IllegalArgumentException e) {
+      throw new IOException("not a URL: " + url, e);
+    }
+    HttpRequest.Builder builder = HttpRequest.newBuilder(uri).timeout(REQUEST_TIMEOUT).GET();
     if (range != null) {
       builder.header("Range", range);
     }

@@ -154,7 +154,11 @@ public final class OmeZarrSource implements MultiResolutionSource {
   public static ZarrStore storeFor(String pathOrUrl) throws IOException {
     String lower = pathOrUrl.toLowerCase(Locale.ROOT);
     if (lower.startsWith("http://") || lower.startsWith("https://")) {
-      return new HttpStore(stripSlash(pathOrUrl));
+      try {
+        return new HttpStore(stripSlash(pathOrUrl));
+      } catch (IllegalArgumentException e) {
+        throw new IOException("not an http(s) URL: " + pathOrUrl, e);
+      }
     }
     Path path;
     try {

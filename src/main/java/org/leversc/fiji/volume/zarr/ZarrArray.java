@@ -93,6 +93,18 @@ public final class ZarrArray {
     chunkElements = stride;
   }
 
+  /** Refuses chunks whose decoded size does not fit one Java array. */
+  static void checkChunkSize(int[] chunks, ZarrDataType dtype) throws IOException {
+    long bytes = dtype.size();
+    for (int c : chunks) {
+      bytes *= c;
+    }
+    if (bytes > Integer.MAX_VALUE - 64) {
+      throw new IOException(
+          "chunks " + Arrays.toString(chunks) + " of " + dtype + " are larger than 2 GiB");
+    }
+  }
+
   /**
    * Opens the array at {@code path} ("" for the store's root).
    *
@@ -158,9 +170,7 @@ public final class ZarrArray {
             meta.path("dtype").isTextual()
                 ? meta.get("dtype").asText()
                 : String.valueOf(meta.get("dtype")));
-    if (chunkElements * dtype.size() > Integer.MAX_VALUE - 64) {
-      throw new IOException("chunks " + chunkNode + " are larger than 2 GiB");
-    }
+    checkChunkSize(chunks, dtype);
     String order = meta.path("order").asText("C");
     if (!order.equals("C") && !order.equals("F")) {
       throw new IOException("order \"" + order + "\" is neither \"C\" nor \"F\"");
@@ -293,10 +303,10 @@ public final class ZarrArray {
   /** The decoded chunk, or {@link ChunkCache#MISSING}. */
   byte[] chunk(long[] index) throws IOException {
     String key = chunkKey(index);
-    byte[] cached = cache.get(key);
-    if (cached != null) {
-      return cached;
-    }
+    return cache.get(key, () -> load(index, key));
+  }
+
+  private byte[] load(long[] index, String key) throws IOException {
     byte[] stored;
     try {
       stored = locator.fetch(index);
@@ -304,41 +314,34 @@ public final class ZarrArray {
       throw new IOException(
           "chunk " + key + " of array " + describePath() + " cannot be read: " + e.getMessage(), e);
     }
-    byte[] decoded;
     if (stored == null) {
-      decoded = ChunkCache.MISSING;
-    } else {
-      int expected = chunkElements * dtype.size();
-      try {
-        decoded = codec.decode(stored, expected);
-      } catch (IOException | RuntimeException e) {
-        throw new IOException(
-            "chunk "
-                + key
-                + " of array "
-                + describePath()
-                + " cannot be decoded: "
-                + e.getMessage(),
-            e);
-      }
-      if (decoded.length != expected) {
-        throw new IOException(
-            "chunk "
-                + key
-                + " of array "
-                + describePath()
-                + " decodes to "
-                + decoded.length
-                + " bytes, expected "
-                + expected
-                + " (chunks "
-                + Arrays.toString(chunks)
-                + " of "
-                + dtype
-                + ")");
-      }
+      return ChunkCache.MISSING;
     }
-    cache.put(key, decoded);
+    int expected = chunkElements * dtype.size();
+    byte[] decoded;
+    try {
+      decoded = codec.decode(stored, expected);
+    } catch (IOException | RuntimeException e) {
+      throw new IOException(
+          "chunk " + key + " of array " + describePath() + " cannot be decoded: " + e.getMessage(),
+          e);
+    }
+    if (decoded.length != expected) {
+      throw new IOException(
+          "chunk "
+              + key
+              + " of array "
+              + describePath()
+              + " decodes to "
+              + decoded.length
+              + " bytes, expected "
+              + expected
+              + " (chunks "
+              + Arrays.toString(chunks)
+              + " of "
+              + dtype
+              + ")");
+    }
     return decoded;
   }
 

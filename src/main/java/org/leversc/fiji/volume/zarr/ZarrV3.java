@@ -86,6 +86,7 @@ final class ZarrV3 {
     Chain chain = chain(meta.path("codecs"), dataType, "codecs");
     ZarrArray.ChunkLocator keys = ZarrArray.keys(store, path, prefix, separator);
     if (chain.shard == null) {
+      ZarrArray.checkChunkSize(outer, chain.dtype);
       return new ZarrArray(
           store, path, shape, outer, chain.dtype, false, fill, keys, chain.codec, cache);
     }
@@ -106,7 +107,11 @@ final class ZarrV3 {
       }
       perShard[k] = outer[k] / inner[k];
       count *= perShard[k];
+      if (count > (1 << 26)) {
+        throw new IOException("shards of more than 2^26 inner chunks are not supported");
+      }
     }
+    ZarrArray.checkChunkSize(inner, shard.chain.dtype);
     return new ZarrArray(
         store,
         path,

@@ -52,6 +52,11 @@ public final class BloscTestEncoder {
     if (dontSplit) {
       flags |= BloscDecoder.DONT_SPLIT;
     }
+    // As c-blosc: a block is never larger than the buffer, and holds whole elements.
+    blocksize = Math.max(1, Math.min(blocksize, raw.length));
+    if (blocksize > typesize) {
+      blocksize = blocksize / typesize * typesize;
+    }
     ByteArrayOutputStream out = new ByteArrayOutputStream();
     byte[] header = new byte[16];
     header[0] = 2;

@@ -243,6 +243,77 @@ class ZarrArrayReadTest {
   }
 
   @Test
+  void threadsThatNeedTheSameChunkAtOnceFetchItOnce() throws Exception {
+    Path array = dir.resolve("a");
+    ZarrTestWriter.write(array, spec("<u2", ".", ZarrTestWriter.ZSTD));
+    DirectoryStore files = new DirectoryStore(array);
+    java.util.Map<String, java.util.concurrent.atomic.AtomicInteger> gets =
+        new java.util.concurrent.ConcurrentHashMap<>();
+    ZarrStore slow =
+        new ZarrStore() {
+          @Override
+          public byte[] get(String key) throws IOException {
+            gets.computeIfAbsent(key, k -> new java.util.concurrent.atomic.AtomicInteger())
+                .incrementAndGet();
+            if (!key.startsWith(".")) {
+              try {
+                Thread.sleep(30); // a slow store: the threads overlap
+              } catch (InterruptedException e) {
+                throw new IOException(e);
+              }
+            }
+            return files.get(key);
+          }
+
+          @Override
+          public String describe(String key) {
+            return files.describe(key);
+          }
+        };
+    try (OmeZarrSource src = OmeZarrSource.open(slow, "slow")) {
+      ExecutorService pool = Executors.newFixedThreadPool(4);
+      try {
+        List<Future<?>> jobs = new ArrayList<>();
+        java.util.concurrent.CountDownLatch start = new java.util.concurrent.CountDownLatch(1);
+        for (int t = 0; t < 4; t++) {
+          jobs.add(
+              pool.submit(
+                  () -> {
+                    start.await();
+                    checkBox(src, "<u2", 1, new int[] {0, 0, 0}, new int[] {19, 21, 13});
+                    return null;
+                  }));
+        }
+        start.countDown();
+        for (Future<?> job : jobs) {
+          job.get(60, TimeUnit.SECONDS);
+        }
+      } finally {
+        pool.shutdownNow();
+      }
+    }
+    gets.forEach(
+        (key, n) -> {
+          if (!key.startsWith(".")) {
+            assertEquals(1, n.get(), key + " fetched " + n + " times");
+          }
+        });
+    assertEquals(8, gets.keySet().stream().filter(k -> k.startsWith("1.")).count());
+  }
+
+  @Test
+  void aDatasetPathOutsideTheStoreIsRefused() throws Exception {
+    Path root = dir.resolve("img");
+    ZarrTestWriter.writeMultiscales(root, "zyx", new double[][] {{1, 1, 1}}, null, null);
+    Files.writeString(
+        root.resolve(".zattrs"),
+        Files.readString(root.resolve(".zattrs")).replace("\"0\"", "\"../a\""));
+    ZarrTestWriter.write(dir.resolve("a"), spec("<u2", ".", ZarrTestWriter.NONE));
+    IOException e = assertThrows(IOException.class, () -> OmeZarrSource.open(root.toString()));
+    assertTrue(e.getMessage().contains("not a key inside"), e.getMessage());
+  }
+
+  @Test
   void severalThreadsReadingAtOnceReadWhatWasWritten() throws Exception {
     Path array = dir.resolve("a");
     ZarrTestWriter.write(

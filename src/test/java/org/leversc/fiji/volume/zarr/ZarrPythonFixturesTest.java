@@ -231,6 +231,65 @@ class ZarrPythonFixturesTest {
   }
 
   @Test
+  void theFixturesServedByPythonsHttpServerReadAsFromTheirDirectories() throws Exception {
+    Process server =
+        new ProcessBuilder(
+                Paths.get(".venv", "bin", "python").toString(),
+                "-u",
+                "-m",
+                "http.server",
+                "0",
+                "--bind",
+                "127.0.0.1",
+                "--directory",
+                dir.toString())
+            .redirectErrorStream(true)
+            .start();
+    try {
+      // "Serving HTTP on 127.0.0.1 port 12345 (http://127.0.0.1:12345/) ..."
+      java.io.BufferedReader out =
+          new java.io.BufferedReader(
+              new java.io.InputStreamReader(server.getInputStream(), StandardCharsets.UTF_8));
+      String line = out.readLine();
+      assertTrue(line != null && line.contains(" port "), "http.server said " + line);
+      int port = Integer.parseInt(line.replaceAll(".* port (\\d+).*", "$1"));
+      Thread drain =
+          new Thread(
+              () -> {
+                try {
+                  while (out.readLine() != null) {
+                    // the request log
+                  }
+                } catch (IOException e) {
+                  // the server stopped
+                }
+              });
+      drain.setDaemon(true);
+      drain.start();
+      for (String name : List.of("blosc-lz4-shuffle", "none-missing-chunks", "zlib-bigendian")) {
+        try (MultiResolutionSource local = Sources.open(dir.resolve(name).toString());
+            MultiResolutionSource remote = Sources.open("http://127.0.0.1:" + port + "/" + name)) {
+          assertEquals(local.levels(), remote.levels());
+          for (int l = 0; l < local.levels(); l++) {
+            int[] d = local.dims(l);
+            assertArrayEquals(d, remote.dims(l));
+            float[] a = new float[d[0] * d[1] * d[2]];
+            float[] b = new float[a.length];
+            local.read(l, local.frames() - 1, local.channels() - 1, new int[3], d, a);
+            remote.read(l, local.frames() - 1, local.channels() - 1, new int[3], d, b);
+            assertArrayEquals(a, b, name + " level " + l);
+          }
+        }
+      }
+    } finally {
+      server.destroy();
+      if (!server.waitFor(10, TimeUnit.SECONDS)) {
+        server.destroyForcibly();
+      }
+    }
+  }
+
+  @Test
   void theFixturesCoverEveryBloscCompressorAndShuffleMode() throws IOException {
     List<String> headers = new ArrayList<>();
     for (JsonNode f : manifest.get("fixtures")) {
