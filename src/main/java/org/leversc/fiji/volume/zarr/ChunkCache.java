@@ -89,20 +89,25 @@ final class ChunkCache {
     return chunks.get(key);
   }
 
+  /** What an entry costs: the chunk, the key and the map's own objects. */
+  private static long cost(String key, byte[] chunk) {
+    return chunk.length + 2L * key.length() + 128;
+  }
+
   synchronized void put(String key, byte[] chunk) {
-    long size = chunk.length + 64L;
+    long size = cost(key, chunk);
     if (size > budget) {
       return;
     }
     byte[] old = chunks.put(key, chunk);
     if (old != null) {
-      bytes -= old.length + 64L;
+      bytes -= cost(key, old);
     }
     bytes += size;
     var it = chunks.entrySet().iterator();
     while (bytes > budget && it.hasNext()) {
       Map.Entry<String, byte[]> eldest = it.next();
-      bytes -= eldest.getValue().length + 64L;
+      bytes -= cost(eldest.getKey(), eldest.getValue());
       it.remove();
     }
   }
