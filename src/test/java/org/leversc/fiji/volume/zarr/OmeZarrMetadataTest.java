@@ -109,6 +109,7 @@ class OmeZarrMetadataTest {
       assertArrayEquals(new double[] {1, 2, 4}, src.voxelSize(1));
       assertEquals("micrometer", src.units()[0]);
       assertEquals("1", src.array(0).path());
+      assertArrayEquals(new int[] {8, 8, 4}, src.chunkShape(0));
     }
   }
 
