@@ -11,9 +11,9 @@ import net.jpountz.lz4.LZ4Factory;
  * offsets, each block shuffled and split into streams as c-blosc splits it, a stream stored raw
  * where compressing does not make it smaller.
  */
-final class BloscTestEncoder {
+public final class BloscTestEncoder {
 
-  enum Compressor {
+  public enum Compressor {
     BLOSCLZ(0),
     LZ4(1),
     ZLIB(3),
@@ -51,6 +51,11 @@ final class BloscTestEncoder {
     }
     if (dontSplit) {
       flags |= BloscDecoder.DONT_SPLIT;
+    }
+    // As c-blosc: a block is never larger than the buffer, and holds whole elements.
+    blocksize = Math.max(1, Math.min(blocksize, raw.length));
+    if (blocksize > typesize) {
+      blocksize = blocksize / typesize * typesize;
     }
     ByteArrayOutputStream out = new ByteArrayOutputStream();
     byte[] header = new byte[16];
