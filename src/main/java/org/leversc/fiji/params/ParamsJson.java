@@ -28,6 +28,9 @@ public final class ParamsJson {
   /** The wire names of the three parameter sets, as in the API paths and snapshots. */
   public static final List<String> KINDS = List.of("viewParams", "renderParams", "uiParams");
 
+  /** The wire form of {@code viewParams.level} {@link ViewParams#LEVEL_AUTO}. */
+  public static final String LEVEL_AUTO = "auto";
+
   private ParamsJson() {}
 
   /** One parameter set of a state by its wire name. */
@@ -156,6 +159,11 @@ public final class ParamsJson {
     o.put("sampleRate", v.sampleRate());
     o.put("time", v.time());
     o.put("renderMode", v.renderMode().wireName());
+    if (v.autoLevel()) {
+      o.put("level", LEVEL_AUTO);
+    } else {
+      o.put("level", v.level());
+    }
     return o;
   }
 
@@ -227,7 +235,25 @@ public final class ParamsJson {
       }
       v = v.withRenderMode(RenderMode.parse(field, m.asText()));
     }
+    if (node.has("level")) {
+      v = v.withLevel(level(p + ".level", node.get("level")));
+    }
     return v;
+  }
+
+  /** {@code "auto"} or an integer ≥ 0 (SPEC §5); the upper bound is the image's (validate). */
+  private static int level(String field, JsonNode n) {
+    if (n.isTextual() && n.asText().equalsIgnoreCase(LEVEL_AUTO)) {
+      return ViewParams.LEVEL_AUTO;
+    }
+    if (n.isNumber()) {
+      double d = n.asDouble();
+      if (d == Math.rint(d) && d >= 0 && d <= Integer.MAX_VALUE) {
+        return (int) d;
+      }
+    }
+    throw new InvalidParameterException(
+        field, "must be \"auto\" or an integer ≥ 0 (a resolution level), got " + n);
   }
 
   /**

@@ -1,0 +1,42 @@
+package org.leversc.fiji.params;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.leversc.fiji.volume.multires.MultiResolutionSource;
+
+/**
+ * The resolution levels of the image a state shows (SPEC §2a): the [X, Y, Z] of each level, finest
+ * first. A multiresolution image is recognised by its link: a state whose {@link
+ * FigureState.ImageLink#source()} is the {@link MultiResolutionSource} it shows has that source's
+ * levels; every other image (in core, downsampled or not) has one level, its original grid. This is
+ * the one place {@code /info} and the {@code viewParams.level} check read the levels from.
+ */
+public final class ImageLevels {
+
+  private ImageLevels() {}
+
+  /** Each level's [X, Y, Z], finest first; empty while the figure shows no image. */
+  public static List<int[]> of(FigureState s) {
+    if (s.link().source() instanceof MultiResolutionSource m) {
+      return of(m);
+    }
+    if (s.volume() == null) {
+      return List.of();
+    }
+    return List.of(s.volume().sourceGeometry().dims());
+  }
+
+  /** A source's levels' [X, Y, Z], finest first. */
+  public static List<int[]> of(MultiResolutionSource m) {
+    List<int[]> out = new ArrayList<>();
+    for (int l = 0; l < m.levels(); l++) {
+      out.add(m.dims(l).clone());
+    }
+    return out;
+  }
+
+  /** The number of levels {@code viewParams.level} may choose from (1 while empty). */
+  public static int count(FigureState s) {
+    return Math.max(1, of(s).size());
+  }
+}
