@@ -17,13 +17,17 @@ import org.eclipse.jetty.http.BadMessageException;
 import org.leversc.fiji.Version;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.FigureBusyException;
+import org.leversc.fiji.figure.MultiResolutionShower;
 import org.leversc.fiji.figure.PickResult;
 import org.leversc.fiji.params.FigureState;
+import org.leversc.fiji.params.ImageLevels;
 import org.leversc.fiji.params.InvalidParameterException;
 import org.leversc.fiji.params.ParamsJson;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.volume.ChannelInfo;
 import org.leversc.fiji.volume.Volume;
+import org.leversc.fiji.volume.multires.CacheBudgets;
+import org.leversc.fiji.volume.multires.Sources;
 
 /**
  * Serves one figure over HTTP on the loopback interface (SPEC §6): parameters, image upload, frame
@@ -38,6 +42,9 @@ public final class FigureServer implements AutoCloseable {
   /** How long /drawComplete waits for an outstanding frame before answering false. */
   static final long DRAW_COMPLETE_WAIT_MS = 250;
 
+  /** The {@code /screenCap} header that says whether the frame is complete (SPEC §2a). */
+  public static final String COMPLETE_HEADER = "X-Leversc-Complete";
+
   private final Figure figure;
 
   /** Memory that unfinished uploads may hold (SPEC §6). */
@@ -45,13 +52,20 @@ public final class FigureServer implements AutoCloseable {
 
   private final ServerOptions options;
   private final RequestBodies bodies;
+  private final OpenRequest opens;
   private final Javalin app;
   private final int port;
 
-  private FigureServer(Figure figure, ServerOptions options, int requestedPort) {
+  private FigureServer(
+      Figure figure,
+      ServerOptions options,
+      int requestedPort,
+      MultiResolutionShower shower,
+      OpenRequest.Opener opener) {
     this.figure = figure;
     this.options = options;
     this.bodies = new RequestBodies(options.maxConcurrentBodies());
+    this.opens = new OpenRequest(figure, options.openPolicy(), opener, shower);
     this.app =
         Javalin.create(
             config -> {
@@ -100,7 +114,29 @@ public final class FigureServer implements AutoCloseable {
    * @throws IllegalStateException where the port is taken
    */
   public static FigureServer start(Figure figure, int port, ServerOptions options) {
-    return new FigureServer(figure, options, port);
+    return start(figure, port, options, MultiResolutionShower.standard(CacheBudgets.defaults()));
+  }
+
+  /**
+   * Starts serving a figure whose {@code POST /open} shows sources with {@code shower} (carrying
+   * the figure's cache budgets).
+   */
+  public static FigureServer start(
+      Figure figure, int port, ServerOptions options, MultiResolutionShower shower) {
+    return start(figure, port, options, shower, Sources::open);
+  }
+
+  /**
+   * As {@link #start(Figure, int, ServerOptions, MultiResolutionShower)}, opening with {@code
+   * opener} (tests).
+   */
+  static FigureServer start(
+      Figure figure,
+      int port,
+      ServerOptions options,
+      MultiResolutionShower shower,
+      OpenRequest.Opener opener) {
+    return new FigureServer(figure, options, port, shower, opener);
   }
 
   /** The port listened on. */
@@ -116,6 +152,7 @@ public final class FigureServer implements AutoCloseable {
     app.before(this::checkAccess);
     app.get("/info", guarded(ctx -> json(ctx, info())));
     app.post("/loadfig", guarded(this::loadfig));
+    app.post("/open", guarded(ctx -> json(ctx, opens.open(body(ctx)))));
     for (String kind : ParamsJson.KINDS) {
       parameterRoutes(kind);
     }
@@ -245,12 +282,17 @@ public final class FigureServer implements AutoCloseable {
     o.put("port", port);
     o.put("renderer", figure.rendererDescription());
     o.put("pid", ProcessHandle.current().pid());
-    Volume v = figure.volume();
-    o.set("image", v == null ? null : imageInfo(v));
+    FigureState s = figure.state();
+    Volume v = s.volume();
+    o.set("image", v == null ? null : imageInfo(v, ImageLevels.of(s)));
     return o;
   }
 
-  static ObjectNode imageInfo(Volume v) {
+  /**
+   * The {@code /info} image of a volume whose resolution levels are {@code levels} ([X, Y, Z] each,
+   * finest first; for an in-core image the original grid alone).
+   */
+  static ObjectNode imageInfo(Volume v, java.util.List<int[]> levels) {
     ObjectNode img = ParamsJson.object();
     ArrayNode dims = img.putArray("Dimensions");
     for (int d : v.sourceGeometry().dims()) {
@@ -282,6 +324,10 @@ public final class FigureServer implements AutoCloseable {
     if (v.note() != null) {
       img.put("Note", v.note());
     }
+    ArrayNode lv = img.putArray("ResolutionLevels");
+    for (int[] d : levels) {
+      lv.addArray().add(d[0]).add(d[1]).add(d[2]);
+    }
     return img;
   }
 
@@ -312,7 +358,7 @@ public final class FigureServer implements AutoCloseable {
         throw HttpError.badRequest(e.getMessage());
       }
     }
-    json(ctx, imageInfo(v));
+    json(ctx, imageInfo(v, java.util.List.of(v.sourceGeometry().dims())));
   }
 
   private void screenCap(Context ctx) throws IOException {
@@ -334,6 +380,8 @@ public final class FigureServer implements AutoCloseable {
         throw HttpError.badRequest(e.getMessage());
       }
     }
+    // A preview where the complete frame did not come in time (SPEC §2a).
+    ctx.header(COMPLETE_HEADER, Boolean.toString(f.complete()));
     if ("rgb".equals(format)) {
       // Raw pixels for scripts: rows top-down, 3 bytes a pixel, no encoding cost.
       byte[] rgb = new byte[f.width() * f.height() * 3];

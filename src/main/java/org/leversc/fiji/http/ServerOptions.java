@@ -14,6 +14,7 @@ package org.leversc.fiji.http;
  *     (408 after that)
  * @param minBodyBytesPerSecond a body must arrive at least this fast on average (408 otherwise), so
  *     a trickle cannot hold a thread for long either
+ * @param openPolicy what {@code POST /open} may open ({@link OpenPolicy#NONE}: nothing)
  */
 public record ServerOptions(
     long maxUploadBytes,
@@ -21,7 +22,30 @@ public record ServerOptions(
     String token,
     int maxConcurrentBodies,
     long bodyIdleTimeoutMillis,
-    long minBodyBytesPerSecond) {
+    long minBodyBytesPerSecond,
+    OpenPolicy openPolicy) {
+
+  public ServerOptions {
+    java.util.Objects.requireNonNull(openPolicy, "openPolicy");
+  }
+
+  /** Limits that open nothing by path or URL. */
+  public ServerOptions(
+      long maxUploadBytes,
+      long maxJsonBytes,
+      String token,
+      int maxConcurrentBodies,
+      long bodyIdleTimeoutMillis,
+      long minBodyBytesPerSecond) {
+    this(
+        maxUploadBytes,
+        maxJsonBytes,
+        token,
+        maxConcurrentBodies,
+        bodyIdleTimeoutMillis,
+        minBodyBytesPerSecond,
+        OpenPolicy.NONE);
+  }
 
   /** Environment variable holding the access token (SPEC §6). */
   public static final String TOKEN_VARIABLE = "LEVERSC_TOKEN";
@@ -47,7 +71,8 @@ public record ServerOptions(
         token,
         maxConcurrentBodies,
         bodyIdleTimeoutMillis,
-        minBodyBytesPerSecond);
+        minBodyBytesPerSecond,
+        openPolicy);
   }
 
   public ServerOptions withToken(String t) {
@@ -57,12 +82,25 @@ public record ServerOptions(
         t,
         maxConcurrentBodies,
         bodyIdleTimeoutMillis,
-        minBodyBytesPerSecond);
+        minBodyBytesPerSecond,
+        openPolicy);
   }
 
   /** The same limits with another bound on bodies read at once, idle time and rate. */
   public ServerOptions withBodyLimits(int concurrent, long idleMillis, long minBytesPerSecond) {
     return new ServerOptions(
-        maxUploadBytes, maxJsonBytes, token, concurrent, idleMillis, minBytesPerSecond);
+        maxUploadBytes, maxJsonBytes, token, concurrent, idleMillis, minBytesPerSecond, openPolicy);
+  }
+
+  /** The same limits with another policy for {@code POST /open}. */
+  public ServerOptions withOpenPolicy(OpenPolicy p) {
+    return new ServerOptions(
+        maxUploadBytes,
+        maxJsonBytes,
+        token,
+        maxConcurrentBodies,
+        bodyIdleTimeoutMillis,
+        minBodyBytesPerSecond,
+        p);
   }
 }

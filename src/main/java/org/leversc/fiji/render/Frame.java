@@ -16,8 +16,11 @@ import java.util.Arrays;
  * @param width pixels per row
  * @param height rows
  * @param rgb width·height packed pixels
+ * @param complete false for a preview of a multiresolution image drawn before every brick it needs
+ *     was loaded (SPEC §2a; {@code /screenCap} then says {@code X-Leversc-Complete: false}); true
+ *     for every other frame
  */
-public record Frame(int width, int height, int[] rgb) {
+public record Frame(int width, int height, int[] rgb, boolean complete) {
 
   public Frame {
     if (rgb.length != width * height) {
@@ -25,9 +28,19 @@ public record Frame(int width, int height, int[] rgb) {
     }
   }
 
+  /** A complete frame. */
+  public Frame(int width, int height, int[] rgb) {
+    this(width, height, rgb, true);
+  }
+
   /** A frame with its own copy of the pixels. */
   public Frame copy() {
-    return new Frame(width, height, rgb.clone());
+    return new Frame(width, height, rgb.clone(), complete);
+  }
+
+  /** This frame's pixels (shared), marked complete or a preview. */
+  public Frame withComplete(boolean c) {
+    return c == complete ? this : new Frame(width, height, rgb, c);
   }
 
   public int pixel(int x, int y) {

@@ -1,0 +1,49 @@
+package org.leversc.fiji.figure;
+
+import java.util.Objects;
+import org.leversc.fiji.params.FigureState;
+import org.leversc.fiji.volume.Volume;
+import org.leversc.fiji.volume.multires.CacheBudgets;
+import org.leversc.fiji.volume.multires.MultiResolutionSource;
+
+/**
+ * Shows a multiresolution source in a figure (SPEC §2a): the one way every entry point ({@code POST
+ * /open}, the Fiji command, {@code lsc.open}, {@code lsc.show(levels, …)}) hands a source to a
+ * figure. The entry points open the source and choose the figure; what showing it takes (the coarse
+ * in-core volume, the brick cache under the budgets, progressive frames) is the figure's.
+ */
+@FunctionalInterface
+public interface MultiResolutionShower {
+
+  /**
+   * Shows {@code source} in {@code figure} in place of the image it shows. On success the figure
+   * owns the source and closes it when it shows another image or closes; where this throws, the
+   * image shown before stays and the caller still owns (and closes) the source.
+   *
+   * @param link the image's link, whose {@link FigureState.ImageLink#source()} is {@code source}
+   *     (so {@link org.leversc.fiji.params.ImageLevels} finds its levels); the state must keep it
+   * @return the in-core volume the figure shows now: the coarsest level, with {@link
+   *     Volume#sourceGeometry()} level 0's grid
+   * @throws IllegalArgumentException where the source cannot be shown, saying why
+   * @throws UnsupportedOperationException where figures cannot show multiresolution images
+   */
+  Volume show(Figure figure, MultiResolutionSource source, FigureState.ImageLink link);
+
+  /** The answer of {@link #standard} until figures show multiresolution images. */
+  MultiResolutionShower NOT_WIRED =
+      (f, s, l) -> {
+        throw new UnsupportedOperationException(
+            "this viewer cannot show multiresolution images yet (" + s.title() + ")");
+      };
+
+  /**
+   * How figures show multiresolution sources, with the caches of each figure held to {@code
+   * budgets} (from {@code --gpu-cache}/{@code --ram-cache}, Fiji's Cache Settings, or the
+   * defaults). The entry points all come through here.
+   */
+  static MultiResolutionShower standard(CacheBudgets budgets) {
+    Objects.requireNonNull(budgets, "budgets");
+    // The figure's own showing (coarse volume, brick cache, progressive frames) plugs in here.
+    return NOT_WIRED;
+  }
+}

@@ -1,0 +1,182 @@
+package org.leversc.fiji.http;
+
+import java.io.IOException;
+import java.net.URI;
+import java.net.URISyntaxException;
+import java.nio.file.AccessDeniedException;
+import java.nio.file.InvalidPathException;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.regex.Pattern;
+
+/**
+ * What {@code POST /open} may open (SPEC §2a): local paths inside the roots a figure was started
+ * with ({@code --open-roots}), after resolving links, and http(s) URLs where it was started with
+ * {@code --open-urls}. A figure started with neither refuses every request (403). Fiji's own dialog
+ * and scripts in Fiji do not go through this.
+ *
+ * @param roots directories whose contents may be opened (absolute); empty: no paths
+ * @param urls whether http and https URLs may be opened
+ */
+public record OpenPolicy(List<Path> roots, boolean urls) {
+
+  /** Nothing may be opened by path or URL. */
+  public static final OpenPolicy NONE = new OpenPolicy(List.of(), false);
+
+  /** A scheme as URLs begin (two letters at least, so that C:\ stays a path). */
+  private static final Pattern SCHEME = Pattern.compile("^[A-Za-z][A-Za-z0-9+.-]+:");
+
+  public OpenPolicy {
+    List<Path> abs = new ArrayList<>();
+    for (Path r : roots) {
+      abs.add(r.toAbsolutePath().normalize());
+    }
+    roots = List.copyOf(abs);
+  }
+
+  /**
+   * The roots of {@code --open-roots=DIR[,DIR…]}: each an existing directory.
+   *
+   * @throws IllegalArgumentException naming a root that is empty or not a directory
+   */
+  public static List<Path> parseRoots(String commaSeparated) {
+    List<Path> out = new ArrayList<>();
+    for (String part : commaSeparated.split(",", -1)) {
+      String p = part.trim();
+      if (p.isEmpty()) {
+        throw new IllegalArgumentException(
+            "--open-roots: an empty directory name in \"" + commaSeparated + "\"");
+      }
+      Path dir;
+      try {
+        dir = Path.of(p);
+      } catch (InvalidPathException e) {
+        throw new IllegalArgumentException("--open-roots: not a path: " + p);
+      }
+      if (!java.nio.file.Files.isDirectory(dir)) {
+        throw new IllegalArgumentException("--open-roots: not a directory: " + p);
+      }
+      out.add(dir);
+    }
+    return out;
+  }
+
+  /** Whether anything at all may be opened. */
+  public boolean allowsAny() {
+    return urls || !roots.isEmpty();
+  }
+
+  /**
+   * Checks a requested path or URL.
+   *
+   * @return what to open: the URL as given, or the path with every link resolved (so the files read
+   *     are the ones checked)
+   * @throws HttpError 403 where the policy refuses it, 404 where a path inside a root does not
+   *     exist, 400 where it is neither an absolute path nor an http(s) URL
+   */
+  public String check(String requested) {
+    if (requested.isEmpty()) {
+      throw HttpError.badRequest("path is empty: send a directory or an http(s) URL");
+    }
+    if (SCHEME.matcher(requested).find()) {
+      return checkUrl(requested);
+    }
+    if (roots.isEmpty()) {
+      throw new HttpError(
+          403,
+          "this viewer opens no paths: start it with --open-roots=DIR[,DIR…] to allow the"
+              + " directories under those");
+    }
+    Path p;
+    try {
+      p = Path.of(requested);
+    } catch (InvalidPathException e) {
+      throw HttpError.badRequest("not a path: " + e.getMessage());
+    }
+    if (!p.isAbsolute()) {
+      throw HttpError.badRequest(
+          "path must be absolute (the viewer's working directory is not the client's): "
+              + requested);
+    }
+    Path real;
+    try {
+      real = p.toRealPath();
+    } catch (NoSuchFileException e) {
+      // Say "not found" only inside a root, so the answer tells nothing about other places.
+      if (insideLexically(p.normalize())) {
+        throw new HttpError(404, "no such file or directory: " + requested);
+      }
+      throw outside(requested);
+    } catch (AccessDeniedException e) {
+      throw new HttpError(403, "the viewer may not read " + requested);
+    } catch (IOException e) {
+      throw HttpError.badRequest("cannot resolve " + requested + ": " + e);
+    }
+    for (Path root : realRoots()) {
+      if (real.startsWith(root)) {
+        return real.toString();
+      }
+    }
+    throw outside(requested);
+  }
+
+  private HttpError outside(String requested) {
+    return new HttpError(
+        403,
+        requested + " is outside the directories this viewer may open (links resolved): " + roots);
+  }
+
+  private String checkUrl(String requested) {
+    URI u;
+    try {
+      u = new URI(requested);
+    } catch (URISyntaxException e) {
+      throw HttpError.badRequest("not a URL: " + e.getMessage());
+    }
+    String scheme = u.getScheme().toLowerCase(Locale.ROOT);
+    if (!scheme.equals("http") && !scheme.equals("https")) {
+      throw HttpError.badRequest(
+          "only http and https URLs can be opened (or an absolute local path), not "
+              + scheme
+              + ":");
+    }
+    if (u.getHost() == null) {
+      throw HttpError.badRequest("the URL names no host: " + requested);
+    }
+    if (!urls) {
+      throw new HttpError(
+          403, "this viewer opens no URLs: start it with --open-urls to allow http(s) sources");
+    }
+    return requested;
+  }
+
+  /** The roots as they are on disk now (a root removed since is skipped). */
+  private List<Path> realRoots() {
+    List<Path> out = new ArrayList<>();
+    for (Path r : roots) {
+      try {
+        out.add(r.toRealPath());
+      } catch (IOException e) {
+        // gone: nothing under it can be opened
+      }
+    }
+    return out;
+  }
+
+  private boolean insideLexically(Path p) {
+    for (Path r : roots) {
+      if (p.startsWith(r)) {
+        return true;
+      }
+    }
+    for (Path r : realRoots()) {
+      if (p.startsWith(r)) {
+        return true;
+      }
+    }
+    return false;
+  }
+}

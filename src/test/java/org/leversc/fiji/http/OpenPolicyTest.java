@@ -1,0 +1,103 @@
+package org.leversc.fiji.http;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** What {@code POST /open} may open (SPEC §2a): roots after resolving links, http(s) URLs. */
+class OpenPolicyTest {
+
+  @TempDir Path tmp;
+
+  private static int status(OpenPolicy p, String requested) {
+    return assertThrows(HttpError.class, () -> p.check(requested), requested).status();
+  }
+
+  private static String message(OpenPolicy p, String requested) {
+    return assertThrows(HttpError.class, () -> p.check(requested), requested).getMessage();
+  }
+
+  @Test
+  void aFigureStartedWithoutRootsOrUrlsOpensNothing() throws Exception {
+    Path img = Files.createDirectories(tmp.resolve("img.zarr"));
+    assertEquals(403, status(OpenPolicy.NONE, img.toString()));
+    assertTrue(message(OpenPolicy.NONE, img.toString()).contains("--open-roots"));
+    assertEquals(403, status(OpenPolicy.NONE, "http://127.0.0.1:8000/img.zarr"));
+    assertTrue(message(OpenPolicy.NONE, "https://example.org/a.zarr").contains("--open-urls"));
+    assertEquals(403, status(new OpenPolicy(List.of(tmp), false), "http://localhost/a.zarr"));
+  }
+
+  @Test
+  void pathsInsideARootOpenAsTheirRealPath() throws Exception {
+    Path root = Files.createDirectories(tmp.resolve("data"));
+    Path img = Files.createDirectories(root.resolve("sub/img.zarr"));
+    OpenPolicy p = new OpenPolicy(List.of(root), false);
+    assertEquals(img.toRealPath().toString(), p.check(img.toString()));
+    assertEquals(root.toRealPath().toString(), p.check(root.toString()), "the root itself");
+    assertEquals(img.toRealPath().toString(), p.check(root + "/sub/../sub/img.zarr"));
+  }
+
+  @Test
+  void linksAreResolvedBeforeTheCheck() throws Exception {
+    Path root = Files.createDirectories(tmp.resolve("data"));
+    Path secret = Files.createDirectories(tmp.resolve("secret/img.zarr"));
+    Path inside = Files.createDirectories(root.resolve("img.zarr"));
+    Files.createSymbolicLink(root.resolve("escape"), secret);
+    OpenPolicy p = new OpenPolicy(List.of(root), false);
+    assertEquals(403, status(p, root.resolve("escape").toString()), "a link out of the root");
+    assertTrue(message(p, root.resolve("escape").toString()).contains("outside"));
+    assertEquals(403, status(p, root + "/../secret/img.zarr"), "dot-dot out of the root");
+    // A link elsewhere that leads into a root is fine: what is read lies inside.
+    Path outsideLink = Files.createSymbolicLink(tmp.resolve("shortcut"), inside);
+    assertEquals(inside.toRealPath().toString(), p.check(outsideLink.toString()));
+    // A root given through a link allows what lies under its target.
+    Path rootLink = Files.createSymbolicLink(tmp.resolve("rootlink"), root);
+    OpenPolicy viaLink = new OpenPolicy(List.of(rootLink), false);
+    assertEquals(inside.toRealPath().toString(), viaLink.check(inside.toString()));
+    assertEquals(inside.toRealPath().toString(), viaLink.check(rootLink + "/img.zarr"));
+  }
+
+  @Test
+  void missingPathsAre404InsideARootAnd403Elsewhere() throws Exception {
+    Path root = Files.createDirectories(tmp.resolve("data"));
+    OpenPolicy p = new OpenPolicy(List.of(root), false);
+    assertEquals(404, status(p, root.resolve("nothing.zarr").toString()));
+    assertTrue(message(p, root.resolve("nothing.zarr").toString()).contains("no such"));
+    assertEquals(403, status(p, tmp.resolve("elsewhere/nothing.zarr").toString()));
+  }
+
+  @Test
+  void relativePathsAndOtherSchemesAreBadRequests() throws Exception {
+    OpenPolicy p = new OpenPolicy(List.of(tmp), true);
+    assertEquals(400, status(p, "img.zarr"));
+    assertTrue(message(p, "img.zarr").contains("absolute"));
+    assertEquals(400, status(p, ""));
+    for (String u : new String[] {"ftp://example.org/a", "file:///etc", "s3://bucket/a.zarr"}) {
+      assertEquals(400, status(p, u), u);
+      assertTrue(message(p, u).contains("http"), u);
+    }
+    assertEquals(400, status(p, "http:///no-host"));
+    assertEquals("https://example.org/a.zarr", p.check("https://example.org/a.zarr"));
+    assertEquals("HTTP://127.0.0.1:8123/a.zarr", p.check("HTTP://127.0.0.1:8123/a.zarr"));
+  }
+
+  @Test
+  void rootsMustBeExistingDirectories() throws Exception {
+    Path root = Files.createDirectories(tmp.resolve("a"));
+    Path file = Files.writeString(tmp.resolve("f.txt"), "x");
+    assertEquals(List.of(root), OpenPolicy.parseRoots(root.toString()));
+    assertEquals(2, OpenPolicy.parseRoots(root + "," + tmp).size());
+    for (String bad :
+        new String[] {"", root + ",", tmp.resolve("missing").toString(), file.toString()}) {
+      IllegalArgumentException e =
+          assertThrows(IllegalArgumentException.class, () -> OpenPolicy.parseRoots(bad), bad);
+      assertTrue(e.getMessage().startsWith("--open-roots"), e.getMessage());
+    }
+  }
+}
