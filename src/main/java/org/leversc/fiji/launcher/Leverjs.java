@@ -2,11 +2,14 @@ package org.leversc.fiji.launcher;
 
 import java.util.concurrent.CountDownLatch;
 import org.leversc.fiji.figure.Figure;
+import org.leversc.fiji.figure.MultiResolutionShower;
 import org.leversc.fiji.http.FigureServer;
+import org.leversc.fiji.http.OpenPolicy;
 import org.leversc.fiji.http.ServerOptions;
 import org.leversc.fiji.render.Renderer;
 import org.leversc.fiji.render.Renderers;
 import org.leversc.fiji.volume.SampleSpheroid;
+import org.leversc.fiji.volume.multires.CacheBudgets;
 
 /**
  * The standalone viewer process, started as {@code leverjs} (the command the original LEVERSC
@@ -15,7 +18,9 @@ import org.leversc.fiji.volume.SampleSpheroid;
  * <p>Options: {@code --port=N} (3001), {@code --figure=N} (sets the port to 3000 + N), {@code
  * --title=T}, {@code --headless}, {@code --renderer=auto|gl|cpu} (auto: GL where an X display is
  * available, else the CPU reference renderer), {@code --size=WxH} of the render area (800x600),
- * {@code --sample} (open the built-in sample).
+ * {@code --sample} (open the built-in sample), and for multiresolution images {@code
+ * --open-roots=DIR[,DIR…]} and {@code --open-urls} (what {@code POST /open} may open; nothing
+ * without them), {@code --gpu-cache=SIZE} and {@code --ram-cache=SIZE} (e.g. 256m, 2g).
  */
 public final class Leverjs {
 
@@ -29,7 +34,9 @@ public final class Leverjs {
       String renderer,
       int width,
       int height,
-      boolean sample) {
+      boolean sample,
+      OpenPolicy openPolicy,
+      CacheBudgets budgets) {
 
     static Options parse(String[] args) {
       int port = FigureServer.BASE_PORT + 1;
@@ -39,7 +46,11 @@ public final class Leverjs {
       int w = 800;
       int h = 600;
       boolean sample = false;
+      OpenFlags open = new OpenFlags();
       for (String a : args) {
+        if (open.accept(a)) {
+          continue;
+        }
         String[] kv = a.split("=", 2);
         String v = kv.length > 1 ? kv[1] : "";
         switch (kv[0]) {
@@ -62,7 +73,15 @@ public final class Leverjs {
       }
       int figure = port - FigureServer.BASE_PORT;
       return new Options(
-          port, title != null ? title : "figure " + figure, headless, renderer, w, h, sample);
+          port,
+          title != null ? title : "figure " + figure,
+          headless,
+          renderer,
+          w,
+          h,
+          sample,
+          open.policy(),
+          open.budgets());
     }
   }
 
@@ -75,7 +94,8 @@ public final class Leverjs {
       System.err.println("leverjs: " + e.getMessage());
       System.err.println(
           "usage: leverjs [--port=N | --figure=N] [--title=T] [--headless]"
-              + " [--renderer=auto|gl|cpu] [--size=WxH] [--sample]");
+              + " [--renderer=auto|gl|cpu] [--size=WxH] [--sample] "
+              + OpenFlags.USAGE);
       System.exit(2);
       return;
     }
@@ -107,7 +127,12 @@ public final class Leverjs {
     }
     FigureServer server;
     try {
-      server = FigureServer.start(figure, o.port(), ServerOptions.fromEnvironment());
+      server =
+          FigureServer.start(
+              figure,
+              o.port(),
+              ServerOptions.fromEnvironment().withOpenPolicy(o.openPolicy()),
+              MultiResolutionShower.standard(o.budgets()));
     } catch (IllegalStateException e) {
       figure.close();
       System.err.println("leverjs: " + e.getMessage());
