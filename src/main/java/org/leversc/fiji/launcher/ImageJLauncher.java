@@ -18,7 +18,9 @@ import org.scijava.Context;
  * scripts. Without a display it serves figure 1 headless and says how to get a window.
  *
  * <p>Options: {@code --no-sample}, {@code --headless}, {@code --png=FILE} (write the sample's first
- * frame), {@code --exit} (quit once that is written).
+ * frame), {@code --exit} (quit once that is written), and as {@code leverjs} takes them {@code
+ * --open-roots=DIR[,DIR…]}, {@code --open-urls}, {@code --gpu-cache=SIZE}, {@code
+ * --ram-cache=SIZE}.
  */
 public final class ImageJLauncher {
 
@@ -30,7 +32,16 @@ public final class ImageJLauncher {
     boolean headless = false;
     boolean exit = false;
     Path png = null;
+    OpenFlags open = new OpenFlags();
     for (String a : args) {
+      try {
+        if (open.accept(a)) {
+          continue;
+        }
+      } catch (IllegalArgumentException e) {
+        System.err.println("leversc: " + e.getMessage());
+        System.exit(2);
+      }
       String[] kv = a.split("=", 2);
       switch (kv[0]) {
         case "--no-sample" -> sample = false;
@@ -40,7 +51,8 @@ public final class ImageJLauncher {
         default -> {
           System.err.println("unknown option " + a);
           System.err.println(
-              "usage: ImageJLauncher [--no-sample] [--headless] [--png=FILE] [--exit]");
+              "usage: ImageJLauncher [--no-sample] [--headless] [--png=FILE] [--exit] "
+                  + OpenFlags.USAGE);
           System.exit(2);
         }
       }
@@ -57,6 +69,8 @@ public final class ImageJLauncher {
     }
     Context context = new Context();
     LeverscService lsc = context.service(LeverscService.class);
+    lsc.setOpenPolicy(open.policy());
+    lsc.setCacheBudgets(open.budgetsOver(lsc.cacheBudgets())); // over what Cache Settings saved
     LeverscViewerPlugin.setContext(context);
     if (!lsc.isHeadless()) {
       new ImageJ(ImageJ.STANDALONE);

@@ -70,7 +70,12 @@ final class OpenFlags {
 
   /** The budgets given, the defaults for those not given. */
   CacheBudgets budgets() {
-    CacheBudgets b = CacheBudgets.defaults();
+    return budgetsOver(CacheBudgets.defaults());
+  }
+
+  /** The budgets given, {@code base}'s for those not given. */
+  CacheBudgets budgetsOver(CacheBudgets base) {
+    CacheBudgets b = base;
     if (gpuBytes > 0) {
       b = b.withGpuBytes(gpuBytes);
     }
@@ -78,10 +83,5 @@ final class OpenFlags {
       b = b.withRamBytes(ramBytes);
     }
     return b;
-  }
-
-  /** Whether either budget was given. */
-  boolean budgetsGiven() {
-    return gpuBytes > 0 || ramBytes > 0;
   }
 }

@@ -110,17 +110,20 @@ public final class ScriptRunner {
   }
 
   /**
-   * Puts Plugins › Leversc Viewer into ImageJ 1: into its menu where ImageJ runs, else into its
-   * command table (what macros use), as Fiji's menu would.
+   * Puts Plugins › Leversc Viewer (and Leversc Open OME-Zarr…, Leversc Cache Settings…) into ImageJ
+   * 1: into its menu where ImageJ runs, else into its command table (what macros use), as Fiji's
+   * menu would.
    */
   static void installCommand() throws Exception {
+    String plugin = LeverscViewerPlugin.class.getName();
+    Map<String, String> entries = new java.util.LinkedHashMap<>();
+    entries.put("Leversc Viewer", plugin);
+    entries.put("Leversc Open OME-Zarr...", plugin + "(\"" + LeverscViewerPlugin.OPEN + "\")");
+    entries.put("Leversc Cache Settings...", plugin + "(\"" + LeverscViewerPlugin.CACHE + "\")");
     if (IJ.getInstance() != null) {
-      Menus.installPlugin(
-          LeverscViewerPlugin.class.getName(),
-          Menus.PLUGINS_MENU,
-          "Leversc Viewer",
-          "",
-          IJ.getInstance());
+      for (Map.Entry<String, String> e : entries.entrySet()) {
+        Menus.installPlugin(e.getValue(), Menus.PLUGINS_MENU, e.getKey(), "", IJ.getInstance());
+      }
       return;
     }
     if (Menus.getCommands() == null) {
@@ -136,7 +139,7 @@ public final class ScriptRunner {
     }
     @SuppressWarnings("unchecked")
     Hashtable<String, String> commands = Menus.getCommands();
-    commands.put("Leversc Viewer", LeverscViewerPlugin.class.getName());
+    commands.putAll(entries);
   }
 
   private static void runGroovy(

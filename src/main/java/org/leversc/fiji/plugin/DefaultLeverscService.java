@@ -3,13 +3,21 @@ package org.leversc.fiji.plugin;
 import ij.ImageListener;
 import ij.ImagePlus;
 import java.awt.GraphicsEnvironment;
+import java.io.IOException;
 import java.util.List;
+import java.util.function.Consumer;
 import net.imglib2.RandomAccessibleInterval;
 import net.imglib2.type.numeric.RealType;
+import org.leversc.fiji.figure.Figure;
+import org.leversc.fiji.figure.MultiResolutionShower;
+import org.leversc.fiji.http.OpenPolicy;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.volume.ImagePlusSource;
 import org.leversc.fiji.volume.ImgLib2Source;
 import org.leversc.fiji.volume.VoxelSource;
+import org.leversc.fiji.volume.multires.CacheBudgets;
+import org.leversc.fiji.volume.multires.MultiResolutionSource;
+import org.leversc.fiji.volume.multires.Sources;
 import org.scijava.log.LogService;
 import org.scijava.plugin.Parameter;
 import org.scijava.plugin.Plugin;
@@ -30,7 +38,15 @@ public final class DefaultLeverscService extends AbstractService implements Leve
   @Parameter(required = false)
   private LogService log;
 
-  private final FigureOpener figures = new FigureOpener(this::info, this::warn);
+  private volatile CacheBudgets budgets = CacheBudgets.defaults();
+  private volatile OpenPolicy openPolicy = OpenPolicy.NONE;
+
+  /** Multiresolution sources are shown under the budgets current when each is shown. */
+  private final MultiResolutionShower shower =
+      (f, s, l) -> MultiResolutionShower.standard(budgets).show(f, s, l);
+
+  private final FigureOpener figures =
+      new FigureOpener(this::info, this::warn, () -> openPolicy, shower);
   private final FigureWindows windows = new FigureWindows(f -> resend(f), this::close, this::warn);
 
   private final ImageListener imageListener =
@@ -54,6 +70,7 @@ public final class DefaultLeverscService extends AbstractService implements Leve
   @Override
   public void initialize() {
     ImagePlus.addImageListener(imageListener);
+    budgets = CacheSettings.load(this::warn);
   }
 
   @Override
@@ -89,15 +106,82 @@ public final class DefaultLeverscService extends AbstractService implements Leve
     }
   }
 
+  @Override
+  public LeverscFigure open(String pathOrUrl) throws IOException {
+    return open(pathOrUrl, 0);
+  }
+
+  @Override
+  public LeverscFigure open(String pathOrUrl, int number) throws IOException {
+    // Scripts and Fiji's own dialog open anything the user can read (SPEC §2a): no OpenPolicy.
+    return show(Sources.open(pathOrUrl), number);
+  }
+
+  @Override
+  public LeverscFigure show(MultiResolutionSource source, int number) {
+    boolean[] shown = {false};
+    try {
+      LeverscFigure f =
+          into(
+              number,
+              fig -> {
+                shower.show(fig, source, new FigureState.ImageLink(source.title(), source));
+                shown[0] = true;
+              });
+      return f;
+    } finally {
+      if (!shown[0]) {
+        source.close(); // nobody shows it: release its files and connections
+      }
+    }
+  }
+
+  @Override
+  public <T extends RealType<T>> LeverscFigure show(
+      List<? extends RandomAccessibleInterval<T>> levels,
+      String axes,
+      double[] voxelSize,
+      String title) {
+    return show(ImgLib2LevelSources.of(levels, axes, voxelSize, title), 0);
+  }
+
+  @Override
+  public CacheBudgets cacheBudgets() {
+    return budgets;
+  }
+
+  @Override
+  public void setCacheBudgets(CacheBudgets b) {
+    budgets = java.util.Objects.requireNonNull(b, "budgets");
+  }
+
+  @Override
+  public OpenPolicy openPolicy() {
+    return openPolicy;
+  }
+
+  @Override
+  public void setOpenPolicy(OpenPolicy p) {
+    openPolicy = java.util.Objects.requireNonNull(p, "policy");
+  }
+
   /** Shows a source in figure {@code number} (0: a new figure with the lowest free number). */
   LeverscFigure showSource(VoxelSource source, int number, FigureState.ImageLink link) {
+    return into(number, fig -> fig.show(source, link));
+  }
+
+  /**
+   * Shows an image in figure {@code number} (0: a new figure with the lowest free number): a figure
+   * opened for it is closed again where showing fails, and gets a window where there is a display.
+   */
+  private LeverscFigure into(int number, Consumer<Figure> show) {
     LeverscFigure f = number > 0 ? figures.get(number) : null;
     boolean created = f == null;
     if (created) {
       f = figures.open(number);
     }
     try {
-      f.figure().show(source, link);
+      show.accept(f.figure());
     } catch (RuntimeException e) {
       if (created) {
         close(f.number());

@@ -5,11 +5,15 @@ import java.util.Map;
 import java.util.Set;
 import java.util.TreeMap;
 import java.util.function.Consumer;
+import java.util.function.Supplier;
 import org.leversc.fiji.figure.Figure;
+import org.leversc.fiji.figure.MultiResolutionShower;
 import org.leversc.fiji.http.FigureServer;
+import org.leversc.fiji.http.OpenPolicy;
 import org.leversc.fiji.http.ServerOptions;
 import org.leversc.fiji.render.Renderer;
 import org.leversc.fiji.render.Renderers;
+import org.leversc.fiji.volume.multires.CacheBudgets;
 
 /**
  * The open figures by number, and how new ones get a number: the lowest free one whose port (3000 +
@@ -25,10 +29,27 @@ final class FigureOpener {
   private final Set<Integer> opening = new HashSet<>();
   private final Consumer<String> info;
   private final Consumer<String> warn;
+  private final Supplier<OpenPolicy> openPolicy;
+  private final MultiResolutionShower shower;
 
   FigureOpener(Consumer<String> info, Consumer<String> warn) {
+    this(
+        info, warn, () -> OpenPolicy.NONE, MultiResolutionShower.standard(CacheBudgets.defaults()));
+  }
+
+  /**
+   * @param openPolicy what a new figure's {@code POST /open} may open (read as each figure opens)
+   * @param shower how figures show multiresolution sources
+   */
+  FigureOpener(
+      Consumer<String> info,
+      Consumer<String> warn,
+      Supplier<OpenPolicy> openPolicy,
+      MultiResolutionShower shower) {
     this.info = info;
     this.warn = warn;
+    this.openPolicy = openPolicy;
+    this.shower = shower;
   }
 
   synchronized LeverscFigure get(int number) {
@@ -88,7 +109,11 @@ final class FigureOpener {
     Figure figure = new Figure(n, "figure " + n, renderer, 800, 600, warn);
     try {
       FigureServer server =
-          FigureServer.start(figure, FigureServer.BASE_PORT + n, ServerOptions.fromEnvironment());
+          FigureServer.start(
+              figure,
+              FigureServer.BASE_PORT + n,
+              ServerOptions.fromEnvironment().withOpenPolicy(openPolicy.get()),
+              shower);
       info.accept(
           "figure "
               + n

@@ -26,6 +26,7 @@ import org.leversc.fiji.params.ParamsJson;
  * Ext.leverscSetChannel(2, "alpha", "0.3");          // channels from 1, as in ImageJ
  * zoom = parseFloat(Ext.leverscGetValue("viewParams", "zoom"));
  * Ext.leverscRotate(0, 1, 0, 10);                    // 10° about the screen's y axis
+ * Ext.leverscOpen("/data/embryo.ome.zarr");         // an OME-Zarr in place of the image
  * Ext.leverscAddFrame("movie", 0, 0);                // append the view to a stack
  * run("AVI... ", "compression=JPEG frame=10 save=[movie.avi]");
  * </pre>
@@ -79,6 +80,7 @@ public final class LeverscMacroFunctions implements MacroExtension {
       ExtensionDescriptor.newDescriptor("leverscClose", this),
       ExtensionDescriptor.newDescriptor("leverscPick", this, n, n),
       ExtensionDescriptor.newDescriptor("leverscRenderKeyframes", this, s, s, n, n),
+      ExtensionDescriptor.newDescriptor("leverscOpen", this, s),
     };
   }
 
@@ -177,6 +179,11 @@ public final class LeverscMacroFunctions implements MacroExtension {
       }
       case "leverscRenderKeyframes" -> {
         return renderKeyframes(str(a[0]), str(a[1]), num(a[2]), num(a[3]));
+      }
+      case "leverscOpen" -> {
+        // A multiresolution image (directory or URL) in place of this figure's image.
+        service.open(str(a[0]), current().number());
+        return null;
       }
       case "leverscClose" -> {
         service.close(figure);

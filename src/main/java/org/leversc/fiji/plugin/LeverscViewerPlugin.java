@@ -19,6 +19,12 @@ public final class LeverscViewerPlugin implements PlugIn {
     context = c;
   }
 
+  /** The argument of the ImageJ 1 command that opens an OME-Zarr. */
+  public static final String OPEN = "open";
+
+  /** The argument of the ImageJ 1 command that sets the cache budgets. */
+  public static final String CACHE = "cache";
+
   @Override
   public void run(String arg) {
     Context c = context;
@@ -26,16 +32,37 @@ public final class LeverscViewerPlugin implements PlugIn {
       c = new Context();
       context = c;
     }
-    // Read the current image here: ImageJ 1 knows it on this thread, not on the command's.
-    // Waits for the figure, so that a macro's next line can use it.
+    // Read the current image and the macro's options here: ImageJ 1 knows them on this thread,
+    // not on the command's. Waits for the command, so that a macro's next line can use it.
     try {
-      c.service(CommandService.class)
-          .run(LeverscViewerCommand.class, true, "image", WindowManager.getCurrentImage())
-          .get();
+      CommandService commands = c.service(CommandService.class);
+      if (OPEN.equals(arg)) {
+        commands.run(OpenOmeZarrCommand.class, true, "location", macroValue("location")).get();
+      } else if (CACHE.equals(arg)) {
+        commands
+            .run(
+                CacheSettingsCommand.class,
+                true,
+                "gpu",
+                macroValue("gpu"),
+                "ram",
+                macroValue("ram"))
+            .get();
+      } else {
+        commands
+            .run(LeverscViewerCommand.class, true, "image", WindowManager.getCurrentImage())
+            .get();
+      }
     } catch (InterruptedException e) {
       Thread.currentThread().interrupt();
     } catch (java.util.concurrent.ExecutionException e) {
       ij.IJ.log("Leversc Viewer: " + e.getCause());
     }
+  }
+
+  /** A value of the running macro's options ({@code key=value}), or null. */
+  private static String macroValue(String key) {
+    String options = ij.Macro.getOptions();
+    return options == null ? null : ij.Macro.getValue(options, key, null);
   }
 }

@@ -1,0 +1,83 @@
+package org.leversc.fiji.plugin;
+
+import ij.IJ;
+import ij.Prefs;
+import ij.gui.GenericDialog;
+import org.scijava.ItemVisibility;
+import org.scijava.command.Command;
+import org.scijava.log.LogService;
+import org.scijava.plugin.Parameter;
+import org.scijava.plugin.Plugin;
+
+/**
+ * Plugins › Leversc Open OME-Zarr…: opens a multiresolution image (an OME-Zarr directory, or an
+ * http(s) URL of one) in a new figure (SPEC §2a). Without a {@code location} it asks for one: a
+ * directory (Browse… is ImageJ's directory chooser) or a URL typed into the same field. Fiji's own
+ * dialog may open anything the user can read, so no {@code --open-roots} applies here.
+ */
+@Plugin(type = Command.class, menuPath = "Plugins>Leversc Open OME-Zarr...")
+public final class OpenOmeZarrCommand implements Command {
+
+  /** IJ Prefs key of the last location opened, offered next time. */
+  static final String LAST_KEY = "leversc.lastOpened";
+
+  @Parameter private LeverscService leversc;
+
+  /** The directory or URL; asked for where not given (macros: {@code location=…}). */
+  @Parameter(required = false, persist = false, visibility = ItemVisibility.INVISIBLE)
+  private String location;
+
+  @Parameter(required = false)
+  private LogService log;
+
+  private LeverscFigure shown;
+
+  @Override
+  public void run() {
+    String where = location == null ? "" : location.trim();
+    if (where.isEmpty()) {
+      if (leversc.isHeadless() || IJ.getInstance() == null) { // no one to ask
+        report("Leversc Open OME-Zarr: give the location (a directory or an http(s) URL).");
+        return;
+      }
+      where = ask();
+      if (where == null) {
+        return; // cancelled
+      }
+    }
+    try {
+      shown = leversc.open(where);
+      Prefs.set(LAST_KEY, where);
+      LeverscMacroFunctions.registerIfInMacro(leversc, shown.number());
+    } catch (java.io.IOException | RuntimeException e) {
+      report("Leversc Open OME-Zarr: cannot open " + where + ": " + e.getMessage());
+    }
+  }
+
+  /** The location typed or chosen, or null where the dialog was cancelled or left empty. */
+  private static String ask() {
+    GenericDialog gd = new GenericDialog("Open OME-Zarr");
+    gd.addDirectoryField("Location", Prefs.get(LAST_KEY, ""), 40);
+    gd.addMessage("An OME-Zarr directory (Browse...), or an http(s) URL of one.");
+    gd.showDialog();
+    if (gd.wasCanceled()) {
+      return null;
+    }
+    String s = gd.getNextString().trim();
+    return s.isEmpty() ? null : s;
+  }
+
+  /** The figure opened, after {@link #run()}; null where nothing was opened. */
+  public LeverscFigure shown() {
+    return shown;
+  }
+
+  private void report(String msg) {
+    if (log != null) {
+      log.error(msg);
+    }
+    if (!leversc.isHeadless() && IJ.getInstance() != null) {
+      IJ.error("Leversc Viewer", msg);
+    }
+  }
+}
