@@ -90,6 +90,7 @@ class Viewer:
         if token:
             self._session.headers["Authorization"] = f"Bearer {token}"
         self.process = None
+        self.last_capture_complete = None
         self._start_args = list(start_args)
         if not self._answers() and start:
             self._start()
@@ -211,6 +212,22 @@ class Viewer:
             self._auto_levels(hist, img)
         return img
 
+    def open(self, path_or_url):
+        """Opens a multiresolution image by path or URL (``POST /open``, SPEC §2a): an
+        OME-Zarr directory on the viewer's machine (a relative path is made absolute here,
+        where it was meant) or an http(s) URL of one. Nothing is copied through the API: the
+        viewer reads the data itself, so it must have been started allowing it
+        (``leverjs --open-roots=DIR[,DIR…]`` for paths under those directories,
+        ``--open-urls`` for URLs); otherwise this raises ``ViewerError`` with status 403.
+        Returns the viewer's description of the image, with ``ResolutionLevels`` (the
+        [x, y, z] of each level, finest first).
+        """
+        where = os.fspath(path_or_url)
+        if "://" not in where:
+            where = os.path.abspath(where)
+        self._encoding = None  # raw values come from the viewer as they are
+        return self._post("/open", {"path": where})
+
     def _post_loadfig(self, header, points, time=None):
         files = [("header", (None, json.dumps(header), "application/json"))]
         k = 0
@@ -285,6 +302,17 @@ class Viewer:
         self._post("/uiParams", fields)
 
     @property
+    def level(self):
+        """The resolution level drawn: ``"auto"`` (each part at the coarsest level fine
+        enough for the frame) or a fixed level, 0 the finest (``viewParams.level``). An image
+        sent with :meth:`show` has one level (0)."""
+        return self.view["level"]
+
+    @level.setter
+    def level(self, value):
+        self._post("/viewParams", {"level": value})
+
+    @property
     def render_mode(self):
         """``"composite"`` (front-to-back compositing, the default) or ``"mip"`` (maximum
         intensity projection); assign either to change it."""
@@ -341,13 +369,17 @@ class Viewer:
             time.sleep(0.02)
 
     def capture(self, width=None, height=None):
-        """The current view as an H×W×3 uint8 array, optionally rendered at another size."""
+        """The current view as an H×W×3 uint8 array, optionally rendered at another size.
+        ``last_capture_complete`` says afterwards whether it was the complete frame."""
         params = {"format": "rgb"}
         if width is not None or height is not None:
             if width is None or height is None:
                 raise ValueError("give both width and height, or neither")
             params.update(width=int(width), height=int(height))
         r = self._request("GET", "/screenCap", params=params)
+        # False where the viewer gave up waiting for a multiresolution image's bricks (120 s)
+        # and answered the preview (SPEC §2a).
+        self.last_capture_complete = r.headers.get("X-Leversc-Complete", "true") != "false"
         w = int(r.headers["X-Frame-Width"])
         h = int(r.headers["X-Frame-Height"])
         return np.frombuffer(r.content, dtype=np.uint8).reshape(h, w, 3)
