@@ -47,7 +47,8 @@ public final class DefaultLeverscService extends AbstractService implements Leve
 
   private final FigureOpener figures =
       new FigureOpener(this::info, this::warn, () -> openPolicy, shower);
-  private final FigureWindows windows = new FigureWindows(f -> resend(f), this::close, this::warn);
+  private final FigureWindows windows =
+      new FigureWindows(f -> resend(f), this::close, this::warn, this::openFromWindow);
 
   private final ImageListener imageListener =
       new ImageListener() {
@@ -97,6 +98,20 @@ public final class DefaultLeverscService extends AbstractService implements Leve
       RandomAccessibleInterval<T> image, String axes, double[] voxelSize, String title) {
     return showSource(
         new ImgLib2Source<>(image, axes, voxelSize), 0, new FigureState.ImageLink(title, null));
+  }
+
+  /** The window's Open OME-Zarr button: the location in that figure, or a message why not. */
+  private void openFromWindow(LeverscFigure f, String location) {
+    try {
+      open(location, f.number());
+      ij.Prefs.set(OpenOmeZarrCommand.LAST_KEY, location);
+    } catch (IOException | RuntimeException e) {
+      String msg = "cannot open " + location + ": " + e.getMessage();
+      warn(msg);
+      if (ij.IJ.getInstance() != null) {
+        ij.IJ.error("Leversc Viewer", msg);
+      }
+    }
   }
 
   private void resend(LeverscFigure f) {

@@ -28,6 +28,7 @@ final class FigureWindows {
   private final Consumer<LeverscFigure> resend;
   private final IntConsumer closed;
   private final Consumer<String> warn;
+  private final java.util.function.BiConsumer<LeverscFigure, String> open;
 
   /**
    * @param resend shows a figure's source image again in that figure
@@ -35,9 +36,22 @@ final class FigureWindows {
    * @param warn hears failures of window actions
    */
   FigureWindows(Consumer<LeverscFigure> resend, IntConsumer closed, Consumer<String> warn) {
+    this(resend, closed, warn, null);
+  }
+
+  /**
+   * @param open shows the multiresolution image at a location in a figure (the window's Open
+   *     OME-Zarr button), or null for no such button
+   */
+  FigureWindows(
+      Consumer<LeverscFigure> resend,
+      IntConsumer closed,
+      Consumer<String> warn,
+      java.util.function.BiConsumer<LeverscFigure, String> open) {
     this.resend = resend;
     this.closed = closed;
     this.warn = warn;
+    this.open = open;
   }
 
   /** Opens the figure's window (on the event thread, waiting for it where called elsewhere). */
@@ -131,6 +145,23 @@ final class FigureWindows {
       @Override
       public boolean canResend() {
         return true;
+      }
+
+      @Override
+      public boolean canOpen() {
+        return open != null;
+      }
+
+      @Override
+      public void open() {
+        offEventThread(
+            "open",
+            () -> {
+              String where = OpenOmeZarrCommand.ask();
+              if (where != null) {
+                open.accept(f, where);
+              }
+            });
       }
 
       @Override

@@ -55,7 +55,7 @@ public final class OpenOmeZarrCommand implements Command {
   }
 
   /** The location typed or chosen, or null where the dialog was cancelled or left empty. */
-  private static String ask() {
+  static String ask() {
     GenericDialog gd = new GenericDialog("Open OME-Zarr");
     gd.addDirectoryField("Location", Prefs.get(LAST_KEY, ""), 40);
     gd.addMessage("An OME-Zarr directory (Browse...), or an http(s) URL of one.");

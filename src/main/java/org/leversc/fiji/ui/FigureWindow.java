@@ -59,6 +59,16 @@ public final class FigureWindow extends JFrame {
     /** The window was closed by the user. */
     void closed();
 
+    /**
+     * The Open OME-Zarr button: ask for a multiresolution image and show it in this figure (shown
+     * where {@link #canOpen()} is true).
+     */
+    default void open() {}
+
+    default boolean canOpen() {
+      return false;
+    }
+
     /** Where the Movie panel writes AVI files and stacks; null: preview and keyframes only. */
     default MovieOutput movieOutput() {
       return null;
@@ -253,6 +263,12 @@ public final class FigureWindow extends JFrame {
       resend.setToolTipText("show the source image again, as it is now");
       resend.addActionListener(e -> actions.resend());
       toolbar.add(resend);
+    }
+    if (actions.canOpen()) {
+      JButton open = new JButton("Open OME-Zarr…");
+      open.setToolTipText("show a multiresolution image (a directory or an http(s) URL) here");
+      open.addActionListener(e -> actions.open());
+      toolbar.add(open);
     }
   }
 
