@@ -380,8 +380,9 @@ public final class FigureServer implements AutoCloseable {
         throw HttpError.badRequest(e.getMessage());
       }
     }
-    // A preview where the complete frame did not come in time (SPEC §2a).
-    ctx.header(COMPLETE_HEADER, Boolean.toString(f.complete()));
+    // False for a preview: a multiresolution frame answered before every brick it needs was
+    // drawn, after the capture's wait (SPEC §2a).
+    ctx.header(COMPLETE_HEADER, Boolean.toString(f.allBricksDrawn()));
     if ("rgb".equals(format)) {
       // Raw pixels for scripts: rows top-down, 3 bytes a pixel, no encoding cost.
       byte[] rgb = new byte[f.width() * f.height() * 3];

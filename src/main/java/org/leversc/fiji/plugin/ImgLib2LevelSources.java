@@ -2,6 +2,7 @@ package org.leversc.fiji.plugin;
 
 import java.util.List;
 import net.imglib2.RandomAccessibleInterval;
+import net.imglib2.type.numeric.RealType;
 import org.leversc.fiji.volume.multires.MultiResolutionSource;
 
 /**
@@ -18,7 +19,7 @@ final class ImgLib2LevelSources {
    * @throws UnsupportedOperationException where this build has no imglib2 multiresolution source
    */
   static MultiResolutionSource of(
-      List<? extends RandomAccessibleInterval<?>> levels,
+      List<? extends RandomAccessibleInterval<? extends RealType<?>>> levels,
       String axes,
       double[] voxelSize,
       String title) {
@@ -29,7 +30,7 @@ final class ImgLib2LevelSources {
       throw new IllegalArgumentException("axes: letters from X, Y, Z, C, T, got " + axes);
     }
     for (int l = 0; l < levels.size(); l++) {
-      RandomAccessibleInterval<?> r = levels.get(l);
+      RandomAccessibleInterval<? extends RealType<?>> r = levels.get(l);
       if (r == null || r.numDimensions() != axes.length()) {
         throw new IllegalArgumentException(
             "levels["
@@ -50,7 +51,8 @@ final class ImgLib2LevelSources {
         throw new IllegalArgumentException("voxelSize: sizes must be > 0, got " + s);
       }
     }
-    // The imglib2 multiresolution source of volume.multires plugs in here.
+    // The imglib2 multiresolution source of volume.multires plugs in here:
+    // return new ImgLib2Levels(title, levels, axes, voxelSize);
     throw new UnsupportedOperationException(
         "showing a list of imglib2 levels needs the imglib2 multiresolution source, which this"
             + " build does not have yet");

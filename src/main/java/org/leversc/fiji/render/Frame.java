@@ -16,11 +16,12 @@ import java.util.Arrays;
  * @param width pixels per row
  * @param height rows
  * @param rgb width·height packed pixels
- * @param complete false for a preview of a multiresolution image drawn before every brick it needs
- *     was loaded (SPEC §2a; {@code /screenCap} then says {@code X-Leversc-Complete: false}); true
- *     for every other frame
+ * @param allBricksDrawn false where the scene's {@link Scene#bricks() BrickView} named bricks the
+ *     renderer could not draw (no room for them in its GPU brick budget): those parts show the
+ *     in-core volume instead, so the frame is a preview even if the view was complete; true
+ *     otherwise (always for an in-core scene and for the CPU renderer)
  */
-public record Frame(int width, int height, int[] rgb, boolean complete) {
+public record Frame(int width, int height, int[] rgb, boolean allBricksDrawn) {
 
   public Frame {
     if (rgb.length != width * height) {
@@ -28,19 +29,19 @@ public record Frame(int width, int height, int[] rgb, boolean complete) {
     }
   }
 
-  /** A complete frame. */
+  /** A frame that drew everything its scene named. */
   public Frame(int width, int height, int[] rgb) {
     this(width, height, rgb, true);
   }
 
   /** A frame with its own copy of the pixels. */
   public Frame copy() {
-    return new Frame(width, height, rgb.clone(), complete);
+    return new Frame(width, height, rgb.clone(), allBricksDrawn);
   }
 
-  /** This frame's pixels (shared), marked complete or a preview. */
-  public Frame withComplete(boolean c) {
-    return c == complete ? this : new Frame(width, height, rgb, c);
+  /** This frame's pixels, saying whether every brick of its scene was drawn. */
+  public Frame withAllBricksDrawn(boolean drawn) {
+    return new Frame(width, height, rgb, drawn);
   }
 
   public int pixel(int x, int y) {
