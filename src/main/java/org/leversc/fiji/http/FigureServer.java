@@ -42,9 +42,6 @@ public final class FigureServer implements AutoCloseable {
   /** How long /drawComplete waits for an outstanding frame before answering false. */
   static final long DRAW_COMPLETE_WAIT_MS = 250;
 
-  /** The {@code /screenCap} header that says whether the frame is complete (SPEC §2a). */
-  public static final String COMPLETE_HEADER = "X-Leversc-Complete";
-
   private final Figure figure;
 
   /** Memory that unfinished uploads may hold (SPEC §6). */
@@ -380,9 +377,6 @@ public final class FigureServer implements AutoCloseable {
         throw HttpError.badRequest(e.getMessage());
       }
     }
-    // False for a preview: a multiresolution frame answered before every brick it needs was
-    // drawn, after the capture's wait (SPEC §2a).
-    ctx.header(COMPLETE_HEADER, Boolean.toString(f.allBricksDrawn()));
     if ("rgb".equals(format)) {
       // Raw pixels for scripts: rows top-down, 3 bytes a pixel, no encoding cost.
       byte[] rgb = new byte[f.width() * f.height() * 3];

@@ -39,4 +39,28 @@ public final class ImageLevels {
   public static int count(FigureState s) {
     return Math.max(1, of(s).size());
   }
+
+  /**
+   * Checks a view's {@code level} against the levels of the image a state shows: "auto", or 0…n −
+   * 1.
+   *
+   * @throws InvalidParameterException naming {@code viewParams.level}
+   */
+  public static void requireValid(ViewParams v, FigureState s) {
+    int n = count(s);
+    if (!v.autoLevel() && (v.level() < 0 || v.level() >= n)) {
+      throw new InvalidParameterException("viewParams.level", rule(n) + ", got " + v.level());
+    }
+  }
+
+  /** What {@code level} may be for an image of {@code levels} levels, for error messages. */
+  static String rule(int levels) {
+    return levels <= 1
+        ? "must be \"auto\" or 0 (this image has one resolution level)"
+        : "must be \"auto\" or a level from 0 to "
+            + (levels - 1)
+            + " (this image has "
+            + levels
+            + " resolution levels)";
+  }
 }

@@ -50,7 +50,11 @@ public final class ParamsJson {
    */
   public static FigureState merge(FigureState state, String kind, JsonNode value) {
     return switch (kind) {
-      case "viewParams" -> state.withView(mergeView(state.view(), value));
+      case "viewParams" -> {
+        ViewParams v = mergeView(state.view(), value);
+        ImageLevels.requireValid(v, state);
+        yield state.withView(v);
+      }
       case "renderParams" -> state.withRender(mergeRender(state.render(), value));
       case "uiParams" -> state.withUi(mergeUi(state.ui(), value));
       default -> throw unknownKind(kind);

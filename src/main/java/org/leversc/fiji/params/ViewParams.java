@@ -222,18 +222,6 @@ public record ViewParams(
    * @throws InvalidParameterException naming the first bad field
    */
   public void validate(int frames) {
-    validate(frames, 1);
-  }
-
-  /**
-   * Checks every field against SPEC §5 for an image of {@code levels} resolution levels ({@code
-   * level} must be "auto" or 0…levels − 1).
-   *
-   * @param frames the number of time points of the figure's volume
-   * @param levels the number of resolution levels of the figure's image (1 for in-core images)
-   * @throws InvalidParameterException naming the first bad field
-   */
-  public void validate(int frames, int levels) {
     String p = "viewParams.";
     requireFinite(p + "worldRot", worldRot, 16);
     Mat3 r = rotation();
@@ -261,24 +249,14 @@ public record ViewParams(
       throw new InvalidParameterException(
           p + "sampleRate", "must be > 0 and ≤ " + MAX_SAMPLE_RATE + ", got " + sampleRate);
     }
+    if (level < LEVEL_AUTO) {
+      throw new InvalidParameterException(
+          p + "level", "must be \"auto\" or an integer ≥ 0, got " + level);
+    }
     if (time < 0 || time >= frames) {
       throw new InvalidParameterException(
           p + "time", "must be between 0 and " + (frames - 1) + ", got " + time);
     }
-    if (level != LEVEL_AUTO && (level < 0 || level >= levels)) {
-      throw new InvalidParameterException(p + "level", levelRule(levels) + ", got " + level);
-    }
-  }
-
-  /** What {@code level} may be for an image of {@code levels} levels, for error messages. */
-  public static String levelRule(int levels) {
-    return levels <= 1
-        ? "must be \"auto\" or 0 (this image has one resolution level)"
-        : "must be \"auto\" or an integer 0…"
-            + (levels - 1)
-            + " (this image has "
-            + levels
-            + " resolution levels)";
   }
 
   static void requireFinite(String field, double[] a, int n) {

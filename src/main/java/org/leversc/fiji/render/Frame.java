@@ -16,12 +16,8 @@ import java.util.Arrays;
  * @param width pixels per row
  * @param height rows
  * @param rgb width·height packed pixels
- * @param allBricksDrawn false where the scene's {@link Scene#bricks() BrickView} named bricks the
- *     renderer could not draw (no room for them in its GPU brick budget): those parts show the
- *     in-core volume instead, so the frame is a preview even if the view was complete; true
- *     otherwise (always for an in-core scene and for the CPU renderer)
  */
-public record Frame(int width, int height, int[] rgb, boolean allBricksDrawn) {
+public record Frame(int width, int height, int[] rgb) {
 
   public Frame {
     if (rgb.length != width * height) {
@@ -29,19 +25,9 @@ public record Frame(int width, int height, int[] rgb, boolean allBricksDrawn) {
     }
   }
 
-  /** A frame that drew everything its scene named. */
-  public Frame(int width, int height, int[] rgb) {
-    this(width, height, rgb, true);
-  }
-
   /** A frame with its own copy of the pixels. */
   public Frame copy() {
-    return new Frame(width, height, rgb.clone(), allBricksDrawn);
-  }
-
-  /** This frame's pixels, saying whether every brick of its scene was drawn. */
-  public Frame withAllBricksDrawn(boolean drawn) {
-    return new Frame(width, height, rgb, drawn);
+    return new Frame(width, height, rgb.clone());
   }
 
   public int pixel(int x, int y) {

@@ -207,13 +207,10 @@ class OpenRouteTest {
   }
 
   @Test
-  void inCoreImagesHaveOneLevelAndCapturesSayTheyAreComplete() throws Exception {
+  void inCoreImagesHaveOneLevel() throws Exception {
     int port = start(OpenPolicy.NONE, OpenRouteTest::showCoarsest);
     upload(port);
     assertEquals("[[9,7,5]]", info(port).get("ResolutionLevels").toString());
-    RawHttp.Response cap = RawHttp.get(port, "/screenCap");
-    assertEquals(200, cap.status());
-    assertEquals("true", cap.headers().get("x-leversc-complete"));
     assertEquals(
         400, RawHttp.postJson(port, "/viewParams", "{\"level\": 1}").status(), "one level only");
     assertEquals(200, RawHttp.postJson(port, "/viewParams", "{\"level\": 0}").status());

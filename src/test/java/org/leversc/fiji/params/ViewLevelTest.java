@@ -72,14 +72,20 @@ class ViewLevelTest {
 
   @Test
   void aMultiresolutionImageAllowsEachOfItsLevels() {
-    ViewParams v = ViewParams.defaults(new double[3]);
-    v.withLevel(2).validate(1, 3);
-    v.withLevel(ViewParams.LEVEL_AUTO).validate(1, 3);
+    FakePyramid p = new FakePyramid("p", 100, 60, 20, 3);
+    FigureState s = FigureState.of(VOLUME).withImage(VOLUME, new FigureState.ImageLink("p", p));
+    ViewParams v = s.view();
+    ImageLevels.requireValid(v.withLevel(2), s);
+    ImageLevels.requireValid(v.withLevel(ViewParams.LEVEL_AUTO), s);
     InvalidParameterException e =
-        assertThrows(InvalidParameterException.class, () -> v.withLevel(3).validate(1, 3));
+        assertThrows(
+            InvalidParameterException.class, () -> ImageLevels.requireValid(v.withLevel(3), s));
     assertEquals("viewParams.level", e.field());
-    assertTrue(e.getMessage().contains("0…2"), e.getMessage());
-    assertThrows(InvalidParameterException.class, () -> v.withLevel(1).validate(1));
+    assertTrue(e.getMessage().contains("0 to 2"), e.getMessage());
+    FigureState inCore = FigureState.of(VOLUME);
+    assertThrows(
+        InvalidParameterException.class, () -> ImageLevels.requireValid(v.withLevel(1), inCore));
+    assertThrows(InvalidParameterException.class, () -> v.withLevel(-2).validate(1));
   }
 
   @Test
