@@ -76,7 +76,11 @@ final class OpenRequest {
         source.close();
         throw e;
       }
-      return FigureServer.imageInfo(v, ImageLevels.of(source));
+      // The levels of the image as the figure shows it (which may add coarser levels than the
+      // source has), unless another image replaced it meanwhile.
+      FigureState now = figure.state();
+      return FigureServer.imageInfo(
+          v, now.link().source() == source ? ImageLevels.of(now) : ImageLevels.of(source));
     } finally {
       running.release();
     }

@@ -17,6 +17,7 @@ public final class ImageLevels {
 
   /** Each level's [X, Y, Z], finest first; empty while the figure shows no image. */
   public static List<int[]> of(FigureState s) {
+    // Where the state holds the multiresolution image itself, its grid's levels belong here.
     if (s.link().source() instanceof MultiResolutionSource m) {
       return of(m);
     }
