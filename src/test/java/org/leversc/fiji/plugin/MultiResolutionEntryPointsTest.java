@@ -131,6 +131,20 @@ class MultiResolutionEntryPointsTest {
   }
 
   @Test
+  void theMacroFunctionOpensInTheMacrosFigureOrSaysWhyNot() throws Exception {
+    ImagePlus imp = IJ.createImage("gray", "8-bit ramp", 16, 12, 4);
+    LeverscFigure f = lsc.show(imp);
+    LeverscMacroFunctions ext = new LeverscMacroFunctions(lsc, f.number());
+    LeverscMacroFunctions.takeLastError();
+    Path empty = Files.createDirectories(tmp.resolve("empty"));
+    ext.handleExtension("leverscOpen", new Object[] {empty.toString()});
+    String error = LeverscMacroFunctions.takeLastError();
+    assertNotNull(error, "an image that cannot be opened stops the macro");
+    assertTrue(error.startsWith("Ext.leverscOpen: "), error);
+    assertEquals(imp, f.source(), "the image shown stays");
+  }
+
+  @Test
   void figuresServeOpenUnderTheServicesPolicy() throws Exception {
     Path root = Files.createDirectories(tmp.resolve("root"));
     Path notAnImage = Files.createDirectories(root.resolve("plain"));
