@@ -14,6 +14,7 @@ from ._arrays import Encoding, axes_of, channel_ranges, is_lazy, saturated_level
 
 BASE_PORT = 3000
 CHANNELS_PER_PART = 4
+CAPTURE_WAIT_S = 130  # the viewer's own wait for a complete frame (120 s), and some margin
 
 
 class ViewerError(Exception):
@@ -123,9 +124,10 @@ class Viewer:
             time.sleep(0.1)
         raise ViewerError(f"the viewer did not answer on {self.url} within {self.timeout} s")
 
-    def _request(self, method, path, **kwargs):
+    def _request(self, method, path, timeout=None, **kwargs):
         try:
-            r = self._session.request(method, self.url + path, timeout=self.timeout, **kwargs)
+            r = self._session.request(method, self.url + path,
+                                      timeout=timeout or self.timeout, **kwargs)
         except requests.exceptions.ConnectionError as e:
             raise ViewerError(f"no viewer answers on {self.url}: {e}") from e
         if r.status_code >= 400:
@@ -376,7 +378,10 @@ class Viewer:
             if width is None or height is None:
                 raise ValueError("give both width and height, or neither")
             params.update(width=int(width), height=int(height))
-        r = self._request("GET", "/screenCap", params=params)
+        # The viewer waits up to 120 s for a multiresolution frame's bricks before it answers
+        # the preview: wait for that answer rather than give up first.
+        r = self._request("GET", "/screenCap", timeout=max(self.timeout, CAPTURE_WAIT_S),
+                          params=params)
         # False where the viewer gave up waiting for a multiresolution image's bricks (120 s)
         # and answered the preview (SPEC §2a).
         self.last_capture_complete = r.headers.get("X-Leversc-Complete", "true") != "false"
