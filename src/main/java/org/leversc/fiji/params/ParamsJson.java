@@ -28,6 +28,9 @@ public final class ParamsJson {
   /** The wire names of the three parameter sets, as in the API paths and snapshots. */
   public static final List<String> KINDS = List.of("viewParams", "renderParams", "uiParams");
 
+  /** The wire form of {@code viewParams.level} {@link ViewParams#LEVEL_AUTO}. */
+  public static final String LEVEL_AUTO = "auto";
+
   private ParamsJson() {}
 
   /** One parameter set of a state by its wire name. */
@@ -47,7 +50,11 @@ public final class ParamsJson {
    */
   public static FigureState merge(FigureState state, String kind, JsonNode value) {
     return switch (kind) {
-      case "viewParams" -> state.withView(mergeView(state.view(), value));
+      case "viewParams" -> {
+        ViewParams v = mergeView(state.view(), value);
+        ImageLevels.requireValid(v, state);
+        yield state.withView(v);
+      }
       case "renderParams" -> state.withRender(mergeRender(state.render(), value));
       case "uiParams" -> state.withUi(mergeUi(state.ui(), value));
       default -> throw unknownKind(kind);
@@ -156,6 +163,11 @@ public final class ParamsJson {
     o.put("sampleRate", v.sampleRate());
     o.put("time", v.time());
     o.put("renderMode", v.renderMode().wireName());
+    if (v.autoLevel()) {
+      o.put("level", LEVEL_AUTO);
+    } else {
+      o.put("level", v.level());
+    }
     return o;
   }
 
@@ -227,7 +239,25 @@ public final class ParamsJson {
       }
       v = v.withRenderMode(RenderMode.parse(field, m.asText()));
     }
+    if (node.has("level")) {
+      v = v.withLevel(level(p + ".level", node.get("level")));
+    }
     return v;
+  }
+
+  /** {@code "auto"} or an integer ≥ 0 (SPEC §5); the upper bound is the image's (validate). */
+  private static int level(String field, JsonNode n) {
+    if (n.isTextual() && n.asText().equalsIgnoreCase(LEVEL_AUTO)) {
+      return ViewParams.LEVEL_AUTO;
+    }
+    if (n.isNumber()) {
+      double d = n.asDouble();
+      if (d == Math.rint(d) && d >= 0 && d <= Integer.MAX_VALUE) {
+        return (int) d;
+      }
+    }
+    throw new InvalidParameterException(
+        field, "must be \"auto\" or an integer ≥ 0 (a resolution level), got " + n);
   }
 
   /**
