@@ -380,18 +380,18 @@ public final class BrickCache implements AutoCloseable {
         }
       }
       Brick b = null;
-      Exception error = null;
+      Throwable error = null;
       try {
         b = reader.read(key);
-      } catch (IOException | RuntimeException e) {
-        error = e;
+      } catch (IOException | RuntimeException | OutOfMemoryError e) {
+        error = e; // a brick too large for the heap now fails alone; the loader carries on
       }
       finish(key, b, error);
     }
   }
 
   /** Records a finished read (cached where it fits) and tells the listeners. */
-  private void finish(BrickKey key, Brick b, Exception error) {
+  private void finish(BrickKey key, Brick b, Throwable error) {
     boolean tell;
     synchronized (this) {
       Long r = loading.remove(key);

@@ -234,12 +234,12 @@ public final class MultiResolutionImage implements AutoCloseable {
     return source;
   }
 
-  /** The bricks of every level, derived ones included. */
   /** The budgets it was opened with: its RAM cache's, and the GPU pool's its figure uses. */
   public CacheBudgets budgets() {
     return budgets;
   }
 
+  /** The bricks of every level, derived ones included. */
   public BrickGrid grid() {
     return grid;
   }

@@ -264,4 +264,46 @@ class MultiResolutionImageTest {
       }
     }
   }
+
+  @Test
+  void aLevelZeroFarLargerThanTheHeapOpensAndLoadsBricksUnderTheBudget() throws Exception {
+    // 4096 × 4096 × 2048 voxels: 64 GiB at 16 bits, generated on every read.
+    TestPyramids.Procedural src = new TestPyramids.Procedural(new int[] {4096, 4096, 2048}, 5);
+    assertTrue(2L * 4096 * 4096 * 2048 > 8 * Runtime.getRuntime().maxMemory());
+    long budget = 8L << 20;
+    try (MultiResolutionImage img =
+        MultiResolutionImage.open(src, new CacheBudgets(1 << 20, budget))) {
+      assertArrayEquals(new int[] {256, 256, 128}, img.volume().geometry().dims());
+      assertEquals(5, img.grid().levels(), "no derived levels: the coarsest fits");
+      assertEquals(1, src.reads.get(), "opening read the coarsest level once");
+      // A walk through level-0 bricks near the centre, one view after another.
+      BrickCache cache = img.cache();
+      List<BrickKey> last = null;
+      for (int step = 0; step < 12; step++) {
+        List<BrickKey> view = new java.util.ArrayList<>();
+        for (int i = 0; i < 40; i++) {
+          view.add(new BrickKey(0, 0, 60 + step * 3 + i % 5, 64 + i / 5, 32));
+        }
+        cache.request(view);
+        long end = System.nanoTime() + 20_000_000_000L;
+        for (BrickKey k : view) {
+          while (cache.peek(k) == null && System.nanoTime() < end) {
+            Thread.sleep(1);
+          }
+          assertNotNull(cache.peek(k), k + " arrived");
+        }
+        assertTrue(cache.stats().loadedBytes() <= budget, "within the RAM budget");
+        last = view;
+      }
+      assertTrue(cache.stats().evictions() > 0, "older views were evicted");
+      Brick b = cache.peek(last.get(0));
+      int x = 32 * last.get(0).bx() + 4;
+      int y = 32 * last.get(0).by() + 5;
+      int z = 32 * 32 + 6;
+      float want = TestPyramids.Procedural.value(0, x, y, z, src.dims(0));
+      int p = 5 + 34 * (6 + 34 * 7);
+      assertEquals(want, img.volume().channelInfo().get(0).rawOf(b.data()[0][p] & 0xffff));
+      assertEquals(want, img.raw(0, 0, x, y, z));
+    }
+  }
 }

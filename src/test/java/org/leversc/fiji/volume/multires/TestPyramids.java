@@ -166,4 +166,88 @@ final class TestPyramids {
       inner.close();
     }
   }
+
+  /**
+   * A pyramid computed on every read, never held: level L's voxel (x, y, z) is a function of its
+   * level-0 position, non-zero only inside a ball, so a level 0 far larger than memory can be
+   * opened.
+   */
+  static final class Procedural implements MultiResolutionSource {
+    final int[][] dims;
+    final AtomicInteger reads = new AtomicInteger();
+
+    Procedural(int[] level0, int levels) {
+      dims = new int[levels][];
+      for (int l = 0; l < levels; l++) {
+        dims[l] = new int[3];
+        for (int a = 0; a < 3; a++) {
+          dims[l][a] = Math.max(1, level0[a] >> l);
+        }
+      }
+    }
+
+    static float value(int level, int x, int y, int z, int[] d0) {
+      double f = 1 << level;
+      double px = (x + 0.5) * f / d0[0] - 0.5;
+      double py = (y + 0.5) * f / d0[1] - 0.5;
+      double pz = (z + 0.5) * f / d0[2] - 0.5;
+      double r2 = px * px + py * py + pz * pz;
+      return r2 < 0.16 ? (float) (1000 + ((x * 7 + y * 13 + z * 3) & 255)) : 0;
+    }
+
+    @Override
+    public String title() {
+      return "procedural";
+    }
+
+    @Override
+    public int levels() {
+      return dims.length;
+    }
+
+    @Override
+    public int[] dims(int level) {
+      return dims[level].clone();
+    }
+
+    @Override
+    public double[] voxelSize(int level) {
+      double f = 1 << level;
+      return new double[] {f, f, f};
+    }
+
+    @Override
+    public int channels() {
+      return 1;
+    }
+
+    @Override
+    public int frames() {
+      return 1;
+    }
+
+    @Override
+    public List<SourceChannel> channelInfo() {
+      return List.of(new SourceChannel("ball", null, 0, 1255, 0, 1255));
+    }
+
+    @Override
+    public boolean integer() {
+      return true;
+    }
+
+    @Override
+    public void read(int level, int time, int channel, int[] min, int[] size, float[] out) {
+      Boxes.check(this, level, time, channel, min, size, out);
+      reads.incrementAndGet();
+      int i = 0;
+      for (int z = 0; z < size[2]; z++) {
+        for (int y = 0; y < size[1]; y++) {
+          for (int x = 0; x < size[0]; x++) {
+            out[i++] = value(level, min[0] + x, min[1] + y, min[2] + z, dims[0]);
+          }
+        }
+      }
+    }
+  }
 }
