@@ -35,8 +35,19 @@ public final class VirtualStackSource implements MultiResolutionSource {
   private final LinkedHashMap<Integer, Object> planes = new LinkedHashMap<>(16, 0.75f, true);
   private long cachedBytes;
 
-  /** A source reading {@code imp}'s stack plane by plane. */
+  /** A source reading {@code imp}'s stack plane by plane, keeping the default bytes of planes. */
   public VirtualStackSource(ImagePlus imp) {
+    this(imp, defaultPlaneCacheBytes());
+  }
+
+  /**
+   * A source reading {@code imp}'s stack plane by plane.
+   *
+   * @param planeCacheBytes bytes of recently read planes to keep (at least one plane is): a brick
+   *     reads {@link BrickGrid#PADDED} planes, so bricks side by side read each plane once where
+   *     that many planes fit
+   */
+  public VirtualStackSource(ImagePlus imp, long planeCacheBytes) {
     if (imp == null || imp.getStack() == null) {
       throw new IllegalArgumentException("no image");
     }
@@ -47,8 +58,8 @@ public final class VirtualStackSource implements MultiResolutionSource {
     this.voxelSize = meta.voxelSize();
     this.rgb = imp.getType() == ImagePlus.COLOR_RGB;
     this.bits = imp.getBitDepth();
-    long plane = 4L * dims[0] * dims[1];
-    this.cacheBytes = Math.max(plane, Math.min(64L << 20, Runtime.getRuntime().maxMemory() / 16));
+    long plane = (bits == 8 ? 1L : bits == 16 ? 2L : 4L) * dims[0] * dims[1];
+    this.cacheBytes = Math.max(plane, planeCacheBytes);
     boolean bytes = bits == 8 || bits == 24;
     for (int c = 0; c < meta.channels(); c++) {
       double[] display = meta.displayRange(c);
@@ -63,7 +74,12 @@ public final class VirtualStackSource implements MultiResolutionSource {
     }
   }
 
-  /** Bytes of planes kept: 64 MiB or a sixteenth of the heap, whichever is less, ≥ one plane. */
+  /** The default bytes of planes kept: 64 MiB or a sixteenth of the heap, whichever is less. */
+  public static long defaultPlaneCacheBytes() {
+    return Math.min(64L << 20, Runtime.getRuntime().maxMemory() / 16);
+  }
+
+  /** Bytes of planes kept (at least one plane). */
   public long planeCacheBytes() {
     return cacheBytes;
   }

@@ -143,4 +143,19 @@ class VirtualStackSourceTest {
       assertEquals(Generated.value(n, 17, 9), img.raw(0, 0, 17, 9, 3));
     }
   }
+
+  @Test
+  void thePlanesKeptAreBoundedByTheirBytes() throws Exception {
+    Generated stack = new Generated(50, 40, 10, false);
+    VirtualStackSource s = new VirtualStackSource(image(stack, 1, 10, 1), 3 * 50 * 40 * 2);
+    assertEquals(3 * 50 * 40 * 2, s.planeCacheBytes());
+    stack.reads.set(0);
+    float[] out = new float[50 * 40 * 10];
+    s.read(0, 0, 0, new int[3], new int[] {50, 40, 10}, out);
+    assertEquals(10, stack.reads.get());
+    s.read(0, 0, 0, new int[] {0, 0, 7}, new int[] {50, 40, 3}, out);
+    assertEquals(10, stack.reads.get(), "the last three planes are kept");
+    s.read(0, 0, 0, new int[] {0, 0, 6}, new int[] {50, 40, 1}, out);
+    assertEquals(11, stack.reads.get(), "an older one was let go");
+  }
 }
