@@ -171,4 +171,35 @@ class ImgLib2LevelsTest {
       assertEquals(value(1, 5, 6, 1, 7) - ci.min(), img.volume().raw(0, 1, 5 + 32 * (6 + 20 * 7)));
     }
   }
+
+  @Test
+  void aLevelFarLargerThanMemoryIsReadLazilyOnlyWhereABoxAsks() throws Exception {
+    // 20000 × 20000 × 20000 voxels, computed where accessed and counted.
+    java.util.concurrent.atomic.AtomicLong evaluated = new java.util.concurrent.atomic.AtomicLong();
+    var fn =
+        new net.imglib2.position.FunctionRandomAccessible<UnsignedShortType>(
+            3,
+            (pos, t) -> {
+              evaluated.incrementAndGet();
+              t.set(
+                  (pos.getIntPosition(0) + 3 * pos.getIntPosition(1) + 5 * pos.getIntPosition(2))
+                      & 0xffff);
+            },
+            UnsignedShortType::new);
+    RandomAccessibleInterval<UnsignedShortType> huge =
+        Views.interval(fn, new long[] {0, 0, 0}, new long[] {19999, 19999, 19999});
+    // Level 1 in cells, as N5 readers give them.
+    var cells =
+        new net.imglib2.img.cell.CellImgFactory<>(new UnsignedShortType(), 16).create(25, 25, 25);
+    ImgLib2Levels s =
+        new ImgLib2Levels("lazy", List.of(huge, cells), "XYZ", new double[] {1, 1, 1});
+    assertArrayEquals(new double[] {800, 800, 800}, s.voxelSize(1));
+    float[] out = new float[34 * 34 * 34];
+    s.read(0, 0, 0, new int[] {12000, 5000, 19966}, new int[] {34, 34, 34}, out);
+    assertEquals(34 * 34 * 34, evaluated.get(), "only the box was read");
+    assertEquals((12033 + 3 * 5033 + 5 * 19999) & 0xffff, out[out.length - 1]);
+    float[] c = new float[25 * 25 * 25];
+    s.read(1, 0, 0, new int[3], new int[] {25, 25, 25}, c);
+    assertEquals(0, c[12345]);
+  }
 }
