@@ -106,15 +106,12 @@ public final class MultiResolutionImage implements AutoCloseable {
         data[t][g] = new short[(int) layout.groupLength(g, voxels)];
       }
     }
-    int[] origin = new int[3];
     List<ChannelInfo> info = new ArrayList<>();
     for (int c = 0; c < channels; c++) {
       SourceChannel m =
           c < meta.size() && meta.get(c) != null ? meta.get(c) : SourceChannel.unknown();
       float[][] values = new float[frames][(int) voxels];
-      for (int t = 0; t < frames; t++) {
-        source.read(coarsest, t, c, origin, dc, values[t]);
-      }
+      readLevel(source, coarsest, c, values);
       double min = m.min();
       double max = m.max();
       if (!(Double.isFinite(min) && Double.isFinite(max) && max >= min)) {
@@ -166,6 +163,92 @@ public final class MultiResolutionImage implements AutoCloseable {
     Volume volume = StoredVolumes.volume16(stored, level0, data, info, note);
     BrickCache cache = new BrickCache(new BrickReader(source, grid, info), budgets.ramBytes());
     return new MultiResolutionImage(source, grid, volume, cache, budgets);
+  }
+
+  /** Planes and rows of one box of the parallel read of the coarsest level. */
+  static final int OPEN_BOX = 64;
+
+  /**
+   * Reads one channel of a whole level, every time point, in boxes of {@link #OPEN_BOX} planes and
+   * rows (whole rows: chunk-aligned for chunks that divide 64) on a few threads, since a remote
+   * store's latency, not decoding, bounds the first preview.
+   */
+  private static void readLevel(MultiResolutionSource s, int level, int c, float[][] out)
+      throws IOException {
+    int[] d = s.dims(level);
+    List<int[]> boxes = new ArrayList<>(); // t, y0, yn, z0, zn
+    for (int t = 0; t < out.length; t++) {
+      for (int z0 = 0; z0 < d[2]; z0 += OPEN_BOX) {
+        for (int y0 = 0; y0 < d[1]; y0 += OPEN_BOX) {
+          boxes.add(
+              new int[] {t, y0, Math.min(OPEN_BOX, d[1] - y0), z0, Math.min(OPEN_BOX, d[2] - z0)});
+        }
+      }
+    }
+    IoTask read =
+        b -> {
+          int[] size = {d[0], b[2], b[4]};
+          float[] buf = new float[size[0] * size[1] * size[2]];
+          s.read(level, b[0], c, new int[] {0, b[1], b[3]}, size, buf);
+          for (int z = 0; z < size[2]; z++) {
+            System.arraycopy(
+                buf,
+                d[0] * size[1] * z,
+                out[b[0]],
+                d[0] * (b[1] + d[1] * (b[3] + z)),
+                d[0] * size[1]);
+          }
+        };
+    int threads = Math.min(BrickCache.DEFAULT_THREADS, boxes.size());
+    if (threads <= 1) {
+      for (int[] b : boxes) {
+        read.run(b);
+      }
+      return;
+    }
+    java.util.concurrent.ExecutorService pool =
+        java.util.concurrent.Executors.newFixedThreadPool(
+            threads,
+            r -> {
+              Thread th = new Thread(r, "leversc-open-" + s.title());
+              th.setDaemon(true);
+              return th;
+            });
+    try {
+      List<java.util.concurrent.Future<?>> done = new ArrayList<>();
+      for (int[] b : boxes) {
+        done.add(
+            pool.submit(
+                () -> {
+                  read.run(b);
+                  return null;
+                }));
+      }
+      for (java.util.concurrent.Future<?> f : done) {
+        try {
+          f.get();
+        } catch (java.util.concurrent.ExecutionException e) {
+          if (e.getCause() instanceof IOException io) {
+            throw io;
+          }
+          if (e.getCause() instanceof RuntimeException re) {
+            throw re;
+          }
+          throw new IOException("reading level " + level + ": " + e.getCause(), e.getCause());
+        } catch (InterruptedException e) {
+          Thread.currentThread().interrupt();
+          throw new IOException("interrupted reading level " + level, e);
+        }
+      }
+    } finally {
+      pool.shutdownNow();
+    }
+  }
+
+  /** A box read that may fail. */
+  @FunctionalInterface
+  private interface IoTask {
+    void run(int[] box) throws IOException;
   }
 
   private static String note(MultiResolutionSource source, MultiResolutionSource given) {

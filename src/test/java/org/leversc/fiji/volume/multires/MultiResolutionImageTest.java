@@ -179,8 +179,8 @@ class MultiResolutionImageTest {
   @Test
   void aCoarsestLevelThatCannotBeReadFailsTheOpenAndClosesTheSource() {
     TestPyramids.Instrumented src =
-        new TestPyramids.Instrumented(TestPyramids.pyramid(new int[] {64, 64, 64}, 1, 1, 2, true));
-    src.failing.add("1:0:0,0,0");
+        new TestPyramids.Instrumented(TestPyramids.pyramid(new int[] {64, 64, 64}, 1, 3, 2, true));
+    src.failing.add("1:2:0,0,0"); // time point 2's box, read beside the others
     IOException e = assertThrows(IOException.class, () -> MultiResolutionImage.open(src, BUDGETS));
     assertTrue(e.getMessage().contains("corrupt"), e.getMessage());
     assertTrue(src.closed);
@@ -275,7 +275,10 @@ class MultiResolutionImageTest {
         MultiResolutionImage.open(src, new CacheBudgets(1 << 20, budget))) {
       assertArrayEquals(new int[] {256, 256, 128}, img.volume().geometry().dims());
       assertEquals(5, img.grid().levels(), "no derived levels: the coarsest fits");
-      assertEquals(1, src.reads.get(), "opening read the coarsest level once");
+      assertEquals(256L * 256 * 128, src.voxelsRead.get(4), "opening read the coarsest level once");
+      for (int l = 0; l < 4; l++) {
+        assertEquals(0, src.voxelsRead.get(l), "and nothing finer");
+      }
       // A walk through level-0 bricks near the centre, one view after another.
       BrickCache cache = img.cache();
       List<BrickKey> last = null;

@@ -175,6 +175,8 @@ final class TestPyramids {
   static final class Procedural implements MultiResolutionSource {
     final int[][] dims;
     final AtomicInteger reads = new AtomicInteger();
+    final java.util.concurrent.atomic.AtomicLongArray voxelsRead =
+        new java.util.concurrent.atomic.AtomicLongArray(16);
 
     Procedural(int[] level0, int levels) {
       dims = new int[levels][];
@@ -240,6 +242,7 @@ final class TestPyramids {
     public void read(int level, int time, int channel, int[] min, int[] size, float[] out) {
       Boxes.check(this, level, time, channel, min, size, out);
       reads.incrementAndGet();
+      voxelsRead.addAndGet(level, (long) size[0] * size[1] * size[2]);
       int i = 0;
       for (int z = 0; z < size[2]; z++) {
         for (int y = 0; y < size[1]; y++) {
