@@ -169,6 +169,15 @@ public final class BrickCache implements AutoCloseable {
     return budget;
   }
 
+  /**
+   * How many bricks with data the budget holds at once (each reserved at its full size while it
+   * loads): a frame that requests more sees {@link #budgetBinds()} and never completes, so a
+   * selection is best capped by this as well as by the GPU's pool.
+   */
+  public int fullBricksWithin() {
+    return (int) Math.min(Integer.MAX_VALUE, budget / fullCost);
+  }
+
   /** A loaded brick, or null; never blocks on I/O and never reads. */
   public Brick peek(BrickKey key) {
     return present.get(key);

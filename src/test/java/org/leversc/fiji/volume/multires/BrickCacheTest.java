@@ -232,6 +232,7 @@ class BrickCacheTest {
     TestPyramids.Instrumented src = source();
     long brick = 34L * 34 * 34 * 2 + 64 + 128;
     BrickCache c = cache(src, 2 * brick + 100, 2, 1000);
+    assertEquals(2, c.fullBricksWithin(), "what a frame may request and still complete");
     List<BrickKey> keys = fullBricks().subList(0, 6);
     c.request(keys);
     awaitLoaded(c, keys.subList(0, 2));
