@@ -169,6 +169,15 @@ public final class BrickCache implements AutoCloseable {
     return budget;
   }
 
+  /**
+   * How many bricks with data the budget holds at once (each reserved at its full size while it
+   * loads): a frame that requests more sees {@link #budgetBinds()} and never completes, so a
+   * selection is best capped by this as well as by the GPU's pool.
+   */
+  public int fullBricksWithin() {
+    return (int) Math.min(Integer.MAX_VALUE, budget / fullCost);
+  }
+
   /** A loaded brick, or null; never blocks on I/O and never reads. */
   public Brick peek(BrickKey key) {
     return present.get(key);
@@ -380,18 +389,18 @@ public final class BrickCache implements AutoCloseable {
         }
       }
       Brick b = null;
-      Exception error = null;
+      Throwable error = null;
       try {
         b = reader.read(key);
-      } catch (IOException | RuntimeException e) {
-        error = e;
+      } catch (IOException | RuntimeException | OutOfMemoryError e) {
+        error = e; // a brick too large for the heap now fails alone; the loader carries on
       }
       finish(key, b, error);
     }
   }
 
   /** Records a finished read (cached where it fits) and tells the listeners. */
-  private void finish(BrickKey key, Brick b, Exception error) {
+  private void finish(BrickKey key, Brick b, Throwable error) {
     boolean tell;
     synchronized (this) {
       Long r = loading.remove(key);

@@ -179,8 +179,8 @@ class MultiResolutionImageTest {
   @Test
   void aCoarsestLevelThatCannotBeReadFailsTheOpenAndClosesTheSource() {
     TestPyramids.Instrumented src =
-        new TestPyramids.Instrumented(TestPyramids.pyramid(new int[] {64, 64, 64}, 1, 1, 2, true));
-    src.failing.add("1:0:0,0,0");
+        new TestPyramids.Instrumented(TestPyramids.pyramid(new int[] {64, 64, 64}, 1, 3, 2, true));
+    src.failing.add("1:2:0,0,0"); // time point 2's box, read beside the others
     IOException e = assertThrows(IOException.class, () -> MultiResolutionImage.open(src, BUDGETS));
     assertTrue(e.getMessage().contains("corrupt"), e.getMessage());
     assertTrue(src.closed);
@@ -262,6 +262,51 @@ class MultiResolutionImageTest {
           assertArrayEquals(inCore.groupShorts(0, g), v.groupShorts(0, g), "integer " + integer);
         }
       }
+    }
+  }
+
+  @Test
+  void aLevelZeroFarLargerThanTheHeapOpensAndLoadsBricksUnderTheBudget() throws Exception {
+    // 4096 × 4096 × 2048 voxels: 64 GiB at 16 bits, generated on every read.
+    TestPyramids.Procedural src = new TestPyramids.Procedural(new int[] {4096, 4096, 2048}, 5);
+    assertTrue(2L * 4096 * 4096 * 2048 > 8 * Runtime.getRuntime().maxMemory());
+    long budget = 8L << 20;
+    try (MultiResolutionImage img =
+        MultiResolutionImage.open(src, new CacheBudgets(1 << 20, budget))) {
+      assertArrayEquals(new int[] {256, 256, 128}, img.volume().geometry().dims());
+      assertEquals(5, img.grid().levels(), "no derived levels: the coarsest fits");
+      assertEquals(256L * 256 * 128, src.voxelsRead.get(4), "opening read the coarsest level once");
+      for (int l = 0; l < 4; l++) {
+        assertEquals(0, src.voxelsRead.get(l), "and nothing finer");
+      }
+      // A walk through level-0 bricks near the centre, one view after another.
+      BrickCache cache = img.cache();
+      List<BrickKey> last = null;
+      for (int step = 0; step < 12; step++) {
+        List<BrickKey> view = new java.util.ArrayList<>();
+        for (int i = 0; i < 40; i++) {
+          view.add(new BrickKey(0, 0, 60 + step * 3 + i % 5, 64 + i / 5, 32));
+        }
+        cache.request(view);
+        long end = System.nanoTime() + 20_000_000_000L;
+        for (BrickKey k : view) {
+          while (cache.peek(k) == null && System.nanoTime() < end) {
+            Thread.sleep(1);
+          }
+          assertNotNull(cache.peek(k), k + " arrived");
+        }
+        assertTrue(cache.stats().loadedBytes() <= budget, "within the RAM budget");
+        last = view;
+      }
+      assertTrue(cache.stats().evictions() > 0, "older views were evicted");
+      Brick b = cache.peek(last.get(0));
+      int x = 32 * last.get(0).bx() + 4;
+      int y = 32 * last.get(0).by() + 5;
+      int z = 32 * 32 + 6;
+      float want = TestPyramids.Procedural.value(0, x, y, z, src.dims(0));
+      int p = 5 + 34 * (6 + 34 * 7);
+      assertEquals(want, img.volume().channelInfo().get(0).rawOf(b.data()[0][p] & 0xffff));
+      assertEquals(want, img.raw(0, 0, x, y, z));
     }
   }
 }
