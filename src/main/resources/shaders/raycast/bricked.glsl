@@ -3,12 +3,12 @@
 //
 // A sample at texture coordinate tc is at level-0 voxel coordinate p0; the page table (one
 // entry per brick of the page level over the bounding box of the view's bricks) says which brick
-// it reads: 0 none (the in-core volume), 1 an empty brick (0), else 2 + its atlas slot, with
-// the brick's level in the top 8 bits. The brick's level-L coordinate of p0, clamped to the
+// it reads: 0 none (the in-core volume), 1 an empty brick (0), else the brick's level + 1 in the
+// top 5 bits and its atlas slot's x, y, z in 9 bits each (so no division finds the slot). The brick's level-L coordinate of p0, clamped to the
 // level's voxel centres, less the brick's first voxel, plus the one-voxel apron, is its padded
 // coordinate q in [0, 33]; the atlas holds the padded brick at slot·34, so the hardware's
 // trilinear filter at texel centre slot·34 + q + 0.5 is the trilinear sample of the level.
-const int MAX_LEVELS = 32;
+const int MAX_LEVELS = 31;
 const float PADDED = 34.0;
 
 uniform sampler3D uAtlas0;       // the brick atlas, one texture per group of 4 channels
@@ -18,15 +18,14 @@ uniform sampler3D uAtlas3;
 uniform usampler3D uPages;       // the page table
 uniform vec3 uTcToLevel0Scale;   // p0 = tc·scale + offset
 uniform vec3 uTcToLevel0Offset;
-uniform vec3 uPageSpan;          // level-0 voxels per page cell: 32·f_S
+uniform vec3 uInvPageSpan;       // 1 / level-0 voxels per page cell, 1 / (32·f_S)
 uniform vec3 uPageFactor;        // f_S
 uniform ivec3 uPageOrigin;       // the table's first cell
 uniform ivec3 uPageDims;         // its cells
 uniform ivec3 uPageCells;        // bricks of the page level
-uniform vec3 uLevelFactor[MAX_LEVELS];  // f_L
+uniform vec3 uInvLevelFactor[MAX_LEVELS];  // 1 / f_L
 uniform vec3 uLevelMax[MAX_LEVELS];     // the level's last voxel centre, dims − 1
-uniform ivec2 uSlots;            // atlas slots along x and y
-uniform vec3 uAtlasSize;         // atlas texels along x, y, z
+uniform vec3 uInvAtlasSize;      // 1 / atlas texels along x, y, z
 uniform float uBrickScale;       // 65535 / the in-core volume's largest stored value
 
 struct BrickSample {
@@ -39,7 +38,7 @@ BrickSample brickLookup(vec3 tc) {
   s.mode = 0;
   s.atc = vec3(0.0);
   vec3 p0 = tc * uTcToLevel0Scale + uTcToLevel0Offset;
-  ivec3 cell = clamp(ivec3(floor((p0 + 0.5) / uPageSpan)), ivec3(0), uPageCells - 1);
+  ivec3 cell = clamp(ivec3(floor((p0 + 0.5) * uInvPageSpan)), ivec3(0), uPageCells - 1);
   ivec3 local = cell - uPageOrigin;
   if (any(lessThan(local, ivec3(0))) || any(greaterThanEqual(local, uPageDims))) {
     return s;
@@ -49,14 +48,13 @@ BrickSample brickLookup(vec3 tc) {
     s.mode = int(e);
     return s;
   }
-  int level = int(e >> 24u);
-  int slot = int(e & 0xffffffu) - 2;
-  vec3 f = uLevelFactor[level];
-  vec3 pl = clamp((p0 + 0.5) / f - 0.5, vec3(0.0), uLevelMax[level]);
-  vec3 brick = floor((vec3(cell) + 0.5) * uPageFactor / f);
+  int level = int(e >> 27u) - 1;
+  vec3 slot = vec3(uvec3(e, e >> 9u, e >> 18u) & 511u);
+  vec3 invF = uInvLevelFactor[level];
+  vec3 pl = clamp((p0 + 0.5) * invF - 0.5, vec3(0.0), uLevelMax[level]);
+  vec3 brick = floor((vec3(cell) + 0.5) * uPageFactor * invF);
   vec3 q = clamp(pl - 32.0 * brick + 1.0, vec3(0.0), vec3(PADDED - 1.0));
-  ivec3 at = ivec3(slot % uSlots.x, (slot / uSlots.x) % uSlots.y, slot / (uSlots.x * uSlots.y));
-  s.atc = (vec3(at) * PADDED + q + 0.5) / uAtlasSize;
+  s.atc = (slot * PADDED + q + 0.5) * uInvAtlasSize;
   s.mode = 2;
   return s;
 }

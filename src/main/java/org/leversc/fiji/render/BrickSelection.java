@@ -46,6 +46,15 @@ public record BrickSelection(List<BrickKey> keys, int samplingLevel, boolean coa
   }
 
   /**
+   * This selection without the bricks of one level, e.g. the coarsest where the figure's in-core
+   * volume holds that level itself (sampling it there is the same); the sampling level stays.
+   */
+  public BrickSelection without(int level) {
+    return new BrickSelection(
+        keys.stream().filter(k -> k.level() != level).toList(), samplingLevel, coarsened);
+  }
+
+  /**
    * The cap for a GPU brick budget: how many bricks of this many channels it holds (never more than
    * {@link #MAX_BRICKS}, at least 1).
    */

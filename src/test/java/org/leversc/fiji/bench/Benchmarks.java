@@ -149,6 +149,9 @@ public final class Benchmarks {
     if (wanted("play")) {
       play();
     }
+    if (wanted("bricked")) {
+      bricked(gl);
+    }
     gl.close();
     cpu.close();
     say("## Reading these numbers");
@@ -469,6 +472,54 @@ public final class Benchmarks {
     } finally {
       f.removeFrameListener(l);
     }
+  }
+
+  /**
+   * A multiresolution frame against the in-core frame of the same level: level 0 of a generated
+   * pyramid drawn from all its bricks over the coarse volume, and its own in-core volume, both with
+   * empty-space skipping off (the bricked path has none yet); and the first bricked frame, which
+   * uploads the bricks.
+   */
+  private void bricked(GlRenderer gl) {
+    say("## A multiresolution frame against the in-core frame of the same level");
+    say("");
+    org.leversc.fiji.render.TestPyramid p =
+        org.leversc.fiji.render.TestPyramid.smooth(2, 256, 256, 128, 3);
+    org.leversc.fiji.volume.multires.BrickView all = p.levelView(0);
+    Scene b = p.scene(512, 512, new double[] {128, 128, 64}, all);
+    List<ChannelParams> ch = b.channels().stream().map(c -> c.withAlpha(0.3)).toList();
+    b =
+        b.withChannels(ch)
+            .withView(b.view().withWorldRot(Mat3.rotation(1, 1, 0, 0.6).toColumnMajor4x4()));
+    Scene bricked = b;
+    Scene inCore = p.levelScene(0, bricked);
+    gl.setEmptySpaceSkipping(false);
+    gl.setBrickBudget(org.leversc.fiji.volume.multires.CacheBudgets.DEFAULT_GPU_BYTES);
+    long t0 = System.nanoTime();
+    gl.render(bricked);
+    double first = (System.nanoTime() - t0) / 1e6;
+    double[] t = new double[2];
+    for (int round = 0; round < 2; round++) {
+      // Alternated, so that both see the same load on the shared machine.
+      t[0] += millis(3, () -> gl.render(inCore));
+      t[1] += millis(3, () -> gl.render(bricked));
+    }
+    double diff = gl.render(bricked).difference(gl.render(inCore))[2];
+    gl.setEmptySpaceSkipping(true);
+    say(
+        String.format(
+            Locale.ROOT,
+            "Level 0 of a 3-level pyramid (256×256×128, 2 channels, 16 bits; %d bricks of 32³ over"
+                + " the 64×64×32 coarse volume), 512² frame: in-core %.0f ms, bricked %.0f ms"
+                + " (**%.2f×**), the first bricked frame (uploading every brick) %.0f ms; the two"
+                + " frames differ by at most %.0f of 255.",
+            all.bricks().size(),
+            t[0] / 2,
+            t[1] / 2,
+            t[1] / t[0],
+            first,
+            diff));
+    say("");
   }
 
   private void emptySpace(GlRenderer gl) {

@@ -46,8 +46,8 @@ final class BrickPool {
   /** Page entry: an empty brick, every value 0. */
   static final int ENTRY_EMPTY = 1;
 
-  /** The most slots an entry can name (24 bits, less the two codes). */
-  static final int MAX_SLOTS = (1 << 24) - 2;
+  /** Slots along each side of the atlas an entry can name (9 bits each). */
+  static final int MAX_SLOTS_PER_AXIS = 511;
 
   private final long budget;
   private final int maxTexture;
@@ -81,8 +81,8 @@ final class BrickPool {
 
   /** The most slots the budget and the texture size allow for this many channels. */
   long maxSlots(int channels) {
-    long perAxis = maxTexture / BrickGrid.PADDED;
-    return Math.min(Math.min(MAX_SLOTS, perAxis * perAxis * perAxis), budget / slotBytes(channels));
+    long perAxis = perAxis();
+    return Math.min(perAxis * perAxis * perAxis, budget / slotBytes(channels));
   }
 
   /**
@@ -122,11 +122,23 @@ final class BrickPool {
         entry[i] = ENTRY_NONE;
         missing++;
       } else {
-        entry[i] = (b.key().level() << 24) | (slot + 2);
+        entry[i] = entry(b.key().level(), slot);
       }
     }
     uploadPages(gl, pages, entry);
     return new Frame(pages, missing);
+  }
+
+  private int perAxis() {
+    return Math.min(MAX_SLOTS_PER_AXIS, maxTexture / BrickGrid.PADDED);
+  }
+
+  /** The page entry of a brick of a level in a slot: level + 1, then the slot's z, y, x. */
+  private int entry(int level, int slot) {
+    int x = slot % slotsX;
+    int y = (slot / slotsX) % slotsY;
+    int z = slot / (slotsX * slotsY);
+    return ((level + 1) << 27) | (z << 18) | (y << 9) | x;
   }
 
   /** The brick's slot, uploading it where it is new; −1 where no slot can be had. */
@@ -163,6 +175,15 @@ final class BrickPool {
     int y = n * ((slot / slotsX) % slotsY);
     int z = n * (slot / (slotsX * slotsY));
     ChannelLayout layout = new ChannelLayout(channels);
+    if (b.data().length != atlas.length) {
+      throw new IllegalArgumentException(
+          "brick "
+              + b.key()
+              + " holds "
+              + b.data().length
+              + " channel groups, the image "
+              + atlas.length);
+    }
     gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 1);
     for (int g = 0; g < atlas.length; g++) {
       int comps = layout.groupChannels(g);
@@ -200,13 +221,18 @@ final class BrickPool {
     uploads++;
   }
 
-  /** Replaces the atlas by one of at least {@code slots} slots (at most the budget's), emptied. */
+  /**
+   * Replaces the atlas by an emptied one of about {@code slots} slots: as many where the texture
+   * size and budget allow them in a box of slots, never more than the budget holds.
+   */
   private void grow(GL3 gl, int slots) {
     deleteAtlas(gl);
-    int perAxis = maxTexture / BrickGrid.PADDED;
+    long most = maxSlots(channels);
+    int perAxis = perAxis();
     slotsX = Math.max(1, Math.min(perAxis, slots));
-    slotsY = Math.max(1, Math.min(perAxis, slots / slotsX));
-    slotsZ = Math.max(1, Math.min(perAxis, slots / (slotsX * slotsY)));
+    slotsZ = (int) Math.max(1, Math.min(perAxis, ceilDiv(slots, (long) slotsX * perAxis)));
+    long layer = (long) slotsX * slotsZ;
+    slotsY = (int) Math.max(1, Math.min(perAxis, Math.min(ceilDiv(slots, layer), most / layer)));
     ChannelLayout layout = new ChannelLayout(channels);
     atlas = new int[layout.groups()];
     gl.glGenTextures(atlas.length, atlas, 0);
@@ -232,6 +258,10 @@ final class BrickPool {
     for (int s = 0; s < slotsX * slotsY * slotsZ; s++) {
       free.add(s);
     }
+  }
+
+  private static long ceilDiv(long a, long b) {
+    return (a + b - 1) / b;
   }
 
   private static void linear(GL3 gl, int filter) {
@@ -280,14 +310,6 @@ final class BrickPool {
 
   int pageTexture() {
     return pageTexture;
-  }
-
-  int slotsX() {
-    return slotsX;
-  }
-
-  int slotsY() {
-    return slotsY;
   }
 
   /** Atlas texels along x, y, z. */

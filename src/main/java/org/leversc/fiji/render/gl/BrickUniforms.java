@@ -11,8 +11,8 @@ import org.leversc.fiji.volume.multires.BrickGrid;
 /** The uniforms and textures of bricked.glsl for one frame. */
 final class BrickUniforms {
 
-  /** The shader's MAX_LEVELS. */
-  static final int MAX_LEVELS = 32;
+  /** The shader's MAX_LEVELS (a page entry holds level + 1 in 5 bits). */
+  static final int MAX_LEVELS = 31;
 
   private BrickUniforms() {}
 
@@ -57,10 +57,10 @@ final class BrickUniforms {
     gl.glUniform3fv(program.uniform(gl, "uTcToLevel0Offset"), 1, offset, 0);
     int pl = pages.level();
     gl.glUniform3f(
-        program.uniform(gl, "uPageSpan"),
-        (float) pages.cellSpan(0),
-        (float) pages.cellSpan(1),
-        (float) pages.cellSpan(2));
+        program.uniform(gl, "uInvPageSpan"),
+        (float) (1 / pages.cellSpan(0)),
+        (float) (1 / pages.cellSpan(1)),
+        (float) (1 / pages.cellSpan(2)));
     gl.glUniform3f(
         program.uniform(gl, "uPageFactor"),
         (float) grid.factor(pl, 0),
@@ -79,20 +79,18 @@ final class BrickUniforms {
     float[] max = new float[3 * MAX_LEVELS];
     for (int l = 0; l < grid.levels(); l++) {
       for (int a = 0; a < 3; a++) {
-        factor[3 * l + a] = (float) grid.factor(l, a);
+        factor[3 * l + a] = (float) (1 / grid.factor(l, a));
         max[3 * l + a] = grid.level(l).dim(a) - 1;
       }
     }
-    gl.glUniform3fv(program.uniform(gl, "uLevelFactor"), MAX_LEVELS, factor, 0);
+    gl.glUniform3fv(program.uniform(gl, "uInvLevelFactor"), MAX_LEVELS, factor, 0);
     gl.glUniform3fv(program.uniform(gl, "uLevelMax"), MAX_LEVELS, max, 0);
-    gl.glUniform2i(
-        program.uniform(gl, "uSlots"), Math.max(1, pool.slotsX()), Math.max(1, pool.slotsY()));
     int[] size = pool.atlasSize();
     gl.glUniform3f(
-        program.uniform(gl, "uAtlasSize"),
-        Math.max(1, size[0]),
-        Math.max(1, size[1]),
-        Math.max(1, size[2]));
+        program.uniform(gl, "uInvAtlasSize"),
+        1f / Math.max(1, size[0]),
+        1f / Math.max(1, size[1]),
+        1f / Math.max(1, size[2]));
     gl.glUniform1f(
         program.uniform(gl, "uBrickScale"), (float) (65535.0 / s.scene.volume().maxRaw()));
   }
