@@ -34,18 +34,22 @@ public final class BrickPages {
   private final int[] cells; // brick index into the view's list, or NONE
 
   /**
-   * Builds the page table of a view.
+   * Builds the page table of a view of time point {@code time}.
    *
-   * @throws IllegalArgumentException where a brick is not of the view's grid, or the table would
-   *     exceed {@link #MAX_CELLS}
+   * @throws IllegalArgumentException where a brick is not of the view's grid or of that time point,
+   *     or the table would exceed {@link #MAX_CELLS}
    */
-  public BrickPages(BrickView view) {
+  public BrickPages(BrickView view, int time) {
     this.grid = view.grid();
     List<Brick> bricks = view.bricks();
     int finest = view.samplingLevel();
     for (Brick b : bricks) {
       if (!grid.contains(b.key())) {
         throw new IllegalArgumentException("brick " + b.key() + " is not in the image's grid");
+      }
+      if (b.key().time() != time) {
+        throw new IllegalArgumentException(
+            "brick " + b.key() + " is not of time point " + time + ", the frame's");
       }
       finest = Math.min(finest, b.key().level());
     }
@@ -58,6 +62,9 @@ public final class BrickPages {
     int[][] range = new int[bricks.size()][];
     for (int i = 0; i < bricks.size(); i++) {
       range[i] = cellRange(bricks.get(i).key());
+      if (range[i][0] == range[i][3] || range[i][1] == range[i][4] || range[i][2] == range[i][5]) {
+        continue; // owns no cell (a level finer than the page level cannot occur)
+      }
       for (int a = 0; a < 3; a++) {
         lo[a] = Math.min(lo[a], range[i][a]);
         hi[a] = Math.max(hi[a], range[i][3 + a]);
@@ -65,8 +72,9 @@ public final class BrickPages {
     }
     long n = 1;
     for (int a = 0; a < 3; a++) {
-      origin[a] = bricks.isEmpty() ? 0 : lo[a];
-      dims[a] = bricks.isEmpty() ? 1 : hi[a] - lo[a];
+      boolean none = hi[a] < 0;
+      origin[a] = none ? 0 : lo[a];
+      dims[a] = none ? 1 : hi[a] - lo[a];
       n *= dims[a];
     }
     if (n > MAX_CELLS) {
@@ -91,27 +99,33 @@ public final class BrickPages {
       for (int z = r[2]; z < r[5]; z++) {
         for (int y = r[1]; y < r[4]; y++) {
           for (int x = r[0]; x < r[3]; x++) {
-            if (owner(x, 0, k.level()) == k.bx()
-                && owner(y, 1, k.level()) == k.by()
-                && owner(z, 2, k.level()) == k.bz()) {
-              cells[(x - origin[0]) + dims[0] * ((y - origin[1]) + dims[1] * (z - origin[2]))] = i;
-            }
+            cells[(x - origin[0]) + dims[0] * ((y - origin[1]) + dims[1] * (z - origin[2]))] = i;
           }
         }
       }
     }
   }
 
-  /** [x0, y0, z0, x1, y1, z1): the page cells a brick may own (a superset, checked by owner). */
+  /**
+   * [x0, y0, z0, x1, y1, z1): the page cells a brick owns (per axis those whose owner along it is
+   * the brick's index; empty where it owns none).
+   */
   private int[] cellRange(BrickKey k) {
     int[] b = {k.bx(), k.by(), k.bz()};
     int[] r = new int[6];
     for (int a = 0; a < 3; a++) {
       double ratio = grid.factor(k.level(), a) / grid.factor(level, a);
       int cellsAlong = grid.bricks(level, a);
-      r[a] = Math.max(0, (int) Math.floor(b[a] * ratio - 0.5) - 1);
-      r[3 + a] = Math.min(cellsAlong, (int) Math.ceil((b[a] + 1) * ratio - 0.5) + 1);
-      r[3 + a] = Math.max(r[3 + a], r[a]);
+      int from = Math.max(0, (int) Math.floor(b[a] * ratio - 0.5) - 1);
+      int to = Math.min(cellsAlong, (int) Math.ceil((b[a] + 1) * ratio - 0.5) + 1);
+      while (from < to && owner(from, a, k.level()) != b[a]) {
+        from++;
+      }
+      while (to > from && owner(to - 1, a, k.level()) != b[a]) {
+        to--;
+      }
+      r[a] = from;
+      r[3 + a] = to;
     }
     return r;
   }

@@ -146,6 +146,14 @@ class BrickSelectionTest {
   }
 
   @Test
+  void aLevelCanBeLeftToTheInCoreVolume() {
+    BrickSelection s = BrickSelection.select(with(scene.view().withLevel(2)), grid, 100);
+    BrickSelection none = s.without(2);
+    assertTrue(none.keys().isEmpty());
+    assertEquals(2, none.samplingLevel());
+  }
+
+  @Test
   void aLevelTheImageDoesNotHaveIsRefused() {
     IllegalArgumentException e =
         assertThrows(

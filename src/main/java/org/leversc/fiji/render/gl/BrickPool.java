@@ -89,7 +89,8 @@ final class BrickPool {
    * Makes every non-empty brick of the view resident where slots allow (uploading the new ones) and
    * uploads the frame's page table; binds nothing.
    */
-  Frame prepare(GL3 gl, BrickView view, int volumeChannels) {
+  Frame prepare(GL3 gl, BrickView view, int time, int volumeChannels) {
+    BrickPages pages = new BrickPages(view, time); // checks the view before the GL is touched
     if (view.grid() != grid || volumeChannels != channels) {
       clear(gl);
       grid = view.grid();
@@ -107,7 +108,6 @@ final class BrickPool {
     if (needed > capacity && capacity < most) {
       grow(gl, (int) Math.min(most, Math.max(needed, Math.max(16L, 2L * capacity))));
     }
-    BrickPages pages = new BrickPages(view);
     int[] entry = new int[bricks.size()];
     Set<BrickKey> drawn = new HashSet<>();
     int missing = 0;

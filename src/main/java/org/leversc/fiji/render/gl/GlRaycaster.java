@@ -144,7 +144,7 @@ public final class GlRaycaster {
       if (brickPool == null) {
         brickPool = new BrickPool(brickBudget, maxTexture);
       }
-      brickFrame = brickPool.prepare(gl, scene.bricks(), volume.channels());
+      brickFrame = brickPool.prepare(gl, scene.bricks(), t, volume.channels());
     }
     // The bricked path does not skip empty space yet: the in-core volume's brick maxima do not
     // describe the finer bricks drawn over it.
