@@ -187,6 +187,7 @@ public final class GlRenderer implements Renderer {
    * bricks on the GPU. Where a frame's view names more bricks than it holds, the farthest are drawn
    * from the in-core volume and the frame says so ({@link Frame#allBricksDrawn}).
    */
+  @Override
   public synchronized void setBrickBudget(long bytes) {
     if (bytes < 1) {
       throw new IllegalArgumentException("brick budget must be positive, got " + bytes);

@@ -166,6 +166,53 @@ class GlRendererBricksTest extends GlTestBase {
   }
 
   @Test
+  void bricksOverAnEightBitVolumeHoldItsUnits() {
+    TestPyramid p = pyramid(2);
+    // An 8-bit in-core volume over level 0's grid, and bricks of 8-bit stored values.
+    org.leversc.fiji.volume.Volume coarse =
+        org.leversc.fiji.volume.VolumeLoader.load(
+            TestScenes.function(
+                128,
+                128,
+                64,
+                2,
+                1,
+                new double[] {0.5, 0.5, 1},
+                (t, c, x, y, z) -> Math.sin(0.1 * x + c) * Math.cos(0.13 * y + 0.2 * z)),
+            org.leversc.fiji.volume.LoadOptions.DEFAULT
+                .withBitDepth(8)
+                .withLimits(2048, 32 * 32 * 32));
+    List<Brick> bricks = new ArrayList<>();
+    for (Brick b : p.bricks(0)) {
+      if (b.key().bx() < 2) {
+        short[][] d = new short[b.data().length][];
+        for (int g = 0; g < d.length; g++) {
+          d[g] = new short[b.data()[g].length];
+          for (int i = 0; i < d[g].length; i++) {
+            d[g][i] = (short) ((b.data()[g][i] & 0xffff) >> 8);
+          }
+        }
+        bricks.add(new Brick(b.key(), d, new int[] {255, 255}));
+      }
+    }
+    Scene s =
+        new Scene(
+                coarse,
+                p.scene(80, 64, PLANE, null).view(),
+                p.scene(80, 64, PLANE, null).channels(),
+                false,
+                80,
+                64)
+            .withBricks(new BrickView(p.grid, bricks, 0, false));
+    s = view(s, 0, RenderMode.COMPOSITE);
+    Frame ref = cpu.render(s);
+    Frame out = gl.render(s);
+    double[] d = out.difference(ref);
+    assertTrue(within(out, ref), String.format("mean %.3f, p99 %.0f", d[0], d[1]));
+    assertFalse(within(cpu.render(s.withBricks(null)), ref), "the bricks are drawn");
+  }
+
+  @Test
   void bricksAreUploadedOnceAndReusedAcrossFrames() {
     TestPyramid p = pyramid(2);
     gl.setBrickBudget(CacheBudgets.DEFAULT_GPU_BYTES); // empties the pool
