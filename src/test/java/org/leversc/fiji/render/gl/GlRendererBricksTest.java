@@ -131,6 +131,12 @@ class GlRendererBricksTest extends GlTestBase {
         ref.countDifferentFrom(ref.pixel(0, 0)) > ref.rgb().length / 20,
         "the frame shows something");
     assertTrue(within(out, ref), String.format("mean %.3f, p99 %.0f, max %.0f", d[0], d[1], d[2]));
+    if (v < 2) {
+      // SPEC §2a: a fixed level's frame is the in-core frame of that level.
+      Frame inCore = cpu.render(p.levelScene(v, s));
+      assertTrue(within(out, inCore), "GL frame against the level's in-core CPU frame");
+      assertTrue(within(gl.render(p.levelScene(v, s)), out), "against its in-core GL frame");
+    }
     // The bricks matter: the in-core volume alone is far from this frame.
     if (v != 3) {
       Frame coarse = cpu.render(s.withBricks(null));
