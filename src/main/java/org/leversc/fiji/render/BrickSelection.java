@@ -75,7 +75,8 @@ public record BrickSelection(List<BrickKey> keys, int samplingLevel, boolean coa
    *     source grid places the camera, as the renderers place it
    * @param grid the image's levels
    * @param maxBricks the cap, ≥ 1
-   * @throws IllegalArgumentException where the view's fixed level is not one of the grid's
+   * @throws IllegalArgumentException where the view's fixed level is not one of the grid's, or the
+   *     grid's level 0 is not the volume's source grid
    */
   public static BrickSelection select(Scene scene, BrickGrid grid, int maxBricks) {
     ViewParams v = scene.view();
@@ -87,6 +88,14 @@ public record BrickSelection(List<BrickKey> keys, int samplingLevel, boolean coa
               + " is not a resolution level of this image (0…"
               + (grid.levels() - 1)
               + ")");
+    }
+    int[] source = scene.volume().sourceGeometry().dims();
+    if (!java.util.Arrays.equals(grid.level(0).dims(), source)) {
+      throw new IllegalArgumentException(
+          "the grid's level 0 is "
+              + java.util.Arrays.toString(grid.level(0).dims())
+              + ", the volume's source grid "
+              + java.util.Arrays.toString(source));
     }
     if (maxBricks < 1) {
       throw new IllegalArgumentException("brick cap must be ≥ 1, got " + maxBricks);

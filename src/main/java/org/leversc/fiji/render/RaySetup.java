@@ -84,10 +84,18 @@ public final class RaySetup {
     this.halfExtents = stored.halfExtents();
     // A multiresolution frame steps at its sampling level's voxel size (SPEC §2a), so a fixed
     // level's frame is that level's in-core frame.
-    VolumeGeometry stepping =
-        scene.bricks() == null
-            ? stored
-            : scene.bricks().grid().level(scene.bricks().samplingLevel());
+    VolumeGeometry stepping = stored;
+    if (scene.bricks() != null) {
+      VolumeGeometry level0 = scene.bricks().grid().level(0);
+      if (!java.util.Arrays.equals(level0.dims(), source.dims())) {
+        throw new IllegalArgumentException(
+            "the bricks' level 0 is "
+                + java.util.Arrays.toString(level0.dims())
+                + ", the volume's source grid "
+                + java.util.Arrays.toString(source.dims()));
+      }
+      stepping = scene.bricks().grid().level(scene.bricks().samplingLevel());
+    }
     double specStep = stepping.finestSpacingWorld() / v.sampleRate();
     // No segment inside the box is longer than its diagonal, so this bounds every ray.
     double budgetStep = 2 * stepping.boundingRadius() / MAX_SAMPLES_PER_RAY;

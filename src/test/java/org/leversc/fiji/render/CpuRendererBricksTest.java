@@ -76,6 +76,15 @@ class CpuRendererBricksTest {
   }
 
   @Test
+  void bricksOfAnotherImageAreRefused() {
+    Scene s = TestScenes.scene(TestScenes.blobs(2, 16), 32, 24);
+    IllegalArgumentException e =
+        org.junit.jupiter.api.Assertions.assertThrows(
+            IllegalArgumentException.class, () -> cpu.render(s.withBricks(pyramid.levelView(1))));
+    assertTrue(e.getMessage().contains("level 0"), e.getMessage());
+  }
+
+  @Test
   void aViewWithoutBricksIsTheCoarseFrame() {
     Scene s = view(pyramid.scene(48, 40, new double[] {30, 30, 15}, null), 0, RenderMode.COMPOSITE);
     Frame plain = cpu.render(s);
