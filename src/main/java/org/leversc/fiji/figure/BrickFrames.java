@@ -30,10 +30,13 @@ final class BrickFrames {
     if (image == null || scene == null) {
       return scene;
     }
-    BrickSelection wanted =
-        BrickSelection.select(
-            scene, image.grid(), BrickSelection.bricksWithin(gpuBudget, scene.channels().size()));
     BrickCache cache = image.cache();
+    // No more bricks than both caches hold: a frame needing more could never be complete.
+    int cap =
+        Math.min(
+            BrickSelection.bricksWithin(gpuBudget, scene.channels().size()),
+            Math.max(1, cache.fullBricksWithin()));
+    BrickSelection wanted = BrickSelection.select(scene, image.grid(), cap);
     int coarsest = image.grid().levels() - 1;
     List<BrickKey> load = new ArrayList<>();
     for (BrickKey k : wanted.keys()) {

@@ -1,9 +1,11 @@
 package org.leversc.fiji.figure;
 
+import java.io.IOException;
 import java.util.Objects;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.multires.CacheBudgets;
+import org.leversc.fiji.volume.multires.MultiResolutionImage;
 import org.leversc.fiji.volume.multires.MultiResolutionSource;
 
 /**
@@ -43,7 +45,15 @@ public interface MultiResolutionShower {
    */
   static MultiResolutionShower standard(CacheBudgets budgets) {
     Objects.requireNonNull(budgets, "budgets");
-    // The figure's own showing (coarse volume, brick cache, progressive frames) plugs in here.
-    return NOT_WIRED;
+    return (figure, source, link) -> {
+      MultiResolutionImage image;
+      try {
+        image = MultiResolutionImage.open(source, budgets); // closes the source where it fails
+      } catch (IOException e) {
+        throw new IllegalArgumentException(e.getMessage(), e);
+      }
+      figure.show(image, link);
+      return image.volume();
+    };
   }
 }

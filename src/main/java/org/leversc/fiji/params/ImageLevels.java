@@ -6,10 +6,10 @@ import org.leversc.fiji.volume.multires.MultiResolutionSource;
 
 /**
  * The resolution levels of the image a state shows (SPEC §2a): the [X, Y, Z] of each level, finest
- * first. A multiresolution image is recognised by its link: a state whose {@link
- * FigureState.ImageLink#source()} is the {@link MultiResolutionSource} it shows has that source's
- * levels; every other image (in core, downsampled or not) has one level, its original grid. This is
- * the one place {@code /info} and the {@code viewParams.level} check read the levels from.
+ * first. A multiresolution image has its grid's levels (the source's and any coarser ones derived
+ * for its preview); every other image (in core, downsampled or not) has one level, its original
+ * grid. This is the one place {@code /info} and the {@code viewParams.level} check read the levels
+ * from.
  */
 public final class ImageLevels {
 
@@ -17,9 +17,8 @@ public final class ImageLevels {
 
   /** Each level's [X, Y, Z], finest first; empty while the figure shows no image. */
   public static List<int[]> of(FigureState s) {
-    // Where the state holds the multiresolution image itself, its grid's levels belong here.
-    if (s.link().source() instanceof MultiResolutionSource m) {
-      return of(m);
+    if (s.multiResolution() != null) { // its grid: the source's levels and any derived ones
+      return s.multiResolution().resolutionLevels();
     }
     if (s.volume() == null) {
       return List.of();

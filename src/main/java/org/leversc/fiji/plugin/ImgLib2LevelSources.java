@@ -51,10 +51,6 @@ final class ImgLib2LevelSources {
         throw new IllegalArgumentException("voxelSize: sizes must be > 0, got " + s);
       }
     }
-    // The imglib2 multiresolution source of volume.multires plugs in here:
-    // return new ImgLib2Levels(title, levels, axes, voxelSize);
-    throw new UnsupportedOperationException(
-        "showing a list of imglib2 levels needs the imglib2 multiresolution source, which this"
-            + " build does not have yet");
+    return new org.leversc.fiji.volume.multires.ImgLib2Levels(title, levels, axes, voxelSize);
   }
 }
