@@ -243,8 +243,18 @@ void composite(Ray r, int kFrom, int kTo, inout vec3 rgb, inout float transmitta
     k = occupied ? k + 2 : max(kNext, k + 2);
   }
 #else
-  for (int k = kFrom; k < kTo; k++) {
+  // Four samples a termination test, each after the first taken only while the ray is still
+  // going on (and inside the range): the same samples as a test after every one. A test that
+  // can end the loop after each sample makes llvmpipe keep the loop's masks and leaves its
+  // compiler one sample to schedule at a time; four in a straight line cost a third less on
+  // 4 channels (docs/BENCHMARKS.md); eight in a group cost more again.
+  for (int k = kFrom; k < kTo; k += 4) {
     compositeSample(r, k, rgb, transmittance);
+    for (int j = 1; j < 4; j++) {
+      if (k + j < kTo && transmittance > uTermination) {
+        compositeSample(r, k + j, rgb, transmittance);
+      }
+    }
     if (transmittance <= uTermination) {
       break;
     }
