@@ -203,11 +203,8 @@ void project(Ray r, int kFrom, int kTo, inout vec4 m0, inout vec4 m1, inout vec4
   }
 }
 #else
-// One sample composited front to back into rgb and the transmittance.
-void compositeSample(Ray r, int k, inout vec3 rgb, inout float transmittance) {
-  vec3 cs;
-  float ts;
-  sampleAt(sampleTc(r, k), cs, ts);
+// A sample's C_s (unclamped) and 1 − A_s composited front to back into rgb and the transmittance.
+void blend(vec3 cs, float ts, inout vec3 rgb, inout float transmittance) {
   cs = min(cs, vec3(1.0));
 #if CORRECT_OPACITY
   // A_s' = 1 − (1 − A_s)^(1/sampleRate), C_s' = C_s·A_s'/A_s; a transparent sample stays so
@@ -220,6 +217,17 @@ void compositeSample(Ray r, int k, inout vec3 rgb, inout float transmittance) {
   transmittance *= ts;
 #endif
 }
+
+// Sample k composited front to back into rgb and the transmittance.
+void compositeSample(Ray r, int k, inout vec3 rgb, inout float transmittance) {
+  vec3 cs;
+  float ts;
+  sampleAt(sampleTc(r, k), cs, ts);
+  blend(cs, ts, rgb, transmittance);
+}
+
+// One texture, in-core: the compositing loop fetches its samples ahead (composite).
+#define PREFETCH (CHANNELS <= 4 && !BRICKED)
 
 // Composites samples kFrom ≤ k < kTo front to back into rgb and the transmittance (1 − A),
 // stopping once A reaches the termination opacity.
@@ -245,14 +253,28 @@ void composite(Ray r, int kFrom, int kTo, inout vec3 rgb, inout float transmitta
 #else
   // Four samples a termination test, each after the first taken only while the ray is still
   // going on (and inside the range): the same samples as a test after every one. A test that
-  // can end the loop after each sample makes llvmpipe keep the loop's masks and leaves its
-  // compiler one sample to schedule at a time; four in a straight line cost a third less on
-  // 4 channels (docs/BENCHMARKS.md); eight in a group cost more again.
+  // can end the loop after each sample leaves llvmpipe's compiler one sample to schedule at a
+  // time; four in a straight line cost a third less on 4 channels (docs/BENCHMARKS.md), eight
+  // cost more again. With one texture the four fetches come first, off the compositing's chain
+  // (a sample past the range fetches the last one again and is not composited): a tenth less on
+  // 1 and 2 channels.
   for (int k = kFrom; k < kTo; k += 4) {
-    compositeSample(r, k, rgb, transmittance);
-    for (int j = 1; j < 4; j++) {
-      if (k + j < kTo && transmittance > uTermination) {
+#if PREFETCH
+    vec4 values[4];
+    for (int j = 0; j < 4; j++) {
+      values[j] = texture(uVolume0, sampleTc(r, min(k + j, kTo - 1)));
+    }
+#endif
+    for (int j = 0; j < 4; j++) {
+      if (j == 0 || (k + j < kTo && transmittance > uTermination)) {
+#if PREFETCH
+        vec3 cs = vec3(0.0);
+        float ts = 1.0;
+        accumulate(values[j], 0, cs, ts);
+        blend(cs, ts, rgb, transmittance);
+#else
         compositeSample(r, k + j, rgb, transmittance);
+#endif
       }
     }
     if (transmittance <= uTermination) {
