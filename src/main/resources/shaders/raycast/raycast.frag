@@ -256,8 +256,8 @@ void composite(Ray r, int kFrom, int kTo, inout vec3 rgb, inout float transmitta
   // can end the loop after each sample leaves llvmpipe's compiler one sample to schedule at a
   // time; four in a straight line cost a third less on 4 channels (docs/BENCHMARKS.md), eight
   // cost more again. With one texture the four fetches come first, off the compositing's chain
-  // (a sample past the range fetches the last one again and is not composited): a tenth less on
-  // 1 and 2 channels.
+  // (a sample past the range fetches the last one again and is not composited): 6–10 % less
+  // on 1 and 2 channels.
   for (int k = kFrom; k < kTo; k += 4) {
 #if PREFETCH
     vec4 values[4];
