@@ -20,6 +20,9 @@ public final class ImageLevels {
     if (s.multiResolution() != null) { // its grid: the source's levels and any derived ones
       return s.multiResolution().resolutionLevels();
     }
+    if (s.link().source() instanceof MultiResolutionSource m) { // shown some other way
+      return of(m);
+    }
     if (s.volume() == null) {
       return List.of();
     }
