@@ -56,7 +56,17 @@ final class BrickFrames {
         complete = false;
       }
     }
-    int level = Math.min(wanted.samplingLevel(), coarsest);
+    // A preview steps as finely as the finest brick it has (the coarsest level's step while it has
+    // none), so that the first frames come at the cost of the coarse volume; the complete frame
+    // steps as its finest chosen level says (SPEC §2a).
+    int level = coarsest;
+    if (complete) {
+      level = Math.min(wanted.samplingLevel(), coarsest);
+    } else {
+      for (Brick b : loaded) {
+        level = Math.min(level, b.key().level());
+      }
+    }
     return scene.withBricks(new BrickView(image.grid(), loaded, level, complete));
   }
 
