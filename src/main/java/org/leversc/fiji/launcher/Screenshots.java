@@ -23,7 +23,8 @@ import org.scijava.Context;
 /**
  * Makes the README's screenshots: the viewer window on the built-in sample in each clip mode,
  * captured from the screen (run under a display, e.g. {@code xvfb-run}). Option {@code --out=DIR}
- * (docs/images).
+ * (docs/images); {@code --pyramid=PATH} also shows a multiresolution image (the big-data
+ * benchmark's pyramid) once its frame is complete.
  */
 public final class Screenshots {
 
@@ -59,6 +60,37 @@ public final class Screenshots {
     System.out.println("wrote " + file);
   }
 
+  /** A multiresolution image in a window of its own, once its frame is complete. */
+  private static void pyramidShot(LeverscService lsc, String pyramid, Path file) throws Exception {
+    LeverscFigure f = lsc.open(pyramid, 2);
+    FigureWindow w = f.window();
+    SwingUtilities.invokeAndWait(
+        () -> {
+          w.setLocation(0, 0);
+          w.setSize(1280, 700);
+          w.validate();
+        });
+    f.figure()
+        .model()
+        .updateView(
+            v ->
+                v.withZoom(0.25)
+                    .withWorldRot(
+                        Mat3.rotation(0, 1, 0, Math.toRadians(30))
+                            .times(Mat3.rotation(1, 0, 0, Math.toRadians(-20)))
+                            .toColumnMajor4x4()));
+    if (!f.figure().drawComplete(300_000)) {
+      System.err.println("the pyramid's frame was not complete within 5 minutes");
+    }
+    f.figure().requestRedisplay();
+    w.renderArea().surface().nextPaintedFrame().get(60, TimeUnit.SECONDS);
+    Thread.sleep(500);
+    Rectangle[] bounds = new Rectangle[1];
+    SwingUtilities.invokeAndWait(() -> bounds[0] = w.getBounds());
+    ImageIO.write(new Robot().createScreenCapture(bounds[0]), "png", file.toFile());
+    System.out.println("wrote " + file);
+  }
+
   /** Clicks the first button under {@code c} labelled {@code text}. */
   private static boolean click(Container c, String text) {
     for (Component k : c.getComponents()) {
@@ -76,9 +108,12 @@ public final class Screenshots {
   public static void main(String[] args) throws Exception {
     System.setProperty("org.slf4j.simpleLogger.defaultLogLevel", "warn");
     Path out = Path.of("docs", "images");
+    String pyramid = null;
     for (String a : args) {
       if (a.startsWith("--out=")) {
         out = Path.of(a.substring("--out=".length()));
+      } else if (a.startsWith("--pyramid=")) {
+        pyramid = a.substring("--pyramid=".length());
       }
     }
     Files.createDirectories(out);
@@ -116,6 +151,9 @@ public final class Screenshots {
       System.out.println("wrote " + out.resolve(names[mode]));
     }
     movieShot(f, w, out.resolve("window-movie.png"));
+    if (pyramid != null) {
+      pyramidShot(lsc, pyramid, out.resolve("window-big-pyramid.png"));
+    }
     lsc.closeAll();
     context.dispose();
     System.exit(0);

@@ -116,6 +116,7 @@ class FigureConcurrencyTest {
     assertTrue(System.nanoTime() - t0 < 1_000_000_000L, "refused at once");
     assertTrue(busy.getMessage().contains("captures waiting"), busy.getMessage());
     Future<Frame> joined = pool.submit(() -> figure.capture(31, 30)); // identical: joins
+    Thread.sleep(300); // let it join before the renderer moves on (else it may find none to join)
     renderer.gate.countDown();
     assertEquals(31, joined.get(30, TimeUnit.SECONDS).width());
     for (Future<Frame> f : waiting) {
