@@ -1,6 +1,7 @@
 package org.leversc.fiji.figure;
 
 import java.util.function.Consumer;
+import org.leversc.fiji.volume.multires.BrickCache;
 import org.leversc.fiji.volume.multires.BrickKey;
 import org.leversc.fiji.volume.multires.MultiResolutionImage;
 
@@ -10,14 +11,37 @@ import org.leversc.fiji.volume.multires.MultiResolutionImage;
  */
 final class BrickArrivals implements Consumer<BrickKey> {
 
-  private final RenderQueue queue;
+  /** Failed bricks reported to the log per image; /info always has the summary. */
+  private static final int FAILURES_LOGGED = 10;
 
-  BrickArrivals(RenderQueue queue) {
+  private final RenderQueue queue;
+  private final Consumer<String> log;
+  private volatile MultiResolutionImage shown;
+  private final java.util.concurrent.atomic.AtomicInteger failures =
+      new java.util.concurrent.atomic.AtomicInteger();
+
+  BrickArrivals(RenderQueue queue, Consumer<String> log) {
     this.queue = queue;
+    this.log = log;
   }
 
   @Override
   public void accept(BrickKey k) {
+    MultiResolutionImage image = shown;
+    if (image != null && image.cache().state(k) == BrickCache.State.FAILED) {
+      int n = failures.incrementAndGet();
+      if (n <= FAILURES_LOGGED) {
+        String why =
+            image.cache().errors().stream()
+                .filter(f -> f.key().equals(k))
+                .map(BrickCache.Failure::message)
+                .findFirst()
+                .orElse("brick " + k);
+        log.accept("a brick could not be read (drawn from a coarser level there): " + why);
+      } else if (n == FAILURES_LOGGED + 1) {
+        log.accept("more bricks failed to load; /info says how many");
+      }
+    }
     queue.bricksArrived();
   }
 
@@ -26,6 +50,8 @@ final class BrickArrivals implements Consumer<BrickKey> {
     if (before == now) {
       return;
     }
+    shown = now;
+    failures.set(0);
     if (now != null) {
       now.cache().addListener(this);
     }

@@ -71,7 +71,7 @@ public final class Figure implements AutoCloseable {
     this.log = log;
     this.size = new AtomicReference<>(new ViewSize(viewWidth, viewHeight, 0));
     this.queue = new RenderQueue("figure " + number, renderer, this::target, log);
-    BrickArrivals arrivals = new BrickArrivals(queue);
+    BrickArrivals arrivals = new BrickArrivals(queue, log);
     model.addListener(
         (before, now, what) -> {
           arrivals.follow(before.multiResolution(), now.multiResolution());

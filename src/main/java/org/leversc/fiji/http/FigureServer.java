@@ -282,7 +282,15 @@ public final class FigureServer implements AutoCloseable {
     o.put("pid", ProcessHandle.current().pid());
     FigureState s = figure.state();
     Volume v = s.volume();
-    o.set("image", v == null ? null : imageInfo(v, ImageLevels.of(s)));
+    ObjectNode image = v == null ? null : imageInfo(v, ImageLevels.of(s));
+    if (s.multiResolution() != null) {
+      image.put("OutOfCore", true);
+      String errors = s.multiResolution().errorSummary(); // a corrupt or unreadable chunk
+      if (errors != null) {
+        image.put("Errors", errors);
+      }
+    }
+    o.set("image", image);
     return o;
   }
 

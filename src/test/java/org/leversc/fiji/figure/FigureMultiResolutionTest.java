@@ -66,10 +66,14 @@ class FigureMultiResolutionTest {
         "blobs", DIMS, new double[] {1, 1, 2}, 2, 1, level0, 3, true, null);
   }
 
-  /** A source whose reads of levels finer than its coarsest wait until released. */
+  /**
+   * A source whose reads of levels finer than its coarsest wait until released, and whose level-0
+   * reads of boxes starting at x = 0 fail where asked (a corrupt chunk).
+   */
   private static final class Gated implements MultiResolutionSource {
     final MultiResolutionSource inner;
     final CountDownLatch open = new CountDownLatch(1);
+    volatile boolean corrupt;
 
     Gated(MultiResolutionSource inner) {
       this.inner = inner;
@@ -84,6 +88,9 @@ class FigureMultiResolutionTest {
         } catch (InterruptedException e) {
           throw new IOException("interrupted", e);
         }
+      }
+      if (corrupt && level == 0 && min[0] == 0) {
+        throw new IOException("chunk 0/0/0 of level 0 cannot be decoded (test)");
       }
       inner.read(level, time, channel, min, size, out);
     }
@@ -129,10 +136,12 @@ class FigureMultiResolutionTest {
     }
   }
 
+  private final List<String> logged = new java.util.concurrent.CopyOnWriteArrayList<>();
+
   private MultiResolutionImage show(MultiResolutionSource source) throws IOException {
     MultiResolutionImage image =
         MultiResolutionImage.open(source, new CacheBudgets(64L << 20, 64L << 20));
-    figure = new Figure(1, "figure 1", new CpuRenderer(2), W, H, m -> {});
+    figure = new Figure(1, "figure 1", new CpuRenderer(2), W, H, logged::add);
     figure.show(image, FigureState.ImageLink.NONE);
     figure.model().update(s -> s.withView(s.view().withLevel(0).withZoom(0.3)));
     return image;
@@ -198,6 +207,43 @@ class FigureMultiResolutionTest {
     assertFalse(offscreen.complete());
     assertEquals(W + 8, offscreen.frame().width());
     gated.open.countDown();
+  }
+
+  @Test
+  void aBrickThatCannotBeReadIsReportedAndTheRestStillRenders() throws IOException {
+    Gated gated = new Gated(pyramid());
+    gated.corrupt = true;
+    gated.open.countDown();
+    MultiResolutionImage image = show(gated);
+    Capture cap = figure.screenCap();
+    assertTrue(cap.complete(), "a failed brick is drawn from the coarser volume, not waited for");
+    assertNotNull(image.errorSummary());
+    assertTrue(image.errorSummary().contains("chunk 0/0/0"), image.errorSummary());
+    assertTrue(
+        logged.stream().anyMatch(m -> m.contains("could not be read") && m.contains("chunk 0/0/0")),
+        logged.toString());
+    // Every brick that could be read is drawn: away from x = 0 the frame equals the oracle's.
+    assertArrayEquals(everyBrickLoadedOrFailed(figure.state(), image).rgb(), cap.frame().rgb());
+  }
+
+  /** As {@link #everyBrickLoaded}, leaving out bricks that fail to load. */
+  private static Frame everyBrickLoadedOrFailed(FigureState s, MultiResolutionImage image) {
+    Scene scene = Scene.of(s, W, H);
+    BrickSelection sel = BrickSelection.select(scene, image.grid(), 10_000);
+    List<Brick> bricks = new ArrayList<>();
+    for (BrickKey k : sel.keys()) {
+      if (k.level() < image.grid().levels() - 1) {
+        try {
+          bricks.add(image.cache().load(k));
+        } catch (IOException e) {
+          // drawn from the in-core volume, as the figure draws it
+        }
+      }
+    }
+    Scene full = scene.withBricks(new BrickView(image.grid(), bricks, sel.samplingLevel(), true));
+    try (CpuRenderer cpu = new CpuRenderer(2)) {
+      return Overlays.draw(cpu.render(full), s);
+    }
   }
 
   @Test
