@@ -131,6 +131,18 @@ class TestOpen:
             x, y, z = p["voxel"]
             assert p["raw"] == [int(data[z, y, x])]
 
+    def test_a_corrupt_chunk_is_named_in_info_and_the_rest_renders(self, rooted, tmp_path):
+        write_pyramid(tmp_path / "ramp.zarr")
+        (tmp_path / "ramp.zarr" / "0" / "0.0.0").write_bytes(b"not a blosc chunk")
+        (tmp_path / "ramp.zarr" / "0" / "1.0.0").unlink()  # missing: the fill value, no error
+        open_or_xfail(rooted, tmp_path / "ramp.zarr")
+        rooted.level = 0
+        rooted.capture()
+        assert rooted.last_capture_complete is True  # drawn from a coarser level there
+        image = rooted.info["image"]
+        assert image["OutOfCore"] is True
+        assert "0.0.0" in image["Errors"] and "1.0.0" not in image["Errors"], image["Errors"]
+
     def test_an_unreadable_directory_is_refused_and_the_image_stays(self, rooted, tmp_path):
         rooted.show(np.ones((3, 4, 5), np.uint8))
         before = rooted.info["image"]

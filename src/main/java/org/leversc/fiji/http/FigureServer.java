@@ -282,7 +282,16 @@ public final class FigureServer implements AutoCloseable {
     o.put("pid", ProcessHandle.current().pid());
     FigureState s = figure.state();
     Volume v = s.volume();
-    ObjectNode image = v == null ? null : imageInfo(v, ImageLevels.of(s));
+    o.set("image", v == null ? null : imageInfo(s));
+    return o;
+  }
+
+  /**
+   * The {@code /info} image of the image a state shows: for a multiresolution image also {@code
+   * OutOfCore} and, where bricks could not be read, {@code Errors} saying which.
+   */
+  static ObjectNode imageInfo(FigureState s) {
+    ObjectNode image = imageInfo(s.volume(), ImageLevels.of(s));
     if (s.multiResolution() != null) {
       image.put("OutOfCore", true);
       String errors = s.multiResolution().errorSummary(); // a corrupt or unreadable chunk
@@ -290,8 +299,7 @@ public final class FigureServer implements AutoCloseable {
         image.put("Errors", errors);
       }
     }
-    o.set("image", image);
-    return o;
+    return image;
   }
 
   /**

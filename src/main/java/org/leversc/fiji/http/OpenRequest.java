@@ -79,8 +79,9 @@ final class OpenRequest {
       // The levels of the image as the figure shows it (which may add coarser levels than the
       // source has), unless another image replaced it meanwhile.
       FigureState now = figure.state();
-      return FigureServer.imageInfo(
-          v, now.link().source() == source ? ImageLevels.of(now) : ImageLevels.of(source));
+      return now.link().source() == source
+          ? FigureServer.imageInfo(now)
+          : FigureServer.imageInfo(v, ImageLevels.of(source));
     } finally {
       running.release();
     }
