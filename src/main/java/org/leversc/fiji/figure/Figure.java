@@ -181,19 +181,7 @@ public final class Figure implements AutoCloseable {
     queue.setGpuBudget(gpu);
     renderer.setBrickBudget(gpu);
     model.update(s -> s.withImage(image, link));
-    int[] d = image.grid().level(0).dims();
-    log.accept(
-        String.format(
-            java.util.Locale.ROOT,
-            "figure %d: rendered out of core from %d levels (level 0: %d×%d×%d); GPU cache %d MiB,"
-                + " RAM cache %d MiB",
-            number,
-            image.grid().levels(),
-            d[0],
-            d[1],
-            d[2],
-            gpu >> 20,
-            image.budgets().ramBytes() >> 20));
+    log.accept("figure " + number + ": " + image.summary());
   }
 
   private void changed() {

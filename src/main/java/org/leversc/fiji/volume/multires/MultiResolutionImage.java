@@ -317,6 +317,21 @@ public final class MultiResolutionImage implements AutoCloseable {
     return source;
   }
 
+  /** What the viewer says about it: rendered out of core, its levels and cache budgets. */
+  public String summary() {
+    int[] d = grid.level(0).dims();
+    return String.format(
+        java.util.Locale.ROOT,
+        "rendered out of core from %d levels (level 0: %d×%d×%d); GPU cache %d MiB, RAM cache %d"
+            + " MiB",
+        grid.levels(),
+        d[0],
+        d[1],
+        d[2],
+        budgets.gpuBytes() >> 20,
+        budgets.ramBytes() >> 20);
+  }
+
   /** The budgets it was opened with: its RAM cache's, and the GPU pool's its figure uses. */
   public CacheBudgets budgets() {
     return budgets;
