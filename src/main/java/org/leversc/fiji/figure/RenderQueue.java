@@ -402,6 +402,10 @@ final class RenderQueue {
       job.failure = err;
       job.done = true;
       work.notifyAll();
+      Drawn d = last;
+      if (d != null && !d.complete()) {
+        queueDraw(false); // its bricks were asked for after the view's: ask for the view's again
+      }
     }
   }
 
