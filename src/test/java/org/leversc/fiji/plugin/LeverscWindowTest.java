@@ -60,6 +60,10 @@ class LeverscWindowTest {
       assertNotNull(source);
       java.awt.Window placed = source;
       SwingUtilities.invokeAndWait(() -> placed.setLocation(0, 100)); // room to its right
+      long moved = System.currentTimeMillis() + 3000;
+      while (source.getY() != 100 && System.currentTimeMillis() < moved) {
+        Thread.sleep(20); // the X server moves it in its own time
+      }
       java.awt.Rectangle src = source.getBounds();
       LeverscFigure f = context.service(LeverscService.class).show(imp);
       java.awt.Rectangle[] w = new java.awt.Rectangle[1];
