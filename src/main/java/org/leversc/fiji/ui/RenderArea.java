@@ -43,6 +43,9 @@ public final class RenderArea extends JLayeredPane {
   private final transient Consumer<PickResult> onVoxelClick;
   private final FrameView surface;
   private final JLabel readout = new JLabel();
+  private final JLabel warning = new JLabel(); // bricks of a multiresolution image that failed
+  private final transient org.leversc.fiji.figure.FrameListener failures =
+      (frame, version, preview) -> SwingUtilities.invokeLater(this::showFailures);
   private final Timer refine;
   private final transient ChangeListener changes = this::sceneChanged;
   private String readoutText = "";
@@ -66,6 +69,12 @@ public final class RenderArea extends JLayeredPane {
     readout.setForeground(Color.WHITE);
     readout.setFont(new Font(Font.MONOSPACED, Font.PLAIN, 12));
     add(readout, JLayeredPane.PALETTE_LAYER);
+    warning.setOpaque(true);
+    warning.setBackground(new Color(120, 0, 0, 200));
+    warning.setForeground(Color.WHITE);
+    warning.setVisible(false);
+    add(warning, JLayeredPane.PALETTE_LAYER);
+    figure.addFrameListener(failures);
     setPreferredSize(new Dimension(figure.viewWidth(), figure.viewHeight()));
     refine = new Timer(REFINE_DELAY_MS, e -> figure.setPreviewScale(1));
     refine.setRepeats(false);
@@ -102,6 +111,28 @@ public final class RenderArea extends JLayeredPane {
     return surface;
   }
 
+  /**
+   * Shows, at the top of the area, that bricks of the multiresolution image shown could not be read
+   * (drawn from a coarser level there), naming the first; hides it otherwise.
+   */
+  private void showFailures() {
+    org.leversc.fiji.volume.multires.MultiResolutionImage image = figure.state().multiResolution();
+    String text = image == null ? null : image.errorSummary();
+    if (text == null) {
+      warning.setVisible(false);
+      return;
+    }
+    warning.setText(" " + text + " (drawn from a coarser level there) ");
+    warning.setToolTipText(text);
+    warning.setVisible(true);
+    doLayout();
+  }
+
+  /** The warning shown about bricks that could not be read, or null where none is shown. */
+  public String failureText() {
+    return warning.isVisible() ? warning.getText().trim() : null;
+  }
+
   /** The readout text currently shown (empty where the mouse is outside the volume). */
   public String readoutText() {
     return readoutText;
@@ -118,6 +149,8 @@ public final class RenderArea extends JLayeredPane {
     surface.setBounds(0, 0, w, h);
     Dimension d = readout.getPreferredSize();
     readout.setBounds(4, h - d.height - 4, d.width, d.height);
+    Dimension e = warning.getPreferredSize();
+    warning.setBounds(4, 4, Math.min(e.width, Math.max(1, w - 8)), e.height);
     // Frames at device pixels: on a screen scaled by s (HiDPI), the view is s times the area.
     double scale = deviceScale();
     int dw = (int) Math.round(w * scale);
@@ -354,6 +387,7 @@ public final class RenderArea extends JLayeredPane {
     picks.shutdownNow();
     figure.removeChangeListener(changes);
     figure.removeFrameListener(surface);
+    figure.removeFrameListener(failures);
     refine.stop();
   }
 }
