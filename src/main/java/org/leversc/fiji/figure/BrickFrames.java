@@ -51,9 +51,8 @@ final class BrickFrames {
       Brick b = cache.peek(k);
       if (b != null) {
         loaded.add(b);
-      } else if (cache.state(k)
-          != BrickCache.State.FAILED) { // a brick that cannot be read is drawn from the volume
-        complete = false;
+      } else if (cache.state(k) != BrickCache.State.FAILED) {
+        complete = false; // a brick that cannot be read is drawn from the volume instead
       }
     }
     // A preview steps as finely as the finest brick it has (the coarsest level's step while it has
