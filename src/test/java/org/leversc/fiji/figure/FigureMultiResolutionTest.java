@@ -25,10 +25,10 @@ import org.leversc.fiji.volume.multires.Brick;
 import org.leversc.fiji.volume.multires.BrickKey;
 import org.leversc.fiji.volume.multires.BrickView;
 import org.leversc.fiji.volume.multires.CacheBudgets;
+import org.leversc.fiji.volume.multires.ForwardingSource;
 import org.leversc.fiji.volume.multires.InMemoryLevels;
 import org.leversc.fiji.volume.multires.MultiResolutionImage;
 import org.leversc.fiji.volume.multires.MultiResolutionSource;
-import org.leversc.fiji.volume.multires.SourceChannel;
 
 /** A figure showing a multiresolution image: previews, complete frames, captures and picks. */
 class FigureMultiResolutionTest {
@@ -70,13 +70,12 @@ class FigureMultiResolutionTest {
    * A source whose reads of levels finer than its coarsest wait until released, and whose level-0
    * reads of boxes starting at x = 0 fail where asked (a corrupt chunk).
    */
-  private static final class Gated implements MultiResolutionSource {
-    final MultiResolutionSource inner;
+  private static final class Gated extends ForwardingSource {
     final CountDownLatch open = new CountDownLatch(1);
     volatile boolean corrupt;
 
     Gated(MultiResolutionSource inner) {
-      this.inner = inner;
+      super(inner);
     }
 
     @Override
@@ -93,46 +92,6 @@ class FigureMultiResolutionTest {
         throw new IOException("chunk 0/0/0 of level 0 cannot be decoded (test)");
       }
       inner.read(level, time, channel, min, size, out);
-    }
-
-    @Override
-    public String title() {
-      return inner.title();
-    }
-
-    @Override
-    public int levels() {
-      return inner.levels();
-    }
-
-    @Override
-    public int[] dims(int level) {
-      return inner.dims(level);
-    }
-
-    @Override
-    public double[] voxelSize(int level) {
-      return inner.voxelSize(level);
-    }
-
-    @Override
-    public int channels() {
-      return inner.channels();
-    }
-
-    @Override
-    public int frames() {
-      return inner.frames();
-    }
-
-    @Override
-    public List<SourceChannel> channelInfo() {
-      return inner.channelInfo();
-    }
-
-    @Override
-    public boolean integer() {
-      return inner.integer();
     }
   }
 

@@ -7,7 +7,6 @@ import static org.junit.jupiter.api.Assertions.fail;
 import java.awt.Dimension;
 import java.awt.GraphicsEnvironment;
 import java.io.IOException;
-import java.util.List;
 import javax.swing.JFrame;
 import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.Assumptions;
@@ -16,26 +15,27 @@ import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.render.CpuRenderer;
 import org.leversc.fiji.volume.multires.CacheBudgets;
+import org.leversc.fiji.volume.multires.ForwardingSource;
 import org.leversc.fiji.volume.multires.InMemoryLevels;
 import org.leversc.fiji.volume.multires.MultiResolutionImage;
-import org.leversc.fiji.volume.multires.MultiResolutionSource;
-import org.leversc.fiji.volume.multires.SourceChannel;
 
 /** The render area says when bricks of a multiresolution image cannot be read, naming one. */
 class BrickFailureWarningTest {
 
   /** A 2-level pyramid whose level-0 reads fail (a corrupt store). */
-  private static final class Corrupt implements MultiResolutionSource {
-    final InMemoryLevels inner;
-
+  private static final class Corrupt extends ForwardingSource {
     Corrupt() {
+      super(pyramid());
+    }
+
+    private static InMemoryLevels pyramid() {
       int[] d = {32, 32, 16};
       float[][] level0 = new float[1][d[0] * d[1] * d[2]];
       for (int i = 0; i < level0[0].length; i++) {
         level0[0][i] = i % 97;
       }
-      inner =
-          InMemoryLevels.pyramid("corrupt", d, new double[] {1, 1, 1}, 1, 1, level0, 2, true, null);
+      return InMemoryLevels.pyramid(
+          "corrupt", d, new double[] {1, 1, 1}, 1, 1, level0, 2, true, null);
     }
 
     @Override
@@ -44,47 +44,7 @@ class BrickFailureWarningTest {
       if (level == 0) {
         throw new IOException("chunk 0.0.0 of level 0 cannot be decoded (test)");
       }
-      inner.read(level, time, channel, min, size, out);
-    }
-
-    @Override
-    public String title() {
-      return inner.title();
-    }
-
-    @Override
-    public int levels() {
-      return inner.levels();
-    }
-
-    @Override
-    public int[] dims(int level) {
-      return inner.dims(level);
-    }
-
-    @Override
-    public double[] voxelSize(int level) {
-      return inner.voxelSize(level);
-    }
-
-    @Override
-    public int channels() {
-      return 1;
-    }
-
-    @Override
-    public int frames() {
-      return 1;
-    }
-
-    @Override
-    public List<SourceChannel> channelInfo() {
-      return inner.channelInfo();
-    }
-
-    @Override
-    public boolean integer() {
-      return true;
+      super.read(level, time, channel, min, size, out);
     }
   }
 

@@ -61,8 +61,7 @@ final class TestPyramids {
    * Wraps a source: counts reads per level and box origin, can hold reads until released, and fails
    * reads whose box contains a named voxel.
    */
-  static final class Instrumented implements MultiResolutionSource {
-    final MultiResolutionSource inner;
+  static final class Instrumented extends ForwardingSource {
     final AtomicInteger reads = new AtomicInteger();
     final Map<String, AtomicInteger> readsByBox = new ConcurrentHashMap<>();
     final List<String> order = new CopyOnWriteArrayList<>();
@@ -71,52 +70,12 @@ final class TestPyramids {
     volatile boolean closed;
 
     Instrumented(MultiResolutionSource inner) {
-      this.inner = inner;
+      super(inner);
     }
 
     /** The name a read of brick k's box is counted under. */
     static String box(BrickKey k) {
       return k.level() + ":" + k.time() + ":" + k.bx() + "," + k.by() + "," + k.bz();
-    }
-
-    @Override
-    public String title() {
-      return inner.title();
-    }
-
-    @Override
-    public int levels() {
-      return inner.levels();
-    }
-
-    @Override
-    public int[] dims(int level) {
-      return inner.dims(level);
-    }
-
-    @Override
-    public double[] voxelSize(int level) {
-      return inner.voxelSize(level);
-    }
-
-    @Override
-    public int channels() {
-      return inner.channels();
-    }
-
-    @Override
-    public int frames() {
-      return inner.frames();
-    }
-
-    @Override
-    public List<SourceChannel> channelInfo() {
-      return inner.channelInfo();
-    }
-
-    @Override
-    public boolean integer() {
-      return inner.integer();
     }
 
     @Override
