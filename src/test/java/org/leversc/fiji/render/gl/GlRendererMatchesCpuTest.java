@@ -165,10 +165,18 @@ class GlRendererMatchesCpuTest extends GlTestBase {
   @MethodSource("scenes")
   void glMatchesTheCpuReference(String name, Supplier<Scene> make) {
     Scene scene = make.get();
+    assertGlMatches(name, scene, "");
+  }
+
+  /**
+   * Renders the scene both ways and holds GL to the CPU reference within the tolerance, after
+   * checking that the reference shows something; returns the reference.
+   */
+  private Frame assertGlMatches(String name, Scene scene, String label) {
     Frame ref = cpu.render(scene);
     Frame out = gl.render(scene);
     double[] d = out.difference(ref);
-    System.out.printf("%-45s mean %.3f  p99 %.0f  max %.0f%n", name, d[0], d[1], d[2]);
+    System.out.printf("%-45s mean %.3f  p99 %.0f  max %.0f%n", label + name, d[0], d[1], d[2]);
     assertTrue(
         ref.countDifferentFrom(ref.pixel(0, 0)) > ref.rgb().length / 20,
         "the reference shows something: " + name);
@@ -177,6 +185,7 @@ class GlRendererMatchesCpuTest extends GlTestBase {
         String.format(
             "%s: mean %.3f (≤ %.1f), p99 %.0f (≤ %.0f), max %.0f",
             name, d[0], MEAN_LEVELS, d[1], P99_LEVELS, d[2]));
+    return ref;
   }
 
   /** MIP scenes: every clip mode with 1, 2 and 5 channels, and the other specializations. */
@@ -260,18 +269,7 @@ class GlRendererMatchesCpuTest extends GlTestBase {
           composite.withChannels(composite.channels().stream().map(p -> p.withAlpha(0.6)).toList());
     }
     Scene scene = composite.withView(composite.view().withRenderMode(RenderMode.MIP));
-    Frame ref = cpu.render(scene);
-    Frame out = gl.render(scene);
-    double[] d = out.difference(ref);
-    System.out.printf("MIP %-41s mean %.3f  p99 %.0f  max %.0f%n", name, d[0], d[1], d[2]);
-    assertTrue(
-        ref.countDifferentFrom(ref.pixel(0, 0)) > ref.rgb().length / 20,
-        "the reference shows something: " + name);
-    assertTrue(
-        d[0] <= MEAN_LEVELS && d[1] <= P99_LEVELS,
-        String.format(
-            "%s: mean %.3f (≤ %.1f), p99 %.0f (≤ %.0f), max %.0f",
-            name, d[0], MEAN_LEVELS, d[1], P99_LEVELS, d[2]));
+    Frame ref = assertGlMatches(name, scene, "MIP ");
     if (scene.view().clipMode() != ViewParams.CLIP_SLICE) {
       // A projection that composited instead would fail: the two are far apart here.
       double[] modes = cpu.render(composite).difference(ref);
