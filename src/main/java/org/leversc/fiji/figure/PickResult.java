@@ -37,16 +37,20 @@ public record PickResult(
     if (pick == null) {
       return new PickResult(null, null, false, null, null, t);
     }
-    double[] values = pick.inside() ? v.valuesAtSource(t, pick.position()) : null;
-    double[] raw = pick.inside() ? v.rawAtSource(t, pick.position()) : null;
+    double[] values = null;
+    double[] raw = null;
     MultiResolutionImage image = s.multiResolution();
-    if (image != null && pick.inside()) { // raw values from level 0, whatever level is shown
+    if (pick.inside() && image == null) {
+      values = v.valuesAtSource(t, pick.position());
+      raw = v.rawAtSource(t, pick.position());
+    } else if (pick.inside()) { // raw values from level 0, whatever level is shown
       int[] p = pick.voxel();
       try {
         raw = image.raw(t, p[0], p[1], p[2]);
       } catch (java.io.IOException e) {
         throw new java.io.UncheckedIOException("reading level 0: " + e.getMessage(), e);
       }
+      values = new double[raw.length];
       for (int c = 0; c < raw.length; c++) {
         values[c] = normalized(v.channelInfo().get(c), raw[c]);
       }
