@@ -6,7 +6,19 @@
 // alpha·(qa + qb) = alpha); dark = bright, a step at dark, is the scale 2^100 (so that dark·scale
 // is exact and v·scale − dark·scale has the sign of v − dark) with qa = 0, qb = 1. A software
 // rasterizer runs every side of every branch, so the clamps cost less than the tests they replace.
+//
+// MONOTONE (render.ShadingForm: every channel with any opacity has medium in [1/4, 3/4], or is a
+// step) drops the outer clamp: there u·(qa·u + qb) rises from 0 at u = 0 to 1 at u = 1 (its
+// slope 2qa·u + qb is 4m − 1 ≥ 0 at 0 and 3 − 4m ≥ 0 at 1), so the clamp never acts.
+#ifndef MONOTONE
+#define MONOTONE 0
+#endif
+
 float transferOpacity(float v, vec4 coefficients, float alpha) {
   float u = clamp(v * coefficients.x + coefficients.y, 0.0, 1.0);
+#if MONOTONE
+  return u * (coefficients.z * u + coefficients.w);
+#else
   return clamp(u * (coefficients.z * u + coefficients.w), 0.0, alpha);
+#endif
 }

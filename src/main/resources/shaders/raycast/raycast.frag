@@ -7,7 +7,9 @@
 // MIP (0/1: maximum intensity projection instead of compositing), FETCH_ONLY (0/1: the cost
 // floor the benchmarks measure against: the same rays and steps, one fetch a sample, no shading),
 // BRICKED (0/1: a multiresolution frame, sampling bricks of finer levels from an atlas where its
-// page table has one, bricked.glsl; without it the code compiled is that of an in-core image).
+// page table has one, bricked.glsl; without it the code compiled is that of an in-core image),
+// FORM (0–2: how samples are composited, see composite) and MONOTONE (0/1: transfer.glsl), both
+// chosen per frame from the channels' parameters by render.ShadingForm.
 //
 // Mesa's llvmpipe runs a shader on 8 pixels at once and executes every side of every branch
 // (masked), so the loop body is what each step costs whatever its conditions: it holds the
@@ -25,6 +27,7 @@ uniform vec3 uCameraWorld;       // camera position in world space
 uniform vec3 uHalfExtents;       // volume box [-h, h]
 uniform float uStep;             // Δ
 uniform float uInvSampleRate;    // 1 / sampleRate
+uniform float uSampleRate;
 uniform int uClipMode;           // 0 off, 1 behind-plane, 2 slice
 uniform float uPlaneDepth;       // z_p
 uniform vec2 uPlaneCentreXY;     // plane centre, eye x and y
@@ -37,6 +40,7 @@ uniform vec3 uBackground;
 uniform float uTermination;      // rays stop once the transmittance is at most 1 − 0.99
 uniform vec4 uColorAlpha[MAX_CHANNELS];  // colour, effective opacity (0 for hidden channels)
 uniform vec4 uTransfer[MAX_CHANNELS];    // transfer coefficients times opacity (transfer.glsl)
+uniform vec3 uOneColour;         // FORM 1: the colour of the one channel with any opacity
 uniform sampler3D uVolume0;
 uniform sampler3D uVolume1;
 uniform sampler3D uVolume2;
@@ -203,6 +207,64 @@ void project(Ray r, int kFrom, int kTo, inout vec4 m0, inout vec4 m1, inout vec4
   }
 }
 #else
+// How the samples are composited (FORM, chosen per frame by render.ShadingForm; each an exact
+// rewrite of SPEC §4 where it is chosen, so that every form draws the same frame):
+//  0: the formulas as written, C and A accumulated sample by sample;
+//  1: one channel with any opacity, its colour uOneColour: C_s = colour·A_s for every sample
+//     (colour and opacity ≤ 1, so the clamp never acts), C_s' = colour·A_s', and the colour sums
+//     telescope to colour·(1 − T). Only Π(1 − A_s) is kept per sample, and the opacity
+//     correction applies once per segment, to the product: Π (1 − A_s)^(1/sampleRate) =
+//     (Π (1 − A_s))^(1/sampleRate);
+//  2: at most four channels whose colours times opacities sum to at most 1 in each component,
+//     so that the clamp of C_s never acts: C = Σ_c colour_c · W_c with W_c = Σ_s w_s·alpha_c·i_c,
+//     w_s the sample's weight (T before it, times A_s'/A_s where corrected): one weight per
+//     channel accumulated instead of three colour components.
+#ifndef FORM
+#define FORM 0
+#endif
+
+#if FORM == 1
+// The segment's Π(1 − A_s) times this sample's 1 − A_s.
+void compositeAt(vec3 tc, inout float product) {
+  vec3 cs;  // unused (the compiler drops it)
+  float ts;
+  sampleAt(tc, cs, ts);
+  product *= ts;
+}
+
+void compositeValues(vec4 values, inout float product) {
+  vec3 cs = vec3(0.0);  // unused
+  float ts = 1.0;
+  accumulate(values, 0, cs, ts);
+  product *= ts;
+}
+#elif FORM == 2
+// A sample, from its channels' alpha·i, composited into the per-channel weights.
+void compositeValues(vec4 values, inout vec4 weights, inout float transmittance) {
+  vec4 ai = vec4(0.0);
+  float ts = 1.0;
+  for (int c = 0; c < 4; c++) {
+    if (c < CHANNELS) {
+      ai[c] = transferOpacity(values[c], uTransfer[c], uColorAlpha[c].a);
+      ts -= ts * ai[c];
+    }
+  }
+#if CORRECT_OPACITY
+  // A_s' = 1 − (1 − A_s)^(1/sampleRate); the weight is T·A_s'/A_s (a transparent sample adds 0).
+  float tc = ts < 1.0 ? pow(ts, uInvSampleRate) : 1.0;
+  weights += (transmittance * (1.0 - tc) / max(1.0 - ts, 1e-30)) * ai;
+  transmittance *= tc;
+#else
+  weights += transmittance * ai;
+  transmittance *= ts;
+#endif
+}
+
+void compositeAt(vec3 tc, inout vec4 weights, inout float transmittance) {
+  LOOKUP(tc);
+  compositeValues(FETCH(uVolume0, uAtlas0, tc), weights, transmittance);
+}
+#else
 // A sample's C_s (unclamped) and 1 − A_s composited front to back into rgb and the transmittance.
 void blend(vec3 cs, float ts, inout vec3 rgb, inout float transmittance) {
   cs = min(cs, vec3(1.0));
@@ -218,13 +280,20 @@ void blend(vec3 cs, float ts, inout vec3 rgb, inout float transmittance) {
 #endif
 }
 
-// Sample k composited front to back into rgb and the transmittance.
-void compositeSample(Ray r, int k, inout vec3 rgb, inout float transmittance) {
+void compositeAt(vec3 tc, inout vec3 rgb, inout float transmittance) {
   vec3 cs;
   float ts;
-  sampleAt(sampleTc(r, k), cs, ts);
+  sampleAt(tc, cs, ts);
   blend(cs, ts, rgb, transmittance);
 }
+
+void compositeValues(vec4 values, inout vec3 rgb, inout float transmittance) {
+  vec3 cs = vec3(0.0);
+  float ts = 1.0;
+  accumulate(values, 0, cs, ts);
+  blend(cs, ts, rgb, transmittance);
+}
+#endif
 
 // One texture, in-core: the compositing loop fetches its samples ahead (composite).
 #define PREFETCH (CHANNELS <= 4 && !BRICKED)
@@ -232,6 +301,25 @@ void compositeSample(Ray r, int k, inout vec3 rgb, inout float transmittance) {
 // Composites samples kFrom ≤ k < kTo front to back into rgb and the transmittance (1 − A),
 // stopping once A reaches the termination opacity.
 void composite(Ray r, int kFrom, int kTo, inout vec3 rgb, inout float transmittance) {
+#if FORM == 1
+  // The ray goes on while T·product^(1/sampleRate) > the termination transmittance, that is
+  // while product > (termination / T)^sampleRate: one power per segment.
+  float product = 1.0;
+#if CORRECT_OPACITY
+  float productStop = pow(uTermination / transmittance, uSampleRate);
+#else
+  float productStop = uTermination / transmittance;
+#endif
+#define GOING_ON (product > productStop)
+#define STATE product
+#elif FORM == 2
+  vec4 weights = vec4(0.0);
+#define GOING_ON (transmittance > uTermination)
+#define STATE weights, transmittance
+#else
+#define GOING_ON (transmittance > uTermination)
+#define STATE rgb, transmittance
+#endif
 #if SKIP_EMPTY
   // One brick lookup every two samples. Both are taken (the second unless the ray ended or
   // stopped); where the brick of the first is empty, the march then jumps to its far side, so
@@ -241,11 +329,11 @@ void composite(Ray r, int kFrom, int kTo, inout vec3 rgb, inout float transmitta
   for (int k = kFrom; k < kTo;) {
     int kNext;
     bool occupied = brickAt(r, k, kNext);
-    compositeSample(r, k, rgb, transmittance);
-    if (k + 1 < kTo && transmittance > uTermination) {
-      compositeSample(r, k + 1, rgb, transmittance);
+    compositeAt(sampleTc(r, k), STATE);
+    if (k + 1 < kTo && GOING_ON) {
+      compositeAt(sampleTc(r, k + 1), STATE);
     }
-    if (transmittance <= uTermination) {
+    if (!GOING_ON) {
       break;
     }
     k = occupied ? k + 2 : max(kNext, k + 2);
@@ -266,22 +354,36 @@ void composite(Ray r, int kFrom, int kTo, inout vec3 rgb, inout float transmitta
     }
 #endif
     for (int j = 0; j < 4; j++) {
-      if (j == 0 || (k + j < kTo && transmittance > uTermination)) {
+      if (j == 0 || (k + j < kTo && GOING_ON)) {
 #if PREFETCH
-        vec3 cs = vec3(0.0);
-        float ts = 1.0;
-        accumulate(values[j], 0, cs, ts);
-        blend(cs, ts, rgb, transmittance);
+        compositeValues(values[j], STATE);
 #else
-        compositeSample(r, k + j, rgb, transmittance);
+        compositeAt(sampleTc(r, k + j), STATE);
 #endif
       }
     }
-    if (transmittance <= uTermination) {
+    if (!GOING_ON) {
       break;
     }
   }
 #endif
+#if FORM == 1
+#if CORRECT_OPACITY
+  float after = transmittance * pow(product, uInvSampleRate);
+#else
+  float after = transmittance * product;
+#endif
+  rgb += (transmittance - after) * uOneColour;
+  transmittance = after;
+#elif FORM == 2
+  for (int c = 0; c < 4; c++) {
+    if (c < CHANNELS) {
+      rgb += weights[c] * uColorAlpha[c].rgb;
+    }
+  }
+#endif
+#undef GOING_ON
+#undef STATE
 }
 #endif
 

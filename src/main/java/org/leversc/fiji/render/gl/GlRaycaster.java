@@ -12,6 +12,7 @@ import org.leversc.fiji.math.TransferFunction;
 import org.leversc.fiji.math.Vec3;
 import org.leversc.fiji.render.RaySetup;
 import org.leversc.fiji.render.Scene;
+import org.leversc.fiji.render.ShadingForm;
 import org.leversc.fiji.volume.BrickMaxima;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.multires.CacheBudgets;
@@ -59,7 +60,15 @@ public final class GlRaycaster {
    * @throws ShaderException where they do not compile or link
    */
   public GlRaycaster(GL3 gl) {
-    programFor(gl, 1, true, false, false, false, false);
+    programFor(
+        gl,
+        1,
+        true,
+        false,
+        false,
+        false,
+        false,
+        new ShadingForm(ShadingForm.Compositing.ONE_COLOUR, 0, true));
     int[] vao = new int[1];
     gl.glGenVertexArrays(1, vao, 0);
     vertexArray = vao[0];
@@ -152,10 +161,11 @@ public final class GlRaycaster {
       updateOccupancy(gl, s);
     }
     boolean skip = skipEmpty && !bricked && occupiedFraction <= skipMaxOccupied;
+    ShadingForm form = ShadingForm.of(s);
     program =
         fetchOnly && !bricked
-            ? programFor(gl, s.channels, false, false, false, true, false)
-            : programFor(gl, s.channels, skip, s.sampleRate != 1, s.mip, false, bricked);
+            ? programFor(gl, s.channels, false, false, false, true, false, null)
+            : programFor(gl, s.channels, skip, s.sampleRate != 1, s.mip, false, bricked, form);
     // Whoever owns the context may rely on its bindings (a toolkit's panel keeps its own vertex
     // array bound for presenting the frame), so they are restored afterwards.
     int[] saved = new int[3];
@@ -165,6 +175,8 @@ public final class GlRaycaster {
     int id = program.id();
     gl.glUseProgram(id);
     setUniforms(gl, s);
+    double[] one = s.color[form.colourChannel()];
+    gl.glUniform3f(u(gl, "uOneColour"), (float) one[0], (float) one[1], (float) one[2]);
     for (int k = 0; k < 4; k++) {
       gl.glActiveTexture(GL.GL_TEXTURE0 + k);
       gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, textures.id(Math.min(k, textures.count() - 1)));
@@ -195,10 +207,10 @@ public final class GlRaycaster {
 
   /**
    * The program specialized to a channel count, with or without empty-space skipping and opacity
-   * correction for sampleRate ≠ 1, compositing or projecting (MIP). Settings that hold for a whole
-   * frame are compiled in rather than tested per sample: software rasterizers (Mesa llvmpipe)
-   * execute both sides of every branch, uniform or not, so each texture fetch written in the loop
-   * is paid for.
+   * correction for sampleRate ≠ 1, compositing or projecting (MIP), in the shading form of the
+   * frame's channels (null: the general one). Settings that hold for a whole frame are compiled in
+   * rather than tested per sample: software rasterizers (Mesa llvmpipe) execute both sides of every
+   * branch, uniform or not, so each texture fetch written in the loop is paid for.
    */
   private ShaderProgram programFor(
       GL3 gl,
@@ -207,9 +219,27 @@ public final class GlRaycaster {
       boolean correct,
       boolean mip,
       boolean fetchOnly,
-      boolean bricked) {
+      boolean bricked,
+      ShadingForm form) {
+    // A projection composites nothing: its programs need no compositing form.
+    int compositing = form == null || mip ? 0 : form.compositing().ordinal();
+    boolean monotone = form != null && form.monotone();
     String key =
-        channels + "/" + skip + "/" + correct + "/" + mip + "/" + fetchOnly + "/" + bricked;
+        channels
+            + "/"
+            + skip
+            + "/"
+            + correct
+            + "/"
+            + mip
+            + "/"
+            + fetchOnly
+            + "/"
+            + bricked
+            + "/"
+            + compositing
+            + "/"
+            + monotone;
     ShaderProgram p = programs.get(key);
     if (p == null) {
       Map<String, String> defines = new HashMap<>();
@@ -218,6 +248,8 @@ public final class GlRaycaster {
       defines.put("CORRECT_OPACITY", correct ? "1" : "0");
       defines.put("MIP", mip ? "1" : "0");
       defines.put("FETCH_ONLY", fetchOnly ? "1" : "0");
+      defines.put("FORM", Integer.toString(compositing));
+      defines.put("MONOTONE", monotone ? "1" : "0");
       if (bricked) {
         // Only then: an in-core image's programs are compiled from the same text as before.
         defines.put("BRICKED", "1");
@@ -283,6 +315,7 @@ public final class GlRaycaster {
     vec3(gl, "uHalfExtents", s.halfExtents);
     gl.glUniform1f(u(gl, "uStep"), (float) s.step);
     gl.glUniform1f(u(gl, "uInvSampleRate"), (float) (1 / s.sampleRate));
+    gl.glUniform1f(u(gl, "uSampleRate"), (float) s.sampleRate);
     gl.glUniform1i(u(gl, "uClipMode"), s.clipMode);
     gl.glUniform1f(u(gl, "uPlaneDepth"), (float) s.plane.depth());
     Vec3 pc = s.plane.centreEye();

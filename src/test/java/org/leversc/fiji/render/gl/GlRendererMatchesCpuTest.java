@@ -1,5 +1,6 @@
 package org.leversc.fiji.render.gl;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
@@ -12,8 +13,13 @@ import org.leversc.fiji.params.ChannelParams;
 import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.render.Frame;
+import org.leversc.fiji.render.RaySetup;
 import org.leversc.fiji.render.Scene;
+import org.leversc.fiji.render.ShadingForm;
 import org.leversc.fiji.render.TestScenes;
+import org.leversc.fiji.volume.LoadOptions;
+import org.leversc.fiji.volume.Volume;
+import org.leversc.fiji.volume.VolumeLoader;
 
 /**
  * The GL raycaster against the CPU reference on the same parameters, pixel by pixel.
@@ -158,7 +164,106 @@ class GlRendererMatchesCpuTest extends GlTestBase {
             () -> {
               Scene s = TestScenes.scene(TestScenes.blobs(2, 8), 80, 64).withPlaneGrid(true);
               return s.withView(TestScenes.rotated(s.view(), 1, 0, 0, 35));
+            }),
+        // The shading forms (render.ShadingForm) with the parameters that choose each, opaque
+        // enough for rays to stop early and with the opacity correction where sampleRate ≠ 1.
+        c(
+            "one visible channel of three, opaque, sampleRate 2.5",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(3, 8), 80, 64);
+              List<ChannelParams> ch =
+                  List.of(
+                      s.channels().get(0).withVisible(false),
+                      s.channels().get(1).withAlpha(1),
+                      s.channels().get(2).withAlpha(0));
+              return s.withChannels(ch)
+                  .withView(TestScenes.rotated(s.view(), 1, 1, 0, 30).withSampleRate(2.5));
+            }),
+        c(
+            "1 channel, opaque, sampleRate 0.4, behind-plane with the grid",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(1, 8), 80, 64).withPlaneGrid(true);
+              return s.withChannels(List.of(s.channels().get(0).withAlpha(0.9)))
+                  .withView(
+                      TestScenes.rotated(s.view(), 0, 1, 0, 25)
+                          .withClipMode(ViewParams.CLIP_BEHIND_PLANE)
+                          .withSampleRate(0.4));
+            }),
+        c(
+            "1 channel, medium 0.95, sampleRate 1.7",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(1, 8), 80, 64);
+              return s.withChannels(
+                      List.of(s.channels().get(0).withLevels(0.05, 0.95, 0.6).withAlpha(0.5)))
+                  .withView(TestScenes.rotated(s.view(), 1, 0, 0, 40).withSampleRate(1.7));
+            }),
+        c(
+            "two channels of one colour, C_s clamped behind a translucent layer, sampleRate 1.6",
+            () -> {
+              // Both channels at 1 in a slab in the middle (their colours sum past 1 there), one
+              // at 0.5 in a layer on either side: where the clamp acts, light already passed the
+              // layer, so the pixel shows it.
+              Volume v =
+                  VolumeLoader.load(
+                      TestScenes.function(
+                          24,
+                          20,
+                          20,
+                          2,
+                          1,
+                          new double[] {1, 1, 1},
+                          (t, c, x, y, z) ->
+                              z >= 8 && z < 12 && x > 4 && x < 20
+                                  ? 1
+                                  : c == 0 && (z % 16 >= 2 && z % 16 < 5) ? 0.5 : 0),
+                      LoadOptions.DEFAULT.withBitDepth(8));
+              Scene s = TestScenes.scene(v, 80, 64);
+              double[] colour = {0.9, 0.7, 0.2};
+              List<ChannelParams> ch =
+                  List.of(
+                      s.channels().get(0).withColor(colour).withAlpha(0.6).withLevels(0, 0.5, 1),
+                      s.channels().get(1).withColor(colour).withAlpha(0.6).withLevels(0, 0.8, 1));
+              return s.withChannels(ch)
+                  .withView(TestScenes.rotated(s.view(), 0, 1, 0.2, 20).withSampleRate(1.6));
+            }),
+        c(
+            "transfer functions past the monotone range, sampleRate 1.3",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(2, 8), 80, 64);
+              List<ChannelParams> ch =
+                  List.of(
+                      s.channels().get(0).withLevels(0.1, 0.9, 0.5).withAlpha(0.4),
+                      s.channels().get(1).withLevels(0.2, 0.1, 0.7).withAlpha(0.6));
+              return s.withChannels(ch)
+                  .withView(TestScenes.rotated(s.view(), 1, 0.3, 0, 50).withSampleRate(1.3));
             }));
+  }
+
+  /**
+   * The scenes above draw every shading form the raycaster compiles: each way of compositing with
+   * and without the opacity correction, and with and without the transfer function's clamp.
+   */
+  @org.junit.jupiter.api.Test
+  void theScenesCoverEveryShadingForm() {
+    java.util.Set<String> seen = new java.util.TreeSet<>();
+    scenes()
+        .forEach(
+            a -> {
+              Scene scene = (Scene) ((Supplier<?>) a.get()[1]).get();
+              RaySetup setup = new RaySetup(scene);
+              ShadingForm f = ShadingForm.of(setup);
+              if (setup.clipMode != ViewParams.CLIP_SLICE) {
+                seen.add(f.compositing() + (setup.sampleRate != 1 ? " corrected" : " plain"));
+                seen.add(f.compositing() + (f.monotone() ? " monotone" : " clamped"));
+              }
+            });
+    java.util.Set<String> all = new java.util.TreeSet<>();
+    for (ShadingForm.Compositing c : ShadingForm.Compositing.values()) {
+      for (String k : new String[] {" corrected", " plain", " monotone", " clamped"}) {
+        all.add(c + k);
+      }
+    }
+    assertEquals(all, seen);
   }
 
   @ParameterizedTest(name = "{0}")

@@ -116,7 +116,18 @@ class GlRendererTest extends GlTestBase {
             base.withChannels(
                 List.of(
                     base.channels().get(0).withLevels(0.4, 0.5, 0.9).withAlpha(0.6),
-                    base.channels().get(1).withVisible(false))));
+                    base.channels().get(1).withVisible(false))),
+            // One colour twice, opaque: the general shading form (C_s clamped), and a transfer
+            // function past the monotone range.
+            base.withChannels(
+                    List.of(
+                        base.channels().get(0).withColor(new double[] {1, 1, 1}).withAlpha(0.9),
+                        base.channels()
+                            .get(1)
+                            .withColor(new double[] {1, 1, 1})
+                            .withLevels(0.05, 0.9, 0.8)
+                            .withAlpha(0.9)))
+                .withView(base.view().withSampleRate(1.4)));
     List<Scene> all = new java.util.ArrayList<>(scenes);
     for (Scene s : scenes) {
       all.add(s.withView(s.view().withRenderMode(RenderMode.MIP)));

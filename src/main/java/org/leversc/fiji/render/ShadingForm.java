@@ -1,0 +1,64 @@
+package org.leversc.fiji.render;
+
+/**
+ * How a frame's samples may be composited, decided from its channels' parameters: exact rewrites of
+ * SPEC §4's per-sample formulas that hold for these parameters and cost less per sample. The GL
+ * raycaster compiles one program per form (its {@code FORM} and {@code MONOTONE}); every form draws
+ * the frame the formulas define.
+ *
+ * @param compositing how colour is accumulated along a ray
+ * @param colourChannel for {@link Compositing#ONE_COLOUR}: the channel with any opacity (0 where
+ *     none has)
+ * @param monotone every channel with any opacity has a transfer function that rises from 0 to 1
+ *     without the clamp of SPEC §4 ever acting: medium in [1/4, 3/4], or dark ≥ bright (a step)
+ */
+public record ShadingForm(Compositing compositing, int colourChannel, boolean monotone) {
+
+  /** Ways to accumulate a ray's colour, each exact where {@link #of} chooses it. */
+  public enum Compositing {
+    /** SPEC §4 as written: C and A sample by sample. */
+    GENERAL,
+    /**
+     * At most one channel with any opacity: every sample's C_s is colour·A_s (colour and opacity at
+     * most 1, so the clamp never acts), so the colour of a run of samples is colour·(1 − T) and
+     * only Π(1 − A_s) is kept per sample; the opacity correction then applies to the product once.
+     */
+    ONE_COLOUR,
+    /**
+     * At most four channels (one texture) whose colours times opacities sum to at most 1 in each
+     * component, so that the clamp of C_s never acts: C = Σ_c colour_c · W_c with W_c the sum over
+     * the samples of their weight times alpha_c·i_c, one sum per channel instead of three colour
+     * components.
+     */
+    WEIGHTS
+  }
+
+  /** The cheapest exact form for the frame's channels. */
+  public static ShadingForm of(RaySetup s) {
+    int opaque = 0;
+    int colourChannel = 0;
+    boolean monotone = true;
+    double[] colourSum = new double[3];
+    for (int c = 0; c < s.channels; c++) {
+      if (s.alpha[c] <= 0) {
+        continue; // hidden or fully transparent: adds nothing whatever its parameters
+      }
+      opaque++;
+      colourChannel = c;
+      monotone &= s.bright[c] <= s.dark[c] || (s.medium[c] >= 0.25 && s.medium[c] <= 0.75);
+      for (int k = 0; k < 3; k++) {
+        colourSum[k] += s.color[c][k] * s.alpha[c];
+      }
+    }
+    Compositing compositing;
+    if (opaque <= 1) {
+      compositing = Compositing.ONE_COLOUR;
+    } else if (s.channels <= 4 && colourSum[0] <= 1 && colourSum[1] <= 1 && colourSum[2] <= 1) {
+      compositing = Compositing.WEIGHTS;
+    } else {
+      compositing = Compositing.GENERAL;
+      colourChannel = 0;
+    }
+    return new ShadingForm(compositing, colourChannel, monotone);
+  }
+}

@@ -1,0 +1,106 @@
+package org.leversc.fiji.render;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.function.UnaryOperator;
+import org.junit.jupiter.api.Test;
+import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.render.ShadingForm.Compositing;
+
+class ShadingFormTest {
+
+  private static final double[] RED = {1, 0, 0};
+  private static final double[] GREEN = {0, 1, 0};
+  private static final double[] YELLOW = {1, 1, 0};
+
+  /** The form of a scene of the given channel count, its channels changed by edit. */
+  private static ShadingForm form(int channels, UnaryOperator<List<ChannelParams>> edit) {
+    Scene s = TestScenes.scene(TestScenes.blobs(channels, 8), 16, 16);
+    return ShadingForm.of(new RaySetup(s.withChannels(edit.apply(new ArrayList<>(s.channels())))));
+  }
+
+  private static List<ChannelParams> set(List<ChannelParams> ch, int c, ChannelParams p) {
+    ch.set(c, p);
+    return ch;
+  }
+
+  @Test
+  void aSingleChannelTelescopesToItsColour() {
+    ShadingForm f = form(1, ch -> ch);
+    assertEquals(Compositing.ONE_COLOUR, f.compositing());
+    assertEquals(0, f.colourChannel());
+  }
+
+  @Test
+  void oneVisibleChannelOfSeveralTelescopesToThatChannelsColour() {
+    ShadingForm f =
+        form(
+            3,
+            ch -> {
+              set(ch, 0, ch.get(0).withVisible(false));
+              return set(ch, 2, ch.get(2).withAlpha(0));
+            });
+    assertEquals(Compositing.ONE_COLOUR, f.compositing());
+    assertEquals(1, f.colourChannel());
+  }
+
+  @Test
+  void channelsWhoseColoursCannotSaturateAccumulateWeights() {
+    ShadingForm f =
+        form(
+            2,
+            ch -> {
+              set(ch, 0, ch.get(0).withColor(RED).withAlpha(1));
+              return set(ch, 1, ch.get(1).withColor(GREEN).withAlpha(1));
+            });
+    assertEquals(Compositing.WEIGHTS, f.compositing());
+  }
+
+  @Test
+  void colourSumsAboveOneKeepTheClampOfTheGeneralForm() {
+    // Red at 0.6 and yellow at 0.5: the red components sum to 1.1, so C_s may be clamped.
+    ShadingForm f =
+        form(
+            2,
+            ch -> {
+              set(ch, 0, ch.get(0).withColor(RED).withAlpha(0.6));
+              return set(ch, 1, ch.get(1).withColor(YELLOW).withAlpha(0.5));
+            });
+    assertEquals(Compositing.GENERAL, f.compositing());
+    // The same colours fainter cannot saturate.
+    ShadingForm faint =
+        form(
+            2,
+            ch -> {
+              set(ch, 0, ch.get(0).withColor(RED).withAlpha(0.5));
+              return set(ch, 1, ch.get(1).withColor(YELLOW).withAlpha(0.5));
+            });
+    assertEquals(Compositing.WEIGHTS, faint.compositing());
+  }
+
+  @Test
+  void moreThanOneTextureOfChannelsIsComposedInTheGeneralForm() {
+    ShadingForm f = form(5, ch -> ch.stream().map(p -> p.withAlpha(0.01)).toList());
+    assertEquals(Compositing.GENERAL, f.compositing());
+  }
+
+  @Test
+  void theClampOfTheTransferFunctionIsDroppedOnlyWhereItCannotAct() {
+    assertTrue(form(2, ch -> ch).monotone(), "medium 0.5: linear");
+    assertTrue(form(1, ch -> set(ch, 0, ch.get(0).withLevels(0.1, 0.25, 0.6))).monotone());
+    assertTrue(form(1, ch -> set(ch, 0, ch.get(0).withLevels(0.1, 0.75, 0.6))).monotone());
+    assertFalse(form(1, ch -> set(ch, 0, ch.get(0).withLevels(0.1, 0.8, 0.6))).monotone());
+    assertFalse(form(1, ch -> set(ch, 0, ch.get(0).withLevels(0.1, 0.2, 0.6))).monotone());
+    // A step (dark = bright) is 0 or 1 whatever medium says.
+    assertTrue(form(1, ch -> set(ch, 0, ch.get(0).withLevels(0.3, 0.9, 0.3))).monotone());
+    // A hidden channel's transfer function does not matter.
+    assertTrue(
+        form(2, ch -> set(ch, 1, ch.get(1).withLevels(0.1, 0.95, 0.6).withVisible(false)))
+            .monotone());
+    assertFalse(form(2, ch -> set(ch, 1, ch.get(1).withLevels(0.1, 0.95, 0.6))).monotone());
+  }
+}
