@@ -7,18 +7,23 @@
 // is exact and v·scale − dark·scale has the sign of v − dark) with qa = 0, qb = 1. A software
 // rasterizer runs every side of every branch, so the clamps cost less than the tests they replace.
 //
-// MONOTONE (render.ShadingForm: every channel with any opacity has medium in [1/4, 3/4], or is a
-// step) drops the outer clamp: there u·(qa·u + qb) rises from 0 at u = 0 to 1 at u = 1 (its
-// slope 2qa·u + qb is 4m − 1 ≥ 0 at 0 and 3 − 4m ≥ 0 at 1), so the clamp never acts.
-#ifndef MONOTONE
-#define MONOTONE 0
+// TRANSFER (render.ShadingForm.Transfer, chosen per frame where exact for every channel with any
+// opacity): 0 as above; 1 (medium in [1/4, 3/4], or a step) without the outer clamp, which cannot
+// act there; 2 (medium 0.5, dark < bright) alpha·clamp(u, 0, 1) as clamp(v·alpha·scale +
+// alpha·offset, 0, alpha), the opacity folded into the first two coefficients.
+#ifndef TRANSFER
+#define TRANSFER 0
 #endif
 
 float transferOpacity(float v, vec4 coefficients, float alpha) {
+#if TRANSFER == 2
+  return clamp(v * coefficients.x + coefficients.y, 0.0, alpha);
+#else
   float u = clamp(v * coefficients.x + coefficients.y, 0.0, 1.0);
-#if MONOTONE
+#if TRANSFER == 1
   return u * (coefficients.z * u + coefficients.w);
 #else
   return clamp(u * (coefficients.z * u + coefficients.w), 0.0, alpha);
+#endif
 #endif
 }

@@ -8,7 +8,7 @@
 // floor the benchmarks measure against: the same rays and steps, one fetch a sample, no shading),
 // BRICKED (0/1: a multiresolution frame, sampling bricks of finer levels from an atlas where its
 // page table has one, bricked.glsl; without it the code compiled is that of an in-core image),
-// FORM (0–2: how samples are composited, see composite) and MONOTONE (0/1: transfer.glsl), both
+// FORM (0–2: how samples are composited, see composite) and TRANSFER (0–2: transfer.glsl), both
 // chosen per frame from the channels' parameters by render.ShadingForm.
 //
 // Mesa's llvmpipe runs a shader on 8 pixels at once and executes every side of every branch

@@ -3,16 +3,31 @@ package org.leversc.fiji.render;
 /**
  * How a frame's samples may be composited, decided from its channels' parameters: exact rewrites of
  * SPEC §4's per-sample formulas that hold for these parameters and cost less per sample. The GL
- * raycaster compiles one program per form (its {@code FORM} and {@code MONOTONE}); every form draws
+ * raycaster compiles one program per form (its {@code FORM} and {@code TRANSFER}); every form draws
  * the frame the formulas define.
  *
  * @param compositing how colour is accumulated along a ray
  * @param colourChannel for {@link Compositing#ONE_COLOUR}: the channel with any opacity (0 where
  *     none has)
- * @param monotone every channel with any opacity has a transfer function that rises from 0 to 1
- *     without the clamp of SPEC §4 ever acting: medium in [1/4, 3/4], or dark ≥ bright (a step)
+ * @param transfer how the transfer functions of the channels with any opacity may be evaluated
  */
-public record ShadingForm(Compositing compositing, int colourChannel, boolean monotone) {
+public record ShadingForm(Compositing compositing, int colourChannel, Transfer transfer) {
+
+  /** Ways to evaluate the transfer function (SPEC §4), each exact where {@link #of} chooses it. */
+  public enum Transfer {
+    /** As written: u clamped to [0, 1], the quadratic clamped to [0, 1]. */
+    CLAMPED,
+    /**
+     * Medium in [1/4, 3/4] or a step (dark ≥ bright): the quadratic rises from 0 at u = 0 to 1 at u
+     * = 1 (its slope is 4m − 1 ≥ 0 at 0 and 3 − 4m ≥ 0 at 1), so its clamp never acts.
+     */
+    MONOTONE,
+    /**
+     * Medium 0.5 and dark < bright: i = clamp(u, 0, 1), so alpha·i = clamp(alpha·u, 0, alpha), one
+     * multiply-add and a clamp with the opacity folded into the coefficients.
+     */
+    LINEAR
+  }
 
   /** Ways to accumulate a ray's colour, each exact where {@link #of} chooses it. */
   public enum Compositing {
@@ -38,6 +53,7 @@ public record ShadingForm(Compositing compositing, int colourChannel, boolean mo
     int opaque = 0;
     int colourChannel = 0;
     boolean monotone = true;
+    boolean linear = true;
     double[] colourSum = new double[3];
     for (int c = 0; c < s.channels; c++) {
       if (s.alpha[c] <= 0) {
@@ -45,7 +61,11 @@ public record ShadingForm(Compositing compositing, int colourChannel, boolean mo
       }
       opaque++;
       colourChannel = c;
-      monotone &= s.bright[c] <= s.dark[c] || (s.medium[c] >= 0.25 && s.medium[c] <= 0.75);
+      boolean step = s.bright[c] <= s.dark[c];
+      monotone &= step || (s.medium[c] >= 0.25 && s.medium[c] <= 0.75);
+      // Not a step: folding the opacity into its scale of 2^100 would round dark·scale, and
+      // v = dark could then come out on the wrong side.
+      linear &= !step && s.medium[c] == 0.5;
       for (int k = 0; k < 3; k++) {
         colourSum[k] += s.color[c][k] * s.alpha[c];
       }
@@ -59,6 +79,7 @@ public record ShadingForm(Compositing compositing, int colourChannel, boolean mo
       compositing = Compositing.GENERAL;
       colourChannel = 0;
     }
-    return new ShadingForm(compositing, colourChannel, monotone);
+    Transfer transfer = linear ? Transfer.LINEAR : monotone ? Transfer.MONOTONE : Transfer.CLAMPED;
+    return new ShadingForm(compositing, colourChannel, transfer);
   }
 }

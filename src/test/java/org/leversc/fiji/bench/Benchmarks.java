@@ -783,8 +783,9 @@ public final class Benchmarks {
     say("");
     say(
         "| channels | samples | floor ns/sample | composite ns/sample | MIP ns/sample | composite"
-            + " ns/sample/channel | MIP ns/sample/channel | composite / floor | MIP / floor |");
-    say("| --- | --- | --- | --- | --- | --- | --- | --- | --- |");
+            + " ns/sample/channel | MIP ns/sample/channel | composite / floor | MIP / floor |"
+            + " composite / floor at sampleRate 1 |");
+    say("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |");
     for (int channels : new int[] {1, 2, 4}) {
       Volume v = spheroidVoxels(256, 128, channels, true);
       Scene base = scene(v, frame, frame);
@@ -793,28 +794,36 @@ public final class Benchmarks {
           base.withChannels(base.channels().stream().map(ch -> ch.withAlpha(0.02)).toList())
               .withView(base.view().withSampleRate(1.25));
       Scene mip = s.withView(s.view().withRenderMode(org.leversc.fiji.params.RenderMode.MIP));
+      // Without the opacity correction (sampleRate 1, the default): its own samples and floor.
+      Scene plain = s.withView(s.view().withSampleRate(1));
       long samples = samplesTaken(s);
-      // The three in turn, the fastest of each: the least disturbed by other load.
+      // The variants in turn, the fastest of each: the least disturbed by other load.
       double floor = Double.MAX_VALUE;
       double c = Double.MAX_VALUE;
       double m = Double.MAX_VALUE;
+      double floorPlain = Double.MAX_VALUE;
+      double cPlain = Double.MAX_VALUE;
       for (int round = 0; round <= 5; round++) {
         gl.setFetchOnly(true);
         double f = time(() -> gl.render(s));
+        double fp = time(() -> gl.render(plain));
         gl.setFetchOnly(false);
         double ci = time(() -> gl.render(s));
         double mi = time(() -> gl.render(mip));
+        double cp = time(() -> gl.render(plain));
         if (round > 0) { // the first compiles the programs
           floor = Math.min(floor, f);
           c = Math.min(c, ci);
           m = Math.min(m, mi);
+          floorPlain = Math.min(floorPlain, fp);
+          cPlain = Math.min(cPlain, cp);
         }
       }
       double ns = 1e6 / samples;
       say(
           String.format(
               Locale.ROOT,
-              "| %d | %.1f M | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |",
+              "| %d | %.1f M | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |",
               channels,
               samples / 1e6,
               floor * ns,
@@ -823,7 +832,8 @@ public final class Benchmarks {
               c * ns / channels,
               m * ns / channels,
               c / floor,
-              m / floor));
+              m / floor,
+              cPlain / floorPlain));
     }
     say("");
   }

@@ -1,8 +1,6 @@
 package org.leversc.fiji.render;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
-import static org.junit.jupiter.api.Assertions.assertFalse;
-import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -10,6 +8,7 @@ import java.util.function.UnaryOperator;
 import org.junit.jupiter.api.Test;
 import org.leversc.fiji.params.ChannelParams;
 import org.leversc.fiji.render.ShadingForm.Compositing;
+import org.leversc.fiji.render.ShadingForm.Transfer;
 
 class ShadingFormTest {
 
@@ -89,18 +88,30 @@ class ShadingFormTest {
   }
 
   @Test
-  void theClampOfTheTransferFunctionIsDroppedOnlyWhereItCannotAct() {
-    assertTrue(form(2, ch -> ch).monotone(), "medium 0.5: linear");
-    assertTrue(form(1, ch -> set(ch, 0, ch.get(0).withLevels(0.1, 0.25, 0.6))).monotone());
-    assertTrue(form(1, ch -> set(ch, 0, ch.get(0).withLevels(0.1, 0.75, 0.6))).monotone());
-    assertFalse(form(1, ch -> set(ch, 0, ch.get(0).withLevels(0.1, 0.8, 0.6))).monotone());
-    assertFalse(form(1, ch -> set(ch, 0, ch.get(0).withLevels(0.1, 0.2, 0.6))).monotone());
-    // A step (dark = bright) is 0 or 1 whatever medium says.
-    assertTrue(form(1, ch -> set(ch, 0, ch.get(0).withLevels(0.3, 0.9, 0.3))).monotone());
-    // A hidden channel's transfer function does not matter.
-    assertTrue(
+  void theTransferFunctionIsSimplifiedOnlyWhereTheResultStaysTheSame() {
+    assertEquals(Transfer.MONOTONE, form(2, ch -> ch).transfer(), "the scenes' medium 0.6");
+    assertEquals(Transfer.LINEAR, levels(0.1, 0.5, 0.6));
+    assertEquals(Transfer.MONOTONE, levels(0.1, 0.25, 0.6));
+    assertEquals(Transfer.MONOTONE, levels(0.1, 0.75, 0.6));
+    assertEquals(Transfer.CLAMPED, levels(0.1, 0.8, 0.6));
+    assertEquals(Transfer.CLAMPED, levels(0.1, 0.2, 0.6));
+    // A step (dark = bright) is 0 or 1 whatever medium says, but keeps its opacity apart.
+    assertEquals(Transfer.MONOTONE, levels(0.3, 0.9, 0.3));
+    assertEquals(Transfer.MONOTONE, levels(0.3, 0.5, 0.3));
+    // A hidden channel's transfer function does not matter; a visible one's does.
+    assertEquals(
+        Transfer.MONOTONE,
         form(2, ch -> set(ch, 1, ch.get(1).withLevels(0.1, 0.95, 0.6).withVisible(false)))
-            .monotone());
-    assertFalse(form(2, ch -> set(ch, 1, ch.get(1).withLevels(0.1, 0.95, 0.6))).monotone());
+            .transfer());
+    assertEquals(
+        Transfer.CLAMPED,
+        form(2, ch -> set(ch, 1, ch.get(1).withLevels(0.1, 0.95, 0.6))).transfer());
+    assertEquals(
+        Transfer.MONOTONE,
+        form(2, ch -> set(ch, 1, ch.get(1).withLevels(0.1, 0.5, 0.6))).transfer());
+  }
+
+  private static Transfer levels(double dark, double medium, double bright) {
+    return form(1, ch -> set(ch, 0, ch.get(0).withLevels(dark, medium, bright))).transfer();
   }
 }

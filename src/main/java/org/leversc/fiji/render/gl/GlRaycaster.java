@@ -68,7 +68,7 @@ public final class GlRaycaster {
         false,
         false,
         false,
-        new ShadingForm(ShadingForm.Compositing.ONE_COLOUR, 0, true));
+        new ShadingForm(ShadingForm.Compositing.ONE_COLOUR, 0, ShadingForm.Transfer.LINEAR));
     int[] vao = new int[1];
     gl.glGenVertexArrays(1, vao, 0);
     vertexArray = vao[0];
@@ -174,7 +174,7 @@ public final class GlRaycaster {
     gl.glGetIntegerv(GL.GL_ACTIVE_TEXTURE, saved, 2);
     int id = program.id();
     gl.glUseProgram(id);
-    setUniforms(gl, s);
+    setUniforms(gl, s, form.transfer() == ShadingForm.Transfer.LINEAR);
     double[] one = s.color[form.colourChannel()];
     gl.glUniform3f(u(gl, "uOneColour"), (float) one[0], (float) one[1], (float) one[2]);
     for (int k = 0; k < 4; k++) {
@@ -223,7 +223,7 @@ public final class GlRaycaster {
       ShadingForm form) {
     // A projection composites nothing: its programs need no compositing form.
     int compositing = form == null || mip ? 0 : form.compositing().ordinal();
-    boolean monotone = form != null && form.monotone();
+    int transfer = form == null ? 0 : form.transfer().ordinal();
     String key =
         channels
             + "/"
@@ -239,7 +239,7 @@ public final class GlRaycaster {
             + "/"
             + compositing
             + "/"
-            + monotone;
+            + transfer;
     ShaderProgram p = programs.get(key);
     if (p == null) {
       Map<String, String> defines = new HashMap<>();
@@ -249,7 +249,7 @@ public final class GlRaycaster {
       defines.put("MIP", mip ? "1" : "0");
       defines.put("FETCH_ONLY", fetchOnly ? "1" : "0");
       defines.put("FORM", Integer.toString(compositing));
-      defines.put("MONOTONE", monotone ? "1" : "0");
+      defines.put("TRANSFER", Integer.toString(transfer));
       if (bricked) {
         // Only then: an in-core image's programs are compiled from the same text as before.
         defines.put("BRICKED", "1");
@@ -304,7 +304,8 @@ public final class GlRaycaster {
     occupancyKey = key;
   }
 
-  private void setUniforms(GL3 gl, RaySetup s) {
+  /** The frame's uniforms; linear: the transfer coefficients of TRANSFER 2 (transfer.glsl). */
+  private void setUniforms(GL3 gl, RaySetup s, boolean linear) {
     Camera cam = s.camera;
     gl.glUniform2f(u(gl, "uViewport"), s.scene.width(), s.scene.height());
     gl.glUniform1f(u(gl, "uTanHalfFov"), (float) Camera.TAN_HALF_FOV);
@@ -338,9 +339,11 @@ public final class GlRaycaster {
       }
       colorAlpha[4 * c + 3] = (float) s.alpha[c];
       double[] q = TransferFunction.shaderCoefficients(s.dark[c], s.medium[c], s.bright[c]);
-      // The quadratic's coefficients times the opacity (transfer.glsl).
-      transfer[4 * c] = (float) q[0];
-      transfer[4 * c + 1] = (float) q[1];
+      // The quadratic's coefficients times the opacity (transfer.glsl); for the linear form the
+      // scale and offset too.
+      double outer = linear ? s.alpha[c] : 1;
+      transfer[4 * c] = (float) (outer * q[0]);
+      transfer[4 * c + 1] = (float) (outer * q[1]);
       transfer[4 * c + 2] = (float) (s.alpha[c] * q[2]);
       transfer[4 * c + 3] = (float) (s.alpha[c] * q[3]);
     }

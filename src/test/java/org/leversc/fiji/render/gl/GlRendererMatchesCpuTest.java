@@ -174,7 +174,7 @@ class GlRendererMatchesCpuTest extends GlTestBase {
               List<ChannelParams> ch =
                   List.of(
                       s.channels().get(0).withVisible(false),
-                      s.channels().get(1).withAlpha(1),
+                      s.channels().get(1).withAlpha(1).withLevels(0.1, 0.5, 0.9),
                       s.channels().get(2).withAlpha(0));
               return s.withChannels(ch)
                   .withView(TestScenes.rotated(s.view(), 1, 1, 0, 30).withSampleRate(2.5));
@@ -227,6 +227,24 @@ class GlRendererMatchesCpuTest extends GlTestBase {
                   .withView(TestScenes.rotated(s.view(), 0, 1, 0.2, 20).withSampleRate(1.6));
             }),
         c(
+            "2 channels, linear transfer functions, sampleRate 1.25",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64);
+              return s.withChannels(
+                      s.channels().stream().map(p -> p.withLevels(0.05, 0.5, 0.7)).toList())
+                  .withView(TestScenes.rotated(s.view(), 1, 0, 1, 30).withSampleRate(1.25));
+            }),
+        c(
+            "5 channels, linear transfer functions",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(5, 8), 80, 64);
+              return s.withChannels(
+                      s.channels().stream()
+                          .map(p -> p.withLevels(0.2, 0.5, 0.8).withAlpha(0.25))
+                          .toList())
+                  .withView(TestScenes.rotated(s.view(), 0, 1, 0, 40));
+            }),
+        c(
             "transfer functions past the monotone range, sampleRate 1.3",
             () -> {
               Scene s = TestScenes.scene(TestScenes.blobs(2, 8), 80, 64);
@@ -241,7 +259,7 @@ class GlRendererMatchesCpuTest extends GlTestBase {
 
   /**
    * The scenes above draw every shading form the raycaster compiles: each way of compositing with
-   * and without the opacity correction, and with and without the transfer function's clamp.
+   * and without the opacity correction, and with each way of evaluating the transfer function.
    */
   @org.junit.jupiter.api.Test
   void theScenesCoverEveryShadingForm() {
@@ -254,13 +272,15 @@ class GlRendererMatchesCpuTest extends GlTestBase {
               ShadingForm f = ShadingForm.of(setup);
               if (setup.clipMode != ViewParams.CLIP_SLICE) {
                 seen.add(f.compositing() + (setup.sampleRate != 1 ? " corrected" : " plain"));
-                seen.add(f.compositing() + (f.monotone() ? " monotone" : " clamped"));
+                seen.add(f.compositing() + " " + f.transfer());
               }
             });
     java.util.Set<String> all = new java.util.TreeSet<>();
     for (ShadingForm.Compositing c : ShadingForm.Compositing.values()) {
-      for (String k : new String[] {" corrected", " plain", " monotone", " clamped"}) {
-        all.add(c + k);
+      all.add(c + " corrected");
+      all.add(c + " plain");
+      for (ShadingForm.Transfer t : ShadingForm.Transfer.values()) {
+        all.add(c + " " + t);
       }
     }
     assertEquals(all, seen);

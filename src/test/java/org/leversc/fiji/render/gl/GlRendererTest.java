@@ -127,7 +127,10 @@ class GlRendererTest extends GlTestBase {
                             .withColor(new double[] {1, 1, 1})
                             .withLevels(0.05, 0.9, 0.8)
                             .withAlpha(0.9)))
-                .withView(base.view().withSampleRate(1.4)));
+                .withView(base.view().withSampleRate(1.4)),
+            // Linear transfer functions.
+            base.withChannels(
+                base.channels().stream().map(p -> p.withLevels(0.05, 0.5, 0.8)).toList()));
     List<Scene> all = new java.util.ArrayList<>(scenes);
     for (Scene s : scenes) {
       all.add(s.withView(s.view().withRenderMode(RenderMode.MIP)));
