@@ -8,8 +8,9 @@
 // floor the benchmarks measure against: the same rays and steps, one fetch a sample, no shading),
 // BRICKED (0/1: a multiresolution frame, sampling bricks of finer levels from an atlas where its
 // page table has one, bricked.glsl; without it the code compiled is that of an in-core image),
-// FORM (0–2: how samples are composited, see composite) and TRANSFER (0–2: transfer.glsl), both
-// chosen per frame from the channels' parameters by render.ShadingForm.
+// FORM (0–2: how samples are composited, see composite), TRANSFER (0–2: transfer.glsl) and
+// CORRECTION_DEGREE (0: the power; 4, 8, 12: a fitted polynomial, correctionRatio), all chosen per
+// frame from the channels' parameters by render.ShadingForm.
 //
 // Mesa's llvmpipe runs a shader on 8 pixels at once and executes every side of every branch
 // (masked), so the loop body is what each step costs whatever its conditions: it holds the
@@ -223,6 +224,24 @@ void project(Ray r, int kFrom, int kTo, inout vec4 m0, inout vec4 m1, inout vec4
 #define FORM 0
 #endif
 
+#ifndef CORRECTION_DEGREE
+#define CORRECTION_DEGREE 0
+#endif
+#if CORRECT_OPACITY && CORRECTION_DEGREE > 0
+// The correction's ratio A_s'/A_s for A_s = a (math.OpacityCorrection): a polynomial within
+// float rounding of it over the frame's sample opacities, fitted and checked per frame, in place
+// of a power and a division per sample.
+uniform vec4 uCorrection[4];  // its coefficients c_0…c_CORRECTION_DEGREE
+
+float correctionRatio(float a) {
+  float g = uCorrection[CORRECTION_DEGREE / 4][CORRECTION_DEGREE % 4];
+  for (int i = CORRECTION_DEGREE - 1; i >= 0; i--) {
+    g = g * a + uCorrection[i / 4][i % 4];
+  }
+  return g;
+}
+#endif
+
 #if FORM == 1
 // The segment's Π(1 − A_s) times this sample's 1 − A_s.
 void compositeAt(vec3 tc, inout float product) {
@@ -249,7 +268,13 @@ void compositeValues(vec4 values, inout vec4 weights, inout float transmittance)
       ts -= ts * ai[c];
     }
   }
-#if CORRECT_OPACITY
+#if CORRECT_OPACITY && CORRECTION_DEGREE > 0
+  // A_s' = A_s·g(A_s); the weight is T·g(A_s) (a transparent sample adds 0).
+  float as = 1.0 - ts;
+  float g = correctionRatio(as);
+  weights += (transmittance * g) * ai;
+  transmittance -= transmittance * (as * g);
+#elif CORRECT_OPACITY
   // A_s' = 1 − (1 − A_s)^(1/sampleRate); the weight is T·A_s'/A_s (a transparent sample adds 0).
   float tc = ts < 1.0 ? pow(ts, uInvSampleRate) : 1.0;
   weights += (transmittance * (1.0 - tc) / max(1.0 - ts, 1e-30)) * ai;
@@ -268,7 +293,12 @@ void compositeAt(vec3 tc, inout vec4 weights, inout float transmittance) {
 // A sample's C_s (unclamped) and 1 − A_s composited front to back into rgb and the transmittance.
 void blend(vec3 cs, float ts, inout vec3 rgb, inout float transmittance) {
   cs = min(cs, vec3(1.0));
-#if CORRECT_OPACITY
+#if CORRECT_OPACITY && CORRECTION_DEGREE > 0
+  float as = 1.0 - ts;
+  float g = correctionRatio(as);
+  rgb += (transmittance * g) * cs;
+  transmittance -= transmittance * (as * g);
+#elif CORRECT_OPACITY
   // A_s' = 1 − (1 − A_s)^(1/sampleRate), C_s' = C_s·A_s'/A_s; a transparent sample stays so
   // exactly (where C_s = 0 the scale does not matter).
   float tc = ts < 1.0 ? pow(ts, uInvSampleRate) : 1.0;

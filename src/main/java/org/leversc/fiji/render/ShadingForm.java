@@ -1,5 +1,7 @@
 package org.leversc.fiji.render;
 
+import org.leversc.fiji.math.OpacityCorrection;
+
 /**
  * How a frame's samples may be composited, decided from its channels' parameters: exact rewrites of
  * SPEC §4's per-sample formulas that hold for these parameters and cost less per sample. The GL
@@ -10,8 +12,22 @@ package org.leversc.fiji.render;
  * @param colourChannel for {@link Compositing#ONE_COLOUR}: the channel with any opacity (0 where
  *     none has)
  * @param transfer how the transfer functions of the channels with any opacity may be evaluated
+ * @param correction where samples are corrected for the step one by one (sampleRate ≠ 1, not {@link
+ *     Compositing#ONE_COLOUR}): the coefficients of {@link OpacityCorrection#fit} for the frame's
+ *     largest sample opacity, or null for the power itself (or no correction)
  */
-public record ShadingForm(Compositing compositing, int colourChannel, Transfer transfer) {
+public record ShadingForm(
+    Compositing compositing, int colourChannel, Transfer transfer, float[] correction) {
+
+  /** A form without a fitted correction. */
+  public ShadingForm(Compositing compositing, int colourChannel, Transfer transfer) {
+    this(compositing, colourChannel, transfer, null);
+  }
+
+  /** The degree of the fitted correction, 0 where there is none. */
+  public int correctionDegree() {
+    return correction == null ? 0 : correction.length - 1;
+  }
 
   /** Ways to evaluate the transfer function (SPEC §4), each exact where {@link #of} chooses it. */
   public enum Transfer {
@@ -55,12 +71,14 @@ public record ShadingForm(Compositing compositing, int colourChannel, Transfer t
     boolean monotone = true;
     boolean linear = true;
     double[] colourSum = new double[3];
+    double transparency = 1; // the least 1 − A_s of any sample: Π(1 − alpha_c)
     for (int c = 0; c < s.channels; c++) {
       if (s.alpha[c] <= 0) {
         continue; // hidden or fully transparent: adds nothing whatever its parameters
       }
       opaque++;
       colourChannel = c;
+      transparency *= 1 - s.alpha[c];
       boolean step = s.bright[c] <= s.dark[c];
       monotone &= step || (s.medium[c] >= 0.25 && s.medium[c] <= 0.75);
       // Not a step: folding the opacity into its scale of 2^100 would round dark·scale, and
@@ -80,6 +98,10 @@ public record ShadingForm(Compositing compositing, int colourChannel, Transfer t
       colourChannel = 0;
     }
     Transfer transfer = linear ? Transfer.LINEAR : monotone ? Transfer.MONOTONE : Transfer.CLAMPED;
-    return new ShadingForm(compositing, colourChannel, transfer);
+    float[] correction =
+        s.sampleRate != 1 && !s.mip && compositing != Compositing.ONE_COLOUR
+            ? OpacityCorrection.fit(1 / s.sampleRate, 1 - transparency)
+            : null;
+    return new ShadingForm(compositing, colourChannel, transfer, correction);
   }
 }

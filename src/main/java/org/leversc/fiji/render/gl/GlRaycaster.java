@@ -175,6 +175,10 @@ public final class GlRaycaster {
     int id = program.id();
     gl.glUseProgram(id);
     setUniforms(gl, s, form.transfer() == ShadingForm.Transfer.LINEAR);
+    if (form.correction() != null) {
+      float[] c = java.util.Arrays.copyOf(form.correction(), 16);
+      gl.glUniform4fv(u(gl, "uCorrection"), 4, c, 0);
+    }
     double[] one = s.color[form.colourChannel()];
     gl.glUniform3f(u(gl, "uOneColour"), (float) one[0], (float) one[1], (float) one[2]);
     for (int k = 0; k < 4; k++) {
@@ -224,6 +228,7 @@ public final class GlRaycaster {
     // A projection composites nothing: its programs need no compositing form.
     int compositing = form == null || mip ? 0 : form.compositing().ordinal();
     int transfer = form == null ? 0 : form.transfer().ordinal();
+    int correction = form == null || !correct ? 0 : form.correctionDegree();
     String key =
         channels
             + "/"
@@ -239,7 +244,9 @@ public final class GlRaycaster {
             + "/"
             + compositing
             + "/"
-            + transfer;
+            + transfer
+            + "/"
+            + correction;
     ShaderProgram p = programs.get(key);
     if (p == null) {
       Map<String, String> defines = new HashMap<>();
@@ -250,6 +257,7 @@ public final class GlRaycaster {
       defines.put("FETCH_ONLY", fetchOnly ? "1" : "0");
       defines.put("FORM", Integer.toString(compositing));
       defines.put("TRANSFER", Integer.toString(transfer));
+      defines.put("CORRECTION_DEGREE", Integer.toString(correction));
       if (bricked) {
         // Only then: an in-core image's programs are compiled from the same text as before.
         defines.put("BRICKED", "1");
