@@ -242,87 +242,92 @@ float correctionRatio(float a) {
 }
 #endif
 
+// Each form's compositeAt (a sample at a point) and compositeValues (from the first texture's
+// values, fetched ahead) composite one sample where `live` (the ray still going on and the sample
+// inside the range) and leave the state as it was elsewhere: the condition gates one weight and
+// the transmittance rather than every value the sample updates, fewer selects under llvmpipe.
 #if FORM == 1
 // The segment's Π(1 − A_s) times this sample's 1 − A_s.
-void compositeAt(vec3 tc, inout float product) {
+void compositeAt(vec3 tc, bool live, inout float product) {
   vec3 cs;  // unused (the compiler drops it)
   float ts;
   sampleAt(tc, cs, ts);
-  product *= ts;
+  product *= live ? ts : 1.0;
 }
 
-void compositeValues(vec4 values, inout float product) {
+void compositeValues(vec4 values, bool live, inout float product) {
   vec3 cs = vec3(0.0);  // unused
   float ts = 1.0;
   accumulate(values, 0, cs, ts);
-  product *= ts;
-}
-#elif FORM == 2
-// A sample, from its channels' alpha·i, composited into the per-channel weights.
-void compositeValues(vec4 values, inout vec4 weights, inout float transmittance) {
-  vec4 ai = vec4(0.0);
-  float ts = 1.0;
-  for (int c = 0; c < 4; c++) {
-    if (c < CHANNELS) {
-      ai[c] = transferOpacity(values[c], uTransfer[c], uColorAlpha[c].a);
-      ts -= ts * ai[c];
-    }
-  }
-#if CORRECT_OPACITY && CORRECTION_DEGREE > 0
-  // A_s' = A_s·g(A_s); the weight is T·g(A_s) (a transparent sample adds 0).
-  float as = 1.0 - ts;
-  float g = correctionRatio(as);
-  weights += (transmittance * g) * ai;
-  transmittance -= transmittance * (as * g);
-#elif CORRECT_OPACITY
-  // A_s' = 1 − (1 − A_s)^(1/sampleRate); the weight is T·A_s'/A_s (a transparent sample adds 0).
-  float tc = ts < 1.0 ? pow(ts, uInvSampleRate) : 1.0;
-  weights += (transmittance * (1.0 - tc) / max(1.0 - ts, 1e-30)) * ai;
-  transmittance *= tc;
-#else
-  weights += transmittance * ai;
-  transmittance *= ts;
-#endif
-}
-
-void compositeAt(vec3 tc, inout vec4 weights, inout float transmittance) {
-  LOOKUP(tc);
-  compositeValues(FETCH(uVolume0, uAtlas0, tc), weights, transmittance);
+  product *= live ? ts : 1.0;
 }
 #else
-// A sample's C_s (unclamped) and 1 − A_s composited front to back into rgb and the transmittance.
-void blend(vec3 cs, float ts, inout vec3 rgb, inout float transmittance) {
-  cs = min(cs, vec3(1.0));
+// A sample's weight (the factor of its C_s, or of its channels' alpha·i, in C) and the
+// transmittance after it, from T before it and its 1 − A_s and A_s (whichever was built, the
+// other taken from it: the compiler keeps what the form uses).
+void weigh(float ts, float as, float transmittance, out float weight, out float after) {
 #if CORRECT_OPACITY && CORRECTION_DEGREE > 0
-  float as = 1.0 - ts;
-  float g = correctionRatio(as);
-  rgb += (transmittance * g) * cs;
-  transmittance -= transmittance * (as * g);
+  // A_s' = A_s·g(A_s); the weight T·A_s'/A_s is T·g(A_s) (a transparent sample adds 0).
+  weight = transmittance * correctionRatio(as);
+  after = transmittance - weight * as;
 #elif CORRECT_OPACITY
   // A_s' = 1 − (1 − A_s)^(1/sampleRate), C_s' = C_s·A_s'/A_s; a transparent sample stays so
   // exactly (where C_s = 0 the scale does not matter).
   float tc = ts < 1.0 ? pow(ts, uInvSampleRate) : 1.0;
-  rgb += (transmittance * (1.0 - tc) / max(1.0 - ts, 1e-30)) * cs;
-  transmittance *= tc;
+  weight = transmittance * (1.0 - tc) / max(1.0 - ts, 1e-30);
+  after = transmittance * tc;
 #else
-  rgb += transmittance * cs;
-  transmittance *= ts;
+  weight = transmittance;
+  after = transmittance - transmittance * as;
 #endif
 }
 
-void compositeAt(vec3 tc, inout vec3 rgb, inout float transmittance) {
+#if FORM == 2
+// A sample, from its channels' alpha·i, composited into the per-channel weights.
+void compositeValues(vec4 values, bool live, inout vec4 weights, inout float transmittance) {
+  vec4 ai = vec4(0.0);
+  float as = 0.0;  // A_s = 1 − Π(1 − alpha_c·i_c), built as A += alpha·i·(1 − A)
+  for (int c = 0; c < 4; c++) {
+    if (c < CHANNELS) {
+      ai[c] = transferOpacity(values[c], uTransfer[c], uColorAlpha[c].a);
+      as += ai[c] * (1.0 - as);
+    }
+  }
+  float weight;
+  float after;
+  weigh(1.0 - as, as, transmittance, weight, after);
+  weights += (live ? weight : 0.0) * ai;
+  transmittance = live ? after : transmittance;
+}
+
+void compositeAt(vec3 tc, bool live, inout vec4 weights, inout float transmittance) {
+  LOOKUP(tc);
+  compositeValues(FETCH(uVolume0, uAtlas0, tc), live, weights, transmittance);
+}
+#else
+// A sample's C_s (unclamped) and 1 − A_s composited front to back into rgb and the transmittance.
+void blend(vec3 cs, float ts, bool live, inout vec3 rgb, inout float transmittance) {
+  float weight;
+  float after;
+  weigh(ts, 1.0 - ts, transmittance, weight, after);
+  rgb += (live ? weight : 0.0) * min(cs, vec3(1.0));
+  transmittance = live ? after : transmittance;
+}
+
+void compositeAt(vec3 tc, bool live, inout vec3 rgb, inout float transmittance) {
   vec3 cs;
   float ts;
   sampleAt(tc, cs, ts);
-  blend(cs, ts, rgb, transmittance);
+  blend(cs, ts, live, rgb, transmittance);
 }
 
-void compositeValues(vec4 values, inout vec3 rgb, inout float transmittance) {
+void compositeValues(vec4 values, bool live, inout vec3 rgb, inout float transmittance) {
   vec3 cs = vec3(0.0);
   float ts = 1.0;
   accumulate(values, 0, cs, ts);
-  blend(cs, ts, rgb, transmittance);
+  blend(cs, ts, live, rgb, transmittance);
 }
+#endif
 #endif
 
 // One texture, in-core: the compositing loop fetches its samples ahead (composite).
@@ -359,10 +364,8 @@ void composite(Ray r, int kFrom, int kTo, inout vec3 rgb, inout float transmitta
   for (int k = kFrom; k < kTo;) {
     int kNext;
     bool occupied = brickAt(r, k, kNext);
-    compositeAt(sampleTc(r, k), STATE);
-    if (k + 1 < kTo && GOING_ON) {
-      compositeAt(sampleTc(r, k + 1), STATE);
-    }
+    compositeAt(sampleTc(r, k), true, STATE);
+    compositeAt(sampleTc(r, min(k + 1, kTo - 1)), k + 1 < kTo && GOING_ON, STATE);
     if (!GOING_ON) {
       break;
     }
@@ -374,23 +377,22 @@ void composite(Ray r, int kFrom, int kTo, inout vec3 rgb, inout float transmitta
   // can end the loop after each sample leaves llvmpipe's compiler one sample to schedule at a
   // time; four in a straight line cost a third less on 4 channels (docs/BENCHMARKS.md), eight
   // cost more again. With one texture the four fetches come first, off the compositing's chain
-  // (a sample past the range fetches the last one again and is not composited): 6–10 % less
-  // on 1 and 2 channels.
+  // (a sample past the range is fetched where it would be, inside the box or clamped to its
+  // edge, and not composited): 6–10 % less on 1 and 2 channels.
   for (int k = kFrom; k < kTo; k += 4) {
 #if PREFETCH
     vec4 values[4];
     for (int j = 0; j < 4; j++) {
-      values[j] = texture(uVolume0, sampleTc(r, min(k + j, kTo - 1)));
+      values[j] = texture(uVolume0, sampleTc(r, k + j));
     }
 #endif
     for (int j = 0; j < 4; j++) {
-      if (j == 0 || (k + j < kTo && GOING_ON)) {
+      bool live = j == 0 || (k + j < kTo && GOING_ON);
 #if PREFETCH
-        compositeValues(values[j], STATE);
+      compositeValues(values[j], live, STATE);
 #else
-        compositeAt(sampleTc(r, k + j), STATE);
+      compositeAt(sampleTc(r, min(k + j, kTo - 1)), live, STATE);
 #endif
-      }
     }
     if (!GOING_ON) {
       break;

@@ -17,7 +17,7 @@ public final class OpacityCorrection {
   private OpacityCorrection() {}
 
   /** The degrees tried, cheapest first; the shader evaluates any of them. */
-  public static final int[] DEGREES = {4, 8, 12};
+  public static final int[] DEGREES = {2, 3, 4, 6, 8, 12};
 
   /**
    * The largest relative error of a fit, in float coefficients and over [0, aMax], for it to be
@@ -48,15 +48,39 @@ public final class OpacityCorrection {
     if (!(aMax < 1) || !(k > 0)) {
       return null;
     }
+    // Each frame asks (a fit and its check take up to 2 ms); views change far more often than
+    // opacities and sample rates, so the last few answers are kept.
+    Key key = new Key(k, aMax);
+    synchronized (RECENT) {
+      if (RECENT.containsKey(key)) {
+        float[] c = RECENT.get(key);
+        return c == null ? null : c.clone();
+      }
+    }
+    float[] found = null;
     double span = Math.max(aMax, 1e-3); // a tiny range fits as well as its neighbourhood
     for (int degree : DEGREES) {
       float[] c = interpolate(k, span, degree);
       if (maxRelativeError(c, k, span) <= TOLERANCE) {
-        return c;
+        found = c;
+        break;
       }
     }
-    return null;
+    synchronized (RECENT) {
+      RECENT.put(key, found);
+    }
+    return found == null ? null : found.clone();
   }
+
+  private record Key(double k, double aMax) {}
+
+  private static final java.util.Map<Key, float[]> RECENT =
+      new java.util.LinkedHashMap<>(16, 0.75f, true) {
+        @Override
+        protected boolean removeEldestEntry(java.util.Map.Entry<Key, float[]> eldest) {
+          return size() > 32;
+        }
+      };
 
   /** Σ c_i·a^i by Horner's rule in float, as the shader evaluates it. */
   public static float evaluate(float[] c, float a) {

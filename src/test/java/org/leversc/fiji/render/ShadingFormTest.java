@@ -1,6 +1,8 @@
 package org.leversc.fiji.render;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -109,6 +111,30 @@ class ShadingFormTest {
     assertEquals(
         Transfer.MONOTONE,
         form(2, ch -> set(ch, 1, ch.get(1).withLevels(0.1, 0.5, 0.6))).transfer());
+  }
+
+  @Test
+  void samplesAreCorrectedByAFittedPolynomialWhereTheirOpacitiesStayBelowOne() {
+    UnaryOperator<List<ChannelParams>> faint =
+        ch -> new ArrayList<>(ch.stream().map(p -> p.withAlpha(0.05)).toList());
+    assertTrue(formAt(1.25, 2, faint).correctionDegree() > 0);
+    // No correction at sampleRate 1, none per sample where one colour telescopes.
+    assertNull(formAt(1, 2, faint).correction());
+    assertNull(formAt(1.25, 1, faint).correction());
+    // A channel of opacity 1 can make a sample opaque: the power.
+    assertNull(formAt(1.25, 2, ch -> set(ch, 0, ch.get(0).withAlpha(1))).correction());
+    // Hidden channels do not count towards the largest opacity.
+    assertTrue(
+        formAt(1.25, 3, ch -> set(faint.apply(ch), 2, ch.get(2).withAlpha(1).withVisible(false)))
+                .correctionDegree()
+            > 0);
+  }
+
+  private static ShadingForm formAt(
+      double sampleRate, int channels, UnaryOperator<List<ChannelParams>> edit) {
+    Scene s = TestScenes.scene(TestScenes.blobs(channels, 8), 16, 16);
+    s = s.withView(s.view().withSampleRate(sampleRate));
+    return ShadingForm.of(new RaySetup(s.withChannels(edit.apply(new ArrayList<>(s.channels())))));
   }
 
   private static Transfer levels(double dark, double medium, double bright) {

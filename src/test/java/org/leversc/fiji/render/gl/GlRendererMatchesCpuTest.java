@@ -235,14 +235,26 @@ class GlRendererMatchesCpuTest extends GlTestBase {
                   .withView(TestScenes.rotated(s.view(), 1, 0, 1, 30).withSampleRate(1.25));
             }),
         c(
-            "5 channels, linear transfer functions",
+            "5 channels, linear transfer functions, sampleRate 1.5",
             () -> {
               Scene s = TestScenes.scene(TestScenes.blobs(5, 8), 80, 64);
               return s.withChannels(
                       s.channels().stream()
-                          .map(p -> p.withLevels(0.2, 0.5, 0.8).withAlpha(0.25))
+                          .map(p -> p.withLevels(0.2, 0.5, 0.8).withAlpha(0.1))
                           .toList())
-                  .withView(TestScenes.rotated(s.view(), 0, 1, 0, 40));
+                  .withView(TestScenes.rotated(s.view(), 0, 1, 0, 40).withSampleRate(1.5));
+            }),
+        c(
+            "red and green, opaque, sampleRate 1.5",
+            () -> {
+              // Samples up to opacity 0.99: the correction keeps the power.
+              Scene s = TestScenes.scene(TestScenes.blobs(2, 8), 80, 64);
+              List<ChannelParams> ch =
+                  List.of(
+                      s.channels().get(0).withColor(new double[] {1, 0, 0}).withAlpha(0.9),
+                      s.channels().get(1).withColor(new double[] {0, 1, 0}).withAlpha(0.9));
+              return s.withChannels(ch)
+                  .withView(TestScenes.rotated(s.view(), 1, 1, 1, 30).withSampleRate(1.5));
             }),
         c(
             "transfer functions past the monotone range, sampleRate 1.3",
@@ -273,7 +285,19 @@ class GlRendererMatchesCpuTest extends GlTestBase {
               if (setup.clipMode != ViewParams.CLIP_SLICE) {
                 seen.add(f.compositing() + (setup.sampleRate != 1 ? " corrected" : " plain"));
                 seen.add(f.compositing() + " " + f.transfer());
+                if (setup.sampleRate != 1
+                    && f.compositing() != ShadingForm.Compositing.ONE_COLOUR) {
+                  seen.add(f.compositing() + (f.correctionDegree() > 0 ? " fitted" : " power"));
+                }
               }
+              System.out.println(
+                  a.get()[0]
+                      + ": "
+                      + f.compositing()
+                      + " "
+                      + f.transfer()
+                      + " "
+                      + f.correctionDegree());
             });
     java.util.Set<String> all = new java.util.TreeSet<>();
     for (ShadingForm.Compositing c : ShadingForm.Compositing.values()) {
@@ -281,6 +305,10 @@ class GlRendererMatchesCpuTest extends GlTestBase {
       all.add(c + " plain");
       for (ShadingForm.Transfer t : ShadingForm.Transfer.values()) {
         all.add(c + " " + t);
+      }
+      if (c != ShadingForm.Compositing.ONE_COLOUR) {
+        all.add(c + " fitted");
+        all.add(c + " power");
       }
     }
     assertEquals(all, seen);
