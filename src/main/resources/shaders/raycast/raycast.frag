@@ -9,7 +9,7 @@
 // BRICKED (0/1: a multiresolution frame, sampling bricks of finer levels from an atlas where its
 // page table has one, bricked.glsl; without it the code compiled is that of an in-core image),
 // FORM (0–2: how samples are composited, see composite), TRANSFER (0–2: transfer.glsl) and
-// CORRECTION_DEGREE (0: the power; 4, 8, 12: a fitted polynomial, correctionRatio), all chosen per
+// CORRECTION_DEGREE (0: the power; 2 to 12: a fitted polynomial, correctionRatio), all chosen per
 // frame from the channels' parameters by render.ShadingForm.
 //
 // Mesa's llvmpipe runs a shader on 8 pixels at once and executes every side of every branch
@@ -28,7 +28,7 @@ uniform vec3 uCameraWorld;       // camera position in world space
 uniform vec3 uHalfExtents;       // volume box [-h, h]
 uniform float uStep;             // Δ
 uniform float uInvSampleRate;    // 1 / sampleRate
-uniform float uSampleRate;
+uniform float uSampleRate;       // sampleRate (FORM 1's stopping product)
 uniform int uClipMode;           // 0 off, 1 behind-plane, 2 slice
 uniform float uPlaneDepth;       // z_p
 uniform vec2 uPlaneCentreXY;     // plane centre, eye x and y

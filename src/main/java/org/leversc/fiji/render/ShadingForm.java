@@ -64,6 +64,14 @@ public record ShadingForm(
     WEIGHTS
   }
 
+  /**
+   * The highest sample rate composited as {@link Compositing#ONE_COLOUR}: its product of
+   * transparencies runs down to (1 − 0.99)^sampleRate before the ray stops, which must stay a
+   * normal float (above 2^−126; 0.01^16 ≈ 1e−32) lest it underflow to 0 and the correction of 0
+   * make the ray opaque.
+   */
+  public static final double MAX_ONE_COLOUR_RATE = 16;
+
   /** The cheapest exact form for the frame's channels. */
   public static ShadingForm of(RaySetup s) {
     int opaque = 0;
@@ -89,7 +97,7 @@ public record ShadingForm(
       }
     }
     Compositing compositing;
-    if (opaque <= 1) {
+    if (opaque <= 1 && s.sampleRate <= MAX_ONE_COLOUR_RATE) {
       compositing = Compositing.ONE_COLOUR;
     } else if (s.channels <= 4 && colourSum[0] <= 1 && colourSum[1] <= 1 && colourSum[2] <= 1) {
       compositing = Compositing.WEIGHTS;

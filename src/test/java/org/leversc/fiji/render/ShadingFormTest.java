@@ -50,6 +50,13 @@ class ShadingFormTest {
   }
 
   @Test
+  void aSingleChannelAtVeryHighSampleRatesKeepsPerSampleCorrection() {
+    // Its product of transparencies would underflow a float before the ray stops.
+    assertEquals(Compositing.ONE_COLOUR, formAt(16, 1, ch -> ch).compositing());
+    assertEquals(Compositing.WEIGHTS, formAt(24, 1, ch -> ch).compositing());
+  }
+
+  @Test
   void channelsWhoseColoursCannotSaturateAccumulateWeights() {
     ShadingForm f =
         form(

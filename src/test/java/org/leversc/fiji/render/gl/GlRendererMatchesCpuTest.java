@@ -190,6 +190,14 @@ class GlRendererMatchesCpuTest extends GlTestBase {
                           .withSampleRate(0.4));
             }),
         c(
+            "1 channel, nearly opaque, sampleRate 30",
+            () -> {
+              // Past ShadingForm.MAX_ONE_COLOUR_RATE: a product of transparencies would underflow.
+              Scene s = TestScenes.scene(TestScenes.blobs(1, 8), 48, 40);
+              return s.withChannels(List.of(s.channels().get(0).withAlpha(0.9)))
+                  .withView(TestScenes.rotated(s.view(), 0, 1, 0, 30).withSampleRate(30));
+            }),
+        c(
             "1 channel, medium 0.95, sampleRate 1.7",
             () -> {
               Scene s = TestScenes.scene(TestScenes.blobs(1, 8), 80, 64);
