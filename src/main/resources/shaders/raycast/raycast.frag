@@ -9,7 +9,7 @@
 // BRICKED (0/1: a multiresolution frame, sampling bricks of finer levels from an atlas where its
 // page table has one, bricked.glsl; without it the code compiled is that of an in-core image),
 // FORM (0–2: how samples are composited, see composite), TRANSFER (0–2: transfer.glsl) and
-// CORRECTION_DEGREE (0: the power; 2 to 12: a fitted polynomial, correctionRatio), all chosen per
+// CORRECTION_DEGREE (0: the power; 3, 6 or 12: a fitted polynomial, correctionRatio), all chosen per
 // frame from the channels' parameters by render.ShadingForm.
 //
 // Mesa's llvmpipe runs a shader on 8 pixels at once and executes every side of every branch

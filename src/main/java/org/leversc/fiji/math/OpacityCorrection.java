@@ -16,8 +16,11 @@ public final class OpacityCorrection {
 
   private OpacityCorrection() {}
 
-  /** The degrees tried, cheapest first; the shader evaluates any of them. */
-  public static final int[] DEGREES = {2, 3, 4, 6, 8, 12};
+  /**
+   * The degrees tried, cheapest first. The raycaster compiles a program per degree (about 0.2 s
+   * each under llvmpipe, once), so a few well spread degrees rather than every one.
+   */
+  public static final int[] DEGREES = {3, 6, 12};
 
   /**
    * The largest relative error of a fit, in float coefficients and over [0, aMax], for it to be

@@ -775,7 +775,7 @@ public final class Benchmarks {
             Locale.ROOT,
             "The dense scene of the napari comparison (256×256×128 unit voxels with a noise floor in"
                 + " every brick, opacity 0.02 so that no ray stops early, sampleRate 1.25, no clip), %d² frame, 1, 2 and 4"
-                + " channels in one texture; ns a sample = frame time (the fastest of ten renders, each variant in turn) / samples taken (every"
+                + " channels in one texture; ns a sample = frame time (the fastest of twenty renders, each variant in turn) / samples taken (every"
                 + " ray's samples, counted from the same ray setup). The floor is the same rays and"
                 + " steps with one texture fetch a sample and nothing else (no transfer function,"
                 + " no compositing, no clip test).",
@@ -803,7 +803,7 @@ public final class Benchmarks {
       double m = Double.MAX_VALUE;
       double floorPlain = Double.MAX_VALUE;
       double cPlain = Double.MAX_VALUE;
-      for (int round = 0; round <= 10; round++) {
+      for (int round = 0; round <= 20; round++) {
         gl.setFetchOnly(true);
         double f = time(() -> gl.render(s));
         double fp = time(() -> gl.render(plain));

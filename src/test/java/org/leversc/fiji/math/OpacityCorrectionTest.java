@@ -76,7 +76,10 @@ class OpacityCorrectionTest {
     // sampleRate 0.5: A' = 1 − (1 − A)² = A·(2 − A).
     float[] c = OpacityCorrection.fit(2, 0.9);
     assertNotNull(c);
-    assertEquals(3, c.length);
-    assertArrayEquals(new float[] {2, -1, 0}, c, 1e-5f);
+    assertEquals(OpacityCorrection.DEGREES[0] + 1, c.length);
+    float[] expected = new float[c.length];
+    expected[0] = 2;
+    expected[1] = -1;
+    assertArrayEquals(expected, c, 1e-5f);
   }
 }
