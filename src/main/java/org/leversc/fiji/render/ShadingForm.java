@@ -5,8 +5,9 @@ import org.leversc.fiji.math.OpacityCorrection;
 /**
  * How a frame's samples may be composited, decided from its channels' parameters: exact rewrites of
  * SPEC §4's per-sample formulas that hold for these parameters and cost less per sample. The GL
- * raycaster compiles one program per form (its {@code FORM} and {@code TRANSFER}); every form draws
- * the frame the formulas define.
+ * raycaster compiles one program per form (its {@code FORM}, {@code TRANSFER} and {@code
+ * CORRECTION_DEGREE}); every form draws the frame the formulas define, and the CPU reference keeps
+ * the formulas as written.
  *
  * @param compositing how colour is accumulated along a ray
  * @param colourChannel for {@link Compositing#ONE_COLOUR}: the channel with any opacity (0 where

@@ -161,9 +161,10 @@ public final class GlRaycaster {
       updateOccupancy(gl, s);
     }
     boolean skip = skipEmpty && !bricked && occupiedFraction <= skipMaxOccupied;
-    ShadingForm form = ShadingForm.of(s);
+    boolean floor = fetchOnly && !bricked;
+    ShadingForm form = floor ? null : ShadingForm.of(s);
     program =
-        fetchOnly && !bricked
+        floor
             ? programFor(gl, s.channels, false, false, false, true, false, null)
             : programFor(gl, s.channels, skip, s.sampleRate != 1, s.mip, false, bricked, form);
     // Whoever owns the context may rely on its bindings (a toolkit's panel keeps its own vertex
@@ -174,13 +175,15 @@ public final class GlRaycaster {
     gl.glGetIntegerv(GL.GL_ACTIVE_TEXTURE, saved, 2);
     int id = program.id();
     gl.glUseProgram(id);
-    setUniforms(gl, s, form.transfer() == ShadingForm.Transfer.LINEAR);
-    if (form.correction() != null) {
+    setUniforms(gl, s, form != null && form.transfer() == ShadingForm.Transfer.LINEAR);
+    if (form != null && form.correction() != null) {
       float[] c = java.util.Arrays.copyOf(form.correction(), 16);
       gl.glUniform4fv(u(gl, "uCorrection"), 4, c, 0);
     }
-    double[] one = s.color[form.colourChannel()];
-    gl.glUniform3f(u(gl, "uOneColour"), (float) one[0], (float) one[1], (float) one[2]);
+    if (form != null) {
+      double[] one = s.color[form.colourChannel()];
+      gl.glUniform3f(u(gl, "uOneColour"), (float) one[0], (float) one[1], (float) one[2]);
+    }
     for (int k = 0; k < 4; k++) {
       gl.glActiveTexture(GL.GL_TEXTURE0 + k);
       gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, textures.id(Math.min(k, textures.count() - 1)));
