@@ -56,38 +56,28 @@ class ShadingFormTest {
     assertEquals(Compositing.WEIGHTS, formAt(24, 1, ch -> ch).compositing());
   }
 
-  @Test
-  void channelsWhoseColoursCannotSaturateAccumulateWeights() {
-    ShadingForm f =
-        form(
+  /** The compositing of two channels of the given colours and opacities. */
+  private static Compositing twoChannels(double[] c0, double a0, double[] c1, double a1) {
+    return form(
             2,
             ch -> {
-              set(ch, 0, ch.get(0).withColor(RED).withAlpha(1));
-              return set(ch, 1, ch.get(1).withColor(GREEN).withAlpha(1));
-            });
-    assertEquals(Compositing.WEIGHTS, f.compositing());
+              set(ch, 0, ch.get(0).withColor(c0).withAlpha(a0));
+              return set(ch, 1, ch.get(1).withColor(c1).withAlpha(a1));
+            })
+        .compositing();
+  }
+
+  @Test
+  void channelsWhoseColoursCannotSaturateAccumulateWeights() {
+    assertEquals(Compositing.WEIGHTS, twoChannels(RED, 1, GREEN, 1));
   }
 
   @Test
   void colourSumsAboveOneKeepTheClampOfTheGeneralForm() {
     // Red at 0.6 and yellow at 0.5: the red components sum to 1.1, so C_s may be clamped.
-    ShadingForm f =
-        form(
-            2,
-            ch -> {
-              set(ch, 0, ch.get(0).withColor(RED).withAlpha(0.6));
-              return set(ch, 1, ch.get(1).withColor(YELLOW).withAlpha(0.5));
-            });
-    assertEquals(Compositing.GENERAL, f.compositing());
+    assertEquals(Compositing.GENERAL, twoChannels(RED, 0.6, YELLOW, 0.5));
     // The same colours fainter cannot saturate.
-    ShadingForm faint =
-        form(
-            2,
-            ch -> {
-              set(ch, 0, ch.get(0).withColor(RED).withAlpha(0.5));
-              return set(ch, 1, ch.get(1).withColor(YELLOW).withAlpha(0.5));
-            });
-    assertEquals(Compositing.WEIGHTS, faint.compositing());
+    assertEquals(Compositing.WEIGHTS, twoChannels(RED, 0.5, YELLOW, 0.5));
   }
 
   @Test
