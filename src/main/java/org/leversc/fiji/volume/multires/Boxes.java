@@ -3,7 +3,7 @@ package org.leversc.fiji.volume.multires;
 import java.util.Arrays;
 
 /** Argument checks the sources share. */
-final class Boxes {
+public final class Boxes {
 
   private Boxes() {}
 
@@ -12,7 +12,7 @@ final class Boxes {
    *
    * @throws IllegalArgumentException naming what is outside the source
    */
-  static void check(
+  public static void check(
       MultiResolutionSource s,
       int level,
       int time,

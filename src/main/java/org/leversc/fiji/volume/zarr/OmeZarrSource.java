@@ -11,6 +11,7 @@ import java.util.Collections;
 import java.util.Comparator;
 import java.util.List;
 import java.util.Locale;
+import org.leversc.fiji.volume.multires.Boxes;
 import org.leversc.fiji.volume.multires.MultiResolutionSource;
 import org.leversc.fiji.volume.multires.SourceChannel;
 
@@ -634,27 +635,7 @@ public final class OmeZarrSource implements MultiResolutionSource {
   @Override
   public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
       throws IOException {
-    int[] d = dims[checkLevel(level)];
-    if (time < 0 || time >= frames || channel < 0 || channel >= channels) {
-      throw new IllegalArgumentException(
-          "time " + time + " / channel " + channel + " outside " + frames + " / " + channels);
-    }
-    for (int k = 0; k < 3; k++) {
-      if (min[k] < 0 || size[k] < 0 || min[k] + size[k] > d[k]) {
-        throw new IllegalArgumentException(
-            "box "
-                + Arrays.toString(min)
-                + " + "
-                + Arrays.toString(size)
-                + " outside level "
-                + level
-                + " "
-                + Arrays.toString(d));
-      }
-    }
-    if ((long) size[0] * size[1] * size[2] > out.length) {
-      throw new IllegalArgumentException("out holds " + out.length + " values, the box more");
-    }
+    Boxes.check(this, level, time, channel, min, size, out);
     ZarrArray array = arrays.get(level);
     int n = array.shape().length;
     long[] amin = new long[n];
