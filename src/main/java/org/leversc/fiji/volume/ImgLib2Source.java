@@ -15,9 +15,36 @@ public final class ImgLib2Source<T extends RealType<T>> implements VoxelSource {
 
   private final RandomAccessibleInterval<T> image;
   private final double[] voxelSize;
-  private final int[] axisDim = {-1, -1, -1, -1, -1}; // X, Y, Z, C, T → image dimension
+  private final int[] axisDim; // X, Y, Z, C, T → image dimension
   private final long[] min;
   private final int[] size = new int[5];
+
+  /**
+   * The image dimension of each of X, Y, Z, C and T (−1 where absent) from axis letters in
+   * dimension order, e.g. "XYCZT".
+   *
+   * @throws IllegalArgumentException where a letter is not one of them, is given twice, or X or Y
+   *     is missing
+   */
+  public static int[] axisDimensions(String axes) {
+    String a = axes.toUpperCase(Locale.ROOT);
+    int[] axisDim = {-1, -1, -1, -1, -1};
+    for (int d = 0; d < a.length(); d++) {
+      int role = "XYZCT".indexOf(a.charAt(d));
+      if (role < 0) {
+        throw new IllegalArgumentException(
+            "axes \"" + axes + "\": '" + a.charAt(d) + "' is not one of X, Y, Z, C, T");
+      }
+      if (axisDim[role] >= 0) {
+        throw new IllegalArgumentException("axes \"" + axes + "\" name " + a.charAt(d) + " twice");
+      }
+      axisDim[role] = d;
+    }
+    if (axisDim[0] < 0 || axisDim[1] < 0) {
+      throw new IllegalArgumentException("axes \"" + axes + "\" must include X and Y");
+    }
+    return axisDim;
+  }
 
   /**
    * @param image the image
@@ -35,20 +62,7 @@ public final class ImgLib2Source<T extends RealType<T>> implements VoxelSource {
               + " dimensions, the image has "
               + image.numDimensions());
     }
-    for (int d = 0; d < a.length(); d++) {
-      int role = "XYZCT".indexOf(a.charAt(d));
-      if (role < 0) {
-        throw new IllegalArgumentException(
-            "axes \"" + axes + "\": '" + a.charAt(d) + "' is not one of X, Y, Z, C, T");
-      }
-      if (axisDim[role] >= 0) {
-        throw new IllegalArgumentException("axes \"" + axes + "\" name " + a.charAt(d) + " twice");
-      }
-      axisDim[role] = d;
-    }
-    if (axisDim[0] < 0 || axisDim[1] < 0) {
-      throw new IllegalArgumentException("axes \"" + axes + "\" must include X and Y");
-    }
+    this.axisDim = axisDimensions(axes);
     if (voxelSize.length != 3) {
       throw new IllegalArgumentException("voxelSize needs 3 entries");
     }

@@ -8,6 +8,7 @@ import net.imglib2.RandomAccess;
 import net.imglib2.RandomAccessibleInterval;
 import net.imglib2.type.numeric.IntegerType;
 import net.imglib2.type.numeric.RealType;
+import org.leversc.fiji.volume.ImgLib2Source;
 
 /**
  * imglib2 images as resolution levels, finest first: what Fiji's N5 and OME-Zarr readers return
@@ -23,7 +24,7 @@ public final class ImgLib2Levels implements MultiResolutionSource {
 
   private final String title;
   private final List<RandomAccessibleInterval<? extends RealType<?>>> levels;
-  private final int[] axisDim = {-1, -1, -1, -1, -1}; // X, Y, Z, C, T → image dimension
+  private final int[] axisDim; // X, Y, Z, C, T → image dimension
   private final int[][] dims;
   private final double[][] sizes;
   private final int channels;
@@ -61,20 +62,7 @@ public final class ImgLib2Levels implements MultiResolutionSource {
     this.title = title;
     this.levels = new ArrayList<>(levels);
     String a = axes.toUpperCase(Locale.ROOT);
-    for (int d = 0; d < a.length(); d++) {
-      int role = "XYZCT".indexOf(a.charAt(d));
-      if (role < 0) {
-        throw new IllegalArgumentException(
-            "axes \"" + axes + "\": '" + a.charAt(d) + "' is not one of X, Y, Z, C, T");
-      }
-      if (axisDim[role] >= 0) {
-        throw new IllegalArgumentException("axes \"" + axes + "\" name " + a.charAt(d) + " twice");
-      }
-      axisDim[role] = d;
-    }
-    if (axisDim[0] < 0 || axisDim[1] < 0) {
-      throw new IllegalArgumentException("axes \"" + axes + "\" must include X and Y");
-    }
+    this.axisDim = ImgLib2Source.axisDimensions(axes);
     if (voxelSize == null || voxelSize.length != 3) {
       throw new IllegalArgumentException("voxelSize needs 3 entries");
     }
