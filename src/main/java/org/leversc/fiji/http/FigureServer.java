@@ -321,6 +321,7 @@ public final class FigureServer implements AutoCloseable {
     for (double s : v.sourceGeometry().voxelSize()) {
       size.add(s);
     }
+    img.put("PhysicalUnit", v.unit());
     img.put("NumberOfFrames", v.frames());
     if (v.isDownsampled()) {
       ArrayNode stored = img.putArray("StoredDimensions");

@@ -5,6 +5,7 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.util.ArrayList;
 import java.util.List;
+import org.leversc.fiji.math.LengthUnit;
 import org.leversc.fiji.params.ParamsJson;
 import org.leversc.fiji.volume.ChannelLayout;
 import org.leversc.fiji.volume.UploadSource;
@@ -141,7 +142,9 @@ final class LoadfigRequest {
       }
     }
     UploadSource src =
-        new UploadSource(h.dims, h.voxelSize, h.names, h.bits, groups, known, h.valueRange);
+        new UploadSource(
+                h.dims, h.voxelSize, h.names, h.bits, groups, known, h.valueRange, h.rawScale)
+            .withUnit(h.unit);
     return new Upload(src, h.frames);
   }
 
@@ -152,7 +155,9 @@ final class LoadfigRequest {
       double[] voxelSize,
       int bits,
       int frames,
-      double[][] valueRange) {
+      double[][] valueRange,
+      double[][] rawScale,
+      String unit) {
 
     int bytes() {
       return bits / 8;
@@ -286,41 +291,106 @@ final class LoadfigRequest {
               all,
               maxImageBytes));
     }
-    double[][] range = null;
-    JsonNode vr = n.get("ValueRange");
-    if (vr != null && !vr.isNull()) {
-      if (!vr.isArray() || vr.size() != channels) {
+    double[][] scale = rawScale(n.get("RawScale"), channels);
+    double[][] range = valueRange(n.get("ValueRange"), channels, bits, scale != null);
+    String unit = LengthUnit.MICROMETRE;
+    JsonNode pu = n.get("PhysicalUnit");
+    if (pu != null && !pu.isNull()) {
+      if (!pu.isTextual() || pu.asText().isBlank() || pu.asText().length() > 32) {
         throw HttpError.badRequest(
-            "header.ValueRange must be [[min, max], …], one pair per channel ("
-                + channels
-                + "), got "
-                + abbreviate(vr.toString()));
+            "header.PhysicalUnit must be a unit name such as \"µm\", \"nm\", \"mm\" or"
+                + " \"voxels\", got "
+                + abbreviate(pu.toString()));
       }
-      double top = bits == 16 ? 65535 : 255;
-      range = new double[channels][];
-      for (int c = 0; c < channels; c++) {
-        JsonNode r = vr.get(c);
-        if (!r.isArray()
-            || r.size() != 2
-            || !r.get(0).isNumber()
-            || !r.get(1).isNumber()
-            || !(r.get(0).asDouble() <= r.get(1).asDouble())
-            || r.get(0).asDouble() < 0
-            || r.get(1).asDouble() > top) {
-          throw HttpError.badRequest(
-              "header.ValueRange["
-                  + c
-                  + "] must be [min, max] with 0 ≤ min ≤ max ≤ "
-                  + (int) top
-                  + " ("
-                  + (bits == 16 ? "uint16" : "uint8")
-                  + "), got "
-                  + abbreviate(r.toString()));
-        }
-        range[c] = new double[] {r.get(0).asDouble(), r.get(1).asDouble()};
-      }
+      unit = LengthUnit.canonical(pu.asText());
     }
-    return new Header(dims, channels, names, size, bits, frames, range);
+    return new Header(dims, channels, names, size, bits, frames, range, scale, unit);
+  }
+
+  /**
+   * The header's {@code RawScale} (SPEC §6): per channel [offset, step], wire value q meaning
+   * {@code offset + step·q}; null where absent.
+   */
+  private static double[][] rawScale(JsonNode rs, int channels) {
+    if (rs == null || rs.isNull()) {
+      return null;
+    }
+    if (!rs.isArray() || rs.size() != channels) {
+      throw HttpError.badRequest(
+          "header.RawScale must be [[offset, step], …], one pair per channel ("
+              + channels
+              + "), got "
+              + abbreviate(rs.toString()));
+    }
+    double[][] scale = new double[channels][];
+    for (int c = 0; c < channels; c++) {
+      JsonNode r = rs.get(c);
+      if (!r.isArray()
+          || r.size() != 2
+          || !r.get(0).isNumber()
+          || !r.get(1).isNumber()
+          || !Double.isFinite(r.get(0).asDouble())
+          || !Double.isFinite(r.get(1).asDouble())
+          || !(r.get(1).asDouble() > 0)) {
+        throw HttpError.badRequest(
+            "header.RawScale["
+                + c
+                + "] must be [offset, step] with a finite offset and a finite step > 0, got "
+                + abbreviate(r.toString()));
+      }
+      scale[c] = new double[] {r.get(0).asDouble(), r.get(1).asDouble()};
+    }
+    return scale;
+  }
+
+  /**
+   * The header's {@code ValueRange}: in wire values (within the format's range) without a raw
+   * scale, in the image's own units with one; null where absent.
+   */
+  private static double[][] valueRange(JsonNode vr, int channels, int bits, boolean scaled) {
+    if (vr == null || vr.isNull()) {
+      return null;
+    }
+    if (!vr.isArray() || vr.size() != channels) {
+      throw HttpError.badRequest(
+          "header.ValueRange must be [[min, max], …], one pair per channel ("
+              + channels
+              + "), got "
+              + abbreviate(vr.toString()));
+    }
+    double top = bits == 16 ? 65535 : 255;
+    double[][] range = new double[channels][];
+    for (int c = 0; c < channels; c++) {
+      JsonNode r = vr.get(c);
+      boolean pair =
+          r.isArray()
+              && r.size() == 2
+              && r.get(0).isNumber()
+              && r.get(1).isNumber()
+              && Double.isFinite(r.get(0).asDouble())
+              && Double.isFinite(r.get(1).asDouble())
+              && r.get(0).asDouble() <= r.get(1).asDouble();
+      if (scaled && !pair) {
+        throw HttpError.badRequest(
+            "header.ValueRange["
+                + c
+                + "] must be [min, max] with finite min ≤ max (in RawScale's units), got "
+                + abbreviate(r.toString()));
+      }
+      if (!scaled && (!pair || r.get(0).asDouble() < 0 || r.get(1).asDouble() > top)) {
+        throw HttpError.badRequest(
+            "header.ValueRange["
+                + c
+                + "] must be [min, max] with 0 ≤ min ≤ max ≤ "
+                + (int) top
+                + " ("
+                + (bits == 16 ? "uint16" : "uint8")
+                + "), got "
+                + abbreviate(r.toString()));
+      }
+      range[c] = new double[] {r.get(0).asDouble(), r.get(1).asDouble()};
+    }
+    return range;
   }
 
   private static String abbreviate(String s) {

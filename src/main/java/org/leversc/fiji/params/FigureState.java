@@ -247,11 +247,14 @@ public final class FigureState {
         && ui.equals(o.ui);
   }
 
-  /** Default render parameters: opaque, medium 0.5, visible, levels and colour from the data. */
+  /**
+   * Default render parameters: medium 0.5, visible, opacity, levels and colour from the data (the
+   * source's, or the first look's, SPEC §2).
+   */
   private static List<ChannelParams> defaultChannels(Volume v) {
     List<ChannelParams> out = new ArrayList<>();
     for (ChannelInfo ci : v.channelInfo()) {
-      out.add(new ChannelParams(1, ci.dark(), 0.5, ci.bright(), ci.color(), true));
+      out.add(new ChannelParams(ci.alpha(), ci.dark(), 0.5, ci.bright(), ci.color(), true));
     }
     return out;
   }

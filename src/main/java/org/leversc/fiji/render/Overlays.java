@@ -10,6 +10,7 @@ import java.awt.RenderingHints;
 import java.util.Arrays;
 import java.util.Comparator;
 import org.leversc.fiji.math.Camera;
+import org.leversc.fiji.math.LengthUnit;
 import org.leversc.fiji.math.Mat3;
 import org.leversc.fiji.math.ScaleBar;
 import org.leversc.fiji.math.Vec3;
@@ -26,7 +27,7 @@ import org.leversc.fiji.params.ViewParams;
  */
 public final class Overlays {
 
-  /** The unit of {@code PixelPhysicalSize} the bar is labelled in (SPEC §2: usually µm). */
+  /** The unit a bar is labelled in where no image names one (SPEC §2: lbin's default). */
   public static final String UNIT = "µm";
 
   /** The bar is at most this fraction of the frame width. */
@@ -59,7 +60,13 @@ public final class Overlays {
           RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
       g.setFont(font(frame.height()));
       if (bar) {
-        Bar b = scaleBar(s.volume().sourceGeometry(), s.view(), frame.width(), frame.height());
+        Bar b =
+            scaleBar(
+                s.volume().sourceGeometry(),
+                s.view(),
+                frame.width(),
+                frame.height(),
+                s.volume().unit());
         if (b != null) {
           drawBar(g, b, foreground(s.view().bgColor()), frame.width(), frame.height());
         }
@@ -85,6 +92,16 @@ public final class Overlays {
    * plane's depth, or null where the plane is not in front of the camera.
    */
   public static Bar scaleBar(VolumeGeometry grid, ViewParams view, int width, int height) {
+    return scaleBar(grid, view, width, height, UNIT);
+  }
+
+  /**
+   * The scale bar of a frame of an image whose voxel size is in {@code unit}, labelled in it (or
+   * the metric prefix its length reads best in: "200 nm", "1 mm"; "10 voxels" for an uncalibrated
+   * image).
+   */
+  public static Bar scaleBar(
+      VolumeGeometry grid, ViewParams view, int width, int height, String unit) {
     Camera cam = ViewCamera.camera(grid, view, width, height);
     double depth = cam.eyeZ(grid.voxelToWorld(Vec3.of(view.planeCenter())));
     double perPixel = ScaleBar.physicalPerPixel(grid, depth, height);
@@ -92,7 +109,7 @@ public final class Overlays {
       return null;
     }
     double length = ScaleBar.roundLength(perPixel * width * BAR_FRACTION);
-    return new Bar(length, length / perPixel, ScaleBar.label(length, UNIT));
+    return new Bar(length, length / perPixel, LengthUnit.label(length, unit));
   }
 
   /** Where the scale bar and its label may draw (for tests: nothing outside changes). */

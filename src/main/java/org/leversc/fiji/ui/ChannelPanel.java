@@ -84,7 +84,9 @@ final class ChannelPanel extends JPanel {
     c.gridy = 6;
     JPanel autoRow = new JPanel(new java.awt.BorderLayout(4, 0));
     auto.setName("auto" + index);
-    auto.setToolTipText("dark and bright from the histogram (0.35 % saturated, as ImageJ's Auto)");
+    auto.setToolTipText(
+        "dark at the background, bright near the top of the histogram, and an opacity at which"
+            + " most rays do not saturate (the first look)");
     auto.setEnabled(false);
     note.setName("note" + index);
     autoRow.add(auto, java.awt.BorderLayout.WEST);
@@ -94,7 +96,11 @@ final class ChannelPanel extends JPanel {
         e -> {
           if (autoLevels != null) {
             double[] l = autoLevels.get();
-            edit(p -> p.withLevels(l[0], p.medium(), Math.max(l[0], l[1])));
+            edit(
+                p -> {
+                  ChannelParams q = p.withLevels(l[0], p.medium(), Math.max(l[0], l[1]));
+                  return l.length > 2 ? q.withAlpha(l[2]) : q;
+                });
           }
         });
 
@@ -136,7 +142,7 @@ final class ChannelPanel extends JPanel {
   /**
    * Tells the panel what its channel's values are: dark and bright are then shown in raw units
    * beside their sliders, a constant channel says so, and Auto sets the levels from {@code
-   * autoLevels} (normalized [dark, bright]).
+   * autoLevels} (normalized [dark, bright], and an opacity where a third value is given).
    */
   void describe(ChannelInfo channel, java.util.function.Supplier<double[]> autoLevels) {
     this.info = channel;

@@ -356,7 +356,10 @@ public final class FigureWindow extends JFrame {
         int ch = c;
         p.describe(
             v.channelInfo().get(c),
-            () -> AutoLevels.of(v, figure.state().view().time(), ch, AutoLevels.SATURATED_PERCENT));
+            () -> {
+              AutoLevels.Look l = AutoLevels.firstLook(v, ch);
+              return new double[] {l.dark(), l.bright(), l.alpha()};
+            });
         channels.add(p);
         sidebar.add(p);
       }

@@ -16,6 +16,7 @@ package org.leversc.fiji.volume;
  *     range fits the storage)
  * @param rangeFixed whether min and max were given (lbin {@code ValueRange}, 8-bit data) rather
  *     than measured, so that a replaced time point is clamped to them instead of widening them
+ * @param alpha initial opacity in (0, 1]: 1, or the first look's (SPEC §2, {@link AutoLevels})
  */
 public record ChannelInfo(
     String name,
@@ -26,13 +27,31 @@ public record ChannelInfo(
     double max,
     int full,
     boolean exact,
-    boolean rangeFixed) {
+    boolean rangeFixed,
+    double alpha) {
 
   public ChannelInfo {
     color = color.clone();
     if (full < 1) {
       throw new IllegalArgumentException("full must be ≥ 1, got " + full);
     }
+    if (!(alpha > 0 && alpha <= 1)) {
+      throw new IllegalArgumentException("alpha must be in (0, 1], got " + alpha);
+    }
+  }
+
+  /** A channel shown opaque (alpha 1) until someone sets its opacity. */
+  public ChannelInfo(
+      String name,
+      double[] color,
+      double dark,
+      double bright,
+      double min,
+      double max,
+      int full,
+      boolean exact,
+      boolean rangeFixed) {
+    this(name, color, dark, bright, min, max, full, exact, rangeFixed, 1);
   }
 
   /** A channel of 8-bit data passed through as it is: raw 0…255, v = raw / 255. */
@@ -60,6 +79,13 @@ public record ChannelInfo(
 
   /** The same channel with other initial levels. */
   public ChannelInfo withLevels(double newDark, double newBright) {
-    return new ChannelInfo(name, color, newDark, newBright, min, max, full, exact, rangeFixed);
+    return new ChannelInfo(
+        name, color, newDark, newBright, min, max, full, exact, rangeFixed, alpha);
+  }
+
+  /** The same channel with the initial levels and opacity of a first look. */
+  public ChannelInfo withLook(AutoLevels.Look look) {
+    return new ChannelInfo(
+        name, color, look.dark(), look.bright(), min, max, full, exact, rangeFixed, look.alpha());
   }
 }

@@ -6,11 +6,16 @@ import ij.ImageStack;
 import ij.measure.Calibration;
 import ij.process.ImageProcessor;
 import ij.process.LUT;
+import org.leversc.fiji.math.LengthUnit;
 
 /**
  * An ImageJ hyperstack (C, Z, T; 8-, 16-, 32-bit or RGB) as a voxel source. RGB images become three
- * channels (red, green, blue) per ImageJ channel; calibration gives the voxel size; channel LUTs
- * and display ranges give colours and initial dark/bright levels.
+ * channels (red, green, blue) per ImageJ channel; calibration gives the voxel size and its unit
+ * ("pixel", uncalibrated, is voxels); channel LUTs and display ranges give colours and initial
+ * dark/bright levels, except where the display range is ImageJ's default (the type's full range, or
+ * for 16- and 32-bit images the displayed slice's min…max, which ImageJ sets on opening): such an
+ * image gets the first look (SPEC §2), from the whole stack. A 16-bit image's calibration function
+ * (a signed 16-bit image's −32768 offset, or any other) gives its values, as ImageJ shows them.
  */
 public final class ImagePlusSource implements VoxelSource {
 
@@ -18,6 +23,7 @@ public final class ImagePlusSource implements VoxelSource {
   private final ImageStack stack;
   private final boolean rgb;
   private final int channelsIn;
+  private final float[] cTable; // 16-bit calibration function, or null
 
   public ImagePlusSource(ImagePlus imp) {
     if (imp == null) {
@@ -27,6 +33,9 @@ public final class ImagePlusSource implements VoxelSource {
     this.stack = imp.getStack();
     this.rgb = imp.getType() == ImagePlus.COLOR_RGB;
     this.channelsIn = imp.getNChannels();
+    Calibration cal = imp.getCalibration();
+    this.cTable =
+        imp.getBitDepth() == 16 && cal != null && cal.calibrated() ? cal.getCTable() : null;
   }
 
   /** Loads an ImagePlus with the given options. */
@@ -67,6 +76,12 @@ public final class ImagePlusSource implements VoxelSource {
     };
   }
 
+  @Override
+  public String unit() {
+    String u = imp.getCalibration().getUnit();
+    return u == null || u.isBlank() ? LengthUnit.VOXELS : u;
+  }
+
   private static double positiveOr1(double v) {
     return v > 0 && !Double.isInfinite(v) ? v : 1;
   }
@@ -83,6 +98,10 @@ public final class ImagePlusSource implements VoxelSource {
     if (pixels instanceof byte[] b) {
       for (int i = 0; i < dest.length; i++) {
         dest[i] = b[i] & 0xff;
+      }
+    } else if (pixels instanceof short[] s && cTable != null) {
+      for (int i = 0; i < dest.length; i++) {
+        dest[i] = cTable[s[i] & 0xffff];
       }
     } else if (pixels instanceof short[] s) {
       for (int i = 0; i < dest.length; i++) {
@@ -113,9 +132,26 @@ public final class ImagePlusSource implements VoxelSource {
     return bits == 24 ? 8 : bits;
   }
 
+  /**
+   * True for 8-, 16-bit and RGB images, unless a 16-bit image's calibration function makes
+   * fractions (a straight line with integer coefficients, such as signed 16-bit, keeps integers).
+   */
   @Override
   public boolean integerValues() {
-    return imp.getBitDepth() != 32;
+    if (imp.getBitDepth() == 32) {
+      return false;
+    }
+    if (cTable == null) {
+      return true;
+    }
+    Calibration cal = imp.getCalibration();
+    double[] k = cal.getCoefficients();
+    return cal.getFunction() == Calibration.STRAIGHT_LINE
+        && k != null
+        && k.length >= 2
+        && k[0] == Math.rint(k[0])
+        && k[1] == Math.rint(k[1])
+        && k[1] != 0;
   }
 
   @Override
@@ -154,19 +190,74 @@ public final class ImagePlusSource implements VoxelSource {
     };
   }
 
+  /**
+   * The channel's display range in its values (through the calibration function), or null where it
+   * is ImageJ's default (see the class comment), so that the loader chooses the first look.
+   */
   @Override
   public double[] displayRange(int c) {
     if (rgb) {
       return null;
     }
     LUT lut = lut(c);
+    double[] raw = null;
     if (imp instanceof CompositeImage && lut != null) {
-      return new double[] {lut.min, lut.max};
+      raw = new double[] {lut.min, lut.max};
+    } else if (channelsIn == 1) {
+      raw = new double[] {imp.getDisplayRangeMin(), imp.getDisplayRangeMax()};
     }
-    if (channelsIn == 1) {
-      return new double[] {imp.getDisplayRangeMin(), imp.getDisplayRangeMax()};
+    if (raw == null || isDefaultRange(c, raw)) {
+      return null;
     }
-    return null;
+    if (cTable == null) {
+      return raw;
+    }
+    double a = calibrated(raw[0]);
+    double b = calibrated(raw[1]);
+    return new double[] {Math.min(a, b), Math.max(a, b)};
+  }
+
+  private double calibrated(double raw) {
+    int i = (int) Math.max(0, Math.min(cTable.length - 1, Math.round(raw)));
+    return cTable[i];
+  }
+
+  /**
+   * Whether a display range (in stored pixel values) is what ImageJ sets by itself: the type's full
+   * range, or for 16- and 32-bit the min…max of the slice shown when the image was displayed.
+   */
+  private boolean isDefaultRange(int c, double[] range) {
+    int bits = imp.getBitDepth();
+    double top = bits == 16 ? 65535 : 255;
+    if (bits != 32 && range[0] <= 0 && range[1] >= top) {
+      return true;
+    }
+    if (bits != 16 && bits != 32) {
+      return false;
+    }
+    int ijChannel = c + 1;
+    int z = Math.max(1, Math.min(imp.getNSlices(), imp.getSlice()));
+    int t = Math.max(1, Math.min(imp.getNFrames(), imp.getFrame()));
+    ImageProcessor ip = stack.getProcessor(imp.getStackIndex(ijChannel, z, t));
+    double min = Double.POSITIVE_INFINITY;
+    double max = Double.NEGATIVE_INFINITY;
+    Object px = ip.getPixels();
+    if (px instanceof short[] s) {
+      for (short v : s) {
+        int u = v & 0xffff;
+        min = Math.min(min, u);
+        max = Math.max(max, u);
+      }
+    } else if (px instanceof float[] f) {
+      for (float v : f) {
+        if (!Float.isNaN(v)) {
+          min = Math.min(min, v);
+          max = Math.max(max, v);
+        }
+      }
+    }
+    double tol = bits == 32 ? 1e-6 * Math.max(1, Math.abs(max - min)) : 0.5;
+    return Math.abs(range[0] - min) <= tol && Math.abs(range[1] - max) <= tol;
   }
 
   private LUT lut(int c) {

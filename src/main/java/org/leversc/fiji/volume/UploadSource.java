@@ -6,7 +6,9 @@ import java.util.List;
  * An uploaded image (SPEC §6 {@code /loadfig}): uint8 or uint16 channels held as {@link Volume}
  * stores them, one array per (time point, group of {@link Volume#GROUP} channels), interleaved
  * fastest. The loader adopts the arrays: uint8 ones unchanged, uint16 ones turned into stored
- * values in place.
+ * values in place. With a raw scale (the header's {@code RawScale}) a value q on the wire stands
+ * for {@code offset + step·q}: planes, ranges and everything the volume reports are in those, the
+ * image's own, units.
  */
 public final class UploadSource implements VoxelSource {
 
@@ -17,6 +19,8 @@ public final class UploadSource implements VoxelSource {
   private final int bits;
   private final double[][] known; // measured [min, max] per channel (uint16), or null
   private final double[][] fixed; // ValueRange per channel, or null
+  private final double[][] scale; // RawScale [offset, step] per channel, or null
+  private String unit = org.leversc.fiji.math.LengthUnit.MICROMETRE;
 
   /**
    * @param bits 8 or 16
@@ -33,6 +37,22 @@ public final class UploadSource implements VoxelSource {
       Object[][] groups,
       double[][] known,
       double[][] fixed) {
+    this(dims, voxelSize, names, bits, groups, known, fixed, null);
+  }
+
+  /**
+   * @param scale per channel [offset, step] (step &gt; 0): wire value q means {@code offset +
+   *     step·q}; null for q itself. {@code fixed} is then in those units.
+   */
+  public UploadSource(
+      int[] dims,
+      double[] voxelSize,
+      List<String> names,
+      int bits,
+      Object[][] groups,
+      double[][] known,
+      double[][] fixed,
+      double[][] scale) {
     if (bits != 8 && bits != 16) {
       throw new IllegalArgumentException("bits must be 8 or 16, got " + bits);
     }
@@ -70,6 +90,27 @@ public final class UploadSource implements VoxelSource {
     this.bits = bits;
     this.known = known;
     this.fixed = fixed;
+    if (scale != null) {
+      if (scale.length != names.size()) {
+        throw new IllegalArgumentException(
+            "RawScale has " + scale.length + " entries for " + names.size() + " channels");
+      }
+      for (double[] s : scale) {
+        if (s.length != 2 || !Double.isFinite(s[0]) || !(s[1] > 0) || !Double.isFinite(s[1])) {
+          throw new IllegalArgumentException(
+              "RawScale entries must be [offset, step] with finite offset and step > 0");
+        }
+      }
+    }
+    this.scale = scale;
+  }
+
+  private double offset(int c) {
+    return scale == null ? 0 : scale[c][0];
+  }
+
+  private double step(int c) {
+    return scale == null ? 1 : scale[c][1];
   }
 
   @Override
@@ -102,14 +143,39 @@ public final class UploadSource implements VoxelSource {
     return voxelSize.clone();
   }
 
+  /** This source with its voxel size in {@code unit} (the header's {@code PhysicalUnit}). */
+  public UploadSource withUnit(String unit) {
+    UploadSource u = new UploadSource(dims, voxelSize, names, bits, groups, known, fixed, scale);
+    u.unit = org.leversc.fiji.math.LengthUnit.canonical(unit);
+    return u;
+  }
+
+  @Override
+  public String unit() {
+    return unit;
+  }
+
   @Override
   public int bitsPerValue() {
     return bits;
   }
 
+  /** True unless a raw scale makes some wire values stand for fractions. */
   @Override
   public boolean integerValues() {
+    if (scale != null) {
+      for (double[] s : scale) {
+        if (s[0] != Math.rint(s[0]) || s[1] != Math.rint(s[1])) {
+          return false;
+        }
+      }
+    }
     return true;
+  }
+
+  @Override
+  public double[] rawScale(int c) {
+    return scale == null ? null : scale[c].clone();
   }
 
   @Override
@@ -127,6 +193,13 @@ public final class UploadSource implements VoxelSource {
       short[] d = (short[]) groups[t][g];
       for (int i = 0; i < plane; i++, at += n) {
         dest[i] = d[at] & 0xffff;
+      }
+    }
+    if (scale != null) {
+      double offset = offset(c);
+      double step = step(c);
+      for (int i = 0; i < plane; i++) {
+        dest[i] = (float) (offset + step * dest[i]);
       }
     }
   }
@@ -148,12 +221,15 @@ public final class UploadSource implements VoxelSource {
     if (fixed != null) {
       return fixed[c].clone();
     }
-    return bits == 8 ? new double[] {0, 255} : null;
+    return bits == 8 ? new double[] {offset(c), offset(c) + 255 * step(c)} : null;
   }
 
   @Override
   public double[] knownRange(int c) {
-    return known == null ? null : known[c].clone();
+    if (known == null) {
+      return null;
+    }
+    return new double[] {offset(c) + step(c) * known[c][0], offset(c) + step(c) * known[c][1]};
   }
 
   @Override

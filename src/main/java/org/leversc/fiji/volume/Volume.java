@@ -1,6 +1,7 @@
 package org.leversc.fiji.volume;
 
 import java.util.List;
+import org.leversc.fiji.math.LengthUnit;
 import org.leversc.fiji.math.Vec3;
 import org.leversc.fiji.math.VolumeGeometry;
 
@@ -32,6 +33,7 @@ public final class Volume {
   private final List<ChannelInfo> channelInfo;
   private final String note;
   private int sourceBits = 8;
+  private String unit = LengthUnit.MICROMETRE;
 
   Volume(
       VolumeGeometry geometry,
@@ -264,7 +266,9 @@ public final class Volume {
   Volume withFrame(int t, Object[] groups, List<ChannelInfo> info, Object[][] others) {
     Object[][] d = others != null ? others : data.clone();
     d[t] = groups;
-    return new Volume(geometry, sourceGeometry, bitDepth, d, info, note).fromBits(sourceBits);
+    return new Volume(geometry, sourceGeometry, bitDepth, d, info, note)
+        .fromBits(sourceBits)
+        .inUnit(unit);
   }
 
   /**
@@ -286,12 +290,26 @@ public final class Volume {
       d[t] = zeros;
     }
     return new Volume(geometry, sourceGeometry, bitDepth, d, channelInfo, note)
-        .fromBits(sourceBits);
+        .fromBits(sourceBits)
+        .inUnit(unit);
   }
 
   Volume fromBits(int bits) {
     sourceBits = bits;
     return this;
+  }
+
+  Volume inUnit(String u) {
+    unit = LengthUnit.canonical(u);
+    return this;
+  }
+
+  /**
+   * The length unit of the voxel size (SPEC §2 "Units"): canonical, {@link LengthUnit#VOXELS} for
+   * an uncalibrated image.
+   */
+  public String unit() {
+    return unit;
   }
 
   /** Bits of the source's own values: 8 (uint8) or more (stored at 16 unless memory forbids). */

@@ -122,9 +122,12 @@ public final class VolumeLoader {
       data[t] = frame(source, t, dims, target, bits, maps);
     }
     List<ChannelInfo> info = new ArrayList<>();
+    boolean[] look = new boolean[channels];
     for (int c = 0; c < channels; c++) {
       info.add(channelInfo(source, c, channels, maps[c]));
+      look[c] = source.displayRange(c) == null;
     }
+    info = withFirstLook(new Volume(stored, original, bits, data, info, null), info, look);
     String note = null;
     if (!java.util.Arrays.equals(dims, target)) {
       note =
@@ -144,7 +147,23 @@ public final class VolumeLoader {
       note = note == null ? bitsNote : note + " " + bitsNote;
     }
     assert data[0].length == groups;
-    return new Volume(stored, original, bits, data, info, note).fromBits(source.bitsPerValue());
+    return new Volume(stored, original, bits, data, info, note)
+        .fromBits(source.bitsPerValue())
+        .inUnit(source.unit());
+  }
+
+  /**
+   * The channels' descriptions with the first look (SPEC §2, {@link AutoLevels#firstLook}) where
+   * {@code look} says the source set no levels.
+   */
+  private static List<ChannelInfo> withFirstLook(Volume v, List<ChannelInfo> info, boolean[] look) {
+    List<ChannelInfo> out = new ArrayList<>(info);
+    for (int c = 0; c < out.size(); c++) {
+      if (look[c] && !out.get(c).constant()) {
+        out.set(c, out.get(c).withLook(AutoLevels.firstLook(v, c)));
+      }
+    }
+    return out;
   }
 
   /** Heap the JVM may still allocate. */
@@ -161,7 +180,12 @@ public final class VolumeLoader {
 
     /** A channel's description stored under this mapping. */
     ChannelInfo info(String name, double[] color, double dark, double bright) {
-      return new ChannelInfo(name, color, dark, bright, min, max, full, exact, fixed);
+      return info(name, color, dark, bright, 1);
+    }
+
+    /** A channel's description stored under this mapping, with an initial opacity. */
+    ChannelInfo info(String name, double[] color, double dark, double bright, double alpha) {
+      return new ChannelInfo(name, color, dark, bright, min, max, full, exact, fixed, alpha);
     }
 
     static Mapping of(
@@ -205,7 +229,7 @@ public final class VolumeLoader {
         short[] own = source.adoptUint16Group(t, g);
         if (own != null) {
           for (int k = 0; k < n; k++) {
-            storeInPlace(own, k, n, maps[first + k]);
+            storeInPlace(own, k, n, maps[first + k], source.rawScale(first + k));
           }
           out[g] = own;
           continue;
@@ -240,8 +264,19 @@ public final class VolumeLoader {
     return out;
   }
 
-  /** Turns channel k of an adopted uint16 group (raw values) into stored values. */
-  private static void storeInPlace(short[] a, int k, int n, Mapping m) {
+  /**
+   * Turns channel k of an adopted uint16 group (wire values q, raw = offset + step·q under the
+   * source's raw scale) into stored values.
+   */
+  private static void storeInPlace(short[] a, int k, int n, Mapping m, double[] scale) {
+    if (scale != null && !(scale[0] == 0 && scale[1] == 1)) {
+      double offset = scale[0];
+      double step = scale[1];
+      for (int i = k; i < a.length; i += n) {
+        a[i] = (short) m.store(offset + step * (a[i] & 0xffff));
+      }
+      return;
+    }
     if (m.exact() && m.min() == 0 && m.max() >= 65535) {
       return; // raw = stored
     }
@@ -351,7 +386,7 @@ public final class VolumeLoader {
       Mapping m = maps[c];
       double dark = relevel(ci.dark(), old[c], m);
       double bright = Math.max(dark, relevel(ci.bright(), old[c], m));
-      info.add(m.info(ci.name(), ci.color(), dark, bright));
+      info.add(m.info(ci.name(), ci.color(), dark, bright, ci.alpha()));
     }
     return v.withFrame(t, data[t], info, data);
   }

@@ -19,6 +19,14 @@ public interface VoxelSource {
   /** Physical voxel size [sx, sy, sz], each > 0. */
   double[] voxelSize();
 
+  /**
+   * The length unit of {@link #voxelSize} (SPEC §2 "Units"), in any common spelling ("um",
+   * "micron", ImageJ's uncalibrated "pixel" for voxels); µm by default.
+   */
+  default String unit() {
+    return org.leversc.fiji.math.LengthUnit.MICROMETRE;
+  }
+
   /** Fills {@code dest} (length X·Y, index x + X·y) with plane z of channel c at time t. */
   void readPlane(int t, int c, int z, float[] dest);
 
@@ -64,6 +72,16 @@ public interface VoxelSource {
    * Null (the default) where the source has no such array.
    */
   default short[] adoptUint16Group(int t, int g) {
+    return null;
+  }
+
+  /**
+   * How the values of the arrays this source hands over ({@link #adoptUint16Group}) map to its own
+   * values: [offset, step], a stored value q meaning {@code offset + step·q} (the lbin header's
+   * {@code RawScale}, SPEC §6), or null (the default) for q itself. {@link #readPlane}, {@link
+   * #knownRange} and {@link #fixedRange} are in the source's own values already.
+   */
+  default double[] rawScale(int c) {
     return null;
   }
 

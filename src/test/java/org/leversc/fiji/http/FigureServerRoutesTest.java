@@ -116,7 +116,10 @@ class FigureServerRoutesTest {
     JsonNode render = ServerFixture.json(RawHttp.get(f.port, "/renderParams"));
     assertEquals(2, render.size());
     assertEquals(0.25, render.get(0).get("alpha").asDouble());
-    assertEquals(1.0, render.get(1).get("alpha").asDouble());
+    // the second channel keeps its first-look opacity (SPEC §2)
+    assertEquals(
+        f.figure.state().volume().channelInfo().get(1).alpha(),
+        render.get(1).get("alpha").asDouble());
 
     r = RawHttp.postJson(f.port, "/uiParams", "{\"sidebar\": \"none\"}");
     assertEquals(200, r.status(), r.text());

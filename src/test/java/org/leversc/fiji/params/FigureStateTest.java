@@ -204,7 +204,8 @@ class FigureStateTest {
     assertEquals(0.5, m.state().render().get(0).alpha());
     assertArrayEquals(new double[] {1, 1, 0}, m.state().render().get(1).color());
     assertFalse(m.state().render().get(1).visible());
-    assertEquals(1, m.state().render().get(2).alpha());
+    assertEquals(
+        m.state().volume().channelInfo().get(2).alpha(), m.state().render().get(2).alpha());
     postRender(m, json("{\"dark\": 0.2, \"color_\": [0, 1, 1]}"));
     assertEquals(0.2, m.state().render().get(0).dark());
     assertArrayEquals(new double[] {0, 1, 1}, m.state().render().get(0).color());

@@ -133,7 +133,7 @@ class CpuRendererTest {
     FigureState m = FigureState.of(v);
     List<ChannelParams> ch = new java.util.ArrayList<>();
     for (ChannelParams c : m.render()) {
-      ch.add(c.withLevels(0, 0.5, 1)); // linear, opaque, pure R, G, B
+      ch.add(c.withLevels(0, 0.5, 1).withAlpha(1)); // linear, opaque, pure R, G, B
     }
     ViewParams view =
         TestScenes.rotated(m.view(), 0.3, 1, 0.2, 35)

@@ -39,8 +39,13 @@ class ChannelPanelLevelsTest {
           ChannelPanel p = new ChannelPanel(params, 0, "a");
           p.describe(v.channelInfo().get(0), () -> AutoLevels.of(v, 0, 0, 0.35 * 100));
           ChannelInfo ci = v.channelInfo().get(0);
-          assertEquals("100", p.darkRaw.getText());
-          assertEquals(ReadoutFormat.raw(ci.max()), p.brightRaw.getText());
+          p.refresh(params.state().render().get(0));
+          // the first look's levels (SPEC §2), in raw units
+          assertEquals(
+              ReadoutFormat.raw(ci.min() + ci.dark() * (ci.max() - ci.min())), p.darkRaw.getText());
+          assertEquals(
+              ReadoutFormat.raw(ci.min() + ci.bright() * (ci.max() - ci.min())),
+              p.brightRaw.getText());
           assertTrue(p.auto.isEnabled());
           p.auto.doClick();
           // 35 % saturated here, so the hot voxel and the ramp's ends are left out.
