@@ -1,6 +1,6 @@
 function failed = leversc_offline_tests(lbinDir)
 %LEVERSC_OFFLINE_TESTS  The client's /loadfig encoding, checked byte for byte against SPEC §6
-%   and against requests the original Python client sent (lbinDir: shared/testdata/lbin).
+%   and against requests the original Python client sent (lbinDir: src/test/resources/lbin).
 %   No viewer needed. Prints one line per case and 'N passed, N failed'.
   here = fileparts(mfilename('fullpath'));
   addpath(fileparts(here));

@@ -57,7 +57,7 @@ def run_suite(octave, call, expected_cases):
 
 
 def test_the_upload_encoding_matches_the_spec_and_the_original_client(octave):
-    run_suite(octave, "leversc_offline_tests('../shared/testdata/lbin')", 10)
+    run_suite(octave, "leversc_offline_tests('src/test/resources/lbin')", 10)
 
 
 def test_the_client_drives_a_real_viewer(octave):

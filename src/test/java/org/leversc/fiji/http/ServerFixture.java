@@ -14,8 +14,8 @@ import org.leversc.fiji.render.CpuRenderer;
 /** A figure with the CPU renderer served on a free port. */
 final class ServerFixture implements AutoCloseable {
 
-  /** The captured client requests beside the project (SPEC §6). */
-  static final Path LBIN = Path.of("..", "shared", "testdata", "lbin");
+  /** The requests the original client sent, captured byte for byte (see its README). */
+  static final Path LBIN = Path.of("src", "test", "resources", "lbin");
 
   final Figure figure;
   final FigureServer server;
