@@ -13,6 +13,8 @@ import io.javalin.util.JavalinBindException;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
+import java.util.List;
+import java.util.concurrent.CopyOnWriteArrayList;
 import org.eclipse.jetty.http.BadMessageException;
 import org.leversc.fiji.Version;
 import org.leversc.fiji.figure.Capture;
@@ -54,6 +56,9 @@ public final class FigureServer implements AutoCloseable {
   private final Javalin app;
   private final int port;
 
+  /** "METHOD /path" of every route registered, in order (the API reference test reads it). */
+  private final List<String> routeList = new CopyOnWriteArrayList<>();
+
   private FigureServer(
       Figure figure,
       ServerOptions options,
@@ -68,6 +73,13 @@ public final class FigureServer implements AutoCloseable {
         Javalin.create(
             config -> {
               config.showJavalinBanner = false;
+              config.events.handlerAdded(
+                  h -> {
+                    if (h.getHttpMethod().isHttpMethod()) {
+                      routeList.add(h.getHttpMethod() + " " + h.getPath());
+                    }
+                  });
+              config.events.wsHandlerAdded(h -> routeList.add("WS " + h.getPath()));
               config.http.maxRequestSize = options.maxJsonBytes();
               config.http.prefer405over404 = true;
               config.startupWatcherEnabled = false;
@@ -144,6 +156,11 @@ public final class FigureServer implements AutoCloseable {
 
   public Figure figure() {
     return figure;
+  }
+
+  /** "METHOD /path" of every route this server answers ("WS /path" for a websocket). */
+  List<String> registeredRoutes() {
+    return List.copyOf(routeList);
   }
 
   private void routes() {
