@@ -1,25 +1,21 @@
 package org.leversc.fiji.volume.zarr;
 
-import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.IOException;
 import java.util.Arrays;
 
 /**
- * One Zarr v2 array ({@code .zarray}) in a store, read a box at a time. Chunks are decoded whole
- * (edge chunks are stored full-size, as zarr pads them) and kept in a {@link ChunkCache}; a chunk
- * the store does not hold reads as the fill value. Thread-safe.
+ * One Zarr array (v2, or v3 sharded or not; {@link ZarrArrayMetadata}) in a store, read a box at a
+ * time. Chunks are decoded whole (edge chunks are stored full-size, as zarr pads them) and kept in
+ * a {@link ChunkCache}; a chunk the store does not hold reads as the fill value. Thread-safe.
  */
 public final class ZarrArray {
-
-  static final ObjectMapper JSON = new ObjectMapper();
 
   private final ZarrStore store;
   private final String path;
   private final long[] shape;
   private final int[] chunks;
   private final ZarrDataType dtype;
-  private final boolean fortranOrder;
+  private final ZarrArrayMetadata meta;
   private final float fill;
   private final ChunkLocator locator;
   private final ChunkCodec codec;
@@ -35,8 +31,12 @@ public final class ZarrArray {
     /** The chunk's name in messages and its cache key: a store key, or a shard key and place. */
     String name(long[] index);
 
-    /** The chunk's stored (encoded) bytes, or null where the store holds none. */
-    byte[] fetch(long[] index) throws IOException;
+    /**
+     * The chunk's stored (encoded) bytes, or null where the store holds none.
+     *
+     * @param maxBytes the most bytes a stored chunk may take (refused, not read, beyond)
+     */
+    byte[] fetch(long[] index, long maxBytes) throws IOException;
   }
 
   /** One store key per chunk: the indices joined by the separator after a prefix. */
@@ -55,174 +55,85 @@ public final class ZarrArray {
       }
 
       @Override
-      public byte[] fetch(long[] index) throws IOException {
-        return store.get(name(index));
+      public byte[] fetch(long[] index, long maxBytes) throws IOException {
+        return store.get(name(index), maxBytes);
       }
     };
   }
 
-  ZarrArray(
-      ZarrStore store,
-      String path,
-      long[] shape,
-      int[] chunks,
-      ZarrDataType dtype,
-      boolean fortranOrder,
-      float fill,
-      ChunkLocator locator,
-      ChunkCodec codec,
-      ChunkCache cache) {
+  /**
+   * An array read through {@code store} as its metadata says.
+   *
+   * @param cache where decoded chunks are kept (shared by the arrays of one source)
+   * @throws IOException where its chunks (or shard indexes) are larger than the store's {@link
+   *     ZarrLimits#maxChunkBytes()}
+   */
+  ZarrArray(ZarrStore store, ZarrArrayMetadata meta, ChunkCache cache) throws IOException {
     this.store = store;
-    this.path = path;
-    this.shape = shape;
-    this.chunks = chunks;
-    this.dtype = dtype;
-    this.fortranOrder = fortranOrder;
-    this.fill = fill;
-    this.locator = locator;
-    this.codec = codec;
+    this.meta = meta;
+    this.path = meta.path();
+    this.shape = meta.shape();
+    this.chunks = meta.chunks();
+    this.dtype = meta.dtype();
+    this.fill = meta.fill();
+    this.codec = meta.codec();
     this.cache = cache;
+    long limit = store.limits().maxChunkBytes();
+    if (meta.chunkBytes() > limit) {
+      throw new IOException(
+          store.describe(path)
+              + ": chunks "
+              + Arrays.toString(chunks)
+              + " of "
+              + dtype
+              + " hold "
+              + meta.chunkBytes()
+              + " bytes, more than the "
+              + limit
+              + " this reader takes");
+    }
+    ChunkLocator keys = keys(store, path, meta.keyPrefix(), meta.separator());
+    if (meta.shard() == null) {
+      this.locator = keys;
+    } else {
+      if (meta.shard().indexBytes() > limit) {
+        throw new IOException(
+            store.describe(path)
+                + ": a shard index of "
+                + meta.shard().count()
+                + " inner chunks takes "
+                + meta.shard().indexBytes()
+                + " bytes, more than the "
+                + limit
+                + " this reader takes");
+      }
+      this.locator = new ShardedChunks(store, keys, meta.shard());
+    }
     int n = shape.length;
     chunkStrides = new int[n];
     int stride = 1;
     for (int k = 0; k < n; k++) {
-      int axis = fortranOrder ? k : n - 1 - k;
+      int axis = meta.fortranOrder() ? k : n - 1 - k;
       chunkStrides[axis] = stride;
       stride *= chunks[axis];
     }
     chunkElements = stride;
   }
 
-  /** Refuses chunks whose decoded size does not fit one Java array. */
-  static void checkChunkSize(int[] chunks, ZarrDataType dtype) throws IOException {
-    long bytes = dtype.size();
-    for (int c : chunks) {
-      bytes *= c;
-    }
-    if (bytes > Integer.MAX_VALUE - 64) {
-      throw new IOException(
-          "chunks " + Arrays.toString(chunks) + " of " + dtype + " are larger than 2 GiB");
-    }
-  }
-
   /**
    * Opens the array at {@code path} ("" for the store's root).
    *
    * @param cache where decoded chunks are kept (shared by the arrays of one source)
-   * @throws IOException where there is no {@code .zarray} or it is not one this reader takes,
-   *     naming the array and what is wrong
+   * @throws IOException where there is no {@code .zarray} or {@code zarr.json}, or it is not one
+   *     this reader takes, naming the array and what is wrong
    */
   public static ZarrArray open(ZarrStore store, String path, ChunkCache cache) throws IOException {
-    String key = join(path, ".zarray");
-    byte[] bytes = store.get(key);
-    if (bytes == null) {
-      byte[] v3 = store.get(join(path, "zarr.json"));
-      if (v3 != null) {
-        return ZarrV3.array(store, path, v3, cache);
-      }
-      throw new IOException("no Zarr array at " + store.describe(key));
-    }
-    JsonNode meta;
-    try {
-      meta = JSON.readTree(bytes);
-    } catch (IOException e) {
-      throw new IOException("cannot parse " + store.describe(key) + ": " + e.getMessage(), e);
-    }
-    try {
-      return parse(store, path, meta, cache);
-    } catch (IOException e) {
-      throw new IOException(store.describe(key) + ": " + e.getMessage(), e);
-    }
+    return new ZarrArray(store, ZarrArrayMetadata.read(store, path), cache);
   }
 
-  private static ZarrArray parse(ZarrStore store, String path, JsonNode meta, ChunkCache cache)
-      throws IOException {
-    int format = meta.path("zarr_format").asInt(-1);
-    if (format != 2) {
-      throw new IOException("zarr_format " + meta.path("zarr_format") + " is not 2");
-    }
-    JsonNode shapeNode = meta.path("shape");
-    JsonNode chunkNode = meta.path("chunks");
-    if (!shapeNode.isArray() || !chunkNode.isArray() || shapeNode.size() != chunkNode.size()) {
-      throw new IOException("shape and chunks must be lists of the same length");
-    }
-    int n = shapeNode.size();
-    if (n == 0) {
-      throw new IOException("a 0-dimensional array holds no image");
-    }
-    long[] shape = new long[n];
-    int[] chunks = new int[n];
-    long chunkElements = 1;
-    for (int k = 0; k < n; k++) {
-      if (!shapeNode.get(k).canConvertToLong() || !chunkNode.get(k).canConvertToInt()) {
-        throw new IOException("shape and chunks must hold integers");
-      }
-      shape[k] = shapeNode.get(k).asLong();
-      chunks[k] = chunkNode.get(k).asInt();
-      if (shape[k] < 0 || chunks[k] < 1) {
-        throw new IOException(
-            "shape " + shapeNode + " and chunks " + chunkNode + " must be ≥ 0 and ≥ 1");
-      }
-      chunkElements *= chunks[k];
-    }
-    ZarrDataType dtype =
-        ZarrDataType.parse(
-            meta.path("dtype").isTextual()
-                ? meta.get("dtype").asText()
-                : String.valueOf(meta.get("dtype")));
-    checkChunkSize(chunks, dtype);
-    String order = meta.path("order").asText("C");
-    if (!order.equals("C") && !order.equals("F")) {
-      throw new IOException("order \"" + order + "\" is neither \"C\" nor \"F\"");
-    }
-    JsonNode filters = meta.get("filters");
-    if (filters != null && !filters.isNull() && !(filters.isArray() && filters.isEmpty())) {
-      throw new IOException("filters " + filters + " are not supported (only null)");
-    }
-    String separator = meta.path("dimension_separator").asText(".");
-    if (!separator.equals(".") && !separator.equals("/")) {
-      throw new IOException("dimension_separator \"" + separator + "\" is neither \".\" nor \"/\"");
-    }
-    float fill = fillValue(meta.get("fill_value"));
-    ChunkCodec codec = ChunkCodec.of(meta.get("compressor"));
-    return new ZarrArray(
-        store,
-        path,
-        shape,
-        chunks,
-        dtype,
-        order.equals("F"),
-        fill,
-        keys(store, path, "", separator),
-        codec,
-        cache);
-  }
-
-  static float fillValue(JsonNode node) throws IOException {
-    if (node == null || node.isNull()) {
-      return 0f;
-    }
-    if (node.isNumber()) {
-      return (float) node.asDouble();
-    }
-    if (node.isTextual()) {
-      switch (node.asText()) {
-        case "NaN":
-          return Float.NaN;
-        case "Infinity":
-          return Float.POSITIVE_INFINITY;
-        case "-Infinity":
-          return Float.NEGATIVE_INFINITY;
-        default:
-          // Zarr v3 writes a float's bits as a hex string, e.g. "0x7fc00000".
-          String text = node.asText();
-          if (text.matches("0x[0-9a-fA-F]{8}")) {
-            return Float.intBitsToFloat(Integer.parseUnsignedInt(text.substring(2), 16));
-          }
-          break;
-      }
-    }
-    throw new IOException("fill_value " + node + " is not a number");
+  /** What the array's metadata says. */
+  public ZarrArrayMetadata metadata() {
+    return meta;
   }
 
   /** The array's path in its store. */
@@ -309,7 +220,7 @@ public final class ZarrArray {
   private byte[] load(long[] index, String key) throws IOException {
     byte[] stored;
     try {
-      stored = locator.fetch(index);
+      stored = locator.fetch(index, ZarrLimits.maxStoredBytes(meta.chunkBytes()));
     } catch (IOException e) {
       throw new IOException(
           "chunk " + key + " of array " + describePath() + " cannot be read: " + e.getMessage(), e);

@@ -16,6 +16,21 @@ public interface ZarrStore extends AutoCloseable {
   byte[] get(String key) throws IOException;
 
   /**
+   * The bytes stored under a key, or null where the store holds nothing there, refused where they
+   * are more than {@code maxBytes}. The stores of this package refuse before reading more than
+   * that; this default reads the whole value first.
+   *
+   * @throws IOException where the value is larger, or cannot be read
+   */
+  default byte[] get(String key, long maxBytes) throws IOException {
+    byte[] all = get(key);
+    if (all != null && all.length > maxBytes) {
+      throw tooLarge(describe(key), maxBytes);
+    }
+    return all;
+  }
+
+  /**
    * {@code length} bytes from {@code offset} of the value under a key (a part of a Zarr v3 shard),
    * or null where the store holds nothing there. This default reads the whole value.
    *
@@ -53,7 +68,17 @@ public interface ZarrStore extends AutoCloseable {
   /** Where a key lives, for messages: a file path or a URL. */
   String describe(String key);
 
+  /** What this store's readers may allocate and wait for; {@link ZarrLimits#DEFAULT} by default. */
+  default ZarrLimits limits() {
+    return ZarrLimits.DEFAULT;
+  }
+
   /** Releases connections; does nothing by default. */
   @Override
   default void close() {}
+
+  /** The error for a value larger than a reader takes. */
+  static IOException tooLarge(String where, long maxBytes) {
+    return new IOException(where + " holds more than the " + maxBytes + " bytes it may take");
+  }
 }

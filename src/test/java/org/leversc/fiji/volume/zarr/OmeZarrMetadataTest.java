@@ -114,6 +114,44 @@ class OmeZarrMetadataTest {
   }
 
   @Test
+  void theParsedMetadataCarriesEveryAxisWithItsRoleAndUnitAndTheLabelImages() throws IOException {
+    Path root =
+        pyramid(
+            "units",
+            "tczyx",
+            new long[][] {{2, 1, 4, 6, 8}},
+            new double[][] {{1, 1, 1, 1, 1}},
+            null);
+    Files.createDirectories(root.resolve("labels"));
+    Files.writeString(
+        root.resolve("labels/.zattrs"), "{\"labels\": [\"cells\", \"../outside\", \"nuclei\", 7]}");
+    OmeNgffImage image = OmeNgff.read(new DirectoryStore(root));
+    assertEquals("tczyx", image.axes().stream().map(a -> "" + a.role()).reduce("", String::concat));
+    assertEquals("time", image.axes().get(0).type());
+    assertNull(image.unit('t'));
+    assertEquals("micrometer", image.unit('z'));
+    assertArrayEquals(
+        new String[] {"micrometer", "micrometer", "micrometer"}, image.spatialUnits());
+    assertEquals(4, image.axisOf('x'));
+    assertEquals(List.of("cells", "nuclei"), image.labels());
+    assertEquals(1, image.levels().size());
+    assertArrayEquals(new long[] {2, 1, 4, 6, 8}, image.levels().get(0).shape());
+    assertEquals(2, image.levels().get(0).zarrFormat());
+    try (OmeZarrSource src = OmeZarrSource.open(root.toString())) {
+      assertEquals(image.labels(), src.metadata().labels());
+    }
+
+    // A plain array: the last axes of t, c, z, y, x, no units, no labels.
+    Path plain = dir.resolve("plain");
+    ZarrTestWriter.write(plain, new ZarrTestWriter.Spec(new long[] {3, 4, 5}, new int[] {2, 2, 2}));
+    OmeNgffImage p = OmeNgff.read(new DirectoryStore(plain));
+    assertEquals(1, p.axisOf('y'));
+    assertEquals(-1, p.axisOf('t'));
+    assertArrayEquals(new String[] {null, null, null}, p.spatialUnits());
+    assertTrue(p.labels().isEmpty());
+  }
+
+  @Test
   void omeroChannelsGiveNamesColoursAndWindows() throws IOException {
     Path root =
         pyramid(
