@@ -3,9 +3,12 @@
 import json
 import os
 import shutil
+import socket
 import struct
 import subprocess
+import sys
 import time
+import warnings
 
 import numpy as np
 import requests
@@ -24,6 +27,10 @@ class ViewerError(Exception):
         super().__init__(message if status is None else f"{message} (HTTP {status})")
         self.message = message
         self.status = status
+
+
+class IgnoredFieldsWarning(UserWarning):
+    """A parameter update named fields the viewer does not know (it accepted the rest)."""
 
 
 def normalize_channels(image):
@@ -59,6 +66,44 @@ def normalize_channels(image):
     return out
 
 
+def _headless_by_default():
+    """True where no window can be shown: ``$LEVERSC_HEADLESS`` set, or no display answers."""
+    if os.environ.get("LEVERSC_HEADLESS", "0") not in ("", "0"):
+        return True
+    return not display_reachable()
+
+
+def display_reachable(display=None):
+    """Whether an X display answers (``display`` defaults to ``$DISPLAY``); on macOS and
+    Windows the desktop is taken to be there."""
+    if sys.platform in ("darwin", "win32"):
+        return True
+    display = os.environ.get("DISPLAY", "") if display is None else display
+    host, sep, rest = display.rpartition(":")
+    if not sep:
+        return False
+    number = rest.split(".", 1)[0]
+    if not number.isdigit():
+        return False
+    try:
+        if host in ("", "unix"):
+            s = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+            s.settimeout(1)
+            path = f"/tmp/.X11-unix/X{number}"
+            try:
+                s.connect(path)
+            except OSError:
+                if not sys.platform.startswith("linux"):
+                    raise
+                s.connect("\0" + path)  # Linux's abstract socket, where the file is hidden
+            s.close()
+        else:
+            socket.create_connection((host, 6000 + int(number)), timeout=1).close()
+        return True
+    except OSError:
+        return False
+
+
 class Viewer:
     """One figure of Leversc Viewer for Fiji.
 
@@ -77,10 +122,16 @@ class Viewer:
         Seconds to wait for a viewer to start, and for each request.
     start_args : sequence of str
         More options for a viewer this client starts, e.g. ``["--sample"]``.
+    headless : bool, optional
+        Whether a viewer this client starts opens no window. By default (None) it opens the
+        viewer window where a display answers (``$DISPLAY`` on Linux; always on macOS and
+        Windows), as napari opens its own, and is headless elsewhere or where
+        ``$LEVERSC_HEADLESS`` is set (to anything but ``0``). A viewer that already answers is
+        used as it is.
     """
 
     def __init__(self, figure=1, host="localhost", start=True, token=None, timeout=60.0,
-                 start_args=()):
+                 start_args=(), headless=None):
         if figure < 1:
             raise ValueError("figure numbers start at 1")
         self.figure = figure
@@ -93,6 +144,9 @@ class Viewer:
         self.process = None
         self.last_capture_complete = None
         self._start_args = list(start_args)
+        if headless is None:
+            headless = _headless_by_default()
+        self.headless = bool(headless)
         if not self._answers() and start:
             self._start()
 
@@ -102,6 +156,8 @@ class Viewer:
         try:
             self._session.get(self.url + "/info", timeout=1)
             return True
+        except requests.exceptions.Timeout:
+            return True  # something listens there, busy (a viewer starting on a loaded machine)
         except requests.exceptions.ConnectionError:
             return False
 
@@ -112,7 +168,7 @@ class Viewer:
                               " (set LEVERSC_LEVERJS to the viewer's scripts/leverjs)")
         self.process = subprocess.Popen(
             [command, f"--port={BASE_PORT + self.figure}", f"--title=figure {self.figure}",
-             *self._start_args],
+             *([] if self.headless else ["--window"]), *self._start_args],
             stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
         deadline = time.time() + self.timeout
         while time.time() < deadline:
@@ -142,7 +198,12 @@ class Viewer:
         return self._request("GET", path, params=params or None).json()
 
     def _post(self, path, value):
-        return self._request("POST", path, json=value).json()
+        r = self._request("POST", path, json=value)
+        ignored = r.headers.get("X-Leversc-Ignored")
+        if ignored:  # accepted, but a typo would otherwise pass unseen (SPEC §5)
+            warnings.warn(f"the viewer ignored unknown fields of {path}: {ignored}",
+                          IgnoredFieldsWarning, stacklevel=3)
+        return r.json()
 
     # -- images -----------------------------------------------------------------------
 

@@ -12,6 +12,8 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 def leverjs():
     """The client starts this project's viewer (scripts/leverjs) when none answers."""
     os.environ["LEVERSC_LEVERJS"] = str(ROOT / "scripts" / "leverjs")
+    # Headless unless a test asks for the window (the display here is a test's Xvfb).
+    os.environ.setdefault("LEVERSC_HEADLESS", "1")
 
 
 @pytest.fixture(scope="module")

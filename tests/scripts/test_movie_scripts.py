@@ -55,7 +55,8 @@ def test_the_python_script_makes_mp4_and_tiff_movies(tmp_path):
     import imageio.v2 as imageio
     from leversc_fiji import read_tiff
 
-    env = dict(os.environ, LEVERSC_LEVERJS=str(ROOT / "scripts" / "leverjs"))
+    env = dict(os.environ, LEVERSC_LEVERJS=str(ROOT / "scripts" / "leverjs"),
+               LEVERSC_HEADLESS="1")  # as before: no window on the test display
     mp4 = tmp_path / "paper.mp4"
     subprocess.run([sys.executable, "scripts/paper_movie.py", f"--out={mp4}", f"--fps={FPS}",
                     "--size=96x72", "--figure=73"], cwd=ROOT, env=env, check=True, timeout=300)

@@ -49,6 +49,8 @@ public final class Figure implements AutoCloseable {
 
   private final AtomicReference<ViewSize> size;
 
+  private volatile boolean windowShown;
+
   /**
    * @param number figure number (its port is 3000 + number)
    * @param title the figure's title
@@ -92,6 +94,21 @@ public final class Figure implements AutoCloseable {
 
   public String title() {
     return title;
+  }
+
+  /** Whether a window shows this figure on a screen (set by the window; {@code /info} says it). */
+  public boolean windowShown() {
+    return windowShown;
+  }
+
+  /** Said by a window as it opens on this figure (true) and closes (false). */
+  public void setWindowShown(boolean shown) {
+    windowShown = shown;
+  }
+
+  /** Passes a note for the user to the figure's log (e.g. fields a request ignored). */
+  public void note(String message) {
+    log.accept("figure " + number + ": " + message);
   }
 
   /** The renderer's description, e.g. "cpu" or "gl: …". */

@@ -13,6 +13,7 @@ import io.javalin.util.JavalinBindException;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
+import java.util.List;
 import org.eclipse.jetty.http.BadMessageException;
 import org.leversc.fiji.Version;
 import org.leversc.fiji.figure.Capture;
@@ -39,6 +40,9 @@ public final class FigureServer implements AutoCloseable {
 
   /** Figure N listens on BASE_PORT + N. */
   public static final int BASE_PORT = 3000;
+
+  /** Names the fields a parameter POST accepted but ignored (SPEC §5), comma-separated. */
+  public static final String IGNORED_HEADER = "X-Leversc-Ignored";
 
   /** How long /drawComplete waits for an outstanding frame before answering false. */
   static final long DRAW_COMPLETE_WAIT_MS = 250;
@@ -197,6 +201,12 @@ public final class FigureServer implements AutoCloseable {
             ctx -> {
               JsonNode update = body(ctx);
               FigureState now = figure.model().update(s -> ParamsJson.merge(s, kind, update));
+              // Accepted, but a typo must show (SPEC §5): the header and the log name them.
+              List<String> ignored = ParamsJson.ignoredFields(now, kind, update);
+              if (!ignored.isEmpty()) {
+                ctx.header(IGNORED_HEADER, String.join(", ", ignored));
+                figure.note("POST /" + kind + " ignored unknown fields: " + ignored);
+              }
               json(ctx, ParamsJson.read(now, kind));
             }));
   }
@@ -280,6 +290,7 @@ public final class FigureServer implements AutoCloseable {
     o.put("port", port);
     o.put("renderer", figure.rendererDescription());
     o.put("pid", ProcessHandle.current().pid());
+    o.put("window", figure.windowShown()); // SPEC §9: whether a viewer window shows it
     FigureState s = figure.state();
     Volume v = s.volume();
     o.set("image", v == null ? null : imageInfo(s));

@@ -18,9 +18,12 @@ import org.leversc.fiji.volume.multires.CacheBudgets;
  * <p>Options: {@code --port=N} (3001), {@code --figure=N} (sets the port to 3000 + N), {@code
  * --title=T}, {@code --headless}, {@code --renderer=auto|gl|cpu} (auto: GL where an X display is
  * available, else the CPU reference renderer), {@code --size=WxH} of the render area (800x600),
- * {@code --sample} (open the built-in sample), and for multiresolution images {@code
- * --open-roots=DIR[,DIR…]} and {@code --open-urls} (what {@code POST /open} may open; nothing
- * without them), {@code --gpu-cache=SIZE} and {@code --ram-cache=SIZE} (e.g. 256m, 2g).
+ * {@code --sample} (open the built-in sample), {@code --window} (show the figure in the viewer
+ * window where there is a display, as the Python client asks under one; ignored with {@code
+ * --headless}, and where no display answers the figure is served headless with a note), and for
+ * multiresolution images {@code --open-roots=DIR[,DIR…]} and {@code --open-urls} (what {@code POST
+ * /open} may open; nothing without them), {@code --gpu-cache=SIZE} and {@code --ram-cache=SIZE}
+ * (e.g. 256m, 2g).
  */
 public final class Leverjs {
 
@@ -35,6 +38,7 @@ public final class Leverjs {
       int width,
       int height,
       boolean sample,
+      boolean window,
       OpenPolicy openPolicy,
       CacheBudgets budgets) {
 
@@ -46,6 +50,7 @@ public final class Leverjs {
       int w = 800;
       int h = 600;
       boolean sample = false;
+      boolean window = false;
       OpenFlags open = new OpenFlags();
       for (String a : args) {
         if (open.accept(a)) {
@@ -65,6 +70,7 @@ public final class Leverjs {
             h = Integer.parseInt(wh[1]);
           }
           case "--sample" -> sample = true;
+          case "--window" -> window = true;
           default -> throw new IllegalArgumentException("unknown option " + a);
         }
       }
@@ -80,6 +86,7 @@ public final class Leverjs {
           w,
           h,
           sample,
+          window && !headless,
           open.policy(),
           open.budgets());
     }
@@ -93,11 +100,16 @@ public final class Leverjs {
     } catch (IllegalArgumentException e) {
       System.err.println("leverjs: " + e.getMessage());
       System.err.println(
-          "usage: leverjs [--port=N | --figure=N] [--title=T] [--headless]"
+          "usage: leverjs [--port=N | --figure=N] [--title=T] [--headless] [--window]"
               + " [--renderer=auto|gl|cpu] [--size=WxH] [--sample] "
               + OpenFlags.USAGE);
       System.exit(2);
       return;
+    }
+    boolean window = o.window();
+    if (window && !Renderers.displayAvailable()) {
+      System.err.println("leverjs: no display (DISPLAY is not set): serving headless, no window");
+      window = false;
     }
     String kind = o.renderer();
     Renderer renderer;
@@ -125,6 +137,16 @@ public final class Leverjs {
     if (o.sample()) {
       figure.show(new SampleSpheroid()); // before serving: the first answer already has it
     }
+    // The window opens before the server answers, so a client that sees /info sees it too.
+    if (window) {
+      try {
+        LeverjsWindow.open(
+            figure, o.title(), () -> System.exit(0), msg -> System.err.println("leverjs: " + msg));
+      } catch (Exception | LinkageError e) {
+        System.err.println("leverjs: cannot open the viewer window (" + e + "): serving headless");
+        window = false;
+      }
+    }
     FigureServer server;
     try {
       server =
@@ -134,16 +156,19 @@ public final class Leverjs {
               ServerOptions.fromEnvironment().withOpenPolicy(o.openPolicy()),
               MultiResolutionShower.standard(o.budgets()));
     } catch (IllegalStateException e) {
-      figure.close();
+      figure.close(); // the window, if any, goes with the process (closing it would exit 0)
       System.err.println("leverjs: " + e.getMessage());
       System.exit(1);
       return;
     }
-    System.out.printf(
-        "leverjs: %s on http://127.0.0.1:%d/ (%s, offscreen %d×%d)%n",
-        o.title(), server.port(), renderer.description(), o.width(), o.height());
-    System.out.flush();
     CountDownLatch stop = new CountDownLatch(1);
+    System.out.printf(
+        "leverjs: %s on http://127.0.0.1:%d/ (%s, %s)%n",
+        o.title(),
+        server.port(),
+        renderer.description(),
+        window ? "in a window" : "offscreen " + o.width() + "×" + o.height());
+    System.out.flush();
     Runtime.getRuntime()
         .addShutdownHook(
             new Thread(

@@ -61,6 +61,55 @@ public final class ParamsJson {
     };
   }
 
+  /** Field names a channel object may carry besides those {@link #read} writes. */
+  private static final List<String> CHANNEL_ALIASES = List.of("color");
+
+  /**
+   * The fields of an update that {@link #merge} ignores (SPEC §5: unknown fields are accepted, as
+   * clients send back what they read, and named so a typo shows), as paths such as {@code
+   * viewParams.zom} or {@code renderParams[1].colour}, in the order sent. A field is known where
+   * {@link #read} writes it (so a new parameter is known once it is on the wire), or is an alias.
+   * Empty where {@code value} is not of the set's shape, or names channels the state does not have
+   * (merge refuses both).
+   */
+  public static List<String> ignoredFields(FigureState state, String kind, JsonNode value) {
+    List<String> ignored = new ArrayList<>();
+    JsonNode known = read(state, kind);
+    if (kind.equals("renderParams")) {
+      java.util.Set<String> names = new java.util.HashSet<>(CHANNEL_ALIASES);
+      if (known.size() == 0) {
+        return ignored; // no channels: merge refuses any update
+      }
+      known.get(0).fieldNames().forEachRemaining(names::add);
+      if (value != null && value.isObject()) {
+        unknown(value, names, kind + "[0].", ignored);
+      } else if (value != null && value.isArray()) {
+        for (int i = 0; i < value.size(); i++) {
+          unknown(value.get(i), names, kind + "[" + i + "].", ignored);
+        }
+      }
+    } else {
+      java.util.Set<String> names = new java.util.HashSet<>();
+      known.fieldNames().forEachRemaining(names::add);
+      unknown(value, names, kind + ".", ignored);
+    }
+    return ignored;
+  }
+
+  private static void unknown(
+      JsonNode object, java.util.Set<String> known, String prefix, List<String> into) {
+    if (object != null && object.isObject()) {
+      object
+          .fieldNames()
+          .forEachRemaining(
+              f -> {
+                if (!known.contains(f)) {
+                  into.add(prefix + f);
+                }
+              });
+    }
+  }
+
   private static IllegalArgumentException unknownKind(String kind) {
     return new IllegalArgumentException(
         "parameters are viewParams, renderParams or uiParams, not \"" + kind + "\"");

@@ -148,7 +148,13 @@ public final class FigureWindow extends JFrame {
     addWindowListener(
         new WindowAdapter() {
           @Override
+          public void windowOpened(WindowEvent e) {
+            figure.setWindowShown(true);
+          }
+
+          @Override
           public void windowClosed(WindowEvent e) {
+            figure.setWindowShown(false);
             player.stop();
             figure.model().removeListener(refresher);
             overlayToggles.dispose();

@@ -27,6 +27,13 @@ class LeverjsOptionsTest {
   }
 
   @Test
+  void theWindowIsAskedForAndHeadlessWins() {
+    assertFalse(Leverjs.Options.parse(new String[] {"--port=3001", "--title=figure 1"}).window());
+    assertTrue(Leverjs.Options.parse(new String[] {"--window"}).window());
+    assertFalse(Leverjs.Options.parse(new String[] {"--window", "--headless"}).window());
+  }
+
+  @Test
   void rootsUrlsAndBudgetsAreParsed() throws Exception {
     Path a = Files.createDirectories(tmp.resolve("a"));
     Path b = Files.createDirectories(tmp.resolve("b"));
