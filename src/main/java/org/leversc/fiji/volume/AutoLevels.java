@@ -88,36 +88,50 @@ public final class AutoLevels {
 
   /** The first look of channel c, from all of its time points (sampled where large). */
   public static Look firstLook(Volume v, int c) {
+    if (v.channelInfo().get(c).constant()) {
+      return new Look(0, 1, 1);
+    }
+    Sampling g = new Sampling(v);
+    long[] hist = new long[v.maxRaw() + 1];
+    for (int t : g.ts) {
+      for (int z = 0; z < g.dims[2]; z += g.k) {
+        for (int y = 0; y < g.dims[1]; y += g.k) {
+          int row = g.dims[0] * (y + g.dims[1] * z);
+          for (int x = 0; x < g.dims[0]; x += g.k) {
+            hist[v.raw(t, c, row + x)]++;
+          }
+        }
+      }
+    }
+    return firstLook(v, c, hist);
+  }
+
+  /**
+   * The first look of channel c with its levels from a histogram of stored values (index: stored
+   * value) gathered elsewhere, e.g. from a sample of a multiresolution image's finest level while
+   * the volume is its coarsest; the opacity still comes from the volume's rays.
+   */
+  public static Look firstLook(Volume v, int c, long[] hist) {
     ChannelInfo ci = v.channelInfo().get(c);
     int full = ci.full();
     if (ci.constant()) {
       return new Look(0, 1, 1);
     }
-    int[] dims = v.geometry().dims();
-    int frames = v.frames();
-    int times = Math.min(frames, 4);
-    double voxels = (double) dims[0] * dims[1] * dims[2] * times;
-    int k = (int) Math.max(1, Math.ceil(Math.cbrt(voxels / SAMPLE_VOXELS)));
+    long n = 0;
+    for (long h : hist) {
+      n += h;
+    }
+    if (n == 0) {
+      return new Look(0, 1, 1);
+    }
+    Sampling g = new Sampling(v);
+    int[] dims = g.dims;
+    int k = g.k;
     int nx = (dims[0] + k - 1) / k;
     int ny = (dims[1] + k - 1) / k;
     int nz = (dims[2] + k - 1) / k;
-    int[] ts = new int[times];
-    for (int i = 0; i < times; i++) {
-      ts[i] = (int) ((long) i * (frames - 1) / Math.max(1, times - 1));
-    }
-    long[] hist = new long[v.maxRaw() + 1];
-    long n = 0;
-    for (int t : ts) {
-      for (int z = 0; z < dims[2]; z += k) {
-        for (int y = 0; y < dims[1]; y += k) {
-          int row = dims[0] * (y + dims[1] * z);
-          for (int x = 0; x < dims[0]; x += k) {
-            hist[v.raw(t, c, row + x)]++;
-            n++;
-          }
-        }
-      }
-    }
+    int[] ts = g.ts;
+    int times = ts.length;
     double[] levels = levels(hist, n);
     if (levels == null) {
       int[] lh = saturated(hist, n, SATURATED_PERCENT);
@@ -167,6 +181,25 @@ public final class AutoLevels {
       alpha = Math.min(1, -Math.log(1 - RAY_OPACITY) / (ref * share));
     }
     return new Look(Math.min(1, dark / full), Math.min(1, bright / full), alpha);
+  }
+
+  /** Which voxels and time points the rule reads: every k-th along each axis, up to 4 times. */
+  private static final class Sampling {
+    final int[] dims;
+    final int k;
+    final int[] ts;
+
+    Sampling(Volume v) {
+      dims = v.geometry().dims();
+      int frames = v.frames();
+      int times = Math.min(frames, 4);
+      double voxels = (double) dims[0] * dims[1] * dims[2] * times;
+      k = (int) Math.max(1, Math.ceil(Math.cbrt(voxels / SAMPLE_VOXELS)));
+      ts = new int[times];
+      for (int i = 0; i < times; i++) {
+        ts[i] = (int) ((long) i * (frames - 1) / Math.max(1, times - 1));
+      }
+    }
   }
 
   private static int lit(double[] sums, double weight, double[] out, int at) {

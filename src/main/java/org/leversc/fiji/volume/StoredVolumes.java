@@ -94,4 +94,15 @@ public final class StoredVolumes {
     }
     return new Volume(stored, original, 16, d, info, note).fromBits(16);
   }
+
+  /** {@link #volume16} with the voxel size in a length unit (any common spelling). */
+  public static Volume volume16(
+      VolumeGeometry stored,
+      VolumeGeometry original,
+      short[][][] data,
+      List<ChannelInfo> info,
+      String note,
+      String unit) {
+    return volume16(stored, original, data, info, note).inUnit(unit);
+  }
 }

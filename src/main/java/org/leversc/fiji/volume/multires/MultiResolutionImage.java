@@ -5,6 +5,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.function.DoubleToIntFunction;
 import org.leversc.fiji.math.VolumeGeometry;
+import org.leversc.fiji.volume.AutoLevels;
 import org.leversc.fiji.volume.ChannelColors;
 import org.leversc.fiji.volume.ChannelInfo;
 import org.leversc.fiji.volume.ChannelLayout;
@@ -107,15 +108,25 @@ public final class MultiResolutionImage implements AutoCloseable {
       }
     }
     List<ChannelInfo> info = new ArrayList<>();
+    long[][] looks = new long[channels][]; // level-0 histograms of channels given no levels
     for (int c = 0; c < channels; c++) {
       SourceChannel m =
           c < meta.size() && meta.get(c) != null ? meta.get(c) : SourceChannel.unknown();
       float[][] values = new float[frames][(int) voxels];
       readLevel(source, coarsest, c, values);
+      // Level 0 itself, sampled, where the preview is coarser: averaging lowers the peaks, so
+      // the coarsest level's range and histogram would clip the brightest values.
+      float[] fine = coarsest == 0 ? null : level0Sample(source, c);
       double min = m.min();
       double max = m.max();
       if (!(Double.isFinite(min) && Double.isFinite(max) && max >= min)) {
         double[] r = range(values);
+        if (fine != null) {
+          double[] f = range(new float[][] {fine});
+          if (f[1] >= f[0] && !(f[0] == 0 && f[1] == 0 && allNaN(fine))) {
+            r = new double[] {Math.min(r[0], f[0]), Math.max(r[1], f[1])};
+          }
+        }
         min = r[0];
         max = r[1];
       }
@@ -139,6 +150,16 @@ public final class MultiResolutionImage implements AutoCloseable {
           StoredVolumes.channel16(name, color, dark, bright, min, max, source.integer());
       info.add(ci);
       DoubleToIntFunction store = StoredVolumes.storing(ci);
+      if (!Double.isFinite(m.start()) && !Double.isFinite(m.end())) {
+        looks[c] = new long[65536];
+        for (float[] a : fine != null ? new float[][] {fine} : values) {
+          for (float x : a) {
+            if (!Float.isNaN(x)) {
+              looks[c][store.applyAsInt(x)]++;
+            }
+          }
+        }
+      }
       int g = ChannelLayout.group(c);
       int n = layout.stride(c);
       int slot = ChannelLayout.slot(c);
@@ -160,7 +181,19 @@ public final class MultiResolutionImage implements AutoCloseable {
     VolumeGeometry level0 = new VolumeGeometry(d0, s0);
     VolumeGeometry stored = new VolumeGeometry(dc, sc);
     String note = note(source, given);
-    Volume volume = StoredVolumes.volume16(stored, level0, data, info, note);
+    Volume volume = StoredVolumes.volume16(stored, level0, data, info, note, source.unit());
+    // The first look (SPEC §2) where the metadata gave no levels: levels from level 0's sample,
+    // the opacity from the preview's rays (the same box).
+    boolean looked = false;
+    for (int c = 0; c < channels; c++) {
+      if (looks[c] != null && !info.get(c).constant()) {
+        info.set(c, info.get(c).withLook(AutoLevels.firstLook(volume, c, looks[c])));
+        looked = true;
+      }
+    }
+    if (looked) {
+      volume = StoredVolumes.volume16(stored, level0, data, info, note, source.unit());
+    }
     BrickCache cache = new BrickCache(new BrickReader(source, grid, info), budgets.ramBytes());
     return new MultiResolutionImage(source, grid, volume, cache, budgets);
   }
@@ -289,6 +322,75 @@ public final class MultiResolutionImage implements AutoCloseable {
       }
       VolumeLoader.checkVoxelSize(s.voxelSize(l));
     }
+  }
+
+  /** Boxes a side of the level-0 sample, and their edge in voxels. */
+  static final int SAMPLE_BOXES = 4;
+
+  static final int SAMPLE_EDGE = 32;
+
+  /**
+   * A sample of level 0 of one channel spread over all of it: up to {@value #SAMPLE_BOXES}³ boxes
+   * of {@value #SAMPLE_EDGE}³ voxels on a regular grid, at the first and last time points, read in
+   * parallel (a remote store's latency bounds it); a box that cannot be read is left out (NaN).
+   */
+  private static float[] level0Sample(MultiResolutionSource s, int c) {
+    int[] d = s.dims(0);
+    int[] edge = new int[3];
+    int[] count = new int[3];
+    for (int a = 0; a < 3; a++) {
+      edge[a] = Math.min(SAMPLE_EDGE, d[a]);
+      count[a] = Math.min(SAMPLE_BOXES, (d[a] + edge[a] - 1) / edge[a]);
+    }
+    int[] times = s.frames() > 1 ? new int[] {0, s.frames() - 1} : new int[] {0};
+    List<int[]> boxes = new ArrayList<>(); // t, x0, y0, z0
+    for (int t : times) {
+      for (int i = 0; i < count[0]; i++) {
+        for (int j = 0; j < count[1]; j++) {
+          for (int k = 0; k < count[2]; k++) {
+            boxes.add(
+                new int[] {
+                  t,
+                  spread(i, count[0], d[0], edge[0]),
+                  spread(j, count[1], d[1], edge[1]),
+                  spread(k, count[2], d[2], edge[2])
+                });
+          }
+        }
+      }
+    }
+    int per = edge[0] * edge[1] * edge[2];
+    float[] out = new float[per * boxes.size()];
+    java.util.stream.IntStream.range(0, boxes.size())
+        .parallel()
+        .forEach(
+            b -> {
+              int[] box = boxes.get(b);
+              float[] buf = new float[per];
+              try {
+                s.read(0, box[0], c, new int[] {box[1], box[2], box[3]}, edge, buf);
+              } catch (IOException | RuntimeException e) {
+                // A damaged chunk costs its box of the sample, not the image: the bricks that
+                // need it report it when they are drawn.
+                java.util.Arrays.fill(buf, Float.NaN);
+              }
+              System.arraycopy(buf, 0, out, per * b, per);
+            });
+    return out;
+  }
+
+  /** Start of box i of n boxes of an edge spread evenly over a side. */
+  private static int spread(int i, int n, int side, int edge) {
+    return n <= 1 ? (side - edge) / 2 : (int) ((long) i * (side - edge) / (n - 1));
+  }
+
+  private static boolean allNaN(float[] a) {
+    for (float v : a) {
+      if (!Float.isNaN(v)) {
+        return false;
+      }
+    }
+    return true;
   }
 
   /** [min, max] over arrays, NaN ignored; [0, 0] where there is no number. */

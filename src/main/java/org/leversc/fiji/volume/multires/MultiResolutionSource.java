@@ -52,6 +52,14 @@ public interface MultiResolutionSource extends AutoCloseable {
       throws IOException;
 
   /** Releases files, connections and threads. Does nothing by default. */
+  /**
+   * The length unit of {@link #voxelSize} (SPEC §2 "Units"), in any common spelling; µm where the
+   * source names none.
+   */
+  default String unit() {
+    return org.leversc.fiji.math.LengthUnit.MICROMETRE;
+  }
+
   @Override
   default void close() {}
 }

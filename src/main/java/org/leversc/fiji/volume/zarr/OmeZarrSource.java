@@ -217,6 +217,20 @@ public final class OmeZarrSource implements MultiResolutionSource {
     return image;
   }
 
+  /**
+   * The spatial axes' unit (x's, else y's, else z's, as OME-NGFF names it: "micrometer", …), µm
+   * where the metadata names none.
+   */
+  @Override
+  public String unit() {
+    for (String u : units) {
+      if (u != null && !u.isBlank()) {
+        return org.leversc.fiji.math.LengthUnit.canonical(u);
+      }
+    }
+    return org.leversc.fiji.math.LengthUnit.MICROMETRE;
+  }
+
   /** The units of the spatial axes [x, y, z] as the metadata names them, null where none. */
   public String[] units() {
     return units.clone();

@@ -150,22 +150,23 @@ class BrickReaderTest {
 
   @Test
   void finerValuesOutsideTheRangeAreClamped() throws IOException {
-    int[] d = {64, 32, 32};
+    // Wide enough that level 0's sample (boxes spread over it) misses x = 40, 41.
+    int[] d = {256, 32, 32};
     float[] a = new float[d[0] * d[1] * d[2]];
     java.util.Arrays.fill(a, 500);
-    a[0] = 10; // level 0's minimum, averaged away in level 1
-    a[1] = 9000; // and its maximum
+    a[40] = 10; // level 0's minimum, averaged away in level 1 and outside the sample
+    a[41] = 9000; // and its maximum
     InMemoryLevels src =
         InMemoryLevels.pyramid(
             "c", d, new double[] {1, 1, 1}, 1, 1, new float[][] {a}, 2, true, null);
     try (MultiResolutionImage img = MultiResolutionImage.open(src, budgets())) {
       var ci = img.volume().channelInfo().get(0);
-      assertTrue(ci.min() > 10 && ci.max() < 9000, "the range is the coarsest level's");
-      Brick b = img.cache().reader().read(new BrickKey(0, 0, 0, 0, 0));
-      assertEquals(0, stored(b, 1, 0, 1, 1, 1), "below the range: stored 0");
-      assertEquals(ci.full(), stored(b, 1, 0, 2, 1, 1), "above the range: stored full");
-      assertEquals(10, img.raw(0, 0, 0, 0, 0), "raw values still come from level 0");
-      assertEquals(9000, img.raw(0, 0, 1, 0, 0));
+      assertTrue(ci.min() > 10 && ci.max() < 9000, "the range is what opening saw");
+      Brick b = img.cache().reader().read(new BrickKey(0, 0, 1, 0, 0));
+      assertEquals(0, stored(b, 1, 0, 9, 1, 1), "below the range: stored 0");
+      assertEquals(ci.full(), stored(b, 1, 0, 10, 1, 1), "above the range: stored full");
+      assertEquals(10, img.raw(0, 0, 40, 0, 0), "raw values still come from level 0");
+      assertEquals(9000, img.raw(0, 0, 41, 0, 0));
     }
   }
 

@@ -166,8 +166,9 @@ class ImgLib2LevelsTest {
       assertArrayEquals(new int[] {32, 20, 15}, img.volume().geometry().dims());
       assertEquals(value(0, 63, 39, 1, 29), img.raw(0, 1, 63, 39, 29));
       var ci = img.volume().channelInfo().get(1);
-      assertEquals(value(1, 0, 0, 1, 0), ci.min());
-      assertEquals(value(1, 31, 19, 1, 14), ci.max());
+      // the coarsest level's range, widened where level 0's sample reaches further
+      assertTrue(ci.min() <= value(1, 0, 0, 1, 0) && ci.min() >= value(0, 0, 0, 1, 0));
+      assertTrue(ci.max() >= value(1, 31, 19, 1, 14) && ci.max() <= value(0, 63, 39, 1, 29));
       assertEquals(value(1, 5, 6, 1, 7) - ci.min(), img.volume().raw(0, 1, 5 + 32 * (6 + 20 * 7)));
     }
   }

@@ -77,10 +77,9 @@ class MultiResolutionImageTest {
         lo = Math.min(lo, f);
         hi = Math.max(hi, f);
       }
-      assertEquals(lo, b.min(), "measured over the coarsest level");
-      assertEquals(hi, b.max());
-      assertEquals(0, b.dark());
-      assertEquals(1, b.bright());
+      // measured over the coarsest level and a sample of level 0 (whose peaks it keeps)
+      assertTrue(b.min() <= lo && b.max() >= hi, b.min() + "…" + b.max());
+      assertTrue(0 < b.dark() && b.dark() < b.bright(), "the first look: " + b);
       assertEquals(50, img.raw(0, 0, 0, 0, 0), "raw values are the source's, not clamped");
     }
   }
@@ -249,6 +248,13 @@ class MultiResolutionImageTest {
                   public boolean integerValues() {
                     return integer;
                   }
+
+                  @Override
+                  public double[] fixedRange(int c) {
+                    // the image's range: the coarsest level's widened by level 0's sample
+                    ChannelInfo ci = img.volume().channelInfo().get(c);
+                    return new double[] {ci.min(), ci.max()};
+                  }
                 },
                 LoadOptions.DEFAULT.withBitDepth(16));
         Volume v = img.volume();
@@ -276,8 +282,17 @@ class MultiResolutionImageTest {
       assertArrayEquals(new int[] {256, 256, 128}, img.volume().geometry().dims());
       assertEquals(5, img.grid().levels(), "no derived levels: the coarsest fits");
       assertEquals(256L * 256 * 128, src.voxelsRead.get(4), "opening read the coarsest level once");
-      for (int l = 0; l < 4; l++) {
-        assertEquals(0, src.voxelsRead.get(l), "and nothing finer");
+      assertEquals(
+          (long) MultiResolutionImage.SAMPLE_BOXES
+              * MultiResolutionImage.SAMPLE_BOXES
+              * MultiResolutionImage.SAMPLE_BOXES
+              * MultiResolutionImage.SAMPLE_EDGE
+              * MultiResolutionImage.SAMPLE_EDGE
+              * MultiResolutionImage.SAMPLE_EDGE,
+          src.voxelsRead.get(0),
+          "and of level 0 only its sample, for the range and the first look");
+      for (int l = 1; l < 4; l++) {
+        assertEquals(0, src.voxelsRead.get(l), "and nothing else finer");
       }
       // A walk through level-0 bricks near the centre, one view after another.
       BrickCache cache = img.cache();

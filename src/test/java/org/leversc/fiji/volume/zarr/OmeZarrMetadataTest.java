@@ -108,6 +108,7 @@ class OmeZarrMetadataTest {
       assertArrayEquals(new double[] {0.5, 1, 2}, src.voxelSize(0));
       assertArrayEquals(new double[] {1, 2, 4}, src.voxelSize(1));
       assertEquals("micrometer", src.units()[0]);
+      assertEquals("µm", src.unit(), "the unit the viewer shows (SPEC §2)");
       assertEquals("1", src.array(0).path());
       assertArrayEquals(new int[] {8, 8, 4}, src.chunkShape(0));
     }
