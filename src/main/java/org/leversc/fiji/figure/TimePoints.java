@@ -39,6 +39,26 @@ final class TimePoints {
           + ", this one "
           + (wide ? "uint16" : "uint8");
     }
+    if (wide) {
+      for (int c = 0; c < v.channels(); c++) {
+        // A header that fixes another range (ValueRange, in the image's own units since
+        // RawScale) belongs to another series: replacing into this one would mix the ranges.
+        double[] fixed = one.fixedRange(c);
+        ChannelInfo ci = v.channelInfo().get(c);
+        if (fixed != null && (!ci.rangeFixed() || fixed[0] != ci.min() || fixed[1] != ci.max())) {
+          return "its channel "
+              + (c + 1)
+              + " range is "
+              + ci.min()
+              + "…"
+              + ci.max()
+              + ", this header's ValueRange "
+              + fixed[0]
+              + "…"
+              + fixed[1];
+        }
+      }
+    }
     return null;
   }
 

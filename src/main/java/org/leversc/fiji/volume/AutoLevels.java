@@ -14,8 +14,9 @@ package org.leversc.fiji.volume;
  *       air around an MRI head. Its noise σ is measured below the mode, where no structure is: the
  *       distance from m to the value that leaves 32 % of the voxels under m below it (one σ of a
  *       Gaussian). <b>dark</b> = m + 3σ (at least one bin above m), so the noise is transparent.
- *   <li><b>Bright</b>: the 99.5 percentile of the voxels above dark: the structures' top, a few hot
- *       voxels aside.
+ *   <li><b>Bright</b>: the 99.5 percentile of the voxels above dark: the structures' top; at most
+ *       the value that leaves ImageJ's 0.175 % of all voxels above it, so a few hot voxels do not
+ *       set it where the structures are small.
  *   <li><b>Opacity</b>: with the linear transfer function between them, every axis-parallel ray of
  *       the sample (along x, y and z, counted in samples of the finest voxel side, as the renderer
  *       steps at sample rate 1) sums its intensities S. A ray of constant opacity α composites to
@@ -257,7 +258,12 @@ public final class AutoLevels {
       under += hist[s];
     }
     double f = under / (double) n;
-    double bright = quantile(hist, n, f + 0.995 * (1 - f));
+    // Of the voxels above dark, the 99.5th percentile; but never among the top 0.175 % of all
+    // (ImageJ's saturated share on the bright side), so a few hot pixels cannot set it where
+    // the structures are small.
+    double bright =
+        Math.min(
+            quantile(hist, n, f + 0.995 * (1 - f)), quantile(hist, n, 1 - SATURATED_PERCENT / 200));
     return new double[] {dark, Math.max(bright, dark + 1)};
   }
 

@@ -158,4 +158,25 @@ class RawScaleUploadTest {
       assertEquals(-100 + 3 * i, pick.get("raw").get(0).asDouble(), 0, pick.toString());
     }
   }
+
+  @Test
+  void aStreamedSeriesWithAnotherValueRangeStartsANewImage() throws Exception {
+    int[] codes = new int[voxels()];
+    for (int i = 0; i < codes.length; i++) {
+      codes[i] = 100 + i;
+    }
+    try (ServerFixture f = new ServerFixture()) {
+      assertEquals(
+          200, RawHttp.post(f.port, "/loadfig", Multipart.CONTENT_TYPE, body(codes, "")).status());
+      // the same shape and format, streamed as floats over [-1, 1]
+      String extra = ", \"RawScale\": [[-1, " + 2.0 / 65535 + "]], \"ValueRange\": [[-1, 1]]";
+      RawHttp.Response r =
+          RawHttp.post(f.port, "/loadfig?time=0", Multipart.CONTENT_TYPE, body(codes, extra));
+      assertEquals(200, r.status(), r.text());
+      JsonNode range =
+          ServerFixture.json(RawHttp.get(f.port, "/info")).get("image").get("ValueRange");
+      assertEquals(-1, range.get(0).get(0).asDouble());
+      assertEquals(1, range.get(0).get(1).asDouble(), "not widened by the image before");
+    }
+  }
 }
