@@ -344,6 +344,17 @@ public final class ParamsJson {
     double dark = n.has("dark") ? number(p + ".dark", n.get("dark")) : c.dark();
     double medium = n.has("medium") ? number(p + ".medium", n.get("medium")) : c.medium();
     double bright = n.has("bright") ? number(p + ".bright", n.get("bright")) : c.bright();
+    // A level moved past the other, which the request leaves as it was (absent, or sent back
+    // unchanged, as MATLAB sends the whole set), pushes it along as the sliders do: a script
+    // written for levels 0…1 may set dark above the first look's bright. Both moved and
+    // crossed is still refused.
+    boolean darkKept = !n.has("dark") || dark == c.dark();
+    boolean brightKept = !n.has("bright") || bright == c.bright();
+    if (dark > bright && brightKept && !darkKept) {
+      bright = dark;
+    } else if (dark > bright && darkKept && !brightKept) {
+      dark = bright;
+    }
     c = c.withLevels(dark, medium, bright);
     // color_ is the original name; color is accepted too, color_ winning where both are sent.
     if (n.has("color_")) {

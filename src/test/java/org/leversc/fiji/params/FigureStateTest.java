@@ -198,6 +198,25 @@ class FigureStateTest {
   }
 
   @Test
+  void aLevelMovedPastTheOtherPushesItAlongUnlessBothMoved() throws Exception {
+    FigureModel m = model();
+    postRender(m, json("{\"dark\": 0.1, \"bright\": 0.3}"));
+    // dark alone past bright (also with bright sent back unchanged, as MATLAB does): pushed
+    postRender(m, json("{\"dark\": 0.5, \"bright\": 0.3}"));
+    assertEquals(0.5, m.state().render().get(0).dark());
+    assertEquals(0.5, m.state().render().get(0).bright());
+    postRender(m, json("{\"bright\": 0.2}"));
+    assertEquals(0.2, m.state().render().get(0).dark());
+    assertEquals(0.2, m.state().render().get(0).bright());
+    // both moved and crossed: refused, nothing changes
+    FigureState before = m.state();
+    org.junit.jupiter.api.Assertions.assertThrows(
+        InvalidParameterException.class,
+        () -> postRender(m, json("{\"dark\": 0.9, \"bright\": 0.4}")));
+    assertEquals(before.render(), m.state().render());
+  }
+
+  @Test
   void renderListsUpdateTheFirstChannelsAndAnObjectMeansChannelOne() throws Exception {
     FigureModel m = model();
     postRender(m, json("[{\"alpha\": 0.5}, {\"color\": [1, 1, 0], \"visible\": false}]"));
