@@ -12,9 +12,14 @@ classdef leversc < handle
   %   (x, y, z) of the viewer (0-based) is im(y+1, x+1, z+1, c). uint8 is sent as it is;
   %   logicals become 0/255; other types are sent at 16 bits where the viewer takes them and
   %   at 8 bits otherwise (imD.PixelFormat, below): uint16 and whole numbers in 0…65535 as
-  %   they are, other arrays each channel mapped from its own min…max.
-  %   imD (optional struct): PixelPhysicalSize [sx sy sz], ChannelNames (cell of strings),
-  %   PixelFormat ('auto', 'uint8' or 'uint16'), ValueRange (C×2, 16-bit uploads).
+  %   they are, other arrays shifted by each channel's minimum (whole numbers) or quantized
+  %   over its min…max, with the header's RawScale saying how, so that pick's raw and the
+  %   viewer's numbers are im's own values (within one 16-bit step for fractions).
+  %   imD (optional struct): PixelPhysicalSize [sx sy sz], PhysicalUnit ('µm' by default;
+  %   'nm', 'mm', 'voxels', …), ChannelNames (cell of strings), PixelFormat ('auto', 'uint8' or
+  %   'uint16'), ValueRange (C×2 in im's values, 16-bit uploads).
+  %   Without render settings the viewer chooses the first look (dark at the background,
+  %   bright near the top of the histogram, an opacity at which rays do not saturate).
   %
   %   When no viewer answers on the figure's port, `leverjs` is started (the command in
   %   LEVERSC_LEVERJS, else leverjs on PATH, else this project's scripts/leverjs), as the
@@ -195,7 +200,7 @@ classdef leversc < handle
     function p = pick(obj, x, y)
       %PICK  What lies under pixel (x, y) of the render area (0-based, x right, y down), on
       %   the sampling plane: struct with voxel [x y z] (0-based: im(y+1, x+1, z+1, :)),
-      %   inside, time, values (normalized per channel), raw, position.
+      %   inside, time, values (normalized per channel), raw (im's own values), position.
       p = obj.get_json(sprintf('/pick?x=%.17g&y=%.17g', x, y));
     end
 
@@ -417,12 +422,18 @@ classdef leversc < handle
       header.PixelPhysicalSize = leversc.voxel_size(imD);
       header.PixelFormat = format;
       header.NumberOfFrames = T;
+      if isstruct(imD) && isfield(imD, 'PhysicalUnit') && ~isempty(imD.PhysicalUnit)
+        header.PhysicalUnit = char(imD.PhysicalUnit);
+      end
       leversc.check_declared(imD, header);
       switch format
         case 'uint8'
           data = leversc.to_uint8(im);
         case 'uint16'
-          data = leversc.to_uint16(im);
+          [data, scale] = leversc.to_uint16(im);
+          if ~isempty(scale)
+            header.RawScale = num2cell(scale, 2);  % code q means offset + step·q (SPEC §6)
+          end
           if isstruct(imD) && isfield(imD, 'ValueRange') && ~isempty(imD.ValueRange)
             vr = double(imD.ValueRange);
             if ~isequal(size(vr), [C 2]) || any(vr(:, 1) > vr(:, 2))
@@ -474,22 +485,55 @@ classdef leversc < handle
       out = leversc.normalize(im, 255, 'uint8');
     end
 
-    function out = to_uint16(im)
-      %TO_UINT16  uint16 as it is, and any array of whole numbers in 0…65535 (camera counts
-      %   held as double, say) as those numbers: raw values kept. Logical as 0/65535; other
-      %   arrays each channel's min…max → 0…65535 over all time points.
+    function [out, scale] = to_uint16(im)
+      %TO_UINT16  The uint16 codes sent for im, and how they map back to im's values:
+      %   scale is C×2 [offset step] per channel (the header's RawScale: code q means
+      %   offset + step·q), or [] where the codes are the values. uint16, and arrays of whole
+      %   numbers in 0…65535 (camera counts held as double, say), are sent as they are;
+      %   logical as 0/65535. Other whole numbers whose channel range fits 65535 levels (int16,
+      %   int32, …) are shifted by the channel's minimum (exact); anything else is quantized
+      %   over the channel's min…max over all time points (within one step), non-finite values
+      %   as the minimum.
+      scale = [];
       if ~isa(im, 'uint16') && ~islogical(im) && isnumeric(im) && ~isempty(im)
         v = im(:);
         if all(v >= 0 & v <= 65535 & v == round(v))  % false for NaN and Inf
           out = uint16(im);
           return;
         end
+        [out, scale] = leversc.shift_or_quantize(im);
+        return;
       end
       out = leversc.normalize(im, 65535, 'uint16');
     end
   end
 
   methods (Static, Hidden)
+    function [out, scale] = shift_or_quantize(im)
+      sz = [size(im), ones(1, 5)];
+      out = zeros(sz(1:5), 'uint16');
+      scale = repmat([0 1], sz(4), 1);
+      for c = 1:sz(4)
+        ch = double(im(:, :, :, c, :));
+        finite = isfinite(ch);
+        if ~any(finite(:))
+          continue;
+        end
+        lo = min(ch(finite));
+        hi = max(ch(finite));
+        ch(~finite) = lo;
+        if hi - lo <= 65535 && all(ch(:) == round(ch(:)))
+          out(:, :, :, c, :) = uint16(ch - lo);
+          scale(c, :) = [lo 1];
+        elseif hi > lo
+          out(:, :, :, c, :) = uint16(round((ch - lo) * (65535 / (hi - lo))));
+          scale(c, :) = [lo (hi - lo) / 65535];
+        else
+          scale(c, :) = [lo 1];
+        end
+      end
+    end
+
     function frame = decode_png(bytes)
       %DECODE_PNG  An H×W×3 uint8 frame from PNG bytes (imread reads files only).
       tmp = [tempname() '.png'];

@@ -172,8 +172,12 @@ function uint16_layout()
   values = d(1:2:end) + 256 * d(2:2:end);
   check(min(values) == 0 && max(values) == 65535, 'fractions → 0…65535, got %d…%d', min(values), ...
       max(values));
-  check(isequal(leversc.to_uint16(int32([-1 5])), uint16([0 65535])), ...
-      'negative whole numbers are mapped');
+  [u, scale] = leversc.to_uint16(int32([-1 5]));
+  check(isequal(u, uint16([0 6])) && isequal(scale, [-1 1]), ...
+      'negative whole numbers are shifted by the minimum, RawScale [-1 1]');
+  [u, scale] = leversc.to_uint16([-0.5 1.5]);
+  check(isequal(u, uint16([0 65535])) && max(abs(scale - [-0.5 2 / 65535])) < 1e-15, ...
+      'fractions are quantized, RawScale [lo (hi - lo)/65535]');
 end
 
 function one_channel_header()

@@ -19,6 +19,7 @@ function failed = leversc_viewer_tests(figNumber, tokenFigure)
     'refusals are errors carrying the viewer''s message, and change nothing', @() refusals(ctx)
     'get_rendered_frame is H×W×3 uint8 of the drawn view', @() rendered_frame(ctx)
     'a uint16 upload is shown (at 16 bits, or at 8 after the viewer refused 16)', @() uint16_upload(ctx)
+    'double and int16 data: pick''s raw and /info''s ValueRange are the array''s own values', @() own_values(ctx)
     'with a token, requests carry it and requests without it are refused', @() token(ctx)
     'close stops the viewer leversc started', @() closes(ctx)
   };
@@ -272,6 +273,37 @@ function rendered_frame(ctx)
   lsc.viewParams.bgColor = [0; 0; 0];
   f = get_rendered_frame(lsc);
   check(isequal(squeeze(f(1, 1, :))', uint8([0 0 0])), 'each frame after its change');
+end
+
+function own_values(ctx)
+  lsc = viewer(ctx);
+  im = reshape(linspace(-1.25, 2.4354, 6 * 5 * 4), 6, 5, 4);  % y × x × z, fractions
+  im(2, 3, 2) = 2.4354;
+  image = lsc.show(im, struct('PhysicalUnit', 'mm'));
+  step = (max(im(:)) - min(im(:))) / 65535;
+  check(abs(image.ValueRange(1) - min(im(:))) <= step && abs(image.ValueRange(2) - max(im(:))) ...
+        <= step, 'ValueRange %s', mat2str(image.ValueRange));
+  check(strcmp(image.PhysicalUnit, 'mm'), 'PhysicalUnit %s', image.PhysicalUnit);
+  for z = 0:3
+    lsc.viewParams = struct('worldRot', reshape(eye(4), 16, 1), 'zoom', 0, 'pan', [0 0], ...
+                            'clipMode', 2, 'planeCenter', [2 2.5 z]);
+    for px = 10:19:86
+      p = lsc.pick(px + 0.5, 36.5);
+      if ~p.inside, continue; end
+      v = p.voxel(:)' + 1;
+      want = im(v(2), v(1), v(3));
+      check(abs(p.raw - want) <= step, 'voxel %s: raw %.17g, im has %.17g', mat2str(v - 1), ...
+            p.raw, want);
+    end
+  end
+  signed = int16(reshape(-300:7:(-300 + 7 * 59), 5, 4, 3));
+  lsc.show(signed, struct());
+  lsc.viewParams = struct('worldRot', reshape(eye(4), 16, 1), 'zoom', 0, 'pan', [0 0], ...
+                          'clipMode', 2, 'planeCenter', [1.5 2 1]);
+  p = lsc.pick(48, 36);
+  v = p.voxel(:)' + 1;
+  check(p.raw == double(signed(v(2), v(1), v(3))), 'int16: raw %g, im has %g', p.raw, ...
+        double(signed(v(2), v(1), v(3))));
 end
 
 function uint16_upload(ctx)

@@ -13,13 +13,15 @@ def is_lazy(image):
             and hasattr(image, "dtype") and hasattr(image, "__getitem__"))
 
 
-def axes_of(image, axes=None):
+def axes_of(image, axes=None, channels=None):
     """The axes of an array as a string of "t", "c", "z", "y", "x", one per dimension.
 
     Without ``axes``: an array's own ``dims`` (xarray) where it has them; else 5-D is
-    (t, c, z, y, x), 4-D is (c, z, y, x) and 3-D is (z, y, x). Anything else, and a 4-D array
-    whose first axis is too long to be channels, is refused with a message saying how to name
-    the axes.
+    (t, c, z, y, x) and 3-D is (z, y, x). A 4-D array is (c, z, y, x) only where that is not a
+    guess: its first axis has length 1, or ``channels`` (the number of channel names given)
+    says so; any other 4-D shape could be (t, z, y, x) as well and is refused with a message
+    that names ``axes=`` (SPEC §9). 2-D images and RGB(A) arrays (a last axis of 3 or 4 uint8
+    values) are refused with what to do instead, as is anything else.
     """
     shape = tuple(int(s) for s in image.shape)
     if axes is None and hasattr(image, "dims") and not isinstance(image, np.ndarray):
@@ -29,6 +31,16 @@ def axes_of(image, axes=None):
         if all(d in named for d in dims):
             axes = "".join(named[d] for d in dims)
     if axes is None:
+        dtype = np.dtype(getattr(image, "dtype", np.float64))
+        if len(shape) in (3, 4) and shape[-1] in (3, 4) and dtype == np.uint8:
+            kind = "RGB" if shape[-1] == 3 else "RGBA"
+            raise ValueError(
+                f"an array of shape {shape} with a last axis of {shape[-1]} uint8 values looks "
+                f"like {kind} colour: the viewer shows volumes of intensities, so say how to "
+                f"read it: axes=\"{'zyxc' if len(shape) == 4 else 'yxc'}\" shows the colour "
+                f"components as channels (a 2-D picture needs a z axis too: image[np.newaxis] "
+                f"with axes=\"zyxc\"), axes=\"{'tzyx' if len(shape) == 4 else 'zyx'}\" reads "
+                f"the last axis as x")
         if len(shape) == 5:
             axes = "tczyx"
         elif len(shape) == 3:
@@ -39,7 +51,16 @@ def axes_of(image, axes=None):
                     f"a 4-D array of shape {shape} is ambiguous: (c, z, y, x) would mean "
                     f"{shape[0]} channels (the viewer shows at most {MAX_CHANNELS}); if the first "
                     f"axis is time, say so with axes=\"tzyx\"")
+            if shape[0] > 1 and channels != shape[0]:
+                raise ValueError(
+                    f"a 4-D array of shape {shape} is ambiguous: its first axis of {shape[0]} "
+                    f"could be time points or channels; say which with axes=\"tzyx\" (time) or "
+                    f"axes=\"czyx\" (channels), or give {shape[0]} channel names")
             axes = "czyx"
+        elif len(shape) == 2:
+            raise ValueError(
+                f"a 2-D image of shape {shape} is not a volume: show it as one slice with "
+                f"image[np.newaxis] (shape {(1,) + shape}), or name its axes with axes=")
         else:
             raise ValueError(
                 f"image must be (t, c, z, y, x), (c, z, y, x) or (z, y, x), got shape {shape}; "
@@ -81,10 +102,12 @@ def time_point(image, axes, t):
 
 
 class Encoding:
-    """How one image's values go on the wire and come back (SPEC §2): uint8 as it is, bool as
-    0/255; uint16 as it is; int8/int16 shifted by the dtype's minimum; other integers shifted by
-    each channel's minimum where their range fits 65535 levels; anything else quantized onto
-    0…65535 over each channel's [min, max] (NaN as min)."""
+    """How one image's values go on the wire (SPEC §2, §6): uint8 as it is, bool as 0/255;
+    uint16 as it is; int8/int16 shifted by the dtype's minimum; other integers shifted by each
+    channel's minimum where their range fits 65535 levels; anything else quantized onto
+    0…65535 over each channel's [min, max] (NaN as min, which is always transparent). The
+    header's ``RawScale`` tells the viewer how to map the codes back, so everything it reports
+    (``/pick`` raw, ``ValueRange``, the window's numbers) is in the array's own values."""
 
     def __init__(self, dtype, lo=None, hi=None):
         self.dtype = np.dtype(dtype)
@@ -132,37 +155,37 @@ class Encoding:
         return np.clip(np.rint((p - lo) * 65535.0 / span), 0, 65535).astype(np.uint16)
 
     def value_range(self, channels):
-        """The header's ValueRange: fixed where the encoding fixes it (quantized data spans
-        0…65535 by construction), else None (the viewer measures the data)."""
+        """The header's ValueRange, in the array's own values: fixed where the encoding fixes
+        it (quantized data spans [lo, hi] by construction), else None (the viewer measures)."""
         if self.kind == "quantize":
-            return [[0, 65535]] * channels
+            return [[float(a), float(b)] for a, b in zip(self.lo, self.hi)]
         return None
 
-    def decode(self, raw):
-        """The array's own values from the raw values the viewer reports."""
-        if raw is None:
-            return None
-        r = np.asarray(raw, float)
-        if self.kind in ("uint8", "uint16"):
-            return r.tolist()
-        if self.kind == "bool":
-            return (r > 0).tolist()
+    def raw_scale(self, channels):
+        """The header's RawScale, [[offset, step], …]: code q on the wire means
+        offset + step·q; None where the codes are the values (uint8, uint16, bool)."""
         if self.kind == "shift":
             off = np.asarray(self.offset, float)
-            if off.shape[0] != r.shape[0]:
-                off = np.full(r.shape[0], float(np.iinfo(self.dtype).min))
-            return (r + off).tolist()
-        return (self.lo + r * (self.hi - self.lo) / 65535.0).tolist()
+            if off.shape[0] != channels:
+                off = np.full(channels, float(np.iinfo(self.dtype).min))
+            return [[float(o), 1.0] for o in off]
+        if self.kind == "quantize":
+            return [[float(a), float(b - a) / 65535.0 if b > a else 1.0]
+                    for a, b in zip(self.lo, self.hi)]
+        return None
 
 
-def channel_ranges(image, axes, frames):
-    """Each channel's finite [min, max] over all time points, reading one point at a time."""
+def channel_ranges(image, axes, frames, nan_counts=None):
+    """Each channel's finite [min, max] over all time points, reading one point at a time;
+    adds each channel's count of NaN voxels to ``nan_counts`` where given."""
     lo = hi = None
     for t in range(frames):
         p = time_point(image, axes, t).astype(np.float64)
         c = p.shape[0]
         flat = p.reshape(c, -1)
         fin = np.isfinite(flat)
+        if nan_counts is not None:
+            nan_counts += np.isnan(flat).sum(axis=1)
         pmin = np.array([flat[i][fin[i]].min() if fin[i].any() else np.inf for i in range(c)])
         pmax = np.array([flat[i][fin[i]].max() if fin[i].any() else -np.inf for i in range(c)])
         lo = pmin if lo is None else np.minimum(lo, pmin)
@@ -170,19 +193,3 @@ def channel_ranges(image, axes, frames):
     lo = np.where(np.isfinite(lo), lo, 0.0)
     hi = np.where(np.isfinite(hi), hi, lo)
     return lo, hi
-
-
-def saturated_levels(histogram, saturated=0.35):
-    """ImageJ's Auto contrast: the levels that leave ``saturated`` percent of the values
-    outside, half below and half above. ``histogram`` counts raw values 0…len−1; returns
-    (low, high) raw values."""
-    h = np.asarray(histogram, np.float64)
-    total = h.sum()
-    if total == 0:
-        return 0, len(h) - 1
-    cut = total * saturated / 200.0
-    cum = np.cumsum(h)
-    low = int(np.searchsorted(cum, cut, side="right"))
-    high = int(np.searchsorted(cum, total - cut, side="left"))
-    high = max(low, min(high, len(h) - 1))
-    return low, high

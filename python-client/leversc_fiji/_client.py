@@ -13,7 +13,7 @@ import warnings
 import numpy as np
 import requests
 
-from ._arrays import Encoding, axes_of, channel_ranges, is_lazy, saturated_levels, sizes, time_point
+from ._arrays import Encoding, axes_of, channel_ranges, is_lazy, sizes, time_point
 
 BASE_PORT = 3000
 CHANNELS_PER_PART = 4
@@ -212,20 +212,43 @@ class Viewer:
         """What the viewer says about itself and its image (``/info``)."""
         return self._get("/info")
 
-    def show(self, image, voxel_size=(1.0, 1.0, 1.0), names=None, axes=None, levels="auto"):
-        """Shows an array: (t, c, z, y, x), (c, z, y, x) or (z, y, x), or any layout named by
-        ``axes`` (e.g. ``"tzyx"``; an xarray's own ``dims`` are used where it has them).
+    def show(self, image, voxel_size=None, names=None, axes=None, levels="auto", scale=None,
+             unit=None):
+        """Shows an array: (t, c, z, y, x) or (z, y, x), a (c, z, y, x) array whose channels
+        are named (``names``) or have one axis of length 1, or any layout named by ``axes``
+        (e.g. ``"tzyx"``, ``"czyx"``; an xarray's own ``dims`` are used where it has them).
+        A 4-D array whose first axis could be time or channels is refused with a message
+        naming ``axes=``, never guessed; 2-D and RGB arrays are refused with what to do.
+
+        ``voxel_size`` is (x, y, z), as on the wire; ``scale`` is the same in napari's
+        (z, y, x) order (give one of them; default 1 each). ``unit`` names their length unit
+        ("µm" by default; "nm", "mm", "voxels", … and common spellings such as "um"): the
+        scale bar and ``/info`` say it.
 
         uint8 and bool are sent at 8 bits; every other dtype at 16 (SPEC §2): uint16 as it is,
         int8/int16 shifted by the dtype's minimum, other integers by each channel's minimum
-        where their range fits, floats quantized over each channel's range. ``pick`` maps raw
-        values back to the array's own. A time series goes in one request; a zarr, dask or
-        other lazy array is read and sent one time point at a time (``/loadfig?time=t``), never
-        as a whole. ``levels="auto"`` sets each channel's dark and bright from its histogram
-        (ImageJ's Auto: 0.35 % saturated); ``levels=None`` keeps the viewer's defaults.
-        Returns the viewer's description of the image.
+        where their range fits, floats quantized over each channel's range, with the header's
+        ``RawScale`` saying how: the viewer's readout, ``pick`` and ``ValueRange`` give the
+        array's own values (exact for integers, within one 16-bit step of the channel's range
+        for floats). NaN voxels are sent as the channel's minimum, which is always
+        transparent, and reported (a warning, and ``NaNVoxels`` per channel in the answer).
+        A time series goes in one request; a zarr, dask or other lazy array is read and sent
+        one time point at a time (``/loadfig?time=t``), never as a whole.
+
+        ``levels="auto"`` (or None) leaves the render settings to the viewer's first look
+        (SPEC §2: dark at the background, bright near the top of the histogram, an opacity at
+        which rays do not saturate); ``levels=(low, high)`` sets every channel's dark and
+        bright at those values of the array. Returns the viewer's description of the image.
         """
-        axes = axes_of(image, axes)
+        if scale is not None and voxel_size is not None:
+            raise ValueError("give voxel_size (x, y, z) or scale (z, y, x), not both")
+        if scale is not None:
+            if len(scale) != 3:
+                raise ValueError(f"scale must be three numbers (z, y, x), got {scale}")
+            voxel_size = tuple(scale)[::-1]
+        if voxel_size is None:
+            voxel_size = (1.0, 1.0, 1.0)
+        axes = axes_of(image, axes, channels=None if names is None else len(list(names)))
         n = sizes(image, axes)
         t_count, c, z, y, x = (n[a] for a in "tczyx")
         if names is None:
@@ -235,8 +258,11 @@ class Viewer:
             raise ValueError(f"{len(names)} names for {c} channels")
         if len(voxel_size) != 3 or not all(float(s) > 0 for s in voxel_size):
             raise ValueError(f"voxel_size must be three numbers > 0, got {voxel_size}")
-        if levels not in ("auto", None):
-            raise ValueError(f'levels must be "auto" or None, got {levels!r}')
+        if not (levels in ("auto", None) or (isinstance(levels, (tuple, list))
+                                             and len(levels) == 2)):
+            raise ValueError(f'levels must be "auto", None or (low, high), got {levels!r}')
+        if unit is not None and (not isinstance(unit, str) or not unit.strip()):
+            raise ValueError(f"unit must be a unit name such as \"µm\" or \"nm\", got {unit!r}")
         lazy = is_lazy(image)
         source = image if lazy else np.asarray(image)
         dtype = np.dtype(source.dtype)
@@ -245,34 +271,40 @@ class Viewer:
             if dtype != np.bool_:
                 raise TypeError(f"cannot show an image of dtype {dtype}")
         lo = hi = None
+        nans = np.zeros(c, np.int64)
         if Encoding.needs_range(dtype):
-            lo, hi = channel_ranges(source, axes, t_count)
+            lo, hi = channel_ranges(source, axes, t_count, nans)
         enc = Encoding(dtype, lo, hi)
         header = {"Dimensions": [x, y, z], "NumberOfChannels": c, "ChannelNames": names,
                   "PixelPhysicalSize": [float(s) for s in voxel_size],
                   "PixelFormat": "uint8" if enc.bits == 8 else "uint16"}
+        if unit is not None:
+            header["PhysicalUnit"] = unit.strip()
         if t_count > 1:
             header["NumberOfFrames"] = t_count
         vr = enc.value_range(c)
         if vr is not None:
             header["ValueRange"] = vr
-        hist = np.zeros((c, 256 if enc.bits == 8 else 65536), np.int64)
+        rs = enc.raw_scale(c)
+        if rs is not None:
+            header["RawScale"] = rs
 
         def encoded(t):
-            data = enc.encode(time_point(source, axes, t))
-            if levels == "auto":
-                for i in range(c):
-                    hist[i] += np.bincount(data[i].ravel(), minlength=hist.shape[1])
-            return data
+            return enc.encode(time_point(source, axes, t))
 
         if lazy and t_count > 1:
             for t in range(t_count):
                 img = self._post_loadfig(header, [encoded(t)], time=t)
         else:
             img = self._post_loadfig(header, [encoded(t) for t in range(t_count)])
-        self._encoding = enc
-        if levels == "auto":
-            self._auto_levels(hist, img)
+        if nans.any():
+            img["NaNVoxels"] = nans.tolist()
+            warnings.warn(
+                "NaN voxels, shown as empty: "
+                + ", ".join(f"{names[i]}: {int(k)}" for i, k in enumerate(nans) if k),
+                stacklevel=2)
+        if isinstance(levels, (tuple, list)):
+            self._set_levels(float(levels[0]), float(levels[1]), img)
         return img
 
     def open(self, path_or_url):
@@ -288,7 +320,6 @@ class Viewer:
         where = os.fspath(path_or_url)
         if "://" not in where:
             where = os.path.abspath(where)
-        self._encoding = None  # raw values come from the viewer as they are
         return self._post("/open", {"path": where})
 
     def _post_loadfig(self, header, points, time=None):
@@ -310,20 +341,18 @@ class Viewer:
         path = "/loadfig" if time is None else f"/loadfig?time={int(time)}"
         return self._request("POST", path, files=files).json()
 
-    def _auto_levels(self, hist, img):
-        ranges = img.get("ValueRange")
-        if not ranges:
-            return
+    def _set_levels(self, low, high, img):
+        """Every channel's dark and bright at two values of the array (its ValueRange)."""
         fields = []
-        for i, (lo, hi) in enumerate(ranges):
+        for lo, hi in img.get("ValueRange") or []:
             if not hi > lo:
                 fields.append({})
                 continue
-            a, b = saturated_levels(hist[i])
-            dark = min(1.0, max(0.0, (a - lo) / (hi - lo)))
-            bright = min(1.0, max(dark, (b - lo) / (hi - lo)))
+            dark = min(1.0, max(0.0, (low - lo) / (hi - lo)))
+            bright = min(1.0, max(dark, (high - lo) / (hi - lo)))
             fields.append({"dark": dark, "bright": bright})
-        self._post("/renderParams", fields)
+        if fields:
+            self._post("/renderParams", fields)
 
     @property
     def time(self):
@@ -454,13 +483,9 @@ class Viewer:
         """What lies under pixel (x, y) of the render area, on the sampling plane:
         ``{"voxel": [x, y, z], "inside": bool, "time": t, "values": [...], "raw": [...],
         "position": [...]}``; ``values`` normalized to [0, 1], ``raw`` the array's own values
-        (mapped back from what was sent: exact for integers, within one 16-bit level of the
-        channel's range for floats)."""
-        p = self._get("/pick", x=x, y=y)
-        enc = getattr(self, "_encoding", None)
-        if enc is not None and p.get("raw") is not None:
-            p["raw"] = enc.decode(p["raw"])
-        return p
+        as the viewer answers them (``show`` sends how to map its codes back: exact for
+        integers, within one 16-bit step of the channel's range for floats; bool as 0/255)."""
+        return self._get("/pick", x=x, y=y)
 
     def movie(self, path, fps=10, width=None, height=None):
         """A :class:`~leversc_fiji.Movie` that writes frames of this figure to ``path``

@@ -89,8 +89,9 @@ class TestParameters:
         whole["bgColor"] = [0.1, 0.2, 0.3]
         viewer.view = whole
         assert viewer.view["bgColor"] == [0.1, 0.2, 0.3] and viewer.view["zoom"] == 0.3
+        first = viewer.render[0]["alpha"]  # the first look's (SPEC §2)
         viewer.set_channel(1, alpha=0.4, color_=[1, 1, 0])
-        assert viewer.render[1]["alpha"] == 0.4 and viewer.render[0]["alpha"] == 1.0
+        assert viewer.render[1]["alpha"] == 0.4 and viewer.render[0]["alpha"] == first
         viewer.render = {"dark": 0.2}
         assert viewer.render[0]["dark"] == 0.2
         viewer.set_ui(sidebar="none")
@@ -156,7 +157,7 @@ class TestParameters:
 class TestMovies:
     @pytest.fixture(autouse=True)
     def image(self, viewer):
-        viewer.show(blobs(c=2, seed=5))
+        viewer.show(blobs(c=2, seed=5), axes="czyx")
 
     def turn(self, viewer, movie, steps):
         for k in range(steps):

@@ -56,7 +56,7 @@ def test_bad_movies_are_refused_naming_the_field():
 
 
 def test_a_saved_keyframe_movie_renders_from_its_first_to_its_last_keyframe(viewer, tmp_path):
-    viewer.show(blobs(c=2, seed=7))
+    viewer.show(blobs(c=2, seed=7), axes="czyx")
     m = movie(fps=4)
     m["keyframes"] = m["keyframes"][:2]
     m["keyframes"][0]["seconds"] = 1

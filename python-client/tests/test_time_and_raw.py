@@ -58,7 +58,7 @@ class TestTimeLapse:
         for (x, y, z) in VOXELS:
             assert pick_voxel(viewer, x, y, z)["raw"] == [float(s[1, 0, z, y, x])]
         f = np.random.default_rng(2).normal(0, 3, size=(2, 6, 8, 10)).astype(np.float32)
-        viewer.show(f, levels=None)  # (c, z, y, x)
+        viewer.show(f, axes="czyx")
         level = (f.max(axis=(1, 2, 3)) - f.min(axis=(1, 2, 3))) / 65535
         for (x, y, z) in VOXELS:
             raw = pick_voxel(viewer, x, y, z)["raw"]
@@ -76,7 +76,7 @@ class TestTimeLapse:
         img = viewer.show(zyxc, axes="zyxc", levels=None)
         assert img["NumberOfChannels"] == 3 and img["Dimensions"] == [10, 8, 6]
         assert pick_voxel(viewer, 9, 7, 5)["raw"] == zyxc[5, 7, 9].tolist()
-        for bad, msg in [(np.zeros((4, 5)), "got shape"), (np.zeros((2,) * 6), "got shape")]:
+        for bad, msg in [(np.zeros((4, 5)), "2-D image"), (np.zeros((2,) * 6), "got shape")]:
             with pytest.raises(ValueError, match=msg):
                 viewer.show(bad)
         with pytest.raises(ValueError, match="name 4 dimensions"):
@@ -106,20 +106,22 @@ class TestTimeLapse:
         assert still.reads == [data[0, 0].size]
 
 
-class TestAutoLevels:
-    def test_show_sets_dark_and_bright_from_the_histogram(self, viewer):
+class TestLevels:
+    def test_show_leaves_the_levels_to_the_first_look_or_sets_the_ones_given(self, viewer):
         rng = np.random.default_rng(6)
-        a = rng.integers(100, 2001, size=(8, 16, 16)).astype(np.uint16)
+        a = rng.normal(400, 20, size=(8, 16, 16))
+        a[2:6, 4:12, 4:12] += 1500  # a bright block on a noisy background
+        a = np.clip(a, 0, None).astype(np.uint16)
         a[0, 0, :3] = 65535  # three hot pixels
         img = viewer.show(a)
         lo, hi = img["ValueRange"][0]
         ch = viewer.render[0]
         dark_raw = lo + ch["dark"] * (hi - lo)
         bright_raw = lo + ch["bright"] * (hi - lo)
-        flat = np.sort(a.ravel())
-        cut = int(flat.size * 0.35 / 200)
-        assert abs(dark_raw - flat[cut]) <= 1
-        assert abs(bright_raw - flat[-cut - 1]) <= 1
-        assert bright_raw < 2001, "the hot pixels do not set the bright level"
-        viewer.show(a, levels=None)
-        assert viewer.render[0]["dark"] == 0 and viewer.render[0]["bright"] == 1
+        assert 400 + 2 * 20 < dark_raw < 1500, "dark above the background noise"
+        assert 1700 < bright_raw < 2200, "bright near the block's top, not the hot pixels"
+        assert 0 < ch["alpha"] < 1
+        viewer.show(a, levels=(500, 1000))
+        ch = viewer.render[0]
+        assert lo + ch["dark"] * (hi - lo) == pytest.approx(500)
+        assert lo + ch["bright"] * (hi - lo) == pytest.approx(1000)

@@ -62,7 +62,7 @@ def test_the_upload_encoding_matches_the_spec_and_the_original_client(octave):
 
 def test_the_client_drives_a_real_viewer(octave):
     try:
-        run_suite(octave, f"leversc_viewer_tests({VIEWER_FIGURE}, {TOKEN_FIGURE})", 11)
+        run_suite(octave, f"leversc_viewer_tests({VIEWER_FIGURE}, {TOKEN_FIGURE})", 12)
     finally:
         for figure in (VIEWER_FIGURE, TOKEN_FIGURE):
             assert not answers(figure), f"the suite left a viewer on figure {figure}"
