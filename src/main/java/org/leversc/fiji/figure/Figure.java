@@ -1,7 +1,13 @@
 package org.leversc.fiji.figure;
 
+import java.util.IdentityHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.LinkedBlockingQueue;
+import java.util.concurrent.ThreadPoolExecutor;
+import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicReference;
 import java.util.function.Consumer;
 import org.leversc.fiji.params.FigureModel;
@@ -43,6 +49,20 @@ public final class Figure implements AutoCloseable {
   private final Consumer<String> log;
   private final List<ChangeListener> listeners = new CopyOnWriteArrayList<>();
   private final RenderQueue queue;
+  private final BrickPlanner planner;
+
+  /**
+   * The multiresolution images this figure owns, by the coarsest-level volume a state shows them
+   * through (identity): the one shown, and one being shown while its state is committed. Guarded by
+   * itself. States hold only values; the images, which own loaders and caches, are held here.
+   */
+  private final Map<Volume, MultiResolutionImage> images = new IdentityHashMap<>();
+
+  /**
+   * Closes replaced images. Closing joins the brick loaders, which may wait on disk or network I/O,
+   * so it never runs on the thread that committed the change (an HTTP or Swing event thread).
+   */
+  private final ExecutorService closer;
 
   /** The render area's size; {@code generation} counts resizes. */
   private record ViewSize(int width, int height, long generation) {}
@@ -70,13 +90,83 @@ public final class Figure implements AutoCloseable {
     this.renderer = renderer;
     this.log = log;
     this.size = new AtomicReference<>(new ViewSize(viewWidth, viewHeight, 0));
-    this.queue = new RenderQueue("figure " + number, renderer, this::target, log);
-    BrickArrivals arrivals = new BrickArrivals(queue, log);
+    this.planner = new BrickPlanner(this::multiResolution, log);
+    this.queue = new RenderQueue("figure " + number, renderer, this::target, planner::scene, log);
+    planner.onArrival(queue::bricksArrived);
+    ThreadPoolExecutor c =
+        new ThreadPoolExecutor(
+            1,
+            1,
+            10,
+            TimeUnit.SECONDS,
+            new LinkedBlockingQueue<>(),
+            r -> {
+              Thread t = new Thread(r, "figure " + number + "-image-closer");
+              t.setDaemon(true);
+              return t;
+            });
+    c.allowCoreThreadTimeOut(true); // no thread while there is nothing to close
+    this.closer = c;
     model.addListener(
         (before, now, what) -> {
-          arrivals.follow(before.multiResolution(), now.multiResolution());
+          if (before.volume() != now.volume()) {
+            MultiResolutionImage old = release(before.volume());
+            planner.follow(old, multiResolution(now));
+            if (old != null) {
+              closeLater(old);
+            }
+          }
           changed();
         });
+  }
+
+  /**
+   * The multiresolution image the current state shows, or null for an in-core image. The figure
+   * owns it: do not close it.
+   */
+  public MultiResolutionImage multiResolution() {
+    return multiResolution(model.state());
+  }
+
+  /** The multiresolution image a state of this figure shows, or null. */
+  MultiResolutionImage multiResolution(FigureState s) {
+    if (!s.isMultiResolution()) {
+      return null;
+    }
+    synchronized (images) {
+      return images.get(s.volume());
+    }
+  }
+
+  /**
+   * For {@code /info} and the window: how many bricks of the multiresolution image a state shows
+   * failed to load and the first failure's message, or null where none did (or it is in core).
+   */
+  public String brickErrors(FigureState s) {
+    MultiResolutionImage image = multiResolution(s);
+    return image == null ? null : image.errorSummary();
+  }
+
+  /** Forgets the image shown through a volume; returns it, or null where none was. */
+  private MultiResolutionImage release(Volume v) {
+    if (v == null) {
+      return null;
+    }
+    synchronized (images) {
+      return images.remove(v);
+    }
+  }
+
+  /** Closes an image on the figure's closer thread, off every request and event thread. */
+  private void closeLater(MultiResolutionImage image) {
+    try {
+      closer.execute(image::close);
+    } catch (java.util.concurrent.RejectedExecutionException e) {
+      // The figure closed meanwhile and closes what it holds itself.
+      Thread t = new Thread(image::close, "figure " + number + "-image-closer");
+      t.setDaemon(true);
+      t.start();
+    }
   }
 
   /** The state and view size to draw now, read together. */
@@ -174,13 +264,21 @@ public final class Figure implements AutoCloseable {
 
   /**
    * Shows a multiresolution image (SPEC §2a): its coarsest level at once, finer bricks as they
-   * load. The figure owns the image from here and closes it once another image replaces it.
+   * load. The figure owns the image from here and closes it, on a thread of its own, once another
+   * image replaces it or the figure closes: this call never waits for a loader.
    */
   public void show(MultiResolutionImage image, FigureState.ImageLink link) {
-    long gpu = image.budgets().gpuBytes();
-    queue.setGpuBudget(gpu);
-    renderer.setBrickBudget(gpu);
-    model.update(s -> s.withImage(image, link));
+    synchronized (images) {
+      images.put(image.volume(), image); // before the commit: every frame of the state finds it
+    }
+    List<int[]> levels = image.resolutionLevels();
+    try {
+      model.update(s -> s.withImage(image.volume(), link, levels));
+    } catch (RuntimeException | Error e) {
+      release(image.volume());
+      closeLater(image);
+      throw e;
+    }
     log.accept("figure " + number + ": " + image.summary());
   }
 
@@ -301,7 +399,8 @@ public final class Figure implements AutoCloseable {
    */
   public PickResult pick(double x, double y) {
     RenderQueue.Target t = target();
-    return PickResult.of(t.state(), t.width(), t.height(), x + 0.5, y + 0.5);
+    return PickResult.of(
+        t.state(), multiResolution(t.state()), t.width(), t.height(), x + 0.5, y + 0.5);
   }
 
   /** Shortens how long captures wait, for tests. */
@@ -318,15 +417,23 @@ public final class Figure implements AutoCloseable {
     return queue.isClosed();
   }
 
-  /** Stops the render thread (after the frame it draws) and releases the renderer. */
+  /**
+   * Stops the render thread (after the frame it draws) and releases the renderer; the images the
+   * figure owns are closed on its closer thread, so this never waits for a loader either.
+   */
   @Override
   public void close() {
     if (queue.close()) {
       renderer.close();
-      MultiResolutionImage image = model.state().multiResolution();
-      if (image != null) {
-        image.close();
+      List<MultiResolutionImage> held;
+      synchronized (images) {
+        held = List.copyOf(images.values());
+        images.clear();
       }
+      for (MultiResolutionImage image : held) {
+        closeLater(image);
+      }
+      closer.shutdown(); // runs what was handed to it, then its thread ends
     }
   }
 }

@@ -25,9 +25,12 @@ public record PickResult(
    * The pick under a frame position of a state drawn at W×H (pixel units, pixel (i, j) centred at
    * (i + 0.5, j + 0.5)), in the image's own voxel grid, at the time point shown.
    *
+   * @param image the multiresolution image the state shows (raw values are read from its level 0),
+   *     or null for an in-core image
    * @return the pick, or null where the state shows no image
    */
-  public static PickResult of(FigureState s, int width, int height, double px, double py) {
+  public static PickResult of(
+      FigureState s, MultiResolutionImage image, int width, int height, double px, double py) {
     Volume v = s.volume();
     if (v == null) {
       return null;
@@ -39,7 +42,6 @@ public record PickResult(
     }
     double[] values = null;
     double[] raw = null;
-    MultiResolutionImage image = s.multiResolution();
     if (pick.inside() && image == null) {
       values = v.valuesAtSource(t, pick.position());
       raw = v.rawAtSource(t, pick.position());

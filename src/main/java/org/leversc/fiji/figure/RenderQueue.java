@@ -25,6 +25,15 @@ final class RenderQueue {
   /** What to draw: a state at a view size, and the figure version they make together. */
   record Target(FigureState state, int width, int height, long version) {}
 
+  /**
+   * The scene of a state at a frame size, with its bricks planned for a multiresolution image; null
+   * where the state shows no image (the figure's {@link BrickPlanner}).
+   */
+  @FunctionalInterface
+  interface Planner {
+    Scene scene(FigureState state, int width, int height);
+  }
+
   /** How long before its caller's deadline a capture waiting for bricks answers its preview. */
   private static final long GIVE_UP_MARGIN_MS = 1_000;
 
@@ -61,6 +70,7 @@ final class RenderQueue {
   private final String name;
   private final Renderer renderer;
   private final Supplier<Target> target;
+  private final Planner planner;
   private final Consumer<String> log;
   private final Thread thread;
   final List<FrameListener> frameListeners = new CopyOnWriteArrayList<>();
@@ -80,15 +90,20 @@ final class RenderQueue {
   private volatile boolean previewComplete = true;
   private volatile long timeoutMs = Figure.CAPTURE_TIMEOUT_MS;
   private volatile long arrivals; // bricks that arrived, counted (written holding work)
-  private volatile long gpuBudget = org.leversc.fiji.volume.multires.CacheBudgets.DEFAULT_GPU_BYTES;
   private volatile double previewScale = 1;
   private volatile long watchedAt = System.nanoTime() - 2 * WATCH_NANOS;
   private volatile boolean closed;
 
-  RenderQueue(String name, Renderer renderer, Supplier<Target> target, Consumer<String> log) {
+  RenderQueue(
+      String name,
+      Renderer renderer,
+      Supplier<Target> target,
+      Planner planner,
+      Consumer<String> log) {
     this.name = name;
     this.renderer = renderer;
     this.target = target;
+    this.planner = planner;
     this.log = log;
     thread = new Thread(this::loop, name + "-render");
     thread.setDaemon(true);
@@ -169,11 +184,6 @@ final class RenderQueue {
   /** How long captures wait (tests shorten it). */
   void setCaptureTimeout(long ms) {
     timeoutMs = ms;
-  }
-
-  /** The byte budget of the renderer's brick pool, which bounds each frame's brick selection. */
-  void setGpuBudget(long bytes) {
-    gpuBudget = bytes;
   }
 
   /**
@@ -486,9 +496,13 @@ final class RenderQueue {
     return d;
   }
 
-  /** Queues the next frame where this one lacked bricks and some arrived while it was drawn. */
+  /**
+   * Queues the next frame where this one lacked bricks and some arrived while it was drawn, or
+   * where the renderer left loaded bricks for the next frame (its per-frame upload budget was
+   * spent).
+   */
   private void redrawIfBricksCame(Capture drawn, long arrivedBefore) {
-    if (!drawn.complete() && arrivals != arrivedBefore) {
+    if (!drawn.complete() && (arrivals != arrivedBefore || !drawn.frame().allBricksDrawn())) {
       requestDraw();
     }
   }
@@ -505,7 +519,7 @@ final class RenderQueue {
     }
     Target t = target.get();
     FigureState s = t.state();
-    if (s.volume() == null || s.frames() < 2 || s.multiResolution() != null) {
+    if (s.volume() == null || s.frames() < 2 || s.isMultiResolution()) {
       return;
     }
     int next = (s.view().time() + 1) % s.frames();
@@ -525,10 +539,10 @@ final class RenderQueue {
 
   /** Renders a state at a size; for a multiresolution image with the bricks loaded so far. */
   private Capture renderNow(FigureState s, int w, int h) {
-    Scene scene = BrickFrames.of(s, Scene.of(s, w, h), gpuBudget);
+    Scene scene = planner.scene(s, w, h);
     if (scene != null) {
       Frame drawn = renderer.render(scene);
-      boolean complete = BrickFrames.complete(scene) && drawn.allBricksDrawn();
+      boolean complete = BrickPlanner.complete(scene) && drawn.allBricksDrawn();
       return new Capture(Overlays.draw(drawn, s), complete); // overlays on GL and CPU alike
     }
     int packed = 0;

@@ -282,7 +282,7 @@ public final class FigureServer implements AutoCloseable {
     o.put("pid", ProcessHandle.current().pid());
     FigureState s = figure.state();
     Volume v = s.volume();
-    o.set("image", v == null ? null : imageInfo(s));
+    o.set("image", v == null ? null : imageInfo(figure, s));
     return o;
   }
 
@@ -290,11 +290,11 @@ public final class FigureServer implements AutoCloseable {
    * The {@code /info} image of the image a state shows: for a multiresolution image also {@code
    * OutOfCore} and, where bricks could not be read, {@code Errors} saying which.
    */
-  static ObjectNode imageInfo(FigureState s) {
+  static ObjectNode imageInfo(Figure figure, FigureState s) {
     ObjectNode image = imageInfo(s.volume(), ImageLevels.of(s));
-    if (s.multiResolution() != null) {
+    if (s.isMultiResolution()) {
       image.put("OutOfCore", true);
-      String errors = s.multiResolution().errorSummary(); // a corrupt or unreadable chunk
+      String errors = figure.brickErrors(s); // a corrupt or unreadable chunk
       if (errors != null) {
         image.put("Errors", errors);
       }

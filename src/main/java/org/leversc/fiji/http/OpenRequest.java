@@ -7,7 +7,6 @@ import java.util.concurrent.Semaphore;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.MultiResolutionShower;
 import org.leversc.fiji.params.FigureState;
-import org.leversc.fiji.params.ImageLevels;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.multires.MultiResolutionSource;
 
@@ -80,8 +79,8 @@ final class OpenRequest {
       // source has), unless another image replaced it meanwhile.
       FigureState now = figure.state();
       return now.link().source() == source
-          ? FigureServer.imageInfo(now)
-          : FigureServer.imageInfo(v, ImageLevels.of(source));
+          ? FigureServer.imageInfo(figure, now)
+          : FigureServer.imageInfo(v, source.resolutionLevels());
     } finally {
       running.release();
     }

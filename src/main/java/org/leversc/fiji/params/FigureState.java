@@ -6,7 +6,6 @@ import java.util.List;
 import java.util.Objects;
 import org.leversc.fiji.volume.ChannelInfo;
 import org.leversc.fiji.volume.Volume;
-import org.leversc.fiji.volume.multires.MultiResolutionImage;
 
 /**
  * Everything a figure shows, as one immutable value: the image (with where it came from), the view,
@@ -18,7 +17,7 @@ public final class FigureState {
 
   private final long version;
   private final Volume volume;
-  private final MultiResolutionImage multiResolution;
+  private final int[][] levelDims; // multiresolution: [X, Y, Z] per level; null in core
   private final ImageLink link;
   private final ViewParams view;
   private final List<ChannelParams> render;
@@ -40,14 +39,14 @@ public final class FigureState {
   private FigureState(
       long version,
       Volume volume,
-      MultiResolutionImage multiResolution,
+      int[][] levelDims,
       ImageLink link,
       ViewParams view,
       List<ChannelParams> render,
       UiParams ui) {
     this.version = version;
     this.volume = volume;
-    this.multiResolution = multiResolution;
+    this.levelDims = levelDims;
     this.link = link;
     this.view = view;
     this.render = List.copyOf(render);
@@ -82,16 +81,32 @@ public final class FigureState {
   }
 
   /**
-   * The multiresolution image shown (SPEC §2a), whose coarsest level is {@link #volume()}; null for
-   * an in-core image.
+   * Whether the image shown is multiresolution (SPEC §2a): {@link #volume()} is its coarsest level
+   * and finer bricks are drawn over it. The image itself, which owns loaders and caches, is held by
+   * the figure; the state holds only its levels.
    */
-  public MultiResolutionImage multiResolution() {
-    return multiResolution;
+  public boolean isMultiResolution() {
+    return levelDims != null;
   }
 
   /** Resolution levels of the image shown: the multiresolution image's, else 1. */
   public int levels() {
-    return multiResolution == null ? 1 : multiResolution.grid().levels();
+    return levelDims == null ? 1 : levelDims.length;
+  }
+
+  /**
+   * [X, Y, Z] of each level of a multiresolution image, finest first (copies); null for an in-core
+   * image.
+   */
+  public List<int[]> resolutionLevels() {
+    if (levelDims == null) {
+      return null;
+    }
+    List<int[]> out = new ArrayList<>(levelDims.length);
+    for (int[] d : levelDims) {
+      out.add(d.clone());
+    }
+    return out;
   }
 
   /** Where the image came from ({@link ImageLink#NONE} for uploads and empty figures). */
@@ -147,13 +162,25 @@ public final class FigureState {
   }
 
   /**
-   * A new multiresolution image, as {@link #withImage} shows its coarsest level; a fixed {@code
-   * level} the new image does not have becomes "auto".
+   * A new multiresolution image, as {@link #withImage} shows its coarsest level {@code coarsest}; a
+   * fixed {@code level} the new image does not have becomes "auto".
+   *
+   * @param levels [X, Y, Z] of each level, finest first (level 0 is {@code coarsest}'s source grid)
    */
-  public FigureState withImage(MultiResolutionImage image, ImageLink newLink) {
-    FigureState s = withImage(image.volume(), newLink);
-    ViewParams nv = s.view.level() >= image.grid().levels() ? s.view.withLevel(-1) : s.view;
-    return new FigureState(version, s.volume, image, s.link, nv, s.render, ui);
+  public FigureState withImage(Volume coarsest, ImageLink newLink, List<int[]> levels) {
+    if (levels.isEmpty()) {
+      throw new IllegalArgumentException("a multiresolution image needs at least one level");
+    }
+    int[][] dims = new int[levels.size()][];
+    for (int l = 0; l < dims.length; l++) {
+      if (levels.get(l).length != 3) {
+        throw new IllegalArgumentException("level " + l + " needs [X, Y, Z]");
+      }
+      dims[l] = levels.get(l).clone();
+    }
+    FigureState s = withImage(coarsest, newLink);
+    ViewParams nv = s.view.level() >= dims.length ? s.view.withLevel(-1) : s.view;
+    return new FigureState(version, s.volume, dims, s.link, nv, s.render, ui);
   }
 
   /**
@@ -167,7 +194,7 @@ public final class FigureState {
         || !Arrays.equals(v.sourceGeometry().dims(), volume.sourceGeometry().dims())) {
       throw new IllegalArgumentException("new voxel data must have the shape of the image shown");
     }
-    if (multiResolution != null) {
+    if (levelDims != null) {
       throw new IllegalArgumentException(
           "the image shown is multiresolution; its time points cannot be replaced one at a time");
     }
@@ -184,7 +211,7 @@ public final class FigureState {
           "viewParams.level",
           "must be \"auto\" or a level from 0 to " + (levels() - 1) + ", got " + v.level());
     }
-    return new FigureState(version, volume, multiResolution, link, v, render, ui);
+    return new FigureState(version, volume, levelDims, link, v, render, ui);
   }
 
   /**
@@ -201,7 +228,7 @@ public final class FigureState {
     for (int i = 0; i < channelParams.size(); i++) {
       channelParams.get(i).validate(i);
     }
-    return new FigureState(version, volume, multiResolution, link, view, channelParams, ui);
+    return new FigureState(version, volume, levelDims, link, view, channelParams, ui);
   }
 
   /** One channel's render parameters (0-based index). */
@@ -217,7 +244,7 @@ public final class FigureState {
 
   public FigureState withUi(UiParams u) {
     return new FigureState(
-        version, volume, multiResolution, link, view, render, Objects.requireNonNull(u, "ui"));
+        version, volume, levelDims, link, view, render, Objects.requireNonNull(u, "ui"));
   }
 
   /** The default camera and plane; background, clip, sample rate, time and render mode kept. */
@@ -234,13 +261,13 @@ public final class FigureState {
 
   /** This state as committed with a version (for the model only). */
   FigureState withVersion(long v) {
-    return new FigureState(v, volume, multiResolution, link, view, render, ui);
+    return new FigureState(v, volume, levelDims, link, view, render, ui);
   }
 
   /** Whether two states show the same thing (versions aside). */
   boolean sameContent(FigureState o) {
     return volume == o.volume
-        && multiResolution == o.multiResolution
+        && Arrays.deepEquals(levelDims, o.levelDims)
         && link.equals(o.link)
         && view.equals(o.view)
         && render.equals(o.render)

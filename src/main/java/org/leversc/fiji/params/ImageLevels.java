@@ -1,8 +1,6 @@
 package org.leversc.fiji.params;
 
-import java.util.ArrayList;
 import java.util.List;
-import org.leversc.fiji.volume.multires.MultiResolutionSource;
 
 /**
  * The resolution levels of the image a state shows (SPEC §2a): the [X, Y, Z] of each level, finest
@@ -17,25 +15,13 @@ public final class ImageLevels {
 
   /** Each level's [X, Y, Z], finest first; empty while the figure shows no image. */
   public static List<int[]> of(FigureState s) {
-    if (s.multiResolution() != null) { // its grid: the source's levels and any derived ones
-      return s.multiResolution().resolutionLevels();
-    }
-    if (s.link().source() instanceof MultiResolutionSource m) { // shown some other way
-      return of(m);
+    if (s.isMultiResolution()) { // its grid: the source's levels and any derived ones
+      return s.resolutionLevels();
     }
     if (s.volume() == null) {
       return List.of();
     }
     return List.of(s.volume().sourceGeometry().dims());
-  }
-
-  /** A source's levels' [X, Y, Z], finest first. */
-  public static List<int[]> of(MultiResolutionSource m) {
-    List<int[]> out = new ArrayList<>();
-    for (int l = 0; l < m.levels(); l++) {
-      out.add(m.dims(l).clone());
-    }
-    return out;
   }
 
   /** The number of levels {@code viewParams.level} may choose from (1 while empty). */

@@ -31,7 +31,7 @@ final class BrickSampler extends CpuRenderer.Sampler {
     BrickView view = scene.bricks();
     grid = view.grid();
     level0 = grid.level(0);
-    pages = new BrickPages(view, scene.view().time());
+    pages = scene.plan().pages(scene.view().time());
     bricks = view.bricks();
     brickScale = 1.0 / scene.volume().maxRaw();
     layout = scene.volume().layout();

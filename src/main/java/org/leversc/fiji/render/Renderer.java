@@ -27,19 +27,6 @@ public interface Renderer extends AutoCloseable {
    */
   default void prefetch(Scene scene) {}
 
-  /**
-   * The bytes of multiresolution bricks this renderer may keep for its frames (SPEC §2a's GPU
-   * cache, {@code CacheBudgets.gpuBytes}). Does nothing by default: the CPU reference samples the
-   * bricks of each scene where they are and keeps none; the GL renderer keeps them on the GPU.
-   *
-   * @throws IllegalArgumentException where bytes is not positive
-   */
-  default void setBrickBudget(long bytes) {
-    if (bytes < 1) {
-      throw new IllegalArgumentException("brick budget must be positive, got " + bytes);
-    }
-  }
-
   @Override
   void close();
 }

@@ -16,8 +16,9 @@ import org.leversc.fiji.volume.multires.BrickView;
  * @param planeGrid whether the yellow sampling-plane grid is drawn
  * @param width frame width in pixels
  * @param height frame height in pixels
- * @param bricks for a multiresolution image, the finer bricks this frame draws over the volume
- *     (which then holds the coarsest level); null for an in-core image
+ * @param plan for a multiresolution image, the finer bricks this frame draws over the volume (which
+ *     then holds the coarsest level), their page table and the GPU budgets; null for an in-core
+ *     image
  */
 public record Scene(
     Volume volume,
@@ -26,7 +27,7 @@ public record Scene(
     boolean planeGrid,
     int width,
     int height,
-    BrickView bricks) {
+    BrickPlan plan) {
 
   public Scene {
     if (channels.size() != volume.channels()) {
@@ -61,23 +62,33 @@ public record Scene(
   }
 
   public Scene withSize(int w, int h) {
-    return new Scene(volume, view, channels, planeGrid, w, h, bricks);
+    return new Scene(volume, view, channels, planeGrid, w, h, plan);
   }
 
   public Scene withView(ViewParams v) {
-    return new Scene(volume, v, channels, planeGrid, width, height, bricks);
+    return new Scene(volume, v, channels, planeGrid, width, height, plan);
   }
 
   public Scene withChannels(List<ChannelParams> c) {
-    return new Scene(volume, view, c, planeGrid, width, height, bricks);
+    return new Scene(volume, view, c, planeGrid, width, height, plan);
   }
 
-  /** The same frame drawing these bricks (null: none). */
+  /** The bricks this frame draws over the volume, or null for an in-core image. */
+  public BrickView bricks() {
+    return plan == null ? null : plan.view();
+  }
+
+  /** The same frame drawing these bricks under the default budgets (null: none). */
   public Scene withBricks(BrickView b) {
-    return new Scene(volume, view, channels, planeGrid, width, height, b);
+    return withPlan(b == null ? null : BrickPlan.of(b));
+  }
+
+  /** The same frame drawing what a brick plan says (null: an in-core frame). */
+  public Scene withPlan(BrickPlan p) {
+    return new Scene(volume, view, channels, planeGrid, width, height, p);
   }
 
   public Scene withPlaneGrid(boolean grid) {
-    return new Scene(volume, view, channels, grid, width, height, bricks);
+    return new Scene(volume, view, channels, grid, width, height, plan);
   }
 }

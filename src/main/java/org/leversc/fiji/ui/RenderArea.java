@@ -116,8 +116,7 @@ public final class RenderArea extends JLayeredPane {
    * (drawn from a coarser level there), naming the first; hides it otherwise.
    */
   private void showFailures() {
-    org.leversc.fiji.volume.multires.MultiResolutionImage image = figure.state().multiResolution();
-    String text = image == null ? null : image.errorSummary();
+    String text = figure.brickErrors(figure.state());
     if (text == null) {
       warning.setVisible(false);
       return;
@@ -187,7 +186,7 @@ public final class RenderArea extends JLayeredPane {
     mouseX = x;
     mouseY = y;
     double scale = deviceScale();
-    if (figure.state().multiResolution() == null) {
+    if (!figure.state().isMultiResolution()) {
       applyReadout(figure.pick(x * scale, y * scale));
       return;
     }

@@ -494,7 +494,6 @@ public final class Benchmarks {
     Scene bricked = b;
     Scene inCore = p.levelScene(0, bricked);
     gl.setEmptySpaceSkipping(false);
-    gl.setBrickBudget(org.leversc.fiji.volume.multires.CacheBudgets.DEFAULT_GPU_BYTES);
     long t0 = System.nanoTime();
     gl.render(bricked);
     double first = (System.nanoTime() - t0) / 1e6;

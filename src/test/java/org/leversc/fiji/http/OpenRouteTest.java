@@ -6,7 +6,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import java.io.IOException;
-import java.io.UncheckedIOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
@@ -20,7 +19,7 @@ import org.leversc.fiji.figure.MultiResolutionShower;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.render.CpuRenderer;
 import org.leversc.fiji.volume.Volume;
-import org.leversc.fiji.volume.VoxelSource;
+import org.leversc.fiji.volume.multires.CacheBudgets;
 import org.leversc.fiji.volume.multires.FakePyramid;
 import org.leversc.fiji.volume.multires.MultiResolutionSource;
 
@@ -43,49 +42,9 @@ class OpenRouteTest {
     return p;
   }
 
-  /** Shows the coarsest level in core: enough to stand for the figure's own showing here. */
+  /** Shows the source as every entry point does, with small caches. */
   private static Volume showCoarsest(Figure f, MultiResolutionSource s, FigureState.ImageLink l) {
-    int level = s.levels() - 1;
-    int[] d = s.dims(level);
-    VoxelSource coarse =
-        new VoxelSource() {
-          public int sizeX() {
-            return d[0];
-          }
-
-          public int sizeY() {
-            return d[1];
-          }
-
-          public int sizeZ() {
-            return d[2];
-          }
-
-          public int channels() {
-            return s.channels();
-          }
-
-          public int frames() {
-            return s.frames();
-          }
-
-          public double[] voxelSize() {
-            return s.voxelSize(level);
-          }
-
-          public String channelName(int c) {
-            return s.channelInfo().get(c).name();
-          }
-
-          public void readPlane(int t, int c, int z, float[] dest) {
-            try {
-              s.read(level, t, c, new int[] {0, 0, z}, new int[] {d[0], d[1], 1}, dest);
-            } catch (IOException e) {
-              throw new UncheckedIOException(e);
-            }
-          }
-        };
-    return f.show(coarse, l);
+    return MultiResolutionShower.standard(new CacheBudgets(8L << 20, 8L << 20)).show(f, s, l);
   }
 
   private int start(OpenPolicy policy, MultiResolutionShower shower) {

@@ -73,7 +73,9 @@ class ViewLevelTest {
   @Test
   void aMultiresolutionImageAllowsEachOfItsLevels() {
     FakePyramid p = new FakePyramid("p", 100, 60, 20, 3);
-    FigureState s = FigureState.of(VOLUME).withImage(VOLUME, new FigureState.ImageLink("p", p));
+    FigureState s =
+        FigureState.of(VOLUME)
+            .withImage(VOLUME, new FigureState.ImageLink("p", p), p.resolutionLevels());
     ViewParams v = s.view();
     ImageLevels.requireValid(v.withLevel(2), s);
     ImageLevels.requireValid(v.withLevel(ViewParams.LEVEL_AUTO), s);
@@ -108,7 +110,9 @@ class ViewLevelTest {
     assertEquals(1, inCore.size());
     assertArrayEquals(new int[] {10, 7, 4}, inCore.get(0));
     FakePyramid p = new FakePyramid("p", 100, 60, 20, 3);
-    FigureState s = FigureState.of(VOLUME).withImage(VOLUME, new FigureState.ImageLink("p", p));
+    FigureState s =
+        FigureState.of(VOLUME)
+            .withImage(VOLUME, new FigureState.ImageLink("p", p), p.resolutionLevels());
     List<int[]> levels = ImageLevels.of(s);
     assertEquals(3, levels.size());
     assertArrayEquals(new int[] {100, 60, 20}, levels.get(0));

@@ -15,6 +15,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import org.leversc.fiji.render.BrickPages;
+import org.leversc.fiji.render.BrickPlan;
 import org.leversc.fiji.volume.ChannelLayout;
 import org.leversc.fiji.volume.multires.Brick;
 import org.leversc.fiji.volume.multires.BrickGrid;
@@ -24,14 +25,17 @@ import org.leversc.fiji.volume.multires.BrickView;
 /**
  * The GPU brick pool of one context: a 3-D texture atlas of {@link BrickGrid#PADDED}³ slots per
  * group of four channels (16-bit normalized R/RG/RGB/RGBA, linear filtering), bricks uploaded once
- * by key and kept across frames, the least recently drawn evicted first once the slots the byte
- * budget allows are taken; and the page table texture of each frame.
+ * by key and kept across frames, the least recently drawn evicted first once every slot is taken;
+ * and the page table texture of each frame.
  *
- * <p>The atlas grows as frames need more slots (doubling, up to the budget); growing drops what it
- * held, which the frame then uploads again. A frame never evicts a brick it draws itself: where the
- * budget holds fewer bricks than a view names, the ones named last (the farthest, in a {@link
- * org.leversc.fiji.render.BrickSelection}'s order) get no slot and are drawn from the in-core
- * volume instead, and {@link Frame#missing} says how many.
+ * <p>The atlas is allocated once per image and budget ({@link BrickPlan#gpuBytes()}), with as many
+ * slots as the budget holds (fewer where the image has fewer bricks), so it never grows and never
+ * drops what it holds. Each frame uploads at most {@link BrickPlan#uploadBytes()} of new bricks (at
+ * least one), nearest first: the rest are drawn from the in-core volume this frame, {@link
+ * Frame#missing} counts them, and the next frame uploads the next ones. A frame never evicts a
+ * brick it draws itself: where the budget holds fewer bricks than a view names, the ones named last
+ * (the farthest, in a {@link org.leversc.fiji.render.BrickSelection}'s order) get no slot and are
+ * drawn from the in-core volume instead.
  */
 final class BrickPool {
 
@@ -49,8 +53,8 @@ final class BrickPool {
   /** Slots along each side of the atlas an entry can name (9 bits each). */
   static final int MAX_SLOTS_PER_AXIS = 511;
 
-  private final long budget;
   private final int maxTexture;
+  private long budget;
   private BrickGrid grid;
   private int channels;
   private int[] atlas; // texture per channel group, null until first needed
@@ -61,53 +65,54 @@ final class BrickPool {
   private final ArrayDeque<Integer> free = new ArrayDeque<>();
   private int pageTexture;
   private int uploads;
+  private int lastUploads;
 
   /**
-   * @param budget bytes of brick data the atlas may hold
    * @param maxTexture the context's largest 3-D texture side
    */
-  BrickPool(long budget, int maxTexture) {
-    this.budget = budget;
+  BrickPool(int maxTexture) {
     this.maxTexture = maxTexture;
   }
 
-  /** What one frame samples: the page table's geometry and whether some brick had no slot. */
-  record Frame(BrickPages pages, int missing) {}
+  /**
+   * What one frame samples: the page table's geometry, how many bricks had no slot or did not fit
+   * the frame's upload budget, and how many it uploaded.
+   */
+  record Frame(BrickPages pages, int missing, int uploaded) {}
 
   /** Bytes one slot takes for this many channels. */
   static long slotBytes(int channels) {
-    return (long) BrickGrid.PADDED * BrickGrid.PADDED * BrickGrid.PADDED * channels * 2;
+    return BrickPlan.brickBytes(channels);
   }
 
-  /** The most slots the budget and the texture size allow for this many channels. */
-  long maxSlots(int channels) {
+  /** The most slots a budget and the texture size allow for this many channels. */
+  long maxSlots(long bytes, int channels) {
     long perAxis = perAxis();
-    return Math.min(perAxis * perAxis * perAxis, budget / slotBytes(channels));
+    return Math.min(perAxis * perAxis * perAxis, bytes / slotBytes(channels));
   }
 
   /**
-   * Makes every non-empty brick of the view resident where slots allow (uploading the new ones) and
-   * uploads the frame's page table; binds nothing.
+   * Makes the plan's non-empty bricks resident where slots and the frame's upload budget allow
+   * (uploading the new ones, nearest first) and uploads the frame's page table; binds nothing.
+   *
+   * @param frames the image's time points (with the grid, they bound the bricks there can be)
    */
-  Frame prepare(GL3 gl, BrickView view, int time, int volumeChannels) {
-    BrickPages pages = new BrickPages(view, time); // checks the view before the GL is touched
-    if (view.grid() != grid || volumeChannels != channels) {
+  Frame prepare(GL3 gl, BrickPlan plan, int time, int volumeChannels, int frames) {
+    BrickView view = plan.view();
+    BrickPages pages = plan.pages(time); // checks the view before the GL is touched
+    if (view.grid() != grid || volumeChannels != channels || plan.gpuBytes() != budget) {
       clear(gl);
       grid = view.grid();
       channels = volumeChannels;
+      budget = plan.gpuBytes();
     }
     List<Brick> bricks = view.bricks();
-    int needed = 0;
-    for (Brick b : bricks) {
-      if (!b.empty()) {
-        needed++;
-      }
+    if (atlas == null && bricks.stream().anyMatch(b -> !b.empty())) {
+      allocate(gl, (int) Math.min(maxSlots(budget, channels), bricksOf(grid, frames)));
     }
-    long most = maxSlots(channels);
-    int capacity = slotsX * slotsY * slotsZ;
-    if (needed > capacity && capacity < most) {
-      grow(gl, (int) Math.min(most, Math.max(needed, Math.max(16L, 2L * capacity))));
-    }
+    int uploadsLeft =
+        (int) Math.min(Integer.MAX_VALUE, BrickPlan.bricksWithin(plan.uploadBytes(), channels));
+    int before = uploads;
     int[] entry = new int[bricks.size()];
     Set<BrickKey> drawn = new HashSet<>();
     int missing = 0;
@@ -117,7 +122,7 @@ final class BrickPool {
         entry[i] = ENTRY_EMPTY;
         continue;
       }
-      int slot = slotFor(gl, b, drawn);
+      int slot = slotFor(gl, b, drawn, uploads - before < uploadsLeft);
       if (slot < 0) {
         entry[i] = ENTRY_NONE;
         missing++;
@@ -126,7 +131,17 @@ final class BrickPool {
       }
     }
     uploadPages(gl, pages, entry);
-    return new Frame(pages, missing);
+    lastUploads = uploads - before;
+    return new Frame(pages, missing, lastUploads);
+  }
+
+  /** Bricks of every level and time point of a grid (the most an image can ever need). */
+  private static long bricksOf(BrickGrid grid, int frames) {
+    long n = 0;
+    for (int l = 0; l < grid.levels(); l++) {
+      n += (long) grid.bricks(l, 0) * grid.bricks(l, 1) * grid.bricks(l, 2);
+    }
+    return Math.max(1, n * Math.max(1, frames));
   }
 
   private int perAxis() {
@@ -141,13 +156,19 @@ final class BrickPool {
     return ((level + 1) << 27) | (z << 18) | (y << 9) | x;
   }
 
-  /** The brick's slot, uploading it where it is new; −1 where no slot can be had. */
-  private int slotFor(GL3 gl, Brick b, Set<BrickKey> drawn) {
+  /**
+   * The brick's slot, uploading it where it is new and {@code mayUpload}; −1 where no slot can be
+   * had or the frame's uploads are spent.
+   */
+  private int slotFor(GL3 gl, Brick b, Set<BrickKey> drawn, boolean mayUpload) {
     BrickKey k = b.key();
     Integer slot = resident.get(k); // touches it: most recently used
     if (slot != null) {
       drawn.add(k);
       return slot;
+    }
+    if (!mayUpload || atlas == null) {
+      return -1;
     }
     if (free.isEmpty()) {
       // The least recently used brick not drawn in this frame gives up its slot.
@@ -222,12 +243,12 @@ final class BrickPool {
   }
 
   /**
-   * Replaces the atlas by an emptied one of about {@code slots} slots: as many where the texture
-   * size and budget allow them in a box of slots, never more than the budget holds.
+   * Allocates the atlas once, with about {@code slots} slots: as many where the texture size and
+   * budget allow them in a box of slots, never more than the budget holds.
    */
-  private void grow(GL3 gl, int slots) {
+  private void allocate(GL3 gl, int slots) {
     deleteAtlas(gl);
-    long most = maxSlots(channels);
+    long most = maxSlots(budget, channels);
     int perAxis = perAxis();
     slotsX = Math.max(1, Math.min(perAxis, slots));
     slotsZ = (int) Math.max(1, Math.min(perAxis, ceilDiv(slots, (long) slotsX * perAxis)));
@@ -318,9 +339,12 @@ final class BrickPool {
     return new int[] {n * slotsX, n * slotsY, n * slotsZ};
   }
 
-  /** Bricks resident now, and bricks uploaded so far (tests and benchmarks). */
+  /**
+   * Bricks resident now, bricks uploaded so far, bricks the last frame uploaded, and the atlas's
+   * slots (tests and benchmarks).
+   */
   int[] counts() {
-    return new int[] {resident.size(), uploads};
+    return new int[] {resident.size(), uploads, lastUploads, slotsX * slotsY * slotsZ};
   }
 
   private void deleteAtlas(GL3 gl) {
@@ -339,6 +363,7 @@ final class BrickPool {
   void clear(GL3 gl) {
     deleteAtlas(gl);
     grid = null;
+    budget = 0;
   }
 
   /** Releases every GL resource. */

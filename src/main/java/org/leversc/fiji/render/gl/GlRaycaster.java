@@ -15,7 +15,6 @@ import org.leversc.fiji.render.Scene;
 import org.leversc.fiji.render.ShadingForm;
 import org.leversc.fiji.volume.BrickMaxima;
 import org.leversc.fiji.volume.Volume;
-import org.leversc.fiji.volume.multires.CacheBudgets;
 
 /**
  * The GL resources of one context (shader program, vertex array, volume textures) and the draw call
@@ -43,7 +42,6 @@ public final class GlRaycaster {
   private double skipMaxOccupied = SKIP_MAX_OCCUPIED;
   private final int maxTexture;
   private BrickPool brickPool;
-  private long brickBudget = CacheBudgets.DEFAULT_GPU_BYTES;
 
   /**
    * Skipping is used only where at most this fraction of the bricks is occupied. Its brick lookups
@@ -108,18 +106,12 @@ public final class GlRaycaster {
     occupancyKey = null;
   }
 
-  /** Replaces the brick pool's byte budget, deleting the bricks on the GPU. */
-  void setBrickBudget(GL3 gl, long bytes) {
-    if (brickPool != null) {
-      brickPool.dispose(gl);
-      brickPool = null;
-    }
-    brickBudget = bytes;
-  }
-
-  /** Bricks on the GPU now and bricks uploaded so far, or zeros before any (tests). */
+  /**
+   * Bricks on the GPU now, bricks uploaded so far, bricks the last frame uploaded and the atlas's
+   * slots, or zeros before any (tests).
+   */
   int[] brickCounts() {
-    return brickPool == null ? new int[2] : brickPool.counts();
+    return brickPool == null ? new int[4] : brickPool.counts();
   }
 
   /** Uploads the scene's time point ahead of its frame where the budget allows (see prefetch). */
@@ -132,8 +124,8 @@ public final class GlRaycaster {
    * Draws the scene into the currently bound framebuffer over a viewport of the scene's size at (0,
    * 0).
    *
-   * @return false where the scene's bricks did not all fit the brick budget, so that some were
-   *     drawn from the in-core volume instead ({@link
+   * @return false where the scene's bricks did not all fit the brick pool or this frame's upload
+   *     budget, so that some were drawn from the in-core volume instead ({@link
    *     org.leversc.fiji.render.Frame#allBricksDrawn})
    */
   public boolean draw(GL3 gl, Scene scene) {
@@ -147,13 +139,13 @@ public final class GlRaycaster {
       occupancyKey = null;
     }
     RaySetup s = new RaySetup(scene);
-    boolean bricked = scene.bricks() != null;
+    boolean bricked = scene.plan() != null;
     BrickPool.Frame brickFrame = null;
     if (bricked) {
       if (brickPool == null) {
-        brickPool = new BrickPool(brickBudget, maxTexture);
+        brickPool = new BrickPool(maxTexture);
       }
-      brickFrame = brickPool.prepare(gl, scene.bricks(), t, volume.channels());
+      brickFrame = brickPool.prepare(gl, scene.plan(), t, volume.channels(), volume.frames());
     }
     // The bricked path does not skip empty space yet: the in-core volume's brick maxima do not
     // describe the finer bricks drawn over it.

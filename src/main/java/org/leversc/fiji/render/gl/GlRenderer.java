@@ -181,21 +181,10 @@ public final class GlRenderer implements Renderer {
   }
 
   /**
-   * The bytes of bricks kept on the GPU for multiresolution frames (SPEC §2a's GPU cache, {@link
-   * org.leversc.fiji.volume.multires.CacheBudgets#gpuBytes}; by default {@link
-   * org.leversc.fiji.volume.multires.CacheBudgets#DEFAULT_GPU_BYTES}). Setting it deletes the
-   * bricks on the GPU. Where a frame's view names more bricks than it holds, the farthest are drawn
-   * from the in-core volume and the frame says so ({@link Frame#allBricksDrawn}).
+   * Bricks on the GPU now, bricks uploaded so far, bricks the last frame uploaded and the atlas's
+   * slots (tests and benchmarks). The pool's budgets come with each frame's {@link
+   * org.leversc.fiji.render.BrickPlan}.
    */
-  @Override
-  public synchronized void setBrickBudget(long bytes) {
-    if (bytes < 1) {
-      throw new IllegalArgumentException("brick budget must be positive, got " + bytes);
-    }
-    withContext(gl -> raycaster.setBrickBudget(gl, bytes));
-  }
-
-  /** Bricks on the GPU now and bricks uploaded so far (tests and benchmarks). */
   public synchronized int[] brickCounts() {
     int[][] out = new int[1][];
     withContext(gl -> out[0] = raycaster.brickCounts());

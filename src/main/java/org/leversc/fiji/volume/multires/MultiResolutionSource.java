@@ -51,6 +51,15 @@ public interface MultiResolutionSource extends AutoCloseable {
   void read(int level, int time, int channel, int[] min, int[] size, float[] out)
       throws IOException;
 
+  /** [X, Y, Z] of each level, finest first (SPEC §2a {@code ResolutionLevels}). */
+  default List<int[]> resolutionLevels() {
+    List<int[]> out = new java.util.ArrayList<>();
+    for (int l = 0; l < levels(); l++) {
+      out.add(dims(l).clone());
+    }
+    return out;
+  }
+
   /** Releases files, connections and threads. Does nothing by default. */
   @Override
   default void close() {}

@@ -9,13 +9,13 @@ import java.util.List;
 import java.util.Map;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.stream.Stream;
-import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.params.ViewParams;
+import org.leversc.fiji.render.BrickPlan;
 import org.leversc.fiji.render.BrickSelection;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.Scene;
@@ -24,7 +24,6 @@ import org.leversc.fiji.render.TestScenes;
 import org.leversc.fiji.volume.multires.Brick;
 import org.leversc.fiji.volume.multires.BrickKey;
 import org.leversc.fiji.volume.multires.BrickView;
-import org.leversc.fiji.volume.multires.CacheBudgets;
 
 /**
  * The GL raycaster on multiresolution scenes against the CPU reference, within the tolerance of
@@ -38,11 +37,6 @@ class GlRendererBricksTest extends GlTestBase {
   /** Level 0 128×128×64 (4×4×2 bricks), levels 1 (2×2×1) and 2 (one brick). */
   static TestPyramid pyramid(int channels) {
     return PYRAMIDS.computeIfAbsent(channels, c -> TestPyramid.smooth(c, 128, 128, 64, 3));
-  }
-
-  @AfterEach
-  void defaultBudget() {
-    gl.setBrickBudget(CacheBudgets.DEFAULT_GPU_BYTES);
   }
 
   static final double[] PLANE = {60, 70, 35.5};
@@ -221,26 +215,74 @@ class GlRendererBricksTest extends GlTestBase {
   @Test
   void bricksAreUploadedOnceAndReusedAcrossFrames() {
     TestPyramid p = pyramid(2);
-    gl.setBrickBudget(CacheBudgets.DEFAULT_GPU_BYTES); // empties the pool
     Scene s = view(p.scene(48, 40, PLANE, p.levelView(0)), 0, RenderMode.COMPOSITE);
+    // A budget of its own: a pool of its own, empty.
+    s =
+        s.withPlan(
+            s.plan().withBudgets(40 * BrickPool.slotBytes(2), BrickPlan.DEFAULT_UPLOAD_BYTES));
+    int before = gl.brickCounts()[1];
     gl.render(s);
     int[] first = gl.brickCounts();
     assertEquals(32, first[0]);
-    assertEquals(32, first[1]);
+    assertEquals(32, first[1] - before);
+    assertEquals(32 + 4 + 1, first[3], "sized at once: the image's bricks, fewer than 40");
     Frame again = gl.render(s.withView(TestScenes.rotated(s.view(), 0, 1, 0, 20)));
     assertTrue(again.allBricksDrawn());
-    assertEquals(32, gl.brickCounts()[1], "the second frame uploads nothing");
+    assertEquals(first[1], gl.brickCounts()[1], "the second frame uploads nothing");
+  }
+
+  @Test
+  void aFrameNeedingMoreUploadsThanOneFrameAllowsCompletesOverSeveralFramesWithNoneLost() {
+    TestPyramid p = pyramid(2);
+    Scene s = view(p.scene(48, 40, PLANE, p.levelView(0)), 0, RenderMode.COMPOSITE);
+    int perFrame = 7;
+    // A budget of its own (a pool of its own, empty), seven bricks' uploads a frame.
+    BrickPlan plan =
+        s.plan().withBudgets(50 * BrickPool.slotBytes(2), perFrame * BrickPool.slotBytes(2));
+    Scene bricked = s.withPlan(plan);
+    List<Brick> withData = plan.view().bricks().stream().filter(b -> !b.empty()).toList();
+    assertTrue(withData.size() > 2 * perFrame, withData.size() + " bricks with data");
+    int before = gl.brickCounts()[1];
+    Frame first = gl.render(bricked);
+    assertFalse(first.allBricksDrawn(), "the first frame cannot upload them all");
+    assertEquals(perFrame, gl.brickCounts()[2]);
+    // It drew the nearest seven over the coarse volume, and every empty brick.
+    List<Brick> drawn = new ArrayList<>();
+    int taken = 0;
+    for (Brick b : plan.view().bricks()) {
+      if (b.empty() || taken++ < perFrame) {
+        drawn.add(b);
+      }
+    }
+    Frame firstRef = cpu.render(s.withBricks(new BrickView(p.grid, drawn, 0, false)));
+    assertTrue(within(first, firstRef), "the rest come from the in-core volume");
+    int frames = 1;
+    Frame out = first;
+    while (!out.allBricksDrawn()) {
+      out = gl.render(bricked);
+      frames++;
+      assertTrue(gl.brickCounts()[2] <= perFrame, "frame " + frames + " stays within its budget");
+      assertTrue(frames < 20, "frames make progress");
+    }
+    assertEquals((withData.size() + perFrame - 1) / perFrame, frames);
+    assertEquals(withData.size(), gl.brickCounts()[1] - before, "each uploaded once, none lost");
+    Frame ref = cpu.render(bricked);
+    double[] d = out.difference(ref);
+    assertTrue(within(out, ref), String.format("mean %.3f, p99 %.0f", d[0], d[1]));
   }
 
   @Test
   void whenTheBudgetBindsTheFarthestBricksComeFromTheCoarseVolumeAndTheFrameSaysSo() {
     TestPyramid p = pyramid(2);
-    gl.setBrickBudget(5 * BrickPool.slotBytes(2) + 100);
+    long budget = 5 * BrickPool.slotBytes(2) + 100;
     Scene s = p.scene(64, 48, PLANE, null);
     s = s.withView(s.view().withLevel(0).withZoom(0.2));
     BrickSelection sel = BrickSelection.select(s, p.grid, 1000);
     List<Brick> bricks = sel.keys().stream().map(p::brick).toList();
-    Frame out = gl.render(s.withBricks(new BrickView(p.grid, bricks, 0, true)));
+    BrickPlan plan =
+        BrickPlan.of(new BrickView(p.grid, bricks, 0, true))
+            .withBudgets(budget, BrickPlan.DEFAULT_UPLOAD_BYTES);
+    Frame out = gl.render(s.withPlan(plan));
     assertFalse(out.allBricksDrawn());
     // What it drew: the five nearest bricks over the coarse volume.
     Scene drawn = s.withBricks(new BrickView(p.grid, bricks.subList(0, 5), 0, false));
@@ -253,14 +295,14 @@ class GlRendererBricksTest extends GlTestBase {
   @Test
   void leastRecentlyDrawnBricksAreEvictedAndFramesStayCorrect() {
     TestPyramid p = pyramid(2);
-    gl.setBrickBudget(6 * BrickPool.slotBytes(2));
+    long budget = 6 * BrickPool.slotBytes(2);
     List<Brick> all = p.bricks(0);
     Scene base = view(p.scene(64, 48, PLANE, null), 0, RenderMode.COMPOSITE);
-    int uploads = 0;
+    int uploads = gl.brickCounts()[1];
     for (int round = 0; round < 3; round++) {
       // Four bricks a frame, overlapping the previous frame's by two.
       List<Brick> some = all.subList(2 * round, 2 * round + 4);
-      Scene s = base.withBricks(new BrickView(p.grid, some, 0, false));
+      Scene s = base.withPlan(sixSlots(new BrickView(p.grid, some, 0, false), budget));
       Frame out = gl.render(s);
       assertTrue(out.allBricksDrawn(), "round " + round);
       Frame ref = cpu.render(s);
@@ -272,8 +314,12 @@ class GlRendererBricksTest extends GlTestBase {
       uploads = counts[1];
     }
     // The first frame's first bricks were evicted: drawing it again uploads them again.
-    gl.render(base.withBricks(new BrickView(p.grid, all.subList(0, 4), 0, false)));
+    gl.render(base.withPlan(sixSlots(new BrickView(p.grid, all.subList(0, 4), 0, false), budget)));
     assertTrue(gl.brickCounts()[1] > uploads);
+  }
+
+  private static BrickPlan sixSlots(BrickView v, long budget) {
+    return BrickPlan.of(v).withBudgets(budget, BrickPlan.DEFAULT_UPLOAD_BYTES);
   }
 
   @Test

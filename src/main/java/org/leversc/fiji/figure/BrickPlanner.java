@@ -1,0 +1,140 @@
+package org.leversc.fiji.figure;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.function.Consumer;
+import java.util.function.Function;
+import org.leversc.fiji.params.FigureState;
+import org.leversc.fiji.render.BrickPlan;
+import org.leversc.fiji.render.BrickSelection;
+import org.leversc.fiji.render.Scene;
+import org.leversc.fiji.volume.multires.Brick;
+import org.leversc.fiji.volume.multires.BrickCache;
+import org.leversc.fiji.volume.multires.BrickKey;
+import org.leversc.fiji.volume.multires.BrickView;
+import org.leversc.fiji.volume.multires.MultiResolutionImage;
+
+/**
+ * The one place a figure plans the bricks of its frames (SPEC §2a): for a state and a frame size,
+ * the selection (capped by what both the GPU pool and the RAM cache hold, one bytes-per-brick
+ * formula, {@link BrickPlan#brickBytes}), the request to the image's cache nearest first, the
+ * bricks loaded now, the sampling level, and the GPU budgets, as one {@link BrickPlan} that both
+ * renderers draw. It also hears the bricks of the image shown as they arrive, so that incomplete
+ * frames are drawn again, and reports bricks that fail. Nothing here waits for I/O; a frame planned
+ * before every brick arrived is a preview.
+ */
+final class BrickPlanner {
+
+  /** Failed bricks reported to the log per image; /info always has the summary. */
+  private static final int FAILURES_LOGGED = 10;
+
+  private final Function<FigureState, MultiResolutionImage> images;
+  private final Consumer<String> log;
+  private final AtomicInteger failures = new AtomicInteger();
+  private final Consumer<BrickKey> listener = this::arrived;
+  private volatile Runnable arrivals = () -> {};
+  private volatile MultiResolutionImage shown;
+
+  /**
+   * @param images the multiresolution image a state shows (null for an in-core state)
+   * @param log hears bricks that could not be read
+   */
+  BrickPlanner(Function<FigureState, MultiResolutionImage> images, Consumer<String> log) {
+    this.images = images;
+    this.log = log;
+  }
+
+  /** Who hears that bricks of the image shown arrived (the render queue). */
+  void onArrival(Runnable r) {
+    arrivals = r;
+  }
+
+  /**
+   * The scene of a state at a frame size, with its brick plan for a multiresolution image; null
+   * where the state shows no image.
+   */
+  Scene scene(FigureState state, int width, int height) {
+    Scene scene = Scene.of(state, width, height);
+    MultiResolutionImage image = scene == null ? null : images.apply(state);
+    return image == null ? scene : scene.withPlan(plan(scene, image));
+  }
+
+  /** The plan of a scene of an image: what is loaded of what it needs, and the budgets. */
+  static BrickPlan plan(Scene scene, MultiResolutionImage image) {
+    BrickCache cache = image.cache();
+    long gpu = image.budgets().gpuBytes();
+    // No more bricks than both caches hold: a frame needing more could never be complete.
+    int cap =
+        Math.min(
+            BrickSelection.bricksWithin(gpu, scene.channels().size()),
+            Math.max(1, cache.fullBricksWithin()));
+    BrickSelection wanted = BrickSelection.select(scene, image.grid(), cap);
+    int coarsest = image.grid().levels() - 1;
+    List<BrickKey> load = wanted.without(coarsest).keys(); // the in-core volume holds it
+    cache.request(load);
+    List<Brick> loaded = new ArrayList<>(load.size());
+    int waiting = 0;
+    for (BrickKey k : load) {
+      Brick b = cache.peek(k);
+      if (b != null) {
+        loaded.add(b);
+      } else if (cache.state(k) != BrickCache.State.FAILED) {
+        waiting++; // a brick that cannot be read is drawn from the volume instead
+      }
+    }
+    boolean complete = waiting == 0;
+    // A preview steps as finely as the finest brick it has (the coarsest level's step while it has
+    // none), so that the first frames come at the cost of the coarse volume; the complete frame
+    // steps as its finest chosen level says (SPEC §2a).
+    int level = coarsest;
+    if (complete) {
+      level = Math.min(wanted.samplingLevel(), coarsest);
+    } else {
+      for (Brick b : loaded) {
+        level = Math.min(level, b.key().level());
+      }
+    }
+    BrickView view = new BrickView(image.grid(), loaded, level, complete);
+    return new BrickPlan(view, waiting, gpu, BrickPlan.DEFAULT_UPLOAD_BYTES);
+  }
+
+  /** Whether a scene's plan has everything it needs: always for an in-core image. */
+  static boolean complete(Scene scene) {
+    return scene == null || scene.plan() == null || scene.plan().complete();
+  }
+
+  /** After a change from one image shown to another (either may be null). */
+  void follow(MultiResolutionImage before, MultiResolutionImage now) {
+    if (before == now) {
+      return;
+    }
+    shown = now;
+    failures.set(0);
+    if (now != null) {
+      now.cache().addListener(listener);
+    }
+    if (before != null) {
+      before.cache().removeListener(listener);
+    }
+  }
+
+  private void arrived(BrickKey k) {
+    MultiResolutionImage image = shown;
+    if (image != null && image.cache().state(k) == BrickCache.State.FAILED) {
+      int n = failures.incrementAndGet();
+      if (n <= FAILURES_LOGGED) {
+        String why =
+            image.cache().errors().stream()
+                .filter(f -> f.key().equals(k))
+                .map(BrickCache.Failure::message)
+                .findFirst()
+                .orElse("brick " + k);
+        log.accept("a brick could not be read (drawn from a coarser level there): " + why);
+      } else if (n == FAILURES_LOGGED + 1) {
+        log.accept("more bricks failed to load; /info says how many");
+      }
+    }
+    arrivals.run();
+  }
+}
