@@ -127,7 +127,7 @@ final class BrickPlanner {
         String why =
             image.cache().errors().stream()
                 .filter(f -> f.key().equals(k))
-                .map(BrickCache.Failure::message)
+                .map(f -> f.message())
                 .findFirst()
                 .orElse("brick " + k);
         log.accept("a brick could not be read (drawn from a coarser level there): " + why);

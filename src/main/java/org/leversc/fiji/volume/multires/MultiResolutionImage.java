@@ -11,6 +11,7 @@ import org.leversc.fiji.volume.ChannelLayout;
 import org.leversc.fiji.volume.StoredVolumes;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.VolumeLoader;
+import org.leversc.fiji.volume.cache.LoaderCache;
 
 /**
  * A multiresolution image opened for showing (SPEC §2a): its source (with coarser levels derived
@@ -412,7 +413,7 @@ public final class MultiResolutionImage implements AutoCloseable {
   }
 
   /** Bricks whose last read failed, oldest first. */
-  public List<BrickCache.Failure> errors() {
+  public List<LoaderCache.Failure<BrickKey>> errors() {
     return cache.errors();
   }
 
@@ -421,7 +422,7 @@ public final class MultiResolutionImage implements AutoCloseable {
    * message, or null where none did.
    */
   public String errorSummary() {
-    List<BrickCache.Failure> f = cache.errors();
+    List<LoaderCache.Failure<BrickKey>> f = cache.errors();
     if (f.isEmpty()) {
       return null;
     }

@@ -8,6 +8,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
+import org.leversc.fiji.volume.cache.LoaderCache;
 import org.leversc.fiji.volume.multires.Boxes;
 import org.leversc.fiji.volume.multires.MultiResolutionSource;
 import org.leversc.fiji.volume.multires.SourceChannel;
@@ -164,7 +165,7 @@ public final class OmeZarrSource implements MultiResolutionSource {
    */
   public static OmeZarrSource open(ZarrStore store, String title) throws IOException {
     OmeNgffImage image = OmeNgff.read(store);
-    ChunkCache cache = new ChunkCache(ChunkCache.defaultBudget());
+    LoaderCache<String, byte[]> cache = ZarrArray.chunkCache(ZarrArray.defaultChunkBudget());
     List<ZarrArray> arrays = new ArrayList<>();
     for (ZarrArrayMetadata level : image.levels()) {
       arrays.add(new ZarrArray(store, level, cache));

@@ -2,11 +2,13 @@ package org.leversc.fiji.volume.zarr;
 
 import java.io.IOException;
 import java.util.Arrays;
+import org.leversc.fiji.volume.cache.LoaderCache;
 
 /**
  * One Zarr array (v2, or v3 sharded or not; {@link ZarrArrayMetadata}) in a store, read a box at a
  * time. Chunks are decoded whole (edge chunks are stored full-size, as zarr pads them) and kept in
- * a {@link ChunkCache}; a chunk the store does not hold reads as the fill value. Thread-safe.
+ * a chunk cache ({@link #chunkCache}); a chunk the store does not hold reads as the fill value.
+ * Thread-safe.
  */
 public final class ZarrArray {
 
@@ -21,7 +23,7 @@ public final class ZarrArray {
   private final ChunkCodec codec;
   private final int chunkElements;
   private final int[] chunkStrides;
-  private final ChunkCache cache;
+  private final LoaderCache<String, byte[]> cache;
 
   /**
    * Where a chunk's stored bytes are: one store key per chunk (Zarr v2, Zarr v3 unsharded), or a
@@ -68,7 +70,8 @@ public final class ZarrArray {
    * @throws IOException where its chunks (or shard indexes) are larger than the store's {@link
    *     ZarrLimits#maxChunkBytes()}
    */
-  ZarrArray(ZarrStore store, ZarrArrayMetadata meta, ChunkCache cache) throws IOException {
+  ZarrArray(ZarrStore store, ZarrArrayMetadata meta, LoaderCache<String, byte[]> cache)
+      throws IOException {
     this.store = store;
     this.meta = meta;
     this.path = meta.path();
@@ -127,7 +130,8 @@ public final class ZarrArray {
    * @throws IOException where there is no {@code .zarray} or {@code zarr.json}, or it is not one
    *     this reader takes, naming the array and what is wrong
    */
-  public static ZarrArray open(ZarrStore store, String path, ChunkCache cache) throws IOException {
+  public static ZarrArray open(ZarrStore store, String path, LoaderCache<String, byte[]> cache)
+      throws IOException {
     return new ZarrArray(store, ZarrArrayMetadata.read(store, path), cache);
   }
 
@@ -211,10 +215,40 @@ public final class ZarrArray {
     }
   }
 
-  /** The decoded chunk, or {@link ChunkCache#MISSING}. */
+  /** Marks a chunk the store does not hold, so it is not asked for again. */
+  static final byte[] MISSING = new byte[0];
+
+  /**
+   * A cache for the decoded chunks of one source's arrays: bricks straddle chunk borders and
+   * neighbouring bricks share chunks, so without it one chunk would be fetched and decoded several
+   * times. Chunks load on the thread that reads them (a brick loader), one load per chunk at a
+   * time.
+   *
+   * @param budget bytes of decoded chunks kept at most
+   */
+  public static LoaderCache<String, byte[]> chunkCache(long budget) {
+    return new LoaderCache<>(
+        "leversc-chunks",
+        key -> {
+          throw new IOException("chunk " + key + " has no loader"); // every get names its own
+        },
+        (key, chunk) -> chunk.length + 2L * key.length() + 128,
+        key -> "chunk " + key,
+        budget,
+        0,
+        0,
+        0);
+  }
+
+  /** A chunk budget for one source: 1/16 of the JVM's heap limit, at most 64 MiB. */
+  public static long defaultChunkBudget() {
+    return Math.min(64L << 20, Runtime.getRuntime().maxMemory() / 16);
+  }
+
+  /** The decoded chunk, or {@link #MISSING}. */
   byte[] chunk(long[] index) throws IOException {
     String key = chunkKey(index);
-    return cache.get(key, () -> load(index, key));
+    return cache.get(key, k -> load(index, k));
   }
 
   private byte[] load(long[] index, String key) throws IOException {
@@ -226,7 +260,7 @@ public final class ZarrArray {
           "chunk " + key + " of array " + describePath() + " cannot be read: " + e.getMessage(), e);
     }
     if (stored == null) {
-      return ChunkCache.MISSING;
+      return MISSING;
     }
     int expected = chunkElements * dtype.size();
     byte[] decoded;
@@ -290,7 +324,7 @@ public final class ZarrArray {
         o += (pos[k] - lo[k]) * outStrides[k];
         c += (pos[k] - lo[k]) * chunkStrides[k];
       }
-      if (data == ChunkCache.MISSING) {
+      if (data == MISSING) {
         for (int i = 0; i < innerLength; i++, o += innerOut) {
           out[o] = fill;
         }
