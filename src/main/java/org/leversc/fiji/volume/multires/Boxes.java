@@ -20,6 +20,12 @@ public final class Boxes {
       int[] min,
       int[] size,
       float[] out) {
+    check(s, level, time, channel, min, size, out.length);
+  }
+
+  /** As {@link #check(MultiResolutionSource, int, int, int, int[], int[], float[])}, any output. */
+  public static void check(
+      MultiResolutionSource s, int level, int time, int channel, int[] min, int[] size, int out) {
     if (level < 0 || level >= s.levels()) {
       throw new IllegalArgumentException("level " + level + " outside 0…" + (s.levels() - 1));
     }
@@ -41,8 +47,8 @@ public final class Boxes {
                 + Arrays.toString(d));
       }
     }
-    if (out.length < (long) size[0] * size[1] * size[2]) {
-      throw new IllegalArgumentException("output holds " + out.length + " values, the box more");
+    if (out < (long) size[0] * size[1] * size[2]) {
+      throw new IllegalArgumentException("output holds " + out + " values, the box more");
     }
   }
 }

@@ -11,14 +11,18 @@ import org.leversc.fiji.volume.StoredVolumes;
  * Reads one {@link Brick} from a source: its {@link BrickGrid#SIZE}³ voxels and one-voxel apron in
  * one {@link MultiResolutionSource#read} per channel (the box clipped to the level; voxels outside
  * repeat the border voxel), stored through each channel's mapping exactly as the in-core 16-bit
- * volume stores its voxels, so a brick of the coarsest level holds the very values of the figure's
- * volume. Thread-safe where the source is.
+ * volume stores its voxels (a channel stored exactly, integer data as raw − min, is read as
+ * integers with {@link MultiResolutionSource#readStored}, never through float), so a brick of the
+ * coarsest level holds the very values of the figure's volume. Thread-safe where the source is.
  */
 public final class BrickReader {
 
   private final MultiResolutionSource source;
   private final BrickGrid grid;
   private final DoubleToIntFunction[] store;
+  private final boolean[] exact; // stored = raw − min: read as integers, never through float
+  private final long[] offset;
+  private final int[] full;
   private final ChannelLayout layout;
 
   /**
@@ -33,8 +37,15 @@ public final class BrickReader {
     this.grid = grid;
     this.layout = new ChannelLayout(channels.size());
     this.store = new DoubleToIntFunction[channels.size()];
+    this.exact = new boolean[channels.size()];
+    this.offset = new long[channels.size()];
+    this.full = new int[channels.size()];
     for (int c = 0; c < store.length; c++) {
-      store[c] = StoredVolumes.storing(channels.get(c));
+      ChannelInfo ci = channels.get(c);
+      store[c] = StoredVolumes.storing(ci);
+      exact[c] = source.integer() && ci.exact() && ci.full() <= 65535;
+      offset[c] = (long) ci.min();
+      full[c] = ci.full();
     }
   }
 
@@ -77,13 +88,21 @@ public final class BrickReader {
       }
     }
     int voxels = p * p * p;
-    float[] box = new float[size[0] * size[1] * size[2]];
+    float[] box = null;
+    short[] ints = null;
     short[][] data = new short[layout.groups()][];
     int[] maxStored = new int[store.length];
     boolean any = false;
     for (int c = 0; c < store.length; c++) {
+      int boxVoxels = size[0] * size[1] * size[2];
       try {
-        source.read(key.level(), key.time(), c, lo, size, box);
+        if (exact[c]) {
+          ints = ints == null ? new short[boxVoxels] : ints;
+          source.readStored(key.level(), key.time(), c, lo, size, offset[c], full[c], ints);
+        } else {
+          box = box == null ? new float[boxVoxels] : box;
+          source.read(key.level(), key.time(), c, lo, size, box);
+        }
       } catch (IOException e) {
         throw new IOException(describe(key) + ", channel " + (c + 1) + ": " + e.getMessage(), e);
       }
@@ -95,13 +114,14 @@ public final class BrickReader {
       int n = layout.stride(c);
       int at = ChannelLayout.slot(c);
       DoubleToIntFunction s = store[c];
+      boolean ex = exact[c];
       int max = 0;
       for (int z = 0; z < p; z++) {
         int bz = size[1] * index[2][z];
         for (int y = 0; y < p; y++) {
           int row = size[0] * (index[1][y] + bz);
           for (int x = 0; x < p; x++, at += n) {
-            int v = s.applyAsInt(box[row + index[0][x]]);
+            int v = ex ? ints[row + index[0][x]] & 0xFFFF : s.applyAsInt(box[row + index[0][x]]);
             out[at] = (short) v;
             if (v > max) {
               max = v;

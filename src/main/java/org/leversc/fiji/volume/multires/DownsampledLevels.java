@@ -157,6 +157,17 @@ public final class DownsampledLevels implements MultiResolutionSource {
   }
 
   @Override
+  public void readStored(
+      int level, int time, int channel, int[] min, int[] size, long offset, int full, short[] out)
+      throws IOException {
+    if (level < baseLevels) { // the source's own levels: as the source reads them
+      base.readStored(level, time, channel, min, size, offset, full, out);
+    } else {
+      MultiResolutionSource.super.readStored(level, time, channel, min, size, offset, full, out);
+    }
+  }
+
+  @Override
   public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
       throws IOException {
     if (level < baseLevels) {

@@ -51,6 +51,31 @@ public interface MultiResolutionSource extends AutoCloseable {
   void read(int level, int time, int channel, int[] min, int[] size, float[] out)
       throws IOException;
 
+  /**
+   * Reads a box as {@link #read} does, into stored 16-bit values of integer data: {@code clamp(raw
+   * − offset, 0, full)} (NaN as raw 0), which is how a channel stored exactly maps its raw values
+   * ({@code offset} its min). Sources that hold integers (OME-Zarr arrays of 8- and 16-bit
+   * integers) override it so that their values never pass through float; by default the box is read
+   * as floats and converted, with the same result.
+   *
+   * @param out stored values, x fastest, as {@link #read} lays out its floats
+   * @throws IOException as {@link #read}
+   */
+  default void readStored(
+      int level, int time, int channel, int[] min, int[] size, long offset, int full, short[] out)
+      throws IOException {
+    float[] f = new float[out.length];
+    read(level, time, channel, min, size, f);
+    for (int i = 0; i < f.length; i++) {
+      out[i] = (short) storedOf(Float.isNaN(f[i]) ? 0 : Math.round((double) f[i]), offset, full);
+    }
+  }
+
+  /** {@code clamp(raw − offset, 0, full)}: the stored value of an integer raw one. */
+  static int storedOf(long raw, long offset, int full) {
+    return (int) Math.max(0, Math.min(full, raw - offset));
+  }
+
   /** [X, Y, Z] of each level, finest first (SPEC §2a {@code ResolutionLevels}). */
   default List<int[]> resolutionLevels() {
     List<int[]> out = new java.util.ArrayList<>();

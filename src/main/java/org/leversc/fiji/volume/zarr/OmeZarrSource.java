@@ -263,6 +263,29 @@ public final class OmeZarrSource implements MultiResolutionSource {
   public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
       throws IOException {
     Boxes.check(this, level, time, channel, min, size, out);
+    Box b = box(level, time, channel, min, size);
+    arrays.get(level).read(b.min, b.size, b.strides, out);
+  }
+
+  /** Integer arrays are read as stored values straight from their chunks, never through float. */
+  @Override
+  public void readStored(
+      int level, int time, int channel, int[] min, int[] size, long offset, int full, short[] out)
+      throws IOException {
+    ZarrArray array = arrays.get(checkLevel(level));
+    if (!array.dtype().integer()) {
+      MultiResolutionSource.super.readStored(level, time, channel, min, size, offset, full, out);
+      return;
+    }
+    Boxes.check(this, level, time, channel, min, size, out.length);
+    Box b = box(level, time, channel, min, size);
+    array.readStored(b.min, b.size, b.strides, offset, full, out);
+  }
+
+  /** A box of one level, channel and time point in the array's own axes. */
+  private record Box(long[] min, int[] size, int[] strides) {}
+
+  private Box box(int level, int time, int channel, int[] min, int[] size) {
     ZarrArray array = arrays.get(level);
     int n = array.shape().length;
     long[] amin = new long[n];
@@ -282,7 +305,7 @@ public final class OmeZarrSource implements MultiResolutionSource {
         throw new IllegalArgumentException("no " + ROLES.charAt(r) + " axis to read along");
       }
     }
-    array.read(amin, asize, strides, out);
+    return new Box(amin, asize, strides);
   }
 
   private int checkLevel(int level) {

@@ -3,6 +3,7 @@ package org.leversc.fiji.volume.zarr;
 import java.io.IOException;
 import java.util.Arrays;
 import org.leversc.fiji.volume.cache.LoaderCache;
+import org.leversc.fiji.volume.multires.MultiResolutionSource;
 
 /**
  * One Zarr array (v2, or v3 sharded or not; {@link ZarrArrayMetadata}) in a store, read a box at a
@@ -178,6 +179,29 @@ public final class ZarrArray {
    *     read or decoded
    */
   public void read(long[] min, int[] size, int[] outStrides, float[] out) throws IOException {
+    read(min, size, outStrides, out, null, 0, 0);
+  }
+
+  /**
+   * Reads a box of an integer array as stored 16-bit values, {@code clamp(raw − offset, 0, full)},
+   * never through float (see {@link
+   * org.leversc.fiji.volume.multires.MultiResolutionSource#readStored}); a missing chunk reads as
+   * the fill value (NaN as 0). Layout as {@link #read(long[], int[], int[], float[])}.
+   *
+   * @throws IllegalStateException where the array's type is not an integer one
+   */
+  public void readStored(
+      long[] min, int[] size, int[] outStrides, long offset, int full, short[] out)
+      throws IOException {
+    if (!dtype.integer()) {
+      throw new IllegalStateException("array of " + dtype + " is not of integers");
+    }
+    read(min, size, outStrides, null, out, offset, full);
+  }
+
+  private void read(
+      long[] min, int[] size, int[] outStrides, float[] out, short[] stored, long offset, int full)
+      throws IOException {
     int n = shape.length;
     if (min.length != n || size.length != n || outStrides.length != n) {
       throw new IllegalArgumentException("box of " + min.length + " axes for " + n);
@@ -202,7 +226,7 @@ public final class ZarrArray {
     }
     long[] index = first.clone();
     while (true) {
-      copyChunk(index, min, size, outStrides, out);
+      copyChunk(index, min, size, outStrides, out, stored, offset, full);
       int k = n - 1;
       while (k >= 0 && index[k] == last[k]) {
         index[k] = first[k];
@@ -294,7 +318,18 @@ public final class ZarrArray {
     return store.describe(path.isEmpty() ? "" : path);
   }
 
-  private void copyChunk(long[] index, long[] min, int[] size, int[] outStrides, float[] out)
+  /**
+   * Copies a chunk's part of the box into floats ({@code out}) or stored values ({@code stored}).
+   */
+  private void copyChunk(
+      long[] index,
+      long[] min,
+      int[] size,
+      int[] outStrides,
+      float[] out,
+      short[] stored,
+      long offset,
+      int full)
       throws IOException {
     int n = shape.length;
     byte[] data = chunk(index);
@@ -324,7 +359,20 @@ public final class ZarrArray {
         o += (pos[k] - lo[k]) * outStrides[k];
         c += (pos[k] - lo[k]) * chunkStrides[k];
       }
-      if (data == MISSING) {
+      if (stored != null) {
+        if (data == MISSING) {
+          long raw = Float.isNaN(fill) ? 0 : Math.round((double) fill);
+          short v = (short) MultiResolutionSource.storedOf(raw, offset, full);
+          for (int i = 0; i < innerLength; i++, o += innerOut) {
+            stored[o] = v;
+          }
+        } else {
+          for (int i = 0; i < innerLength; i++, o += innerOut, c += innerChunk) {
+            stored[o] =
+                (short) MultiResolutionSource.storedOf(dtype.getLong(data, c), offset, full);
+          }
+        }
+      } else if (data == MISSING) {
         for (int i = 0; i < innerLength; i++, o += innerOut) {
           out[o] = fill;
         }

@@ -87,6 +87,17 @@ public final class ZarrDataType {
     return kind != Kind.F4;
   }
 
+  /** Element {@code i} of decoded chunk bytes of an integer type, never through float. */
+  long getLong(byte[] data, int i) {
+    return switch (kind) {
+      case U1 -> data[i] & 0xFF;
+      case I1 -> data[i];
+      case U2 -> u16(data, 2 * i);
+      case I2 -> (short) u16(data, 2 * i);
+      default -> throw new IllegalStateException(name + " is not an integer type");
+    };
+  }
+
   /** Element {@code i} of decoded chunk bytes as a float (exact for every integer type here). */
   float get(byte[] data, int i) {
     switch (kind) {
