@@ -30,7 +30,7 @@ import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.volume.ChannelInfo;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.multires.CacheBudgets;
-import org.leversc.fiji.volume.multires.Sources;
+import org.leversc.fiji.volume.zarr.Sources;
 
 /**
  * Serves one figure over HTTP on the loopback interface (SPEC §6): parameters, image upload, frame

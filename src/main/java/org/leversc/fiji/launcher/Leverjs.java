@@ -3,11 +3,11 @@ package org.leversc.fiji.launcher;
 import java.util.concurrent.CountDownLatch;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.MultiResolutionShower;
+import org.leversc.fiji.figure.Renderers;
 import org.leversc.fiji.http.FigureServer;
 import org.leversc.fiji.http.OpenPolicy;
 import org.leversc.fiji.http.ServerOptions;
 import org.leversc.fiji.render.Renderer;
-import org.leversc.fiji.render.Renderers;
 import org.leversc.fiji.volume.SampleSpheroid;
 import org.leversc.fiji.volume.multires.CacheBudgets;
 

@@ -17,7 +17,7 @@ import org.leversc.fiji.volume.ImgLib2Source;
 import org.leversc.fiji.volume.VoxelSource;
 import org.leversc.fiji.volume.multires.CacheBudgets;
 import org.leversc.fiji.volume.multires.MultiResolutionSource;
-import org.leversc.fiji.volume.multires.Sources;
+import org.leversc.fiji.volume.zarr.Sources;
 import org.scijava.log.LogService;
 import org.scijava.plugin.Parameter;
 import org.scijava.plugin.Plugin;

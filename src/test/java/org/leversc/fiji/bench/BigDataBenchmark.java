@@ -20,7 +20,7 @@ import org.leversc.fiji.render.gl.GlRenderer;
 import org.leversc.fiji.volume.multires.BrickCache;
 import org.leversc.fiji.volume.multires.CacheBudgets;
 import org.leversc.fiji.volume.multires.MultiResolutionImage;
-import org.leversc.fiji.volume.multires.Sources;
+import org.leversc.fiji.volume.zarr.Sources;
 
 /**
  * The out-of-core headline (SPEC §2a, issue 16): a large sparse OME-Zarr pyramid opened under a

@@ -20,7 +20,6 @@ import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.leversc.fiji.volume.multires.MultiResolutionSource;
-import org.leversc.fiji.volume.multires.Sources;
 import org.leversc.fiji.volume.zarr.BloscTestEncoder.Compressor;
 
 /** An OME-Zarr pyramid served over HTTP on loopback reads as it does from its directory. */

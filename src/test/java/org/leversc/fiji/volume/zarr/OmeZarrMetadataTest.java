@@ -13,7 +13,6 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.leversc.fiji.volume.multires.SourceChannel;
-import org.leversc.fiji.volume.multires.Sources;
 
 /**
  * How OME-NGFF 0.4 metadata becomes levels, dims, voxel sizes and channels, and what is refused.

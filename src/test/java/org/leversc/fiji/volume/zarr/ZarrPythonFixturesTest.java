@@ -25,7 +25,6 @@ import org.junit.jupiter.api.TestFactory;
 import org.junit.jupiter.api.io.TempDir;
 import org.leversc.fiji.volume.multires.MultiResolutionSource;
 import org.leversc.fiji.volume.multires.SourceChannel;
-import org.leversc.fiji.volume.multires.Sources;
 
 /**
  * Reads OME-Zarr pyramids that zarr-python 2.x and numcodecs wrote (tests/zarr/write_fixtures.py,

@@ -17,7 +17,6 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestFactory;
 import org.junit.jupiter.api.io.TempDir;
 import org.leversc.fiji.volume.multires.MultiResolutionSource;
-import org.leversc.fiji.volume.multires.Sources;
 
 /**
  * Reads the Zarr v3 / OME-NGFF 0.5 pyramids zarr-python 3 wrote (tests/zarr/write_v3_fixtures.py;

@@ -1,9 +1,15 @@
-package org.leversc.fiji.render;
+package org.leversc.fiji.figure;
 
 import java.util.function.Consumer;
+import org.leversc.fiji.render.CpuRenderer;
+import org.leversc.fiji.render.Renderer;
 import org.leversc.fiji.render.gl.GlRenderer;
 
-/** Picks a renderer: GL where it can be had, else the CPU reference renderer (SPEC §8). */
+/**
+ * Picks a figure's renderer: GL where it can be had, else the CPU reference renderer (SPEC §8). It
+ * is here rather than in {@code render}, which {@code render.gl} builds on, so that the renderers'
+ * common package does not depend on the GL one.
+ */
 public final class Renderers {
 
   private Renderers() {}

@@ -1,9 +1,12 @@
-package org.leversc.fiji.volume.multires;
+package org.leversc.fiji.volume.zarr;
 
 import java.io.IOException;
-import org.leversc.fiji.volume.zarr.OmeZarrSource;
+import org.leversc.fiji.volume.multires.MultiResolutionSource;
 
-/** Opens multiresolution sources by path or URL. */
+/**
+ * Opens multiresolution sources by path or URL. It lives with the readers, so that the
+ * multiresolution core ({@code volume.multires}) does not depend on any one format.
+ */
 public final class Sources {
 
   private Sources() {}
