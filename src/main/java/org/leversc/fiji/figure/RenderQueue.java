@@ -403,7 +403,9 @@ final class RenderQueue {
       if (r != null && !r.complete() && System.nanoTime() < job.giveUpAt && !closed) {
         job.result = r.frame(); // the preview so far; drawn again as bricks arrive
         job.started = false;
-        job.awaitingBricks = arrivals == arrivedBefore; // else some came while it was drawn
+        // Drawn again at once where bricks came while it was drawn, or where the renderer left
+        // loaded bricks for the next frame (its upload budget was spent); else when more arrive.
+        job.awaitingBricks = arrivals == arrivedBefore && r.frame().allBricksDrawn();
         return;
       }
       captures.remove(job);

@@ -11,8 +11,8 @@ import org.leversc.fiji.volume.multires.BrickView;
  * hold, and the bytes of bricks it may upload for this one frame (what does not fit is drawn from
  * the in-core volume, the frame says so, and the next frame goes on).
  *
- * <p>The one bytes-per-brick formula is {@link #brickBytes}; the selection's cap, the GPU pool's
- * slots and its per-frame upload count all use it.
+ * <p>Bricks are counted in bytes with the one formula, {@link BrickGrid#brickBytes}: the
+ * selection's cap, the GPU pool's slots and its per-frame upload count all use it.
  */
 public final class BrickPlan {
 

@@ -18,6 +18,15 @@ public final class BrickGrid {
 
   private final VolumeGeometry[] levels;
 
+  /**
+   * Bytes of one stored brick of this many channels: {@link #PADDED}³ voxels of 16 bits each. The
+   * one bytes-per-brick formula: the RAM cache's full brick, the selection's cap and the GPU pool's
+   * slots all count with it.
+   */
+  public static long brickBytes(int channels) {
+    return (long) PADDED * PADDED * PADDED * channels * 2;
+  }
+
   /** The grid of a source's levels. */
   public BrickGrid(MultiResolutionSource source) {
     levels = new VolumeGeometry[source.levels()];

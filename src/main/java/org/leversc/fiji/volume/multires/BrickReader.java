@@ -59,8 +59,7 @@ public final class BrickReader {
 
   /** Bytes a brick with data takes ({@link Brick#bytes()}). */
   public long fullBrickBytes() {
-    long padded = (long) BrickGrid.PADDED * BrickGrid.PADDED * BrickGrid.PADDED;
-    return 64 + 2 * padded * store.length;
+    return 64 + BrickGrid.brickBytes(store.length); // 64: the record and its arrays' headers
   }
 
   /**
