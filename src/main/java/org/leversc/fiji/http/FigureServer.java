@@ -28,7 +28,8 @@ import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.volume.ChannelInfo;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.multires.CacheBudgets;
-import org.leversc.fiji.volume.multires.Sources;
+import org.leversc.fiji.volume.zarr.OmeZarrSource;
+import org.leversc.fiji.volume.zarr.ZarrAccess;
 
 /**
  * Serves one figure over HTTP on the loopback interface (SPEC §6): parameters, image upload, frame
@@ -121,7 +122,9 @@ public final class FigureServer implements AutoCloseable {
    */
   public static FigureServer start(
       Figure figure, int port, ServerOptions options, MultiResolutionShower shower) {
-    return start(figure, port, options, shower, Sources::open);
+    // Every file and URL the reader touches is checked against the policy, not only the one named.
+    ZarrAccess access = options.openPolicy().access();
+    return start(figure, port, options, shower, location -> OmeZarrSource.open(location, access));
   }
 
   /**

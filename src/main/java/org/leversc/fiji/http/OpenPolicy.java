@@ -11,6 +11,8 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.regex.Pattern;
+import org.leversc.fiji.volume.zarr.ZarrAccess;
+import org.leversc.fiji.volume.zarr.ZarrLimits;
 
 /**
  * What {@code POST /open} may open (SPEC §2a): local paths inside the roots a figure was started
@@ -18,13 +20,28 @@ import java.util.regex.Pattern;
  * {@code --open-urls}. A figure started with neither refuses every request (403). Fiji's own dialog
  * and scripts in Fiji do not go through this.
  *
+ * <p>The policy holds for every file and URL the reader touches, not only the one requested: as a
+ * {@link ZarrAccess} ({@link #access()}) it is checked for each metadata file and chunk by its real
+ * path, and for each URL and redirect. URLs are allowed by host or prefix ({@code
+ * --open-urls=HOST[:PORT]|URL-PREFIX[,…]}); a bare {@code --open-urls} allows public hosts only
+ * (not loopback, private or link-local addresses, which must be listed); link-local, multicast and
+ * wildcard addresses are never fetched.
+ *
  * @param roots directories whose contents may be opened (absolute); empty: no paths
  * @param urls whether http and https URLs may be opened
+ * @param urlPrefixes where {@code urls}, the hosts ({@code "example.org"}, {@code
+ *     "127.0.0.1:8000"}) and URL prefixes ({@code "https://example.org/data/"}) allowed; empty: any
+ *     public host
  */
-public record OpenPolicy(List<Path> roots, boolean urls) {
+public record OpenPolicy(List<Path> roots, boolean urls, List<String> urlPrefixes) {
 
   /** Nothing may be opened by path or URL. */
   public static final OpenPolicy NONE = new OpenPolicy(List.of(), false);
+
+  /** Paths under {@code roots}, and (where {@code urls}) http(s) URLs of any public host. */
+  public OpenPolicy(List<Path> roots, boolean urls) {
+    this(roots, urls, List.of());
+  }
 
   /** A scheme as URLs begin (two letters at least, so that C:\ stays a path). */
   private static final Pattern SCHEME = Pattern.compile("^[A-Za-z][A-Za-z0-9+.-]+:");
@@ -35,6 +52,61 @@ public record OpenPolicy(List<Path> roots, boolean urls) {
       abs.add(r.toAbsolutePath().normalize());
     }
     roots = List.copyOf(abs);
+    List<String> prefixes = new ArrayList<>();
+    for (String p : urlPrefixes) {
+      prefixes.add(UrlRule.parse(p).toString());
+    }
+    urlPrefixes = List.copyOf(prefixes);
+    if (!urls && !urlPrefixes.isEmpty()) {
+      throw new IllegalArgumentException("URL prefixes given where no URLs may be opened");
+    }
+  }
+
+  /**
+   * The entries of {@code --open-urls=HOST[:PORT]|URL-PREFIX[,…]}.
+   *
+   * @throws IllegalArgumentException naming an entry that is neither
+   */
+  public static List<String> parseUrlPrefixes(String commaSeparated) {
+    List<String> out = new ArrayList<>();
+    for (String part : commaSeparated.split(",", -1)) {
+      String p = part.trim();
+      if (p.isEmpty()) {
+        throw new IllegalArgumentException(
+            "--open-urls: an empty entry in \"" + commaSeparated + "\"");
+      }
+      try {
+        out.add(UrlRule.parse(p).toString());
+      } catch (IllegalArgumentException e) {
+        throw new IllegalArgumentException("--open-urls: " + e.getMessage());
+      }
+    }
+    return out;
+  }
+
+  /** This policy as the reader checks every file and URL it touches, with the default limits. */
+  public ZarrAccess access() {
+    return access(ZarrLimits.DEFAULT);
+  }
+
+  /** This policy as the reader checks every file and URL it touches, with the given limits. */
+  public ZarrAccess access(ZarrLimits limits) {
+    return new ZarrAccess() {
+      @Override
+      public ZarrLimits limits() {
+        return limits;
+      }
+
+      @Override
+      public boolean allowsFile(Path realPath) {
+        return insideRealRoots(realPath);
+      }
+
+      @Override
+      public boolean allowsUrl(URI url) {
+        return urlRefusal(url) == null;
+      }
+    };
   }
 
   /**
@@ -110,17 +182,30 @@ public record OpenPolicy(List<Path> roots, boolean urls) {
         throw new HttpError(404, "no such file or directory: " + requested);
       }
       throw outside(requested);
-    } catch (AccessDeniedException e) {
-      throw new HttpError(403, "the viewer may not read " + requested);
     } catch (IOException e) {
-      throw HttpError.badRequest("cannot resolve " + requested + ": " + e);
-    }
-    for (Path root : realRoots()) {
-      if (real.startsWith(root)) {
-        return real.toString();
+      // Outside the roots every failure reads as "outside", so the answer tells nothing about
+      // what is there ("Not a directory", "Permission denied", a loop).
+      if (!insideLexically(p.normalize())) {
+        throw outside(requested);
       }
+      if (e instanceof AccessDeniedException) {
+        throw new HttpError(403, "the viewer may not read " + requested);
+      }
+      throw HttpError.badRequest("cannot resolve " + requested + ": " + e.getMessage());
+    }
+    if (insideRealRoots(real)) {
+      return real.toString();
     }
     throw outside(requested);
+  }
+
+  private boolean insideRealRoots(Path real) {
+    for (Path root : realRoots()) {
+      if (real.startsWith(root)) {
+        return true;
+      }
+    }
+    return false;
   }
 
   private HttpError outside(String requested) {
@@ -150,7 +235,34 @@ public record OpenPolicy(List<Path> roots, boolean urls) {
       throw new HttpError(
           403, "this viewer opens no URLs: start it with --open-urls to allow http(s) sources");
     }
+    String refusal = urlRefusal(u);
+    if (refusal != null) {
+      throw new HttpError(403, requested + " " + refusal);
+    }
     return requested;
+  }
+
+  /** Why a URL may not be fetched, or null where it may. */
+  private String urlRefusal(URI u) {
+    if (!urls) {
+      return "is not allowed: this viewer opens no URLs";
+    }
+    UrlRule.Target t = UrlRule.Target.of(u);
+    if (t == null) {
+      return "is not an http(s) URL this viewer may open";
+    }
+    boolean listed = false;
+    for (String p : urlPrefixes) {
+      if (UrlRule.parse(p).matches(t)) {
+        listed = true;
+        break;
+      }
+    }
+    if (!urlPrefixes.isEmpty() && !listed) {
+      return "is not under the hosts and prefixes this viewer may open (--open-urls): "
+          + urlPrefixes;
+    }
+    return UrlRule.addressRefusal(t.host(), !listed);
   }
 
   /** The roots as they are on disk now (a root removed since is skipped). */

@@ -3,7 +3,14 @@ package org.leversc.fiji.http;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.io.IOException;
+import java.time.Duration;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.ExecutionException;
 import java.util.concurrent.Semaphore;
+import java.util.concurrent.SynchronousQueue;
+import java.util.concurrent.ThreadPoolExecutor;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.MultiResolutionShower;
 import org.leversc.fiji.params.FigureState;
@@ -14,10 +21,21 @@ import org.leversc.fiji.volume.multires.MultiResolutionSource;
 /**
  * {@code POST /open} (SPEC §2a): {@code {"path": "<directory or URL>"}} checked against the
  * figure's {@link OpenPolicy}, opened as a multiresolution source and shown; the answer is the new
- * {@code /info} image, as {@code /loadfig} answers. Where anything fails the image shown stays. One
- * open runs at a time per figure (opening reads metadata, possibly over the network).
+ * {@code /info} image, as {@code /loadfig} answers. Where anything fails the image shown stays.
+ *
+ * <p>Opening reads metadata, possibly over the network, so it runs on a worker of its own and the
+ * request waits for it a bounded time ({@link #DEADLINE}; past it the answer is 422 and the open,
+ * whenever it ends, is not shown). A later request supersedes an earlier one still under way: the
+ * earlier answers 409 at once and its image is never shown; the latest one wins. At most {@link
+ * #MAX_OPENS} opens run at once (a stuck one holds its worker), beyond that the answer is 503.
  */
 final class OpenRequest {
+
+  /** How long a request waits for its open to be shown. */
+  static final Duration DEADLINE = Duration.ofSeconds(120);
+
+  /** How many opens may run at once, superseded ones included. */
+  static final int MAX_OPENS = 4;
 
   /** Opens a checked location as a source ({@code Sources::open}; tests give a fake). */
   @FunctionalInterface
@@ -29,13 +47,43 @@ final class OpenRequest {
   private final OpenPolicy policy;
   private final Opener opener;
   private final MultiResolutionShower shower;
-  private final Semaphore running = new Semaphore(1);
+  private final Duration deadline;
+  private final Semaphore running = new Semaphore(MAX_OPENS);
+  private final ThreadPoolExecutor workers;
+  private final Object showing = new Object();
+
+  /** The latest request's number, and its answer (guarded by this). */
+  private long generation;
+
+  private CompletableFuture<ObjectNode> pending;
 
   OpenRequest(Figure figure, OpenPolicy policy, Opener opener, MultiResolutionShower shower) {
+    this(figure, policy, opener, shower, DEADLINE);
+  }
+
+  OpenRequest(
+      Figure figure,
+      OpenPolicy policy,
+      Opener opener,
+      MultiResolutionShower shower,
+      Duration deadline) {
     this.figure = figure;
     this.policy = policy;
     this.opener = opener;
     this.shower = shower;
+    this.deadline = deadline;
+    this.workers =
+        new ThreadPoolExecutor(
+            0,
+            MAX_OPENS,
+            30,
+            TimeUnit.SECONDS,
+            new SynchronousQueue<>(),
+            r -> {
+              Thread t = new Thread(r, "figure " + figure.number() + " /open");
+              t.setDaemon(true);
+              return t;
+            });
   }
 
   /** The requested path or URL of a body. */
@@ -54,36 +102,114 @@ final class OpenRequest {
   ObjectNode open(JsonNode body) {
     String location = policy.check(path(body));
     if (!running.tryAcquire()) {
-      throw new HttpError(503, "figure " + figure.number() + " is opening another image already");
+      throw new HttpError(
+          503,
+          "figure "
+              + figure.number()
+              + " is opening "
+              + MAX_OPENS
+              + " images already; send this one again when one is done");
     }
+    CompletableFuture<ObjectNode> answer = new CompletableFuture<>();
+    long mine;
+    synchronized (this) {
+      mine = ++generation;
+      if (pending != null) {
+        pending.completeExceptionally(
+            new HttpError(409, "superseded by a later /open; this image is not shown"));
+      }
+      pending = answer;
+    }
+    try {
+      workers.execute(() -> run(location, mine, answer));
+    } catch (RuntimeException e) {
+      running.release();
+      throw new HttpError(503, "figure " + figure.number() + " cannot start an open now: " + e);
+    }
+    try {
+      return answer.get(deadline.toMillis(), TimeUnit.MILLISECONDS);
+    } catch (TimeoutException e) {
+      abandon(mine);
+      throw new HttpError(
+          422,
+          "opening "
+              + location
+              + " did not finish within "
+              + deadline.toSeconds()
+              + " s; it is not shown");
+    } catch (InterruptedException e) {
+      abandon(mine);
+      Thread.currentThread().interrupt();
+      throw new HttpError(503, "interrupted while opening " + location);
+    } catch (ExecutionException e) {
+      Throwable cause = e.getCause();
+      if (cause instanceof RuntimeException r) {
+        throw r;
+      }
+      if (cause instanceof Error err) {
+        throw err;
+      }
+      throw new IllegalStateException(cause);
+    }
+  }
+
+  /** Makes an open no longer current, so it is not shown whenever it ends. */
+  private synchronized void abandon(long mine) {
+    if (generation == mine) {
+      generation++;
+      pending = null;
+    }
+  }
+
+  private synchronized boolean current(long mine) {
+    return generation == mine;
+  }
+
+  private void run(String location, long mine, CompletableFuture<ObjectNode> answer) {
     try {
       MultiResolutionSource source;
       try {
         source = opener.open(location);
       } catch (IOException | RuntimeException e) {
-        throw new HttpError(422, "cannot open " + location + ": " + e.getMessage());
+        answer.completeExceptionally(
+            new HttpError(422, "cannot open " + location + ": " + e.getMessage()));
+        return;
       }
-      Volume v;
-      try {
-        v = shower.show(figure, source, new FigureState.ImageLink(source.title(), source));
-      } catch (UnsupportedOperationException e) {
-        source.close();
-        throw new HttpError(501, e.getMessage());
-      } catch (IllegalArgumentException e) {
-        source.close();
-        throw HttpError.badRequest("cannot show " + location + ": " + e.getMessage());
-      } catch (RuntimeException | Error e) {
-        source.close();
-        throw e;
+      synchronized (showing) {
+        if (!current(mine)) {
+          source.close();
+          answer.completeExceptionally(
+              new HttpError(409, "superseded by a later /open; this image is not shown"));
+          return;
+        }
+        answer.complete(show(location, source));
       }
-      // The levels of the image as the figure shows it (which may add coarser levels than the
-      // source has), unless another image replaced it meanwhile.
-      FigureState now = figure.state();
-      return now.link().source() == source
-          ? FigureServer.imageInfo(now)
-          : FigureServer.imageInfo(v, ImageLevels.of(source));
+    } catch (RuntimeException | Error e) {
+      answer.completeExceptionally(e);
     } finally {
       running.release();
     }
+  }
+
+  private ObjectNode show(String location, MultiResolutionSource source) {
+    Volume v;
+    try {
+      v = shower.show(figure, source, new FigureState.ImageLink(source.title(), source));
+    } catch (UnsupportedOperationException e) {
+      source.close();
+      throw new HttpError(501, e.getMessage());
+    } catch (IllegalArgumentException e) {
+      source.close();
+      throw HttpError.badRequest("cannot show " + location + ": " + e.getMessage());
+    } catch (RuntimeException | Error e) {
+      source.close();
+      throw e;
+    }
+    // The levels of the image as the figure shows it (which may add coarser levels than the
+    // source has), unless another image replaced it meanwhile.
+    FigureState now = figure.state();
+    return now.link().source() == source
+        ? FigureServer.imageInfo(now)
+        : FigureServer.imageInfo(v, ImageLevels.of(source));
   }
 }

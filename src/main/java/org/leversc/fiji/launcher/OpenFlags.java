@@ -8,17 +8,21 @@ import org.leversc.fiji.volume.multires.CacheBudgets;
 
 /**
  * The launchers' options for multiresolution images (SPEC §2a): {@code --open-roots=DIR[,DIR…]} and
- * {@code --open-urls} (what {@code POST /open} may open), {@code --gpu-cache=SIZE} and {@code
- * --ram-cache=SIZE} (the caches' budgets, e.g. {@code 256m}, {@code 2g}).
+ * {@code --open-urls[=HOST|URL-PREFIX[,…]]} (what {@code POST /open} may open: bare, any public
+ * host; with a list, only those hosts and prefixes, loopback and private ones included), {@code
+ * --gpu-cache=SIZE} and {@code --ram-cache=SIZE} (the caches' budgets, e.g. {@code 256m}, {@code
+ * 2g}).
  */
 final class OpenFlags {
 
   /** The usage text of these options. */
   static final String USAGE =
-      "[--open-roots=DIR[,DIR…]] [--open-urls] [--gpu-cache=SIZE] [--ram-cache=SIZE]";
+      "[--open-roots=DIR[,DIR…]] [--open-urls[=HOST|URL-PREFIX[,…]]] [--gpu-cache=SIZE]"
+          + " [--ram-cache=SIZE]";
 
   private final List<Path> roots = new ArrayList<>();
   private boolean urls;
+  private final List<String> urlPrefixes = new ArrayList<>();
   private long gpuBytes;
   private long ramBytes;
 
@@ -35,7 +39,7 @@ final class OpenFlags {
       case "--open-roots" -> roots.addAll(OpenPolicy.parseRoots(required(kv[0], v)));
       case "--open-urls" -> {
         if (v != null) {
-          throw new IllegalArgumentException("--open-urls takes no value, got " + arg);
+          urlPrefixes.addAll(OpenPolicy.parseUrlPrefixes(required(kv[0], v)));
         }
         urls = true;
       }
@@ -65,7 +69,7 @@ final class OpenFlags {
 
   /** What {@code POST /open} may open. */
   OpenPolicy policy() {
-    return new OpenPolicy(roots, urls);
+    return new OpenPolicy(roots, urls, urlPrefixes);
   }
 
   /** The budgets given, the defaults for those not given. */

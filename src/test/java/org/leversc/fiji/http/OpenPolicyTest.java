@@ -84,7 +84,11 @@ class OpenPolicyTest {
     }
     assertEquals(400, status(p, "http:///no-host"));
     assertEquals("https://example.org/a.zarr", p.check("https://example.org/a.zarr"));
-    assertEquals("HTTP://127.0.0.1:8123/a.zarr", p.check("HTTP://127.0.0.1:8123/a.zarr"));
+    // Bare --open-urls: public hosts only; loopback must be listed.
+    assertEquals(403, status(p, "HTTP://127.0.0.1:8123/a.zarr"));
+    assertTrue(message(p, "http://127.0.0.1:8123/a.zarr").contains("--open-urls"));
+    OpenPolicy listed = new OpenPolicy(List.of(tmp), true, List.of("127.0.0.1:8123"));
+    assertEquals("HTTP://127.0.0.1:8123/a.zarr", listed.check("HTTP://127.0.0.1:8123/a.zarr"));
   }
 
   @Test

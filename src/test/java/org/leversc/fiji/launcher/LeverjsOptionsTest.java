@@ -55,7 +55,9 @@ class LeverjsOptionsTest {
       {"--open-roots=" + tmp.resolve("missing"), "--open-roots"},
       {"--open-roots=" + file, "--open-roots"},
       {"--open-roots=", "--open-roots"},
-      {"--open-urls=yes", "--open-urls"},
+      {"--open-urls=ftp://example.org/", "--open-urls"},
+      {"--open-urls=a.org,,b.org", "--open-urls"},
+      {"--open-urls=https://example.org/?q", "--open-urls"},
     };
     for (String[] c : bad) {
       IllegalArgumentException e =

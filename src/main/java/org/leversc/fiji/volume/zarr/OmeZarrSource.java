@@ -124,12 +124,21 @@ public final class OmeZarrSource implements MultiResolutionSource {
   /**
    * Opens the image at a local directory or an http(s) URL: an OME-Zarr group with {@code
    * multiscales} (also below a {@code bioformats2raw.layout} root, whose image 0 is opened), or a
-   * plain Zarr array.
+   * plain Zarr array. Any file or URL may be read ({@link ZarrAccess#ANY}).
    *
    * @throws IOException saying what is there and why it cannot be read
    */
   public static OmeZarrSource open(String pathOrUrl) throws IOException {
-    ZarrStore store = storeFor(pathOrUrl);
+    return open(pathOrUrl, ZarrAccess.ANY);
+  }
+
+  /**
+   * As {@link #open(String)}, reading only the files and URLs {@code access} allows (checked for
+   * every file opened and every URL fetched, redirects included) and no more than its limits. The
+   * location is used exactly as given.
+   */
+  public static OmeZarrSource open(String pathOrUrl, ZarrAccess access) throws IOException {
+    ZarrStore store = storeFor(pathOrUrl, access);
     try {
       return open(store, titleOf(pathOrUrl));
     } catch (IOException | RuntimeException e) {
@@ -140,10 +149,15 @@ public final class OmeZarrSource implements MultiResolutionSource {
 
   /** The store for a local directory, a {@code file:} URI or an http(s) URL. */
   public static ZarrStore storeFor(String pathOrUrl) throws IOException {
+    return storeFor(pathOrUrl, ZarrAccess.ANY);
+  }
+
+  /** The store for a local directory, a {@code file:} URI or an http(s) URL, reading as allowed. */
+  public static ZarrStore storeFor(String pathOrUrl, ZarrAccess access) throws IOException {
     String lower = pathOrUrl.toLowerCase(Locale.ROOT);
     if (lower.startsWith("http://") || lower.startsWith("https://")) {
       try {
-        return new HttpStore(stripSlash(pathOrUrl));
+        return new HttpStore(stripSlash(pathOrUrl), access);
       } catch (IllegalArgumentException e) {
         throw new IOException("not an http(s) URL: " + pathOrUrl, e);
       }
@@ -154,7 +168,7 @@ public final class OmeZarrSource implements MultiResolutionSource {
     } catch (RuntimeException e) {
       throw new IOException("not a path or an http(s) URL: " + pathOrUrl, e);
     }
-    return new DirectoryStore(path);
+    return new DirectoryStore(path, access);
   }
 
   /**
