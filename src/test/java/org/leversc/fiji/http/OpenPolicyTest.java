@@ -1,6 +1,7 @@
 package org.leversc.fiji.http;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -89,6 +90,34 @@ class OpenPolicyTest {
     assertTrue(message(p, "http://127.0.0.1:8123/a.zarr").contains("--open-urls"));
     OpenPolicy listed = new OpenPolicy(List.of(tmp), true, List.of("127.0.0.1:8123"));
     assertEquals("HTTP://127.0.0.1:8123/a.zarr", listed.check("HTTP://127.0.0.1:8123/a.zarr"));
+  }
+
+  @Test
+  void urlsAreAllowedByHostOrPrefixAndLinkLocalNever() throws Exception {
+    OpenPolicy p =
+        new OpenPolicy(
+            List.of(), true, List.of("127.0.0.1:8123", "https://data.example/pub/", "10.1.2.3"));
+    assertEquals("http://127.0.0.1:8123/a.zarr", p.check("http://127.0.0.1:8123/a.zarr"));
+    assertEquals(403, status(p, "http://127.0.0.1:9999/a.zarr"), "another port");
+    assertEquals(403, status(p, "https://data.example/public/a.zarr"), "not below the prefix");
+    assertEquals(403, status(p, "https://data.example/pub/../private/a.zarr"));
+    assertEquals(403, status(p, "https://data.example/pub/%2e%2e/private/a.zarr"));
+    assertEquals(403, status(p, "http://data.example/pub/a.zarr"), "another scheme");
+    assertTrue(p.access().allowsUrl(java.net.URI.create("https://data.example/pub/a/0/.zarray")));
+    assertTrue(p.access().allowsUrl(java.net.URI.create("http://10.1.2.3/x")), "listed private");
+    assertFalse(p.access().allowsUrl(java.net.URI.create("http://localhost:8123/a.zarr")));
+    // Link-local is refused even where listed; public-only refuses private and loopback.
+    OpenPolicy linkLocal = new OpenPolicy(List.of(), true, List.of("169.254.169.254"));
+    assertEquals(403, status(linkLocal, "http://169.254.169.254/latest/meta-data"));
+    OpenPolicy bare = new OpenPolicy(List.of(), true);
+    for (String u :
+        new String[] {
+          "http://169.254.169.254/x", "http://[fe80::1]/x", "http://10.0.0.1/x",
+          "http://192.168.1.1/x", "http://[::1]/x", "http://0.0.0.0/x"
+        }) {
+      assertEquals(403, status(bare, u), u);
+    }
+    assertThrows(IllegalArgumentException.class, () -> OpenPolicy.parseUrlPrefixes("ftp://x/"));
   }
 
   @Test
