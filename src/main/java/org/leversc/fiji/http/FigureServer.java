@@ -13,6 +13,8 @@ import io.javalin.util.JavalinBindException;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
+import java.util.List;
+import java.util.concurrent.CopyOnWriteArrayList;
 import org.eclipse.jetty.http.BadMessageException;
 import org.leversc.fiji.Version;
 import org.leversc.fiji.figure.Capture;
@@ -41,6 +43,9 @@ public final class FigureServer implements AutoCloseable {
   /** Figure N listens on BASE_PORT + N. */
   public static final int BASE_PORT = 3000;
 
+  /** Names the fields a parameter POST accepted but ignored (SPEC §5), comma-separated. */
+  public static final String IGNORED_HEADER = "X-Leversc-Ignored";
+
   /** How long /drawComplete waits for an outstanding frame before answering false. */
   static final long DRAW_COMPLETE_WAIT_MS = 250;
 
@@ -54,6 +59,9 @@ public final class FigureServer implements AutoCloseable {
   private final OpenRequest opens;
   private final Javalin app;
   private final int port;
+
+  /** "METHOD /path" of every route registered, in order (the API reference test reads it). */
+  private final List<String> routeList = new CopyOnWriteArrayList<>();
 
   private FigureServer(
       Figure figure,
@@ -69,6 +77,13 @@ public final class FigureServer implements AutoCloseable {
         Javalin.create(
             config -> {
               config.showJavalinBanner = false;
+              config.events.handlerAdded(
+                  h -> {
+                    if (h.getHttpMethod().isHttpMethod()) {
+                      routeList.add(h.getHttpMethod() + " " + h.getPath());
+                    }
+                  });
+              config.events.wsHandlerAdded(h -> routeList.add("WS " + h.getPath()));
               config.http.maxRequestSize = options.maxJsonBytes();
               config.http.prefer405over404 = true;
               config.startupWatcherEnabled = false;
@@ -149,6 +164,11 @@ public final class FigureServer implements AutoCloseable {
     return figure;
   }
 
+  /** "METHOD /path" of every route this server answers ("WS /path" for a websocket). */
+  List<String> registeredRoutes() {
+    return List.copyOf(routeList);
+  }
+
   private void routes() {
     app.before(this::checkAccess);
     app.get("/info", guarded(ctx -> json(ctx, info())));
@@ -200,6 +220,12 @@ public final class FigureServer implements AutoCloseable {
             ctx -> {
               JsonNode update = body(ctx);
               FigureState now = figure.model().update(s -> ParamsJson.merge(s, kind, update));
+              // Accepted, but a typo must show (SPEC §5): the header and the log name them.
+              List<String> ignored = ParamsJson.ignoredFields(now, kind, update);
+              if (!ignored.isEmpty()) {
+                ctx.header(IGNORED_HEADER, String.join(", ", ignored));
+                figure.note("POST /" + kind + " ignored unknown fields: " + ignored);
+              }
               json(ctx, ParamsJson.read(now, kind));
             }));
   }
@@ -283,6 +309,7 @@ public final class FigureServer implements AutoCloseable {
     o.put("port", port);
     o.put("renderer", figure.rendererDescription());
     o.put("pid", ProcessHandle.current().pid());
+    o.put("window", figure.windowShown()); // SPEC §9: whether a viewer window shows it
     FigureState s = figure.state();
     Volume v = s.volume();
     o.set("image", v == null ? null : imageInfo(s));
