@@ -87,6 +87,28 @@ def test_macro_errors_stop_the_macro_with_the_viewers_message(tmp_path):
     assert "not reached" not in p.stdout
 
 
+def test_a_macro_error_is_printed_and_the_run_fails_instead_of_hanging(tmp_path):
+    macro = tmp_path / "typo.ijm"
+    macro.write_text('print("started");\nx = noSuchFunction(3);\nprint("not reached");\n')
+    p = subprocess.run(["bash", "scripts/run-script", str(macro)], cwd=ROOT,
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 1, p.stdout + p.stderr
+    assert "Undefined identifier in line 2" in p.stderr
+    assert "noSuchFunction" in p.stderr
+    assert "started" in p.stdout and "not reached" not in p.stdout
+
+
+def test_a_dialog_nobody_can_answer_ends_the_run(tmp_path):
+    macro = tmp_path / "ask.ijm"
+    macro.write_text('Dialog.create("Pick one");\nDialog.addNumber("size", 3);\n'
+                     'Dialog.show();\nprint("not reached");\n')
+    p = subprocess.run(["bash", "scripts/run-script", str(macro)], cwd=ROOT,
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 1, p.stdout + p.stderr
+    assert '"Pick one"' in p.stderr
+    assert "not reached" not in p.stdout
+
+
 def test_macro_channels_count_from_one_and_zero_is_refused(tmp_path):
     macro = tmp_path / "zero.ijm"
     macro.write_text('setBatchMode(true);\nrun("Leversc Viewer");\n'

@@ -3,6 +3,7 @@ package org.leversc.fiji.launcher;
 import ij.ImageJ;
 import ij.ImagePlus;
 import java.nio.file.Path;
+import org.leversc.fiji.http.FigureServer;
 import org.leversc.fiji.plugin.DefaultLeverscService;
 import org.leversc.fiji.plugin.LeverscFigure;
 import org.leversc.fiji.plugin.LeverscService;
@@ -17,21 +18,57 @@ import org.scijava.Context;
  * installation. It opens the built-in sample and shows it in figure 1 (port 3001), ready for
  * scripts. Without a display it serves figure 1 headless and says how to get a window.
  *
- * <p>Options: {@code --no-sample}, {@code --headless}, {@code --png=FILE} (write the sample's first
- * frame), {@code --exit} (quit once that is written), and as {@code leverjs} takes them {@code
- * --open-roots=DIR[,DIR…]}, {@code --open-urls}, {@code --gpu-cache=SIZE}, {@code
- * --ram-cache=SIZE}.
+ * <p>Options: {@code --no-sample}, {@code --headless}, {@code --figure=N} or {@code --port=3000+N}
+ * (the sample's figure, 1 by default; where its port is taken the launcher says so and exits with
+ * status 1), {@code --png=FILE} (write the sample's first frame), {@code --exit} (quit once that is
+ * written), and as {@code leverjs} takes them {@code --open-roots=DIR[,DIR…]}, {@code --open-urls},
+ * {@code --gpu-cache=SIZE}, {@code --ram-cache=SIZE}.
  */
 public final class ImageJLauncher {
 
   private ImageJLauncher() {}
 
-  public static void main(String[] args) throws Exception {
+  /** The figure number {@code --figure=N} or {@code --port=3000+N} names (exits where bad). */
+  static int figureNumber(String flag, String value) {
+    int n;
+    try {
+      n = Integer.parseInt(value.trim());
+    } catch (NumberFormatException e) {
+      n = -1;
+    }
+    int figure = flag.equals("--port") ? n - FigureServer.BASE_PORT : n;
+    if (n < 0 || figure < 1 || figure > 99) {
+      System.err.println(
+          "leversc: "
+              + flag
+              + " must be "
+              + (flag.equals("--port") ? "3001…3099 (figure 1…99)" : "1…99")
+              + ", got \""
+              + value
+              + "\"");
+      System.exit(2);
+    }
+    return figure;
+  }
+
+  public static void main(String[] args) {
+    try {
+      run(args);
+    } catch (Exception | LinkageError e) {
+      // Exiting here, not from main: ImageJ's windows would keep the process up, unseen.
+      System.err.println("leversc: " + e);
+      e.printStackTrace();
+      System.exit(1);
+    }
+  }
+
+  private static void run(String[] args) throws Exception {
     System.setProperty("org.slf4j.simpleLogger.defaultLogLevel", "warn");
     boolean sample = true;
     boolean headless = false;
     boolean exit = false;
     Path png = null;
+    int figure = 1;
     OpenFlags open = new OpenFlags();
     for (String a : args) {
       try {
@@ -48,10 +85,12 @@ public final class ImageJLauncher {
         case "--headless" -> headless = true;
         case "--exit" -> exit = true;
         case "--png" -> png = Path.of(kv.length > 1 ? kv[1] : "sample.png");
+        case "--figure", "--port" -> figure = figureNumber(kv[0], kv.length > 1 ? kv[1] : "");
         default -> {
           System.err.println("unknown option " + a);
           System.err.println(
-              "usage: ImageJLauncher [--no-sample] [--headless] [--png=FILE] [--exit] "
+              "usage: ImageJLauncher [--no-sample] [--headless] [--figure=N | --port=N]"
+                  + " [--png=FILE] [--exit] "
                   + OpenFlags.USAGE);
           System.exit(2);
         }
@@ -81,9 +120,28 @@ public final class ImageJLauncher {
       if (!lsc.isHeadless()) {
         imp.show();
       }
-      LeverscFigure f = lsc.show(imp, 1);
+      LeverscFigure f;
+      try {
+        f = lsc.show(imp, figure);
+      } catch (IllegalStateException e) {
+        // e.g. the port is taken: say so and stop (ImageJ's windows would keep the JVM up)
+        System.err.println(
+            "leversc: cannot open figure "
+                + figure
+                + " on port "
+                + (FigureServer.BASE_PORT + figure)
+                + ": "
+                + e.getMessage()
+                + ".\nleversc: another viewer may be serving it; pick another with --figure=N.");
+        System.exit(1);
+        return;
+      }
       System.out.println(
-          "leversc: the sample is in figure 1, scriptable on http://127.0.0.1:" + f.port() + "/");
+          "leversc: the sample is in figure "
+              + figure
+              + ", scriptable on http://127.0.0.1:"
+              + f.port()
+              + "/");
       if (png != null) {
         f.figure().capture().writePng(png);
         System.out.println("leversc: wrote " + png);

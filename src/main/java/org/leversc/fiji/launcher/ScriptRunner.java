@@ -85,16 +85,14 @@ public final class ScriptRunner {
       current = ImagePlusExport.toImagePlus(new SampleSpheroid(), "Sample spheroid");
       WindowManager.setTempCurrentImage(current);
     }
+    if (!windows) {
+      UnseenDialogs.watch(); // nobody can answer a dialog here: say what it said and stop
+    }
     int status;
     try {
       String name = script.getFileName().toString();
       if (name.endsWith(".ijm")) {
-        String result = IJ.runMacroFile(script.toString(), String.join(" ", rest));
-        String error = LeverscMacroFunctions.takeLastError();
-        if (error != null) {
-          System.err.println(error);
-        }
-        status = "[aborted]".equals(result) || error != null ? 1 : 0;
+        status = runMacro(script, String.join(" ", rest));
       } else if (name.endsWith(".groovy")) {
         runGroovy(script, context, current, values);
         status = 0;
@@ -102,11 +100,36 @@ public final class ScriptRunner {
         System.err.println("scripts are .ijm (macro) or .groovy, not " + name);
         status = 2;
       }
+    } catch (Exception | LinkageError e) {
+      // Exiting here, not from main: AWT's threads would keep a display's JVM alive.
+      System.err.println(script.getFileName() + " failed: " + e);
+      e.printStackTrace();
+      status = 1;
     } finally {
       context.service(LeverscService.class).closeAll();
     }
     context.dispose();
     System.exit(status);
+  }
+
+  /**
+   * Runs a macro file with its argument: 1 where the macro failed or was aborted, else 0. The
+   * viewer's errors are printed; ImageJ's own error dialog, which nobody could close on a private
+   * display, is printed and ends the process by {@link UnseenDialogs} (unless windows are asked
+   * for).
+   */
+  static int runMacro(Path file, String argument) throws java.io.IOException {
+    String code = Files.readString(file, StandardCharsets.UTF_8);
+    ij.macro.Interpreter interp = new ij.macro.Interpreter();
+    String result = interp.run(code, argument);
+    String error = LeverscMacroFunctions.takeLastError();
+    if (error == null && interp.getErrorMessage() != null) {
+      error = file.getFileName() + ": macro error: " + interp.getErrorMessage();
+    }
+    if (error != null) {
+      System.err.println(error);
+    }
+    return "[aborted]".equals(result) || error != null ? 1 : 0;
   }
 
   /**
