@@ -88,7 +88,7 @@ public record OpenPolicy(List<Path> roots, boolean urls) {
       throw new HttpError(
           403,
           "this viewer opens no paths: start it with --open-roots=DIR[,DIR…] to allow the"
-              + " directories under those");
+              + " directories under those (in Fiji: Plugins › Leversc Open Settings…)");
     }
     Path p;
     try {
@@ -148,7 +148,9 @@ public record OpenPolicy(List<Path> roots, boolean urls) {
     }
     if (!urls) {
       throw new HttpError(
-          403, "this viewer opens no URLs: start it with --open-urls to allow http(s) sources");
+          403,
+          "this viewer opens no URLs: start it with --open-urls to allow http(s) sources (in"
+              + " Fiji: Plugins › Leversc Open Settings…)");
     }
     return requested;
   }

@@ -108,7 +108,9 @@ public final class ImageJLauncher {
     }
     Context context = new Context();
     LeverscService lsc = context.service(LeverscService.class);
-    lsc.setOpenPolicy(open.policy());
+    if (open.policy().allowsAny()) {
+      lsc.setOpenPolicy(open.policy()); // the flags replace what Open Settings saved
+    }
     lsc.setCacheBudgets(open.budgetsOver(lsc.cacheBudgets())); // over what Cache Settings saved
     LeverscViewerPlugin.setContext(context);
     if (!lsc.isHeadless()) {

@@ -133,9 +133,9 @@ public final class ScriptRunner {
   }
 
   /**
-   * Puts Plugins › Leversc Viewer (and Leversc Open OME-Zarr…, Leversc Cache Settings…) into ImageJ
-   * 1: into its menu where ImageJ runs, else into its command table (what macros use), as Fiji's
-   * menu would.
+   * Puts Plugins › Leversc Viewer (and Leversc Open OME-Zarr…, Leversc Cache Settings…, Leversc
+   * Open Settings…) into ImageJ 1: into its menu where ImageJ runs, else into its command table
+   * (what macros use), as Fiji's menu would.
    */
   static void installCommand() throws Exception {
     String plugin = LeverscViewerPlugin.class.getName();
@@ -143,6 +143,8 @@ public final class ScriptRunner {
     entries.put("Leversc Viewer", plugin);
     entries.put("Leversc Open OME-Zarr...", plugin + "(\"" + LeverscViewerPlugin.OPEN + "\")");
     entries.put("Leversc Cache Settings...", plugin + "(\"" + LeverscViewerPlugin.CACHE + "\")");
+    entries.put(
+        "Leversc Open Settings...", plugin + "(\"" + LeverscViewerPlugin.OPEN_SETTINGS + "\")");
     if (IJ.getInstance() != null) {
       for (Map.Entry<String, String> e : entries.entrySet()) {
         Menus.installPlugin(e.getValue(), Menus.PLUGINS_MENU, e.getKey(), "", IJ.getInstance());

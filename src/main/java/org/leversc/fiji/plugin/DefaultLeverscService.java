@@ -72,6 +72,7 @@ public final class DefaultLeverscService extends AbstractService implements Leve
   public void initialize() {
     ImagePlus.addImageListener(imageListener);
     budgets = CacheSettings.load(this::warn);
+    openPolicy = OpenSettings.load(this::warn); // Fiji has no --open-roots: its settings say
   }
 
   @Override

@@ -22,6 +22,9 @@ public final class LeverscViewerPlugin implements PlugIn {
   /** The argument of the ImageJ 1 command that opens an OME-Zarr. */
   public static final String OPEN = "open";
 
+  /** The argument of the ImageJ 1 command that sets what {@code POST /open} may open. */
+  public static final String OPEN_SETTINGS = "opensettings";
+
   /** The argument of the ImageJ 1 command that sets the cache budgets. */
   public static final String CACHE = "cache";
 
@@ -38,6 +41,16 @@ public final class LeverscViewerPlugin implements PlugIn {
       CommandService commands = c.service(CommandService.class);
       if (OPEN.equals(arg)) {
         commands.run(OpenOmeZarrCommand.class, true, "location", macroValue("location")).get();
+      } else if (OPEN_SETTINGS.equals(arg)) {
+        commands
+            .run(
+                OpenSettingsCommand.class,
+                true,
+                "roots",
+                macroValue("roots"),
+                "urls",
+                macroValue("urls"))
+            .get();
       } else if (CACHE.equals(arg)) {
         commands
             .run(
