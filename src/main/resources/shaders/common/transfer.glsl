@@ -27,3 +27,10 @@ float transferOpacity(float v, vec4 coefficients, float alpha) {
 #endif
 #endif
 }
+
+// i itself, for the colour-map path (COLOR_MAPS), from coefficients without the opacity folded in:
+// (scale, offset, qa, qb).
+float transferIntensity(float v, vec4 coefficients) {
+  float u = clamp(v * coefficients.x + coefficients.y, 0.0, 1.0);
+  return clamp(u * (coefficients.z * u + coefficients.w), 0.0, 1.0);
+}

@@ -9,8 +9,9 @@
 // BRICKED (0/1: a multiresolution frame, sampling bricks of finer levels from an atlas where its
 // page table has one, bricked.glsl; without it the code compiled is that of an in-core image),
 // FORM (0–2: how samples are composited, see composite), TRANSFER (0–2: transfer.glsl) and
-// CORRECTION_DEGREE (0: the power; 3, 6 or 12: a fitted polynomial, correctionRatio), all chosen per
-// frame from the channels' parameters by render.ShadingForm.
+// CORRECTION_DEGREE (0: the power; 3, 6 or 12: a fitted polynomial, correctionRatio), COLOR_MAPS
+// (0/1: colour maps and gamma, see accumulate) and LABELS (0–4: label channels drawn as surfaces,
+// see labelLayer), all chosen per frame from the channels' parameters by render.ShadingForm.
 //
 // Mesa's llvmpipe runs a shader on 8 pixels at once and executes every side of every branch
 // (masked), so the loop body is what each step costs whatever its conditions: it holds the
@@ -70,19 +71,124 @@ const float BRICK = 8.0;
 
 out vec4 fragColor;
 
+#ifndef COLOR_MAPS
+#define COLOR_MAPS 0
+#endif
+#if COLOR_MAPS
+// Each channel's colour map as a row of 256 entries (its own colour throughout for "solid"), read
+// with the linear filter at i·255, as math.ColorMap interpolates; and its gamma.
+uniform sampler2D uLut;
+uniform float uGamma[MAX_CHANNELS];
+#endif
+
 // Adds the channels of one texture to C_s (rgb) and to Π(1 − alpha·i) (transparency). The loop
-// is unrolled and the channels past CHANNELS dropped at compile time; hidden channels have
-// opacity 0 and add nothing.
+// is unrolled and the channels past CHANNELS dropped at compile time; hidden channels (and label
+// channels) have opacity 0 and add nothing.
 void accumulate(vec4 values, int base, inout vec3 rgb, inout float transparency) {
   for (int k = 0; k < 4; k++) {
     int c = base + k;
     if (c < CHANNELS) {
+#if COLOR_MAPS
+      // SPEC §4: i raised to gamma, colour lut(i): C_s sums lut(i)·alpha·i.
+      float i = transferIntensity(values[k], uTransfer[c]);
+      i = i > 0.0 ? pow(i, uGamma[c]) : 0.0;
+      vec3 colour = texture(uLut, vec2((i * 255.0 + 0.5) / 256.0,
+          (float(c) + 0.5) / float(MAX_CHANNELS))).rgb;
+      float ai = uColorAlpha[c].a * i;
+      rgb += colour * ai;
+#else
       float ai = transferOpacity(values[k], uTransfer[c], uColorAlpha[c].a);
       rgb += uColorAlpha[c].rgb * ai;
+#endif
       transparency -= transparency * ai;  // · (1 − ai)
     }
   }
 }
+
+#ifndef LABELS
+#define LABELS 0
+#endif
+#if LABELS
+// Label channels (SPEC §4, docs/SPEC-NOTES.md "Label surfaces"; render.Labels in Java): their
+// stored values, one channel per component, in an integer texture read at the nearest voxel; a
+// surface sample is one whose id is drawn and differs from the previous sample's (or is the first
+// of the ray's range), shaded by the normal of the region's boundary (central differences of the
+// region's indicator over the six neighbours).
+uniform usampler3D uLabels;
+uniform sampler2D uLabelColors;  // per label slot, uLabelRows rows of 256 stored values: rgb, a drawn
+uniform int uLabelRows;
+uniform vec4 uLabelAlpha;        // per slot: the channel's opacity
+uniform vec3 uNormalScale;       // N / (2h): voxel differences to world gradients
+uniform vec3 uOutlineX;          // slice mode: texture-coordinate offsets of the outline test
+uniform vec3 uOutlineY;
+
+vec3 gDir;                       // the ray's unit direction (world)
+vec4 gLabelPrevious = vec4(-1.0);  // per slot: the stored value of the region the ray is in, or −1
+
+ivec3 nearestVoxel(vec3 tc) {
+  return clamp(ivec3(floor(tc * uVoxels)), ivec3(0), ivec3(uVoxels) - 1);
+}
+
+uvec4 labelsAt(ivec3 q) {
+  return texelFetch(uLabels, clamp(q, ivec3(0), ivec3(uVoxels) - 1), 0);
+}
+
+vec4 labelColor(int slot, uint s) {
+  return texelFetch(uLabelColors, ivec2(int(s % 256u), slot * uLabelRows + int(s / 256u)), 0);
+}
+
+// The label surfaces at a sample: C_L (unclamped) and 1 − A_L; where live, the regions the ray is
+// in move on.
+void labelLayer(vec3 tc, bool live, out vec3 cl, out float tl) {
+  ivec3 q = nearestVoxel(tc);
+  uvec4 s = labelsAt(q);
+  uvec4 xm = labelsAt(q - ivec3(1, 0, 0));
+  uvec4 xp = labelsAt(q + ivec3(1, 0, 0));
+  uvec4 ym = labelsAt(q - ivec3(0, 1, 0));
+  uvec4 yp = labelsAt(q + ivec3(0, 1, 0));
+  uvec4 zm = labelsAt(q - ivec3(0, 0, 1));
+  uvec4 zp = labelsAt(q + ivec3(0, 0, 1));
+  cl = vec3(0.0);
+  tl = 1.0;
+  for (int k = 0; k < 4; k++) {
+    if (k < LABELS) {
+      vec4 colour = labelColor(k, s[k]);
+      bool shown = colour.a > 0.5;
+      float v = float(s[k]);
+      bool surface = shown && v != gLabelPrevious[k];
+      gLabelPrevious[k] = live ? (shown ? v : -1.0) : gLabelPrevious[k];
+      vec3 g = vec3(float(xm[k] == s[k]) - float(xp[k] == s[k]),
+          float(ym[k] == s[k]) - float(yp[k] == s[k]),
+          float(zm[k] == s[k]) - float(zp[k] == s[k])) * uNormalScale;
+      float len = length(g);
+      float shade = len > 0.0 ? 0.3 + 0.7 * abs(dot(g, gDir)) / len : 1.0;
+      float a = surface && live ? uLabelAlpha[k] : 0.0;
+      cl += colour.rgb * shade * a;
+      tl *= 1.0 - a;
+    }
+  }
+}
+
+// Slice mode: the ids' colours at the plane's point, their outlines half as bright.
+void labelSlice(vec3 tc, out vec3 cl, out float tl) {
+  uvec4 s = labelsAt(nearestVoxel(tc));
+  uvec4 a = labelsAt(nearestVoxel(tc - uOutlineX));
+  uvec4 b = labelsAt(nearestVoxel(tc + uOutlineX));
+  uvec4 c = labelsAt(nearestVoxel(tc - uOutlineY));
+  uvec4 d = labelsAt(nearestVoxel(tc + uOutlineY));
+  cl = vec3(0.0);
+  tl = 1.0;
+  for (int k = 0; k < 4; k++) {
+    if (k < LABELS) {
+      vec4 colour = labelColor(k, s[k]);
+      bool edge = a[k] != s[k] || b[k] != s[k] || c[k] != s[k] || d[k] != s[k];
+      float o = colour.a > 0.5 ? uLabelAlpha[k] : 0.0;
+      cl += colour.rgb * (edge ? 0.5 : 1.0) * o;
+      tl *= 1.0 - o;
+    }
+  }
+}
+#endif
 
 // C_s (unclamped) and 1 − A_s at a point in texture coordinates. texture() rather than
 // textureLod(): the textures have one level and linear min and mag filters, so the level chosen
@@ -174,6 +280,12 @@ vec4 projection(vec4 m0, vec4 m1, vec4 m2, vec4 m3) {
   return vec4(min(rgb, vec3(1.0)), 1.0 - transparency);
 }
 
+#if LABELS
+// The label surfaces of a projection, composited front to back over its samples.
+vec3 gLabelRgb = vec3(0.0);
+float gLabelTransmittance = 1.0;
+#endif
+
 // Each texture component's largest value over samples kFrom ≤ k < kTo (or those of them in
 // occupied bricks: the others have transfer-function output 0, which cannot raise a maximum).
 void project(Ray r, int kFrom, int kTo, inout vec4 m0, inout vec4 m1, inout vec4 m2,
@@ -191,6 +303,14 @@ void project(Ray r, int kFrom, int kTo, inout vec4 m0, inout vec4 m1, inout vec4
       vec3 tc = sampleTc(r, k);
 #endif
       LOOKUP(tc);
+#if LABELS
+      // A repeated last sample (see above) meets the region it is in already: no surface.
+      vec3 cl;
+      float tl;
+      labelLayer(tc, true, cl, tl);
+      gLabelRgb += gLabelTransmittance * min(cl, vec3(1.0));
+      gLabelTransmittance *= tl;
+#endif
       m0 = max(m0, FETCH(uVolume0, uAtlas0, tc));
 #if CHANNELS > 4
       m1 = max(m1, FETCH(uVolume1, uAtlas1, tc));
@@ -315,6 +435,14 @@ void blend(vec3 cs, float ts, bool live, inout vec3 rgb, inout float transmittan
 }
 
 void compositeAt(vec3 tc, bool live, inout vec3 rgb, inout float transmittance) {
+#if LABELS
+  // The sample's label surfaces lie in front of its intensities, not corrected for the step.
+  vec3 cl;
+  float tl;
+  labelLayer(tc, live, cl, tl);
+  rgb += transmittance * min(cl, vec3(1.0));
+  transmittance *= tl;
+#endif
   vec3 cs;
   float ts;
   sampleAt(tc, cs, ts);
@@ -331,7 +459,7 @@ void compositeValues(vec4 values, bool live, inout vec3 rgb, inout float transmi
 #endif
 
 // One texture, in-core: the compositing loop fetches its samples ahead (composite).
-#define PREFETCH (CHANNELS <= 4 && !BRICKED)
+#define PREFETCH (CHANNELS <= 4 && !BRICKED && !LABELS)
 
 // Composites samples kFrom ≤ k < kTo front to back into rgb and the transmittance (1 − A),
 // stopping once A reaches the termination opacity.
@@ -426,6 +554,9 @@ void main() {
       * uTanHalfFov, (2.0 * px.y / uViewport.y - 1.0) * uTanHalfFov, 1.0));
   vec3 dir = normalize(uEyeToWorld * dirEye);
   vec3 origin = uCameraWorld;
+#if LABELS
+  gDir = dir;
+#endif
 
   vec3 ta = (-uHalfExtents - origin) / dir;
   vec3 tb = (uHalfExtents - origin) / dir;
@@ -450,6 +581,13 @@ void main() {
         sampleAt(toTexture(origin + tPlane * dir), rgb, ts);
         rgb = min(rgb, vec3(1.0));
         transmittance = ts;
+#if LABELS
+        vec3 cl;
+        float tl;
+        labelSlice(toTexture(origin + tPlane * dir), cl, tl);
+        rgb = min(cl, vec3(1.0)) + tl * rgb;
+        transmittance *= tl;
+#endif
       }
       if (gridHere) {
         rgb = uGridOpacity * uGridColor + (1.0 - uGridOpacity) * rgb;
@@ -491,6 +629,11 @@ void main() {
       vec4 p = projection(m0, m1, m2, m3);
       rgb = p.rgb;
       transmittance = 1.0 - p.a;
+#if LABELS
+      // No depth order in a projection: the label surfaces lie over it.
+      rgb = gLabelRgb + gLabelTransmittance * rgb;
+      transmittance *= gLabelTransmittance;
+#endif
       // No depth order in a projection: the grid lies over it, as over the slice sample.
       if (gridHere) {
         rgb = uGridOpacity * uGridColor + (1.0 - uGridOpacity) * rgb;

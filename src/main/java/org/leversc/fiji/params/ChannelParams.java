@@ -1,6 +1,7 @@
 package org.leversc.fiji.params;
 
 import java.util.Arrays;
+import org.leversc.fiji.math.ColorMap;
 
 /**
  * The render parameters of one channel (SPEC §5), immutable.
@@ -11,12 +12,38 @@ import java.util.Arrays;
  * @param bright transfer-function end in [dark, 1]
  * @param color RGB in [0, 1] (wire name {@code color_})
  * @param visible whether the channel is shown
+ * @param lut the colour map (SPEC §4; {@link ColorMap#SOLID_MAP}: {@code color} throughout)
+ * @param gamma the power the transfer function's output is raised to, &gt; 0
+ * @param labels whether the values are label ids drawn as surfaces (SPEC §4 "Label channels")
+ * @param hiddenLabels ids of a label channel not drawn (sorted, distinct)
+ * @param soloLabel the one id of a label channel drawn, or null for all
  */
 public record ChannelParams(
-    double alpha, double dark, double medium, double bright, double[] color, boolean visible) {
+    double alpha,
+    double dark,
+    double medium,
+    double bright,
+    double[] color,
+    boolean visible,
+    ColorMap lut,
+    double gamma,
+    boolean labels,
+    int[] hiddenLabels,
+    Integer soloLabel) {
 
   public ChannelParams {
     color = color.clone();
+    lut = lut == null ? ColorMap.SOLID_MAP : lut;
+    hiddenLabels =
+        hiddenLabels == null
+            ? new int[0]
+            : Arrays.stream(hiddenLabels).sorted().distinct().toArray();
+  }
+
+  /** An intensity channel with the solid colour map and gamma 1. */
+  public ChannelParams(
+      double alpha, double dark, double medium, double bright, double[] color, boolean visible) {
+    this(alpha, dark, medium, bright, color, visible, ColorMap.SOLID_MAP, 1, false, null, null);
   }
 
   @Override
@@ -24,20 +51,71 @@ public record ChannelParams(
     return color.clone();
   }
 
+  @Override
+  public int[] hiddenLabels() {
+    return hiddenLabels.clone();
+  }
+
   public ChannelParams withAlpha(double a) {
-    return new ChannelParams(a, dark, medium, bright, color, visible);
+    return new ChannelParams(
+        a, dark, medium, bright, color, visible, lut, gamma, labels, hiddenLabels, soloLabel);
   }
 
   public ChannelParams withLevels(double d, double m, double b) {
-    return new ChannelParams(alpha, d, m, b, color, visible);
+    return new ChannelParams(
+        alpha, d, m, b, color, visible, lut, gamma, labels, hiddenLabels, soloLabel);
   }
 
   public ChannelParams withColor(double[] rgb) {
-    return new ChannelParams(alpha, dark, medium, bright, rgb, visible);
+    return new ChannelParams(
+        alpha, dark, medium, bright, rgb, visible, lut, gamma, labels, hiddenLabels, soloLabel);
   }
 
   public ChannelParams withVisible(boolean v) {
-    return new ChannelParams(alpha, dark, medium, bright, color, v);
+    return new ChannelParams(
+        alpha, dark, medium, bright, color, v, lut, gamma, labels, hiddenLabels, soloLabel);
+  }
+
+  public ChannelParams withLut(ColorMap map) {
+    return new ChannelParams(
+        alpha, dark, medium, bright, color, visible, map, gamma, labels, hiddenLabels, soloLabel);
+  }
+
+  public ChannelParams withGamma(double g) {
+    return new ChannelParams(
+        alpha, dark, medium, bright, color, visible, lut, g, labels, hiddenLabels, soloLabel);
+  }
+
+  public ChannelParams withLabels(boolean l) {
+    return new ChannelParams(
+        alpha, dark, medium, bright, color, visible, lut, gamma, l, hiddenLabels, soloLabel);
+  }
+
+  public ChannelParams withHiddenLabels(int[] ids) {
+    return new ChannelParams(
+        alpha, dark, medium, bright, color, visible, lut, gamma, labels, ids, soloLabel);
+  }
+
+  public ChannelParams withSoloLabel(Integer id) {
+    return new ChannelParams(
+        alpha, dark, medium, bright, color, visible, lut, gamma, labels, hiddenLabels, id);
+  }
+
+  /** Whether a label channel draws this id: not 0, not hidden, and the solo id if there is one. */
+  public boolean showsLabel(long id) {
+    return id != 0
+        && (soloLabel == null || soloLabel == id)
+        && (id < Integer.MIN_VALUE
+            || id > Integer.MAX_VALUE
+            || Arrays.binarySearch(hiddenLabels, (int) id) < 0);
+  }
+
+  /**
+   * Whether the intensity path can skip colour maps and gamma for this channel: the solid map at
+   * gamma 1, or a label channel (which has neither).
+   */
+  public boolean plainShading() {
+    return labels || (lut.isSolid() && gamma == 1);
   }
 
   /** The opacity the renderers use: alpha, or 0 for a hidden channel. */
@@ -59,6 +137,9 @@ public record ChannelParams(
           p + "dark", "must not exceed bright (" + bright + "), got " + dark);
     }
     ViewParams.requireUnit(p + "color_", color, 3);
+    if (!(gamma > 0 && gamma < Double.POSITIVE_INFINITY)) {
+      throw new InvalidParameterException(p + "gamma", "must be a number > 0, got " + gamma);
+    }
   }
 
   private static void unit(String field, double v) {
@@ -75,7 +156,12 @@ public record ChannelParams(
         && medium == c.medium
         && bright == c.bright
         && Arrays.equals(color, c.color)
-        && visible == c.visible;
+        && visible == c.visible
+        && lut.equals(c.lut)
+        && gamma == c.gamma
+        && labels == c.labels
+        && Arrays.equals(hiddenLabels, c.hiddenLabels)
+        && java.util.Objects.equals(soloLabel, c.soloLabel);
   }
 
   @Override
@@ -97,6 +183,16 @@ public record ChannelParams(
         + Arrays.toString(color)
         + ", visible="
         + visible
+        + ", lut="
+        + lut
+        + ", gamma="
+        + gamma
+        + ", labels="
+        + labels
+        + ", hiddenLabels="
+        + Arrays.toString(hiddenLabels)
+        + ", soloLabel="
+        + soloLabel
         + "]";
   }
 }

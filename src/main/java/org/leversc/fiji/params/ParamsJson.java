@@ -11,6 +11,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
+import org.leversc.fiji.math.ColorMap;
 
 /**
  * The JSON wire form of the parameters (SPEC §5), as pure functions: reading a parameter set of a
@@ -181,6 +182,18 @@ public final class ParamsJson {
       o.put("bright", c.bright());
       o.set("color_", array(c.color()));
       o.put("visible", c.visible());
+      o.put("lut", c.lut().name());
+      o.put("gamma", c.gamma());
+      o.put("labels", c.labels());
+      ArrayNode hidden = o.putArray("hiddenLabels");
+      for (int id : c.hiddenLabels()) {
+        hidden.add(id);
+      }
+      if (c.soloLabel() == null) {
+        o.putNull("soloLabel");
+      } else {
+        o.put("soloLabel", c.soloLabel());
+      }
     }
     return a;
   }
@@ -305,7 +318,56 @@ public final class ParamsJson {
     if (n.has("visible")) {
       c = c.withVisible(bool(p + ".visible", n.get("visible")));
     }
+    if (n.has("lut")) {
+      c = c.withLut(colorMap(p + ".lut", n.get("lut"), c.lut()));
+    }
+    if (n.has("gamma")) {
+      c = c.withGamma(number(p + ".gamma", n.get("gamma")));
+    }
+    if (n.has("labels")) {
+      c = c.withLabels(bool(p + ".labels", n.get("labels")));
+    }
+    if (n.has("hiddenLabels")) {
+      c = c.withHiddenLabels(ids(p + ".hiddenLabels", n.get("hiddenLabels")));
+    }
+    if (n.has("soloLabel")) {
+      JsonNode solo = n.get("soloLabel");
+      c = c.withSoloLabel(solo.isNull() ? null : integer(p + ".soloLabel", solo));
+    }
     return c;
+  }
+
+  /**
+   * A colour map by name; the current map's own name keeps it (a custom map, e.g. an ImageJ LUT,
+   * reads back under its name and a client sends that back).
+   */
+  private static ColorMap colorMap(String field, JsonNode n, ColorMap current) {
+    if (!n.isTextual()) {
+      throw new InvalidParameterException(field, "must be the name of a colour map, got " + n);
+    }
+    if (n.asText().equals(current.name())) {
+      return current;
+    }
+    try {
+      return ColorMap.named(n.asText());
+    } catch (IllegalArgumentException e) {
+      throw new InvalidParameterException(field, e.getMessage());
+    }
+  }
+
+  /** A list of integer ids (a single number is one id). */
+  private static int[] ids(String field, JsonNode n) {
+    if (n.isNumber()) {
+      return new int[] {integer(field, n)};
+    }
+    if (!n.isArray()) {
+      throw new InvalidParameterException(field, "must be a list of integer ids, got " + n);
+    }
+    int[] out = new int[n.size()];
+    for (int i = 0; i < out.length; i++) {
+      out[i] = integer(field + "[" + i + "]", n.get(i));
+    }
+    return out;
   }
 
   /** {@code current} with the elements {@code node} names set; values must be strings. */

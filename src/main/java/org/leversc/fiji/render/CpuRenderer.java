@@ -95,6 +95,11 @@ public final class CpuRenderer implements Renderer {
       if (planeInside) {
         composite(s, sampler, ray.at(tPlane), values, sample);
         System.arraycopy(sample, 0, acc, 0, 4);
+        if (s.labelChannels > 0) {
+          double[] layer = new double[4];
+          Labels.slice(s, sampler, ray.at(tPlane), layer);
+          over(acc, layer, true);
+        }
       }
       if (gridHere) {
         over(acc, PlaneGrid.COLOR, PlaneGrid.OPACITY, true);
@@ -121,6 +126,8 @@ public final class CpuRenderer implements Renderer {
       return;
     }
     boolean gridPending = gridHere;
+    Labels labels = s.labelChannels > 0 ? new Labels(s, ray) : null;
+    double[] layer = new double[4];
     for (int k = 0; k < n; k++) {
       double t = t0 + (k + 0.5) * s.step;
       if (gridPending && t >= tPlane) {
@@ -130,7 +137,13 @@ public final class CpuRenderer implements Renderer {
       if (s.clipMode == 1 && ez0 + t * ezd < zPlane) {
         continue;
       }
-      composite(s, sampler, ray.at(t), values, sample);
+      Vec3 at = ray.at(t);
+      if (labels != null) {
+        // The label surfaces of this sample lie in front of its intensities (SPEC-NOTES).
+        labels.surfaces(sampler, at, layer);
+        over(acc, layer, false);
+      }
+      composite(s, sampler, at, values, sample);
       double a = s.correctOpacity(sample[3]);
       double scale = sample[3] > 0 ? a / sample[3] : 0;
       for (int c = 0; c < 3; c++) {
@@ -163,42 +176,81 @@ public final class CpuRenderer implements Renderer {
       double[] values,
       double[] acc) {
     double[] max = new double[s.channels];
+    Labels labels = s.labelChannels > 0 ? new Labels(s, ray) : null;
+    double[] front = new double[4]; // the label surfaces, composited front to back
+    double[] layer = new double[4];
     for (int k = 0; k < n; k++) {
       double t = t0 + (k + 0.5) * s.step;
       if (s.clipMode == 1 && ez0 + t * ezd < zPlane) {
         continue;
       }
-      sampler.sample(ray.at(t), s.halfExtents, values);
+      Vec3 at = ray.at(t);
+      if (labels != null) {
+        labels.surfaces(sampler, at, layer);
+        over(front, layer, false);
+      }
+      sampler.sample(at, s.halfExtents, values);
       for (int c = 0; c < s.channels; c++) {
-        if (s.alpha[c] != 0) {
-          double i = TransferFunction.intensity(values[c], s.dark[c], s.medium[c], s.bright[c]);
-          max[c] = Math.max(max[c], i);
+        if (s.intensity(c)) {
+          max[c] = Math.max(max[c], intensity(s, c, values[c]));
         }
       }
     }
     combine(s, max, acc);
+    if (labels != null) {
+      // No depth order in a projection: the label surfaces lie over it.
+      over(acc, front, true);
+    }
   }
 
-  /** C and A of SPEC §4 from per-channel transfer-function outputs, into out = {r, g, b, a}. */
+  /**
+   * SPEC §4's i of channel c at value v: the transfer function's output raised to the channel's
+   * gamma.
+   */
+  static double intensity(RaySetup s, int c, double v) {
+    double i = TransferFunction.intensity(v, s.dark[c], s.medium[c], s.bright[c]);
+    return s.gamma[c] == 1 || i == 0 ? i : Math.pow(i, s.gamma[c]);
+  }
+
+  /**
+   * C and A of SPEC §4 from per-channel intensities i_c (after gamma), into out = {r, g, b, a}:
+   * colour lut_c(i_c) (the channel's colour for the solid map); label channels take no part.
+   */
   private static void combine(RaySetup s, double[] intensity, double[] out) {
     double r = 0;
     double g = 0;
     double b = 0;
     double transparency = 1;
     for (int c = 0; c < s.channels; c++) {
-      if (s.alpha[c] == 0) {
+      if (!s.intensity(c)) {
         continue;
       }
       double ai = s.alpha[c] * intensity[c];
-      r += s.color[c][0] * ai;
-      g += s.color[c][1] * ai;
-      b += s.color[c][2] * ai;
+      double[] colour = s.lut[c].color(intensity[c], s.color[c]);
+      r += colour[0] * ai;
+      g += colour[1] * ai;
+      b += colour[2] * ai;
       transparency *= 1 - ai;
     }
     out[0] = Math.min(1, r);
     out[1] = Math.min(1, g);
     out[2] = Math.min(1, b);
     out[3] = 1 - transparency;
+  }
+
+  /** Composites a layer {C, A} (C premultiplied) in front of (true) or behind (false) acc. */
+  static void over(double[] acc, double[] layer, boolean inFront) {
+    if (inFront) {
+      for (int c = 0; c < 3; c++) {
+        acc[c] = layer[c] + (1 - layer[3]) * acc[c];
+      }
+      acc[3] = layer[3] + (1 - layer[3]) * acc[3];
+    } else {
+      for (int c = 0; c < 3; c++) {
+        acc[c] += (1 - acc[3]) * layer[c];
+      }
+      acc[3] += (1 - acc[3]) * layer[3];
+    }
   }
 
   /** Composites a colour of the given opacity in front of (true) or behind (false) acc. */
@@ -227,10 +279,7 @@ public final class CpuRenderer implements Renderer {
       RaySetup s, Sampler sampler, Vec3 world, double[] values, double[] out) {
     sampler.sample(world, s.halfExtents, values);
     for (int c = 0; c < s.channels; c++) {
-      values[c] =
-          s.alpha[c] == 0
-              ? 0
-              : TransferFunction.intensity(values[c], s.dark[c], s.medium[c], s.bright[c]);
+      values[c] = s.intensity(c) ? intensity(s, c, values[c]) : 0;
     }
     combine(s, values, out);
   }
@@ -312,6 +361,33 @@ public final class CpuRenderer implements Renderer {
         double f = cc + (d - cc) * fy;
         out[c] = (e + (f - e) * fz) * scale;
       }
+    }
+
+    /**
+     * The nearest voxel of a world point of the volume box [-h, h], clamped to the volume, into q:
+     * round(tc·N − 0.5) = floor(tc·N) per axis, tc the texture coordinate.
+     */
+    void nearestVoxel(Vec3 w, Vec3 h, int[] q) {
+      q[0] = nearest(w.x() / (2 * h.x()) + 0.5, nx);
+      q[1] = nearest(w.y() / (2 * h.y()) + 0.5, ny);
+      q[2] = nearest(w.z() / (2 * h.z()) + 0.5, nz);
+    }
+
+    private static int nearest(double tc, int n) {
+      return (int) Math.max(0, Math.min(n - 1, Math.floor(tc * n)));
+    }
+
+    /** The stored value of channel c at voxel (x, y, z), clamped to the volume. */
+    int stored(int c, int x, int y, int z) {
+      x = Math.max(0, Math.min(nx - 1, x));
+      y = Math.max(0, Math.min(ny - 1, y));
+      z = Math.max(0, Math.min(nz - 1, z));
+      return (int) raw(c, x + nx * (y + ny * z));
+    }
+
+    /** Volume size in voxels per axis. */
+    int[] size() {
+      return new int[] {nx, ny, nz};
     }
 
     private double raw(int c, int index) {

@@ -74,6 +74,41 @@ public final class RaySetup {
   public final double[] medium;
   public final double[] bright;
 
+  /** Per channel: its colour map (SPEC §4 "Colour maps and gamma"). */
+  public final org.leversc.fiji.math.ColorMap[] lut;
+
+  /** Per channel: the power its transfer function's output is raised to. */
+  public final double[] gamma;
+
+  /**
+   * Per channel: its id colours where it is a label channel (SPEC §4 "Label channels"), else null.
+   * A label channel takes no part in the intensity formulas.
+   */
+  public final LabelColors[] labels;
+
+  /** Whether any channel with any opacity needs the colour-map or gamma path. */
+  public final boolean mapped;
+
+  /** Number of label channels with any opacity. */
+  public final int labelChannels;
+
+  /**
+   * Label channels: per axis N / (2h), the factor from a difference of voxels to a gradient in
+   * world units.
+   */
+  public final double[] labelNormalScale;
+
+  /**
+   * Label channels in slice mode: the plane's x and y axes (world) times the finest voxel spacing,
+   * the offsets at which a region's outline is tested.
+   */
+  public final Vec3 labelOutlineX;
+
+  public final Vec3 labelOutlineY;
+
+  /** The largest stored value ({@link org.leversc.fiji.volume.Volume#maxRaw}). */
+  public final int maxStored;
+
   public RaySetup(Scene scene) {
     this.scene = scene;
     ViewParams v = scene.view();
@@ -114,8 +149,22 @@ public final class RaySetup {
     dark = new double[channels];
     medium = new double[channels];
     bright = new double[channels];
+    lut = new org.leversc.fiji.math.ColorMap[channels];
+    gamma = new double[channels];
+    labels = new LabelColors[channels];
+    maxStored = scene.volume().maxRaw();
+    boolean anyMapped = false;
+    int labelCount = 0;
     for (int c = 0; c < channels; c++) {
       ChannelParams p = cp.get(c);
+      lut[c] = p.lut();
+      gamma[c] = p.gamma();
+      if (p.labels()) {
+        labels[c] = LabelColors.of(scene.volume().channelInfo().get(c), maxStored, p);
+        labelCount += p.effectiveAlpha() > 0 ? 1 : 0;
+      } else if (p.effectiveAlpha() > 0 && !p.plainShading()) {
+        anyMapped = true;
+      }
       color[c] = p.color();
       alpha[c] = p.effectiveAlpha();
       double f = scene.volume().textureFraction(c);
@@ -123,6 +172,26 @@ public final class RaySetup {
       medium[c] = p.medium();
       bright[c] = p.bright() * f;
     }
+    this.mapped = anyMapped;
+    int[] dims = stored.dims();
+    labelNormalScale = new double[3];
+    for (int a = 0; a < 3; a++) {
+      labelNormalScale[a] = dims[a] / (2 * halfExtents.get(a));
+    }
+    double spacing = stored.finestSpacingWorld();
+    labelOutlineX = camera.eyeToWorld().times(new Vec3(spacing, 0, 0));
+    labelOutlineY = camera.eyeToWorld().times(new Vec3(0, spacing, 0));
+    this.labelChannels = labelCount;
+  }
+
+  /** Whether channel c is an intensity channel with any opacity. */
+  public boolean intensity(int c) {
+    return labels[c] == null && alpha[c] > 0;
+  }
+
+  /** Whether channel c is a label channel with any opacity. */
+  public boolean label(int c) {
+    return labels[c] != null && alpha[c] > 0;
   }
 
   /** Number of samples on a ray segment of this length: k = 0…n−1 at (k + 0.5)Δ. */

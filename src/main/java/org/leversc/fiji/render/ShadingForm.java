@@ -16,13 +16,30 @@ import org.leversc.fiji.math.OpacityCorrection;
  * @param correction where samples are corrected for the step one by one (sampleRate ≠ 1, not {@link
  *     Compositing#ONE_COLOUR}): the coefficients of {@link OpacityCorrection#fit} for the frame's
  *     largest sample opacity, or null for the power itself (or no correction)
+ * @param mapped whether some channel has a colour map other than solid or a gamma other than 1 (the
+ *     define {@code COLOR_MAPS}): then the intensities are evaluated without the opacity folded in,
+ *     raised to their gamma and coloured by their maps, composited {@link Compositing#GENERAL}ly
+ * @param labels the number of label channels with any opacity (the define {@code LABELS}), drawn as
+ *     surfaces in front of each sample's intensities; frames with any are composited {@link
+ *     Compositing#GENERAL}ly
  */
 public record ShadingForm(
-    Compositing compositing, int colourChannel, Transfer transfer, float[] correction) {
+    Compositing compositing,
+    int colourChannel,
+    Transfer transfer,
+    float[] correction,
+    boolean mapped,
+    int labels) {
 
   /** A form without a fitted correction. */
   public ShadingForm(Compositing compositing, int colourChannel, Transfer transfer) {
     this(compositing, colourChannel, transfer, null);
+  }
+
+  /** A form of solid colours, gamma 1 and no label channels. */
+  public ShadingForm(
+      Compositing compositing, int colourChannel, Transfer transfer, float[] correction) {
+    this(compositing, colourChannel, transfer, correction, false, 0);
   }
 
   /** The degree of the fitted correction, 0 where there is none. */
@@ -82,8 +99,8 @@ public record ShadingForm(
     double[] colourSum = new double[3];
     double transparency = 1; // the least 1 − A_s of any sample: Π(1 − alpha_c)
     for (int c = 0; c < s.channels; c++) {
-      if (s.alpha[c] <= 0) {
-        continue; // hidden or fully transparent: adds nothing whatever its parameters
+      if (!s.intensity(c)) {
+        continue; // hidden, fully transparent or labels: adds no intensity whatever its parameters
       }
       opaque++;
       colourChannel = c;
@@ -98,7 +115,12 @@ public record ShadingForm(
       }
     }
     Compositing compositing;
-    if (opaque <= 1 && s.sampleRate <= MAX_ONE_COLOUR_RATE) {
+    if (s.mapped || s.labelChannels > 0) {
+      // A map's colour varies from sample to sample, and label surfaces lie between the samples'
+      // intensities: neither the one colour's telescoping sum nor the weights hold.
+      compositing = Compositing.GENERAL;
+      colourChannel = 0;
+    } else if (opaque <= 1 && s.sampleRate <= MAX_ONE_COLOUR_RATE) {
       compositing = Compositing.ONE_COLOUR;
     } else if (s.channels <= 4 && colourSum[0] <= 1 && colourSum[1] <= 1 && colourSum[2] <= 1) {
       compositing = Compositing.WEIGHTS;
@@ -106,11 +128,16 @@ public record ShadingForm(
       compositing = Compositing.GENERAL;
       colourChannel = 0;
     }
-    Transfer transfer = linear ? Transfer.LINEAR : monotone ? Transfer.MONOTONE : Transfer.CLAMPED;
+    // The map path evaluates i itself (the opacity is not folded into its coefficients).
+    Transfer transfer =
+        s.mapped
+            ? Transfer.CLAMPED
+            : linear ? Transfer.LINEAR : monotone ? Transfer.MONOTONE : Transfer.CLAMPED;
     float[] correction =
         s.sampleRate != 1 && !s.mip && compositing != Compositing.ONE_COLOUR
             ? OpacityCorrection.fit(1 / s.sampleRate, 1 - transparency)
             : null;
-    return new ShadingForm(compositing, colourChannel, transfer, correction);
+    return new ShadingForm(
+        compositing, colourChannel, transfer, correction, s.mapped, s.labelChannels);
   }
 }

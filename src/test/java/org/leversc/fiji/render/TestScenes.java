@@ -133,6 +133,79 @@ public final class TestScenes {
     return VolumeLoader.load(src, LoadOptions.DEFAULT.withBitDepth(bits));
   }
 
+  /**
+   * Nuclei and their labels: channel 0 bright blobs, channel 1 their ids (integers, 0 outside),
+   * touching where the blobs meet (each voxel of the union of spheres takes the id of the nearest
+   * centre), ids spread up to a few hundred (up to 210 for 8 bits, which hold no more than 256
+   * distinct values), on an anisotropic grid.
+   */
+  public static Volume labelled(int bits) {
+    return labelled(bits, bits == 8);
+  }
+
+  /** As {@link #labelled(int)}, with the ids of 8 bits (small) or of 16 at either depth. */
+  public static Volume labelled(int bits, boolean smallIds) {
+    int nx = 40;
+    int ny = 32;
+    int nz = 18;
+    java.util.Random rnd = new java.util.Random(7);
+    List<double[]> seeds = new ArrayList<>();
+    for (int z = 3; z < nz; z += 5) {
+      for (int y = 3; y < ny; y += 6) {
+        for (int x = 3; x < nx; x += 6) {
+          seeds.add(
+              new double[] {
+                x + rnd.nextDouble() * 2, y + rnd.nextDouble() * 2, z + rnd.nextDouble() * 1.5
+              });
+        }
+      }
+    }
+    int[] ids = new int[seeds.size()];
+    for (int k = 0; k < ids.length; k++) {
+      // Not consecutive: up to 7 × 104 at 16 bits, 2 × 104 at 8.
+      ids[k] = smallIds ? 1 + 2 * k + (k % 2) : 1 + 7 * k + (k % 3);
+    }
+    VoxelSource src =
+        function(
+            nx,
+            ny,
+            nz,
+            2,
+            1,
+            new double[] {0.5, 0.5, 1.0},
+            (t, c, x, y, z) -> {
+              int best = -1;
+              double bestD = Double.POSITIVE_INFINITY;
+              for (int k = 0; k < ids.length; k++) {
+                double[] p = seeds.get(k);
+                double dx = x - p[0];
+                double dy = y - p[1];
+                double dz = (z - p[2]) * 2;
+                double d = dx * dx + dy * dy + dz * dz;
+                if (d < bestD) {
+                  bestD = d;
+                  best = k;
+                }
+              }
+              double r = Math.sqrt(bestD);
+              if (c == 0) {
+                return 200 * Math.exp(-r * r / 8) + 10;
+              }
+              return r < 3.6 ? ids[best] : 0;
+            });
+    return VolumeLoader.load(src, LoadOptions.DEFAULT.withBitDepth(bits));
+  }
+
+  /** A scene of {@link #labelled}: the nuclei faint, their labels a label channel. */
+  public static Scene labelScene(int bits, int w, int h) {
+    Scene s = scene(labelled(bits), w, h);
+    List<ChannelParams> ch =
+        List.of(
+            s.channels().get(0).withAlpha(0.15).withLevels(0.1, 0.5, 0.9),
+            s.channels().get(1).withLabels(true).withAlpha(1));
+    return s.withChannels(ch);
+  }
+
   /** A scene with the volume's default parameters, translucent channels, no grid. */
   public static Scene scene(Volume v, int w, int h) {
     FigureState m = FigureState.of(v);

@@ -6,10 +6,12 @@ import com.jogamp.opengl.GL3;
 import java.util.HashMap;
 import java.util.Map;
 import org.leversc.fiji.math.Camera;
+import org.leversc.fiji.math.ColorMap;
 import org.leversc.fiji.math.Mat3;
 import org.leversc.fiji.math.PlaneGrid;
 import org.leversc.fiji.math.TransferFunction;
 import org.leversc.fiji.math.Vec3;
+import org.leversc.fiji.render.LabelColors;
 import org.leversc.fiji.render.RaySetup;
 import org.leversc.fiji.render.Scene;
 import org.leversc.fiji.render.ShadingForm;
@@ -43,6 +45,8 @@ public final class GlRaycaster {
   private double skipMaxOccupied = SKIP_MAX_OCCUPIED;
   private final int maxTexture;
   private BrickPool brickPool;
+  private final LabelTextures labelTextures = new LabelTextures();
+  private int lutTexture;
   private long brickBudget = CacheBudgets.DEFAULT_GPU_BYTES;
 
   /**
@@ -157,10 +161,17 @@ public final class GlRaycaster {
     }
     // The bricked path does not skip empty space yet: the in-core volume's brick maxima do not
     // describe the finer bricks drawn over it.
-    if (skipEmpty && !bricked) {
+    // A label channel whose stored 0 is not id 0 has no empty bricks.
+    boolean labelsSkippable = true;
+    for (int c = 0; c < s.channels; c++) {
+      if (s.label(c) && LabelColors.id(volume.channelInfo().get(c), 0) != 0) {
+        labelsSkippable = false;
+      }
+    }
+    if (skipEmpty && !bricked && labelsSkippable) {
       updateOccupancy(gl, s);
     }
-    boolean skip = skipEmpty && !bricked && occupiedFraction <= skipMaxOccupied;
+    boolean skip = skipEmpty && !bricked && labelsSkippable && occupiedFraction <= skipMaxOccupied;
     boolean floor = fetchOnly && !bricked;
     ShadingForm form = floor ? null : ShadingForm.of(s);
     program =
@@ -175,7 +186,14 @@ public final class GlRaycaster {
     gl.glGetIntegerv(GL.GL_ACTIVE_TEXTURE, saved, 2);
     int id = program.id();
     gl.glUseProgram(id);
-    setUniforms(gl, s, form != null && form.transfer() == ShadingForm.Transfer.LINEAR);
+    boolean mapped = form != null && form.mapped();
+    setUniforms(gl, s, form != null && form.transfer() == ShadingForm.Transfer.LINEAR, mapped);
+    if (mapped) {
+      bindColorMaps(gl, s);
+    }
+    if (form != null && form.labels() > 0) {
+      bindLabels(gl, s);
+    }
     if (form != null && form.correction() != null) {
       float[] c = java.util.Arrays.copyOf(form.correction(), 16);
       gl.glUniform4fv(u(gl, "uCorrection"), 4, c, 0);
@@ -206,6 +224,16 @@ public final class GlRaycaster {
       gl.glActiveTexture(GL.GL_TEXTURE0 + k);
       gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, 0);
     }
+    if (mapped) {
+      gl.glActiveTexture(GL.GL_TEXTURE0 + LUT_UNIT);
+      gl.glBindTexture(GL.GL_TEXTURE_2D, 0);
+    }
+    if (form != null && form.labels() > 0) {
+      gl.glActiveTexture(GL.GL_TEXTURE0 + LABELS_UNIT);
+      gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, 0);
+      gl.glActiveTexture(GL.GL_TEXTURE0 + LABEL_COLORS_UNIT);
+      gl.glBindTexture(GL.GL_TEXTURE_2D, 0);
+    }
     gl.glActiveTexture(saved[2]);
     gl.glUseProgram(saved[1]);
     GlErrors.check(gl, "drawing the volume");
@@ -232,6 +260,8 @@ public final class GlRaycaster {
     int compositing = form == null || mip ? 0 : form.compositing().ordinal();
     int transfer = form == null ? 0 : form.transfer().ordinal();
     int correction = form == null || !correct ? 0 : form.correctionDegree();
+    boolean mapped = form != null && form.mapped();
+    int labels = form == null ? 0 : form.labels();
     String key =
         channels
             + "/"
@@ -249,7 +279,11 @@ public final class GlRaycaster {
             + "/"
             + transfer
             + "/"
-            + correction;
+            + correction
+            + "/"
+            + mapped
+            + "/"
+            + labels;
     ShaderProgram p = programs.get(key);
     if (p == null) {
       Map<String, String> defines = new HashMap<>();
@@ -261,6 +295,13 @@ public final class GlRaycaster {
       defines.put("FORM", Integer.toString(compositing));
       defines.put("TRANSFER", Integer.toString(transfer));
       defines.put("CORRECTION_DEGREE", Integer.toString(correction));
+      // Only where used: the other programs are compiled from the same text as before.
+      if (mapped) {
+        defines.put("COLOR_MAPS", "1");
+      }
+      if (labels > 0) {
+        defines.put("LABELS", Integer.toString(labels));
+      }
       if (bricked) {
         // Only then: an in-core image's programs are compiled from the same text as before.
         defines.put("BRICKED", "1");
@@ -280,13 +321,96 @@ public final class GlRaycaster {
   /** Texture unit of the page table. */
   private static final int PAGES_UNIT = 9;
 
+  /** Texture unit of the colour maps (COLOR_MAPS). */
+  private static final int LUT_UNIT = 10;
+
+  /** Texture units of the label channels' values and id colours (LABELS). */
+  private static final int LABELS_UNIT = 11;
+
+  private static final int LABEL_COLORS_UNIT = 12;
+
+  /**
+   * The channels' colour maps as rows of a 256 × 16 float texture (a solid map's row is its colour
+   * throughout), read with the linear filter, and their gammas.
+   */
+  private void bindColorMaps(GL3 gl, RaySetup s) {
+    int rows = VolumeTextures.MAX_CHANNELS;
+    float[] table = new float[4 * ColorMap.SIZE * rows];
+    float[] gamma = new float[rows];
+    for (int c = 0; c < s.channels; c++) {
+      float[] t = s.lut[c].table();
+      for (int k = 0; k < ColorMap.SIZE; k++) {
+        for (int j = 0; j < 3; j++) {
+          table[4 * (ColorMap.SIZE * c + k) + j] = t == null ? (float) s.color[c][j] : t[3 * k + j];
+        }
+        table[4 * (ColorMap.SIZE * c + k) + 3] = 1;
+      }
+      gamma[c] = (float) s.gamma[c];
+    }
+    if (lutTexture == 0) {
+      int[] id = new int[1];
+      gl.glGenTextures(1, id, 0);
+      lutTexture = id[0];
+    }
+    gl.glActiveTexture(GL.GL_TEXTURE0 + LUT_UNIT);
+    gl.glBindTexture(GL.GL_TEXTURE_2D, lutTexture);
+    gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_LINEAR);
+    gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_LINEAR);
+    gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_S, GL.GL_CLAMP_TO_EDGE);
+    gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_T, GL.GL_CLAMP_TO_EDGE);
+    gl.glPixelStorei(GL.GL_UNPACK_ALIGNMENT, 4);
+    gl.glTexImage2D(
+        GL.GL_TEXTURE_2D,
+        0,
+        GL.GL_RGBA32F,
+        ColorMap.SIZE,
+        rows,
+        0,
+        GL.GL_RGBA,
+        GL.GL_FLOAT,
+        java.nio.FloatBuffer.wrap(table));
+    gl.glUniform1i(u(gl, "uLut"), LUT_UNIT);
+    gl.glUniform1fv(u(gl, "uGamma"), rows, gamma, 0);
+    GlErrors.check(gl, "uploading the colour maps");
+  }
+
+  /** The label channels' textures and uniforms (LABELS). */
+  private void bindLabels(GL3 gl, RaySetup s) {
+    java.util.List<Integer> slots = LabelTextures.slots(s);
+    labelTextures.bind(gl, s, slots, LABELS_UNIT, LABEL_COLORS_UNIT);
+    gl.glUniform1i(u(gl, "uLabels"), LABELS_UNIT);
+    gl.glUniform1i(u(gl, "uLabelColors"), LABEL_COLORS_UNIT);
+    gl.glUniform1i(u(gl, "uLabelRows"), LabelTextures.rows(s));
+    float[] alpha = new float[4];
+    for (int k = 0; k < slots.size(); k++) {
+      alpha[k] = (float) s.alpha[slots.get(k)];
+    }
+    gl.glUniform4fv(u(gl, "uLabelAlpha"), 1, alpha, 0);
+    double[] n = s.labelNormalScale;
+    gl.glUniform3f(u(gl, "uNormalScale"), (float) n[0], (float) n[1], (float) n[2]);
+    vec3(gl, "uOutlineX", toTexture(s.labelOutlineX, s.halfExtents));
+    vec3(gl, "uOutlineY", toTexture(s.labelOutlineY, s.halfExtents));
+  }
+
+  /** A world offset as a texture-coordinate offset: w / (2h). */
+  private static Vec3 toTexture(Vec3 w, Vec3 h) {
+    return new Vec3(w.x() / (2 * h.x()), w.y() / (2 * h.y()), w.z() / (2 * h.z()));
+  }
+
   /** Re-uploads the brick occupancy where the dark levels or opacities changed. */
   private void updateOccupancy(GL3 gl, RaySetup s) {
     String key = java.util.Arrays.toString(s.dark) + java.util.Arrays.toString(s.alpha);
     if (key.equals(occupancyKey)) {
       return;
     }
-    byte[] occ = maxima.occupancy(s.dark, s.alpha);
+    // A label channel's brick is occupied where it holds any id but 0 (stored 0).
+    double[] dark = s.dark.clone();
+    for (int c = 0; c < s.channels; c++) {
+      if (s.labels[c] != null) {
+        dark[c] = 0;
+      }
+    }
+    byte[] occ = maxima.occupancy(dark, s.alpha);
     occupiedFraction = BrickMaxima.occupiedFraction(occ);
     int[] n = maxima.bricks();
     if (occupancyTexture == 0) {
@@ -315,8 +439,12 @@ public final class GlRaycaster {
     occupancyKey = key;
   }
 
-  /** The frame's uniforms; linear: the transfer coefficients of TRANSFER 2 (transfer.glsl). */
-  private void setUniforms(GL3 gl, RaySetup s, boolean linear) {
+  /**
+   * The frame's uniforms; linear: the transfer coefficients of TRANSFER 2 (transfer.glsl); mapped:
+   * those of the colour-map path (without the opacity). Label channels get opacity 0 here: they
+   * take no part in the intensity formulas.
+   */
+  private void setUniforms(GL3 gl, RaySetup s, boolean linear, boolean mapped) {
     Camera cam = s.camera;
     gl.glUniform2f(u(gl, "uViewport"), s.scene.width(), s.scene.height());
     gl.glUniform1f(u(gl, "uTanHalfFov"), (float) Camera.TAN_HALF_FOV);
@@ -345,18 +473,20 @@ public final class GlRaycaster {
     float[] colorAlpha = new float[4 * VolumeTextures.MAX_CHANNELS];
     float[] transfer = new float[4 * VolumeTextures.MAX_CHANNELS];
     for (int c = 0; c < s.channels; c++) {
+      double alpha = s.intensity(c) ? s.alpha[c] : 0;
       for (int k = 0; k < 3; k++) {
         colorAlpha[4 * c + k] = (float) s.color[c][k];
       }
-      colorAlpha[4 * c + 3] = (float) s.alpha[c];
+      colorAlpha[4 * c + 3] = (float) alpha;
       double[] q = TransferFunction.shaderCoefficients(s.dark[c], s.medium[c], s.bright[c]);
       // The quadratic's coefficients times the opacity (transfer.glsl); for the linear form the
-      // scale and offset too.
-      double outer = linear ? s.alpha[c] : 1;
+      // scale and offset too; the colour-map path takes them as they are.
+      double outer = linear ? alpha : 1;
+      double inner = mapped ? 1 : alpha;
       transfer[4 * c] = (float) (outer * q[0]);
       transfer[4 * c + 1] = (float) (outer * q[1]);
-      transfer[4 * c + 2] = (float) (s.alpha[c] * q[2]);
-      transfer[4 * c + 3] = (float) (s.alpha[c] * q[3]);
+      transfer[4 * c + 2] = (float) (inner * q[2]);
+      transfer[4 * c + 3] = (float) (inner * q[3]);
     }
     gl.glUniform4fv(u(gl, "uColorAlpha"), VolumeTextures.MAX_CHANNELS, colorAlpha, 0);
     gl.glUniform4fv(u(gl, "uTransfer"), VolumeTextures.MAX_CHANNELS, transfer, 0);
@@ -393,6 +523,7 @@ public final class GlRaycaster {
     }
     maxima = null;
     occupancyKey = null;
+    labelTextures.dispose(gl);
   }
 
   /** Time points on the GPU now, and texture sets uploaded so far (tests and benchmarks). */
@@ -403,6 +534,10 @@ public final class GlRaycaster {
   /** Releases every GL resource; the context must be current. */
   public void dispose(GL3 gl) {
     releaseVolume(gl);
+    if (lutTexture != 0) {
+      gl.glDeleteTextures(1, new int[] {lutTexture}, 0);
+      lutTexture = 0;
+    }
     gl.glDeleteVertexArrays(1, new int[] {vertexArray}, 0);
     for (ShaderProgram p : programs.values()) {
       p.dispose(gl);

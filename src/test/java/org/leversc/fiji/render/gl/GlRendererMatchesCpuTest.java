@@ -9,6 +9,7 @@ import java.util.stream.Stream;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
+import org.leversc.fiji.math.ColorMap;
 import org.leversc.fiji.params.ChannelParams;
 import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.params.ViewParams;
@@ -39,6 +40,117 @@ class GlRendererMatchesCpuTest extends GlTestBase {
   }
 
   static Stream<Arguments> scenes() {
+    return Stream.of(baseScenes(), colorMapScenes(), labelScenes()).flatMap(x -> x);
+  }
+
+  /** One scene per colour map (SPEC §4), each beside a solid channel, and gammas other than 1. */
+  static Stream<Arguments> colorMapScenes() {
+    List<Arguments> out = new java.util.ArrayList<>();
+    int k = 0;
+    for (String name : ColorMap.names()) {
+      if (name.equals(ColorMap.SOLID)) {
+        continue;
+      }
+      int turn = 20 + 13 * k++;
+      out.add(
+          c(
+              "colour map " + name,
+              () -> {
+                Scene s = TestScenes.scene(TestScenes.blobs(2, 8), 64, 48);
+                List<ChannelParams> ch =
+                    List.of(
+                        s.channels().get(0).withLut(ColorMap.named(name)).withAlpha(0.3),
+                        s.channels().get(1).withAlpha(0.1));
+                return s.withChannels(ch).withView(TestScenes.rotated(s.view(), 1, 1, 0, turn));
+              }));
+    }
+    out.add(
+        c(
+            "gamma 0.5 and 2.2, solid colours, sampleRate 1.5",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(2, 16), 64, 48);
+              List<ChannelParams> ch =
+                  List.of(
+                      s.channels().get(0).withGamma(0.5).withAlpha(0.2),
+                      s.channels().get(1).withGamma(2.2).withAlpha(0.5));
+              return s.withChannels(ch)
+                  .withView(TestScenes.rotated(s.view(), 0, 1, 0, 30).withSampleRate(1.5));
+            }));
+    out.add(
+        c(
+            "gamma 1.6 with magma, one channel, slice",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(1, 8), 64, 48);
+              List<ChannelParams> ch =
+                  s.channels().stream()
+                      .map(
+                          p ->
+                              p.withGamma(1.6)
+                                  .withLut(ColorMap.named("magma"))
+                                  .withAlpha(0.7)
+                                  .withLevels(0, 0.5, 0.9))
+                      .toList();
+              return s.withChannels(ch).withView(s.view().withClipMode(ViewParams.CLIP_SLICE));
+            }));
+    return out.stream();
+  }
+
+  /** Label channels drawn as surfaces beside an intensity channel (SPEC §4 "Label channels"). */
+  static Stream<Arguments> labelScenes() {
+    return Stream.of(
+        c("labels, 16-bit ids", () -> TestScenes.labelScene(16, 80, 64)),
+        c(
+            "labels, rotated, translucent, sampleRate 1.5",
+            () -> {
+              Scene s = TestScenes.labelScene(16, 80, 64);
+              List<ChannelParams> ch =
+                  List.of(s.channels().get(0), s.channels().get(1).withAlpha(0.5));
+              return s.withChannels(ch)
+                  .withView(TestScenes.rotated(s.view(), 1, 1, 0, 35).withSampleRate(1.5));
+            }),
+        c(
+            "labels, behind-plane, viridis intensities",
+            () -> {
+              Scene s = TestScenes.labelScene(16, 80, 64);
+              List<ChannelParams> ch =
+                  List.of(
+                      s.channels().get(0).withLut(ColorMap.named("viridis")).withAlpha(0.3),
+                      s.channels().get(1));
+              return s.withChannels(ch)
+                  .withView(
+                      TestScenes.rotated(s.view(), 0.3, 1, 0, 50)
+                          .withClipMode(ViewParams.CLIP_BEHIND_PLANE));
+            }),
+        c(
+            "labels, slice with outlines",
+            () -> {
+              Scene s = TestScenes.labelScene(16, 80, 64);
+              return s.withView(
+                  TestScenes.rotated(s.view(), 1, 0.2, 0, 20).withClipMode(ViewParams.CLIP_SLICE));
+            }),
+        c(
+            "labels, some hidden, 8-bit",
+            () -> {
+              Scene s = TestScenes.labelScene(8, 80, 64);
+              List<ChannelParams> ch =
+                  List.of(
+                      s.channels().get(0),
+                      s.channels()
+                          .get(1)
+                          .withHiddenLabels(new int[] {1, 4, 7, 10, 13, 16, 19, 22}));
+              return s.withChannels(ch).withView(TestScenes.rotated(s.view(), 0, 1, 0, 25));
+            }),
+        c(
+            "labels, one solo id, plane grid",
+            () -> {
+              Scene s = TestScenes.labelScene(16, 80, 64).withPlaneGrid(true);
+              List<ChannelParams> ch =
+                  List.of(s.channels().get(0), s.channels().get(1).withSoloLabel(282));
+              return s.withChannels(ch).withView(TestScenes.rotated(s.view(), 1, 0, 0, 30));
+            }));
+  }
+
+  static Stream<Arguments> baseScenes() {
     return Stream.of(
         c("1 channel, identity", () -> TestScenes.scene(TestScenes.blobs(1, 8), 80, 64)),
         c(
@@ -290,6 +402,12 @@ class GlRendererMatchesCpuTest extends GlTestBase {
               Scene scene = (Scene) ((Supplier<?>) a.get()[1]).get();
               RaySetup setup = new RaySetup(scene);
               ShadingForm f = ShadingForm.of(setup);
+              if (f.mapped()) {
+                seen.add("colour maps" + (setup.sampleRate != 1 ? " corrected" : " plain"));
+              }
+              if (f.labels() > 0) {
+                seen.add("labels" + (setup.clipMode != 0 ? " clipped" : " unclipped"));
+              }
               if (setup.clipMode != ViewParams.CLIP_SLICE) {
                 seen.add(f.compositing() + (setup.sampleRate != 1 ? " corrected" : " plain"));
                 seen.add(f.compositing() + " " + f.transfer());
@@ -307,7 +425,13 @@ class GlRendererMatchesCpuTest extends GlTestBase {
                       + " "
                       + f.correctionDegree());
             });
-    java.util.Set<String> all = new java.util.TreeSet<>();
+    java.util.Set<String> all =
+        new java.util.TreeSet<>(
+            List.of(
+                "colour maps corrected",
+                "colour maps plain",
+                "labels clipped",
+                "labels unclipped"));
     for (ShadingForm.Compositing c : ShadingForm.Compositing.values()) {
       all.add(c + " corrected");
       all.add(c + " plain");
@@ -372,6 +496,31 @@ class GlRendererMatchesCpuTest extends GlTestBase {
                 }));
       }
     }
+    out.add(c("labels over the projection", () -> TestScenes.labelScene(16, 80, 64)));
+    out.add(
+        c(
+            "labels, behind-plane, magma",
+            () -> {
+              Scene s = TestScenes.labelScene(16, 80, 64);
+              List<ChannelParams> ch =
+                  List.of(
+                      s.channels().get(0).withLut(ColorMap.named("magma")).withAlpha(0.8),
+                      s.channels().get(1).withAlpha(0.6));
+              return s.withChannels(ch)
+                  .withView(
+                      TestScenes.rotated(s.view(), 1, 0, 0, 40)
+                          .withClipMode(ViewParams.CLIP_BEHIND_PLANE));
+            }));
+    out.add(
+        c(
+            "gamma 0.4, grays",
+            () -> {
+              Scene s = TestScenes.scene(TestScenes.blobs(2, 8), 64, 48);
+              return s.withChannels(
+                  s.channels().stream()
+                      .map(p -> p.withGamma(0.4).withLut(ColorMap.named("grays")).withAlpha(0.7))
+                      .toList());
+            }));
     out.add(
         c(
             "sample spheroid, sampleRate 2.5",

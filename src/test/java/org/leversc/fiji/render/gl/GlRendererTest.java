@@ -130,7 +130,20 @@ class GlRendererTest extends GlTestBase {
                 .withView(base.view().withSampleRate(1.4)),
             // Linear transfer functions.
             base.withChannels(
-                base.channels().stream().map(p -> p.withLevels(0.05, 0.5, 0.8)).toList()));
+                base.channels().stream().map(p -> p.withLevels(0.05, 0.5, 0.8)).toList()),
+            // A label channel (its values as ids: a brick of id 0 only is empty) and a map.
+            base.withChannels(
+                    List.of(
+                        base.channels()
+                            .get(0)
+                            .withLut(org.leversc.fiji.math.ColorMap.named("magma"))
+                            .withAlpha(0.4),
+                        base.channels().get(1).withLabels(true).withAlpha(0.7)))
+                .withView(TestScenes.rotated(base.view(), 1, 0.5, 0, 30)),
+            TestScenes.labelScene(16, 96, 80)
+                .withView(
+                    TestScenes.rotated(base.view(), 0, 1, 0, 20)
+                        .withPlaneCenter(new double[] {20, 16, 9})));
     List<Scene> all = new java.util.ArrayList<>(scenes);
     for (Scene s : scenes) {
       all.add(s.withView(s.view().withRenderMode(RenderMode.MIP)));
