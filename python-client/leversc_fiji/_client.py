@@ -1,11 +1,14 @@
 """The viewer client: one `Viewer` per figure, talking to its HTTP API (port 3000 + figure)."""
 
+import html
 import json
 import os
 import shutil
 import struct
 import subprocess
 import time
+import urllib.parse
+import webbrowser
 
 import numpy as np
 import requests
@@ -427,6 +430,38 @@ class Viewer:
         finally:
             self.restore(before)
         return path
+
+    # -- the browser view (the figure's own page, SPEC §8) ------------------------------
+
+    @property
+    def browser_url(self):
+        """The figure's browser view; with a token, as the page is opened once (`/?token=…`).
+
+        The page takes the token out of its address at once and keeps it for its own
+        requests; the URL itself holds it, so share it as you would the token.
+        """
+        auth = self._session.headers.get("Authorization", "")
+        token = auth[len("Bearer "):] if auth.startswith("Bearer ") else ""
+        return self.url + "/" + ("?" + urllib.parse.urlencode({"token": token}) if token else "")
+
+    def browser(self):
+        """Opens the figure's live view in the system's web browser; returns its URL."""
+        url = self.browser_url
+        webbrowser.open(url)
+        return url
+
+    def _repr_html_(self, height=600):
+        """Jupyter shows the figure's live view inline: the viewer's page in an iframe.
+
+        The notebook's browser loads it from the viewer's loopback address, so it works where
+        that browser runs beside the viewer; where the notebook is reached through an SSH
+        tunnel, forward the viewer's port too (``ssh -L 8888:localhost:8888
+        -L 3001:localhost:3001 host`` for figure 1).
+        """
+        src = html.escape(self.browser_url, quote=True)
+        title = html.escape(f"Leversc Viewer figure {self.figure}", quote=True)
+        return (f'<iframe src="{src}" title="{title}" width="100%" height="{int(height)}"'
+                ' style="border: 1px solid #444" allow="fullscreen"></iframe>')
 
     def close(self):
         """Stops the viewer process this client started, if any."""

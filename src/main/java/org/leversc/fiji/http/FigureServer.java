@@ -51,6 +51,7 @@ public final class FigureServer implements AutoCloseable {
   private final ServerOptions options;
   private final RequestBodies bodies;
   private final OpenRequest opens;
+  private final BrowserView browser;
   private final Javalin app;
   private final int port;
 
@@ -64,6 +65,7 @@ public final class FigureServer implements AutoCloseable {
     this.options = options;
     this.bodies = new RequestBodies(options.maxConcurrentBodies());
     this.opens = new OpenRequest(figure, options.openPolicy(), opener, shower);
+    this.browser = new BrowserView(figure);
     this.app =
         Javalin.create(
             config -> {
@@ -94,6 +96,7 @@ public final class FigureServer implements AutoCloseable {
       app.start("127.0.0.1", requestedPort);
     } catch (JavalinBindException e) {
       app.stop();
+      browser.close();
       throw new IllegalStateException(
           "port "
               + requestedPort
@@ -164,6 +167,7 @@ public final class FigureServer implements AutoCloseable {
                         figure.drawComplete(DRAW_COMPLETE_WAIT_MS)))));
     app.get("/screenCap", guarded(this::screenCap));
     app.get("/pick", guarded(this::pick));
+    browser.register(app, this::guarded);
 
     app.exception(HttpError.class, (e, ctx) -> error(ctx, e.status(), e.getMessage()));
     app.exception(InvalidParameterException.class, (e, ctx) -> error(ctx, 400, e.getMessage()));
@@ -229,6 +233,9 @@ public final class FigureServer implements AutoCloseable {
       throw new HttpError(403, "cross-origin requests are refused (Origin " + origin + ")");
     }
     String site = ctx.header("Sec-Fetch-Site");
+    if (BrowserView.isPage(ctx)) {
+      return; // the browser view's static page: see BrowserView
+    }
     if (LoopbackAccess.isFromAnotherSite(site)) {
       throw new HttpError(
           403, "requests made by another site's page are refused (Sec-Fetch-Site " + site + ")");
@@ -448,13 +455,22 @@ public final class FigureServer implements AutoCloseable {
   private void pick(Context ctx) throws JsonProcessingException {
     double x = numberParam("x", ctx.queryParam("x"));
     double y = numberParam("y", ctx.queryParam("y"));
-    int w = figure.viewWidth();
-    int h = figure.viewHeight();
+    // A browser view picks in its own frame's size (?width=&height=), not the window's.
+    String pw = ctx.queryParam("width");
+    String ph = ctx.queryParam("height");
+    boolean sized = pw != null || ph != null;
+    int w = pw == null ? figure.viewWidth() : intParam("width", pw);
+    int h = ph == null ? figure.viewHeight() : intParam("height", ph);
+    if (w < 1 || h < 1 || w > Figure.MAX_CAPTURE_SIZE || h > Figure.MAX_CAPTURE_SIZE) {
+      throw HttpError.badRequest(
+          "width and height must be in 1…" + Figure.MAX_CAPTURE_SIZE + ", got " + w + "×" + h);
+    }
     if (x < 0 || x >= w || y < 0 || y >= h) {
       throw HttpError.badRequest(
           "pixel (" + x + ", " + y + ") is outside the " + w + "×" + h + " render area");
     }
-    PickResult p = figure.pick(x, y);
+    PickResult p =
+        sized ? PickResult.of(figure.state(), w, h, x + 0.5, y + 0.5) : figure.pick(x, y);
     if (p == null) {
       throw new HttpError(409, "no image is shown yet: POST /loadfig first");
     }
@@ -535,6 +551,7 @@ public final class FigureServer implements AutoCloseable {
 
   @Override
   public void close() {
+    browser.close();
     app.stop();
   }
 }

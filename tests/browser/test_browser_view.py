@@ -1,0 +1,165 @@
+"""The figure's browser view (SPEC §8) in a real Chromium, against a real headless viewer."""
+
+import subprocess
+import time
+
+import numpy as np
+import pytest
+
+from browser_fixtures import (FIGURE, ROOT, Served, canvas_pixels, page_state, png_pixels, settled,
+                      start_browser, stop_browser, wait_for)
+
+# The page draws the PNG it fetched at 1:1 into its canvas, decoded without colour conversion,
+# so the canvas should equal /screenCap exactly; one 8-bit level is allowed for a decoder
+# that rounds differently.
+TOLERANCE = 1
+
+
+def open_page(browser, viewer, query=""):
+    browser.get(viewer.url("/" + query))
+    return settled(browser)
+
+
+def reset(viewer):
+    viewer.post("/viewParams", {"worldRot": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1],
+                                "zoom": 0, "pan": [0, 0]})
+
+
+def test_the_page_shows_the_frame_that_screencap_draws_at_its_size(browser, viewer):
+    reset(viewer)
+    s = open_page(browser, viewer)
+    w, h = s["width"], s["height"]
+    assert w > 200 and h > 200, "the view fills the page beside the sidebar"
+    shown = canvas_pixels(browser)
+    expected = png_pixels(viewer.get(f"/screenCap?width={w}&height={h}"))
+    assert shown.shape == expected.shape == (h, w, 3)
+    assert expected.max() > 0, "the sample is drawn"
+    diff = np.abs(shown.astype(int) - expected.astype(int))
+    assert diff.max() <= TOLERANCE, f"{np.count_nonzero(diff > TOLERANCE)} pixels differ"
+
+
+def test_a_drag_on_the_page_rotates_as_the_windows_drag_does(browser, viewer):
+    from selenium.webdriver.common.action_chains import ActionChains
+
+    reset(viewer)
+    open_page(browser, viewer)
+    before = viewer.get("/viewParams").json()["worldRot"]
+    view = browser.find_element("id", "view")
+    browser.execute_script("window.leversc.gestures.length = 0;")
+    drag = ActionChains(browser, duration=0)
+    drag.move_to_element_with_offset(view, -60, -20).click_and_hold()
+    for dx, dy in ((15, 4), (20, 6), (25, 10), (10, 15), (5, 20)):
+        drag.move_by_offset(dx, dy)
+    drag.release().perform()
+    s = settled(browser)
+    moves = s["gestures"]
+    assert len(moves) >= 5, moves
+    after = viewer.get("/viewParams").json()["worldRot"]
+    assert not np.allclose(after, before), "the drag rotated the view"
+    # The window's own arcball (ui.Navigation.rotate) applied to the same pointer moves.
+    args = [repr(float(x)) for x in before] + [repr(float(x)) for m in moves for x in m]
+    out = subprocess.run(["java", "-cp", str(ROOT / "target" / "classes"),
+                          str(ROOT / "tests" / "browser" / "WindowDrag.java"), *args],
+                         capture_output=True, text=True, timeout=120, check=True)
+    window = [float(x) for x in out.stdout.split()]
+    np.testing.assert_allclose(after, window, atol=1e-9)
+    # The moves are the drag's: it started where the pointer was pressed and went right and down.
+    w, h = moves[0][4], moves[0][5]
+    assert abs(moves[0][0] - (w / 2 - 60)) <= 1 and abs(moves[0][1] - (h / 2 - 20)) <= 1
+    assert abs(moves[-1][2] - (w / 2 + 15)) <= 1 and abs(moves[-1][3] - (h / 2 + 35)) <= 1
+
+
+def test_a_level_change_on_the_page_reaches_render_params(browser, viewer):
+    from selenium.webdriver.common.keys import Keys
+
+    open_page(browser, viewer)
+    before = viewer.get("/renderParams").json()[0]["dark"]
+    dark = browser.find_element("css selector", '[data-channel="0"] .dark')
+    dark.click()  # a click on a range input moves it to where it was clicked, as a user does
+    for _ in range(5):
+        dark.send_keys(Keys.ARROW_RIGHT)
+    shown = float(dark.get_attribute("value"))
+    assert shown != before
+    wait_for(lambda: abs(viewer.get("/renderParams").json()[0]["dark"] - shown) < 1e-9,
+             timeout=10, what="the page's level in /renderParams")
+    settled(browser)
+
+
+def test_a_change_posted_by_a_script_appears_on_the_page_within_a_second(browser, viewer):
+    reset(viewer)
+    open_page(browser, viewer)
+    start = time.monotonic()
+    viewer.post("/viewParams", {"zoom": 0.35, "clipMode": 1})
+
+    def arrived():
+        s = page_state(browser)
+        clip = browser.execute_script("return document.getElementById('clip').value;")
+        return s if s["view"]["zoom"] == 0.35 and clip == "1" else None
+
+    s = wait_for(arrived, timeout=5, what="the script's change on the page")
+    elapsed = time.monotonic() - start
+    assert elapsed < 1.0, f"the change took {elapsed:.3f} s to reach the page"
+    # ... and the page then shows that state's frame.
+    version = s["version"]
+    wait_for(lambda: (page_state(browser)["shown"] or {}).get("version", -1) >= version,
+             timeout=30, what="the frame of the script's change")
+    final = settled(browser)
+    expected = png_pixels(viewer.get(f"/screenCap?width={final['width']}&height={final['height']}"))
+    assert np.abs(canvas_pixels(browser).astype(int) - expected.astype(int)).max() <= TOLERANCE
+    viewer.post("/viewParams", {"clipMode": 0})
+
+
+def test_a_hidden_page_asks_for_no_frames(browser, viewer):
+    open_page(browser, viewer)
+    browser.execute_cdp_cmd("Emulation.setFocusEmulationEnabled", {"enabled": False})
+    # Pretend the tab went to the background, then change the view from a script.
+    browser.execute_script(
+        "Object.defineProperty(document, 'visibilityState', {value: 'hidden', configurable: true});"
+        "document.dispatchEvent(new Event('visibilitychange'));")
+    frames = page_state(browser)["frames"]
+    viewer.post("/viewParams", {"zoom": 0.1})
+    version = wait_for(lambda: page_state(browser)["view"]["zoom"] == 0.1 and page_state(browser),
+                       what="the change to reach the hidden page")["version"]
+    time.sleep(0.5)  # a fixed wait is what shows that nothing happens
+    s = page_state(browser)
+    assert s["frames"] == frames and not s["inFlight"], "a hidden page fetched a frame"
+    browser.execute_script(
+        "Object.defineProperty(document, 'visibilityState', {value: 'visible', configurable: true});"
+        "document.dispatchEvent(new Event('visibilitychange'));")
+    wait_for(lambda: page_state(browser)["shown"]["version"] >= version,
+             what="the frame once visible again")
+
+
+@pytest.fixture
+def guarded(chromium_paths):
+    v = Served(FIGURE + 1, token="page-test-secret-7f3a")
+    b = start_browser(chromium_paths)
+    yield v, b
+    stop_browser(b)
+    v.stop()
+
+
+def test_without_the_token_the_page_gets_nothing_and_with_it_everything(guarded):
+    viewer, browser = guarded
+    browser.get(viewer.url("/"))
+    message = wait_for(lambda: browser.find_element("id", "message").text, timeout=20,
+                       what="the page to say it needs the token")
+    assert "token" in message
+    s = page_state(browser)
+    assert s["frames"] == 0 and s["denied"], s
+    assert browser.execute_script("return window.leversc.image;") is None
+    # What the page would ask for is refused without the token (the browser's own request).
+    status = browser.execute_async_script(
+        "const done = arguments[0]; fetch('/frame?width=8&height=8').then(r => done(r.status));")
+    assert status == 401
+    # Opened once with the token: it works, and the address no longer holds it.
+    s = open_page(browser, viewer, "?token=" + viewer.token)
+    assert s["frames"] >= 1
+    assert "token" not in browser.current_url
+    assert viewer.token not in browser.execute_script("return location.href + document.referrer;")
+    # A reload keeps working: the tab kept the token, not the address.
+    browser.refresh()
+    assert settled(browser)["frames"] >= 1
+    assert viewer.token not in browser.current_url
+    # The token never reaches the viewer's log.
+    assert viewer.token not in viewer.log_text()
