@@ -111,22 +111,24 @@ def test_a_change_posted_by_a_script_appears_on_the_page_within_a_second(browser
 
 def test_a_hidden_page_asks_for_no_frames(browser, viewer):
     open_page(browser, viewer)
-    browser.execute_cdp_cmd("Emulation.setFocusEmulationEnabled", {"enabled": False})
-    # Pretend the tab went to the background, then change the view from a script.
-    browser.execute_script(
-        "Object.defineProperty(document, 'visibilityState', {value: 'hidden', configurable: true});"
-        "document.dispatchEvent(new Event('visibilitychange'));")
+
+    def visibility(state):
+        browser.execute_script(
+            "Object.defineProperty(document, 'visibilityState',"
+            " {value: arguments[0], configurable: true});"
+            "document.dispatchEvent(new Event('visibilitychange'));", state)
+
+    visibility("hidden")  # as when the tab goes to the background
     frames = page_state(browser)["frames"]
     viewer.post("/viewParams", {"zoom": 0.1})
-    version = wait_for(lambda: page_state(browser)["view"]["zoom"] == 0.1 and page_state(browser),
-                       what="the change to reach the hidden page")["version"]
-    time.sleep(0.5)  # a fixed wait is what shows that nothing happens
-    s = page_state(browser)
+    viewer.post("/viewParams", {"zoom": 0.15})
+    # Events arrive in order and a visible page would have asked for a frame on the first at
+    # once: once the second is in, nothing was asked for.
+    s = wait_for(lambda: (lambda s: s if s["view"]["zoom"] == 0.15 else None)(page_state(browser)),
+                 what="the changes to reach the hidden page")
     assert s["frames"] == frames and not s["inFlight"], "a hidden page fetched a frame"
-    browser.execute_script(
-        "Object.defineProperty(document, 'visibilityState', {value: 'visible', configurable: true});"
-        "document.dispatchEvent(new Event('visibilitychange'));")
-    wait_for(lambda: page_state(browser)["shown"]["version"] >= version,
+    visibility("visible")
+    wait_for(lambda: page_state(browser)["shown"]["version"] >= s["version"],
              what="the frame once visible again")
 
 
