@@ -420,6 +420,15 @@ public final class Figure implements AutoCloseable {
         t.state(), multiResolution(t.state()), t.width(), t.height(), x + 0.5, y + 0.5);
   }
 
+  /**
+   * What lies under a pixel of a frame of the current state drawn at {@code width}×{@code height}
+   * (for pages and scripts whose frames have their own size); null while no image is shown.
+   */
+  public PickResult pick(int width, int height, double x, double y) {
+    FigureState s = state();
+    return PickResult.of(s, multiResolution(s), width, height, x + 0.5, y + 0.5);
+  }
+
   /** Shortens how long captures wait, for tests. */
   void setCaptureTimeout(long ms) {
     queue.setCaptureTimeout(ms);

@@ -174,7 +174,7 @@ final class BrowserView implements AutoCloseable {
     o.put("version", s.version());
     o.put("figure", figure.number());
     o.put("title", figure.title());
-    o.set("image", s.volume() == null ? null : FigureServer.imageInfo(s));
+    o.set("image", s.volume() == null ? null : FigureServer.imageInfo(figure, s));
     for (String kind : ParamsJson.KINDS) {
       o.set(kind, ParamsJson.read(s, kind));
     }

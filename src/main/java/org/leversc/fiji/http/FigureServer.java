@@ -500,8 +500,7 @@ public final class FigureServer implements AutoCloseable {
       throw HttpError.badRequest(
           "pixel (" + x + ", " + y + ") is outside the " + w + "×" + h + " render area");
     }
-    PickResult p =
-        sized ? PickResult.of(figure.state(), w, h, x + 0.5, y + 0.5) : figure.pick(x, y);
+    PickResult p = sized ? figure.pick(w, h, x, y) : figure.pick(x, y);
     if (p == null) {
       throw new HttpError(409, "no image is shown yet: POST /loadfig first");
     }
