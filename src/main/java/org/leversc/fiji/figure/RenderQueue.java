@@ -93,6 +93,7 @@ final class RenderQueue {
   private volatile double previewScale = 1;
   private volatile long watchedAt = System.nanoTime() - 2 * WATCH_NANOS;
   private volatile boolean closed;
+  private volatile boolean bricksLeft; // the last frame rendered left loaded bricks to upload
 
   RenderQueue(
       String name,
@@ -405,7 +406,7 @@ final class RenderQueue {
         job.started = false;
         // Drawn again at once where bricks came while it was drawn, or where the renderer left
         // loaded bricks for the next frame (its upload budget was spent); else when more arrive.
-        job.awaitingBricks = arrivals == arrivedBefore && r.frame().allBricksDrawn();
+        job.awaitingBricks = arrivals == arrivedBefore && !bricksLeft;
         return;
       }
       captures.remove(job);
@@ -504,7 +505,7 @@ final class RenderQueue {
    * spent).
    */
   private void redrawIfBricksCame(Capture drawn, long arrivedBefore) {
-    if (!drawn.complete() && (arrivals != arrivedBefore || !drawn.frame().allBricksDrawn())) {
+    if (!drawn.complete() && (arrivals != arrivedBefore || bricksLeft)) {
       requestDraw();
     }
   }
@@ -544,6 +545,7 @@ final class RenderQueue {
     Scene scene = planner.scene(s, w, h);
     if (scene != null) {
       Frame drawn = renderer.render(scene);
+      bricksLeft = scene.plan() != null && scene.plan().deferred() > 0;
       boolean complete = BrickPlanner.complete(scene) && drawn.allBricksDrawn();
       return new Capture(Overlays.draw(drawn, s), complete); // overlays on GL and CPU alike
     }

@@ -28,6 +28,7 @@ public final class BrickPlan {
   private final long uploadBytes;
   private BrickPages pages; // built on first use, once
   private int pagesTime = -1;
+  private volatile int deferred;
 
   /**
    * @param view the bricks drawn
@@ -89,6 +90,20 @@ public final class BrickPlan {
   /** This plan with other GPU budgets (tests, benchmarks). */
   public BrickPlan withBudgets(long gpu, long upload) {
     return new BrickPlan(view, waiting, gpu, upload);
+  }
+
+  /**
+   * Bricks the renderer that drew this plan left for the next frame because its upload budget was
+   * spent (0 until drawn, and for the CPU reference): where this is positive, drawing again makes
+   * progress, and the figure does so at once.
+   */
+  public int deferred() {
+    return deferred;
+  }
+
+  /** Set by the renderer that draws this plan (see {@link #deferred()}). */
+  public void setDeferred(int bricks) {
+    deferred = bricks;
   }
 
   /**

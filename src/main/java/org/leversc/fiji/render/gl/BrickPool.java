@@ -75,10 +75,11 @@ final class BrickPool {
   }
 
   /**
-   * What one frame samples: the page table's geometry, how many bricks had no slot or did not fit
-   * the frame's upload budget, and how many it uploaded.
+   * What one frame samples: the page table's geometry, how many bricks it could not draw (no slot,
+   * or past the frame's upload budget), how many of those only for the upload budget (the next
+   * frame uploads them), and how many it uploaded.
    */
-  record Frame(BrickPages pages, int missing, int uploaded) {}
+  record Frame(BrickPages pages, int missing, int deferred, int uploaded) {}
 
   /** Bytes one slot takes for this many channels. */
   static long slotBytes(int channels) {
@@ -116,6 +117,7 @@ final class BrickPool {
     int[] entry = new int[bricks.size()];
     Set<BrickKey> drawn = new HashSet<>();
     int missing = 0;
+    int deferred = 0;
     for (int i = 0; i < bricks.size(); i++) {
       Brick b = bricks.get(i);
       if (b.empty()) {
@@ -126,13 +128,14 @@ final class BrickPool {
       if (slot < 0) {
         entry[i] = ENTRY_NONE;
         missing++;
+        deferred += slot == DEFERRED ? 1 : 0;
       } else {
         entry[i] = entry(b.key().level(), slot);
       }
     }
     uploadPages(gl, pages, entry);
     lastUploads = uploads - before;
-    return new Frame(pages, missing, lastUploads);
+    return new Frame(pages, missing, deferred, lastUploads);
   }
 
   /** Bricks of every level and time point of a grid (the most an image can ever need). */
@@ -156,9 +159,12 @@ final class BrickPool {
     return ((level + 1) << 27) | (z << 18) | (y << 9) | x;
   }
 
+  /** {@link #slotFor}: the brick is new and the frame's uploads are spent. */
+  private static final int DEFERRED = -2;
+
   /**
    * The brick's slot, uploading it where it is new and {@code mayUpload}; −1 where no slot can be
-   * had or the frame's uploads are spent.
+   * had, {@link #DEFERRED} where the frame's uploads are spent.
    */
   private int slotFor(GL3 gl, Brick b, Set<BrickKey> drawn, boolean mayUpload) {
     BrickKey k = b.key();
@@ -167,8 +173,11 @@ final class BrickPool {
       drawn.add(k);
       return slot;
     }
-    if (!mayUpload || atlas == null) {
+    if (atlas == null) {
       return -1;
+    }
+    if (!mayUpload) {
+      return DEFERRED;
     }
     if (free.isEmpty()) {
       // The least recently used brick not drawn in this frame gives up its slot.

@@ -150,6 +150,7 @@ public final class GlRaycaster {
         brickPool = new BrickPool(maxTexture);
       }
       brickFrame = brickPool.prepare(gl, scene.plan(), t, volume.channels(), volume.frames());
+      scene.plan().setDeferred(brickFrame.deferred());
     }
     // The bricked path does not skip empty space yet: the in-core volume's brick maxima do not
     // describe the finer bricks drawn over it.

@@ -246,6 +246,7 @@ class GlRendererBricksTest extends GlTestBase {
     Frame first = gl.render(bricked);
     assertFalse(first.allBricksDrawn(), "the first frame cannot upload them all");
     assertEquals(perFrame, gl.brickCounts()[2]);
+    assertEquals(withData.size() - perFrame, plan.deferred(), "left for the next frames");
     // It drew the nearest seven over the coarse volume, and every empty brick.
     List<Brick> drawn = new ArrayList<>();
     int taken = 0;
@@ -266,6 +267,7 @@ class GlRendererBricksTest extends GlTestBase {
     }
     assertEquals((withData.size() + perFrame - 1) / perFrame, frames);
     assertEquals(withData.size(), gl.brickCounts()[1] - before, "each uploaded once, none lost");
+    assertEquals(0, plan.deferred(), "nothing left");
     Frame ref = cpu.render(bricked);
     double[] d = out.difference(ref);
     assertTrue(within(out, ref), String.format("mean %.3f, p99 %.0f", d[0], d[1]));
@@ -284,6 +286,7 @@ class GlRendererBricksTest extends GlTestBase {
             .withBudgets(budget, BrickPlan.DEFAULT_UPLOAD_BYTES);
     Frame out = gl.render(s.withPlan(plan));
     assertFalse(out.allBricksDrawn());
+    assertEquals(0, plan.deferred(), "no slot is no upload left: drawing again would not help");
     // What it drew: the five nearest bricks over the coarse volume.
     Scene drawn = s.withBricks(new BrickView(p.grid, bricks.subList(0, 5), 0, false));
     Frame ref = cpu.render(drawn);
