@@ -296,6 +296,10 @@ public final class Figure implements AutoCloseable {
       closeLater(image);
       throw e;
     }
+    if (isClosed() && release(image.volume()) != null) {
+      closeLater(image); // the figure closed meanwhile: nobody will show it
+      return;
+    }
     log.accept("figure " + number + ": " + image.summary());
   }
 
