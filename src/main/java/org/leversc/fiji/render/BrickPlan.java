@@ -17,10 +17,12 @@ import org.leversc.fiji.volume.multires.BrickView;
 public final class BrickPlan {
 
   /** GPU pool budget where none is set: 1 GiB (SPEC §2a's default). */
-  public static final long DEFAULT_GPU_BYTES = 1L << 30;
+  public static final long DEFAULT_GPU_BYTES =
+      org.leversc.fiji.volume.multires.CacheBudgets.DEFAULT_GPU_BYTES;
 
   /** Bytes of bricks one frame uploads at most, by default. */
-  public static final long DEFAULT_UPLOAD_BYTES = 64L << 20;
+  public static final long DEFAULT_UPLOAD_BYTES =
+      org.leversc.fiji.volume.multires.CacheBudgets.DEFAULT_UPLOAD_BYTES;
 
   private final BrickView view;
   private final int waiting;

@@ -1,21 +1,37 @@
 package org.leversc.fiji.volume.multires;
 
 /**
- * The byte budgets of a figure's brick caches (SPEC §2a): bricks held on the GPU and in RAM.
+ * The byte budgets of a figure's brick caches (SPEC §2a): bricks held on the GPU and in RAM, and
+ * bricks uploaded to the GPU for one frame.
  *
  * @param gpuBytes bytes of brick data the GPU brick pool may hold, > 0
  * @param ramBytes bytes of decoded bricks the RAM cache may hold, > 0
+ * @param uploadBytes bytes of bricks one frame may upload to the GPU, > 0 (the rest follow in the
+ *     next frames; at least one brick a frame goes up whatever this says)
  */
-public record CacheBudgets(long gpuBytes, long ramBytes) {
+public record CacheBudgets(long gpuBytes, long ramBytes, long uploadBytes) {
 
   /** GPU budget where the driver reports no video memory. */
   public static final long DEFAULT_GPU_BYTES = 1L << 30;
 
+  /** Bytes of bricks one frame uploads at most, by default. */
+  public static final long DEFAULT_UPLOAD_BYTES = 64L << 20;
+
   public CacheBudgets {
-    if (gpuBytes <= 0 || ramBytes <= 0) {
+    if (gpuBytes <= 0 || ramBytes <= 0 || uploadBytes <= 0) {
       throw new IllegalArgumentException(
-          "cache budgets must be > 0 bytes, got gpu " + gpuBytes + ", ram " + ramBytes);
+          "cache budgets must be > 0 bytes, got gpu "
+              + gpuBytes
+              + ", ram "
+              + ramBytes
+              + ", upload "
+              + uploadBytes);
     }
+  }
+
+  /** GPU and RAM budgets with the default per-frame upload. */
+  public CacheBudgets(long gpuBytes, long ramBytes) {
+    this(gpuBytes, ramBytes, DEFAULT_UPLOAD_BYTES);
   }
 
   /** The defaults: 1 GiB on the GPU, a quarter of the JVM's maximum heap in RAM. */
@@ -55,10 +71,10 @@ public record CacheBudgets(long gpuBytes, long ramBytes) {
   }
 
   public CacheBudgets withGpuBytes(long b) {
-    return new CacheBudgets(b, ramBytes);
+    return new CacheBudgets(b, ramBytes, uploadBytes);
   }
 
   public CacheBudgets withRamBytes(long b) {
-    return new CacheBudgets(gpuBytes, b);
+    return new CacheBudgets(gpuBytes, b, uploadBytes);
   }
 }
