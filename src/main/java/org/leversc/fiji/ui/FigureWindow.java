@@ -90,7 +90,22 @@ public final class FigureWindow extends JFrame {
   final JSlider time = new JSlider(0, 0, 0);
   final JToggleButton play = new JToggleButton("Play");
   private final JLabel timeLabel = new JLabel();
+
+  /** Which resolution level of a multiresolution image the view is drawn from. */
+  final JLabel level = new JLabel();
+
+  private final transient java.util.concurrent.ExecutorService levels =
+      java.util.concurrent.Executors.newSingleThreadExecutor(
+          r -> {
+            Thread t = new Thread(r, "leversc-level-shown");
+            t.setDaemon(true);
+            return t;
+          });
+  private transient FigureState levelOf; // the state the level label was last asked for
   private final Timer player;
+  final JSpinner playRate = new JSpinner(new SpinnerNumberModel(4.0, 0.5, 60.0, 0.5));
+  private long lastStepNanos;
+  private int playRun; // counts starts and stops, so a frame painted for an old run is ignored
   private final List<ChannelPanel> channels = new ArrayList<>();
   private transient Volume shownVolume;
   private final String baseTitle;
@@ -118,6 +133,10 @@ public final class FigureWindow extends JFrame {
     area.surface().addKeyListener(history.keys());
     movies = new MoviePanel(figure, actions.movieOutput());
     toolbar.add(MovieDialog.button(this, movies));
+    level.setName("level");
+    level.setToolTipText(
+        "the resolution level the view is drawn from (0 the finest): viewParams.level fixes it");
+    toolbar.add(level);
     sidebar.setLayout(new BoxLayout(sidebar, BoxLayout.Y_AXIS));
     JPanel sidebarTop = new SidebarColumn();
     sidebarTop.add(sidebar, BorderLayout.NORTH); // channels stack at the top, unstretched
@@ -126,17 +145,8 @@ public final class FigureWindow extends JFrame {
     sidebarScroll.setPreferredSize(new Dimension(240, 300));
     sidebarScroll.setBorder(null);
     buildTimeBar();
-    player =
-        new Timer(
-            250,
-            e ->
-                figure
-                    .model()
-                    .update(
-                        s ->
-                            s.frames() > 1
-                                ? s.withView(s.view().withTime((s.view().time() + 1) % s.frames()))
-                                : s));
+    player = new Timer(0, e -> playStep()); // one-shot: the next step, once its time has come
+    player.setRepeats(false);
     JPanel content = new JPanel(new BorderLayout());
     content.add(toolbar, BorderLayout.NORTH);
     content.add(area, BorderLayout.CENTER);
@@ -156,6 +166,7 @@ public final class FigureWindow extends JFrame {
           public void windowClosed(WindowEvent e) {
             figure.setWindowShown(false);
             player.stop();
+            levels.shutdownNow();
             figure.model().removeListener(refresher);
             overlayToggles.dispose();
             history.dispose();
@@ -196,6 +207,14 @@ public final class FigureWindow extends JFrame {
 
   private void buildToolbar() {
     toolbar.setFloatable(false);
+    // Wraps onto more rows rather than cutting controls off at the window's width.
+    toolbar.setLayout(
+        new ToolbarLayout(
+            () -> {
+              JScrollPane side = this.sidebarScroll; // made after the toolbar
+              return area.getPreferredSize().width
+                  + (side != null && side.isVisible() ? side.getPreferredSize().width : 0);
+            }));
     JButton reset = new JButton("Reset view");
     reset.addActionListener(e -> edit(FigureState::withViewReset));
     toolbar.add(reset);
@@ -281,22 +300,71 @@ public final class FigureWindow extends JFrame {
   private void buildTimeBar() {
     play.addActionListener(
         e -> {
+          playRun++;
           if (play.isSelected()) {
-            player.start();
+            player.setInitialDelay(0);
+            player.restart();
           } else {
             player.stop();
           }
           play.setText(play.isSelected() ? "Pause" : "Play");
         });
+    playRate.setName("playRate");
+    playRate.setToolTipText(
+        "time points per second Play aims at (each is shown before the next: slower where"
+            + " frames take longer)");
+    playRate.setMaximumSize(new Dimension(70, 24));
     time.setName("time");
     time.addChangeListener(
         e -> {
           int t = time.getValue();
           editView(v -> v.withTime(t));
         });
-    timeBar.add(play, BorderLayout.WEST);
+    JPanel playControls = new JPanel(new java.awt.FlowLayout(java.awt.FlowLayout.LEFT, 4, 0));
+    playControls.add(play);
+    playControls.add(playRate);
+    playControls.add(new JLabel("/s"));
+    timeBar.add(playControls, BorderLayout.WEST);
     timeBar.add(time, BorderLayout.CENTER);
     timeBar.add(timeLabel, BorderLayout.EAST);
+  }
+
+  /**
+   * One step of Play: the next time point, then the next step once the window painted its frame and
+   * the rate's period has passed since this one, so Play never moves past a time point that was not
+   * shown (a slow frame slows Play down instead).
+   */
+  private void playStep() {
+    if (!play.isSelected()) {
+      return;
+    }
+    int run = playRun;
+    lastStepNanos = System.nanoTime();
+    figure
+        .model()
+        .update(
+            s ->
+                s.frames() > 1
+                    ? s.withView(s.view().withTime((s.view().time() + 1) % s.frames()))
+                    : s);
+    area.surface()
+        .nextPaintedFrame()
+        .whenComplete(
+            (frame, failed) ->
+                SwingUtilities.invokeLater(
+                    () -> {
+                      if (run != playRun || !play.isSelected()) {
+                        return; // paused (or restarted) meanwhile
+                      }
+                      if (failed != null) {
+                        play.doClick(); // drawing failed (the view says why): stop
+                        return;
+                      }
+                      double rate = ((Number) playRate.getValue()).doubleValue();
+                      long due = lastStepNanos + (long) (1e9 / rate) - System.nanoTime();
+                      player.setInitialDelay((int) Math.max(0, due / 1_000_000));
+                      player.restart();
+                    }));
   }
 
   private void editView(UnaryOperator<ViewParams> change) {
@@ -343,6 +411,7 @@ public final class FigureWindow extends JFrame {
       // 1-based as ImageJ's frame slider, with the 0-based index scripts use (SPEC §2).
       timeLabel.setText(
           "frame " + (view.time() + 1) + " / " + frames + " (t " + view.time() + ") ");
+      showLevel(s);
       toolbar.setVisible(s.ui().isShown("webToolbar"));
       sidebarScroll.setVisible(s.ui().isShown("sidebar"));
       timeBar.setVisible(frames > 1 && s.ui().isShown("clockButton"));
@@ -350,6 +419,53 @@ public final class FigureWindow extends JFrame {
     } finally {
       updating = false;
     }
+  }
+
+  /**
+   * Says which level of a multiresolution image the view is drawn from: the fixed level, or for
+   * "auto" the finest the view selects (found off the event thread, as a frame finds it); hidden
+   * for other images, which have one level.
+   */
+  private void showLevel(FigureState s) {
+    org.leversc.fiji.volume.multires.MultiResolutionImage image = s.multiResolution();
+    if (image == null) {
+      levelOf = null; // a level still being found is not wanted any more
+      level.setVisible(false);
+      return;
+    }
+    int finest = 0;
+    int coarsest = image.grid().levels() - 1;
+    String range = " of " + finest + "–" + coarsest;
+    level.setVisible(true);
+    if (!s.view().autoLevel()) {
+      levelOf = null;
+      level.setText(" Level " + s.view().level() + range + " (fixed) ");
+      return;
+    }
+    if (levelOf == s) {
+      return;
+    }
+    levelOf = s;
+    int w = figure.viewWidth();
+    int h = figure.viewHeight();
+    levels.execute(
+        () -> {
+          if (levelOf != s) {
+            return; // a newer state is asked for already
+          }
+          int drawn =
+              org.leversc.fiji.render.BrickSelection.select(
+                      org.leversc.fiji.render.Scene.of(s, w, h),
+                      image.grid(),
+                      org.leversc.fiji.render.BrickSelection.MAX_BRICKS)
+                  .samplingLevel();
+          SwingUtilities.invokeLater(
+              () -> {
+                if (levelOf == s) {
+                  level.setText(" Level " + drawn + range + " (auto) ");
+                }
+              });
+        });
   }
 
   private void rebuildChannels(Volume v) {

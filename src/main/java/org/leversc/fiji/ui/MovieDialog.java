@@ -22,11 +22,31 @@ final class MovieDialog {
             JDialog d = new JDialog(owner, "Movie: " + owner.getTitle(), false);
             d.setContentPane(panel);
             d.pack();
-            d.setLocation(owner.getX() + owner.getWidth(), owner.getY());
+            java.awt.Rectangle screen = screen(owner);
+            d.setSize(Math.min(d.getWidth(), screen.width), Math.min(d.getHeight(), screen.height));
+            d.setLocation(placement(owner.getBounds(), d.getSize(), screen));
             dialog[0] = d;
           }
           dialog[0].setVisible(true);
         });
     return b;
+  }
+
+  /** The usable area of the screen {@code w} is on (less task bars and docks). */
+  static java.awt.Rectangle screen(java.awt.Window w) {
+    java.awt.GraphicsConfiguration gc = w.getGraphicsConfiguration();
+    java.awt.Rectangle s = gc.getBounds();
+    java.awt.Insets in = java.awt.Toolkit.getDefaultToolkit().getScreenInsets(gc);
+    return new java.awt.Rectangle(
+        s.x + in.left, s.y + in.top, s.width - in.left - in.right, s.height - in.top - in.bottom);
+  }
+
+  /**
+   * Beside the figure window (right of it where it fits, else left, else over its corner), always
+   * wholly on the screen: it opened partly off-screen beside a window near the screen's edge.
+   */
+  static java.awt.Point placement(
+      java.awt.Rectangle owner, java.awt.Dimension size, java.awt.Rectangle screen) {
+    return WindowPlacement.place(owner, null, size, screen);
   }
 }

@@ -31,6 +31,8 @@ import javax.swing.SpinnerNumberModel;
 import javax.swing.SwingUtilities;
 import javax.swing.Timer;
 import org.leversc.fiji.figure.Figure;
+import org.leversc.fiji.math.Mat3;
+import org.leversc.fiji.math.Quaternion;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.params.Keyframe;
 import org.leversc.fiji.params.Movie;
@@ -96,15 +98,7 @@ final class MoviePanel extends JPanel {
     list.setVisibleRowCount(6);
     list.setCellRenderer(
         (l, k, index, selected, focus) -> {
-          JLabel c =
-              new JLabel(
-                  String.format(
-                      Locale.ROOT,
-                      "%d.  %.1f s  zoom %.2f  clip %d",
-                      index + 1,
-                      k.seconds(),
-                      k.view().zoom(),
-                      k.view().clipMode()));
+          JLabel c = new JLabel(describe(index, k));
           c.setOpaque(true);
           c.setBackground(selected ? l.getSelectionBackground() : l.getBackground());
           c.setForeground(selected ? l.getSelectionForeground() : l.getForeground());
@@ -176,6 +170,46 @@ final class MoviePanel extends JPanel {
     south.add(bottom, BorderLayout.SOUTH);
     add(south, BorderLayout.SOUTH);
     previewTimer = new Timer(40, e -> previewStep());
+  }
+
+  /**
+   * A keyframe's line in the list: its number, time, zoom, clip mode and rotation, so keyframes
+   * that differ only in how the volume is turned are told apart.
+   */
+  static String describe(int index, Keyframe k) {
+    return String.format(
+        Locale.ROOT,
+        "%d.  %.1f s  zoom %.2f  clip %d  %s",
+        index + 1,
+        k.seconds(),
+        k.view().zoom(),
+        k.view().clipMode(),
+        rotation(k.view().worldRot()));
+  }
+
+  /**
+   * A rotation as its angle about its axis, e.g. {@code "turned 30° about (0.00, 1.00, 0.00)"}, or
+   * {@code "not turned"}.
+   */
+  static String rotation(double[] worldRot) {
+    Quaternion q = Quaternion.of(Mat3.fromColumnMajor4x4(worldRot)).normalized();
+    double w = q.w();
+    double x = q.x();
+    double y = q.y();
+    double z = q.z();
+    if (w < 0) { // the same rotation; this one turns by at most 180°
+      w = -w;
+      x = -x;
+      y = -y;
+      z = -z;
+    }
+    double s = Math.sqrt(x * x + y * y + z * z);
+    double degrees = Math.toDegrees(2 * Math.atan2(s, w));
+    if (degrees < 0.05) {
+      return "not turned";
+    }
+    return String.format(
+        Locale.ROOT, "turned %.1f° about (%.2f, %.2f, %.2f)", degrees, x / s, y / s, z / s);
   }
 
   private static JButton button(String label, String tip, Runnable r) {

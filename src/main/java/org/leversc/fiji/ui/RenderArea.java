@@ -49,7 +49,9 @@ public final class RenderArea extends JLayeredPane {
   private final Timer refine;
   private final transient ChangeListener changes = this::sceneChanged;
   private String readoutText = "";
-  // The mouse position the readout speaks of (event thread), or x < 0 while outside.
+  // The mouse position the readout speaks of (event thread): the last one over the area, kept
+  // when the mouse leaves so that the readout stays true to the image, time and plane shown (it
+  // was left stale when a script replaced the image); x < 0 before the mouse ever came.
   private volatile int mouseX = -1;
   private volatile int mouseY = -1;
   private double deviceScale; // 0: the screen's
@@ -338,13 +340,6 @@ public final class RenderArea extends JLayeredPane {
     @Override
     public void mouseEntered(MouseEvent e) {
       surface.requestFocusInWindow(); // keys work without a click (which would also pick)
-    }
-
-    @Override
-    public void mouseExited(MouseEvent e) {
-      if (!SwingUtilities.isLeftMouseButton(e) && !SwingUtilities.isRightMouseButton(e)) {
-        mouseX = -1;
-      }
     }
 
     @Override

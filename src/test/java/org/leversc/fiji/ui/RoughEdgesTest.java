@@ -57,7 +57,9 @@ class RoughEdgesTest {
 
   @Test
   void fiveLongChannelNamesWrapInsideTheRenderArea() throws Exception {
-    try (WindowHarness h = new WindowHarness(240, 160, new ManyChannels(5))) {
+    // 320 wide: one channel's item (its long name, raw and normalized value) fits on a line; the
+    // window is as wide as asked now that the toolbar wraps instead of widening it.
+    try (WindowHarness h = new WindowHarness(320, 160, new ManyChannels(5))) {
       h.figure.model().updateView(v -> v.withZoom(0.5));
       h.mouse(MouseEvent.MOUSE_MOVED, h.cx(), h.cy(), 0, MouseEvent.NOBUTTON, 0);
       WindowHarness.settle();

@@ -38,13 +38,24 @@ final class WindowHarness implements AutoCloseable {
   /** A window on {@code source} whose voxel clicks go to {@code clicked}. */
   WindowHarness(int width, int height, VoxelSource source, Consumer<PickResult> clicked)
       throws Exception {
+    this(width, height, source, clicked, new CpuRenderer(2));
+  }
+
+  /** A window on {@code source} drawn by {@code renderer} (e.g. one that holds frames back). */
+  WindowHarness(
+      int width,
+      int height,
+      VoxelSource source,
+      Consumer<PickResult> clicked,
+      org.leversc.fiji.render.Renderer renderer)
+      throws Exception {
     if (GraphicsEnvironment.isHeadless()) {
       if (Boolean.getBoolean("leversc.requireGL")) {
         fail("a display is required for the window tests");
       }
       Assumptions.abort("no display");
     }
-    figure = new Figure(6, "window test", new CpuRenderer(2), width, height, m -> {});
+    figure = new Figure(6, "window test", renderer, width, height, m -> {});
     figure.show(source);
     SwingUtilities.invokeAndWait(
         () -> {
