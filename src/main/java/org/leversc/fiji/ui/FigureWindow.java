@@ -427,7 +427,7 @@ public final class FigureWindow extends JFrame {
    * for other images, which have one level.
    */
   private void showLevel(FigureState s) {
-    org.leversc.fiji.volume.multires.MultiResolutionImage image = s.multiResolution();
+    org.leversc.fiji.volume.multires.MultiResolutionImage image = figure.multiResolution();
     if (image == null) {
       levelOf = null; // a level still being found is not wanted any more
       level.setVisible(false);
