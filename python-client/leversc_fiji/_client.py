@@ -117,8 +117,8 @@ class Viewer:
     host : str
         Where the viewer runs (loopback only, as the viewer refuses other hosts).
     start : bool
-        Start a headless viewer (``leverjs`` on PATH, or ``$LEVERSC_LEVERJS``) when none
-        answers.
+        Start a viewer (``leverjs`` on PATH, or ``$LEVERSC_LEVERJS``) when none answers: in
+        its window or headless, as ``headless`` says.
     token : str, optional
         Sent as ``Authorization: Bearer``; defaults to ``$LEVERSC_TOKEN``.
     timeout : float
