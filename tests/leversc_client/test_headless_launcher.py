@@ -22,8 +22,8 @@ def _wait_for(port, proc, seconds=20):
             raise AssertionError(f"leverjs exited with {proc.returncode}: {proc.stderr.read()}")
         try:
             return requests.get(f"http://localhost:{port}/info", timeout=1).json()
-        except requests.exceptions.ConnectionError:
-            time.sleep(0.1)
+        except (requests.exceptions.ConnectionError, requests.exceptions.Timeout):
+            time.sleep(0.1)  # not up yet, or its first answer slow on a loaded machine
     raise AssertionError("leverjs did not answer")
 
 
