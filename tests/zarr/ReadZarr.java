@@ -1,5 +1,5 @@
 import org.leversc.fiji.volume.multires.MultiResolutionSource;
-import org.leversc.fiji.volume.multires.Sources;
+import org.leversc.fiji.volume.zarr.Sources;
 
 /**
  * Opens each path given and prints "path levels X Y Z sum" for time point 0, channel 0 of level 0,
