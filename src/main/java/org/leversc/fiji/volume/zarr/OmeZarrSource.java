@@ -8,6 +8,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import java.util.Locale;
+import org.leversc.fiji.volume.cache.LoaderCache;
 import org.leversc.fiji.volume.multires.Boxes;
 import org.leversc.fiji.volume.multires.MultiResolutionSource;
 import org.leversc.fiji.volume.multires.SourceChannel;
@@ -124,12 +125,21 @@ public final class OmeZarrSource implements MultiResolutionSource {
   /**
    * Opens the image at a local directory or an http(s) URL: an OME-Zarr group with {@code
    * multiscales} (also below a {@code bioformats2raw.layout} root, whose image 0 is opened), or a
-   * plain Zarr array.
+   * plain Zarr array. Any file or URL may be read ({@link ZarrAccess#ANY}).
    *
    * @throws IOException saying what is there and why it cannot be read
    */
   public static OmeZarrSource open(String pathOrUrl) throws IOException {
-    ZarrStore store = storeFor(pathOrUrl);
+    return open(pathOrUrl, ZarrAccess.ANY);
+  }
+
+  /**
+   * As {@link #open(String)}, reading only the files and URLs {@code access} allows (checked for
+   * every file opened and every URL fetched, redirects included) and no more than its limits. The
+   * location is used exactly as given.
+   */
+  public static OmeZarrSource open(String pathOrUrl, ZarrAccess access) throws IOException {
+    ZarrStore store = storeFor(pathOrUrl, access);
     try {
       return open(store, titleOf(pathOrUrl));
     } catch (IOException | RuntimeException e) {
@@ -140,10 +150,15 @@ public final class OmeZarrSource implements MultiResolutionSource {
 
   /** The store for a local directory, a {@code file:} URI or an http(s) URL. */
   public static ZarrStore storeFor(String pathOrUrl) throws IOException {
+    return storeFor(pathOrUrl, ZarrAccess.ANY);
+  }
+
+  /** The store for a local directory, a {@code file:} URI or an http(s) URL, reading as allowed. */
+  public static ZarrStore storeFor(String pathOrUrl, ZarrAccess access) throws IOException {
     String lower = pathOrUrl.toLowerCase(Locale.ROOT);
     if (lower.startsWith("http://") || lower.startsWith("https://")) {
       try {
-        return new HttpStore(stripSlash(pathOrUrl));
+        return new HttpStore(stripSlash(pathOrUrl), access);
       } catch (IllegalArgumentException e) {
         throw new IOException("not an http(s) URL: " + pathOrUrl, e);
       }
@@ -154,7 +169,7 @@ public final class OmeZarrSource implements MultiResolutionSource {
     } catch (RuntimeException e) {
       throw new IOException("not a path or an http(s) URL: " + pathOrUrl, e);
     }
-    return new DirectoryStore(path);
+    return new DirectoryStore(path, access);
   }
 
   /**
@@ -164,7 +179,7 @@ public final class OmeZarrSource implements MultiResolutionSource {
    */
   public static OmeZarrSource open(ZarrStore store, String title) throws IOException {
     OmeNgffImage image = OmeNgff.read(store);
-    ChunkCache cache = new ChunkCache(ChunkCache.defaultBudget());
+    LoaderCache<String, byte[]> cache = ZarrArray.chunkCache(ZarrArray.defaultChunkBudget());
     List<ZarrArray> arrays = new ArrayList<>();
     for (ZarrArrayMetadata level : image.levels()) {
       arrays.add(new ZarrArray(store, level, cache));
@@ -276,6 +291,29 @@ public final class OmeZarrSource implements MultiResolutionSource {
   public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
       throws IOException {
     Boxes.check(this, level, time, channel, min, size, out);
+    Box b = box(level, time, channel, min, size);
+    arrays.get(level).read(b.min, b.size, b.strides, out);
+  }
+
+  /** Integer arrays are read as stored values straight from their chunks, never through float. */
+  @Override
+  public void readStored(
+      int level, int time, int channel, int[] min, int[] size, long offset, int full, short[] out)
+      throws IOException {
+    ZarrArray array = arrays.get(checkLevel(level));
+    if (!array.dtype().integer()) {
+      MultiResolutionSource.super.readStored(level, time, channel, min, size, offset, full, out);
+      return;
+    }
+    Boxes.check(this, level, time, channel, min, size, out.length);
+    Box b = box(level, time, channel, min, size);
+    array.readStored(b.min, b.size, b.strides, offset, full, out);
+  }
+
+  /** A box of one level, channel and time point in the array's own axes. */
+  private record Box(long[] min, int[] size, int[] strides) {}
+
+  private Box box(int level, int time, int channel, int[] min, int[] size) {
     ZarrArray array = arrays.get(level);
     int n = array.shape().length;
     long[] amin = new long[n];
@@ -295,7 +333,7 @@ public final class OmeZarrSource implements MultiResolutionSource {
         throw new IllegalArgumentException("no " + ROLES.charAt(r) + " axis to read along");
       }
     }
-    array.read(amin, asize, strides, out);
+    return new Box(amin, asize, strides);
   }
 
   private int checkLevel(int level) {
