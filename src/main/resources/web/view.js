@@ -99,15 +99,21 @@
         status('live');
         const reader = r.body.pipeThrough(new TextDecoderStream()).getReader();
         let buffer = '';
+        let block = [];
         for (;;) {
           const { value, done } = await reader.read();
           if (done) break;
           buffer += value;
           let end;
-          while ((end = buffer.indexOf('\n\n')) >= 0) {
-            const block = buffer.slice(0, end);
-            buffer = buffer.slice(end + 2);
-            event(block);
+          while ((end = buffer.indexOf('\n')) >= 0) {
+            const line = buffer.slice(0, end).replace(/\r$/, '');
+            buffer = buffer.slice(end + 1);
+            if (line === '') {
+              if (block.length) event(block);
+              block = [];
+            } else if (!line.startsWith(':')) { // ':' lines are the idle stream's heartbeat
+              block.push(line);
+            }
           }
         }
       } catch (e) {
@@ -119,11 +125,10 @@
     }
   }
 
-  function event(block) {
+  function event(lines) {
     let name = 'message';
     const data = [];
-    for (const line of block.split('\n')) {
-      if (line.startsWith(':')) continue; // heartbeat
+    for (const line of lines) {
       const colon = line.indexOf(':');
       const field = colon < 0 ? line : line.slice(0, colon);
       const value = colon < 0 ? '' : line.slice(colon + 1).replace(/^ /, '');

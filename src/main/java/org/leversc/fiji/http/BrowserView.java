@@ -46,8 +46,8 @@ final class BrowserView implements AutoCloseable {
   /** The fraction of the page's resolution a preview frame is drawn at, as the window's drag. */
   static final double PREVIEW_SCALE = 0.5;
 
-  /** Comments sent on idle event streams, well inside the server's idle timeout. */
-  static final long HEARTBEAT_MS = 4_000;
+  /** The most time between comments on an idle event stream. */
+  static final long MAX_HEARTBEAT_MS = 4_000;
 
   /** Events are coalesced: at most one per stream per this many milliseconds. */
   static final long PUSH_INTERVAL_MS = 15;
@@ -66,7 +66,12 @@ final class BrowserView implements AutoCloseable {
           });
   private final FigureModel.Listener listener = (before, now, changes) -> schedulePush();
 
-  BrowserView(Figure figure) {
+  /**
+   * @param figure the figure shown
+   * @param idleTimeoutMillis how long the server keeps a connection without traffic: idle event
+   *     streams get a comment well within it
+   */
+  BrowserView(Figure figure, long idleTimeoutMillis) {
     this.figure = figure;
     String script = resource("view.js");
     String style = resource("view.css");
@@ -87,7 +92,8 @@ final class BrowserView implements AutoCloseable {
             + " form-action 'none'; frame-ancestors 'self' http://localhost:* http://127.0.0.1:*"
             + " http://[::1]:*";
     figure.model().addListener(listener);
-    pusher.scheduleAtFixedRate(this::heartbeat, HEARTBEAT_MS, HEARTBEAT_MS, TimeUnit.MILLISECONDS);
+    long beat = Math.max(50, Math.min(MAX_HEARTBEAT_MS, idleTimeoutMillis / 3));
+    pusher.scheduleAtFixedRate(this::heartbeat, beat, beat, TimeUnit.MILLISECONDS);
   }
 
   /** Registers {@code GET /}, {@code GET /events} and {@code GET /frame}. */
@@ -137,7 +143,13 @@ final class BrowserView implements AutoCloseable {
     pusher.schedule(
         () -> {
           pushScheduled.set(false); // a change from here on schedules the next event
-          String event = stateEvent();
+          String event;
+          try {
+            event = stateEvent();
+          } catch (RuntimeException e) {
+            System.err.println("figure " + figure.number() + ": /events failed: " + e);
+            return;
+          }
           for (SseClient c : clients) {
             send(c, event);
           }
@@ -146,12 +158,17 @@ final class BrowserView implements AutoCloseable {
         TimeUnit.MILLISECONDS);
   }
 
+  /** Keeps idle streams open; a failure here must not cancel the schedule (it would stop). */
   private void heartbeat() {
     for (SseClient c : clients) {
-      if (c.terminated()) {
-        clients.remove(c);
-      } else {
-        c.sendComment("alive");
+      try {
+        if (c.terminated()) {
+          clients.remove(c);
+        } else {
+          c.sendComment("alive");
+        }
+      } catch (RuntimeException e) {
+        clients.remove(c); // the page went away
       }
     }
   }

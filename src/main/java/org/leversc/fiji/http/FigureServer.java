@@ -73,7 +73,7 @@ public final class FigureServer implements AutoCloseable {
     this.options = options;
     this.bodies = new RequestBodies(options.maxConcurrentBodies());
     this.opens = new OpenRequest(figure, options.openPolicy(), opener, shower);
-    this.browser = new BrowserView(figure);
+    this.browser = new BrowserView(figure, options.bodyIdleTimeoutMillis());
     this.app =
         Javalin.create(
             config -> {

@@ -171,6 +171,35 @@ class BrowserViewTest {
     }
   }
 
+  @Test
+  void anIdleStreamOutlivesTheServersIdleTimeout() throws Exception {
+    // Connections without traffic for 600 ms are closed; the stream's comments keep it open.
+    ServerOptions quick =
+        ServerOptions.fromEnvironment().withToken(null).withBodyLimits(16, 600, 1);
+    try (ServerFixture f = new ServerFixture(quick);
+        Socket s = new Socket("127.0.0.1", f.port)) {
+      f.postFixture("two");
+      s.setSoTimeout(20_000);
+      s.getOutputStream()
+          .write(
+              ("GET /events HTTP/1.1\r\nHost: localhost:"
+                      + f.port
+                      + "\r\nAccept: text/event-stream\r\n\r\n")
+                  .getBytes(StandardCharsets.ISO_8859_1));
+      EventReader events = new EventReader(s.getInputStream());
+      events.next();
+      int comments = 0;
+      while (comments < 6) { // six heartbeats: over a second and a half of silence otherwise
+        comments += events.nextComment() ? 1 : 0;
+      }
+      RawHttp.postJson(f.port, "/viewParams", "{\"zoom\": 0.5}");
+      JsonNode next = events.next();
+      while (next.get("viewParams").get("zoom").asDouble() != 0.5) {
+        next = events.next();
+      }
+    }
+  }
+
   private static BufferedImage image(RawHttp.Response r) throws IOException {
     return ImageIO.read(new ByteArrayInputStream(r.body()));
   }
@@ -201,37 +230,53 @@ class BrowserViewTest {
       return headers;
     }
 
+    /** Reads the next line; true where it was a comment (a heartbeat). */
+    boolean nextComment() throws IOException {
+      return nextLine().startsWith(":");
+    }
+
+    /** The data of the next {@code state} event, skipping comments. */
     JsonNode next() throws IOException {
+      StringBuilder data = new StringBuilder();
+      boolean state = false;
       for (; ; ) {
-        int end = text.indexOf("\n\n");
-        if (end >= 0) {
-          String block = text.substring(0, end);
-          text.delete(0, end + 2);
-          StringBuilder data = new StringBuilder();
-          boolean state = false;
-          for (String l : block.split("\n")) {
-            if (l.startsWith("event:")) {
-              state = l.substring(6).trim().equals("state");
-            } else if (l.startsWith("data:")) {
-              data.append(l.substring(5).trim());
-            }
-          }
-          if (state) {
+        String l = nextLine();
+        if (l.isEmpty()) {
+          if (state && data.length() > 0) {
             return ParamsJson.parse(data.toString().getBytes(StandardCharsets.UTF_8));
           }
-          continue;
+          data.setLength(0);
+          state = false;
+        } else if (l.startsWith("event:")) {
+          state = l.substring(6).trim().equals("state");
+        } else if (l.startsWith("data:")) {
+          data.append(l.substring(5).trim());
         }
-        if (!chunked) { // the stream ends with the connection
-          text.append(line(false)).append('\n');
-          continue;
-        }
-        int size = Integer.parseInt(line(true).trim(), 16);
-        if (size == 0) {
-          throw new IOException("the stream ended");
-        }
-        text.append(new String(in.readNBytes(size), StandardCharsets.UTF_8));
-        line(true); // the chunk's CRLF
       }
+    }
+
+    private String nextLine() throws IOException {
+      for (int end = text.indexOf("\n"); ; end = text.indexOf("\n")) {
+        if (end >= 0) {
+          String l = text.substring(0, end);
+          text.delete(0, end + 1);
+          return l;
+        }
+        fill();
+      }
+    }
+
+    private void fill() throws IOException {
+      if (!chunked) { // the stream ends with the connection
+        text.append(line(false)).append('\n');
+        return;
+      }
+      int size = Integer.parseInt(line(true).trim(), 16);
+      if (size == 0) {
+        throw new IOException("the stream ended");
+      }
+      text.append(new String(in.readNBytes(size), StandardCharsets.UTF_8));
+      line(true); // the chunk's CRLF
     }
 
     private String line(boolean crlf) throws IOException {
