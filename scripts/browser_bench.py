@@ -113,7 +113,7 @@ def main():
             "| --- | --- |",
             f"| previews shown while dragging | {previews} ({rate:.1f} a second) |",
             f"| frames shown while dragging, previews included | {frames} |",
-            f"| preview size | {width // 2}×{height // 2}, JPEG, scaled up by the page |",
+            f"| preview size | {width // 2}×{height // 2} PNG, scaled up by the page |",
             f"| release to the refined {width}×{height} frame on the page | {refined * 1000:.0f} ms |",
             "",
             "The page asks for one frame at a time and for the next as soon as it has drawn the last,"

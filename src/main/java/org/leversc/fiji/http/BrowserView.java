@@ -4,8 +4,6 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import io.javalin.Javalin;
 import io.javalin.http.Context;
 import io.javalin.http.sse.SseClient;
-import java.awt.image.BufferedImage;
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.UncheckedIOException;
@@ -19,17 +17,11 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
-import javax.imageio.IIOImage;
-import javax.imageio.ImageIO;
-import javax.imageio.ImageWriteParam;
-import javax.imageio.ImageWriter;
-import javax.imageio.stream.MemoryCacheImageOutputStream;
 import org.leversc.fiji.figure.Capture;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.params.FigureModel;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.params.ParamsJson;
-import org.leversc.fiji.render.Frame;
 
 /**
  * The figure's browser view (SPEC §8): {@code GET /} serves one static page from the jar, {@code
@@ -200,9 +192,9 @@ final class BrowserView implements AutoCloseable {
 
   /**
    * A frame at the page's size: {@code ?width=&height=} (the page's device pixels), {@code
-   * &preview=1} while the user drags (drawn at {@link #PREVIEW_SCALE} of that size, sent as JPEG,
-   * to be scaled up by the page), else the full frame as PNG, equal to {@code /screenCap} at that
-   * size. {@code X-Leversc-Version} says which state version the frame shows at least.
+   * &preview=1} while the user drags (drawn at {@link #PREVIEW_SCALE} of that size, to be scaled up
+   * by the page), else the full frame, equal to {@code /screenCap} at that size; PNG either way.
+   * {@code X-Leversc-Version} says which state version the frame shows at least.
    */
   private void frame(Context ctx) throws IOException {
     int width = size(ctx, "width");
@@ -229,8 +221,9 @@ final class BrowserView implements AutoCloseable {
     }
     ctx.header("X-Leversc-Version", Long.toString(version));
     ctx.header("Cache-Control", "no-store");
-    byte[] body = preview ? jpeg(cap.frame()) : cap.frame().png();
-    ctx.contentType(preview ? "image/jpeg" : "image/png");
+    // PNG for previews too: the project's encoder takes less than half of ImageIO's JPEG time.
+    byte[] body = cap.frame().png();
+    ctx.contentType("image/png");
     ctx.header("Content-Length", Integer.toString(body.length));
     ctx.result(body);
   }
@@ -250,26 +243,6 @@ final class BrowserView implements AutoCloseable {
       throw HttpError.badRequest(name + " must be in 1…" + Figure.MAX_CAPTURE_SIZE + ", got " + n);
     }
     return n;
-  }
-
-  /** A preview as JPEG: a third of PNG's encoding time, and it is replaced a moment later. */
-  static byte[] jpeg(Frame f) {
-    BufferedImage img = new BufferedImage(f.width(), f.height(), BufferedImage.TYPE_INT_RGB);
-    img.setRGB(0, 0, f.width(), f.height(), f.rgb(), 0, f.width());
-    ImageWriter w = ImageIO.getImageWritersByFormatName("jpeg").next();
-    ByteArrayOutputStream out = new ByteArrayOutputStream(f.width() * f.height() / 4);
-    try (MemoryCacheImageOutputStream s = new MemoryCacheImageOutputStream(out)) {
-      ImageWriteParam p = w.getDefaultWriteParam();
-      p.setCompressionMode(ImageWriteParam.MODE_EXPLICIT);
-      p.setCompressionQuality(0.9f);
-      w.setOutput(s);
-      w.write(null, new IIOImage(img, null, null), p);
-    } catch (IOException e) {
-      throw new UncheckedIOException(e);
-    } finally {
-      w.dispose();
-    }
-    return out.toByteArray();
   }
 
   private static String resource(String name) {

@@ -118,7 +118,7 @@ class BrowserViewTest {
       }
       RawHttp.Response preview = RawHttp.get(f.port, "/frame?width=40&height=30&preview=1");
       assertEquals(200, preview.status());
-      assertEquals("image/jpeg", preview.headers().get("content-type"));
+      assertEquals("image/png", preview.headers().get("content-type"));
       BufferedImage p = image(preview);
       assertEquals(20, p.getWidth());
       assertEquals(15, p.getHeight());
