@@ -36,24 +36,43 @@ def size_view(browser, width, height):
     raise AssertionError(f"the view is {w}×{h}, not {width}×{height}")
 
 
-def drag(browser, seconds, step_ms=16):
-    """A circular drag around the view's centre; returns (moves, seconds taken)."""
-    from selenium.webdriver.common.actions.action_builder import ActionBuilder
-    from selenium.webdriver.common.actions.mouse_button import MouseButton
+DRAG = """
+const [seconds, stepMs, done] = arguments;
+const view = document.getElementById('view');
+const r = view.getBoundingClientRect();
+const cx = r.left + r.width / 2, cy = r.top + r.height / 2;
+const S = window.leversc;
+const ev = (type, x, y, buttons) => view.dispatchEvent(new PointerEvent(type, {
+  bubbles: true, pointerId: 1, pointerType: 'mouse', isPrimary: true, button: 0, buttons,
+  clientX: x, clientY: y}));
+ev('pointerdown', cx + 120, cy, 1);
+const start = performance.now();
+const p0 = S.previews, f0 = S.frames;
+S.frameMs.length = 0;
+let k = 0;
+const timer = setInterval(() => {
+  k++;
+  const a = 2 * Math.PI * k / 90;
+  ev('pointermove', cx + 120 * Math.cos(a), cy + 80 * Math.sin(a), 1);
+  const t = performance.now() - start;
+  if (t >= seconds * 1000) {
+    clearInterval(timer);
+    const previews = S.previews - p0, frames = S.frames - f0;
+    const ms = S.frameMs.slice().sort((x, y) => x - y);
+    const released = performance.now();
+    ev('pointerup', cx + 120 * Math.cos(a), cy + 80 * Math.sin(a), 0);
+    done({moves: k, seconds: t / 1000, previews, frames, released,
+          median: ms.length ? ms[Math.floor(ms.length / 2)] : null});
+  }
+}, stepMs);
+"""
 
-    view = browser.find_element("id", "view")
-    moves = int(seconds * 1000 / step_ms)
-    actions = ActionBuilder(browser, duration=step_ms)
-    pointer = actions.pointer_action
-    pointer.move_to(view, 0, 0)
-    pointer.pointer_down(MouseButton.LEFT)
-    for k in range(1, moves + 1):
-        a = 2 * math.pi * k / 90
-        pointer.move_to(view, int(120 * math.cos(a)) - 120 + k % 2, int(80 * math.sin(a)))
-    start = time.monotonic()
-    actions.perform()
-    taken = time.monotonic() - start
-    return moves, taken, start
+
+def drag(browser, seconds, step_ms=16):
+    """Pointer events dispatched in the page every step_ms along a circle, through the page's
+    own handlers (WebDriver's input pipeline is far slower than a mouse on a loaded machine)."""
+    browser.set_script_timeout(seconds + 60)
+    return browser.execute_async_script(DRAG, seconds, step_ms)
 
 
 def turned(degrees, axis):
@@ -83,20 +102,21 @@ def main():
         browser.get(viewer.url("/"))
         size_view(browser, width, height)
         settled(browser)
-        from selenium.webdriver.common.actions.action_builder import ActionBuilder
-        from selenium.webdriver.common.actions.mouse_button import MouseButton
-        before = page_state(browser)
-        moves, taken, _ = drag(browser, args.seconds)
-        during = page_state(browser)
+        d = drag(browser, args.seconds)
         release = time.monotonic()
-        actions = ActionBuilder(browser)
-        actions.pointer_action.pointer_up(MouseButton.LEFT)
-        actions.perform()
-        s = settled(browser)
+        settled(browser)
         refined = time.monotonic() - release
-        previews = during["previews"] - before["previews"]
-        frames = during["frames"] - before["frames"]
+        moves, taken, previews, frames = d["moves"], d["seconds"], d["previews"], d["frames"]
         rate = previews / taken
+        # The same previews asked for by a script, without the page: the viewer's share.
+        rounds = 12
+        start = time.monotonic()
+        for k in range(rounds):
+            viewer.post("/viewParams", {"worldRot": turned(3 * k, (0, 1, 0))})
+            r = viewer.get(f"/frame?width={width}&height={height}&preview=1")
+            r.raise_for_status()
+        direct = rounds / (time.monotonic() - start)
+        uptime = pathlib.Path("/proc/loadavg").read_text().split()[0]
         image = info["image"]
         dims = "×".join(str(d) for d in image["Dimensions"])
         lines = [
@@ -106,19 +126,25 @@ def main():
             f"`bash scripts/bench-browser` (headless Chromium {browser.capabilities.get('browserVersion', '')}"
             f" and the viewer on one machine, over loopback; renderer `{info['renderer']}`): the built-in"
             f" sample ({dims}, {image['NumberOfChannels']} channels) in a page whose view is"
-            f" {width}×{height}, dragged for {taken:.1f} s with a pointer move every 16 ms"
-            f" ({moves} moves).",
+            f" {width}×{height}, dragged for {taken:.1f} s by pointer events dispatched in the page"
+            f" every 16 ms ({moves} moves) through its own handlers.",
             "",
             "| what | value |",
             "| --- | --- |",
             f"| previews shown while dragging | {previews} ({rate:.1f} a second) |",
             f"| frames shown while dragging, previews included | {frames} |",
+            f"| median time from a frame's request to its drawing on the page | {d['median'] or 0:.0f} ms |",
             f"| preview size | {width // 2}×{height // 2} PNG, scaled up by the page |",
             f"| release to the refined {width}×{height} frame on the page | {refined * 1000:.0f} ms |",
+            f"| the same previews asked for by a script (POST, then `/frame?preview=1`), same run | {direct:.1f} a second |",
+            f"| load average (1 min) at the end | {uptime} |",
             "",
             "The page asks for one frame at a time and for the next as soon as it has drawn the last,"
-            " so the preview rate is the round trip of one preview: render, encode, transfer,"
-            " decode and draw. Ten a second is the bar.",
+            " so its preview rate is the round trip of one preview: render, encode, transfer,"
+            " decode and draw. The script's rate in the same run is what the viewer alone gives;"
+            " where the two are close, the page adds nothing and the rate is the renderer's (on"
+            " a machine shared with other work, the load average says how much of it this run"
+            " had). The bar is ten previews a second.",
             END,
         ]
         section = "\n".join(lines)

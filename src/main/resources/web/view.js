@@ -44,6 +44,7 @@
     shown: null, // {version, preview, width, height} of the frame on the canvas
     frames: 0, // frames drawn (tests and the benchmark read these)
     previews: 0,
+    frameMs: [], // the last frames' times from request to drawn
     gestures: [], // the rotations applied: [x0, y0, x1, y1, w, h] in CSS pixels (tests)
     posting: 0, // parameter POSTs in flight
     lastError: null,
@@ -187,6 +188,7 @@
     S.inFlight = true;
     const z = frameSize();
     const preview = S.interacting;
+    const asked = performance.now();
     try {
       const r = await api('GET', `/frame?width=${z.width}&height=${z.height}` + (preview ? '&preview=1' : ''));
       const version = Number(r.headers.get('X-Leversc-Version'));
@@ -203,6 +205,8 @@
       S.shown = { version, preview, width: z.width, height: z.height };
       S.frames++;
       if (preview) S.previews++;
+      S.frameMs.push(performance.now() - asked); // request to drawn (the benchmark reads these)
+      if (S.frameMs.length > 100) S.frameMs.shift();
       message('');
     } catch (e) {
       if (!deny(e)) {
@@ -421,7 +425,7 @@
 
   view.addEventListener('pointerdown', (e) => {
     if (!S.image || e.button > 2) return;
-    view.setPointerCapture(e.pointerId);
+    try { view.setPointerCapture(e.pointerId); } catch (err) { /* a synthetic pointer */ }
     const [x, y] = local(e);
     S.dragging = { x, y, pan: e.shiftKey || e.button === 2 };
     view.classList.add('dragging');
@@ -446,7 +450,7 @@
     d.x = x1;
     d.y = y1;
     interacting();
-    refresh();
+    refresh(false);
   });
   function endDrag() {
     if (!S.dragging) return;
@@ -466,7 +470,7 @@
     if (e.ctrlKey || e.altKey) setView({ planeCenter: movePlane(S.view, geometry(), clicks) });
     else setView({ zoom: zoom(S.view, clicks) });
     interacting();
-    refresh();
+    refresh(false);
   }, { passive: false });
   view.addEventListener('dblclick', resetView);
   $('reset').addEventListener('click', resetView);
@@ -662,7 +666,8 @@
     }
   }
 
-  function refresh() {
+  /** Shows the state in the controls; a gesture leaves the channels' panels alone. */
+  function refresh(channels = true) {
     const hasImage = !!S.image && !!S.view;
     if (!hasImage) {
       if (!S.denied) message(S.live ? 'No image yet: show one from a script or the window.' : '');
@@ -688,6 +693,7 @@
     $('clock').classList.toggle('hidden', !shown('clockButton') || frames < 2);
     $('readout').classList.toggle('hidden', !shown('coordinates'));
     for (const key of ['planeGrid', 'scaleBar', 'axes']) $('ui-' + key).checked = shown(key);
+    if (!channels) return;
     for (let c = 0; c < S.render.length; c++) {
       const el = $('sidebar').querySelector(`[data-channel="${c}"]`);
       if (!el) continue;

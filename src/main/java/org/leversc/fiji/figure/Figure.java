@@ -301,6 +301,15 @@ public final class Figure implements AutoCloseable {
   }
 
   /**
+   * As {@link #screenCap(int, int)}, but always offscreen, even at the view's size, so that it
+   * never counts as looking at the view (whose frames are then drawn on every change): a browser
+   * view's frames, which have the page's size whatever the view's.
+   */
+  public Capture offscreenCap(int width, int height) {
+    return queue.capture(width, height);
+  }
+
+  /**
    * The current state rendered offscreen at a given size, as the caller's own frame. It waits its
    * turn behind the view's frames and at most {@value #MAX_QUEUED_CAPTURES} other sizes; identical
    * requests share one rendering.

@@ -261,7 +261,8 @@ final class RenderQueue {
       throw new IllegalArgumentException(
           "width and height must be 1…" + max + ", got " + width + "×" + height);
     }
-    watchedAt = System.nanoTime();
+    // Not "watched": this client waits for its own size, never the view's frame, so drawing the
+    // view on each change would be work nobody sees (a browser view's previews during a drag).
     if (Thread.currentThread() == thread) {
       return renderNow(target.get().state(), width, height);
     }

@@ -209,9 +209,9 @@ final class BrowserView implements AutoCloseable {
       if (preview) {
         int w = Math.max(1, (int) Math.round(width * PREVIEW_SCALE));
         int h = Math.max(1, (int) Math.round(height * PREVIEW_SCALE));
-        cap = figure.screenCap(w, h);
+        cap = figure.offscreenCap(w, h);
       } else {
-        cap = figure.screenCap(width, height);
+        cap = figure.offscreenCap(width, height);
       }
     } catch (IllegalArgumentException e) {
       throw HttpError.badRequest(e.getMessage());

@@ -15,6 +15,7 @@ import java.io.OutputStream;
 import java.net.Socket;
 import java.nio.charset.StandardCharsets;
 import java.util.Map;
+import java.util.concurrent.atomic.AtomicInteger;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 import org.leversc.fiji.params.ParamsJson;
@@ -124,6 +125,26 @@ class BrowserViewTest {
       assertEquals(15, p.getHeight());
       assertEquals(400, RawHttp.get(f.port, "/frame?width=0&height=30").status());
       assertEquals(400, RawHttp.get(f.port, "/frame?width=40").status());
+    }
+  }
+
+  @Test
+  void thePagesFramesNeverMakeTheHeadlessViewDrawOnChanges() throws Exception {
+    try (ServerFixture f = new ServerFixture()) {
+      f.postFixture("two");
+      AtomicInteger viewFrames = new AtomicInteger();
+      f.figure.addFrameListener((frame, version, preview) -> viewFrames.incrementAndGet());
+      // At the view's own size (64×48) and at a preview's: neither is the view's frame.
+      assertEquals(200, RawHttp.get(f.port, "/frame?width=64&height=48").status());
+      assertEquals(200, RawHttp.get(f.port, "/frame?width=64&height=48&preview=1").status());
+      RawHttp.postJson(f.port, "/viewParams", "{\"zoom\": 0.1}");
+      // The view's frames go before captures: had the change asked for one, it would be drawn
+      // before this capture answers.
+      assertEquals(200, RawHttp.get(f.port, "/frame?width=64&height=48").status());
+      assertEquals(0, viewFrames.get(), "a view frame nobody looks at was drawn");
+      // A client that polls the view (as scripts do) still gets its frames drawn at once.
+      assertEquals("true", RawHttp.get(f.port, "/drawComplete").text());
+      assertTrue(viewFrames.get() > 0);
     }
   }
 
