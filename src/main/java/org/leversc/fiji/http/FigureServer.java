@@ -30,7 +30,8 @@ import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.volume.ChannelInfo;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.multires.CacheBudgets;
-import org.leversc.fiji.volume.multires.Sources;
+import org.leversc.fiji.volume.zarr.OmeZarrSource;
+import org.leversc.fiji.volume.zarr.ZarrAccess;
 
 /**
  * Serves one figure over HTTP on the loopback interface (SPEC §6): parameters, image upload, frame
@@ -139,7 +140,9 @@ public final class FigureServer implements AutoCloseable {
    */
   public static FigureServer start(
       Figure figure, int port, ServerOptions options, MultiResolutionShower shower) {
-    return start(figure, port, options, shower, Sources::open);
+    // Every file and URL the reader touches is checked against the policy, not only the one named.
+    ZarrAccess access = options.openPolicy().access();
+    return start(figure, port, options, shower, location -> OmeZarrSource.open(location, access));
   }
 
   /**
@@ -316,7 +319,7 @@ public final class FigureServer implements AutoCloseable {
     o.put("window", figure.windowShown()); // SPEC §9: whether a viewer window shows it
     FigureState s = figure.state();
     Volume v = s.volume();
-    o.set("image", v == null ? null : imageInfo(s));
+    o.set("image", v == null ? null : imageInfo(figure, s));
     return o;
   }
 
@@ -324,11 +327,11 @@ public final class FigureServer implements AutoCloseable {
    * The {@code /info} image of the image a state shows: for a multiresolution image also {@code
    * OutOfCore} and, where bricks could not be read, {@code Errors} saying which.
    */
-  static ObjectNode imageInfo(FigureState s) {
+  static ObjectNode imageInfo(Figure figure, FigureState s) {
     ObjectNode image = imageInfo(s.volume(), ImageLevels.of(s));
-    if (s.multiResolution() != null) {
+    if (s.isMultiResolution()) {
       image.put("OutOfCore", true);
-      String errors = s.multiResolution().errorSummary(); // a corrupt or unreadable chunk
+      String errors = figure.brickErrors(s); // a corrupt or unreadable chunk
       if (errors != null) {
         image.put("Errors", errors);
       }
@@ -355,6 +358,7 @@ public final class FigureServer implements AutoCloseable {
     for (double s : v.sourceGeometry().voxelSize()) {
       size.add(s);
     }
+    img.put("PhysicalUnit", v.unit());
     img.put("NumberOfFrames", v.frames());
     if (v.isDownsampled()) {
       ArrayNode stored = img.putArray("StoredDimensions");
@@ -496,8 +500,7 @@ public final class FigureServer implements AutoCloseable {
       throw HttpError.badRequest(
           "pixel (" + x + ", " + y + ") is outside the " + w + "×" + h + " render area");
     }
-    PickResult p =
-        sized ? PickResult.of(figure.state(), w, h, x + 0.5, y + 0.5) : figure.pick(x, y);
+    PickResult p = sized ? figure.pick(w, h, x, y) : figure.pick(x, y);
     if (p == null) {
       throw new HttpError(409, "no image is shown yet: POST /loadfig first");
     }
