@@ -1,32 +1,59 @@
+import org.leversc.fiji.math.VolumeGeometry;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.ui.Navigation;
 
 /**
- * Replays a drag as the viewer's window applies it (ui.Navigation.rotate, one call per pointer
- * move, each on the view the previous one left), so the browser test can compare the page's
- * worldRot with the window's. Arguments: the 16 numbers of the worldRot before the drag, then
- * x0 y0 x1 y1 w h per move (pixels of the render area); prints the 16 numbers after it.
+ * Replays gestures as the viewer's window applies them (ui.Navigation, one call per pointer move
+ * or wheel event, each on the view the previous one left), so the browser tests can compare the
+ * page's result with the window's. Prints the result as numbers separated by spaces.
+ *
+ * <ul>
+ *   <li>{@code rotate R1 … R16 (x0 y0 x1 y1 w h)…}: worldRot after the moves
+ *   <li>{@code pan X Y Z sx sy sz zoom panX panY (dx dy w h)…}: pan after the moves
+ *   <li>{@code zoom zoom clicks…}: zoom after the wheel events
+ * </ul>
  *
  * <p>Run as a single-file program: java -cp target/classes tests/browser/WindowDrag.java …
  */
 public class WindowDrag {
   public static void main(String[] args) {
-    double[] rot = new double[16];
-    for (int i = 0; i < 16; i++) {
-      rot[i] = Double.parseDouble(args[i]);
+    double[] a = new double[args.length - 1];
+    for (int i = 1; i < args.length; i++) {
+      a[i - 1] = Double.parseDouble(args[i]);
     }
-    ViewParams v = ViewParams.defaults(new double[] {0, 0, 0}).withWorldRot(rot);
-    for (int i = 16; i + 6 <= args.length; i += 6) {
-      double[] m = new double[6];
-      for (int k = 0; k < 6; k++) {
-        m[k] = Double.parseDouble(args[i + k]);
+    ViewParams v = ViewParams.defaults(new double[] {0, 0, 0});
+    double[] out;
+    switch (args[0]) {
+      case "rotate" -> {
+        v = v.withWorldRot(java.util.Arrays.copyOf(a, 16));
+        for (int i = 16; i + 6 <= a.length; i += 6) {
+          v = Navigation.rotate(v, a[i], a[i + 1], a[i + 2], a[i + 3], (int) a[i + 4], (int) a[i + 5]);
+        }
+        out = v.worldRot();
       }
-      v = Navigation.rotate(v, m[0], m[1], m[2], m[3], (int) m[4], (int) m[5]);
+      case "pan" -> {
+        VolumeGeometry g =
+            new VolumeGeometry(
+                new int[] {(int) a[0], (int) a[1], (int) a[2]}, new double[] {a[3], a[4], a[5]});
+        v = v.withZoom(a[6]).withPan(a[7], a[8]);
+        for (int i = 9; i + 4 <= a.length; i += 4) {
+          v = Navigation.pan(v, g, a[i], a[i + 1], (int) a[i + 2], (int) a[i + 3]);
+        }
+        out = v.pan();
+      }
+      case "zoom" -> {
+        v = v.withZoom(a[0]);
+        for (int i = 1; i < a.length; i++) {
+          v = Navigation.zoom(v, a[i]);
+        }
+        out = new double[] {v.zoom()};
+      }
+      default -> throw new IllegalArgumentException("rotate, pan or zoom, not " + args[0]);
     }
-    StringBuilder out = new StringBuilder();
-    for (double d : v.worldRot()) {
-      out.append(Double.toString(d)).append(' ');
+    StringBuilder s = new StringBuilder();
+    for (double d : out) {
+      s.append(Double.toString(d)).append(' ');
     }
-    System.out.println(out.toString().trim());
+    System.out.println(s.toString().trim());
   }
 }

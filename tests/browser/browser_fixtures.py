@@ -32,6 +32,11 @@ class Served:
     def __init__(self, figure, token=None, extra=()):
         self.port = 3000 + figure
         self.token = token
+        try:
+            requests.get(f"http://127.0.0.1:{self.port}/info", timeout=2)
+            raise AssertionError(f"something already answers on port {self.port}; stop it first")
+        except requests.exceptions.ConnectionError:
+            pass  # free, as it should be
         self.log = tempfile.NamedTemporaryFile(prefix="leverjs-", suffix=".log", delete=False)
         env = dict(os.environ)
         env.pop("LEVERSC_TOKEN", None)
@@ -153,20 +158,26 @@ def page_state(browser):
         "const s = window.leversc; return s && {version: s.version, shown: s.shown,"
         " frames: s.frames, previews: s.previews, posting: s.posting, denied: s.denied,"
         " live: s.live, view: s.view, gestures: s.gestures, interacting: s.interacting,"
+        " pans: s.pans, zooms: s.zooms,"
         " inFlight: s.inFlight, width: document.getElementById('frame').width,"
         " height: document.getElementById('frame').height,"
         " message: document.getElementById('message').textContent};")
 
 
-def settled(browser):
+def settled(browser, timeout=60):
     """The page's state once its last frame is the full one of the newest state it heard."""
+    last = {}
+
     def done():
-        s = page_state(browser)
+        s = last["state"] = page_state(browser)
         ok = (s and s["live"] and s["posting"] == 0 and not s["interacting"] and not s["inFlight"]
               and s["shown"] and not s["shown"]["preview"] and s["shown"]["version"] >= s["version"]
               and s["shown"]["width"] == s["width"])
         return s if ok else None
-    return wait_for(done, what="the page's full frame")
+    try:
+        return wait_for(done, timeout=timeout, what="the page's full frame")
+    except AssertionError as e:
+        raise AssertionError(f"{e}; the page: {last.get('state')}") from None
 
 
 def canvas_pixels(browser):

@@ -15,6 +15,15 @@ from browser_fixtures import (FIGURE, ROOT, Served, canvas_pixels, page_state, p
 TOLERANCE = 1
 
 
+def window_gesture(kind, numbers):
+    """What the window's ui.Navigation makes of the same gesture (tests/browser/WindowDrag.java)."""
+    out = subprocess.run(["java", "-cp", str(ROOT / "target" / "classes"),
+                          str(ROOT / "tests" / "browser" / "WindowDrag.java"), kind,
+                          *[repr(float(x)) for x in numbers]],
+                         capture_output=True, text=True, timeout=120, check=True)
+    return [float(x) for x in out.stdout.split()]
+
+
 def open_page(browser, viewer, query=""):
     browser.get(viewer.url("/" + query))
     return settled(browser)
@@ -57,16 +66,45 @@ def test_a_drag_on_the_page_rotates_as_the_windows_drag_does(browser, viewer):
     after = viewer.get("/viewParams").json()["worldRot"]
     assert not np.allclose(after, before), "the drag rotated the view"
     # The window's own arcball (ui.Navigation.rotate) applied to the same pointer moves.
-    args = [repr(float(x)) for x in before] + [repr(float(x)) for m in moves for x in m]
-    out = subprocess.run(["java", "-cp", str(ROOT / "target" / "classes"),
-                          str(ROOT / "tests" / "browser" / "WindowDrag.java"), *args],
-                         capture_output=True, text=True, timeout=120, check=True)
-    window = [float(x) for x in out.stdout.split()]
-    np.testing.assert_allclose(after, window, atol=1e-9)
+    args = list(before) + [x for m in moves for x in m]
+    np.testing.assert_allclose(after, window_gesture("rotate", args), atol=1e-9)
     # The moves are the drag's: it started where the pointer was pressed and went right and down.
     w, h = moves[0][4], moves[0][5]
     assert abs(moves[0][0] - (w / 2 - 60)) <= 1 and abs(moves[0][1] - (h / 2 - 20)) <= 1
     assert abs(moves[-1][2] - (w / 2 + 15)) <= 1 and abs(moves[-1][3] - (h / 2 + 35)) <= 1
+
+
+def test_shift_drag_pans_and_the_wheel_zooms_as_the_window_does(browser, viewer):
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.actions.wheel_input import ScrollOrigin
+    from selenium.webdriver.common.keys import Keys
+
+    reset(viewer)
+    open_page(browser, viewer)
+    browser.execute_script("window.leversc.pans.length = 0; window.leversc.zooms.length = 0;")
+    view = browser.find_element("id", "view")
+    ActionChains(browser).scroll_from_origin(ScrollOrigin.from_element(view), 0, 100).perform()
+    ActionChains(browser).scroll_from_origin(ScrollOrigin.from_element(view), 0, -300).perform()
+    s = settled(browser)
+    assert len(s["zooms"]) >= 2, s["zooms"]
+    zoomed = viewer.get("/viewParams").json()["zoom"]
+    assert zoomed != 0
+    assert zoomed == pytest.approx(float(window_gesture("zoom", [0] + s["zooms"])[0]), abs=1e-12)
+
+    drag = ActionChains(browser, duration=0).key_down(Keys.SHIFT)
+    drag.move_to_element_with_offset(view, 10, 10).click_and_hold()
+    for dx, dy in ((12, 3), (20, -5), (7, 9)):
+        drag.move_by_offset(dx, dy)
+    drag.release().key_up(Keys.SHIFT).perform()
+    s = settled(browser)
+    assert len(s["pans"]) >= 3, s["pans"]
+    after = viewer.get("/viewParams").json()
+    image = viewer.get("/info").json()["image"]
+    args = image["Dimensions"] + image["PixelPhysicalSize"] + [zoomed, 0, 0] + [
+        x for p in s["pans"] for x in p]
+    np.testing.assert_allclose(after["pan"], window_gesture("pan", args), atol=1e-12)
+    assert after["pan"][0] > 0, "dragged right: the volume follows the pointer"
+    assert after["worldRot"] == [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1], "no rotation"
 
 
 def test_a_level_change_on_the_page_reaches_render_params(browser, viewer):

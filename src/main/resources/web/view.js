@@ -46,6 +46,8 @@
     previews: 0,
     frameMs: [], // the last frames' times from request to drawn
     gestures: [], // the rotations applied: [x0, y0, x1, y1, w, h] in CSS pixels (tests)
+    pans: [], // the pans applied: [dx, dy, w, h]
+    zooms: [], // the wheel zooms applied, in clicks
     posting: 0, // parameter POSTs in flight
     lastError: null,
   };
@@ -442,6 +444,7 @@
     if (x0 === x1 && y0 === y1) return;
     const w = view.clientWidth, h = view.clientHeight;
     if (d.pan || e.shiftKey) {
+      S.pans.push([x1 - x0, y1 - y0, w, h]);
       setView({ pan: pan(S.view, geometry(), x1 - x0, y1 - y0, w, h) });
     } else {
       S.gestures.push([x0, y0, x1, y1, w, h]);
@@ -468,7 +471,10 @@
     // Line and page modes are clicks; pixel mode is 100 pixels a click (one notch in Chromium).
     const clicks = e.deltaMode === 0 ? e.deltaY / 100 : e.deltaMode === 1 ? e.deltaY / 3 : e.deltaY;
     if (e.ctrlKey || e.altKey) setView({ planeCenter: movePlane(S.view, geometry(), clicks) });
-    else setView({ zoom: zoom(S.view, clicks) });
+    else {
+      S.zooms.push(clicks);
+      setView({ zoom: zoom(S.view, clicks) });
+    }
     interacting();
     refresh(false);
   }, { passive: false });
