@@ -93,6 +93,7 @@ final class RenderQueue {
   private volatile double previewScale = 1;
   private volatile long watchedAt = System.nanoTime() - 2 * WATCH_NANOS;
   private volatile boolean closed;
+  private volatile boolean bricksLeft; // the last frame rendered left loaded bricks to upload
 
   RenderQueue(
       String name,
@@ -404,7 +405,9 @@ final class RenderQueue {
       if (r != null && !r.complete() && System.nanoTime() < job.giveUpAt && !closed) {
         job.result = r.frame(); // the preview so far; drawn again as bricks arrive
         job.started = false;
-        job.awaitingBricks = arrivals == arrivedBefore; // else some came while it was drawn
+        // Drawn again at once where bricks came while it was drawn, or where the renderer left
+        // loaded bricks for the next frame (its upload budget was spent); else when more arrive.
+        job.awaitingBricks = arrivals == arrivedBefore && !bricksLeft;
         return;
       }
       captures.remove(job);
@@ -503,7 +506,7 @@ final class RenderQueue {
    * spent).
    */
   private void redrawIfBricksCame(Capture drawn, long arrivedBefore) {
-    if (!drawn.complete() && (arrivals != arrivedBefore || !drawn.frame().allBricksDrawn())) {
+    if (!drawn.complete() && (arrivals != arrivedBefore || bricksLeft)) {
       requestDraw();
     }
   }
@@ -543,6 +546,7 @@ final class RenderQueue {
     Scene scene = planner.scene(s, w, h);
     if (scene != null) {
       Frame drawn = renderer.render(scene);
+      bricksLeft = scene.plan() != null && scene.plan().deferred() > 0;
       boolean complete = BrickPlanner.complete(scene) && drawn.allBricksDrawn();
       return new Capture(Overlays.draw(drawn, s), complete); // overlays on GL and CPU alike
     }
