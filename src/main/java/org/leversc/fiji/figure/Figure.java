@@ -331,6 +331,11 @@ public final class Figure implements AutoCloseable {
     return queue.capturesQueued();
   }
 
+  /** Callers waiting for a capture's frame (for tests, which wait on it rather than sleep). */
+  int callersWaiting() {
+    return queue.callersWaiting();
+  }
+
   public boolean isClosed() {
     return queue.isClosed();
   }

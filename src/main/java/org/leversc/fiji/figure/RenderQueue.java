@@ -35,6 +35,9 @@ final class RenderQueue {
   private record Drawn(Frame frame, long version, boolean complete) {}
 
   /** An offscreen capture: its size, its outcome, and how many callers still wait for it. */
+  /** Callers inside {@link #awaitWork} (held: {@link #work}); tests wait on it. */
+  private int callersWaiting;
+
   private static final class Offscreen {
     final int width;
     final int height;
@@ -323,11 +326,14 @@ final class RenderQueue {
       throw new IllegalStateException(name + ": no frame within " + timeoutMs / 1000 + " s");
     }
     long left = Math.max(1, (Math.min(wakeAt, deadline) - now) / 1_000_000);
+    callersWaiting++;
     try {
       work.wait(left);
     } catch (InterruptedException e) {
       Thread.currentThread().interrupt();
       throw new IllegalStateException("interrupted while waiting for a frame", e);
+    } finally {
+      callersWaiting--;
     }
     requireOpen();
   }
@@ -572,6 +578,13 @@ final class RenderQueue {
   int capturesQueued() {
     synchronized (work) {
       return captures.size();
+    }
+  }
+
+  /** Callers waiting for a frame in {@link #capture()} or {@link #capture(int, int)}. */
+  int callersWaiting() {
+    synchronized (work) {
+      return callersWaiting;
     }
   }
 

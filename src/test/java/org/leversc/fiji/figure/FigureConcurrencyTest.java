@@ -17,6 +17,7 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.Awaiting;
 import org.leversc.fiji.render.CpuRenderer;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.RenderLimits;
@@ -69,12 +70,13 @@ class FigureConcurrencyTest {
     figure.close();
   }
 
-  private void awaitStarted(int n) throws InterruptedException {
-    long deadline = System.nanoTime() + 20_000_000_000L;
-    while (renderer.started.get() < n && System.nanoTime() < deadline) {
-      Thread.sleep(5);
-    }
-    assertTrue(renderer.started.get() >= n, "renders started: " + renderer.started.get());
+  private void awaitStarted(int n) {
+    Awaiting.until(n + " renders started", () -> renderer.started.get() >= n);
+  }
+
+  /** Until {@code n} callers wait in the figure's captures. */
+  private void awaitWaiting(int n) {
+    Awaiting.until(n + " callers wait for captures", () -> figure.callersWaiting() >= n);
   }
 
   @Test
@@ -106,17 +108,15 @@ class FigureConcurrencyTest {
       int w = 30 + i;
       waiting.add(pool.submit(() -> figure.capture(w, 30)));
     }
-    long deadline = System.nanoTime() + 20_000_000_000L;
-    while (figure.capturesQueued() < Figure.MAX_QUEUED_CAPTURES && System.nanoTime() < deadline) {
-      Thread.sleep(5);
-    }
+    Awaiting.until(
+        "the captures are queued", () -> figure.capturesQueued() == Figure.MAX_QUEUED_CAPTURES);
     long t0 = System.nanoTime();
     FigureBusyException busy =
         assertThrows(FigureBusyException.class, () -> figure.capture(60, 30));
     assertTrue(System.nanoTime() - t0 < 1_000_000_000L, "refused at once");
     assertTrue(busy.getMessage().contains("captures waiting"), busy.getMessage());
     Future<Frame> joined = pool.submit(() -> figure.capture(31, 30)); // identical: joins
-    Thread.sleep(300); // let it join before the renderer moves on (else it may find none to join)
+    awaitWaiting(Figure.MAX_QUEUED_CAPTURES + 1); // joined before the renderer moves on
     renderer.gate.countDown();
     assertEquals(31, joined.get(30, TimeUnit.SECONDS).width());
     for (Future<Frame> f : waiting) {
@@ -134,7 +134,7 @@ class FigureConcurrencyTest {
     for (int i = 0; i < 5; i++) {
       same.add(pool.submit(() -> figure.capture(40, 20)));
     }
-    Thread.sleep(300); // let them all join the waiting capture
+    awaitWaiting(1 + same.size()); // all joined the waiting capture
     renderer.gate.countDown();
     first.get(30, TimeUnit.SECONDS);
     List<int[]> arrays = new ArrayList<>();
@@ -161,9 +161,12 @@ class FigureConcurrencyTest {
               waiter.complete(Thread.currentThread());
               return figure.capture(50, 20);
             });
-    waiter.get().join(300); // it waits now
+    waiter.get();
+    awaitWaiting(2); // it waits now
     abandoned.cancel(true); // the caller gives up (as a server thread does for a gone client)
-    Thread.sleep(100);
+    Awaiting.until(
+        "the abandoned capture is withdrawn",
+        () -> figure.capturesQueued() == 1 && figure.callersWaiting() == 1);
     renderer.gate.countDown();
     first.get(30, TimeUnit.SECONDS);
     assertEquals(24, figure.capture().width()); // the queue has run past where it was
@@ -181,7 +184,9 @@ class FigureConcurrencyTest {
     }
     awaitStarted(1);
     Future<Frame> view = pool.submit(() -> figure.capture());
-    Thread.sleep(200);
+    Awaiting.until( // the view's capture waits too, unless its frame was drawn already
+        "the view's capture waits",
+        () -> view.isDone() || figure.callersWaiting() >= Figure.MAX_QUEUED_CAPTURES + 1);
     renderer.gate.countDown();
     assertEquals(24, view.get(30, TimeUnit.SECONDS).width());
     List<Integer> order = new ArrayList<>(renderer.widths);

@@ -6,7 +6,10 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.jogamp.opengl.GL2ES2;
 import java.util.List;
+import java.util.stream.IntStream;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.MethodSource;
 import org.leversc.fiji.params.ChannelParams;
 import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.render.Frame;
@@ -47,28 +50,36 @@ class GlRendererTest extends GlTestBase {
     }
   }
 
-  @Test
-  void everyChannelCountsProgramMatchesTheReferenceWithAndWithoutSkipping() {
+  static IntStream channelCounts() {
+    return IntStream.rangeClosed(1, 16);
+  }
+
+  /**
+   * One case per channel count: each compiles its own four programs (with and without skipping,
+   * compositing and projecting), which with a cold shader cache takes seconds each on Mesa, so
+   * every case stays well inside the timeout whether the cache is warm or not.
+   */
+  @ParameterizedTest(name = "{0} channels")
+  @MethodSource("channelCounts")
+  void everyChannelCountsProgramMatchesTheReferenceWithAndWithoutSkipping(int n) {
     // The raycaster compiles one program per channel count and skipping setting; skipping is
     // forced on here, where it would not pay.
     gl.setSkipMaxOccupied(1);
     try {
-      for (int n = 1; n <= 16; n++) {
-        Scene s = TestScenes.scene(TestScenes.blobs(n, 8), 24, 20);
-        s = s.withView(TestScenes.rotated(s.view(), 1, 1, 0, 30));
-        gl.setEmptySpaceSkipping(true);
-        Frame with = gl.render(s);
-        gl.setEmptySpaceSkipping(false);
-        Frame without = gl.render(s);
-        assertEquals(0, with.difference(without)[2], n + " channels: skipping changed the frame");
-        assertTrue(within(with, cpu.render(s)), n + " channels against the CPU reference");
-        Scene p = s.withView(s.view().withRenderMode(RenderMode.MIP));
-        gl.setEmptySpaceSkipping(true);
-        Frame projected = gl.render(p);
-        gl.setEmptySpaceSkipping(false);
-        assertEquals(0, projected.difference(gl.render(p))[2], n + " channels, MIP: skipping");
-        assertTrue(within(projected, cpu.render(p)), n + " channels, MIP, against the reference");
-      }
+      Scene s = TestScenes.scene(TestScenes.blobs(n, 8), 24, 20);
+      s = s.withView(TestScenes.rotated(s.view(), 1, 1, 0, 30));
+      gl.setEmptySpaceSkipping(true);
+      Frame with = gl.render(s);
+      gl.setEmptySpaceSkipping(false);
+      Frame without = gl.render(s);
+      assertEquals(0, with.difference(without)[2], n + " channels: skipping changed the frame");
+      assertTrue(within(with, cpu.render(s)), n + " channels against the CPU reference");
+      Scene p = s.withView(s.view().withRenderMode(RenderMode.MIP));
+      gl.setEmptySpaceSkipping(true);
+      Frame projected = gl.render(p);
+      gl.setEmptySpaceSkipping(false);
+      assertEquals(0, projected.difference(gl.render(p))[2], n + " channels, MIP: skipping");
+      assertTrue(within(projected, cpu.render(p)), n + " channels, MIP, against the reference");
     } finally {
       gl.setEmptySpaceSkipping(true);
       gl.setSkipMaxOccupied(GlRaycaster.SKIP_MAX_OCCUPIED);
