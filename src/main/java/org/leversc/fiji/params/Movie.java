@@ -103,10 +103,6 @@ public record Movie(List<Keyframe> keyframes, double fps) {
     return new Movie(k, fps);
   }
 
-  public Movie withKeyframes(List<Keyframe> k) {
-    return new Movie(k, fps);
-  }
-
   public ObjectNode toJson() {
     ObjectNode o = ParamsJson.object();
     o.put("fps", fps);

@@ -14,7 +14,6 @@ import org.leversc.fiji.params.ViewCamera;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.volume.multires.BrickGrid;
 import org.leversc.fiji.volume.multires.BrickKey;
-import org.leversc.fiji.volume.multires.CacheBudgets;
 
 /**
  * The bricks one frame of a multiresolution image needs (SPEC §2a), nearest to the camera first,
@@ -61,11 +60,6 @@ public record BrickSelection(List<BrickKey> keys, int samplingLevel, boolean coa
   public static int bricksWithin(long gpuBytes, int channels) {
     long perBrick = (long) BrickGrid.PADDED * BrickGrid.PADDED * BrickGrid.PADDED * channels * 2;
     return (int) Math.max(1, Math.min(MAX_BRICKS, gpuBytes / perBrick));
-  }
-
-  /** The selection for a scene under a cache's GPU budget (see {@link #bricksWithin}). */
-  public static BrickSelection select(Scene scene, BrickGrid grid, CacheBudgets budgets) {
-    return select(scene, grid, bricksWithin(budgets.gpuBytes(), scene.volume().channels()));
   }
 
   /**

@@ -89,15 +89,6 @@ final class LevelFields {
     return fields.get(level);
   }
 
-  /** Shows the levels in other units (e.g. the image's raw values). */
-  void setUnits(Units u) {
-    units = u;
-    setTips();
-    if (shown != null) {
-      refresh(shown);
-    }
-  }
-
   private void setTips() {
     String r = units.range();
     fields.get(OPACITY).setToolTipText("channel opacity: 0 transparent … 1 opaque");

@@ -13,31 +13,6 @@ public final class RawUint8Source {
   private RawUint8Source() {}
 
   /**
-   * Adopts arrays already grouped and interleaved: one per group of {@link Volume#GROUP} channels
-   * (the last may hold fewer), each of X·Y·Z·(its channels) bytes.
-   *
-   * @throws IllegalArgumentException naming what disagrees, where the arrays, names or sizes do not
-   *     match the dimensions
-   */
-  public static UploadSource ofGroups(
-      int[] dims, double[] voxelSize, List<String> names, List<byte[]> groups) {
-    long voxels = checkShape(dims, voxelSize, names);
-    int channels = names.size();
-    if (groups.size() != Volume.groupsOf(channels)) {
-      throw new IllegalArgumentException(
-          groups.size() + " channel groups for " + channels + " channels");
-    }
-    for (int g = 0; g < groups.size(); g++) {
-      long want = voxels * Volume.channelsInGroup(channels, g);
-      if (groups.get(g).length != want) {
-        throw new IllegalArgumentException(
-            "channel group " + (g + 1) + " has " + groups.get(g).length + " bytes, needs " + want);
-      }
-    }
-    return uint8(dims, voxelSize, names, groups);
-  }
-
-  /**
    * Interleaves one array per channel ({@code x + X·(y + Y·z)}) into groups; an image of a single
    * channel keeps its array.
    *

@@ -106,11 +106,6 @@ public final class DownsampledLevels implements MultiResolutionSource {
     return h;
   }
 
-  /** The first derived level: levels before it are the base source's own. */
-  public int firstDerivedLevel() {
-    return baseLevels;
-  }
-
   /** The source the levels are derived from. */
   public MultiResolutionSource base() {
     return base;

@@ -114,15 +114,6 @@ public final class InMemoryLevels implements MultiResolutionSource {
         title, ds, ss, channels, frames, all.toArray(new float[0][][]), integer, info);
   }
 
-  /** Unsigned 16-bit values as floats. */
-  public static float[] fromUint16(short[] values) {
-    float[] out = new float[values.length];
-    for (int i = 0; i < out.length; i++) {
-      out[i] = values[i] & 0xffff;
-    }
-    return out;
-  }
-
   /** The array of one level, time point and channel (shared: do not modify). */
   public float[] array(int level, int time, int channel) {
     return data[level][time * channels + channel];

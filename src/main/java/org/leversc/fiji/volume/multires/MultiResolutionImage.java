@@ -342,11 +342,6 @@ public final class MultiResolutionImage implements AutoCloseable {
     return grid;
   }
 
-  /** The coarsest level: the one {@link #volume()} holds. */
-  public int coarsestLevel() {
-    return grid.levels() - 1;
-  }
-
   /** The figure's in-core volume: the coarsest level, in level 0's grid. */
   public Volume volume() {
     return volume;
