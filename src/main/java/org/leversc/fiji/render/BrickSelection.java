@@ -58,8 +58,7 @@ public record BrickSelection(List<BrickKey> keys, int samplingLevel, boolean coa
    * {@link #MAX_BRICKS}, at least 1).
    */
   public static int bricksWithin(long gpuBytes, int channels) {
-    long perBrick = (long) BrickGrid.PADDED * BrickGrid.PADDED * BrickGrid.PADDED * channels * 2;
-    return (int) Math.max(1, Math.min(MAX_BRICKS, gpuBytes / perBrick));
+    return (int) Math.min(MAX_BRICKS, BrickPlan.bricksWithin(gpuBytes, channels));
   }
 
   /**
