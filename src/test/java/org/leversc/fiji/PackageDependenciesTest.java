@@ -48,7 +48,7 @@ class PackageDependenciesTest {
    * Each entry must still be true: once the code is clean, the entry has to go (and the rule then
    * holds for good).
    */
-  static final Set<String> NOT_YET = Set.of("params -> volume.multires");
+  static final Set<String> NOT_YET = Set.of();
 
   @Test
   void noPackageCycles() throws IOException {
