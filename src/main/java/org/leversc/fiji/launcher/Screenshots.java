@@ -13,6 +13,7 @@ import javax.imageio.ImageIO;
 import javax.swing.AbstractButton;
 import javax.swing.SwingUtilities;
 import org.leversc.fiji.math.Mat3;
+import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.plugin.LeverscFigure;
 import org.leversc.fiji.plugin.LeverscService;
 import org.leversc.fiji.ui.FigureWindow;
@@ -40,7 +41,7 @@ public final class Screenshots {
           .updateView(
               v ->
                   v.withZoom(0.2 + 0.1 * deg / 60)
-                      .withClipMode(0)
+                      .withClipMode(ClipMode.OFF)
                       .withWorldRot(
                           Mat3.rotation(0, 1, 0, Math.toRadians(deg)).toColumnMajor4x4()));
       SwingUtilities.invokeAndWait(() -> click(w.moviePanel(), "Add keyframe"));
@@ -136,7 +137,7 @@ public final class Screenshots {
           .updateView(
               v ->
                   v.withZoom(0.3)
-                      .withClipMode(clip)
+                      .withClipMode(ClipMode.values()[clip])
                       .withWorldRot(
                           Mat3.rotation(0, 1, 0, Math.toRadians(35))
                               .times(Mat3.rotation(1, 0, 0, Math.toRadians(-25)))

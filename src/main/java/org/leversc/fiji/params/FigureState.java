@@ -142,8 +142,8 @@ public final class FigureState {
   }
 
   /** Whether the UI element is shown (see {@link UiParams}). */
-  public boolean isShown(String uiField) {
-    return ui.isShown(uiField);
+  public boolean isShown(UiElement e) {
+    return ui.isShown(e);
   }
 
   /**

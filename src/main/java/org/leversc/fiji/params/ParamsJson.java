@@ -208,7 +208,7 @@ public final class ParamsJson {
     o.put("zoom", v.zoom());
     o.set("pan", array(v.pan()));
     o.set("bgColor", array(v.bgColor()));
-    o.put("clipMode", v.clipMode());
+    o.put("clipMode", v.clipMode().code());
     o.set("planeCenter", array(v.planeCenter()));
     o.put("sampleRate", v.sampleRate());
     o.put("time", v.time());
@@ -249,7 +249,7 @@ public final class ParamsJson {
 
   public static ObjectNode toJson(UiParams ui) {
     ObjectNode o = object();
-    for (Map.Entry<String, String> e : ui.asMap().entrySet()) {
+    for (Map.Entry<String, String> e : ui.asWireMap().entrySet()) {
       o.put(e.getKey(), e.getValue());
     }
     return o;
@@ -282,7 +282,8 @@ public final class ParamsJson {
       v = v.withBgColor(numbers(p + ".bgColor", node.get("bgColor"), 3));
     }
     if (node.has("clipMode")) {
-      v = v.withClipMode(integer(p + ".clipMode", node.get("clipMode")));
+      String field = p + ".clipMode";
+      v = v.withClipMode(ClipMode.ofCode(field, integer(field, node.get("clipMode"))));
     }
     if (node.has("planeCenter")) {
       v = v.withPlaneCenter(numbers(p + ".planeCenter", node.get("planeCenter"), 3));
@@ -423,13 +424,14 @@ public final class ParamsJson {
   public static UiParams mergeUi(UiParams current, JsonNode node) {
     requireObject("uiParams", node);
     UiParams u = current;
-    for (String f : UiParams.FIELDS) {
+    for (UiElement e : UiElement.values()) {
+      String f = e.wireName();
       if (node.has(f)) {
         JsonNode v = node.get(f);
         if (v.isTextual()) {
-          u = u.with(f, v.asText());
+          u = u.withWireValue(e, v.asText());
         } else if (v.isBoolean()) {
-          u = u.with(f, v.asBoolean() ? UiParams.SHOWN : UiParams.HIDDEN);
+          u = u.withShown(e, v.asBoolean());
         } else {
           throw new InvalidParameterException(
               "uiParams." + f, "must be a string (\"none\" hides), got " + v);

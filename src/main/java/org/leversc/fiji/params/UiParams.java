@@ -1,73 +1,83 @@
 package org.leversc.fiji.params;
 
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.EnumMap;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 
 /**
- * The UI parameters of SPEC §5: one string per element, as in the original web UI, where {@code
- * "none"} hides the element and any other value shows it.
+ * The UI parameters of SPEC §5: whether each {@link UiElement} is shown. On the wire each element
+ * is a string, as in the original web UI, where {@code "none"} hides it and any other value shows
+ * it; the string a client sent is kept, so it reads back as sent.
  */
 public final class UiParams {
 
-  /** The elements, in wire order. */
-  public static final List<String> FIELDS =
-      List.of(
-          "sidebar", "webToolbar", "clockButton", "planeGrid", "coordinates", "scaleBar", "axes");
+  /** The elements' wire names, in wire order. */
+  public static final List<String> FIELDS;
 
-  /** The value a shown element reads back as by default. */
-  public static final String SHOWN = "block";
+  static {
+    List<String> names = new ArrayList<>();
+    for (UiElement e : UiElement.values()) {
+      names.add(e.wireName());
+    }
+    FIELDS = Collections.unmodifiableList(names);
+  }
 
-  public static final String HIDDEN = "none";
+  /** The wire value a shown element reads back as by default. */
+  static final String SHOWN = "block";
 
-  private final Map<String, String> values;
+  /** The wire value that hides an element. */
+  static final String HIDDEN = "none";
 
-  private UiParams(Map<String, String> values) {
-    this.values = Map.copyOf(values);
+  private final Map<UiElement, String> values;
+
+  private UiParams(Map<UiElement, String> values) {
+    this.values = Collections.unmodifiableMap(new EnumMap<>(values));
   }
 
   /** Everything shown. */
   public static UiParams defaults() {
-    Map<String, String> m = new LinkedHashMap<>();
-    for (String f : FIELDS) {
-      m.put(f, SHOWN);
+    Map<UiElement, String> m = new EnumMap<>(UiElement.class);
+    for (UiElement e : UiElement.values()) {
+      m.put(e, SHOWN);
     }
     return new UiParams(m);
   }
 
-  /** The raw value of a field. */
-  public String get(String field) {
-    requireField(field);
-    return values.get(field);
+  /** Whether an element is shown. */
+  public boolean isShown(UiElement e) {
+    return !HIDDEN.equals(values.get(e));
   }
 
-  public boolean isShown(String field) {
-    return !HIDDEN.equals(get(field));
+  /** These parameters with an element shown or hidden. */
+  public UiParams withShown(UiElement e, boolean shown) {
+    return withWireValue(e, shown ? SHOWN : HIDDEN);
   }
 
-  public UiParams with(String field, String value) {
-    requireField(field);
+  /** The wire value of an element, as a client sent it. */
+  String wireValue(UiElement e) {
+    return values.get(e);
+  }
+
+  /** These parameters with an element's wire value. */
+  UiParams withWireValue(UiElement e, String value) {
     if (value == null) {
-      throw new InvalidParameterException("uiParams." + field, "must be a string");
+      throw new InvalidParameterException("uiParams." + e.wireName(), "must be a string");
     }
-    Map<String, String> m = new LinkedHashMap<>(values);
-    m.put(field, value);
+    Map<UiElement, String> m = new EnumMap<>(values);
+    m.put(e, value);
     return new UiParams(m);
   }
 
-  /** Field → value in wire order. */
-  public Map<String, String> asMap() {
+  /** Wire name → wire value in wire order. */
+  Map<String, String> asWireMap() {
     Map<String, String> m = new LinkedHashMap<>();
-    for (String f : FIELDS) {
-      m.put(f, values.get(f));
+    for (UiElement e : UiElement.values()) {
+      m.put(e.wireName(), values.get(e));
     }
     return m;
-  }
-
-  private static void requireField(String field) {
-    if (!FIELDS.contains(field)) {
-      throw new IllegalArgumentException("no UI element named " + field);
-    }
   }
 
   @Override
@@ -82,6 +92,6 @@ public final class UiParams {
 
   @Override
   public String toString() {
-    return "UiParams" + asMap();
+    return "UiParams" + asWireMap();
   }
 }

@@ -10,7 +10,7 @@ import org.leversc.fiji.math.Mat3;
  * @param zoom camera distance factor in [−10, 0.99]
  * @param pan [pan_x, pan_y] in world units
  * @param bgColor background RGB in [0, 1]
- * @param clipMode 0 off, 1 behind-plane, 2 slice
+ * @param clipMode what is drawn relative to the sampling plane
  * @param planeCenter a point of the sampling plane, in voxel coordinates of the original grid
  * @param sampleRate samples per finest voxel spacing, > 0
  * @param time the time point shown, 0-based
@@ -23,7 +23,7 @@ public record ViewParams(
     double zoom,
     double[] pan,
     double[] bgColor,
-    int clipMode,
+    ClipMode clipMode,
     double[] planeCenter,
     double sampleRate,
     int time,
@@ -32,10 +32,6 @@ public record ViewParams(
 
   /** {@code level} "auto": each brick from the coarsest level that is fine enough (SPEC §2a). */
   public static final int LEVEL_AUTO = -1;
-
-  public static final int CLIP_OFF = 0;
-  public static final int CLIP_BEHIND_PLANE = 1;
-  public static final int CLIP_SLICE = 2;
 
   public static final double MIN_ZOOM = -10;
   public static final double MAX_ZOOM = 0.99;
@@ -61,6 +57,7 @@ public record ViewParams(
     pan = pan.clone();
     bgColor = bgColor.clone();
     planeCenter = planeCenter.clone();
+    java.util.Objects.requireNonNull(clipMode, "clipMode");
     java.util.Objects.requireNonNull(renderMode, "renderMode");
   }
 
@@ -70,7 +67,7 @@ public record ViewParams(
       double zoom,
       double[] pan,
       double[] bgColor,
-      int clipMode,
+      ClipMode clipMode,
       double[] planeCenter,
       double sampleRate,
       int time,
@@ -94,7 +91,7 @@ public record ViewParams(
       double zoom,
       double[] pan,
       double[] bgColor,
-      int clipMode,
+      ClipMode clipMode,
       double[] planeCenter,
       double sampleRate,
       int time) {
@@ -120,7 +117,7 @@ public record ViewParams(
         0,
         new double[2],
         new double[3],
-        CLIP_OFF,
+        ClipMode.OFF,
         volumeCentre,
         1,
         0);
@@ -180,7 +177,7 @@ public record ViewParams(
         worldRot, zoom, pan, rgb, clipMode, planeCenter, sampleRate, time, renderMode, level);
   }
 
-  public ViewParams withClipMode(int mode) {
+  public ViewParams withClipMode(ClipMode mode) {
     return new ViewParams(
         worldRot, zoom, pan, bgColor, mode, planeCenter, sampleRate, time, renderMode, level);
   }
@@ -241,9 +238,6 @@ public record ViewParams(
       }
     }
     requireUnit(p + "bgColor", bgColor, 3);
-    if (clipMode < 0 || clipMode > 2) {
-      throw new InvalidParameterException(p + "clipMode", "must be 0, 1 or 2, got " + clipMode);
-    }
     requireFinite(p + "planeCenter", planeCenter, 3);
     if (!(sampleRate > 0 && sampleRate <= MAX_SAMPLE_RATE)) {
       throw new InvalidParameterException(
@@ -296,7 +290,7 @@ public record ViewParams(
 
   @Override
   public int hashCode() {
-    return Arrays.hashCode(worldRot) * 31 + Double.hashCode(zoom) * 17 + clipMode + time;
+    return Arrays.hashCode(worldRot) * 31 + Double.hashCode(zoom) * 17 + clipMode.hashCode() + time;
   }
 
   @Override
@@ -310,7 +304,7 @@ public record ViewParams(
         + ", bgColor="
         + Arrays.toString(bgColor)
         + ", clipMode="
-        + clipMode
+        + clipMode.code()
         + ", planeCenter="
         + Arrays.toString(planeCenter)
         + ", sampleRate="

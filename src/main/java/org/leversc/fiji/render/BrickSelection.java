@@ -10,6 +10,7 @@ import org.leversc.fiji.math.Camera;
 import org.leversc.fiji.math.SamplingPlane;
 import org.leversc.fiji.math.Vec3;
 import org.leversc.fiji.math.VolumeGeometry;
+import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.params.ViewCamera;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.volume.multires.BrickGrid;
@@ -103,7 +104,7 @@ public record BrickSelection(List<BrickKey> keys, int samplingLevel, boolean coa
     private final BrickGrid grid;
     private final VolumeGeometry level0;
     private final Camera camera;
-    private final int clipMode;
+    private final ClipMode clipMode;
     private final double planeDepth;
     private final int fixed;
     private final int maxBricks;
@@ -288,9 +289,9 @@ public record BrickSelection(List<BrickKey> keys, int samplingLevel, boolean coa
         return true;
       }
       return switch (clipMode) {
-        case ViewParams.CLIP_BEHIND_PLANE -> beforePlane;
-        case ViewParams.CLIP_SLICE -> beforePlane || pastPlane;
-        default -> false;
+        case BEHIND_PLANE -> beforePlane;
+        case SLICE -> beforePlane || pastPlane;
+        case OFF -> false;
       };
     }
   }

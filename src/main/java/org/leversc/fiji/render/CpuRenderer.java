@@ -6,6 +6,7 @@ import org.leversc.fiji.math.PlaneGrid;
 import org.leversc.fiji.math.Ray;
 import org.leversc.fiji.math.TransferFunction;
 import org.leversc.fiji.math.Vec3;
+import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.volume.ChannelLayout;
 import org.leversc.fiji.volume.Volume;
 
@@ -91,7 +92,7 @@ public final class CpuRenderer implements Renderer {
     boolean planeInside = !Double.isNaN(tPlane) && tPlane >= t0 && tPlane <= t1;
     boolean gridHere = s.grid && planeInside && onGrid(s, ray, tPlane);
     double[] sample = new double[4];
-    if (s.clipMode == 2) {
+    if (s.clipMode == ClipMode.SLICE) {
       if (planeInside) {
         composite(s, sampler, ray.at(tPlane), values, sample);
         System.arraycopy(sample, 0, acc, 0, 4);
@@ -134,7 +135,7 @@ public final class CpuRenderer implements Renderer {
         over(acc, PlaneGrid.COLOR, PlaneGrid.OPACITY, false);
         gridPending = false;
       }
-      if (s.clipMode == 1 && ez0 + t * ezd < zPlane) {
+      if (s.clipMode == ClipMode.BEHIND_PLANE && ez0 + t * ezd < zPlane) {
         continue;
       }
       Vec3 at = ray.at(t);
@@ -181,7 +182,7 @@ public final class CpuRenderer implements Renderer {
     double[] layer = new double[4];
     for (int k = 0; k < n; k++) {
       double t = t0 + (k + 0.5) * s.step;
-      if (s.clipMode == 1 && ez0 + t * ezd < zPlane) {
+      if (s.clipMode == ClipMode.BEHIND_PLANE && ez0 + t * ezd < zPlane) {
         continue;
       }
       Vec3 at = ray.at(t);

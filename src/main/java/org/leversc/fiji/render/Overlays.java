@@ -16,6 +16,7 @@ import org.leversc.fiji.math.ScaleBar;
 import org.leversc.fiji.math.Vec3;
 import org.leversc.fiji.math.VolumeGeometry;
 import org.leversc.fiji.params.FigureState;
+import org.leversc.fiji.params.UiElement;
 import org.leversc.fiji.params.ViewCamera;
 import org.leversc.fiji.params.ViewParams;
 
@@ -48,8 +49,8 @@ public final class Overlays {
     if (s.volume() == null) {
       return frame;
     }
-    boolean bar = s.isShown("scaleBar");
-    boolean axes = s.isShown("axes");
+    boolean bar = s.isShown(UiElement.SCALE_BAR);
+    boolean axes = s.isShown(UiElement.AXES);
     if (!bar && !axes) {
       return frame;
     }

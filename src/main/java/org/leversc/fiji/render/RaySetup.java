@@ -7,6 +7,7 @@ import org.leversc.fiji.math.SamplingPlane;
 import org.leversc.fiji.math.Vec3;
 import org.leversc.fiji.math.VolumeGeometry;
 import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.params.ViewCamera;
 import org.leversc.fiji.params.ViewParams;
@@ -49,7 +50,7 @@ public final class RaySetup {
   /** Whether the sample budget made Δ coarser than SPEC §4's. */
   public final boolean budgetBinds;
 
-  public final int clipMode;
+  public final ClipMode clipMode;
 
   /** Maximum intensity projection (SPEC §4 "Render modes") rather than compositing. */
   public final boolean mip;

@@ -3,6 +3,7 @@ package org.leversc.fiji.render;
 import java.util.List;
 import org.leversc.fiji.params.ChannelParams;
 import org.leversc.fiji.params.FigureState;
+import org.leversc.fiji.params.UiElement;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.multires.BrickView;
@@ -58,7 +59,9 @@ public record Scene(
   /** The scene of a figure state at a frame size, or null where the state shows no image. */
   public static Scene of(FigureState s, int w, int h) {
     Volume v = s.volume();
-    return v == null ? null : new Scene(v, s.view(), s.render(), s.isShown("planeGrid"), w, h);
+    return v == null
+        ? null
+        : new Scene(v, s.view(), s.render(), s.isShown(UiElement.PLANE_GRID), w, h);
   }
 
   public Scene withSize(int w, int h) {

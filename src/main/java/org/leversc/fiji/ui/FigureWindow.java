@@ -26,9 +26,11 @@ import javax.swing.Timer;
 import javax.swing.WindowConstants;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.PickResult;
+import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.params.FigureModel;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.params.RenderMode;
+import org.leversc.fiji.params.UiElement;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.volume.AutoLevels;
 import org.leversc.fiji.volume.Volume;
@@ -204,7 +206,7 @@ public final class FigureWindow extends JFrame {
     clipMode.setMaximumSize(clipMode.getPreferredSize());
     clipMode.addActionListener(
         e -> {
-          int mode = clipMode.getSelectedIndex();
+          ClipMode mode = ClipMode.values()[clipMode.getSelectedIndex()];
           editView(v -> v.withClipMode(mode));
         });
     toolbar.add(clipMode);
@@ -329,7 +331,7 @@ public final class FigureWindow extends JFrame {
         channels.get(c).refresh(s.render().get(c));
       }
       ViewParams view = s.view();
-      clipMode.setSelectedIndex(view.clipMode());
+      clipMode.setSelectedIndex(view.clipMode().ordinal());
       renderMode.setSelectedIndex(view.renderMode().ordinal());
       sampleRate.setValue(Math.max(0.25, Math.min(8.0, view.sampleRate())));
       if (v != null) {
@@ -343,9 +345,9 @@ public final class FigureWindow extends JFrame {
       // 1-based as ImageJ's frame slider, with the 0-based index scripts use (SPEC §2).
       timeLabel.setText(
           "frame " + (view.time() + 1) + " / " + frames + " (t " + view.time() + ") ");
-      toolbar.setVisible(s.ui().isShown("webToolbar"));
-      sidebarScroll.setVisible(s.ui().isShown("sidebar"));
-      timeBar.setVisible(frames > 1 && s.ui().isShown("clockButton"));
+      toolbar.setVisible(s.ui().isShown(UiElement.WEB_TOOLBAR));
+      sidebarScroll.setVisible(s.ui().isShown(UiElement.SIDEBAR));
+      timeBar.setVisible(frames > 1 && s.ui().isShown(UiElement.CLOCK_BUTTON));
       revalidate();
     } finally {
       updating = false;

@@ -104,7 +104,7 @@ final class MoviePanel extends JPanel {
                       index + 1,
                       k.seconds(),
                       k.view().zoom(),
-                      k.view().clipMode()));
+                      k.view().clipMode().code()));
           c.setOpaque(true);
           c.setBackground(selected ? l.getSelectionBackground() : l.getBackground());
           c.setForeground(selected ? l.getSelectionForeground() : l.getForeground());

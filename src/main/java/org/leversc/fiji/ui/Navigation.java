@@ -93,6 +93,6 @@ public final class Navigation {
 
   /** Off → behind-plane → slice → off. */
   public static ViewParams nextClipMode(ViewParams v) {
-    return v.withClipMode((v.clipMode() + 1) % 3);
+    return v.withClipMode(v.clipMode().next());
   }
 }

@@ -6,6 +6,7 @@ import javax.swing.JToggleButton;
 import javax.swing.JToolBar;
 import javax.swing.SwingUtilities;
 import org.leversc.fiji.params.FigureModel;
+import org.leversc.fiji.params.UiElement;
 import org.leversc.fiji.params.UiParams;
 
 /**
@@ -15,34 +16,38 @@ import org.leversc.fiji.params.UiParams;
 final class OverlayToggles {
 
   private final FigureModel model;
-  final Map<String, JToggleButton> buttons = new LinkedHashMap<>();
+  final Map<UiElement, JToggleButton> buttons = new LinkedHashMap<>();
   private final FigureModel.Listener listener;
   private boolean updating;
 
   /** Adds the toggles to {@code toolbar}; {@link #dispose()} stops them following the model. */
   OverlayToggles(FigureModel model, JToolBar toolbar) {
     this.model = model;
-    add(toolbar, "planeGrid", "Grid", "the yellow grid on the sampling plane");
-    add(toolbar, "scaleBar", "Scale bar", "a scale bar at the plane's depth (in captures too)");
-    add(toolbar, "axes", "Axes", "the x/y/z orientation triad (in captures too)");
+    add(toolbar, UiElement.PLANE_GRID, "Grid", "the yellow grid on the sampling plane");
+    add(
+        toolbar,
+        UiElement.SCALE_BAR,
+        "Scale bar",
+        "a scale bar at the plane's depth (in captures too)");
+    add(toolbar, UiElement.AXES, "Axes", "the x/y/z orientation triad (in captures too)");
     listener = (b, n, c) -> SwingUtilities.invokeLater(this::refresh);
     model.addListener(listener);
     refresh();
   }
 
-  private void add(JToolBar toolbar, String field, String label, String tip) {
+  private void add(JToolBar toolbar, UiElement element, String label, String tip) {
     JToggleButton b = new JToggleButton(label);
-    b.setName(field);
+    b.setName(element.wireName());
     b.setToolTipText("show " + tip);
     b.setFocusable(false);
     b.addActionListener(
         e -> {
           if (!updating) {
-            String value = b.isSelected() ? UiParams.SHOWN : UiParams.HIDDEN;
-            model.update(s -> s.withUi(s.ui().with(field, value)));
+            boolean shown = b.isSelected();
+            model.update(s -> s.withUi(s.ui().withShown(element, shown)));
           }
         });
-    buttons.put(field, b);
+    buttons.put(element, b);
     toolbar.add(b);
   }
 
@@ -50,7 +55,7 @@ final class OverlayToggles {
     updating = true;
     try {
       UiParams ui = model.state().ui();
-      buttons.forEach((field, b) -> b.setSelected(ui.isShown(field)));
+      buttons.forEach((element, b) -> b.setSelected(ui.isShown(element)));
     } finally {
       updating = false;
     }

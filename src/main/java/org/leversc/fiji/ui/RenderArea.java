@@ -20,6 +20,7 @@ import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.PickResult;
 import org.leversc.fiji.math.VolumeGeometry;
 import org.leversc.fiji.params.FigureState;
+import org.leversc.fiji.params.UiElement;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.volume.Volume;
 
@@ -167,7 +168,8 @@ public final class RenderArea extends JLayeredPane {
           if (mouseX >= 0) {
             showReadout(mouseX, mouseY);
           } else {
-            readout.setVisible(figure.state().isShown("coordinates") && !readoutText.isEmpty());
+            readout.setVisible(
+                figure.state().isShown(UiElement.COORDINATES) && !readoutText.isEmpty());
           }
         });
   }
@@ -248,7 +250,7 @@ public final class RenderArea extends JLayeredPane {
     }
     readout.setText(
         ReadoutText.wrap(readoutText, getFontMetrics(readout.getFont()), getWidth() - 8));
-    readout.setVisible(figure.state().isShown("coordinates") && !readoutText.isEmpty());
+    readout.setVisible(figure.state().isShown(UiElement.COORDINATES) && !readoutText.isEmpty());
     doLayout();
   }
 

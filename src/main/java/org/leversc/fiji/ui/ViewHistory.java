@@ -8,6 +8,7 @@ import java.util.ArrayDeque;
 import java.util.Arrays;
 import java.util.Deque;
 import java.util.function.LongSupplier;
+import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.params.FigureModel;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.params.ViewParams;
@@ -29,7 +30,8 @@ final class ViewHistory {
   static final int MAX_STEPS = 100;
 
   /** What a step restores; the rest of the view (time, background, sample rate) stays. */
-  record Pose(double[] worldRot, double zoom, double[] pan, double[] planeCenter, int clipMode) {
+  record Pose(
+      double[] worldRot, double zoom, double[] pan, double[] planeCenter, ClipMode clipMode) {
 
     static Pose of(ViewParams v) {
       return new Pose(v.worldRot(), v.zoom(), v.pan(), v.planeCenter(), v.clipMode());

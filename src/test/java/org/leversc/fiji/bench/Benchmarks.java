@@ -21,6 +21,7 @@ import org.leversc.fiji.math.Mat3;
 import org.leversc.fiji.math.TransferFunction;
 import org.leversc.fiji.params.ChannelParams;
 import org.leversc.fiji.params.FigureState;
+import org.leversc.fiji.params.UiElement;
 import org.leversc.fiji.render.CpuRenderer;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.Renderer;
@@ -877,7 +878,13 @@ public final class Benchmarks {
           new org.leversc.fiji.figure.Figure(9, "drag", new GlRenderer(), 800, 600, m -> {})) {
         f.show(new SampleSpheroid());
         if (!overlays) {
-          f.model().update(s -> s.withUi(s.ui().with("scaleBar", "none").with("axes", "none")));
+          f.model()
+              .update(
+                  s ->
+                      s.withUi(
+                          s.ui()
+                              .withShown(UiElement.SCALE_BAR, false)
+                              .withShown(UiElement.AXES, false)));
         }
         f.setPreviewScale(0.5);
         java.util.concurrent.atomic.AtomicLong shown =

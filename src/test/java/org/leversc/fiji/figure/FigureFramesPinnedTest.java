@@ -6,6 +6,8 @@ import java.nio.ByteBuffer;
 import java.security.MessageDigest;
 import java.util.HexFormat;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.params.ClipMode;
+import org.leversc.fiji.params.UiElement;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.render.CpuRenderer;
 import org.leversc.fiji.render.Frame;
@@ -32,7 +34,13 @@ class FigureFramesPinnedTest {
     try (Figure f = new Figure(9, "pinned", new CpuRenderer(2), 48, 36, s -> {})) {
       f.show(new SampleSpheroid());
       // The pinned frames are the renderer's: the 2-D overlays (drawn after it) are off.
-      f.model().update(s -> s.withUi(s.ui().with("scaleBar", "none").with("axes", "none")));
+      f.model()
+          .update(
+              s ->
+                  s.withUi(
+                      s.ui()
+                          .withShown(UiElement.SCALE_BAR, false)
+                          .withShown(UiElement.AXES, false)));
       PinnedEdits.apply(f, view, alpha);
       return hash(f.capture());
     }
@@ -52,7 +60,7 @@ class FigureFramesPinnedTest {
                 TestScenes.rotated(v, 1, 2, 0, 35)
                     .withZoom(0.3)
                     .withPan(0.05, -0.1)
-                    .withClipMode(ViewParams.CLIP_BEHIND_PLANE),
+                    .withClipMode(ClipMode.BEHIND_PLANE),
             0.4));
   }
 
@@ -63,7 +71,7 @@ class FigureFramesPinnedTest {
         frameOf(
             v ->
                 TestScenes.rotated(v, 0, 1, 0, 60)
-                    .withClipMode(ViewParams.CLIP_SLICE)
+                    .withClipMode(ClipMode.SLICE)
                     .withBgColor(new double[] {0.2, 0.1, 0.3})
                     .withSampleRate(1.5),
             0.8));

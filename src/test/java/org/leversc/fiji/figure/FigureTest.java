@@ -15,7 +15,8 @@ import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
-import org.leversc.fiji.params.ViewParams;
+import org.leversc.fiji.params.ClipMode;
+import org.leversc.fiji.params.UiElement;
 import org.leversc.fiji.render.CpuRenderer;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.RenderLimits;
@@ -248,15 +249,15 @@ class FigureTest {
   void aNewImageKeepsTheViewAndUiAndResetsChannels() {
     Figure f = open();
     f.show(new SampleSpheroid(24, 24, 12));
-    f.model().updateView(v -> v.withZoom(0.4).withClipMode(ViewParams.CLIP_SLICE));
+    f.model().updateView(v -> v.withZoom(0.4).withClipMode(ClipMode.SLICE));
     f.model().update(s -> s.withChannel(0, s.render().get(0).withAlpha(0.1)));
-    f.model().update(s -> s.withUi(s.ui().with("sidebar", "none")));
+    f.model().update(s -> s.withUi(s.ui().withShown(UiElement.SIDEBAR, false)));
     f.show(new SampleSpheroid(30, 30, 10));
     assertEquals(0.4, f.state().view().zoom());
-    assertEquals(ViewParams.CLIP_SLICE, f.state().view().clipMode());
+    assertEquals(ClipMode.SLICE, f.state().view().clipMode());
     assertArrayEquals(new double[] {14.5, 14.5, 4.5}, f.state().view().planeCenter());
     assertEquals(1, f.state().render().get(0).alpha());
-    assertFalse(f.state().ui().isShown("sidebar"));
+    assertFalse(f.state().ui().isShown(UiElement.SIDEBAR));
   }
 
   @Test

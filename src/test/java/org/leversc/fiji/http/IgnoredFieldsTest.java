@@ -11,6 +11,7 @@ import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.leversc.fiji.figure.Figure;
+import org.leversc.fiji.params.UiElement;
 import org.leversc.fiji.render.CpuRenderer;
 import org.leversc.fiji.volume.SampleSpheroid;
 
@@ -81,7 +82,7 @@ class IgnoredFieldsTest {
     RawHttp.Response r =
         RawHttp.postJson(server.port(), "/uiParams", "{\"sidebar\": \"none\", \"sidbar\": \"\"}");
     assertEquals("uiParams.sidbar", ignored(r));
-    assertFalse(figure.state().ui().isShown("sidebar"));
+    assertFalse(figure.state().ui().isShown(UiElement.SIDEBAR));
   }
 
   @Test

@@ -96,7 +96,7 @@ class FigureStateTest {
     assertEquals(0, v.zoom());
     assertArrayEquals(new double[] {0, 0}, v.pan());
     assertArrayEquals(new double[] {0, 0, 0}, v.bgColor());
-    assertEquals(0, v.clipMode());
+    assertEquals(ClipMode.OFF, v.clipMode());
     assertArrayEquals(new double[] {4.5, 3, 1.5}, v.planeCenter());
     assertEquals(1, v.sampleRate());
     assertEquals(0, v.time());
@@ -108,8 +108,8 @@ class FigureStateTest {
     assertEquals(0.9, c.bright());
     assertArrayEquals(new double[] {1, 0, 0}, c.color());
     assertTrue(c.visible());
-    for (String f : UiParams.FIELDS) {
-      assertTrue(m.state().ui().isShown(f));
+    for (UiElement e : UiElement.values()) {
+      assertTrue(m.state().ui().isShown(e));
     }
   }
 
@@ -118,7 +118,7 @@ class FigureStateTest {
     FigureModel m = model();
     postView(m, json("{\"zoom\": 0.4, \"clipMode\": 1, \"somethingNew\": [1, 2]}"));
     assertEquals(0.4, m.state().view().zoom());
-    assertEquals(1, m.state().view().clipMode());
+    assertEquals(ClipMode.BEHIND_PLANE, m.state().view().clipMode());
     assertArrayEquals(new double[] {4.5, 3, 1.5}, m.state().view().planeCenter());
   }
 
@@ -241,15 +241,15 @@ class FigureStateTest {
   void uiValuesAreStringsWhereNoneHides() throws Exception {
     FigureModel m = model();
     postUi(m, json("{\"sidebar\": \"none\", \"planeGrid\": \"\", \"other\": 1}"));
-    assertFalse(m.state().ui().isShown("sidebar"));
-    assertTrue(m.state().ui().isShown("planeGrid"));
-    assertEquals("", m.state().ui().get("planeGrid"));
+    assertFalse(m.state().ui().isShown(UiElement.SIDEBAR));
+    assertTrue(m.state().ui().isShown(UiElement.PLANE_GRID));
+    assertEquals("", m.state().ui().wireValue(UiElement.PLANE_GRID));
     var e =
         assertThrows(
             InvalidParameterException.class,
             () -> postUi(m, json("{\"coordinates\": 3, \"sidebar\": \"block\"}")));
     assertEquals("uiParams.coordinates", e.field());
-    assertFalse(m.state().ui().isShown("sidebar"));
+    assertFalse(m.state().ui().isShown(UiElement.SIDEBAR));
   }
 
   @Test

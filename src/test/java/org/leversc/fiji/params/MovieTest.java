@@ -50,9 +50,9 @@ class MovieTest {
   @Test
   void discreteFieldsSwitchAtTheNextKeyframe() {
     ViewParams a = base.view();
-    ViewParams b = a.withClipMode(2).withPlaneCenter(new double[] {0, 0, 0});
-    assertEquals(0, Keyframe.interpolate(a, b, 0.99).clipMode());
-    assertEquals(2, Keyframe.interpolate(a, b, 1).clipMode());
+    ViewParams b = a.withClipMode(ClipMode.SLICE).withPlaneCenter(new double[] {0, 0, 0});
+    assertEquals(ClipMode.OFF, Keyframe.interpolate(a, b, 0.99).clipMode());
+    assertEquals(ClipMode.SLICE, Keyframe.interpolate(a, b, 1).clipMode());
     assertArrayEquals(
         new double[] {a.planeCenter()[0] / 2, a.planeCenter()[1] / 2, a.planeCenter()[2] / 2},
         Keyframe.interpolate(a, b, 0.5).planeCenter(),

@@ -10,6 +10,7 @@ import java.util.List;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.leversc.fiji.math.VolumeGeometry;
+import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.volume.LoadOptions;
 import org.leversc.fiji.volume.Volume;
@@ -117,12 +118,16 @@ class BrickSelectionTest {
   void clipModesDropBricksTheirSamplesMiss() {
     ViewParams v = scene.view().withLevel(0).withPlaneCenter(new double[] {60, 60, 10});
     List<BrickKey> slice =
-        BrickSelection.select(with(v.withClipMode(ViewParams.CLIP_SLICE)), grid, 1000).keys();
+        BrickSelection.select(with(v.withClipMode(ClipMode.SLICE)), grid, 1000).keys();
     assertEquals(16, slice.size());
     assertTrue(slice.stream().allMatch(b -> b.bz() == 0));
     List<BrickKey> behind =
         BrickSelection.select(
-                with(v.withPlaneCenter(new double[] {60, 60, 40}).withClipMode(1)), grid, 1000)
+                with(
+                    v.withPlaneCenter(new double[] {60, 60, 40})
+                        .withClipMode(ClipMode.BEHIND_PLANE)),
+                grid,
+                1000)
             .keys();
     assertEquals(7 * 16, behind.size());
     assertTrue(behind.stream().allMatch(b -> b.bz() >= 1));

@@ -12,6 +12,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
+import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.volume.multires.Brick;
 import org.leversc.fiji.volume.multires.BrickView;
@@ -52,7 +53,7 @@ class CpuRendererBricksTest {
     return s.withView(
         TestScenes.rotated(s.view(), 1, 0.6, 0.2, 35)
             .withZoom(0.25)
-            .withClipMode(clip)
+            .withClipMode(ClipMode.ofCode("clip", clip))
             .withRenderMode(mode));
   }
 

@@ -13,8 +13,8 @@ import org.leversc.fiji.math.ColorMap;
 import org.leversc.fiji.math.LabelPalette;
 import org.leversc.fiji.math.TransferFunction;
 import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.params.RenderMode;
-import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.volume.Volume;
 
 /** The CPU reference's colour maps, gamma and label channels against SPEC §4's formulas. */
@@ -43,7 +43,7 @@ class CpuRendererMapsAndLabelsTest {
                 .withLut(ColorMap.named(name))
                 .withGamma(gamma);
         Scene s = TestScenes.scene(v, 9, 9).withChannels(List.of(c));
-        s = s.withView(s.view().withClipMode(ViewParams.CLIP_SLICE).withBgColor(bg));
+        s = s.withView(s.view().withClipMode(ClipMode.SLICE).withBgColor(bg));
         int got = CPU.render(s).pixel(4, 4);
         double i = Math.pow(TransferFunction.intensity(140 / 255.0, 0.2, 0.6, 0.8), gamma);
         double[] colour = ColorMap.named(name).color(i, c.color());
@@ -142,7 +142,7 @@ class CpuRendererMapsAndLabelsTest {
   @Test
   void theSliceShowsTheIdAtEachPointOfThePlane() {
     Scene s = labelsOnly(TestScenes.labelScene(16, 80, 64));
-    s = s.withView(s.view().withClipMode(ViewParams.CLIP_SLICE));
+    s = s.withView(s.view().withClipMode(ClipMode.SLICE));
     RaySetup setup = new RaySetup(s);
     CpuRenderer.Sampler sampler = new CpuRenderer.Sampler(s.volume(), 0);
     Frame f = CPU.render(s);

@@ -13,6 +13,7 @@ import org.leversc.fiji.math.SamplingPlane;
 import org.leversc.fiji.math.Vec3;
 import org.leversc.fiji.math.VolumeGeometry;
 import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.params.ViewParams;
@@ -104,9 +105,7 @@ class CpuRendererTest {
     Volume v = TestScenes.uniform(10, 10, 10, 255, new double[] {1, 1, 1});
     Scene s = whiteScene(v, 0.05, 33);
     ViewParams view =
-        s.view()
-            .withClipMode(ViewParams.CLIP_BEHIND_PLANE)
-            .withPlaneCenter(new double[] {4.5, 4.5, 6.5});
+        s.view().withClipMode(ClipMode.BEHIND_PLANE).withPlaneCenter(new double[] {4.5, 4.5, 6.5});
     Frame f = CPU.render(s.withView(view));
     // Plane at voxel z = 6.5: world z = (6.5 + 0.5 - 5) · 0.2 = 0.4; samples at world z
     // −1 + (k + 0.5)·0.2 ≥ 0.4 are k = 7, 8, 9.
@@ -137,7 +136,7 @@ class CpuRendererTest {
     }
     ViewParams view =
         TestScenes.rotated(m.view(), 0.3, 1, 0.2, 35)
-            .withClipMode(ViewParams.CLIP_SLICE)
+            .withClipMode(ClipMode.SLICE)
             .withZoom(0.2)
             .withPlaneCenter(new double[] {20, 9, 7});
     Scene s = new Scene(v, view, ch, false, 64, 48);
@@ -292,10 +291,10 @@ class CpuRendererTest {
     Scene behind =
         s.withView(
             s.view()
-                .withClipMode(ViewParams.CLIP_BEHIND_PLANE)
+                .withClipMode(ClipMode.BEHIND_PLANE)
                 .withPlaneCenter(new double[] {4.5, 4.5, 6}));
     assertEquals(100, CPU.render(behind).component(16, 16, 0));
-    Scene slice = behind.withView(behind.view().withClipMode(ViewParams.CLIP_SLICE));
+    Scene slice = behind.withView(behind.view().withClipMode(ClipMode.SLICE));
     Scene sliceComposite = slice.withView(slice.view().withRenderMode(RenderMode.COMPOSITE));
     assertEquals(100, CPU.render(slice).component(16, 16, 0));
     assertTrue(

@@ -17,6 +17,7 @@ import org.junit.jupiter.api.Test;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.PickResult;
 import org.leversc.fiji.math.Mat3;
+import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.render.Frame;
@@ -117,14 +118,14 @@ class FigureWindowTest {
   void clipModesFromKeysComboAndApiAreOneState() throws Exception {
     Frame off = shown();
     key(KeyEvent.VK_C);
-    assertEquals(ViewParams.CLIP_BEHIND_PLANE, figure.state().view().clipMode());
+    assertEquals(ClipMode.BEHIND_PLANE, figure.state().view().clipMode());
     flush();
     assertEquals(1, window.clipMode.getSelectedIndex(), "the combo follows");
     SwingUtilities.invokeAndWait(() -> window.clipMode.setSelectedIndex(2));
-    assertEquals(ViewParams.CLIP_SLICE, figure.state().view().clipMode());
+    assertEquals(ClipMode.SLICE, figure.state().view().clipMode());
     Frame slice = shown();
     assertTrue(slice.difference(off)[0] > 1, "the slice looks different");
-    figure.model().updateView(v -> v.withClipMode(0));
+    figure.model().updateView(v -> v.withClipMode(ClipMode.OFF));
     flush();
     flush();
     assertEquals(0, window.clipMode.getSelectedIndex(), "an API change shows in the window");

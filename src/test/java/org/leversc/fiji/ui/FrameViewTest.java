@@ -19,7 +19,7 @@ import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.math.Mat3;
-import org.leversc.fiji.params.UiParams;
+import org.leversc.fiji.params.UiElement;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.gl.GlRenderer;
 import org.leversc.fiji.volume.SampleSpheroid;
@@ -38,9 +38,14 @@ class FrameViewTest {
     Figure figure = new Figure(6, "view test", new GlRenderer(), 96, 72, m -> {});
     figure.show(new SampleSpheroid(40, 40, 20));
     // Previews are compared to full frames: no overlay text, which does not scale.
-    figure.model().update(s -> s.withUi(s.ui().with("scaleBar", "none").with("axes", "none")));
+    figure
+        .model()
+        .update(
+            s ->
+                s.withUi(
+                    s.ui().withShown(UiElement.SCALE_BAR, false).withShown(UiElement.AXES, false)));
     // The plane grid's lines are a pixel wide at any resolution: left out of the comparison.
-    figure.model().update(s -> s.withUi(s.ui().with("planeGrid", UiParams.HIDDEN)));
+    figure.model().update(s -> s.withUi(s.ui().withShown(UiElement.PLANE_GRID, false)));
     figure
         .model()
         .updateView(

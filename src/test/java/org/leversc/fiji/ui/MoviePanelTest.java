@@ -16,6 +16,7 @@ import java.util.concurrent.TimeUnit;
 import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.params.Keyframe;
 import org.leversc.fiji.params.Movie;
 import org.leversc.fiji.plugin.ImageJMovies;
@@ -44,7 +45,9 @@ class MoviePanelTest {
           m.addKeyframe();
         });
     h.drag(h.cx() - 30, h.cy(), h.cx() + 20, h.cy() + 10);
-    h.figure.model().update(s -> s.withView(s.view().withZoom(0.3).withClipMode(1)));
+    h.figure
+        .model()
+        .update(s -> s.withView(s.view().withZoom(0.3).withClipMode(ClipMode.BEHIND_PLANE)));
     onEdt(m::addKeyframe);
     return m;
   }

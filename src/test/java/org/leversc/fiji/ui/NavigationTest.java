@@ -8,6 +8,7 @@ import org.leversc.fiji.math.Camera;
 import org.leversc.fiji.math.Mat3;
 import org.leversc.fiji.math.Vec3;
 import org.leversc.fiji.math.VolumeGeometry;
+import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.params.ViewParams;
 
 class NavigationTest {
@@ -86,7 +87,7 @@ class NavigationTest {
 
   @Test
   void clipModesCycle() {
-    assertEquals(1, Navigation.nextClipMode(v0).clipMode());
-    assertEquals(0, Navigation.nextClipMode(v0.withClipMode(2)).clipMode());
+    assertEquals(ClipMode.BEHIND_PLANE, Navigation.nextClipMode(v0).clipMode());
+    assertEquals(ClipMode.OFF, Navigation.nextClipMode(v0.withClipMode(ClipMode.SLICE)).clipMode());
   }
 }

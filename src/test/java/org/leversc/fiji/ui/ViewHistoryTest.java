@@ -10,6 +10,7 @@ import java.awt.event.InputEvent;
 import java.awt.event.KeyEvent;
 import java.util.concurrent.atomic.AtomicLong;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.params.FigureModel;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.params.ViewParams;
@@ -51,7 +52,7 @@ class ViewHistoryTest {
   @Test
   void shiftDigitsStoreBookmarksAndDigitsRecallThem() throws Exception {
     try (WindowHarness h = new WindowHarness(160, 120)) {
-      h.figure.model().updateView(v -> v.withZoom(0.4).withClipMode(2));
+      h.figure.model().updateView(v -> v.withZoom(0.4).withClipMode(ClipMode.SLICE));
       h.key(KeyEvent.VK_3, SHIFT);
       ViewParams marked = h.figure.state().view();
       h.key(KeyEvent.VK_R, 0);
@@ -60,7 +61,7 @@ class ViewHistoryTest {
       h.key(KeyEvent.VK_3, 0);
       ViewParams back = h.figure.state().view();
       assertEquals(0.4, back.zoom());
-      assertEquals(2, back.clipMode());
+      assertEquals(ClipMode.SLICE, back.clipMode());
       assertEquals(2, back.sampleRate(), "the sample rate is no part of a pose");
       h.key(KeyEvent.VK_4, 0);
       assertEquals(back, h.figure.state().view(), "an unset bookmark does nothing");

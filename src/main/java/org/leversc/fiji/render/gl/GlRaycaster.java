@@ -29,7 +29,7 @@ public final class GlRaycaster {
   static final String FRAGMENT = "shaders/raycast/raycast.frag";
 
   /** One program per specialization (see {@link #programFor}), compiled on first use. */
-  private final Map<String, ShaderProgram> programs = new HashMap<>();
+  private final Map<ProgramKey, ShaderProgram> programs = new HashMap<>();
 
   private ShaderProgram program;
   private final int vertexArray;
@@ -254,54 +254,81 @@ public final class GlRaycaster {
     int correction = form == null || !correct ? 0 : form.correctionDegree();
     boolean mapped = form != null && form.mapped();
     int labels = form == null ? 0 : form.labels();
-    String key =
-        channels
-            + "/"
-            + skip
-            + "/"
-            + correct
-            + "/"
-            + mip
-            + "/"
-            + fetchOnly
-            + "/"
-            + bricked
-            + "/"
-            + compositing
-            + "/"
-            + transfer
-            + "/"
-            + correction
-            + "/"
-            + mapped
-            + "/"
-            + labels;
+    ProgramKey key =
+        new ProgramKey(
+            channels,
+            skip,
+            correct,
+            mip,
+            fetchOnly,
+            bricked,
+            compositing,
+            transfer,
+            correction,
+            mapped,
+            labels);
     ShaderProgram p = programs.get(key);
     if (p == null) {
-      Map<String, String> defines = new HashMap<>();
-      defines.put("CHANNELS", Integer.toString(channels));
-      defines.put("SKIP_EMPTY", skip ? "1" : "0");
-      defines.put("CORRECT_OPACITY", correct ? "1" : "0");
-      defines.put("MIP", mip ? "1" : "0");
-      defines.put("FETCH_ONLY", fetchOnly ? "1" : "0");
-      defines.put("FORM", Integer.toString(compositing));
-      defines.put("TRANSFER", Integer.toString(transfer));
-      defines.put("CORRECTION_DEGREE", Integer.toString(correction));
-      // Only where used: the other programs are compiled from the same text as before.
-      if (mapped) {
-        defines.put("COLOR_MAPS", "1");
-      }
-      if (labels > 0) {
-        defines.put("LABELS", Integer.toString(labels));
-      }
-      if (bricked) {
-        // Only then: an in-core image's programs are compiled from the same text as before.
-        defines.put("BRICKED", "1");
-      }
-      p = ShaderProgram.build(gl, ShaderSource.load(VERTEX), ShaderSource.load(FRAGMENT, defines));
+      p =
+          ShaderProgram.build(
+              gl, ShaderSource.load(VERTEX), ShaderSource.load(FRAGMENT, key.defines()));
       programs.put(key, p);
     }
     return p;
+  }
+
+  /**
+   * What a raycasting program is specialized to; one program is compiled per distinct key.
+   *
+   * @param channels the channel count (1…16)
+   * @param skip empty-space skipping
+   * @param correct opacity correction for sampleRate ≠ 1
+   * @param mip maximum intensity projection rather than compositing
+   * @param fetchOnly the fetch-only floor (no shading)
+   * @param bricked drawing a multiresolution image's bricks
+   * @param compositing the {@link ShadingForm} compositing form's ordinal (0 for projections)
+   * @param transfer the shading form's transfer ordinal
+   * @param correction the degree of the opacity correction's polynomial (0: none)
+   * @param mapped whether a channel takes its colour from a colour map
+   * @param labels how many channels are label channels (0: none)
+   */
+  record ProgramKey(
+      int channels,
+      boolean skip,
+      boolean correct,
+      boolean mip,
+      boolean fetchOnly,
+      boolean bricked,
+      int compositing,
+      int transfer,
+      int correction,
+      boolean mapped,
+      int labels) {
+
+    /** The shader's defines for this key. */
+    Map<String, String> defines() {
+      Map<String, String> d = new HashMap<>();
+      d.put("CHANNELS", Integer.toString(channels));
+      d.put("SKIP_EMPTY", skip ? "1" : "0");
+      d.put("CORRECT_OPACITY", correct ? "1" : "0");
+      d.put("MIP", mip ? "1" : "0");
+      d.put("FETCH_ONLY", fetchOnly ? "1" : "0");
+      d.put("FORM", Integer.toString(compositing));
+      d.put("TRANSFER", Integer.toString(transfer));
+      d.put("CORRECTION_DEGREE", Integer.toString(correction));
+      // Only where used: the other programs are compiled from the same text as before.
+      if (mapped) {
+        d.put("COLOR_MAPS", "1");
+      }
+      if (labels > 0) {
+        d.put("LABELS", Integer.toString(labels));
+      }
+      if (bricked) {
+        // Only then: an in-core image's programs are compiled from the same text as before.
+        d.put("BRICKED", "1");
+      }
+      return d;
+    }
   }
 
   /** Texture unit of the occupancy grid (units 0–3 hold the volume). */
@@ -448,7 +475,7 @@ public final class GlRaycaster {
     gl.glUniform1f(u(gl, "uStep"), (float) s.step);
     gl.glUniform1f(u(gl, "uInvSampleRate"), (float) (1 / s.sampleRate));
     gl.glUniform1f(u(gl, "uSampleRate"), (float) s.sampleRate);
-    gl.glUniform1i(u(gl, "uClipMode"), s.clipMode);
+    gl.glUniform1i(u(gl, "uClipMode"), s.clipMode.code());
     gl.glUniform1f(u(gl, "uPlaneDepth"), (float) s.plane.depth());
     Vec3 pc = s.plane.centreEye();
     gl.glUniform2f(u(gl, "uPlaneCentreXY"), (float) pc.x(), (float) pc.y());

@@ -6,7 +6,8 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.awt.Rectangle;
 import org.junit.jupiter.api.Test;
 import org.leversc.fiji.figure.Figure;
-import org.leversc.fiji.params.ViewParams;
+import org.leversc.fiji.params.ClipMode;
+import org.leversc.fiji.params.UiElement;
 import org.leversc.fiji.render.CpuRenderer;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.Overlays;
@@ -23,8 +24,13 @@ class GlOverlaysTest {
   private static final int H = 120;
 
   private static Frame capture(Figure f, boolean overlays) {
-    String v = overlays ? "block" : "none";
-    f.model().update(s -> s.withUi(s.ui().with("scaleBar", v).with("axes", v)));
+    f.model()
+        .update(
+            s ->
+                s.withUi(
+                    s.ui()
+                        .withShown(UiElement.SCALE_BAR, overlays)
+                        .withShown(UiElement.AXES, overlays)));
     return f.capture();
   }
 
@@ -40,7 +46,7 @@ class GlOverlaysTest {
                     v.withZoom(0.2)
                         .withWorldRot(
                             org.leversc.fiji.math.Mat3.rotation(1, 1, 0, 0.5).toColumnMajor4x4())
-                        .withClipMode(ViewParams.CLIP_OFF));
+                        .withClipMode(ClipMode.OFF));
       }
       Frame glOn = capture(gl, true);
       Frame glOff = capture(gl, false);

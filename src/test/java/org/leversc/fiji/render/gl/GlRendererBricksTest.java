@@ -13,6 +13,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
+import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.render.BrickPlan;
@@ -45,7 +46,7 @@ class GlRendererBricksTest extends GlTestBase {
     return s.withView(
         TestScenes.rotated(s.view(), 1, 0.6, 0.2, 35)
             .withZoom(0.3)
-            .withClipMode(clip)
+            .withClipMode(ClipMode.ofCode("clip", clip))
             .withRenderMode(mode));
   }
 

@@ -11,8 +11,8 @@ import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.leversc.fiji.math.ColorMap;
 import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.params.RenderMode;
-import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.RaySetup;
 import org.leversc.fiji.render.Scene;
@@ -90,7 +90,7 @@ class GlRendererMatchesCpuTest extends GlTestBase {
                                   .withAlpha(0.7)
                                   .withLevels(0, 0.5, 0.9))
                       .toList();
-              return s.withChannels(ch).withView(s.view().withClipMode(ViewParams.CLIP_SLICE));
+              return s.withChannels(ch).withView(s.view().withClipMode(ClipMode.SLICE));
             }));
     return out.stream();
   }
@@ -119,14 +119,14 @@ class GlRendererMatchesCpuTest extends GlTestBase {
               return s.withChannels(ch)
                   .withView(
                       TestScenes.rotated(s.view(), 0.3, 1, 0, 50)
-                          .withClipMode(ViewParams.CLIP_BEHIND_PLANE));
+                          .withClipMode(ClipMode.BEHIND_PLANE));
             }),
         c(
             "labels, slice with outlines",
             () -> {
               Scene s = TestScenes.labelScene(16, 80, 64);
               return s.withView(
-                  TestScenes.rotated(s.view(), 1, 0.2, 0, 20).withClipMode(ViewParams.CLIP_SLICE));
+                  TestScenes.rotated(s.view(), 1, 0.2, 0, 20).withClipMode(ClipMode.SLICE));
             }),
         c(
             "labels, some hidden, 8-bit",
@@ -183,7 +183,7 @@ class GlRendererMatchesCpuTest extends GlTestBase {
               Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64);
               return s.withView(
                   TestScenes.rotated(s.view(), 0.2, 1, 0, 40)
-                      .withClipMode(ViewParams.CLIP_BEHIND_PLANE)
+                      .withClipMode(ClipMode.BEHIND_PLANE)
                       .withPlaneCenter(new double[] {20, 18, 12}));
             }),
         c(
@@ -192,7 +192,7 @@ class GlRendererMatchesCpuTest extends GlTestBase {
               Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64);
               return s.withView(
                   TestScenes.rotated(s.view(), 1, 0.5, 0, 50)
-                      .withClipMode(ViewParams.CLIP_SLICE)
+                      .withClipMode(ClipMode.SLICE)
                       .withZoom(0.3));
             }),
         c(
@@ -200,7 +200,7 @@ class GlRendererMatchesCpuTest extends GlTestBase {
             () -> {
               Scene s = TestScenes.scene(TestScenes.blobs(3, 8), 80, 64);
               List<ChannelParams> opaque = s.channels().stream().map(p -> p.withAlpha(1)).toList();
-              return s.withChannels(opaque).withView(s.view().withClipMode(ViewParams.CLIP_SLICE));
+              return s.withChannels(opaque).withView(s.view().withClipMode(ClipMode.SLICE));
             }),
         c(
             "sampleRate 2.5",
@@ -262,14 +262,13 @@ class GlRendererMatchesCpuTest extends GlTestBase {
             () -> {
               Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64).withPlaneGrid(true);
               return s.withView(
-                  TestScenes.rotated(s.view(), 0, 1, 0, 25)
-                      .withClipMode(ViewParams.CLIP_BEHIND_PLANE));
+                  TestScenes.rotated(s.view(), 0, 1, 0, 25).withClipMode(ClipMode.BEHIND_PLANE));
             }),
         c(
             "plane grid, slice",
             () -> {
               Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64).withPlaneGrid(true);
-              return s.withView(s.view().withClipMode(ViewParams.CLIP_SLICE));
+              return s.withView(s.view().withClipMode(ClipMode.SLICE));
             }),
         c(
             "plane grid, no clip",
@@ -298,7 +297,7 @@ class GlRendererMatchesCpuTest extends GlTestBase {
               return s.withChannels(List.of(s.channels().get(0).withAlpha(0.9)))
                   .withView(
                       TestScenes.rotated(s.view(), 0, 1, 0, 25)
-                          .withClipMode(ViewParams.CLIP_BEHIND_PLANE)
+                          .withClipMode(ClipMode.BEHIND_PLANE)
                           .withSampleRate(0.4));
             }),
         c(
@@ -406,9 +405,9 @@ class GlRendererMatchesCpuTest extends GlTestBase {
                 seen.add("colour maps" + (setup.sampleRate != 1 ? " corrected" : " plain"));
               }
               if (f.labels() > 0) {
-                seen.add("labels" + (setup.clipMode != 0 ? " clipped" : " unclipped"));
+                seen.add("labels" + (setup.clipMode != ClipMode.OFF ? " clipped" : " unclipped"));
               }
-              if (setup.clipMode != ViewParams.CLIP_SLICE) {
+              if (setup.clipMode != ClipMode.SLICE) {
                 seen.add(f.compositing() + (setup.sampleRate != 1 ? " corrected" : " plain"));
                 seen.add(f.compositing() + " " + f.transfer());
                 if (setup.sampleRate != 1
@@ -480,7 +479,7 @@ class GlRendererMatchesCpuTest extends GlTestBase {
     for (int channels : new int[] {1, 2, 5}) {
       for (int clip = 0; clip <= 2; clip++) {
         int n = channels;
-        int mode = clip;
+        ClipMode mode = ClipMode.ofCode("clip", clip);
         out.add(
             c(
                 n + " channels, " + clips[clip],
@@ -509,7 +508,7 @@ class GlRendererMatchesCpuTest extends GlTestBase {
               return s.withChannels(ch)
                   .withView(
                       TestScenes.rotated(s.view(), 1, 0, 0, 40)
-                          .withClipMode(ViewParams.CLIP_BEHIND_PLANE));
+                          .withClipMode(ClipMode.BEHIND_PLANE));
             }));
     out.add(
         c(
@@ -556,8 +555,7 @@ class GlRendererMatchesCpuTest extends GlTestBase {
             () -> {
               Scene s = TestScenes.scene(TestScenes.spheroid(8), 80, 64).withPlaneGrid(true);
               return s.withView(
-                  TestScenes.rotated(s.view(), 0, 1, 0, 25)
-                      .withClipMode(ViewParams.CLIP_BEHIND_PLANE));
+                  TestScenes.rotated(s.view(), 0, 1, 0, 25).withClipMode(ClipMode.BEHIND_PLANE));
             }));
     out.add(
         c(
@@ -580,7 +578,7 @@ class GlRendererMatchesCpuTest extends GlTestBase {
     }
     Scene scene = composite.withView(composite.view().withRenderMode(RenderMode.MIP));
     Frame ref = assertGlMatches(name, scene, "MIP ");
-    if (scene.view().clipMode() != ViewParams.CLIP_SLICE) {
+    if (scene.view().clipMode() != ClipMode.SLICE) {
       // A projection that composited instead would fail: the two are far apart here.
       double[] modes = cpu.render(composite).difference(ref);
       assertTrue(

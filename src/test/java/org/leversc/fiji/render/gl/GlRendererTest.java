@@ -11,6 +11,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.RenderLimits;
@@ -120,7 +121,10 @@ class GlRendererTest extends GlTestBase {
             base,
             base.withView(TestScenes.rotated(base.view(), 1, 1, 0, 40)),
             base.withView(TestScenes.rotated(base.view(), 0, 1, 0.3, 75).withZoom(0.5)),
-            base.withView(base.view().withClipMode(1).withPlaneCenter(new double[] {48, 48, 20}))
+            base.withView(
+                    base.view()
+                        .withClipMode(ClipMode.BEHIND_PLANE)
+                        .withPlaneCenter(new double[] {48, 48, 20}))
                 .withPlaneGrid(true),
             base.withView(base.view().withSampleRate(2.5).withPan(0.1, 0)),
             base.withView(TestScenes.rotated(base.view(), 1, 0, 0, 20).withZoom(0.85)),

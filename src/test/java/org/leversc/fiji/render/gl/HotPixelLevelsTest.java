@@ -9,6 +9,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.Scene;
@@ -48,7 +49,7 @@ class HotPixelLevelsTest extends GlTestBase {
     for (ChannelParams c : m.render()) {
       ch.add(c.withAlpha(1).withLevels(dark, 0.5, bright));
     }
-    return new Scene(v, m.view().withClipMode(2), ch, false, 72, 64);
+    return new Scene(v, m.view().withClipMode(ClipMode.SLICE), ch, false, 72, 64);
   }
 
   @Test
