@@ -104,6 +104,50 @@ class PackageDependenciesTest {
     assertEquals(Set.of(), Graph.of(MAIN).edges.getOrDefault("math", Set.of()));
   }
 
+  /**
+   * DEVELOPERS.md's table of packages says, per package, every package it uses; packages it does
+   * not list use none.
+   */
+  @Test
+  void theDevelopersTableShowsEveryDependency() throws IOException {
+    Graph g = Graph.of(MAIN);
+    Map<String, Set<String>> documented = new TreeMap<>();
+    Pattern row = Pattern.compile("^\\|\\s*`([\\w.]+)`\\s*\\|(.*)\\|\\s*$");
+    Pattern name = Pattern.compile("`([\\w.]+)`");
+    for (String line : Files.readAllLines(Path.of("DEVELOPERS.md"))) {
+      Matcher r = row.matcher(line);
+      if (r.matches() && g.edges.containsKey(r.group(1))) {
+        Set<String> uses = new TreeSet<>();
+        String cell = r.group(2).replaceAll("\\([^)]*\\)", ""); // asides name classes
+        Matcher n = name.matcher(cell);
+        while (n.find()) {
+          uses.add(n.group(1));
+        }
+        if (cell.contains("the root")) {
+          uses.add("(root)");
+        }
+        documented.put(r.group(1), uses);
+      }
+    }
+    List<String> problems = new ArrayList<>();
+    for (Map.Entry<String, Set<String>> e : g.edges.entrySet()) {
+      Set<String> shown = documented.getOrDefault(e.getKey(), Set.of());
+      if (!shown.equals(e.getValue())) {
+        problems.add(
+            "DEVELOPERS.md's package table: `"
+                + e.getKey()
+                + "` uses "
+                + e.getValue()
+                + ", the table says "
+                + shown
+                + " (fix its row, or add one)");
+      }
+    }
+    if (!problems.isEmpty()) {
+      fail(String.join("\n", problems));
+    }
+  }
+
   @Test
   void theReaderSeesQualifiedNamesAndEveryKindOfImport() {
     Graph g = new Graph();
