@@ -6,7 +6,8 @@ import ij.IJ;
 import ij.ImagePlus;
 import ij.Menus;
 import ij.WindowManager;
-import java.io.File;
+import java.io.Reader;
+import java.lang.invoke.MethodType;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -15,8 +16,6 @@ import java.util.HashMap;
 import java.util.Hashtable;
 import java.util.List;
 import java.util.Map;
-import java.util.regex.Matcher;
-import java.util.regex.Pattern;
 import org.leversc.fiji.figure.Renderers;
 import org.leversc.fiji.plugin.DefaultLeverscService;
 import org.leversc.fiji.plugin.LeverscMacroFunctions;
@@ -25,21 +24,23 @@ import org.leversc.fiji.plugin.LeverscViewerPlugin;
 import org.leversc.fiji.volume.ImagePlusExport;
 import org.leversc.fiji.volume.SampleSpheroid;
 import org.scijava.Context;
-import org.scijava.log.LogService;
+import org.scijava.convert.ConvertService;
+import org.scijava.module.ModuleItem;
+import org.scijava.script.ScriptInfo;
+import org.scijava.script.ScriptService;
+import org.scijava.service.Service;
 
 /**
  * Runs a Fiji macro ({@code .ijm}) or a Groovy script ({@code .groovy}) outside Fiji, with Plugins
  * › Leversc Viewer available and the built-in sample as the current image: how the example scripts
- * run in CI. Groovy scripts get their {@code #@ Type name} parameters as in Fiji: services from the
- * SciJava context, {@code ImagePlus} the current image, and {@code String}, {@code File}, {@code
- * int} and {@code double} values from {@code name=value} arguments.
+ * run in CI. Groovy scripts get their {@code #@ Type name} parameters as in Fiji (parsed by
+ * SciJava's {@link ScriptInfo}): services from the SciJava context, {@code ImagePlus} the current
+ * image, and values of other types ({@code String}, {@code File}, numbers, …) converted from {@code
+ * name=value} arguments or the parameter's declared default.
  *
  * <p>Usage: {@code ScriptRunner [--no-sample] [--windows] SCRIPT [name=value ...]}
  */
 public final class ScriptRunner {
-
-  private static final Pattern PARAMETER =
-      Pattern.compile("^\\s*#@\\s*(?:\\(([^)]*)\\)\\s*)?(\\w+)\\s+(\\w+).*$");
 
   private ScriptRunner() {}
 
@@ -167,52 +168,85 @@ public final class ScriptRunner {
     commands.putAll(entries);
   }
 
-  private static void runGroovy(
-      Path script, Context context, ImagePlus current, Map<String, String> values)
+  /**
+   * Runs a Groovy script with its {@code #@} parameters read by SciJava's own parser ({@link
+   * ScriptInfo}, as Fiji reads them) and filled in as Fiji fills them: services and the context
+   * from {@code context}, {@code ImagePlus} the current image, anything else converted from its
+   * {@code name=value} argument (or its declared default).
+   */
+  static void runGroovy(Path script, Context context, ImagePlus current, Map<String, String> values)
       throws Exception {
-    Binding binding = new Binding();
-    StringBuilder body = new StringBuilder();
-    for (String line : Files.readAllLines(script, StandardCharsets.UTF_8)) {
-      Matcher m = PARAMETER.matcher(line);
-      if (m.matches()) {
-        binding.setVariable(
-            m.group(3), parameter(m.group(2), m.group(3), context, current, values));
-        body.append("// ").append(line).append('\n'); // keep line numbers
-      } else {
-        body.append(line).append('\n');
-      }
+    // Fiji's legacy layer makes "ImagePlus" a known type name; outside Fiji we do.
+    context.service(ScriptService.class).addAlias(ImagePlus.class);
+    ScriptInfo info;
+    try (Reader in = Files.newBufferedReader(script, StandardCharsets.UTF_8)) {
+      info = new ScriptInfo(context, script.toString(), in);
+      info.inputs(); // parses the parameters
     }
-    new GroovyShell(binding).evaluate(body.toString(), script.getFileName().toString());
+    Binding binding = new Binding();
+    for (ModuleItem<?> item : info.inputs()) {
+      binding.setVariable(item.getName(), parameter(item, context, current, values));
+    }
+    // The script without its parameter lines (blank where they were, so line numbers hold).
+    new GroovyShell(binding).evaluate(info.getProcessedScript(), script.getFileName().toString());
   }
 
   private static Object parameter(
-      String type, String name, Context context, ImagePlus current, Map<String, String> values) {
+      ModuleItem<?> item, Context context, ImagePlus current, Map<String, String> values) {
+    Class<?> type = item.getType();
+    String name = item.getName();
+    String declared = "#@ " + type.getSimpleName() + " " + name;
+    if (Service.class.isAssignableFrom(type)) {
+      return context.service(type.asSubclass(Service.class));
+    }
+    if (type == Context.class) {
+      return context;
+    }
+    if (type == ImagePlus.class) {
+      if (current == null) {
+        throw new IllegalArgumentException(declared + ": no current image");
+      }
+      return current;
+    }
     String v = values.get(name);
-    switch (type) {
-      case "LeverscService":
-        return context.service(LeverscService.class);
-      case "LogService":
-        return context.service(LogService.class);
-      case "Context":
-        return context;
-      case "ImagePlus":
-        if (current == null) {
-          throw new IllegalArgumentException("#@ ImagePlus " + name + ": no current image");
-        }
-        return current;
-      default:
-        break;
-    }
     if (v == null) {
-      throw new IllegalArgumentException(
-          "#@ " + type + " " + name + ": pass it as " + name + "=value");
+      Object d = item.getDefaultValue();
+      // A primitive without value= reads as its zero: ask for it rather than run with 0.
+      boolean given =
+          d != null && !(type.isPrimitive() && (d.equals(0) || d.equals(0.0) || d.equals(false)));
+      if (given) {
+        return d;
+      }
+      throw new IllegalArgumentException(declared + ": pass it as " + name + "=value");
     }
-    return switch (type) {
-      case "String" -> v;
-      case "File" -> new File(v);
-      case "int", "Integer" -> Integer.parseInt(v);
-      case "double", "Double" -> Double.parseDouble(v);
-      default -> throw new IllegalArgumentException("#@ " + type + ": type not supported here");
-    };
+    requireNumberWhereOneIsDeclared(declared, type, v);
+    Object converted = context.service(ConvertService.class).convert(v, type);
+    if (converted == null) {
+      throw new IllegalArgumentException(declared + ": \"" + v + "\" is not a " + type.getName());
+    }
+    return converted;
+  }
+
+  /** Conversion reads "wide" as 0; a number parameter takes a number, an integer an integer. */
+  private static void requireNumberWhereOneIsDeclared(String declared, Class<?> type, String v) {
+    Class<?> boxed = type.isPrimitive() ? MethodType.methodType(type).wrap().returnType() : type;
+    if (!Number.class.isAssignableFrom(boxed)) {
+      return;
+    }
+    boolean integral =
+        boxed == Integer.class
+            || boxed == Long.class
+            || boxed == Short.class
+            || boxed == Byte.class;
+    try {
+      if (integral) {
+        Long.parseLong(v.trim());
+      } else {
+        Double.parseDouble(v.trim());
+      }
+    } catch (NumberFormatException e) {
+      throw new IllegalArgumentException(
+          declared + ": \"" + v + "\" is not " + (integral ? "an integer" : "a number"));
+    }
   }
 }
