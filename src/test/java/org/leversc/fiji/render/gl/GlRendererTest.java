@@ -6,8 +6,12 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.jogamp.opengl.GL2ES2;
 import java.util.List;
+import java.util.stream.IntStream;
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.MethodSource;
 import org.leversc.fiji.params.ChannelParams;
+import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.RenderLimits;
@@ -47,28 +51,36 @@ class GlRendererTest extends GlTestBase {
     }
   }
 
-  @Test
-  void everyChannelCountsProgramMatchesTheReferenceWithAndWithoutSkipping() {
+  static IntStream channelCounts() {
+    return IntStream.rangeClosed(1, 16);
+  }
+
+  /**
+   * One case per channel count: each compiles its own four programs (with and without skipping,
+   * compositing and projecting), which with a cold shader cache takes seconds each on Mesa, so
+   * every case stays well inside the timeout whether the cache is warm or not.
+   */
+  @ParameterizedTest(name = "{0} channels")
+  @MethodSource("channelCounts")
+  void everyChannelCountsProgramMatchesTheReferenceWithAndWithoutSkipping(int n) {
     // The raycaster compiles one program per channel count and skipping setting; skipping is
     // forced on here, where it would not pay.
     gl.setSkipMaxOccupied(1);
     try {
-      for (int n = 1; n <= 16; n++) {
-        Scene s = TestScenes.scene(TestScenes.blobs(n, 8), 24, 20);
-        s = s.withView(TestScenes.rotated(s.view(), 1, 1, 0, 30));
-        gl.setEmptySpaceSkipping(true);
-        Frame with = gl.render(s);
-        gl.setEmptySpaceSkipping(false);
-        Frame without = gl.render(s);
-        assertEquals(0, with.difference(without)[2], n + " channels: skipping changed the frame");
-        assertTrue(within(with, cpu.render(s)), n + " channels against the CPU reference");
-        Scene p = s.withView(s.view().withRenderMode(RenderMode.MIP));
-        gl.setEmptySpaceSkipping(true);
-        Frame projected = gl.render(p);
-        gl.setEmptySpaceSkipping(false);
-        assertEquals(0, projected.difference(gl.render(p))[2], n + " channels, MIP: skipping");
-        assertTrue(within(projected, cpu.render(p)), n + " channels, MIP, against the reference");
-      }
+      Scene s = TestScenes.scene(TestScenes.blobs(n, 8), 24, 20);
+      s = s.withView(TestScenes.rotated(s.view(), 1, 1, 0, 30));
+      gl.setEmptySpaceSkipping(true);
+      Frame with = gl.render(s);
+      gl.setEmptySpaceSkipping(false);
+      Frame without = gl.render(s);
+      assertEquals(0, with.difference(without)[2], n + " channels: skipping changed the frame");
+      assertTrue(within(with, cpu.render(s)), n + " channels against the CPU reference");
+      Scene p = s.withView(s.view().withRenderMode(RenderMode.MIP));
+      gl.setEmptySpaceSkipping(true);
+      Frame projected = gl.render(p);
+      gl.setEmptySpaceSkipping(false);
+      assertEquals(0, projected.difference(gl.render(p))[2], n + " channels, MIP: skipping");
+      assertTrue(within(projected, cpu.render(p)), n + " channels, MIP, against the reference");
     } finally {
       gl.setEmptySpaceSkipping(true);
       gl.setSkipMaxOccupied(GlRaycaster.SKIP_MAX_OCCUPIED);
@@ -109,7 +121,10 @@ class GlRendererTest extends GlTestBase {
             base,
             base.withView(TestScenes.rotated(base.view(), 1, 1, 0, 40)),
             base.withView(TestScenes.rotated(base.view(), 0, 1, 0.3, 75).withZoom(0.5)),
-            base.withView(base.view().withClipMode(1).withPlaneCenter(new double[] {48, 48, 20}))
+            base.withView(
+                    base.view()
+                        .withClipMode(ClipMode.BEHIND_PLANE)
+                        .withPlaneCenter(new double[] {48, 48, 20}))
                 .withPlaneGrid(true),
             base.withView(base.view().withSampleRate(2.5).withPan(0.1, 0)),
             base.withView(TestScenes.rotated(base.view(), 1, 0, 0, 20).withZoom(0.85)),
