@@ -284,7 +284,7 @@ public final class FigureServer implements AutoCloseable {
       throw HttpError.badRequest("empty body: a JSON value is required");
     }
     byte[] bytes;
-    try (RequestBodies.Permit p = bodies.enter()) {
+    try (RequestBodies.Permit p = bodies.enterJson()) {
       bytes = RequestBodies.readCapped(body(ctx, Long.MAX_VALUE), declared, options.maxJsonBytes());
     }
     return RequestBodies.parseJson(bytes);
@@ -386,7 +386,7 @@ public final class FigureServer implements AutoCloseable {
     Volume v;
     try (UploadBudget.Lease lease = uploads.lease()) {
       LoadfigRequest.Upload up;
-      try (RequestBodies.Permit p = bodies.enter()) {
+      try (RequestBodies.Permit p = bodies.enterUpload()) {
         up =
             LoadfigRequest.read(
                 in, ctx.contentType(), length, options.maxUploadBytes(), lease, time != null);

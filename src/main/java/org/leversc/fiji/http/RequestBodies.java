@@ -14,20 +14,22 @@ import org.leversc.fiji.params.ParamsJson;
  * (SPEC §6): a bounded number of bodies are read at once (a blocked read holds a server thread, so
  * slow senders beyond the bound are answered 503 at once instead of queueing for threads), and a
  * body is read up to a hard cap whether it declares a length or is chunked.
+ *
+ * <p>Uploads ({@code /loadfig}) and small JSON bodies (parameters, {@code /open}) read in lanes of
+ * their own, each with the bound: uploads may take minutes each, and sixteen slow ones must not
+ * make every parameter change answer 503 meanwhile.
  */
 final class RequestBodies {
 
-  /** A JSON value and nothing after it: {@code {"zoom":0.15}{"clipMode":9}} is refused. */
-  private final Semaphore readers;
-
-  private final int maxReaders;
+  private final Lane uploads;
+  private final Lane json;
 
   RequestBodies(int maxConcurrentReads) {
     if (maxConcurrentReads < 1) {
       throw new IllegalArgumentException("at least one body must be readable at a time");
     }
-    this.maxReaders = maxConcurrentReads;
-    this.readers = new Semaphore(maxConcurrentReads);
+    this.uploads = new Lane(maxConcurrentReads, "uploads");
+    this.json = new Lane(maxConcurrentReads, "request bodies");
   }
 
   /** A permit to read one body; close it once the body is read. */
@@ -36,26 +38,54 @@ final class RequestBodies {
     void close();
   }
 
-  /**
-   * Takes a permit to read a body, without waiting.
-   *
-   * @throws HttpError 503 where the bound is reached
-   */
-  Permit enter() {
-    if (!readers.tryAcquire()) {
-      throw new HttpError(
-          503,
-          "the viewer is reading "
-              + maxReaders
-              + " request bodies already; send this one again when they are done");
+  /** Bodies of one kind read at once, at most {@code max}. */
+  private static final class Lane {
+    private final Semaphore readers;
+    private final int max;
+    private final String what;
+
+    Lane(int max, String what) {
+      this.readers = new Semaphore(max);
+      this.max = max;
+      this.what = what;
     }
-    boolean[] released = {false};
-    return () -> {
-      if (!released[0]) {
-        released[0] = true;
-        readers.release();
+
+    Permit enter() {
+      if (!readers.tryAcquire()) {
+        throw new HttpError(
+            503,
+            "the viewer is reading "
+                + max
+                + " "
+                + what
+                + " already; send this one again when they are done");
       }
-    };
+      boolean[] released = {false};
+      return () -> {
+        if (!released[0]) {
+          released[0] = true;
+          readers.release();
+        }
+      };
+    }
+  }
+
+  /**
+   * Takes a permit to read an upload's body, without waiting.
+   *
+   * @throws HttpError 503 where the uploads' bound is reached
+   */
+  Permit enterUpload() {
+    return uploads.enter();
+  }
+
+  /**
+   * Takes a permit to read a JSON body, without waiting; uploads never take these.
+   *
+   * @throws HttpError 503 where the JSON bodies' bound is reached
+   */
+  Permit enterJson() {
+    return json.enter();
   }
 
   /**
