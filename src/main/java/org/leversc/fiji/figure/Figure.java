@@ -7,6 +7,7 @@ import java.util.function.Consumer;
 import org.leversc.fiji.params.FigureModel;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.render.Frame;
+import org.leversc.fiji.render.RenderLimits;
 import org.leversc.fiji.render.Renderer;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.VoxelSource;
@@ -187,6 +188,11 @@ public final class Figure implements AutoCloseable {
    */
   public Volume showTimePoint(VoxelSource one, int t, int frames) {
     return TimePoints.show(model, renderer.limits(), one, t, frames);
+  }
+
+  /** What this figure's renderer can hold and draw. */
+  public RenderLimits renderLimits() {
+    return renderer.limits();
   }
 
   /**

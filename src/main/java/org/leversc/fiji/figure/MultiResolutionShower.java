@@ -46,6 +46,12 @@ public interface MultiResolutionShower {
   static MultiResolutionShower standard(CacheBudgets budgets) {
     Objects.requireNonNull(budgets, "budgets");
     return (figure, source, link) -> {
+      // Before anything is read: what the renderer cannot draw is refused now, not at each frame.
+      int most = figure.renderLimits().maxChannels();
+      if (source.channels() > most) {
+        throw new IllegalArgumentException(
+            "the image has " + source.channels() + " channels; this viewer draws at most " + most);
+      }
       MultiResolutionImage image;
       try {
         image = MultiResolutionImage.open(source, budgets); // closes the source where it fails

@@ -53,6 +53,13 @@ public record ViewParams(
    */
   public static final double MAX_PAN = 1e3;
 
+  /**
+   * Bound on |planeCenter| in voxels. A volume is at most 65535 voxels a side; a plane through a
+   * point a hundred times further is far off the volume, and a bound keeps every plane computation
+   * finite (1e308 was accepted, and every frame after it failed).
+   */
+  public static final double MAX_PLANE_CENTER = 1e7;
+
   /** How far RᵀR may stray from I before worldRot is refused as not a rotation. */
   public static final double ROTATION_TOLERANCE = 1e-3;
 
@@ -245,6 +252,12 @@ public record ViewParams(
       throw new InvalidParameterException(p + "clipMode", "must be 0, 1 or 2, got " + clipMode);
     }
     requireFinite(p + "planeCenter", planeCenter, 3);
+    for (double v : planeCenter) {
+      if (Math.abs(v) > MAX_PLANE_CENTER) {
+        throw new InvalidParameterException(
+            p + "planeCenter", "values must be within ±" + MAX_PLANE_CENTER + " voxels, got " + v);
+      }
+    }
     if (!(sampleRate > 0 && sampleRate <= MAX_SAMPLE_RATE)) {
       throw new InvalidParameterException(
           p + "sampleRate", "must be > 0 and ≤ " + MAX_SAMPLE_RATE + ", got " + sampleRate);

@@ -25,6 +25,15 @@ public final class OmeNgff {
   /** The most datasets a multiscale may list (a 2× pyramid of 65535 voxels has 17 levels). */
   public static final int MAX_LEVELS = 64;
 
+  /** The smallest voxel size taken (in any unit: 1e-20 m is far below an atom). */
+  public static final double MIN_VOXEL_SIZE = 1e-20;
+
+  /** The largest voxel size taken. */
+  public static final double MAX_VOXEL_SIZE = 1e20;
+
+  /** How much larger one axis's voxel size may be than another's. */
+  public static final double MAX_ANISOTROPY = 1e6;
+
   private OmeNgff() {}
 
   /**
@@ -217,6 +226,8 @@ public final class OmeNgff {
       voxelSizes[l] = new double[] {sx, sy, sz};
       translations[l] =
           new double[] {shifts[i][xAxis], shifts[i][yAxis], zAxis < 0 ? 0 : shifts[i][zAxis]};
+      double least = Double.POSITIVE_INFINITY;
+      double most = 0;
       for (double v : voxelSizes[l]) {
         if (!(v > 0) || !Double.isFinite(v)) {
           throw new IOException(
@@ -227,6 +238,24 @@ public final class OmeNgff {
                   + Arrays.toString(voxelSizes[l])
                   + "; each must be > 0");
         }
+        least = Math.min(least, v);
+        most = Math.max(most, v);
+      }
+      // Sizes a frame can be computed with: 4.9e-324 is > 0, but the world box it spans is 0.
+      if (least < MIN_VOXEL_SIZE || most > MAX_VOXEL_SIZE || most / least > MAX_ANISOTROPY) {
+        throw new IOException(
+            where
+                + ": datasets["
+                + i
+                + "] has voxel size "
+                + Arrays.toString(voxelSizes[l])
+                + "; each must lie within "
+                + MIN_VOXEL_SIZE
+                + "…"
+                + MAX_VOXEL_SIZE
+                + ", and the largest be at most "
+                + MAX_ANISOTROPY
+                + " times the smallest");
       }
     }
     String name = m.path("name").asText("");

@@ -1,0 +1,106 @@
+package org.leversc.fiji.http;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.fasterxml.jackson.databind.node.TextNode;
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.leversc.fiji.figure.Figure;
+import org.leversc.fiji.render.CpuRenderer;
+
+/**
+ * States a renderer cannot draw are refused when they are set (400 or 422 naming the field), never
+ * discovered at draw time: the image shown stays and the next capture still answers.
+ */
+class UndrawableStatesTest {
+
+  @TempDir Path root;
+  Figure figure;
+  FigureServer server;
+  int port;
+
+  @BeforeEach
+  void start() throws IOException {
+    figure = new Figure(6, "undrawable", new CpuRenderer(2), 32, 24, msg -> {});
+    ServerOptions o =
+        ServerOptions.fromEnvironment()
+            .withToken(null)
+            .withOpenPolicy(new OpenPolicy(List.of(root), false));
+    server = FigureServer.start(figure, 0, o);
+    port = server.port();
+    RawHttp.Response r =
+        open(HostileStoresTest.store(root.resolve("good"), new int[] {4, 5, 6}, 9));
+    assertEquals(200, r.status(), r.text());
+  }
+
+  @AfterEach
+  void stop() {
+    server.close();
+    figure.close();
+  }
+
+  private RawHttp.Response open(Path p) throws IOException {
+    return RawHttp.postJson(port, "/open", "{\"path\": " + new TextNode(p.toString()) + "}");
+  }
+
+  private void assertStillDrawn() throws IOException {
+    RawHttp.Response info = RawHttp.get(port, "/info");
+    assertEquals("[6,5,4]", ServerFixture.json(info).get("image").get("Dimensions").toString());
+    RawHttp.Response cap = RawHttp.get(port, "/screenCap?width=32&height=24");
+    assertEquals(200, cap.status(), cap.text());
+  }
+
+  @Test
+  void moreChannelsThanTheRendererDrawsAreRefusedAtOpen() throws IOException {
+    Path many = Files.createDirectories(root.resolve("many"));
+    Files.writeString(
+        many.resolve(".zarray"),
+        "{\"zarr_format\": 2, \"shape\": [100000, 1, 1, 1], \"chunks\": [100000, 1, 1, 1],"
+            + " \"dtype\": \"|u1\", \"compressor\": null, \"fill_value\": 0, \"order\": \"C\","
+            + " \"filters\": null}");
+    Files.write(many.resolve("0.0.0.0"), new byte[100000]);
+    RawHttp.Response r = open(many);
+    assertEquals(400, r.status(), r.text());
+    assertTrue(r.text().contains("100000 channels"), r.text());
+    assertStillDrawn();
+  }
+
+  @Test
+  void aPlaneCenterNoFrameCanUseIsRefusedWhenSet() throws IOException {
+    RawHttp.Response r =
+        RawHttp.postJson(port, "/viewParams", "{\"planeCenter\": [1e308, 1e308, 1e308]}");
+    assertEquals(400, r.status(), r.text());
+    assertTrue(r.text().contains("planeCenter"), r.text());
+    RawHttp.Response far =
+        RawHttp.postJson(
+            port, "/viewParams", "{\"planeCenter\": [1e7, -1e7, 1e7], \"clipMode\": 1}");
+    assertEquals(200, far.status(), far.text());
+    assertStillDrawn();
+  }
+
+  @Test
+  void aScaleNoFrameCanUseIsRefusedAtOpen() throws IOException {
+    for (String scale : new String[] {"4.9e-324", "1e-300", "1e300"}) {
+      Path s = root.resolve("scale" + scale.replace('-', 'm'));
+      HostileStoresTest.store(s.resolve("0"), new int[] {2, 2, 2}, 1);
+      Files.writeString(
+          s.resolve(".zattrs"),
+          "{\"multiscales\": [{\"version\": \"0.4\", \"axes\": [\"z\", \"y\", \"x\"],"
+              + " \"datasets\": [{\"path\": \"0\", \"coordinateTransformations\":"
+              + " [{\"type\": \"scale\", \"scale\": ["
+              + scale
+              + ", 1, 1]}]}]}]}");
+      RawHttp.Response r = open(s);
+      assertEquals(422, r.status(), scale + ": " + r.text());
+      assertTrue(r.text().contains("voxel size"), r.text());
+    }
+    assertStillDrawn();
+  }
+}
