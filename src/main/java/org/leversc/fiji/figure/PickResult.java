@@ -17,9 +17,24 @@ import org.leversc.fiji.volume.multires.MultiResolutionImage;
  * @param values per-channel normalized values at the voxel, or null where outside
  * @param raw per-channel raw values (the source's own, SPEC §2) at the voxel, or null where outside
  * @param time the time point the values were read from (0-based)
+ * @param failed null where the values were read from level 0; else why level 0 could not be read
+ *     there (naming the chunk), and the values are the in-core coarsest level's, as the renderer
+ *     draws where a brick failed
  */
 public record PickResult(
-    int[] voxel, double[] position, boolean inside, double[] values, double[] raw, int time) {
+    int[] voxel,
+    double[] position,
+    boolean inside,
+    double[] values,
+    double[] raw,
+    int time,
+    String failed) {
+
+  /** A pick whose values were read where asked. */
+  public PickResult(
+      int[] voxel, double[] position, boolean inside, double[] values, double[] raw, int time) {
+    this(voxel, position, inside, values, raw, time, null);
+  }
 
   /**
    * The pick under a frame position of a state drawn at W×H (pixel units, pixel (i, j) centred at
@@ -40,6 +55,7 @@ public record PickResult(
     double[] values = null;
     double[] raw = null;
     MultiResolutionImage image = s.multiResolution();
+    String failed = null;
     if (pick.inside() && image == null) {
       values = v.valuesAtSource(t, pick.position());
       raw = v.rawAtSource(t, pick.position());
@@ -47,15 +63,19 @@ public record PickResult(
       int[] p = pick.voxel();
       try {
         raw = image.raw(t, p[0], p[1], p[2]);
-      } catch (java.io.IOException e) {
-        throw new java.io.UncheckedIOException("reading level 0: " + e.getMessage(), e);
-      }
-      values = new double[raw.length];
-      for (int c = 0; c < raw.length; c++) {
-        values[c] = normalized(v.channelInfo().get(c), raw[c]);
+        values = new double[raw.length];
+        for (int c = 0; c < raw.length; c++) {
+          values[c] = normalized(v.channelInfo().get(c), raw[c]);
+        }
+      } catch (java.io.IOException | java.io.UncheckedIOException e) {
+        // A damaged or vanished chunk: the coarsest level's value, as a frame draws a failed brick.
+        failed = "level 0 cannot be read there: " + e.getMessage();
+        values = v.valuesAtSource(t, pick.position());
+        raw = v.rawAtSource(t, pick.position());
       }
     }
-    return new PickResult(pick.voxel(), pick.position().toArray(), pick.inside(), values, raw, t);
+    return new PickResult(
+        pick.voxel(), pick.position().toArray(), pick.inside(), values, raw, t, failed);
   }
 
   /** v of SPEC §2 for a raw value: (raw − min) / (max − min), clamped to [0, 1]; 0 if constant. */

@@ -524,6 +524,9 @@ public final class FigureServer implements AutoCloseable {
       }
     }
     o.put("time", p.time());
+    if (p.failed() != null) {
+      o.put("failed", p.failed()); // values from the coarsest level, as the frame draws them
+    }
     json(ctx, o);
   }
 

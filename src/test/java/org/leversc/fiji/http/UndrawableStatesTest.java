@@ -1,6 +1,7 @@
 package org.leversc.fiji.http;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import com.fasterxml.jackson.databind.node.TextNode;
@@ -83,6 +84,27 @@ class UndrawableStatesTest {
             port, "/viewParams", "{\"planeCenter\": [1e7, -1e7, 1e7], \"clipMode\": 1}");
     assertEquals(200, far.status(), far.text());
     assertStillDrawn();
+  }
+
+  @Test
+  void aChunkTruncatedWhileShownMakesPickAnswerTheCoarseValueNamingTheChunk() throws Exception {
+    // Two levels: the coarsest (shown in core) is read at open, level 0 only when picked.
+    Path p = root.resolve("pyramid");
+    HostileStoresTest.store(p.resolve("0"), new int[] {4, 4, 4}, 9);
+    HostileStoresTest.store(p.resolve("1"), new int[] {2, 2, 2}, 9);
+    Files.writeString(
+        p.resolve(".zattrs"),
+        "{\"multiscales\": [{\"version\": \"0.4\", \"axes\": [\"z\", \"y\", \"x\"],"
+            + " \"datasets\": [{\"path\": \"0\"}, {\"path\": \"1\"}]}]}");
+    assertEquals(200, open(p).status());
+    Files.write(p.resolve("0/0.0.0"), new byte[] {9, 9, 9});
+    RawHttp.Response r = RawHttp.get(port, "/pick?x=16&y=12");
+    assertEquals(200, r.status(), r.text());
+    com.fasterxml.jackson.databind.JsonNode j = ServerFixture.json(r);
+    assertTrue(j.get("inside").asBoolean(), r.text());
+    assertEquals(9, j.get("raw").get(0).asDouble(), r.text());
+    assertTrue(j.get("failed").asText().contains("0/0.0.0"), r.text());
+    assertFalse(r.text().contains("Exception"), r.text());
   }
 
   @Test
