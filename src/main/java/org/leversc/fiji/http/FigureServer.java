@@ -57,6 +57,7 @@ public final class FigureServer implements AutoCloseable {
   private final ServerOptions options;
   private final RequestBodies bodies;
   private final OpenRequest opens;
+  private final BrowserView browser;
   private final Javalin app;
   private final int port;
 
@@ -73,6 +74,7 @@ public final class FigureServer implements AutoCloseable {
     this.options = options;
     this.bodies = new RequestBodies(options.maxConcurrentBodies());
     this.opens = new OpenRequest(figure, options.openPolicy(), opener, shower);
+    this.browser = new BrowserView(figure);
     this.app =
         Javalin.create(
             config -> {
@@ -110,6 +112,7 @@ public final class FigureServer implements AutoCloseable {
       app.start("127.0.0.1", requestedPort);
     } catch (JavalinBindException e) {
       app.stop();
+      browser.close();
       throw new IllegalStateException(
           "port "
               + requestedPort
@@ -187,6 +190,7 @@ public final class FigureServer implements AutoCloseable {
                         figure.drawComplete(DRAW_COMPLETE_WAIT_MS)))));
     app.get("/screenCap", guarded(this::screenCap));
     app.get("/pick", guarded(this::pick));
+    browser.register(app, this::guarded);
 
     app.exception(HttpError.class, (e, ctx) -> error(ctx, e.status(), e.getMessage()));
     app.exception(InvalidParameterException.class, (e, ctx) -> error(ctx, 400, e.getMessage()));
@@ -258,6 +262,9 @@ public final class FigureServer implements AutoCloseable {
       throw new HttpError(403, "cross-origin requests are refused (Origin " + origin + ")");
     }
     String site = ctx.header("Sec-Fetch-Site");
+    if (BrowserView.isPage(ctx)) {
+      return; // the browser view's static page: see BrowserView
+    }
     if (LoopbackAccess.isFromAnotherSite(site)) {
       throw new HttpError(
           403, "requests made by another site's page are refused (Sec-Fetch-Site " + site + ")");
@@ -312,7 +319,7 @@ public final class FigureServer implements AutoCloseable {
     o.put("window", figure.windowShown()); // SPEC §9: whether a viewer window shows it
     FigureState s = figure.state();
     Volume v = s.volume();
-    o.set("image", v == null ? null : imageInfo(s));
+    o.set("image", v == null ? null : imageInfo(figure, s));
     return o;
   }
 
@@ -320,11 +327,11 @@ public final class FigureServer implements AutoCloseable {
    * The {@code /info} image of the image a state shows: for a multiresolution image also {@code
    * OutOfCore} and, where bricks could not be read, {@code Errors} saying which.
    */
-  static ObjectNode imageInfo(FigureState s) {
+  static ObjectNode imageInfo(Figure figure, FigureState s) {
     ObjectNode image = imageInfo(s.volume(), ImageLevels.of(s));
-    if (s.multiResolution() != null) {
+    if (s.isMultiResolution()) {
       image.put("OutOfCore", true);
-      String errors = s.multiResolution().errorSummary(); // a corrupt or unreadable chunk
+      String errors = figure.brickErrors(s); // a corrupt or unreadable chunk
       if (errors != null) {
         image.put("Errors", errors);
       }
@@ -351,6 +358,7 @@ public final class FigureServer implements AutoCloseable {
     for (double s : v.sourceGeometry().voxelSize()) {
       size.add(s);
     }
+    img.put("PhysicalUnit", v.unit());
     img.put("NumberOfFrames", v.frames());
     if (v.isDownsampled()) {
       ArrayNode stored = img.putArray("StoredDimensions");
@@ -478,13 +486,21 @@ public final class FigureServer implements AutoCloseable {
   private void pick(Context ctx) throws JsonProcessingException {
     double x = numberParam("x", ctx.queryParam("x"));
     double y = numberParam("y", ctx.queryParam("y"));
-    int w = figure.viewWidth();
-    int h = figure.viewHeight();
+    // A browser view picks in its own frame's size (?width=&height=), not the window's.
+    String pw = ctx.queryParam("width");
+    String ph = ctx.queryParam("height");
+    boolean sized = pw != null || ph != null;
+    int w = pw == null ? figure.viewWidth() : intParam("width", pw);
+    int h = ph == null ? figure.viewHeight() : intParam("height", ph);
+    if (w < 1 || h < 1 || w > Figure.MAX_CAPTURE_SIZE || h > Figure.MAX_CAPTURE_SIZE) {
+      throw HttpError.badRequest(
+          "width and height must be in 1…" + Figure.MAX_CAPTURE_SIZE + ", got " + w + "×" + h);
+    }
     if (x < 0 || x >= w || y < 0 || y >= h) {
       throw HttpError.badRequest(
           "pixel (" + x + ", " + y + ") is outside the " + w + "×" + h + " render area");
     }
-    PickResult p = figure.pick(x, y);
+    PickResult p = sized ? figure.pick(w, h, x, y) : figure.pick(x, y);
     if (p == null) {
       throw new HttpError(409, "no image is shown yet: POST /loadfig first");
     }
@@ -568,6 +584,7 @@ public final class FigureServer implements AutoCloseable {
 
   @Override
   public void close() {
+    browser.close();
     app.stop();
   }
 }

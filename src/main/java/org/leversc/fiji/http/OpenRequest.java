@@ -14,7 +14,6 @@ import java.util.concurrent.TimeoutException;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.MultiResolutionShower;
 import org.leversc.fiji.params.FigureState;
-import org.leversc.fiji.params.ImageLevels;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.multires.MultiResolutionSource;
 
@@ -209,7 +208,7 @@ final class OpenRequest {
     // source has), unless another image replaced it meanwhile.
     FigureState now = figure.state();
     return now.link().source() == source
-        ? FigureServer.imageInfo(now)
-        : FigureServer.imageInfo(v, ImageLevels.of(source));
+        ? FigureServer.imageInfo(figure, now)
+        : FigureServer.imageInfo(v, source.resolutionLevels());
   }
 }
