@@ -108,6 +108,33 @@ class UndrawableStatesTest {
   }
 
   @Test
+  void aSingleLevelTooLargeToPreviewIsRefusedAtOnce() throws IOException {
+    String[][] cases = {
+      {"[2048, 2048, 2048]", "[64, 64, 64]"},
+      {"[65535, 65535, 65535]", "[64, 64, 64]"},
+      {"[20000000, 1, 1, 1, 1]", "[100000, 1, 1, 1, 1]"}
+    };
+    for (String[] c : cases) {
+      Path s = Files.createDirectories(root.resolve("huge" + c[0].hashCode()));
+      Files.writeString(
+          s.resolve(".zarray"),
+          "{\"zarr_format\": 2, \"shape\": "
+              + c[0]
+              + ", \"chunks\": "
+              + c[1]
+              + ", \"dtype\": \"|u1\", \"compressor\": null, \"fill_value\": 0,"
+              + " \"order\": \"C\", \"filters\": null}");
+      long t0 = System.nanoTime();
+      RawHttp.Response r = open(s);
+      long ms = (System.nanoTime() - t0) / 1_000_000;
+      assertEquals(400, r.status(), c[0] + ": " + r.text());
+      assertTrue(r.text().contains("time points") || r.text().contains("pyramid"), r.text());
+      assertTrue(ms < 10_000, c[0] + " took " + ms + " ms");
+    }
+    assertStillDrawn();
+  }
+
+  @Test
   void aScaleNoFrameCanUseIsRefusedAtOpen() throws IOException {
     for (String scale : new String[] {"4.9e-324", "1e-300", "1e300"}) {
       Path s = root.resolve("scale" + scale.replace('-', 'm'));

@@ -64,6 +64,7 @@ public final class DownsampledLevels implements MultiResolutionSource {
    */
   public static MultiResolutionSource toFit(
       MultiResolutionSource source, int maxSide, long maxBytes) {
+    checkBounded(source);
     int n = 0;
     int[] d = source.dims(source.levels() - 1).clone();
     double[] s = source.voxelSize(source.levels() - 1).clone();
@@ -81,6 +82,50 @@ public final class DownsampledLevels implements MultiResolutionSource {
       n++;
     }
     return n == 0 ? source : new DownsampledLevels(source, n);
+  }
+
+  /**
+   * The most voxels (all channels and time points) of a source's coarsest level that showing it may
+   * read: deriving a preview reads every voxel of that level, so a large image without a pyramid
+   * (one level of 2048³ took over 90 s, 65535³ would take days) is refused at once.
+   */
+  public static final long MAX_COARSEST_READ = 1L << 31;
+
+  /** The most time points a multiresolution image may have (the in-core level keeps each). */
+  public static final int MAX_FRAMES = 1 << 16;
+
+  /**
+   * Refuses a source whose preview cannot be built in a bounded time and memory.
+   *
+   * @throws IllegalArgumentException saying why, and what would make it open
+   */
+  static void checkBounded(MultiResolutionSource source) {
+    if (source.frames() > MAX_FRAMES) {
+      throw new IllegalArgumentException(
+          "the image has "
+              + source.frames()
+              + " time points; a multiresolution image may have at most "
+              + MAX_FRAMES);
+    }
+    int coarsest = source.levels() - 1;
+    int[] d = source.dims(coarsest);
+    double voxels = (double) d[0] * d[1] * d[2] * source.channels() * source.frames();
+    if (voxels > MAX_COARSEST_READ) {
+      throw new IllegalArgumentException(
+          String.format(
+              java.util.Locale.ROOT,
+              "the coarsest level the image has (level %d, %d×%d×%d, %d channels, %d time points)"
+                  + " holds %.3g voxels; a preview would read them all (at most %d): give the"
+                  + " image coarser levels (a pyramid) to open it",
+              coarsest,
+              d[0],
+              d[1],
+              d[2],
+              source.channels(),
+              source.frames(),
+              voxels,
+              MAX_COARSEST_READ));
+    }
   }
 
   static boolean fits(int[] d, int channels, int frames, int maxSide, long maxBytes) {
