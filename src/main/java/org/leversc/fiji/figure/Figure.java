@@ -13,6 +13,7 @@ import java.util.function.Consumer;
 import org.leversc.fiji.params.FigureModel;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.render.Frame;
+import org.leversc.fiji.render.RenderLimits;
 import org.leversc.fiji.render.Renderer;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.VoxelSource;
@@ -279,6 +280,11 @@ public final class Figure implements AutoCloseable {
     return TimePoints.show(model, renderer.limits(), one, t, frames);
   }
 
+  /** What this figure's renderer can hold and draw. */
+  public RenderLimits renderLimits() {
+    return renderer.limits();
+  }
+
   /**
    * Shows a multiresolution image (SPEC §2a): its coarsest level at once, finer bricks as they
    * load. The figure owns the image from here and closes it, on a thread of its own, once another
@@ -403,6 +409,15 @@ public final class Figure implements AutoCloseable {
   }
 
   /**
+   * As {@link #screenCap(int, int)}, but always offscreen, even at the view's size, so that it
+   * never counts as looking at the view (whose frames are then drawn on every change): a browser
+   * view's frames, which have the page's size whatever the view's.
+   */
+  public Capture offscreenCap(int width, int height) {
+    return queue.capture(width, height);
+  }
+
+  /**
    * The current state rendered offscreen at a given size, as the caller's own frame. It waits its
    * turn behind the view's frames and at most {@value #MAX_QUEUED_CAPTURES} other sizes; identical
    * requests share one rendering.
@@ -441,6 +456,11 @@ public final class Figure implements AutoCloseable {
   /** Offscreen captures waiting or being drawn (for tests). */
   int capturesQueued() {
     return queue.capturesQueued();
+  }
+
+  /** Callers waiting for a capture's frame (for tests, which wait on it rather than sleep). */
+  int callersWaiting() {
+    return queue.callersWaiting();
   }
 
   public boolean isClosed() {

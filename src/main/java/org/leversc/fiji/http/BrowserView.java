@@ -4,8 +4,6 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import io.javalin.Javalin;
 import io.javalin.http.Context;
 import io.javalin.http.sse.SseClient;
-import java.awt.image.BufferedImage;
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.UncheckedIOException;
@@ -19,17 +17,11 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
-import javax.imageio.IIOImage;
-import javax.imageio.ImageIO;
-import javax.imageio.ImageWriteParam;
-import javax.imageio.ImageWriter;
-import javax.imageio.stream.MemoryCacheImageOutputStream;
 import org.leversc.fiji.figure.Capture;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.params.FigureModel;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.params.ParamsJson;
-import org.leversc.fiji.render.Frame;
 
 /**
  * The figure's browser view (SPEC §8): {@code GET /} serves one static page from the jar, {@code
@@ -46,8 +38,8 @@ final class BrowserView implements AutoCloseable {
   /** The fraction of the page's resolution a preview frame is drawn at, as the window's drag. */
   static final double PREVIEW_SCALE = 0.5;
 
-  /** Comments sent on idle event streams, well inside the server's idle timeout. */
-  static final long HEARTBEAT_MS = 4_000;
+  /** The most time between comments on an idle event stream. */
+  static final long MAX_HEARTBEAT_MS = 4_000;
 
   /** Events are coalesced: at most one per stream per this many milliseconds. */
   static final long PUSH_INTERVAL_MS = 15;
@@ -66,7 +58,12 @@ final class BrowserView implements AutoCloseable {
           });
   private final FigureModel.Listener listener = (before, now, changes) -> schedulePush();
 
-  BrowserView(Figure figure) {
+  /**
+   * @param figure the figure shown
+   * @param idleTimeoutMillis how long the server keeps a connection without traffic: idle event
+   *     streams get a comment well within it
+   */
+  BrowserView(Figure figure, long idleTimeoutMillis) {
     this.figure = figure;
     String script = resource("view.js");
     String style = resource("view.css");
@@ -87,7 +84,8 @@ final class BrowserView implements AutoCloseable {
             + " form-action 'none'; frame-ancestors 'self' http://localhost:* http://127.0.0.1:*"
             + " http://[::1]:*";
     figure.model().addListener(listener);
-    pusher.scheduleAtFixedRate(this::heartbeat, HEARTBEAT_MS, HEARTBEAT_MS, TimeUnit.MILLISECONDS);
+    long beat = Math.max(50, Math.min(MAX_HEARTBEAT_MS, idleTimeoutMillis / 3));
+    pusher.scheduleAtFixedRate(this::heartbeat, beat, beat, TimeUnit.MILLISECONDS);
   }
 
   /** Registers {@code GET /}, {@code GET /events} and {@code GET /frame}. */
@@ -137,7 +135,13 @@ final class BrowserView implements AutoCloseable {
     pusher.schedule(
         () -> {
           pushScheduled.set(false); // a change from here on schedules the next event
-          String event = stateEvent();
+          String event;
+          try {
+            event = stateEvent();
+          } catch (RuntimeException e) {
+            System.err.println("figure " + figure.number() + ": /events failed: " + e);
+            return;
+          }
           for (SseClient c : clients) {
             send(c, event);
           }
@@ -146,12 +150,17 @@ final class BrowserView implements AutoCloseable {
         TimeUnit.MILLISECONDS);
   }
 
+  /** Keeps idle streams open; a failure here must not cancel the schedule (it would stop). */
   private void heartbeat() {
     for (SseClient c : clients) {
-      if (c.terminated()) {
-        clients.remove(c);
-      } else {
-        c.sendComment("alive");
+      try {
+        if (c.terminated()) {
+          clients.remove(c);
+        } else {
+          c.sendComment("alive");
+        }
+      } catch (RuntimeException e) {
+        clients.remove(c); // the page went away
       }
     }
   }
@@ -183,9 +192,9 @@ final class BrowserView implements AutoCloseable {
 
   /**
    * A frame at the page's size: {@code ?width=&height=} (the page's device pixels), {@code
-   * &preview=1} while the user drags (drawn at {@link #PREVIEW_SCALE} of that size, sent as JPEG,
-   * to be scaled up by the page), else the full frame as PNG, equal to {@code /screenCap} at that
-   * size. {@code X-Leversc-Version} says which state version the frame shows at least.
+   * &preview=1} while the user drags (drawn at {@link #PREVIEW_SCALE} of that size, to be scaled up
+   * by the page), else the full frame, equal to {@code /screenCap} at that size; PNG either way.
+   * {@code X-Leversc-Version} says which state version the frame shows at least.
    */
   private void frame(Context ctx) throws IOException {
     int width = size(ctx, "width");
@@ -200,9 +209,9 @@ final class BrowserView implements AutoCloseable {
       if (preview) {
         int w = Math.max(1, (int) Math.round(width * PREVIEW_SCALE));
         int h = Math.max(1, (int) Math.round(height * PREVIEW_SCALE));
-        cap = figure.screenCap(w, h);
+        cap = figure.offscreenCap(w, h);
       } else {
-        cap = figure.screenCap(width, height);
+        cap = figure.offscreenCap(width, height);
       }
     } catch (IllegalArgumentException e) {
       throw HttpError.badRequest(e.getMessage());
@@ -212,8 +221,9 @@ final class BrowserView implements AutoCloseable {
     }
     ctx.header("X-Leversc-Version", Long.toString(version));
     ctx.header("Cache-Control", "no-store");
-    byte[] body = preview ? jpeg(cap.frame()) : cap.frame().png();
-    ctx.contentType(preview ? "image/jpeg" : "image/png");
+    // PNG for previews too: the project's encoder takes less than half of ImageIO's JPEG time.
+    byte[] body = cap.frame().png();
+    ctx.contentType("image/png");
     ctx.header("Content-Length", Integer.toString(body.length));
     ctx.result(body);
   }
@@ -233,26 +243,6 @@ final class BrowserView implements AutoCloseable {
       throw HttpError.badRequest(name + " must be in 1…" + Figure.MAX_CAPTURE_SIZE + ", got " + n);
     }
     return n;
-  }
-
-  /** A preview as JPEG: a third of PNG's encoding time, and it is replaced a moment later. */
-  static byte[] jpeg(Frame f) {
-    BufferedImage img = new BufferedImage(f.width(), f.height(), BufferedImage.TYPE_INT_RGB);
-    img.setRGB(0, 0, f.width(), f.height(), f.rgb(), 0, f.width());
-    ImageWriter w = ImageIO.getImageWritersByFormatName("jpeg").next();
-    ByteArrayOutputStream out = new ByteArrayOutputStream(f.width() * f.height() / 4);
-    try (MemoryCacheImageOutputStream s = new MemoryCacheImageOutputStream(out)) {
-      ImageWriteParam p = w.getDefaultWriteParam();
-      p.setCompressionMode(ImageWriteParam.MODE_EXPLICIT);
-      p.setCompressionQuality(0.9f);
-      w.setOutput(s);
-      w.write(null, new IIOImage(img, null, null), p);
-    } catch (IOException e) {
-      throw new UncheckedIOException(e);
-    } finally {
-      w.dispose();
-    }
-    return out.toByteArray();
   }
 
   private static String resource(String name) {

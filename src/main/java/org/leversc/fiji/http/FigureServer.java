@@ -74,7 +74,7 @@ public final class FigureServer implements AutoCloseable {
     this.options = options;
     this.bodies = new RequestBodies(options.maxConcurrentBodies());
     this.opens = new OpenRequest(figure, options.openPolicy(), opener, shower);
-    this.browser = new BrowserView(figure);
+    this.browser = new BrowserView(figure, options.bodyIdleTimeoutMillis());
     this.app =
         Javalin.create(
             config -> {
@@ -291,7 +291,7 @@ public final class FigureServer implements AutoCloseable {
       throw HttpError.badRequest("empty body: a JSON value is required");
     }
     byte[] bytes;
-    try (RequestBodies.Permit p = bodies.enter()) {
+    try (RequestBodies.Permit p = bodies.enterJson()) {
       bytes = RequestBodies.readCapped(body(ctx, Long.MAX_VALUE), declared, options.maxJsonBytes());
     }
     return RequestBodies.parseJson(bytes);
@@ -394,7 +394,7 @@ public final class FigureServer implements AutoCloseable {
     Volume v;
     try (UploadBudget.Lease lease = uploads.lease()) {
       LoadfigRequest.Upload up;
-      try (RequestBodies.Permit p = bodies.enter()) {
+      try (RequestBodies.Permit p = bodies.enterUpload()) {
         up =
             LoadfigRequest.read(
                 in, ctx.contentType(), length, options.maxUploadBytes(), lease, time != null);
@@ -540,6 +540,9 @@ public final class FigureServer implements AutoCloseable {
       }
     }
     o.put("time", p.time());
+    if (p.failed() != null) {
+      o.put("failed", p.failed()); // values from the coarsest level, as the frame draws them
+    }
     json(ctx, o);
   }
 

@@ -183,7 +183,7 @@ final class MoviePanel extends JPanel {
         index + 1,
         k.seconds(),
         k.view().zoom(),
-        k.view().clipMode(),
+        k.view().clipMode().code(),
         rotation(k.view().worldRot()));
   }
 
