@@ -330,10 +330,14 @@ public final class MultiResolutionImage implements AutoCloseable {
 
   static final int SAMPLE_EDGE = 32;
 
+  /** How long opening waits for the level-0 sample at most. */
+  static final long SAMPLE_MILLIS = 3000;
+
   /**
    * A sample of level 0 of one channel spread over all of it: up to {@value #SAMPLE_BOXES}³ boxes
    * of {@value #SAMPLE_EDGE}³ voxels on a regular grid, at the first and last time points, read in
-   * parallel (a remote store's latency bounds it); a box that cannot be read is left out (NaN).
+   * parallel for at most {@value #SAMPLE_MILLIS} ms; a box that cannot be read by then is left out
+   * (NaN).
    */
   private static float[] level0Sample(MultiResolutionSource s, int c) {
     int[] d = s.dims(0);
@@ -362,21 +366,48 @@ public final class MultiResolutionImage implements AutoCloseable {
     }
     int per = edge[0] * edge[1] * edge[2];
     float[] out = new float[per * boxes.size()];
-    java.util.stream.IntStream.range(0, boxes.size())
-        .parallel()
-        .forEach(
-            b -> {
-              int[] box = boxes.get(b);
-              float[] buf = new float[per];
-              try {
-                s.read(0, box[0], c, new int[] {box[1], box[2], box[3]}, edge, buf);
-              } catch (IOException | RuntimeException e) {
-                // A damaged chunk costs its box of the sample, not the image: the bricks that
-                // need it report it when they are drawn.
-                java.util.Arrays.fill(buf, Float.NaN);
-              }
-              System.arraycopy(buf, 0, out, per * b, per);
+    // Read on daemon threads under a deadline: a slow store (or a read that never returns)
+    // costs the first look at most SAMPLE_MILLIS of the open, and boxes not read by then are
+    // left out; each box lands in its own array, so a late read writes nothing shared.
+    java.util.concurrent.atomic.AtomicReferenceArray<float[]> done =
+        new java.util.concurrent.atomic.AtomicReferenceArray<>(boxes.size());
+    java.util.concurrent.ExecutorService pool =
+        java.util.concurrent.Executors.newFixedThreadPool(
+            Math.min(BrickCache.DEFAULT_THREADS, boxes.size()),
+            r -> {
+              Thread th = new Thread(r, "leversc-sample-" + s.title());
+              th.setDaemon(true);
+              return th;
             });
+    for (int b = 0; b < boxes.size(); b++) {
+      int at = b;
+      pool.execute(
+          () -> {
+            int[] box = boxes.get(at);
+            float[] buf = new float[per];
+            try {
+              s.read(0, box[0], c, new int[] {box[1], box[2], box[3]}, edge, buf);
+              done.set(at, buf);
+            } catch (IOException | RuntimeException e) {
+              // A damaged chunk costs its box of the sample, not the image: the bricks that
+              // need it report it when they are drawn.
+            }
+          });
+    }
+    pool.shutdown();
+    try {
+      pool.awaitTermination(SAMPLE_MILLIS, java.util.concurrent.TimeUnit.MILLISECONDS);
+    } catch (InterruptedException e) {
+      Thread.currentThread().interrupt();
+    }
+    pool.shutdownNow();
+    java.util.Arrays.fill(out, Float.NaN);
+    for (int b = 0; b < boxes.size(); b++) {
+      float[] buf = done.get(b);
+      if (buf != null) {
+        System.arraycopy(buf, 0, out, per * b, per);
+      }
+    }
     return out;
   }
 
