@@ -251,7 +251,11 @@ public final class FigureState {
   private static List<ChannelParams> defaultChannels(Volume v) {
     List<ChannelParams> out = new ArrayList<>();
     for (ChannelInfo ci : v.channelInfo()) {
-      out.add(new ChannelParams(1, ci.dark(), 0.5, ci.bright(), ci.color(), true));
+      ChannelParams p = new ChannelParams(1, ci.dark(), 0.5, ci.bright(), ci.color(), true);
+      if (ci.lut() != null) {
+        p = p.withLut(ci.lut());
+      }
+      out.add(p.withLabels(ci.labels()));
     }
     return out;
   }

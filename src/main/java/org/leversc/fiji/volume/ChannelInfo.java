@@ -1,5 +1,7 @@
 package org.leversc.fiji.volume;
 
+import org.leversc.fiji.math.ColorMap;
+
 /**
  * What a volume says about one channel: its initial render parameters and how its stored values map
  * back to the source's own (raw) values (SPEC §2).
@@ -16,6 +18,9 @@ package org.leversc.fiji.volume;
  *     range fits the storage)
  * @param rangeFixed whether min and max were given (lbin {@code ValueRange}, 8-bit data) rather
  *     than measured, so that a replaced time point is clamped to them instead of widening them
+ * @param lut the colour map the source gives the channel (an ImageJ LUT that is not one colour's
+ *     ramp), or null for its solid colour
+ * @param labels whether the source marks the values as label ids (SPEC §4 "Label channels")
  */
 public record ChannelInfo(
     String name,
@@ -26,13 +31,35 @@ public record ChannelInfo(
     double max,
     int full,
     boolean exact,
-    boolean rangeFixed) {
+    boolean rangeFixed,
+    ColorMap lut,
+    boolean labels) {
 
   public ChannelInfo {
     color = color.clone();
     if (full < 1) {
       throw new IllegalArgumentException("full must be ≥ 1, got " + full);
     }
+  }
+
+  /** A channel shown in its solid colour, of intensities. */
+  public ChannelInfo(
+      String name,
+      double[] color,
+      double dark,
+      double bright,
+      double min,
+      double max,
+      int full,
+      boolean exact,
+      boolean rangeFixed) {
+    this(name, color, dark, bright, min, max, full, exact, rangeFixed, null, false);
+  }
+
+  /** The same channel with the source's colour map and label marking. */
+  public ChannelInfo withDisplay(ColorMap map, boolean labelIds) {
+    return new ChannelInfo(
+        name, color, dark, bright, min, max, full, exact, rangeFixed, map, labelIds);
   }
 
   /** A channel of 8-bit data passed through as it is: raw 0…255, v = raw / 255. */
@@ -60,6 +87,7 @@ public record ChannelInfo(
 
   /** The same channel with other initial levels. */
   public ChannelInfo withLevels(double newDark, double newBright) {
-    return new ChannelInfo(name, color, newDark, newBright, min, max, full, exact, rangeFixed);
+    return new ChannelInfo(
+        name, color, newDark, newBright, min, max, full, exact, rangeFixed, lut, labels);
   }
 }

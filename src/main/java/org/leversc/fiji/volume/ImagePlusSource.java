@@ -154,6 +154,69 @@ public final class ImagePlusSource implements VoxelSource {
     };
   }
 
+  /**
+   * An ImageJ LUT that is neither one colour's ramp (the channel's solid colour) nor a label LUT
+   * comes through as a custom map.
+   */
+  @Override
+  public org.leversc.fiji.math.ColorMap channelMap(int c) {
+    byte[][] t = lutBytes(c);
+    if (t == null || org.leversc.fiji.math.ColorMap.isRamp(t[0], t[1], t[2]) || labelChannel(c)) {
+      return null;
+    }
+    float[] rgb = new float[3 * 256];
+    for (int k = 0; k < 256; k++) {
+      for (int j = 0; j < 3; j++) {
+        rgb[3 * k + j] = (t[j][k] & 0xff) / 255f;
+      }
+    }
+    return org.leversc.fiji.math.ColorMap.custom(org.leversc.fiji.math.ColorMap.CUSTOM, rgb);
+  }
+
+  /**
+   * A label LUT (glasbey-type) on integer data marks the channel as labels: entry 0 black and
+   * neighbouring entries far apart in colour on average (a smooth LUT steps a few levels from one
+   * entry to the next, a label LUT about a hundred).
+   */
+  @Override
+  public boolean labelChannel(int c) {
+    byte[][] t = lutBytes(c);
+    if (t == null || imp.getBitDepth() == 32) {
+      return false;
+    }
+    if ((t[0][0] | t[1][0] | t[2][0]) != 0) {
+      return false;
+    }
+    long steps = 0;
+    for (int k = 1; k < 255; k++) {
+      for (int j = 0; j < 3; j++) {
+        steps += Math.abs((t[j][k + 1] & 0xff) - (t[j][k] & 0xff));
+      }
+    }
+    return steps / 254.0 > LABEL_LUT_STEP;
+  }
+
+  /**
+   * The mean colour step (summed over r, g, b) between LUT entries above which it is a label LUT.
+   */
+  static final double LABEL_LUT_STEP = 60;
+
+  /** The channel LUT's 256 entries per component, or null where there is none (RGB images). */
+  private byte[][] lutBytes(int c) {
+    if (rgb) {
+      return null;
+    }
+    LUT lut = lut(c);
+    if (lut == null || lut.getMapSize() != 256) {
+      return null;
+    }
+    byte[][] t = new byte[3][256];
+    lut.getReds(t[0]);
+    lut.getGreens(t[1]);
+    lut.getBlues(t[2]);
+    return t;
+  }
+
   @Override
   public double[] displayRange(int c) {
     if (rgb) {

@@ -351,7 +351,7 @@ public final class VolumeLoader {
       Mapping m = maps[c];
       double dark = relevel(ci.dark(), old[c], m);
       double bright = Math.max(dark, relevel(ci.bright(), old[c], m));
-      info.add(m.info(ci.name(), ci.color(), dark, bright));
+      info.add(m.info(ci.name(), ci.color(), dark, bright).withDisplay(ci.lut(), ci.labels()));
     }
     return v.withFrame(t, data[t], info, data);
   }
@@ -523,6 +523,24 @@ public final class VolumeLoader {
     byte[] bytes = out instanceof byte[] b ? b : null;
     short[] shorts = out instanceof short[] s ? s : null;
     float[] plane = new float[sx * sy];
+    if (source.labelChannel(c)) {
+      // Ids are not averaged: each stored voxel takes its bin's first voxel's id.
+      for (int z = 0; z < tz; z++) {
+        source.readPlane(t, c, zStart[z], plane);
+        for (int y = 0; y < ty; y++) {
+          for (int x = 0; x < tx; x++) {
+            int raw = map.store(finite(plane[xStart[x] + sx * yStart[y]]));
+            int at = offset + stride * (z * planeOut + x + tx * y);
+            if (bytes != null) {
+              bytes[at] = (byte) raw;
+            } else {
+              shorts[at] = (short) raw;
+            }
+          }
+        }
+      }
+      return;
+    }
     double[] acc = new double[planeOut];
     boolean identityXy = tx == sx && ty == sy;
     for (int z = 0; z < tz; z++) {
@@ -597,7 +615,8 @@ public final class VolumeLoader {
       }
     }
     String name = source.channelName(c);
-    return m.info(name != null ? name : "Channel " + (c + 1), color, dark, bright);
+    return m.info(name != null ? name : "Channel " + (c + 1), color, dark, bright)
+        .withDisplay(source.channelMap(c), source.labelChannel(c));
   }
 
   private static double clamp01(double v) {

@@ -92,6 +92,19 @@ public interface VoxelSource {
     return null;
   }
 
+  /**
+   * The channel's colour map where the source has one that is not a single colour's ramp (an ImageJ
+   * LUT such as Fire), or null (the default) for its solid colour.
+   */
+  default org.leversc.fiji.math.ColorMap channelMap(int c) {
+    return null;
+  }
+
+  /** Whether the channel's values are label ids (SPEC §4 "Label channels"); false by default. */
+  default boolean labelChannel(int c) {
+    return false;
+  }
+
   /** The channel's display range in data units, or null for the whole range. */
   default double[] displayRange(int c) {
     return null;

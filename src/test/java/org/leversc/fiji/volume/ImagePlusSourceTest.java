@@ -137,4 +137,56 @@ class ImagePlusSourceTest {
     assertEquals(0.2, c.dark(), 1e-12);
     assertEquals(0.8, c.bright(), 1e-12);
   }
+
+  private static LUT table(java.util.function.IntFunction<int[]> entry) {
+    byte[] r = new byte[256];
+    byte[] g = new byte[256];
+    byte[] b = new byte[256];
+    for (int k = 0; k < 256; k++) {
+      int[] e = entry.apply(k);
+      r[k] = (byte) e[0];
+      g[k] = (byte) e[1];
+      b[k] = (byte) e[2];
+    }
+    return new LUT(r, g, b);
+  }
+
+  @Test
+  void aLutThatIsNotOneColoursRampComesThroughAsACustomMap() {
+    ImagePlus imp = hyperstack("16-bit", 1, 2, 1);
+    // Black to red to yellow: no single colour's ramp.
+    imp.getProcessor()
+        .setLut(table(k -> new int[] {Math.min(255, 2 * k), Math.max(0, 2 * k - 255), 0}));
+    ImagePlusSource src = new ImagePlusSource(imp);
+    org.leversc.fiji.math.ColorMap map = src.channelMap(0);
+    assertEquals("custom", map.name());
+    assertArrayEquals(new double[] {1, 1 / 255.0, 0}, map.color(128 / 255.0, null), 1e-6);
+    assertFalse(src.labelChannel(0));
+    Volume v = ImagePlusSource.load(imp, LoadOptions.DEFAULT);
+    assertEquals(map, v.channelInfo().get(0).lut());
+    var state = org.leversc.fiji.params.FigureState.of(v);
+    assertEquals(map, state.render().get(0).lut());
+    // A ramp (ImageJ's Green) stays the channel's solid colour.
+    imp.getProcessor().setLut(LUT.createLutFromColor(Color.GREEN));
+    assertEquals(null, new ImagePlusSource(imp).channelMap(0));
+  }
+
+  @Test
+  void aLabelLutMakesTheChannelALabelChannel() {
+    ImagePlus imp = hyperstack("16-bit", 1, 2, 1);
+    java.util.Random rnd = new java.util.Random(3);
+    int[][] entries = new int[256][];
+    entries[0] = new int[] {0, 0, 0};
+    for (int k = 1; k < 256; k++) {
+      entries[k] = new int[] {rnd.nextInt(256), rnd.nextInt(256), rnd.nextInt(256)};
+    }
+    imp.getProcessor().setLut(table(k -> entries[k]));
+    ImagePlusSource src = new ImagePlusSource(imp);
+    assertTrue(src.labelChannel(0));
+    assertEquals(null, src.channelMap(0));
+    Volume v = ImagePlusSource.load(imp, LoadOptions.DEFAULT);
+    assertTrue(org.leversc.fiji.params.FigureState.of(v).render().get(0).labels());
+    imp.getProcessor().setLut(LUT.createLutFromColor(Color.WHITE));
+    assertFalse(new ImagePlusSource(imp).labelChannel(0));
+  }
 }

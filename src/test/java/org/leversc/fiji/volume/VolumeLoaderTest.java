@@ -246,4 +246,57 @@ class VolumeLoaderTest {
             (t, c, x, y, z) -> x);
     assertEquals(4, VolumeLoader.load(ok).sizeZ());
   }
+
+  @Test
+  void aDownsampledLabelChannelKeepsIdsInsteadOfAveragingThem() {
+    int n = 20;
+    VoxelSource labels =
+        new VoxelSource() {
+          public int sizeX() {
+            return n;
+          }
+
+          public int sizeY() {
+            return n;
+          }
+
+          public int sizeZ() {
+            return n;
+          }
+
+          public int channels() {
+            return 1;
+          }
+
+          public int frames() {
+            return 1;
+          }
+
+          public double[] voxelSize() {
+            return new double[] {1, 1, 1};
+          }
+
+          public void readPlane(int t, int c, int z, float[] dest) {
+            for (int i = 0; i < dest.length; i++) {
+              dest[i] = (i % n) < n / 2 ? 3 : 1000; // two ids side by side
+            }
+          }
+
+          public String channelName(int c) {
+            return "ids";
+          }
+
+          public boolean labelChannel(int c) {
+            return true;
+          }
+        };
+    Volume v = VolumeLoader.load(labels, LoadOptions.DEFAULT.withLimits(7, 1L << 30));
+    assertTrue(v.sizeX() < n, "downsampled");
+    java.util.Set<Double> ids = new java.util.TreeSet<>();
+    for (int x = 0; x < v.sizeX(); x++) {
+      ids.add(v.sourceValue(0, 0, x, 1, 1));
+    }
+    assertEquals(java.util.Set.of(3.0, 1000.0), ids);
+    assertTrue(v.channelInfo().get(0).labels());
+  }
 }
