@@ -55,6 +55,15 @@ public record PickResult(
         values[c] = normalized(v.channelInfo().get(c), raw[c]);
       }
     }
+    if (raw != null) {
+      // A label channel's value is an id: exact where stored exactly, else the nearest integer
+      // (storage of at most 256 distinct values at 8 bits keeps them apart).
+      for (int c = 0; c < raw.length && c < s.render().size(); c++) {
+        if (s.render().get(c).labels()) {
+          raw[c] = Math.rint(raw[c]);
+        }
+      }
+    }
     return new PickResult(pick.voxel(), pick.position().toArray(), pick.inside(), values, raw, t);
   }
 
