@@ -2,6 +2,7 @@ package org.leversc.fiji.ui;
 
 import java.awt.Color;
 import java.awt.Dimension;
+import java.awt.Graphics;
 import java.awt.GridBagConstraints;
 import java.awt.GridBagLayout;
 import java.awt.Insets;
@@ -13,6 +14,7 @@ import javax.swing.JColorChooser;
 import javax.swing.JLabel;
 import javax.swing.JPanel;
 import javax.swing.JSlider;
+import org.leversc.fiji.math.ColorMap;
 import org.leversc.fiji.params.ChannelParams;
 import org.leversc.fiji.params.FigureModel;
 import org.leversc.fiji.volume.ChannelInfo;
@@ -35,7 +37,19 @@ final class ChannelPanel extends JPanel {
   final JSlider dark = slider();
   final JSlider medium = slider();
   final JSlider bright = slider();
-  private final TransferPlot plot = new TransferPlot();
+  final TransferPlot plot = new TransferPlot();
+  final javax.swing.JComboBox<ColorMap> lut = new javax.swing.JComboBox<>();
+  final javax.swing.JSpinner gamma =
+      new javax.swing.JSpinner(new javax.swing.SpinnerNumberModel(1.0, 0.05, 10.0, 0.05));
+  final JCheckBox labels = new JCheckBox("labels");
+  final JLabel pickedId = new JLabel("id –");
+  final JButton hideId = new JButton("Hide");
+  final JButton onlyId = new JButton("Only");
+  final JButton allIds = new JButton("All");
+  private final JPanel mapRow = new JPanel(new java.awt.BorderLayout(4, 0));
+  private final JPanel labelRow =
+      new JPanel(new java.awt.FlowLayout(java.awt.FlowLayout.LEFT, 2, 0));
+  private Long picked;
   final JLabel darkRaw = new JLabel(" ");
   final JLabel brightRaw = new JLabel(" ");
   final JButton auto = new JButton("Auto");
@@ -90,6 +104,21 @@ final class ChannelPanel extends JPanel {
     autoRow.add(auto, java.awt.BorderLayout.WEST);
     autoRow.add(note, java.awt.BorderLayout.CENTER);
     add(autoRow, c);
+    c.gridy = 7;
+    buildMapRow();
+    add(mapRow, c);
+    c.gridy = 8;
+    buildLabelRow();
+    add(labelRow, c);
+    plot.setName("plot" + index);
+    plot.onDrag(
+        (level, v) -> {
+          switch (level) {
+            case "dark" -> editLevels(v, null);
+            case "bright" -> editLevels(null, v);
+            default -> edit(p -> p.withLevels(p.dark(), v, p.bright()));
+          }
+        });
     auto.addActionListener(
         e -> {
           if (autoLevels != null) {
@@ -131,6 +160,147 @@ final class ChannelPanel extends JPanel {
             edit(p -> p.withColor(rgbChosen));
           }
         });
+  }
+
+  /** The colour map chooser (each entry with a strip of its colours) and the gamma. */
+  private void buildMapRow() {
+    lut.setName("lut" + index);
+    gamma.setName("gamma" + index);
+    labels.setName("labels" + index);
+    lut.setToolTipText("colour map");
+    gamma.setToolTipText("gamma: the intensity is raised to this power");
+    labels.setToolTipText("the values are label ids, drawn as surfaces");
+    for (String n : ColorMap.names()) {
+      lut.addItem(ColorMap.named(n));
+    }
+    lut.setRenderer(new MapCell());
+    mapRow.add(lut, java.awt.BorderLayout.CENTER);
+    JPanel east = new JPanel(new java.awt.BorderLayout(2, 0));
+    east.add(new JLabel("γ"), java.awt.BorderLayout.WEST);
+    gamma.setPreferredSize(new Dimension(58, gamma.getPreferredSize().height));
+    east.add(gamma, java.awt.BorderLayout.CENTER);
+    east.add(labels, java.awt.BorderLayout.EAST);
+    mapRow.add(east, java.awt.BorderLayout.EAST);
+    lut.addActionListener(
+        e -> {
+          if (lut.getSelectedItem() instanceof ColorMap m) {
+            edit(p -> p.withLut(m));
+          }
+        });
+    gamma.addChangeListener(
+        e -> {
+          double g = ((Number) gamma.getValue()).doubleValue();
+          edit(p -> p.withGamma(g));
+        });
+    labels.addActionListener(
+        e -> {
+          boolean on = labels.isSelected();
+          edit(p -> p.withLabels(on));
+        });
+  }
+
+  /** A label channel's picked id, and hiding it, showing only it, or every id again. */
+  private void buildLabelRow() {
+    pickedId.setName("pickedId" + index);
+    hideId.setName("hideId" + index);
+    onlyId.setName("onlyId" + index);
+    allIds.setName("allIds" + index);
+    hideId.setToolTipText("hide the id last clicked in the view");
+    onlyId.setToolTipText("show only the id last clicked in the view");
+    allIds.setToolTipText("show every id");
+    labelRow.add(pickedId);
+    labelRow.add(hideId);
+    labelRow.add(onlyId);
+    labelRow.add(allIds);
+    hideId.addActionListener(
+        e -> {
+          if (picked != null) {
+            int id = (int) (long) picked;
+            edit(
+                p -> {
+                  int[] h = java.util.Arrays.copyOf(p.hiddenLabels(), p.hiddenLabels().length + 1);
+                  h[h.length - 1] = id;
+                  return p.withHiddenLabels(h);
+                });
+          }
+        });
+    onlyId.addActionListener(
+        e -> {
+          if (picked != null) {
+            int id = (int) (long) picked;
+            edit(p -> p.withSoloLabel(id));
+          }
+        });
+    allIds.addActionListener(e -> edit(p -> p.withHiddenLabels(null).withSoloLabel(null)));
+  }
+
+  /** The id a click in the view picked on this (label) channel. */
+  void picked(double raw) {
+    if (Double.isNaN(raw) || raw == 0) {
+      return;
+    }
+    picked = Math.round(raw);
+    pickedId.setText("id " + picked);
+    hideId.setEnabled(true);
+    onlyId.setEnabled(true);
+  }
+
+  /** A list entry: the map's name beside a strip of its colours (solid: the channel's ramp). */
+  private final class MapCell extends javax.swing.DefaultListCellRenderer {
+    private static final long serialVersionUID = 1L;
+    private transient ColorMap map;
+
+    @Override
+    public java.awt.Component getListCellRendererComponent(
+        javax.swing.JList<?> list, Object value, int i, boolean selected, boolean focus) {
+      super.getListCellRendererComponent(list, value, i, selected, focus);
+      map = value instanceof ColorMap m ? m : null;
+      setText(map == null ? "" : map.name());
+      setBorder(BorderFactory.createEmptyBorder(1, 56, 1, 2));
+      return this;
+    }
+
+    @Override
+    protected void paintComponent(Graphics g) {
+      super.paintComponent(g);
+      if (map == null) {
+        return;
+      }
+      double[] solid = current().color();
+      int h = getHeight();
+      for (int x = 0; x < 50; x++) {
+        double v = x / 49.0;
+        double[] c = map.color(v, solid);
+        double k = map.isSolid() ? v : 1;
+        g.setColor(new Color((float) (c[0] * k), (float) (c[1] * k), (float) (c[2] * k)));
+        g.drawLine(2 + x, 2, 2 + x, h - 3);
+      }
+    }
+  }
+
+  /**
+   * The channel's histogram behind its transfer function: counts of its stored values at time t
+   * over [0, 1] (every voxel where there are at most a million, else a lattice spread over the
+   * whole volume).
+   */
+  void histogram(org.leversc.fiji.volume.Volume v, int t) {
+    ChannelInfo ci = v.channelInfo().get(index);
+    long[] counts = new long[128];
+    long voxels = v.voxelsPerChannel();
+    int stride = (int) Math.max(1, voxels / 1_000_000);
+    for (long i = 0; i < voxels; i += stride) {
+      double value = Math.min(1, v.raw(t, index, (int) i) / (double) ci.full());
+      counts[Math.min(counts.length - 1, (int) (value * counts.length))]++;
+    }
+    histogramCounts = counts;
+    plot.histogram(counts, ReadoutFormat.raw(ci.min()), ReadoutFormat.raw(ci.max()));
+  }
+
+  private long[] histogramCounts = new long[0];
+
+  /** The histogram shown (tests). */
+  long[] histogramCounts() {
+    return histogramCounts.clone();
   }
 
   /**
@@ -214,6 +384,18 @@ final class ChannelPanel extends JPanel {
     }
   }
 
+  /** Selects the map, adding a custom one (an ImageJ LUT) to the list where it is not there. */
+  private void selectMap(ColorMap m) {
+    for (int i = 0; i < lut.getItemCount(); i++) {
+      if (lut.getItemAt(i).equals(m)) {
+        lut.setSelectedIndex(i);
+        return;
+      }
+    }
+    lut.addItem(m);
+    lut.setSelectedItem(m);
+  }
+
   /** Shows the model's values without echoing them back as edits. */
   void refresh(ChannelParams p) {
     updating = true;
@@ -229,6 +411,15 @@ final class ChannelPanel extends JPanel {
       brightRaw.setText(rawLevel(p.bright()));
       plot.show(p);
       levels.refresh(p);
+      selectMap(p.lut());
+      gamma.setValue(p.gamma());
+      labels.setSelected(p.labels());
+      labelRow.setVisible(p.labels());
+      lut.setEnabled(!p.labels());
+      gamma.setEnabled(!p.labels());
+      hideId.setEnabled(picked != null);
+      onlyId.setEnabled(picked != null);
+      allIds.setEnabled(p.hiddenLabels().length > 0 || p.soloLabel() != null);
     } finally {
       updating = false;
     }

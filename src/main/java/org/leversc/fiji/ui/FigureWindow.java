@@ -110,7 +110,13 @@ public final class FigureWindow extends JFrame {
     this.figure = figure;
     this.actions = actions;
     setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
-    area = new RenderArea(figure, actions::voxelClicked);
+    area =
+        new RenderArea(
+            figure,
+            pick -> {
+              labelsPicked(pick);
+              actions.voxelClicked(pick);
+            });
     buildToolbar();
     toolbar.addSeparator();
     overlayToggles = new OverlayToggles(figure.model(), toolbar);
@@ -352,6 +358,19 @@ public final class FigureWindow extends JFrame {
     }
   }
 
+  /** A click's ids go to the label channels' panels (to hide or show only that id). */
+  private void labelsPicked(PickResult pick) {
+    if (pick == null || pick.raw() == null) {
+      return;
+    }
+    java.util.List<org.leversc.fiji.params.ChannelParams> render = figure.state().render();
+    for (int c = 0; c < channels.size() && c < pick.raw().length && c < render.size(); c++) {
+      if (render.get(c).labels()) {
+        channels.get(c).picked(pick.raw()[c]);
+      }
+    }
+  }
+
   private void rebuildChannels(Volume v) {
     shownVolume = v;
     sidebar.removeAll();
@@ -363,6 +382,7 @@ public final class FigureWindow extends JFrame {
         p.describe(
             v.channelInfo().get(c),
             () -> AutoLevels.of(v, figure.state().view().time(), ch, AutoLevels.SATURATED_PERCENT));
+        p.histogram(v, figure.state().view().time());
         channels.add(p);
         sidebar.add(p);
       }
