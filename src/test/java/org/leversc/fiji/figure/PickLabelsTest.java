@@ -29,8 +29,8 @@ class PickLabelsTest {
     Set<Double> ids = new HashSet<>();
     for (int j = 0; j < 48; j += 3) {
       for (int i = 0; i < 64; i += 3) {
-        PickResult p = PickResult.of(a, 64, 48, i + 0.5, j + 0.5);
-        PickResult q = PickResult.of(b, 64, 48, i + 0.5, j + 0.5);
+        PickResult p = PickResult.of(a, null, 64, 48, i + 0.5, j + 0.5);
+        PickResult q = PickResult.of(b, null, 64, 48, i + 0.5, j + 0.5);
         if (p.raw() == null) {
           continue;
         }
