@@ -215,7 +215,8 @@ class Viewer:
         """What the viewer says about itself and its image (``/info``)."""
         return self._get("/info")
 
-    def show(self, image, voxel_size=(1.0, 1.0, 1.0), names=None, axes=None, levels="auto"):
+    def show(self, image, voxel_size=(1.0, 1.0, 1.0), names=None, axes=None, levels="auto",
+             labels=None):
         """Shows an array: (t, c, z, y, x), (c, z, y, x) or (z, y, x), or any layout named by
         ``axes`` (e.g. ``"tzyx"``; an xarray's own ``dims`` are used where it has them).
 
@@ -226,8 +227,15 @@ class Viewer:
         other lazy array is read and sent one time point at a time (``/loadfig?time=t``), never
         as a whole. ``levels="auto"`` sets each channel's dark and bright from its histogram
         (ImageJ's Auto: 0.35 % saturated); ``levels=None`` keeps the viewer's defaults.
+        ``labels`` shows label images (SPEC §4 "Label channels": a colour per id, drawn as
+        the surfaces of the labelled regions, never interpolated): an integer array of the
+        image's (z, y, x) or (t, z, y, x) shape is added as a last channel of ids (a
+        segmentation beside its image), or a channel index, a list of indices or a list of
+        one bool per channel marks channels of ``image`` itself as labels.
         Returns the viewer's description of the image.
         """
+        if labels is not None and hasattr(labels, "shape") and np.ndim(labels) >= 3:
+            return self._show_with_labels(image, labels, voxel_size, names, axes, levels)
         axes = axes_of(image, axes)
         n = sizes(image, axes)
         t_count, c, z, y, x = (n[a] for a in "tczyx")
@@ -240,6 +248,7 @@ class Viewer:
             raise ValueError(f"voxel_size must be three numbers > 0, got {voxel_size}")
         if levels not in ("auto", None):
             raise ValueError(f'levels must be "auto" or None, got {levels!r}')
+        label_channels = _label_channels(labels, c)
         lazy = is_lazy(image)
         source = image if lazy else np.asarray(image)
         dtype = np.dtype(source.dtype)
@@ -276,7 +285,40 @@ class Viewer:
         self._encoding = enc
         if levels == "auto":
             self._auto_levels(hist, img)
+        self._label_channels = label_channels
+        if label_channels:
+            self._post("/renderParams", [{"labels": True, "alpha": 1.0} if i in label_channels
+                                         else {} for i in range(max(label_channels) + 1)])
         return img
+
+    def _show_with_labels(self, image, labels, voxel_size, names, axes, levels):
+        """An image and a labels array of its shape as one image, the ids its last channel."""
+        if is_lazy(image) or is_lazy(labels):
+            raise TypeError("labels= as an array needs in-memory arrays; for a lazy image, "
+                            "add the ids as a channel and pass labels=<that channel's index>")
+        axes = axes_of(image, axes)
+        n = sizes(image, axes)
+        t_count, c = n["t"], n["c"]
+        ids = np.asarray(labels)
+        if not (np.issubdtype(ids.dtype, np.integer) or ids.dtype == np.bool_):
+            raise TypeError(f"labels must be an integer array of ids, got dtype {ids.dtype}")
+        spatial = (n["z"], n["y"], n["x"])
+        if ids.shape == spatial:
+            ids = np.broadcast_to(ids, (t_count,) + spatial)
+        elif ids.shape != (t_count,) + spatial:
+            raise ValueError(f"labels has shape {ids.shape}; the image's (z, y, x) is {spatial}"
+                             + (f" and (t, z, y, x) {(t_count,) + spatial}" if t_count > 1 else ""))
+        points = np.stack([time_point(image, axes, t) for t in range(t_count)])
+        dtype = np.result_type(points.dtype, ids.dtype)
+        if dtype == np.bool_:
+            dtype = np.uint8
+        both = np.concatenate([points.astype(dtype, copy=False),
+                               ids[:, None].astype(dtype, copy=False)], axis=1)
+        if names is None:
+            names = [f"Channel {i + 1}" for i in range(c)]
+        names = list(names) + ["labels"]
+        return self.show(both, voxel_size=voxel_size, names=names, axes="tczyx", levels=levels,
+                         labels=[c])
 
     def open(self, path_or_url):
         """Opens a multiresolution image by path or URL (``POST /open``, SPEC §2a): an
@@ -463,6 +505,9 @@ class Viewer:
         enc = getattr(self, "_encoding", None)
         if enc is not None and p.get("raw") is not None:
             p["raw"] = enc.decode(p["raw"])
+            for i in getattr(self, "_label_channels", ()):
+                if i < len(p["raw"]) and p["raw"][i] is not None:
+                    p["raw"][i] = int(round(p["raw"][i]))  # an id
         return p
 
     def movie(self, path, fps=10, width=None, height=None):
@@ -539,3 +584,25 @@ class Viewer:
 
     def __repr__(self):
         return f"Viewer(figure={self.figure}, url={self.url!r})"
+
+
+def _label_channels(labels, channels):
+    """The channel indices ``labels=`` marks: None, an index, indices, or one bool a channel."""
+    if labels is None or labels is False:
+        return []
+    if labels is True:
+        return list(range(channels))
+    if isinstance(labels, (int, np.integer)) and not isinstance(labels, bool):
+        marked = [int(labels)]
+    else:
+        items = list(labels)
+        if items and all(isinstance(b, (bool, np.bool_)) for b in items):
+            if len(items) != channels:
+                raise ValueError(f"{len(items)} labels flags for {channels} channels")
+            marked = [i for i, b in enumerate(items) if b]
+        else:
+            marked = [int(i) for i in items]
+    for i in marked:
+        if not 0 <= i < channels:
+            raise ValueError(f"labels names channel {i}; the image has {channels}")
+    return sorted(set(marked))
