@@ -138,6 +138,9 @@ public final class MultiResolutionImage implements AutoCloseable {
       String name = m.name() != null && !m.name().isBlank() ? m.name() : "Channel " + (c + 1);
       ChannelInfo ci =
           StoredVolumes.channel16(name, color, dark, bright, min, max, source.integer());
+      if (m.labels()) {
+        ci = ci.withDisplay(null, true);
+      }
       info.add(ci);
       DoubleToIntFunction store = StoredVolumes.storing(ci);
       int g = ChannelLayout.group(c);

@@ -10,9 +10,21 @@ package org.leversc.fiji.volume.multires;
  * @param max the raw value that normalizes to 1 ({@code window.max}), or NaN
  * @param start the initial dark level as a raw value ({@code window.start}), or NaN
  * @param end the initial bright level as a raw value ({@code window.end}), or NaN
+ * @param labels whether the values are label ids (an OME-Zarr {@code labels} image)
  */
 public record SourceChannel(
-    String name, double[] color, double min, double max, double start, double end) {
+    String name, double[] color, double min, double max, double start, double end, boolean labels) {
+
+  /** A channel of intensities. */
+  public SourceChannel(
+      String name, double[] color, double min, double max, double start, double end) {
+    this(name, color, min, max, start, end, false);
+  }
+
+  /** A channel of label ids, named. */
+  public static SourceChannel labelIds(String name) {
+    return new SourceChannel(name, null, Double.NaN, Double.NaN, Double.NaN, Double.NaN, true);
+  }
 
   public SourceChannel {
     color = color == null ? null : color.clone();

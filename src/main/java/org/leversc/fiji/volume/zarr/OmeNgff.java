@@ -64,6 +64,19 @@ public final class OmeNgff {
     return multiscales(store, group, meta);
   }
 
+  /**
+   * Reads the multiscale image of a group below the root (a label image, {@code labels/NAME}).
+   *
+   * @throws IOException where the group holds no multiscales
+   */
+  public static OmeNgffImage readGroup(ZarrStore store, String group) throws IOException {
+    NodeAttributes meta = attributes(store, group);
+    if (meta == null || !meta.attrs.has("multiscales")) {
+      throw new IOException("no OME-Zarr multiscales at " + store.describe(group));
+    }
+    return multiscales(store, group, meta);
+  }
+
   private static NodeAttributes attributes(ZarrStore store, String group) throws IOException {
     String v2 = ZarrArray.join(group, ".zattrs");
     JsonNode attrs = ZarrJson.read(store, v2);

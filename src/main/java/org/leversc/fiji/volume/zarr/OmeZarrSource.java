@@ -45,6 +45,12 @@ public final class OmeZarrSource implements MultiResolutionSource {
   private final List<SourceChannel> channelInfo;
   private final boolean integer;
 
+  /** The image's label images ({@code labels} group), read as its last channels. */
+  private final List<OmeZarrSource> labelImages;
+
+  /** The image's own channels (before its label images). */
+  private final int ownChannels;
+
   private OmeZarrSource(ZarrStore store, String title, List<ZarrArray> arrays, OmeNgffImage image)
       throws IOException {
     this.store = store;
@@ -115,7 +121,83 @@ public final class OmeZarrSource implements MultiResolutionSource {
       allInteger &= a.dtype().integer();
     }
     this.integer = allInteger;
+    this.labelImages = List.of();
+    this.ownChannels = channels;
   }
+
+  /**
+   * {@code image} with its label images as further channels, one each (SPEC §4 "Label channels": an
+   * OME-Zarr {@code labels} group, as the ome-zarr library writes it).
+   */
+  private OmeZarrSource(OmeZarrSource image, List<OmeZarrSource> labels, List<String> names) {
+    store = image.store;
+    title = image.title;
+    arrays = image.arrays;
+    this.image = image.image;
+    axisOf = image.axisOf;
+    dims = image.dims;
+    voxelSizes = image.voxelSizes;
+    translations = image.translations;
+    units = image.units;
+    frames = image.frames;
+    ownChannels = image.channels;
+    channels = image.channels + labels.size();
+    List<SourceChannel> info = new ArrayList<>(image.channelInfo);
+    for (String n : names) {
+      info.add(SourceChannel.labelIds(n));
+    }
+    channelInfo = List.copyOf(info);
+    boolean allInteger = image.integer;
+    for (OmeZarrSource l : labels) {
+      allInteger &= l.integer;
+    }
+    integer = allInteger;
+    labelImages = List.copyOf(labels);
+  }
+
+  /**
+   * The label images of {@code image} that can be drawn with it: a multiscale image of one channel
+   * with at least as many levels, each of the same X, Y, Z, and one time point or as many as the
+   * image; others are left out (labels are an extra, never a reason not to show the image).
+   */
+  private static OmeZarrSource withLabels(
+      OmeZarrSource image, ZarrStore store, LoaderCache<String, byte[]> cache) {
+    List<OmeZarrSource> found = new ArrayList<>();
+    List<String> names = new ArrayList<>();
+    for (String name : image.image.labels()) {
+      String group = ZarrArray.join(ZarrArray.join(image.image.group(), "labels"), name);
+      try {
+        OmeNgffImage li = OmeNgff.readGroup(store, group);
+        List<ZarrArray> arrays = new ArrayList<>();
+        for (ZarrArrayMetadata level : li.levels()) {
+          arrays.add(new ZarrArray(store, level, cache));
+        }
+        OmeZarrSource l = new OmeZarrSource(store, name, arrays, li);
+        boolean fits =
+            l.channels == 1
+                && l.levels() >= image.levels()
+                && (l.frames == 1 || l.frames == image.frames);
+        for (int k = 0; fits && k < image.levels(); k++) {
+          fits = Arrays.equals(l.dims[k], image.dims[k]);
+        }
+        if (fits) {
+          found.add(l);
+          names.add(name);
+        } else {
+          LOG.warning(
+              "the label image "
+                  + name
+                  + " does not match the image's levels, channels or time points; left out");
+        }
+      } catch (IOException | RuntimeException e) {
+        LOG.warning("the label image " + name + " cannot be read, left out: " + e.getMessage());
+      }
+    }
+    return found.isEmpty() ? image : new OmeZarrSource(image, found, names);
+  }
+
+  private static final java.util.logging.Logger LOG =
+      java.util.logging.Logger.getLogger(OmeZarrSource.class.getName());
 
   private long size(long[] shape, char role) {
     int axis = axisOf[ROLES.indexOf(role)];
@@ -184,7 +266,9 @@ public final class OmeZarrSource implements MultiResolutionSource {
     for (ZarrArrayMetadata level : image.levels()) {
       arrays.add(new ZarrArray(store, level, cache));
     }
-    return new OmeZarrSource(store, image.name() == null ? title : image.name(), arrays, image);
+    OmeZarrSource source =
+        new OmeZarrSource(store, image.name() == null ? title : image.name(), arrays, image);
+    return image.labels().isEmpty() ? source : withLabels(source, store, cache);
   }
 
   private static String stripSlash(String s) {
@@ -277,6 +361,11 @@ public final class OmeZarrSource implements MultiResolutionSource {
   public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
       throws IOException {
     Boxes.check(this, level, time, channel, min, size, out);
+    if (channel >= ownChannels) {
+      OmeZarrSource l = labelImages.get(channel - ownChannels);
+      l.read(level, Math.min(time, l.frames - 1), 0, min, size, out);
+      return;
+    }
     ZarrArray array = arrays.get(level);
     int n = array.shape().length;
     long[] amin = new long[n];
