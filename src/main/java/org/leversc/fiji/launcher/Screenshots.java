@@ -91,6 +91,42 @@ public final class Screenshots {
     System.out.println("wrote " + file);
   }
 
+  /** Generated nuclei with their labels drawn as label surfaces, in a window of their own. */
+  private static void labelsShot(LeverscService lsc, Path file) throws Exception {
+    LeverscFigure f =
+        lsc.show(
+            org.leversc.fiji.volume.ImagePlusExport.toImagePlus(
+                new org.leversc.fiji.volume.SampleNuclei(), "Nuclei and their labels"),
+            3);
+    FigureWindow w = f.window();
+    SwingUtilities.invokeAndWait(
+        () -> {
+          w.setLocation(0, 0);
+          w.setSize(1280, 700);
+          w.validate();
+        });
+    f.figure()
+        .model()
+        .update(
+            s ->
+                s.withChannel(0, s.render().get(0).withAlpha(0.35))
+                    .withChannel(1, s.render().get(1).withLabels(true).withAlpha(1))
+                    .withView(
+                        s.view()
+                            .withZoom(0.3)
+                            .withClipMode(1)
+                            .withWorldRot(
+                                Mat3.rotation(0, 1, 0, Math.toRadians(30))
+                                    .times(Mat3.rotation(1, 0, 0, Math.toRadians(-35)))
+                                    .toColumnMajor4x4())));
+    w.renderArea().surface().nextPaintedFrame().get(60, TimeUnit.SECONDS);
+    Thread.sleep(500);
+    Rectangle[] bounds = new Rectangle[1];
+    SwingUtilities.invokeAndWait(() -> bounds[0] = w.getBounds());
+    ImageIO.write(new Robot().createScreenCapture(bounds[0]), "png", file.toFile());
+    System.out.println("wrote " + file);
+  }
+
   /** Clicks the first button under {@code c} labelled {@code text}. */
   private static boolean click(Container c, String text) {
     for (Component k : c.getComponents()) {
@@ -151,6 +187,7 @@ public final class Screenshots {
       System.out.println("wrote " + out.resolve(names[mode]));
     }
     movieShot(f, w, out.resolve("window-movie.png"));
+    labelsShot(lsc, out.resolve("window-labels.png"));
     if (pyramid != null) {
       pyramidShot(lsc, pyramid, out.resolve("window-big-pyramid.png"));
     }
