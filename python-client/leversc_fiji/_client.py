@@ -216,7 +216,7 @@ class Viewer:
         return self._get("/info")
 
     def show(self, image, voxel_size=None, names=None, axes=None, levels="auto", scale=None,
-             unit=None):
+             unit=None, labels=None):
         """Shows an array: (t, c, z, y, x) or (z, y, x), a (c, z, y, x) array whose channels
         are named (``names``) or have one axis of length 1, or any layout named by ``axes``
         (e.g. ``"tzyx"``, ``"czyx"``; an xarray's own ``dims`` are used where it has them).
@@ -241,7 +241,14 @@ class Viewer:
         ``levels="auto"`` (or None) leaves the render settings to the viewer's first look
         (SPEC §2: dark at the background, bright near the top of the histogram, an opacity at
         which rays do not saturate); ``levels=(low, high)`` sets every channel's dark and
-        bright at those values of the array. Returns the viewer's description of the image.
+        bright at those values of the array.
+
+        ``labels`` shows label images (SPEC §4 "Label channels": a colour per id, drawn as
+        the surfaces of the labelled regions, never interpolated): an integer array of the
+        image's (z, y, x) or (t, z, y, x) shape is added as a last channel of ids (a
+        segmentation beside its image), or a channel index, a list of indices or a list of
+        one bool per channel marks channels of ``image`` itself as labels.
+        Returns the viewer's description of the image.
         """
         if scale is not None and voxel_size is not None:
             raise ValueError("give voxel_size (x, y, z) or scale (z, y, x), not both")
@@ -251,6 +258,8 @@ class Viewer:
             voxel_size = tuple(scale)[::-1]
         if voxel_size is None:
             voxel_size = (1.0, 1.0, 1.0)
+        if labels is not None and hasattr(labels, "shape") and np.ndim(labels) >= 3:
+            return self._show_with_labels(image, labels, voxel_size, names, axes, levels, unit)
         axes = axes_of(image, axes, channels=None if names is None else len(list(names)))
         n = sizes(image, axes)
         t_count, c, z, y, x = (n[a] for a in "tczyx")
@@ -266,6 +275,7 @@ class Viewer:
             raise ValueError(f'levels must be "auto", None or (low, high), got {levels!r}')
         if unit is not None and (not isinstance(unit, str) or not unit.strip()):
             raise ValueError(f"unit must be a unit name such as \"µm\" or \"nm\", got {unit!r}")
+        label_channels = _label_channels(labels, c)
         lazy = is_lazy(image)
         source = image if lazy else np.asarray(image)
         dtype = np.dtype(source.dtype)
@@ -308,7 +318,40 @@ class Viewer:
                 stacklevel=2)
         if isinstance(levels, (tuple, list)):
             self._set_levels(float(levels[0]), float(levels[1]), img)
+        self._label_channels = label_channels
+        if label_channels:
+            self._post("/renderParams", [{"labels": True, "alpha": 1.0} if i in label_channels
+                                         else {} for i in range(max(label_channels) + 1)])
         return img
+
+    def _show_with_labels(self, image, labels, voxel_size, names, axes, levels, unit):
+        """An image and a labels array of its shape as one image, the ids its last channel."""
+        if is_lazy(image) or is_lazy(labels):
+            raise TypeError("labels= as an array needs in-memory arrays; for a lazy image, "
+                            "add the ids as a channel and pass labels=<that channel's index>")
+        axes = axes_of(image, axes)
+        n = sizes(image, axes)
+        t_count, c = n["t"], n["c"]
+        ids = np.asarray(labels)
+        if not (np.issubdtype(ids.dtype, np.integer) or ids.dtype == np.bool_):
+            raise TypeError(f"labels must be an integer array of ids, got dtype {ids.dtype}")
+        spatial = (n["z"], n["y"], n["x"])
+        if ids.shape == spatial:
+            ids = np.broadcast_to(ids, (t_count,) + spatial)
+        elif ids.shape != (t_count,) + spatial:
+            raise ValueError(f"labels has shape {ids.shape}; the image's (z, y, x) is {spatial}"
+                             + (f" and (t, z, y, x) {(t_count,) + spatial}" if t_count > 1 else ""))
+        points = np.stack([time_point(image, axes, t) for t in range(t_count)])
+        dtype = np.result_type(points.dtype, ids.dtype)
+        if dtype == np.bool_:
+            dtype = np.uint8
+        both = np.concatenate([points.astype(dtype, copy=False),
+                               ids[:, None].astype(dtype, copy=False)], axis=1)
+        if names is None:
+            names = [f"Channel {i + 1}" for i in range(c)]
+        names = list(names) + ["labels"]
+        return self.show(both, voxel_size=voxel_size, names=names, axes="tczyx", levels=levels,
+                         unit=unit, labels=[c])
 
     def open(self, path_or_url):
         """Opens a multiresolution image by path or URL (``POST /open``, SPEC §2a): an
@@ -487,8 +530,14 @@ class Viewer:
         ``{"voxel": [x, y, z], "inside": bool, "time": t, "values": [...], "raw": [...],
         "position": [...]}``; ``values`` normalized to [0, 1], ``raw`` the array's own values
         as the viewer answers them (``show`` sends how to map its codes back: exact for
-        integers, within one 16-bit step of the channel's range for floats; bool as 0/255)."""
-        return self._get("/pick", x=x, y=y)
+        integers, within one 16-bit step of the channel's range for floats; bool as 0/255);
+        a label channel's raw value is its id, an int."""
+        p = self._get("/pick", x=x, y=y)
+        if p.get("raw") is not None:
+            for i in getattr(self, "_label_channels", ()):
+                if i < len(p["raw"]) and p["raw"][i] is not None:
+                    p["raw"][i] = int(round(p["raw"][i]))  # an id
+        return p
 
     def movie(self, path, fps=10, width=None, height=None):
         """A :class:`~leversc_fiji.Movie` that writes frames of this figure to ``path``
@@ -564,3 +613,25 @@ class Viewer:
 
     def __repr__(self):
         return f"Viewer(figure={self.figure}, url={self.url!r})"
+
+
+def _label_channels(labels, channels):
+    """The channel indices ``labels=`` marks: None, an index, indices, or one bool a channel."""
+    if labels is None or labels is False:
+        return []
+    if labels is True:
+        return list(range(channels))
+    if isinstance(labels, (int, np.integer)) and not isinstance(labels, bool):
+        marked = [int(labels)]
+    else:
+        items = list(labels)
+        if items and all(isinstance(b, (bool, np.bool_)) for b in items):
+            if len(items) != channels:
+                raise ValueError(f"{len(items)} labels flags for {channels} channels")
+            marked = [i for i, b in enumerate(items) if b]
+        else:
+            marked = [int(i) for i in items]
+    for i in marked:
+        if not 0 <= i < channels:
+            raise ValueError(f"labels names channel {i}; the image has {channels}")
+    return sorted(set(marked))

@@ -1,5 +1,7 @@
 package org.leversc.fiji.volume;
 
+import org.leversc.fiji.math.ColorMap;
+
 /**
  * What a volume says about one channel: its initial render parameters and how its stored values map
  * back to the source's own (raw) values (SPEC §2).
@@ -17,6 +19,9 @@ package org.leversc.fiji.volume;
  * @param rangeFixed whether min and max were given (lbin {@code ValueRange}, 8-bit data) rather
  *     than measured, so that a replaced time point is clamped to them instead of widening them
  * @param alpha initial opacity in (0, 1]: 1, or the first look's (SPEC §2, {@link AutoLevels})
+ * @param lut the colour map the source gives the channel (an ImageJ LUT that is not one colour's
+ *     ramp), or null for its solid colour
+ * @param labels whether the source marks the values as label ids (SPEC §4 "Label channels")
  */
 public record ChannelInfo(
     String name,
@@ -28,7 +33,9 @@ public record ChannelInfo(
     int full,
     boolean exact,
     boolean rangeFixed,
-    double alpha) {
+    double alpha,
+    ColorMap lut,
+    boolean labels) {
 
   public ChannelInfo {
     color = color.clone();
@@ -52,6 +59,27 @@ public record ChannelInfo(
       boolean exact,
       boolean rangeFixed) {
     this(name, color, dark, bright, min, max, full, exact, rangeFixed, 1);
+  }
+
+  /** A channel of intensities in its solid colour. */
+  public ChannelInfo(
+      String name,
+      double[] color,
+      double dark,
+      double bright,
+      double min,
+      double max,
+      int full,
+      boolean exact,
+      boolean rangeFixed,
+      double alpha) {
+    this(name, color, dark, bright, min, max, full, exact, rangeFixed, alpha, null, false);
+  }
+
+  /** The same channel with the source's colour map and label marking. */
+  public ChannelInfo withDisplay(ColorMap map, boolean labelIds) {
+    return new ChannelInfo(
+        name, color, dark, bright, min, max, full, exact, rangeFixed, alpha, map, labelIds);
   }
 
   /** A channel of 8-bit data passed through as it is: raw 0…255, v = raw / 255. */
@@ -80,12 +108,23 @@ public record ChannelInfo(
   /** The same channel with other initial levels. */
   public ChannelInfo withLevels(double newDark, double newBright) {
     return new ChannelInfo(
-        name, color, newDark, newBright, min, max, full, exact, rangeFixed, alpha);
+        name, color, newDark, newBright, min, max, full, exact, rangeFixed, alpha, lut, labels);
   }
 
   /** The same channel with the initial levels and opacity of a first look. */
   public ChannelInfo withLook(AutoLevels.Look look) {
     return new ChannelInfo(
-        name, color, look.dark(), look.bright(), min, max, full, exact, rangeFixed, look.alpha());
+        name,
+        color,
+        look.dark(),
+        look.bright(),
+        min,
+        max,
+        full,
+        exact,
+        rangeFixed,
+        look.alpha(),
+        lut,
+        labels);
   }
 }
