@@ -115,7 +115,7 @@ public final class Screenshots {
                     .withView(
                         s.view()
                             .withZoom(0.3)
-                            .withClipMode(1)
+                            .withClipMode(ClipMode.BEHIND_PLANE)
                             .withWorldRot(
                                 Mat3.rotation(0, 1, 0, Math.toRadians(30))
                                     .times(Mat3.rotation(1, 0, 0, Math.toRadians(-35)))
