@@ -34,6 +34,7 @@ class FigureConcurrencyTest {
     volatile CountDownLatch gate = new CountDownLatch(0);
     final List<Integer> widths = java.util.Collections.synchronizedList(new ArrayList<>());
     final AtomicInteger started = new AtomicInteger();
+    volatile int drawing; // the width of the frame being drawn (or last drawn)
 
     public String description() {
       return "gated cpu";
@@ -44,6 +45,7 @@ class FigureConcurrencyTest {
     }
 
     public Frame render(Scene scene) {
+      drawing = scene.width();
       started.incrementAndGet();
       try {
         gate.await(30, TimeUnit.SECONDS);
@@ -115,10 +117,13 @@ class FigureConcurrencyTest {
         assertThrows(FigureBusyException.class, () -> figure.capture(60, 30));
     assertTrue(System.nanoTime() - t0 < 1_000_000_000L, "refused at once");
     assertTrue(busy.getMessage().contains("captures waiting"), busy.getMessage());
-    Future<Frame> joined = pool.submit(() -> figure.capture(31, 30)); // identical: joins
+    awaitStarted(1);
+    int drawing = renderer.drawing; // a capture being drawn takes no one else
+    int same = drawing == 31 ? 32 : 31;
+    Future<Frame> joined = pool.submit(() -> figure.capture(same, 30)); // identical: joins
     awaitWaiting(Figure.MAX_QUEUED_CAPTURES + 1); // joined before the renderer moves on
     renderer.gate.countDown();
-    assertEquals(31, joined.get(30, TimeUnit.SECONDS).width());
+    assertEquals(same, joined.get(30, TimeUnit.SECONDS).width());
     for (Future<Frame> f : waiting) {
       assertEquals(30, f.get(30, TimeUnit.SECONDS).height());
     }
