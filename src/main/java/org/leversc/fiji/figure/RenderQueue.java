@@ -96,6 +96,7 @@ final class RenderQueue {
   private volatile double previewScale = 1;
   private volatile long watchedAt = System.nanoTime() - 2 * WATCH_NANOS;
   private volatile boolean closed;
+  private volatile boolean bricksLeft; // the last frame rendered left loaded bricks to upload
 
   RenderQueue(
       String name,
@@ -274,7 +275,8 @@ final class RenderQueue {
       throw new IllegalArgumentException(
           "width and height must be 1…" + max + ", got " + width + "×" + height);
     }
-    watchedAt = System.nanoTime();
+    // Not "watched": this client waits for its own size, never the view's frame, so drawing the
+    // view on each change would be work nobody sees (a browser view's previews during a drag).
     if (Thread.currentThread() == thread) {
       return renderNow(target.get().state(), width, height);
     }
@@ -409,7 +411,9 @@ final class RenderQueue {
       if (r != null && !r.complete() && System.nanoTime() < job.giveUpAt && !closed) {
         job.result = r.frame(); // the preview so far; drawn again as bricks arrive
         job.started = false;
-        job.awaitingBricks = arrivals == arrivedBefore; // else some came while it was drawn
+        // Drawn again at once where bricks came while it was drawn, or where the renderer left
+        // loaded bricks for the next frame (its upload budget was spent); else when more arrive.
+        job.awaitingBricks = arrivals == arrivedBefore && !bricksLeft;
         return;
       }
       captures.remove(job);
@@ -508,7 +512,7 @@ final class RenderQueue {
    * spent).
    */
   private void redrawIfBricksCame(Capture drawn, long arrivedBefore) {
-    if (!drawn.complete() && (arrivals != arrivedBefore || !drawn.frame().allBricksDrawn())) {
+    if (!drawn.complete() && (arrivals != arrivedBefore || bricksLeft)) {
       requestDraw();
     }
   }
@@ -548,6 +552,7 @@ final class RenderQueue {
     Scene scene = planner.scene(s, w, h);
     if (scene != null) {
       Frame drawn = renderer.render(scene);
+      bricksLeft = scene.plan() != null && scene.plan().deferred() > 0;
       boolean complete = BrickPlanner.complete(scene) && drawn.allBricksDrawn();
       return new Capture(Overlays.draw(drawn, s), complete); // overlays on GL and CPU alike
     }

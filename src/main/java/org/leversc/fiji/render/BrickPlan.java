@@ -11,16 +11,18 @@ import org.leversc.fiji.volume.multires.BrickView;
  * hold, and the bytes of bricks it may upload for this one frame (what does not fit is drawn from
  * the in-core volume, the frame says so, and the next frame goes on).
  *
- * <p>The one bytes-per-brick formula is {@link #brickBytes}; the selection's cap, the GPU pool's
- * slots and its per-frame upload count all use it.
+ * <p>Bricks are counted in bytes with the one formula, {@link BrickGrid#brickBytes}: the
+ * selection's cap, the GPU pool's slots and its per-frame upload count all use it.
  */
 public final class BrickPlan {
 
   /** GPU pool budget where none is set: 1 GiB (SPEC §2a's default). */
-  public static final long DEFAULT_GPU_BYTES = 1L << 30;
+  public static final long DEFAULT_GPU_BYTES =
+      org.leversc.fiji.volume.multires.CacheBudgets.DEFAULT_GPU_BYTES;
 
   /** Bytes of bricks one frame uploads at most, by default. */
-  public static final long DEFAULT_UPLOAD_BYTES = 64L << 20;
+  public static final long DEFAULT_UPLOAD_BYTES =
+      org.leversc.fiji.volume.multires.CacheBudgets.DEFAULT_UPLOAD_BYTES;
 
   private final BrickView view;
   private final int waiting;
@@ -28,6 +30,7 @@ public final class BrickPlan {
   private final long uploadBytes;
   private BrickPages pages; // built on first use, once
   private int pagesTime = -1;
+  private volatile int deferred;
 
   /**
    * @param view the bricks drawn
@@ -89,6 +92,20 @@ public final class BrickPlan {
   /** This plan with other GPU budgets (tests, benchmarks). */
   public BrickPlan withBudgets(long gpu, long upload) {
     return new BrickPlan(view, waiting, gpu, upload);
+  }
+
+  /**
+   * Bricks the renderer that drew this plan left for the next frame because its upload budget was
+   * spent (0 until drawn, and for the CPU reference): where this is positive, drawing again makes
+   * progress, and the figure does so at once.
+   */
+  public int deferred() {
+    return deferred;
+  }
+
+  /** Set by the renderer that draws this plan (see {@link #deferred()}). */
+  public void setDeferred(int bricks) {
+    deferred = bricks;
   }
 
   /**
