@@ -42,9 +42,11 @@ class FigureImageClosingTest {
   }
 
   /**
-   * A source whose reads finer than its coarsest level block, deaf to interrupts, until released.
+   * A source whose reads finer than its coarsest level block, deaf to interrupts, until released,
+   * once armed (opening reads a sample of level 0 for the first look, before it is armed).
    */
   private final class Stuck extends ForwardingSource {
+    volatile boolean armed;
     final CountDownLatch reading = new CountDownLatch(1);
     final CountDownLatch closed = new CountDownLatch(1);
     final AtomicReference<Thread> closedOn = new AtomicReference<>();
@@ -56,7 +58,7 @@ class FigureImageClosingTest {
     @Override
     public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
         throws IOException {
-      if (level < inner.levels() - 1) {
+      if (armed && level < inner.levels() - 1) {
         reading.countDown();
         boolean interrupted = false;
         while (true) {
@@ -101,6 +103,7 @@ class FigureImageClosingTest {
   private Stuck showStuck() throws Exception {
     Stuck s = new Stuck();
     MultiResolutionImage image = open(s);
+    s.armed = true;
     figure.show(image, FigureState.ImageLink.NONE);
     figure.model().update(st -> st.withView(st.view().withLevel(0).withZoom(0.3)));
     assertSame(image, figure.multiResolution());
@@ -131,6 +134,7 @@ class FigureImageClosingTest {
     Stuck first = showStuck();
     Stuck second = new Stuck();
     MultiResolutionImage secondImage = open(second);
+    second.armed = true;
     AtomicReference<Thread> requestThread = new AtomicReference<>();
     assertTrue(
         returnsWithin(
