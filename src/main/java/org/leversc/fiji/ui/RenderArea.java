@@ -20,6 +20,7 @@ import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.PickResult;
 import org.leversc.fiji.math.VolumeGeometry;
 import org.leversc.fiji.params.FigureState;
+import org.leversc.fiji.params.UiElement;
 import org.leversc.fiji.params.ViewParams;
 import org.leversc.fiji.volume.Volume;
 
@@ -49,7 +50,9 @@ public final class RenderArea extends JLayeredPane {
   private final Timer refine;
   private final transient ChangeListener changes = this::sceneChanged;
   private String readoutText = "";
-  // The mouse position the readout speaks of (event thread), or x < 0 while outside.
+  // The mouse position the readout speaks of (event thread): the last one over the area, kept
+  // when the mouse leaves so that the readout stays true to the image, time and plane shown (it
+  // was left stale when a script replaced the image); x < 0 before the mouse ever came.
   private volatile int mouseX = -1;
   private volatile int mouseY = -1;
   private double deviceScale; // 0: the screen's
@@ -167,7 +170,8 @@ public final class RenderArea extends JLayeredPane {
           if (mouseX >= 0) {
             showReadout(mouseX, mouseY);
           } else {
-            readout.setVisible(figure.state().isShown("coordinates") && !readoutText.isEmpty());
+            readout.setVisible(
+                figure.state().isShown(UiElement.COORDINATES) && !readoutText.isEmpty());
           }
         });
   }
@@ -248,7 +252,7 @@ public final class RenderArea extends JLayeredPane {
     }
     readout.setText(
         ReadoutText.wrap(readoutText, getFontMetrics(readout.getFont()), getWidth() - 8));
-    readout.setVisible(figure.state().isShown("coordinates") && !readoutText.isEmpty());
+    readout.setVisible(figure.state().isShown(UiElement.COORDINATES) && !readoutText.isEmpty());
     doLayout();
   }
 
@@ -337,13 +341,6 @@ public final class RenderArea extends JLayeredPane {
     @Override
     public void mouseEntered(MouseEvent e) {
       surface.requestFocusInWindow(); // keys work without a click (which would also pick)
-    }
-
-    @Override
-    public void mouseExited(MouseEvent e) {
-      if (!SwingUtilities.isLeftMouseButton(e) && !SwingUtilities.isRightMouseButton(e)) {
-        mouseX = -1;
-      }
     }
 
     @Override

@@ -151,11 +151,6 @@ public final class DownsampledLevels implements MultiResolutionSource {
     return h;
   }
 
-  /** The first derived level: levels before it are the base source's own. */
-  public int firstDerivedLevel() {
-    return baseLevels;
-  }
-
   /** The source the levels are derived from. */
   public MultiResolutionSource base() {
     return base;
@@ -199,6 +194,17 @@ public final class DownsampledLevels implements MultiResolutionSource {
   @Override
   public boolean integer() {
     return base.integer();
+  }
+
+  @Override
+  public void readStored(
+      int level, int time, int channel, int[] min, int[] size, long offset, int full, short[] out)
+      throws IOException {
+    if (level < baseLevels) { // the source's own levels: as the source reads them
+      base.readStored(level, time, channel, min, size, offset, full, out);
+    } else {
+      MultiResolutionSource.super.readStored(level, time, channel, min, size, offset, full, out);
+    }
   }
 
   @Override

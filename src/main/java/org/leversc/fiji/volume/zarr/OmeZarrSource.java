@@ -232,6 +232,20 @@ public final class OmeZarrSource implements MultiResolutionSource {
     return image;
   }
 
+  /**
+   * The spatial axes' unit (x's, else y's, else z's, as OME-NGFF names it: "micrometer", …), µm
+   * where the metadata names none.
+   */
+  @Override
+  public String unit() {
+    for (String u : units) {
+      if (u != null && !u.isBlank()) {
+        return org.leversc.fiji.math.LengthUnit.canonical(u);
+      }
+    }
+    return org.leversc.fiji.math.LengthUnit.MICROMETRE;
+  }
+
   /** The units of the spatial axes [x, y, z] as the metadata names them, null where none. */
   public String[] units() {
     return units.clone();
@@ -277,6 +291,29 @@ public final class OmeZarrSource implements MultiResolutionSource {
   public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
       throws IOException {
     Boxes.check(this, level, time, channel, min, size, out);
+    Box b = box(level, time, channel, min, size);
+    arrays.get(level).read(b.min, b.size, b.strides, out);
+  }
+
+  /** Integer arrays are read as stored values straight from their chunks, never through float. */
+  @Override
+  public void readStored(
+      int level, int time, int channel, int[] min, int[] size, long offset, int full, short[] out)
+      throws IOException {
+    ZarrArray array = arrays.get(checkLevel(level));
+    if (!array.dtype().integer()) {
+      MultiResolutionSource.super.readStored(level, time, channel, min, size, offset, full, out);
+      return;
+    }
+    Boxes.check(this, level, time, channel, min, size, out.length);
+    Box b = box(level, time, channel, min, size);
+    array.readStored(b.min, b.size, b.strides, offset, full, out);
+  }
+
+  /** A box of one level, channel and time point in the array's own axes. */
+  private record Box(long[] min, int[] size, int[] strides) {}
+
+  private Box box(int level, int time, int channel, int[] min, int[] size) {
     ZarrArray array = arrays.get(level);
     int n = array.shape().length;
     long[] amin = new long[n];
@@ -296,7 +333,7 @@ public final class OmeZarrSource implements MultiResolutionSource {
         throw new IllegalArgumentException("no " + ROLES.charAt(r) + " axis to read along");
       }
     }
-    array.read(amin, asize, strides, out);
+    return new Box(amin, asize, strides);
   }
 
   private int checkLevel(int level) {
