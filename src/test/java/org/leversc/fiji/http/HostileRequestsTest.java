@@ -525,8 +525,7 @@ class HostileRequestsTest {
     assertEquals(400, postView(Map.of(), "{\"planeCenter\": [0, 0, 1e300]}").status());
     // The farthest pan and the farthest plane: what /pick says is finite or null.
     assertEquals(
-        200,
-        postView(Map.of(), "{\"pan\": [1000, -1000], \"planeCenter\": [0, 0, 1e7]}").status());
+        200, postView(Map.of(), "{\"pan\": [1000, -1000], \"planeCenter\": [0, 0, 1e7]}").status());
     for (String q : List.of("?x=0&y=0", "?x=63.9&y=47.9", "?x=32&y=24")) {
       RawHttp.Response p = RawHttp.get(f.port, "/pick" + q);
       assertEquals(200, p.status(), p.text());
