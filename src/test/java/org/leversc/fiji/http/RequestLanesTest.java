@@ -25,7 +25,7 @@ class RequestLanesTest {
             + BOUNDARY
             + "\r\nContent-Length: 67108864\r\n\r\n--"
             + BOUNDARY
-            + "\r\nContent-Disposition: form-data; name=\"lbhdr\"\r\n\r\n";
+            + "\r\nContent-Disposition: form-data; name=\"header\"\r\n\r\n";
     s.getOutputStream().write(head.getBytes(StandardCharsets.US_ASCII));
     s.getOutputStream().flush();
     return s;
@@ -53,6 +53,16 @@ class RequestLanesTest {
                   "multipart/form-data; boundary=" + BOUNDARY,
                   ("--" + BOUNDARY + "--\r\n").getBytes(StandardCharsets.US_ASCII));
         } while (extra.status() != 503 && System.nanoTime() < deadline);
+        if (extra.status() != 503) {
+          for (Socket k : slow) {
+            k.setSoTimeout(2000);
+            try {
+              System.err.println("stalled: " + RawHttp.read(k.getInputStream()).text());
+            } catch (IOException e) {
+              System.err.println("stalled: " + e);
+            }
+          }
+        }
         assertEquals(503, extra.status(), extra.text());
         assertTrue(extra.text().contains("uploads"), extra.text());
         for (int i = 0; i < 20; i++) {

@@ -96,8 +96,10 @@ class UndrawableStatesTest {
         p.resolve(".zattrs"),
         "{\"multiscales\": [{\"version\": \"0.4\", \"axes\": [\"z\", \"y\", \"x\"],"
             + " \"datasets\": [{\"path\": \"0\"}, {\"path\": \"1\"}]}]}");
-    assertEquals(200, open(p).status());
+    // Truncated before it is ever read (so no decoded copy of it is cached): the open reads level
+    // 1 only, and the damage shows once level 0 is read.
     Files.write(p.resolve("0/0.0.0"), new byte[] {9, 9, 9});
+    assertEquals(200, open(p).status());
     RawHttp.Response r = RawHttp.get(port, "/pick?x=16&y=12");
     assertEquals(200, r.status(), r.text());
     com.fasterxml.jackson.databind.JsonNode j = ServerFixture.json(r);
