@@ -127,7 +127,13 @@ public final class FigureWindow extends JFrame {
     this.figure = figure;
     this.actions = actions;
     setDefaultCloseOperation(WindowConstants.DISPOSE_ON_CLOSE);
-    area = new RenderArea(figure, actions::voxelClicked);
+    area =
+        new RenderArea(
+            figure,
+            pick -> {
+              labelsPicked(pick);
+              actions.voxelClicked(pick);
+            });
     buildToolbar();
     toolbar.addSeparator();
     overlayToggles = new OverlayToggles(figure.model(), toolbar);
@@ -423,6 +429,19 @@ public final class FigureWindow extends JFrame {
     }
   }
 
+  /** A click's ids go to the label channels' panels (to hide or show only that id). */
+  private void labelsPicked(PickResult pick) {
+    if (pick == null || pick.raw() == null) {
+      return;
+    }
+    java.util.List<org.leversc.fiji.params.ChannelParams> render = figure.state().render();
+    for (int c = 0; c < channels.size() && c < pick.raw().length && c < render.size(); c++) {
+      if (render.get(c).labels()) {
+        channels.get(c).picked(pick.raw()[c]);
+      }
+    }
+  }
+
   /**
    * Says which level of a multiresolution image the view is drawn from: the fixed level, or for
    * "auto" the finest the view selects (found off the event thread, as a frame finds it); hidden
@@ -484,6 +503,7 @@ public final class FigureWindow extends JFrame {
               AutoLevels.Look l = AutoLevels.firstLook(v, ch);
               return new double[] {l.dark(), l.bright(), l.alpha()};
             });
+        p.histogram(v, figure.state().view().time());
         channels.add(p);
         sidebar.add(p);
       }
