@@ -33,8 +33,22 @@ public final class Figure implements AutoCloseable {
   /** Offscreen captures of distinct sizes that may wait at once; more are refused. */
   public static final int MAX_QUEUED_CAPTURES = 4;
 
-  /** How long a capture waits for its frame before giving up (and being dropped). */
+  /**
+   * How long a capture waits for its frame before giving up (and being dropped); an offscreen
+   * capture that has started drawing is waited for to its end, which {@link #MAX_CAPTURE_RENDER_MS}
+   * bounds.
+   */
   public static final long CAPTURE_TIMEOUT_MS = 120_000;
+
+  /**
+   * The longest an offscreen capture may take to draw: one predicted to take more than twice this
+   * is refused before it starts, and one drawing longer (or on course, early on, to take more than
+   * twice this) is stopped, each with a {@link CaptureTooCostlyException} naming a size that fits.
+   */
+  public static final long MAX_CAPTURE_RENDER_MS = 60_000;
+
+  /** How long after the last {@link #preview()} the drag counts as resting (refined frame). */
+  public static final long PREVIEW_REST_MS = 200;
 
   private final int number;
   private final String title;
@@ -184,10 +198,8 @@ public final class Figure implements AutoCloseable {
     log.accept("figure " + number + ": " + image.summary());
   }
 
+  /** Tells the listeners (a window draws for them); nothing is drawn unless someone asks. */
   private void changed() {
-    if (queue.watched()) {
-      queue.requestDraw(); // a client polls: start the frame while its next request travels
-    }
     for (ChangeListener l : listeners) {
       l.figureChanged();
     }
@@ -223,6 +235,38 @@ public final class Figure implements AutoCloseable {
 
   public double previewScale() {
     return queue.previewScale();
+  }
+
+  /**
+   * The user drags (in the window, or in the browser view through its route): frames for the
+   * listeners become previews whose resolution and sample step adapt, frame by frame, so that they
+   * keep coming at the preview rate ({@link #setPreviewRate}, 15 a second by default) whatever the
+   * volume and the machine. Call it with each change of the drag; once none has come for {@value
+   * #PREVIEW_REST_MS} ms, or at {@link #endPreview()}, the full frame is drawn and handed to the
+   * listeners (never skipped). Previews do not count as drawn: {@link #drawComplete()} and captures
+   * always mean the full frame.
+   */
+  public void preview() {
+    queue.preview();
+  }
+
+  /** The drag ended (the button was released): the full frame follows at once. */
+  public void endPreview() {
+    queue.endPreview();
+  }
+
+  /** Whether frames for the listeners are budgeted previews now ({@link #preview()}). */
+  public boolean previewing() {
+    return queue.previewing();
+  }
+
+  /** Sets the previews a second that {@link #preview()} keeps to (15 by default). */
+  public void setPreviewRate(double perSecond) {
+    queue.setPreviewRate(perSecond);
+  }
+
+  public double previewRate() {
+    return queue.previewRate();
   }
 
   /** As {@link #requestDraw()}, and the frame goes to the listeners even where already drawn. */
@@ -278,9 +322,22 @@ public final class Figure implements AutoCloseable {
 
   /** As {@link #capture(int, int)}, waiting for the complete frame as {@link #screenCap()} does. */
   public Capture screenCap(int width, int height) {
+    return screenCap(width, height, () -> true);
+  }
+
+  /**
+   * As {@link #screenCap(int, int)}, for a caller that may go away: {@code stillWanted} is asked
+   * every 50 ms while the capture waits or is drawn, and once it says false the capture is dropped
+   * (stopped where it is drawn, unless another caller shares it) and the call fails.
+   *
+   * @throws java.util.concurrent.CancellationException once {@code stillWanted} said false
+   * @throws CaptureTooCostlyException where the capture would take longer to draw than {@link
+   *     #MAX_CAPTURE_RENDER_MS}
+   */
+  public Capture screenCap(int width, int height, java.util.function.BooleanSupplier stillWanted) {
     return width == viewWidth() && height == viewHeight()
         ? queue.capture()
-        : queue.capture(width, height);
+        : queue.capture(width, height, stillWanted);
   }
 
   /**
@@ -309,9 +366,19 @@ public final class Figure implements AutoCloseable {
     queue.setCaptureTimeout(ms);
   }
 
+  /** Shortens how long an offscreen capture may take to draw, for tests. */
+  void setCaptureRenderLimit(long ms) {
+    queue.setCaptureRenderLimit(ms);
+  }
+
   /** Offscreen captures waiting or being drawn (for tests). */
   int capturesQueued() {
     return queue.capturesQueued();
+  }
+
+  /** Offscreen captures being drawn now (for tests). */
+  int capturesDrawing() {
+    return queue.capturesDrawing();
   }
 
   public boolean isClosed() {

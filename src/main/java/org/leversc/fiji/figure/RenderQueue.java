@@ -3,12 +3,16 @@ package org.leversc.fiji.figure;
 import java.util.ArrayDeque;
 import java.util.Arrays;
 import java.util.List;
+import java.util.concurrent.CancellationException;
 import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.function.BooleanSupplier;
 import java.util.function.Consumer;
 import java.util.function.Supplier;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.render.Frame;
+import org.leversc.fiji.render.FrameControl;
 import org.leversc.fiji.render.Overlays;
+import org.leversc.fiji.render.RenderCancelledException;
 import org.leversc.fiji.render.Renderer;
 import org.leversc.fiji.render.Scene;
 
@@ -28,8 +32,14 @@ final class RenderQueue {
   /** How long before its caller's deadline a capture waiting for bricks answers its preview. */
   private static final long GIVE_UP_MARGIN_MS = 1_000;
 
-  /** Within this time of a client's poll or capture, changes are drawn at once. */
-  private static final long WATCH_NANOS = 1_000_000_000L;
+  /** How often a capture's waiter asks whether its client is still there. */
+  private static final long CLIENT_POLL_MS = 50;
+
+  /**
+   * Full frames of the view stopped in a row because newer changes superseded them; the next one is
+   * drawn to its end, so that changes coming faster than frames still show.
+   */
+  private static final int MAX_SUPERSEDED_IN_A_ROW = 2;
 
   /** A frame of the view; {@code complete} is false for a preview of a half-loaded image. */
   private record Drawn(Frame frame, long version, boolean complete) {}
@@ -45,7 +55,8 @@ final class RenderQueue {
     boolean done;
     boolean awaitingBricks; // drawn before its bricks arrived: runs again once more arrive
     final long giveUpAt; // past this, a preview answers rather than nothing
-    int waiters = 1;
+    volatile int waiters = 1; // 0: nobody waits any more, so it stops where it is
+    long renderStart; // System.nanoTime() when its rendering began
 
     Offscreen(int width, int height, long timeoutMs) {
       this.width = width;
@@ -79,10 +90,22 @@ final class RenderQueue {
   private volatile long previewVersion = -1;
   private volatile boolean previewComplete = true;
   private volatile long timeoutMs = Figure.CAPTURE_TIMEOUT_MS;
+  private volatile long renderLimitMs = Figure.MAX_CAPTURE_RENDER_MS;
   private volatile long arrivals; // bricks that arrived, counted (written holding work)
   private volatile long gpuBudget = org.leversc.fiji.volume.multires.CacheBudgets.DEFAULT_GPU_BYTES;
   private volatile double previewScale = 1;
-  private volatile long watchedAt = System.nanoTime() - 2 * WATCH_NANOS;
+  private volatile boolean previewing; // written holding work
+  private long previewAskedAt; // held: work
+  private final PreviewBudget budget = new PreviewBudget(); // held: work
+  private int supersededInARow; // render thread only
+  private volatile Cost cost; // of the last frame large enough to measure, or null
+
+  /** What a frame of a state version cost a pixel. */
+  private record Cost(long stateVersion, double nanosPerPixel) {}
+
+  /** Frames smaller than this are not measured: their fixed costs would dwarf their pixels'. */
+  private static final int MEASURED_PIXELS = 256 * 256;
+
   private volatile boolean closed;
 
   RenderQueue(String name, Renderer renderer, Supplier<Target> target, Consumer<String> log) {
@@ -94,11 +117,6 @@ final class RenderQueue {
     thread.setDaemon(true);
   }
 
-  /** Whether a client polled or captured within the last second. */
-  boolean watched() {
-    return System.nanoTime() - watchedAt < WATCH_NANOS;
-  }
-
   void setPreviewScale(double scale) {
     if (scale != previewScale) {
       previewScale = scale;
@@ -106,6 +124,72 @@ final class RenderQueue {
         requestDraw();
       }
     }
+  }
+
+  /**
+   * The user drags: frames for the listeners are previews within the preview budget until no
+   * preview has been asked for {@link Figure#PREVIEW_REST_MS}, or {@link #endPreview}; then the
+   * full frame follows.
+   */
+  void preview() {
+    synchronized (work) {
+      previewAskedAt = System.nanoTime();
+      if (!previewing) {
+        previewing = true;
+      }
+      queueDraw(false);
+    }
+  }
+
+  /** The drag ended: the full frame is drawn and handed to the listeners, even where drawn. */
+  void endPreview() {
+    synchronized (work) {
+      if (previewing) {
+        previewing = false;
+        redisplay = true;
+        queueDraw(false);
+      }
+    }
+  }
+
+  boolean previewing() {
+    return previewing;
+  }
+
+  void setPreviewRate(double perSecond) {
+    synchronized (work) {
+      budget.setRate(perSecond);
+    }
+  }
+
+  double previewRate() {
+    synchronized (work) {
+      return budget.rate();
+    }
+  }
+
+  /** Whether frames for the listeners are previews now. */
+  private boolean previewActive() {
+    return previewing || previewScale < 1;
+  }
+
+  /**
+   * Ends previewing once no preview was asked for the rest time (held: {@link #work}).
+   *
+   * @return milliseconds until that, while previewing; 0 otherwise
+   */
+  private long restCheck() {
+    if (!previewing) {
+      return 0;
+    }
+    long left = Figure.PREVIEW_REST_MS - (System.nanoTime() - previewAskedAt) / 1_000_000;
+    if (left > 0) {
+      return left;
+    }
+    previewing = false; // the pointer rests: the refined frame follows, never skipped
+    redisplay = true;
+    queueDraw(false);
+    return 0;
   }
 
   double previewScale() {
@@ -146,7 +230,6 @@ final class RenderQueue {
   }
 
   boolean drawComplete() {
-    watchedAt = System.nanoTime();
     long version = target.get().version();
     if (isDrawn(version)) {
       return true;
@@ -169,6 +252,11 @@ final class RenderQueue {
   /** How long captures wait (tests shorten it). */
   void setCaptureTimeout(long ms) {
     timeoutMs = ms;
+  }
+
+  /** How long an offscreen capture may take to draw (tests shorten it). */
+  void setCaptureRenderLimit(long ms) {
+    renderLimitMs = ms;
   }
 
   /** The byte budget of the renderer's brick pool, which bounds each frame's brick selection. */
@@ -224,9 +312,8 @@ final class RenderQueue {
    * frame, or where its bricks do not all arrive in time, the latest preview of that version.
    */
   Capture capture() {
-    watchedAt = System.nanoTime();
     if (Thread.currentThread() == thread) {
-      Drawn d = drawCurrent(); // a frame listener capturing: draw inline
+      Drawn d = drawCurrent(false); // a frame listener capturing: draw inline
       return new Capture(d.frame().copy(), d.complete());
     }
     long wanted = target.get().version();
@@ -254,40 +341,55 @@ final class RenderQueue {
   /**
    * The current state rendered offscreen at a size other than the view's: complete, or where its
    * bricks do not all arrive in time, the latest preview.
+   *
+   * @param stillWanted asked every {@value #CLIENT_POLL_MS} ms while the capture waits or is drawn:
+   *     false once its client has gone, which drops the capture (stopping it where it is drawn, if
+   *     nobody else shares it) and fails the call with a {@link CancellationException}
+   * @throws CaptureTooCostlyException where drawing it would take longer than a capture may
    */
-  Capture capture(int width, int height) {
+  Capture capture(int width, int height, BooleanSupplier stillWanted) {
     int max = Math.min(Figure.MAX_CAPTURE_SIZE, renderer.limits().maxFrameSize());
     if (width < 1 || height < 1 || width > max || height > max) {
       throw new IllegalArgumentException(
           "width and height must be 1…" + max + ", got " + width + "×" + height);
     }
-    watchedAt = System.nanoTime();
     if (Thread.currentThread() == thread) {
-      return renderNow(target.get().state(), width, height);
+      return renderNow(target.get().state(), width, height, FrameControl.NEVER);
     }
+    refuseIfTooCostly(width, height);
     long deadline = System.nanoTime() + timeoutMs * 1_000_000;
     synchronized (work) {
       requireOpen();
       Offscreen job = join(width, height);
       try {
         while (!job.done) {
-          if (job.awaitingBricks && System.nanoTime() > job.giveUpAt) {
+          long now = System.nanoTime();
+          if (job.awaitingBricks && now > job.giveUpAt) {
             captures.remove(job); // its bricks did not all come in time: answer the preview
             job.complete = false;
             job.done = true;
             work.notifyAll();
             break;
           }
-          awaitWork(
-              System.nanoTime() < job.giveUpAt ? job.giveUpAt + 1_000_000 : deadline, deadline);
+          if (!stillWanted.getAsBoolean()) {
+            throw new CancellationException("the client stopped waiting for its capture");
+          }
+          long wakeAt = now < job.giveUpAt ? job.giveUpAt + 1_000_000 : deadline;
+          wakeAt = Math.min(wakeAt, now + CLIENT_POLL_MS * 1_000_000);
+          // Once drawn, a capture is waited for to its end: its cost is bounded while it is drawn.
+          awaitWork(wakeAt, job.started ? Long.MAX_VALUE : deadline);
         }
       } catch (RuntimeException e) {
         if (--job.waiters == 0 && !job.started) {
           captures.remove(job); // nobody waits for it any more: never draw it
+          work.notifyAll();
         }
         throw e;
       }
       if (job.failure != null) {
+        if (job.failure instanceof CaptureTooCostlyException c) {
+          throw new CaptureTooCostlyException(c.getMessage()); // this caller's own stack
+        }
         throw job.failure;
       }
       Frame f = --job.waiters == 0 ? job.result : job.result.copy();
@@ -295,17 +397,52 @@ final class RenderQueue {
     }
   }
 
-  /** A waiting capture of this size to share, or a new one (held: {@link #work}). */
-  private Offscreen join(int width, int height) {
-    for (Offscreen c : captures) {
-      if (!c.started && c.width == width && c.height == height) {
-        c.waiters++; // not started, so it will draw a state at least as new as the caller's
-        return c;
-      }
+  /**
+   * Refuses a capture up front where the last frame of the same figure version predicts that it
+   * would take more than twice what a capture may (a frame's cost grows with its pixels at one
+   * view); the rest is bounded while it is drawn ({@link #captureControl}).
+   */
+  private void refuseIfTooCostly(int width, int height) {
+    Cost c = cost;
+    if (c == null || c.stateVersion() != target.get().state().version()) {
+      return; // no frame of this view measured yet
     }
-    if (captures.size() >= Figure.MAX_QUEUED_CAPTURES) {
-      throw new FigureBusyException(
-          name + " has " + captures.size() + " captures waiting; try again when they are done");
+    double ms = c.nanosPerPixel() * width * height / 1e6;
+    if (ms > 2.0 * renderLimitMs) {
+      throw CaptureTooCostlyException.of(
+          width, height, ms, renderLimitMs, "predicted from the view's frame");
+    }
+  }
+
+  /**
+   * A waiting capture of this size to share, or a new one (held: {@link #work}). Where the queue is
+   * full it waits a few of the waiters' polls for a place, since captures whose clients have gone
+   * leave it within one.
+   */
+  private Offscreen join(int width, int height) {
+    long until = System.nanoTime() + 3 * CLIENT_POLL_MS * 1_000_000;
+    while (true) {
+      for (Offscreen c : captures) {
+        if (!c.started && c.width == width && c.height == height) {
+          c.waiters++; // not started, so it will draw a state at least as new as the caller's
+          return c;
+        }
+      }
+      if (captures.size() < Figure.MAX_QUEUED_CAPTURES) {
+        break;
+      }
+      long left = (until - System.nanoTime()) / 1_000_000;
+      if (left <= 0) {
+        throw new FigureBusyException(
+            name + " has " + captures.size() + " captures waiting; try again when they are done");
+      }
+      try {
+        work.wait(left);
+      } catch (InterruptedException e) {
+        Thread.currentThread().interrupt();
+        throw new IllegalStateException("interrupted while waiting for a capture's turn", e);
+      }
+      requireOpen();
     }
     Offscreen job = new Offscreen(width, height, timeoutMs);
     captures.add(job);
@@ -343,8 +480,12 @@ final class RenderQueue {
       Offscreen job = null;
       synchronized (work) {
         while (!closed && !drawQueued && nextCapture() == null) {
+          long rest = restCheck();
+          if (drawQueued) {
+            break;
+          }
           try {
-            work.wait();
+            work.wait(rest);
           } catch (InterruptedException e) {
             return;
           }
@@ -384,8 +525,22 @@ final class RenderQueue {
     long arrivedBefore = arrivals;
     Capture r = null;
     RuntimeException err = null;
+    job.renderStart = System.nanoTime();
     try {
-      r = renderNow(target.get().state(), job.width, job.height);
+      r = renderNow(target.get().state(), job.width, job.height, captureControl(job));
+    } catch (RenderCancelledException e) {
+      err =
+          job.waiters == 0 || closed
+              ? e // nobody is told
+              : CaptureTooCostlyException.of(
+                  job.width,
+                  job.height,
+                  projectedMs(job, e.done()),
+                  renderLimitMs,
+                  elapsedMs(job) < renderLimitMs
+                      ? String.format(
+                          java.util.Locale.ROOT, "projected after %.0f %% of it", 100 * e.done())
+                      : "stopped at the limit");
     } catch (RuntimeException e) {
       err = e;
     }
@@ -409,12 +564,36 @@ final class RenderQueue {
     }
   }
 
+  /**
+   * Stops a capture once nobody waits for it, once it has been drawn for {@link
+   * Figure#MAX_CAPTURE_RENDER_MS}, or once, after a sixtieth of that time and at least a hundredth
+   * of the frame, it is on course to take more than twice that.
+   */
+  private FrameControl captureControl(Offscreen job) {
+    long limit = renderLimitMs;
+    return done -> {
+      if (job.waiters == 0 || closed) {
+        return true;
+      }
+      double ms = elapsedMs(job);
+      return ms > limit || (ms > limit / 60.0 && done >= 0.01 && ms / done > 2.0 * limit);
+    };
+  }
+
+  private static double elapsedMs(Offscreen job) {
+    return (System.nanoTime() - job.renderStart) / 1e6;
+  }
+
+  private static double projectedMs(Offscreen job, double done) {
+    return elapsedMs(job) / Math.max(done, 1e-3);
+  }
+
   /** One turn of drawing for the view: the full frame, or a preview while the user drags. */
   private void drawForView() {
     boolean full;
     boolean again;
     synchronized (work) {
-      full = fullWanted || previewScale >= 1;
+      full = fullWanted || !previewActive();
       fullWanted = false;
       again = redisplay;
       redisplay = false;
@@ -422,13 +601,18 @@ final class RenderQueue {
     try {
       if (full) {
         Drawn before = last;
-        Drawn d = drawCurrent();
+        Drawn d = drawCurrent(true);
         if (d == before && again) {
           deliver(d.frame(), d.version(), false);
         }
         prefetchNext(); // also after a turn that found the frame drawn: it may have been skipped
       } else {
         drawPreview(again);
+      }
+    } catch (RenderCancelledException e) {
+      synchronized (work) {
+        redisplay |= again;
+        queueDraw(full); // superseded: the newer state's frame is drawn next
       }
     } catch (RuntimeException e) {
       synchronized (work) {
@@ -456,26 +640,59 @@ final class RenderQueue {
     if (previewVersion == t.version() && previewComplete) {
       return;
     }
-    double scale = previewScale;
+    boolean adaptive = previewing;
+    double scale;
+    double step;
+    synchronized (work) {
+      scale = adaptive ? budget.scale() : previewScale;
+      step = adaptive ? budget.stepFactor() : 1;
+    }
     int w = Math.max(1, (int) Math.round(t.width() * scale));
     int h = Math.max(1, (int) Math.round(t.height() * scale));
+    FigureState s = t.state();
+    if (step < 1 && s.volume() != null) {
+      s = s.withView(s.view().withSampleRate(s.view().sampleRate() * step));
+    }
     long arrivedBefore = arrivals;
-    Capture r = renderNow(t.state(), w, h);
+    long t0 = System.nanoTime();
+    Capture r = renderNow(s, w, h, FrameControl.NEVER);
+    if (adaptive) {
+      double ms = (System.nanoTime() - t0) / 1e6;
+      double drawnScale = Math.sqrt((double) w * h / ((double) t.width() * t.height()));
+      synchronized (work) {
+        budget.drawn(drawnScale, step, ms);
+      }
+    }
     previewVersion = t.version();
     previewComplete = r.complete();
     redrawIfBricksCame(r, arrivedBefore);
     deliver(r.frame(), t.version(), true);
   }
 
-  /** Draws the current target at the view size, unless drawn already (on the render thread). */
-  private Drawn drawCurrent() {
+  /**
+   * Draws the current target at the view size, unless drawn already (on the render thread).
+   *
+   * @param cancellable whether a newer change stops it ({@link RenderCancelledException})
+   */
+  private Drawn drawCurrent(boolean cancellable) {
     Target t = target.get();
     Drawn d = last;
     if (d != null && d.version() == t.version() && d.complete()) {
       return d;
     }
     long arrivedBefore = arrivals;
-    Capture r = renderNow(t.state(), t.width(), t.height());
+    Capture r;
+    if (cancellable && supersededInARow < MAX_SUPERSEDED_IN_A_ROW) {
+      try {
+        r = renderNow(t.state(), t.width(), t.height(), done -> superseded(t));
+      } catch (RenderCancelledException e) {
+        supersededInARow++;
+        throw e;
+      }
+    } else {
+      r = renderNow(t.state(), t.width(), t.height(), FrameControl.NEVER);
+    }
+    supersededInARow = 0;
     d = new Drawn(r.frame(), t.version(), r.complete());
     redrawIfBricksCame(r, arrivedBefore);
     synchronized (work) {
@@ -484,6 +701,11 @@ final class RenderQueue {
     }
     deliver(d.frame(), d.version(), false);
     return d;
+  }
+
+  /** Whether a newer change or resize has come since {@code t} was read. */
+  private boolean superseded(Target t) {
+    return closed || target.get().version() != t.version();
   }
 
   /** Queues the next frame where this one lacked bricks and some arrived while it was drawn. */
@@ -524,10 +746,14 @@ final class RenderQueue {
   }
 
   /** Renders a state at a size; for a multiresolution image with the bricks loaded so far. */
-  private Capture renderNow(FigureState s, int w, int h) {
+  private Capture renderNow(FigureState s, int w, int h, FrameControl control) {
     Scene scene = BrickFrames.of(s, Scene.of(s, w, h), gpuBudget);
     if (scene != null) {
-      Frame drawn = renderer.render(scene);
+      long t0 = System.nanoTime();
+      Frame drawn = renderer.render(scene, control);
+      if ((long) w * h >= MEASURED_PIXELS) {
+        cost = new Cost(s.version(), (System.nanoTime() - t0) / ((double) w * h));
+      }
       boolean complete = BrickFrames.complete(scene) && drawn.allBricksDrawn();
       return new Capture(Overlays.draw(drawn, s), complete); // overlays on GL and CPU alike
     }
@@ -572,6 +798,12 @@ final class RenderQueue {
   int capturesQueued() {
     synchronized (work) {
       return captures.size();
+    }
+  }
+
+  int capturesDrawing() {
+    synchronized (work) {
+      return (int) captures.stream().filter(c -> c.started).count();
     }
   }
 

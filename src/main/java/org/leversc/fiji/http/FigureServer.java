@@ -388,10 +388,16 @@ public final class FigureServer implements AutoCloseable {
     } else {
       int width = intParam("width", w == null ? Integer.toString(figure.viewWidth()) : w);
       int height = intParam("height", h == null ? Integer.toString(figure.viewHeight()) : h);
+      ClientConnection client = ClientConnection.of(ctx);
       try {
-        cap = figure.screenCap(width, height);
+        cap = figure.screenCap(width, height, client);
       } catch (IllegalArgumentException e) {
         throw HttpError.badRequest(e.getMessage());
+      } catch (java.util.concurrent.CancellationException e) {
+        throw new HttpError(408, "the client went away before its capture was drawn");
+      }
+      if (client.pipelined()) {
+        ctx.header("Connection", "close"); // a following request's bytes were read: resend it
       }
     }
     if (!cap.complete()) { // a multiresolution image's bricks did not all arrive in time (§2a)

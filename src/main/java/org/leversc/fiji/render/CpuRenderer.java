@@ -39,6 +39,15 @@ public final class CpuRenderer implements Renderer {
 
   @Override
   public Frame render(Scene scene) {
+    return render(scene, FrameControl.NEVER);
+  }
+
+  /**
+   * Renders the rows in parallel, asking {@code control} before each row: once it says stop, the
+   * rows not started are left undrawn and the frame fails with {@link RenderCancelledException}.
+   */
+  @Override
+  public Frame render(Scene scene, FrameControl control) {
     RaySetup setup = new RaySetup(scene);
     int w = scene.width();
     int h = scene.height();
@@ -47,6 +56,10 @@ public final class CpuRenderer implements Renderer {
         scene.bricks() == null
             ? new Sampler(scene.volume(), scene.view().time())
             : new BrickSampler(scene);
+    java.util.concurrent.atomic.AtomicInteger rowsDone =
+        new java.util.concurrent.atomic.AtomicInteger();
+    java.util.concurrent.atomic.AtomicBoolean stopped =
+        new java.util.concurrent.atomic.AtomicBoolean();
     try {
       pool.submit(
               () ->
@@ -54,10 +67,19 @@ public final class CpuRenderer implements Renderer {
                       .parallel()
                       .forEach(
                           j -> {
+                            if (stopped.get()) {
+                              return;
+                            }
+                            if (control != FrameControl.NEVER
+                                && control.stop((double) rowsDone.get() / h)) {
+                              stopped.set(true);
+                              return;
+                            }
                             double[] values = new double[setup.channels];
                             for (int i = 0; i < w; i++) {
                               out[i + w * j] = shade(setup, sampler, i, j, values);
                             }
+                            rowsDone.incrementAndGet();
                           }))
           .get();
     } catch (InterruptedException e) {
@@ -65,6 +87,9 @@ public final class CpuRenderer implements Renderer {
       throw new IllegalStateException("rendering interrupted", e);
     } catch (java.util.concurrent.ExecutionException e) {
       throw new IllegalStateException("rendering failed", e.getCause());
+    }
+    if (stopped.get()) {
+      throw new RenderCancelledException((double) rowsDone.get() / h);
     }
     return new Frame(w, h, out);
   }

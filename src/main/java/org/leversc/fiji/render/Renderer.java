@@ -20,6 +20,18 @@ public interface Renderer extends AutoCloseable {
   Frame render(Scene scene);
 
   /**
+   * Renders one frame of the scene, asking {@code control} between parts of it (rows, tiles)
+   * whether to stop; the same pixels as {@link #render(Scene)} where it does not stop. By default
+   * the frame is drawn whole and asked nothing.
+   *
+   * @throws RenderCancelledException where {@code control} stopped the frame
+   * @throws IllegalArgumentException where the frame or the volume exceeds {@link #limits()}
+   */
+  default Frame render(Scene scene, FrameControl control) {
+    return render(scene);
+  }
+
+  /**
    * A hint that this scene will likely be drawn next (the figure's next time point while it plays):
    * a renderer may prepare its resources now, e.g. upload that time point, without giving up what
    * the last frame drew. Called on the render thread while it is idle; does nothing by default, and

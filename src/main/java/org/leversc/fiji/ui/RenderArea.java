@@ -14,7 +14,6 @@ import java.util.function.Consumer;
 import javax.swing.JLabel;
 import javax.swing.JLayeredPane;
 import javax.swing.SwingUtilities;
-import javax.swing.Timer;
 import org.leversc.fiji.figure.ChangeListener;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.PickResult;
@@ -30,14 +29,13 @@ import org.leversc.fiji.volume.Volume;
  *
  * <p>Drag rotates (arcball), shift- or right-drag pans, the wheel zooms, ctrl- or alt-wheel (and
  * Page Up/Down) moves the sampling plane, double-click or R resets the view, C cycles the clip
- * mode. While the user drags, frames are drawn at half resolution and refined once the mouse rests.
+ * mode. While the user drags, frames are previews kept to the figure's time budget ({@link
+ * Figure#preview()}: resolution and sample step adapt so that they keep coming at 15 a second), and
+ * the full frame follows once the mouse rests or is released.
  */
 public final class RenderArea extends JLayeredPane {
 
   private static final long serialVersionUID = 1L;
-
-  /** How long the mouse must rest before the full-resolution frame is drawn. */
-  static final int REFINE_DELAY_MS = 200;
 
   private final transient Figure figure;
   private final transient Consumer<PickResult> onVoxelClick;
@@ -46,7 +44,6 @@ public final class RenderArea extends JLayeredPane {
   private final JLabel warning = new JLabel(); // bricks of a multiresolution image that failed
   private final transient org.leversc.fiji.figure.FrameListener failures =
       (frame, version, preview) -> SwingUtilities.invokeLater(this::showFailures);
-  private final Timer refine;
   private final transient ChangeListener changes = this::sceneChanged;
   private String readoutText = "";
   // The mouse position the readout speaks of (event thread), or x < 0 while outside.
@@ -76,8 +73,6 @@ public final class RenderArea extends JLayeredPane {
     add(warning, JLayeredPane.PALETTE_LAYER);
     figure.addFrameListener(failures);
     setPreferredSize(new Dimension(figure.viewWidth(), figure.viewHeight()));
-    refine = new Timer(REFINE_DELAY_MS, e -> figure.setPreviewScale(1));
-    refine.setRepeats(false);
     Gestures g = new Gestures();
     surface.addMouseListener(g);
     surface.addMouseMotionListener(g);
@@ -173,9 +168,9 @@ public final class RenderArea extends JLayeredPane {
         });
   }
 
+  /** A gesture: previews within the figure's time budget; the full frame once the mouse rests. */
   private void interacting() {
-    figure.setPreviewScale(0.5);
-    refine.restart();
+    figure.preview();
   }
 
   /**
@@ -313,8 +308,7 @@ public final class RenderArea extends JLayeredPane {
 
     @Override
     public void mouseReleased(MouseEvent e) {
-      refine.stop();
-      figure.setPreviewScale(1);
+      figure.endPreview();
       if (!dragged && SwingUtilities.isLeftMouseButton(e) && e.getClickCount() == 1) {
         PickResult p = figure.pick(e.getX() * deviceScale(), e.getY() * deviceScale());
         if (p != null && p.inside()) {
@@ -388,6 +382,5 @@ public final class RenderArea extends JLayeredPane {
     figure.removeChangeListener(changes);
     figure.removeFrameListener(surface);
     figure.removeFrameListener(failures);
-    refine.stop();
   }
 }

@@ -113,27 +113,20 @@ class FigureTest {
   }
 
   @Test
-  void changesAreDrawnAtOnceOnlyWhileAClientWatchesTheFigure() throws Exception {
+  void changesAreDrawnOnlyWhenAskedForEvenRightAfterAPoll() throws Exception {
     Figure f = open();
     f.show(new SampleSpheroid(24, 24, 12));
     LimitedRenderer r = (LimitedRenderer) rendererOf(f);
     f.model().updateView(v -> v.withZoom(0.1));
-    Thread.sleep(300);
-    assertEquals(0, r.renders.get(), "nobody asked: nothing drawn");
     assertTrue(f.drawComplete(20_000));
-    int drawn = r.renders.get();
+    assertEquals(1, r.renders.get(), "the poll drew the frame");
     f.model().updateView(v -> v.withZoom(0.2));
-    long deadline = System.currentTimeMillis() + 20_000;
-    while (r.renders.get() == drawn) {
-      assertTrue(System.currentTimeMillis() < deadline, "the change was not drawn unasked");
-      Thread.sleep(5);
-    }
-    assertTrue(f.drawComplete(20_000));
-    assertEquals(drawn + 1, r.renders.get(), "drawn once, not again when asked");
-    Thread.sleep(1_300); // longer than the figure counts a client as watching
     f.model().updateView(v -> v.withZoom(0.3));
-    Thread.sleep(300);
-    assertEquals(drawn + 1, r.renders.get(), "no longer watched: nothing drawn unasked");
+    // A frame queued by the changes would be drawn before the capture's turn.
+    f.capture(16, 16);
+    assertEquals(2, r.renders.get(), "only the capture was drawn");
+    assertTrue(f.drawComplete(20_000));
+    assertEquals(3, r.renders.get(), "the view's frame once asked for");
   }
 
   @Test

@@ -302,4 +302,22 @@ class CpuRendererTest {
         java.util.Arrays.equals(CPU.render(slice).rgb(), CPU.render(sliceComposite).rgb()),
         "slice mode: the one sample, either way");
   }
+
+  @Test
+  void aFrameStopsBetweenRowsWhenItsControlSaysSoAndIsTheSameWhereItDoesNot() {
+    Scene s = TestScenes.scene(TestScenes.spheroid(8), 40, 30);
+    java.util.concurrent.atomic.AtomicInteger asked =
+        new java.util.concurrent.atomic.AtomicInteger();
+    Frame whole = CPU.render(s, done -> asked.incrementAndGet() < 0);
+    assertEquals(30, asked.get(), "asked once before each row");
+    assertTrue(java.util.Arrays.equals(CPU.render(s).rgb(), whole.rgb()), "the same pixels");
+    java.util.concurrent.atomic.AtomicInteger drawn =
+        new java.util.concurrent.atomic.AtomicInteger();
+    RenderCancelledException e =
+        org.junit.jupiter.api.Assertions.assertThrows(
+            RenderCancelledException.class,
+            () -> CPU.render(s, done -> drawn.incrementAndGet() > 5));
+    assertTrue(e.done() < 0.5, "stopped early on: " + e.getMessage());
+    assertTrue(drawn.get() <= 5 + 2, "no row starts once it said stop (2 threads): " + drawn);
+  }
 }

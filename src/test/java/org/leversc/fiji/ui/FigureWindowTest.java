@@ -85,6 +85,7 @@ class FigureWindowTest {
     assertTrue(v.rotation().get(0, 2) != 0, "rotated about y: " + v);
     assertEquals(0, v.rotation().orthonormalityError(), 1e-9);
     assertEquals(1.0, figure.previewScale(), "refined on release");
+    assertFalse(figure.previewing(), "previews end on release");
     Frame after = shown();
     assertTrue(after.difference(before)[0] > 1, "the picture turned");
   }

@@ -10,7 +10,9 @@ import org.leversc.fiji.math.Mat3;
 import org.leversc.fiji.math.PlaneGrid;
 import org.leversc.fiji.math.TransferFunction;
 import org.leversc.fiji.math.Vec3;
+import org.leversc.fiji.render.FrameControl;
 import org.leversc.fiji.render.RaySetup;
+import org.leversc.fiji.render.RenderCancelledException;
 import org.leversc.fiji.render.Scene;
 import org.leversc.fiji.render.ShadingForm;
 import org.leversc.fiji.volume.BrickMaxima;
@@ -137,6 +139,17 @@ public final class GlRaycaster {
    *     org.leversc.fiji.render.Frame#allBricksDrawn})
    */
   public boolean draw(GL3 gl, Scene scene) {
+    return draw(gl, scene, FrameControl.NEVER, Integer.MAX_VALUE);
+  }
+
+  /**
+   * As {@link #draw(GL3, Scene)}, in square tiles of {@code tileSide} pixels where the frame is
+   * larger (each tile scissored out of the same full-frame draw, so the pixels are those of one
+   * draw), finishing each tile and asking {@code control} before the next.
+   *
+   * @throws RenderCancelledException where {@code control} stopped the frame
+   */
+  boolean draw(GL3 gl, Scene scene, FrameControl control, int tileSide) {
     GlErrors.check(gl, "entering the raycaster (an earlier call failed)");
     Volume volume = scene.volume();
     int t = scene.view().time();
@@ -200,7 +213,7 @@ public final class GlRaycaster {
     gl.glDisable(GL.GL_DEPTH_TEST);
     gl.glDisable(GL.GL_BLEND);
     gl.glBindVertexArray(vertexArray);
-    gl.glDrawArrays(GL.GL_TRIANGLES, 0, 3);
+    double stoppedAt = drawTiles(gl, scene.width(), scene.height(), control, tileSide);
     gl.glBindVertexArray(saved[0]);
     for (int k = bricked ? PAGES_UNIT : OCCUPANCY_UNIT; k >= 0; k--) {
       gl.glActiveTexture(GL.GL_TEXTURE0 + k);
@@ -209,7 +222,46 @@ public final class GlRaycaster {
     gl.glActiveTexture(saved[2]);
     gl.glUseProgram(saved[1]);
     GlErrors.check(gl, "drawing the volume");
+    if (stoppedAt >= 0) {
+      throw new RenderCancelledException(stoppedAt);
+    }
     return brickFrame == null || brickFrame.missing() == 0;
+  }
+
+  /**
+   * Draws the full-screen triangle once, or where the frame is larger than a tile, once per tile
+   * with the scissor test limiting it to the tile: every fragment is computed as in one draw (the
+   * same gl_FragCoord and uniforms), so the frame is the same. Each tile is finished before {@code
+   * control} is asked, so that a stop takes effect within a tile's time.
+   *
+   * @return the fraction of the frame drawn where {@code control} stopped it, else −1
+   */
+  private static double drawTiles(GL3 gl, int w, int h, FrameControl control, int side) {
+    if (w <= side && h <= side) {
+      gl.glDrawArrays(GL.GL_TRIANGLES, 0, 3);
+      return -1;
+    }
+    double pixels = (double) w * h;
+    long done = 0;
+    gl.glEnable(GL.GL_SCISSOR_TEST);
+    try {
+      for (int y = 0; y < h; y += side) {
+        for (int x = 0; x < w; x += side) {
+          if (done > 0 && control.stop(done / pixels)) {
+            return done / pixels;
+          }
+          int tw = Math.min(side, w - x);
+          int th = Math.min(side, h - y);
+          gl.glScissor(x, y, tw, th);
+          gl.glDrawArrays(GL.GL_TRIANGLES, 0, 3);
+          gl.glFinish();
+          done += (long) tw * th;
+        }
+      }
+    } finally {
+      gl.glDisable(GL.GL_SCISSOR_TEST);
+    }
+    return -1;
   }
 
   /**

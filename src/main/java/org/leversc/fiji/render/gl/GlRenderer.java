@@ -9,6 +9,7 @@ import com.jogamp.opengl.GLException;
 import com.jogamp.opengl.GLOffscreenAutoDrawable;
 import com.jogamp.opengl.GLProfile;
 import org.leversc.fiji.render.Frame;
+import org.leversc.fiji.render.FrameControl;
 import org.leversc.fiji.render.RenderLimits;
 import org.leversc.fiji.render.Renderer;
 import org.leversc.fiji.render.Scene;
@@ -120,8 +121,30 @@ public final class GlRenderer implements Renderer {
     return out[0];
   }
 
+  /**
+   * Frames larger than this many pixels a side are drawn in tiles of it, so that a frame can be
+   * stopped between tiles (a tile is about a 512² frame's cost).
+   */
+  static final int TILE_SIDE = 512;
+
+  private int tileSide = TILE_SIDE;
+
+  /** Tests: the tile side, so that small frames are drawn in several tiles too. */
+  synchronized void setTileSide(int side) {
+    if (side < 1) {
+      throw new IllegalArgumentException("tile side must be positive, got " + side);
+    }
+    tileSide = side;
+  }
+
   @Override
-  public synchronized Frame render(Scene scene) {
+  public Frame render(Scene scene) {
+    return render(scene, FrameControl.NEVER);
+  }
+
+  /** Draws frames larger than a tile tile by tile, asking {@code control} between tiles. */
+  @Override
+  public synchronized Frame render(Scene scene, FrameControl control) {
     int w = scene.width();
     int h = scene.height();
     if (w > limits.maxFrameSize() || h > limits.maxFrameSize()) {
@@ -146,7 +169,7 @@ public final class GlRenderer implements Renderer {
         gl -> {
           gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, framebuffer.ensure(gl, w, h));
           try {
-            boolean all = raycaster.draw(gl, scene);
+            boolean all = raycaster.draw(gl, scene, control, tileSide);
             out[0] = GlFrames.read(gl, w, h).withAllBricksDrawn(all);
           } finally {
             gl.glBindFramebuffer(GL.GL_FRAMEBUFFER, 0);
