@@ -1,11 +1,17 @@
 """The viewer client: one `Viewer` per figure, talking to its HTTP API (port 3000 + figure)."""
 
+import html
 import json
 import os
 import shutil
+import socket
 import struct
 import subprocess
+import sys
 import time
+import urllib.parse
+import warnings
+import webbrowser
 
 import numpy as np
 import requests
@@ -24,6 +30,10 @@ class ViewerError(Exception):
         super().__init__(message if status is None else f"{message} (HTTP {status})")
         self.message = message
         self.status = status
+
+
+class IgnoredFieldsWarning(UserWarning):
+    """A parameter update named fields the viewer does not know (it accepted the rest)."""
 
 
 def normalize_channels(image):
@@ -59,6 +69,44 @@ def normalize_channels(image):
     return out
 
 
+def _headless_by_default():
+    """True where no window can be shown: ``$LEVERSC_HEADLESS`` set, or no display answers."""
+    if os.environ.get("LEVERSC_HEADLESS", "0") not in ("", "0"):
+        return True
+    return not display_reachable()
+
+
+def display_reachable(display=None):
+    """Whether an X display answers (``display`` defaults to ``$DISPLAY``); on macOS and
+    Windows the desktop is taken to be there."""
+    if sys.platform in ("darwin", "win32"):
+        return True
+    display = os.environ.get("DISPLAY", "") if display is None else display
+    host, sep, rest = display.rpartition(":")
+    if not sep:
+        return False
+    number = rest.split(".", 1)[0]
+    if not number.isdigit():
+        return False
+    try:
+        if host in ("", "unix"):
+            s = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+            s.settimeout(1)
+            path = f"/tmp/.X11-unix/X{number}"
+            try:
+                s.connect(path)
+            except OSError:
+                if not sys.platform.startswith("linux"):
+                    raise
+                s.connect("\0" + path)  # Linux's abstract socket, where the file is hidden
+            s.close()
+        else:
+            socket.create_connection((host, 6000 + int(number)), timeout=1).close()
+        return True
+    except OSError:
+        return False
+
+
 class Viewer:
     """One figure of Leversc Viewer for Fiji.
 
@@ -77,10 +125,16 @@ class Viewer:
         Seconds to wait for a viewer to start, and for each request.
     start_args : sequence of str
         More options for a viewer this client starts, e.g. ``["--sample"]``.
+    headless : bool, optional
+        Whether a viewer this client starts opens no window. By default (None) it opens the
+        viewer window where a display answers (``$DISPLAY`` on Linux; always on macOS and
+        Windows), as napari opens its own, and is headless elsewhere or where
+        ``$LEVERSC_HEADLESS`` is set (to anything but ``0``). A viewer that already answers is
+        used as it is.
     """
 
     def __init__(self, figure=1, host="localhost", start=True, token=None, timeout=60.0,
-                 start_args=()):
+                 start_args=(), headless=None):
         if figure < 1:
             raise ValueError("figure numbers start at 1")
         self.figure = figure
@@ -93,6 +147,9 @@ class Viewer:
         self.process = None
         self.last_capture_complete = None
         self._start_args = list(start_args)
+        if headless is None:
+            headless = _headless_by_default()
+        self.headless = bool(headless)
         if not self._answers() and start:
             self._start()
 
@@ -102,6 +159,8 @@ class Viewer:
         try:
             self._session.get(self.url + "/info", timeout=1)
             return True
+        except requests.exceptions.Timeout:
+            return True  # something listens there, busy (a viewer starting on a loaded machine)
         except requests.exceptions.ConnectionError:
             return False
 
@@ -112,7 +171,7 @@ class Viewer:
                               " (set LEVERSC_LEVERJS to the viewer's scripts/leverjs)")
         self.process = subprocess.Popen(
             [command, f"--port={BASE_PORT + self.figure}", f"--title=figure {self.figure}",
-             *self._start_args],
+             *([] if self.headless else ["--window"]), *self._start_args],
             stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
         deadline = time.time() + self.timeout
         while time.time() < deadline:
@@ -142,7 +201,12 @@ class Viewer:
         return self._request("GET", path, params=params or None).json()
 
     def _post(self, path, value):
-        return self._request("POST", path, json=value).json()
+        r = self._request("POST", path, json=value)
+        ignored = r.headers.get("X-Leversc-Ignored")
+        if ignored:  # accepted, but a typo would otherwise pass unseen (SPEC §5)
+            warnings.warn(f"the viewer ignored unknown fields of {path}: {ignored}",
+                          IgnoredFieldsWarning, stacklevel=3)
+        return r.json()
 
     # -- images -----------------------------------------------------------------------
 
@@ -427,6 +491,38 @@ class Viewer:
         finally:
             self.restore(before)
         return path
+
+    # -- the browser view (the figure's own page, SPEC §8) ------------------------------
+
+    @property
+    def browser_url(self):
+        """The figure's browser view; with a token, as the page is opened once (`/?token=…`).
+
+        The page takes the token out of its address at once and keeps it for its own
+        requests; the URL itself holds it, so share it as you would the token.
+        """
+        auth = self._session.headers.get("Authorization", "")
+        token = auth[len("Bearer "):] if auth.startswith("Bearer ") else ""
+        return self.url + "/" + ("?" + urllib.parse.urlencode({"token": token}) if token else "")
+
+    def browser(self):
+        """Opens the figure's live view in the system's web browser; returns its URL."""
+        url = self.browser_url
+        webbrowser.open(url)
+        return url
+
+    def _repr_html_(self, height=600):
+        """Jupyter shows the figure's live view inline: the viewer's page in an iframe.
+
+        The notebook's browser loads it from the viewer's loopback address, so it works where
+        that browser runs beside the viewer; where the notebook is reached through an SSH
+        tunnel, forward the viewer's port too (``ssh -L 8888:localhost:8888
+        -L 3001:localhost:3001 host`` for figure 1).
+        """
+        src = html.escape(self.browser_url, quote=True)
+        title = html.escape(f"Leversc Viewer figure {self.figure}", quote=True)
+        return (f'<iframe src="{src}" title="{title}" width="100%" height="{int(height)}"'
+                ' style="border: 1px solid #444" allow="fullscreen"></iframe>')
 
     def close(self):
         """Stops the viewer process this client started, if any."""

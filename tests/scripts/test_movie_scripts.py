@@ -55,7 +55,8 @@ def test_the_python_script_makes_mp4_and_tiff_movies(tmp_path):
     import imageio.v2 as imageio
     from leversc_fiji import read_tiff
 
-    env = dict(os.environ, LEVERSC_LEVERJS=str(ROOT / "scripts" / "leverjs"))
+    env = dict(os.environ, LEVERSC_LEVERJS=str(ROOT / "scripts" / "leverjs"),
+               LEVERSC_HEADLESS="1")  # as before: no window on the test display
     mp4 = tmp_path / "paper.mp4"
     subprocess.run([sys.executable, "scripts/paper_movie.py", f"--out={mp4}", f"--fps={FPS}",
                     "--size=96x72", "--figure=73"], cwd=ROOT, env=env, check=True, timeout=300)
@@ -83,6 +84,28 @@ def test_macro_errors_stop_the_macro_with_the_viewers_message(tmp_path):
                        capture_output=True, text=True, timeout=300)
     assert p.returncode == 1
     assert "viewParams.zoom" in p.stdout + p.stderr
+    assert "not reached" not in p.stdout
+
+
+def test_a_macro_error_is_printed_and_the_run_fails_instead_of_hanging(tmp_path):
+    macro = tmp_path / "typo.ijm"
+    macro.write_text('print("started");\nx = noSuchFunction(3);\nprint("not reached");\n')
+    p = subprocess.run(["bash", "scripts/run-script", str(macro)], cwd=ROOT,
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 1, p.stdout + p.stderr
+    assert "Undefined identifier in line 2" in p.stderr
+    assert "noSuchFunction" in p.stderr
+    assert "started" in p.stdout and "not reached" not in p.stdout
+
+
+def test_a_dialog_nobody_can_answer_ends_the_run(tmp_path):
+    macro = tmp_path / "ask.ijm"
+    macro.write_text('Dialog.create("Pick one");\nDialog.addNumber("size", 3);\n'
+                     'Dialog.show();\nprint("not reached");\n')
+    p = subprocess.run(["bash", "scripts/run-script", str(macro)], cwd=ROOT,
+                       capture_output=True, text=True, timeout=120)
+    assert p.returncode == 1, p.stdout + p.stderr
+    assert '"Pick one"' in p.stderr
     assert "not reached" not in p.stdout
 
 

@@ -13,6 +13,8 @@ import io.javalin.util.JavalinBindException;
 import java.io.IOException;
 import java.io.InputStream;
 import java.nio.charset.StandardCharsets;
+import java.util.List;
+import java.util.concurrent.CopyOnWriteArrayList;
 import org.eclipse.jetty.http.BadMessageException;
 import org.leversc.fiji.Version;
 import org.leversc.fiji.figure.Capture;
@@ -28,7 +30,8 @@ import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.volume.ChannelInfo;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.multires.CacheBudgets;
-import org.leversc.fiji.volume.multires.Sources;
+import org.leversc.fiji.volume.zarr.OmeZarrSource;
+import org.leversc.fiji.volume.zarr.ZarrAccess;
 
 /**
  * Serves one figure over HTTP on the loopback interface (SPEC §6): parameters, image upload, frame
@@ -39,6 +42,9 @@ public final class FigureServer implements AutoCloseable {
 
   /** Figure N listens on BASE_PORT + N. */
   public static final int BASE_PORT = 3000;
+
+  /** Names the fields a parameter POST accepted but ignored (SPEC §5), comma-separated. */
+  public static final String IGNORED_HEADER = "X-Leversc-Ignored";
 
   /** How long /drawComplete waits for an outstanding frame before answering false. */
   static final long DRAW_COMPLETE_WAIT_MS = 250;
@@ -51,8 +57,12 @@ public final class FigureServer implements AutoCloseable {
   private final ServerOptions options;
   private final RequestBodies bodies;
   private final OpenRequest opens;
+  private final BrowserView browser;
   private final Javalin app;
   private final int port;
+
+  /** "METHOD /path" of every route registered, in order (the API reference test reads it). */
+  private final List<String> routeList = new CopyOnWriteArrayList<>();
 
   private FigureServer(
       Figure figure,
@@ -64,10 +74,18 @@ public final class FigureServer implements AutoCloseable {
     this.options = options;
     this.bodies = new RequestBodies(options.maxConcurrentBodies());
     this.opens = new OpenRequest(figure, options.openPolicy(), opener, shower);
+    this.browser = new BrowserView(figure);
     this.app =
         Javalin.create(
             config -> {
               config.showJavalinBanner = false;
+              config.events.handlerAdded(
+                  h -> {
+                    if (h.getHttpMethod().isHttpMethod()) {
+                      routeList.add(h.getHttpMethod() + " " + h.getPath());
+                    }
+                  });
+              config.events.wsHandlerAdded(h -> routeList.add("WS " + h.getPath()));
               config.http.maxRequestSize = options.maxJsonBytes();
               config.http.prefer405over404 = true;
               config.startupWatcherEnabled = false;
@@ -94,6 +112,7 @@ public final class FigureServer implements AutoCloseable {
       app.start("127.0.0.1", requestedPort);
     } catch (JavalinBindException e) {
       app.stop();
+      browser.close();
       throw new IllegalStateException(
           "port "
               + requestedPort
@@ -121,7 +140,9 @@ public final class FigureServer implements AutoCloseable {
    */
   public static FigureServer start(
       Figure figure, int port, ServerOptions options, MultiResolutionShower shower) {
-    return start(figure, port, options, shower, Sources::open);
+    // Every file and URL the reader touches is checked against the policy, not only the one named.
+    ZarrAccess access = options.openPolicy().access();
+    return start(figure, port, options, shower, location -> OmeZarrSource.open(location, access));
   }
 
   /**
@@ -146,6 +167,11 @@ public final class FigureServer implements AutoCloseable {
     return figure;
   }
 
+  /** "METHOD /path" of every route this server answers ("WS /path" for a websocket). */
+  List<String> registeredRoutes() {
+    return List.copyOf(routeList);
+  }
+
   private void routes() {
     app.before(this::checkAccess);
     app.get("/info", guarded(ctx -> json(ctx, info())));
@@ -164,6 +190,7 @@ public final class FigureServer implements AutoCloseable {
                         figure.drawComplete(DRAW_COMPLETE_WAIT_MS)))));
     app.get("/screenCap", guarded(this::screenCap));
     app.get("/pick", guarded(this::pick));
+    browser.register(app, this::guarded);
 
     app.exception(HttpError.class, (e, ctx) -> error(ctx, e.status(), e.getMessage()));
     app.exception(InvalidParameterException.class, (e, ctx) -> error(ctx, 400, e.getMessage()));
@@ -197,6 +224,12 @@ public final class FigureServer implements AutoCloseable {
             ctx -> {
               JsonNode update = body(ctx);
               FigureState now = figure.model().update(s -> ParamsJson.merge(s, kind, update));
+              // Accepted, but a typo must show (SPEC §5): the header and the log name them.
+              List<String> ignored = ParamsJson.ignoredFields(now, kind, update);
+              if (!ignored.isEmpty()) {
+                ctx.header(IGNORED_HEADER, String.join(", ", ignored));
+                figure.note("POST /" + kind + " ignored unknown fields: " + ignored);
+              }
               json(ctx, ParamsJson.read(now, kind));
             }));
   }
@@ -229,6 +262,9 @@ public final class FigureServer implements AutoCloseable {
       throw new HttpError(403, "cross-origin requests are refused (Origin " + origin + ")");
     }
     String site = ctx.header("Sec-Fetch-Site");
+    if (BrowserView.isPage(ctx)) {
+      return; // the browser view's static page: see BrowserView
+    }
     if (LoopbackAccess.isFromAnotherSite(site)) {
       throw new HttpError(
           403, "requests made by another site's page are refused (Sec-Fetch-Site " + site + ")");
@@ -280,9 +316,10 @@ public final class FigureServer implements AutoCloseable {
     o.put("port", port);
     o.put("renderer", figure.rendererDescription());
     o.put("pid", ProcessHandle.current().pid());
+    o.put("window", figure.windowShown()); // SPEC §9: whether a viewer window shows it
     FigureState s = figure.state();
     Volume v = s.volume();
-    o.set("image", v == null ? null : imageInfo(s));
+    o.set("image", v == null ? null : imageInfo(figure, s));
     return o;
   }
 
@@ -290,11 +327,11 @@ public final class FigureServer implements AutoCloseable {
    * The {@code /info} image of the image a state shows: for a multiresolution image also {@code
    * OutOfCore} and, where bricks could not be read, {@code Errors} saying which.
    */
-  static ObjectNode imageInfo(FigureState s) {
+  static ObjectNode imageInfo(Figure figure, FigureState s) {
     ObjectNode image = imageInfo(s.volume(), ImageLevels.of(s));
-    if (s.multiResolution() != null) {
+    if (s.isMultiResolution()) {
       image.put("OutOfCore", true);
-      String errors = s.multiResolution().errorSummary(); // a corrupt or unreadable chunk
+      String errors = figure.brickErrors(s); // a corrupt or unreadable chunk
       if (errors != null) {
         image.put("Errors", errors);
       }
@@ -321,6 +358,7 @@ public final class FigureServer implements AutoCloseable {
     for (double s : v.sourceGeometry().voxelSize()) {
       size.add(s);
     }
+    img.put("PhysicalUnit", v.unit());
     img.put("NumberOfFrames", v.frames());
     if (v.isDownsampled()) {
       ArrayNode stored = img.putArray("StoredDimensions");
@@ -454,13 +492,21 @@ public final class FigureServer implements AutoCloseable {
   private void pick(Context ctx) throws JsonProcessingException {
     double x = numberParam("x", ctx.queryParam("x"));
     double y = numberParam("y", ctx.queryParam("y"));
-    int w = figure.viewWidth();
-    int h = figure.viewHeight();
+    // A browser view picks in its own frame's size (?width=&height=), not the window's.
+    String pw = ctx.queryParam("width");
+    String ph = ctx.queryParam("height");
+    boolean sized = pw != null || ph != null;
+    int w = pw == null ? figure.viewWidth() : intParam("width", pw);
+    int h = ph == null ? figure.viewHeight() : intParam("height", ph);
+    if (w < 1 || h < 1 || w > Figure.MAX_CAPTURE_SIZE || h > Figure.MAX_CAPTURE_SIZE) {
+      throw HttpError.badRequest(
+          "width and height must be in 1…" + Figure.MAX_CAPTURE_SIZE + ", got " + w + "×" + h);
+    }
     if (x < 0 || x >= w || y < 0 || y >= h) {
       throw HttpError.badRequest(
           "pixel (" + x + ", " + y + ") is outside the " + w + "×" + h + " render area");
     }
-    PickResult p = figure.pick(x, y);
+    PickResult p = sized ? figure.pick(w, h, x, y) : figure.pick(x, y);
     if (p == null) {
       throw new HttpError(409, "no image is shown yet: POST /loadfig first");
     }
@@ -541,6 +587,7 @@ public final class FigureServer implements AutoCloseable {
 
   @Override
   public void close() {
+    browser.close();
     app.stop();
   }
 }

@@ -11,6 +11,7 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
+import org.leversc.fiji.math.ColorMap;
 
 /**
  * The JSON wire form of the parameters (SPEC §5), as pure functions: reading a parameter set of a
@@ -59,6 +60,55 @@ public final class ParamsJson {
       case "uiParams" -> state.withUi(mergeUi(state.ui(), value));
       default -> throw unknownKind(kind);
     };
+  }
+
+  /** Field names a channel object may carry besides those {@link #read} writes. */
+  private static final List<String> CHANNEL_ALIASES = List.of("color");
+
+  /**
+   * The fields of an update that {@link #merge} ignores (SPEC §5: unknown fields are accepted, as
+   * clients send back what they read, and named so a typo shows), as paths such as {@code
+   * viewParams.zom} or {@code renderParams[1].colour}, in the order sent. A field is known where
+   * {@link #read} writes it (so a new parameter is known once it is on the wire), or is an alias.
+   * Empty where {@code value} is not of the set's shape, or names channels the state does not have
+   * (merge refuses both).
+   */
+  public static List<String> ignoredFields(FigureState state, String kind, JsonNode value) {
+    List<String> ignored = new ArrayList<>();
+    JsonNode known = read(state, kind);
+    if (kind.equals("renderParams")) {
+      java.util.Set<String> names = new java.util.HashSet<>(CHANNEL_ALIASES);
+      if (known.size() == 0) {
+        return ignored; // no channels: merge refuses any update
+      }
+      known.get(0).fieldNames().forEachRemaining(names::add);
+      if (value != null && value.isObject()) {
+        unknown(value, names, kind + "[0].", ignored);
+      } else if (value != null && value.isArray()) {
+        for (int i = 0; i < value.size(); i++) {
+          unknown(value.get(i), names, kind + "[" + i + "].", ignored);
+        }
+      }
+    } else {
+      java.util.Set<String> names = new java.util.HashSet<>();
+      known.fieldNames().forEachRemaining(names::add);
+      unknown(value, names, kind + ".", ignored);
+    }
+    return ignored;
+  }
+
+  private static void unknown(
+      JsonNode object, java.util.Set<String> known, String prefix, List<String> into) {
+    if (object != null && object.isObject()) {
+      object
+          .fieldNames()
+          .forEachRemaining(
+              f -> {
+                if (!known.contains(f)) {
+                  into.add(prefix + f);
+                }
+              });
+    }
   }
 
   private static IllegalArgumentException unknownKind(String kind) {
@@ -181,6 +231,18 @@ public final class ParamsJson {
       o.put("bright", c.bright());
       o.set("color_", array(c.color()));
       o.put("visible", c.visible());
+      o.put("lut", c.lut().name());
+      o.put("gamma", c.gamma());
+      o.put("labels", c.labels());
+      ArrayNode hidden = o.putArray("hiddenLabels");
+      for (int id : c.hiddenLabels()) {
+        hidden.add(id);
+      }
+      if (c.soloLabel() == null) {
+        o.putNull("soloLabel");
+      } else {
+        o.put("soloLabel", c.soloLabel());
+      }
     }
     return a;
   }
@@ -305,7 +367,56 @@ public final class ParamsJson {
     if (n.has("visible")) {
       c = c.withVisible(bool(p + ".visible", n.get("visible")));
     }
+    if (n.has("lut")) {
+      c = c.withLut(colorMap(p + ".lut", n.get("lut"), c.lut()));
+    }
+    if (n.has("gamma")) {
+      c = c.withGamma(number(p + ".gamma", n.get("gamma")));
+    }
+    if (n.has("labels")) {
+      c = c.withLabels(bool(p + ".labels", n.get("labels")));
+    }
+    if (n.has("hiddenLabels")) {
+      c = c.withHiddenLabels(ids(p + ".hiddenLabels", n.get("hiddenLabels")));
+    }
+    if (n.has("soloLabel")) {
+      JsonNode solo = n.get("soloLabel");
+      c = c.withSoloLabel(solo.isNull() ? null : integer(p + ".soloLabel", solo));
+    }
     return c;
+  }
+
+  /**
+   * A colour map by name; the current map's own name keeps it (a custom map, e.g. an ImageJ LUT,
+   * reads back under its name and a client sends that back).
+   */
+  private static ColorMap colorMap(String field, JsonNode n, ColorMap current) {
+    if (!n.isTextual()) {
+      throw new InvalidParameterException(field, "must be the name of a colour map, got " + n);
+    }
+    if (n.asText().equals(current.name())) {
+      return current;
+    }
+    try {
+      return ColorMap.named(n.asText());
+    } catch (IllegalArgumentException e) {
+      throw new InvalidParameterException(field, e.getMessage());
+    }
+  }
+
+  /** A list of integer ids (a single number is one id). */
+  private static int[] ids(String field, JsonNode n) {
+    if (n.isNumber()) {
+      return new int[] {integer(field, n)};
+    }
+    if (!n.isArray()) {
+      throw new InvalidParameterException(field, "must be a list of integer ids, got " + n);
+    }
+    int[] out = new int[n.size()];
+    for (int i = 0; i < out.length; i++) {
+      out[i] = integer(field + "[" + i + "]", n.get(i));
+    }
+    return out;
   }
 
   /** {@code current} with the elements {@code node} names set; values must be strings. */

@@ -148,7 +148,13 @@ public final class FigureWindow extends JFrame {
     addWindowListener(
         new WindowAdapter() {
           @Override
+          public void windowOpened(WindowEvent e) {
+            figure.setWindowShown(true);
+          }
+
+          @Override
           public void windowClosed(WindowEvent e) {
+            figure.setWindowShown(false);
             player.stop();
             figure.model().removeListener(refresher);
             overlayToggles.dispose();
@@ -356,7 +362,10 @@ public final class FigureWindow extends JFrame {
         int ch = c;
         p.describe(
             v.channelInfo().get(c),
-            () -> AutoLevels.of(v, figure.state().view().time(), ch, AutoLevels.SATURATED_PERCENT));
+            () -> {
+              AutoLevels.Look l = AutoLevels.firstLook(v, ch);
+              return new double[] {l.dark(), l.bright(), l.alpha()};
+            });
         channels.add(p);
         sidebar.add(p);
       }

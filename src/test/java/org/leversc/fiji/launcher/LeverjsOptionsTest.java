@@ -27,6 +27,13 @@ class LeverjsOptionsTest {
   }
 
   @Test
+  void theWindowIsAskedForAndHeadlessWins() {
+    assertFalse(Leverjs.Options.parse(new String[] {"--port=3001", "--title=figure 1"}).window());
+    assertTrue(Leverjs.Options.parse(new String[] {"--window"}).window());
+    assertFalse(Leverjs.Options.parse(new String[] {"--window", "--headless"}).window());
+  }
+
+  @Test
   void rootsUrlsAndBudgetsAreParsed() throws Exception {
     Path a = Files.createDirectories(tmp.resolve("a"));
     Path b = Files.createDirectories(tmp.resolve("b"));
@@ -55,7 +62,9 @@ class LeverjsOptionsTest {
       {"--open-roots=" + tmp.resolve("missing"), "--open-roots"},
       {"--open-roots=" + file, "--open-roots"},
       {"--open-roots=", "--open-roots"},
-      {"--open-urls=yes", "--open-urls"},
+      {"--open-urls=ftp://example.org/", "--open-urls"},
+      {"--open-urls=a.org,,b.org", "--open-urls"},
+      {"--open-urls=https://example.org/?q", "--open-urls"},
     };
     for (String[] c : bad) {
       IllegalArgumentException e =
