@@ -365,6 +365,23 @@ public final class Figure implements AutoCloseable {
     queue.preview();
   }
 
+  /**
+   * A preview for a view of {@code width}×{@code height} shown elsewhere, e.g. the browser view
+   * while the user drags there: as {@link #preview()} (it counts as a preview request), drawn
+   * offscreen at the resolution and sample step the preview budget picks for the preview rate, so
+   * the frame is smaller than asked for and is to be scaled up. Its drawing time steers the next.
+   *
+   * @param stillWanted as for {@link #screenCap(int, int, java.util.function.BooleanSupplier)}
+   */
+  public Capture previewCapture(
+      int width, int height, java.util.function.BooleanSupplier stillWanted) {
+    if (width < 1 || height < 1 || width > MAX_CAPTURE_SIZE || height > MAX_CAPTURE_SIZE) {
+      throw new IllegalArgumentException(
+          "width and height must be 1…" + MAX_CAPTURE_SIZE + ", got " + width + "×" + height);
+    }
+    return queue.previewCapture(width, height, stillWanted);
+  }
+
   /** The drag ended (the button was released): the full frame follows at once. */
   public void endPreview() {
     queue.endPreview();

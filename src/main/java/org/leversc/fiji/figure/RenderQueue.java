@@ -57,6 +57,8 @@ final class RenderQueue {
   private static final class Offscreen {
     final int width;
     final int height;
+    final double stepFactor; // the fraction of the view's sample rate drawn (previews: < 1)
+    double renderMs; // how long its last drawing took
     Frame result;
     RuntimeException failure;
     boolean complete = true;
@@ -67,9 +69,10 @@ final class RenderQueue {
     volatile int waiters = 1; // 0: nobody waits any more, so it stops where it is
     long renderStart; // System.nanoTime() when its rendering began
 
-    Offscreen(int width, int height, long timeoutMs) {
+    Offscreen(int width, int height, double stepFactor, long timeoutMs) {
       this.width = width;
       this.height = height;
+      this.stepFactor = stepFactor;
       giveUpAt = System.nanoTime() + (timeoutMs - GIVE_UP_MARGIN_MS) * 1_000_000;
     }
 
@@ -202,8 +205,10 @@ final class RenderQueue {
       return left;
     }
     previewing = false; // the pointer rests: the refined frame follows, never skipped
-    redisplay = true;
-    queueDraw(false);
+    if (!frameListeners.isEmpty()) { // a view shows the frames (else nobody looks at it)
+      redisplay = true;
+      queueDraw(false);
+    }
     return 0;
   }
 
@@ -358,6 +363,36 @@ final class RenderQueue {
    * @throws CaptureTooCostlyException where drawing it would take longer than a capture may
    */
   Capture capture(int width, int height, BooleanSupplier stillWanted) {
+    return capture(width, height, 1, stillWanted, null);
+  }
+
+  /**
+   * A preview for a view of {@code width}×{@code height} drawn elsewhere (the browser view): drawn
+   * offscreen at the resolution and sample step the preview budget picks, its drawing time fed back
+   * to the budget, and counted as a preview request ({@link #preview()}).
+   */
+  Capture previewCapture(int width, int height, BooleanSupplier stillWanted) {
+    double scale;
+    double step;
+    synchronized (work) {
+      previewAskedAt = System.nanoTime();
+      previewing = true;
+      scale = budget.scale();
+      step = budget.stepFactor();
+    }
+    int w = Math.max(1, (int) Math.round(width * scale));
+    int h = Math.max(1, (int) Math.round(height * scale));
+    double[] ms = new double[1];
+    Capture c = capture(w, h, step, stillWanted, ms);
+    double drawnScale = Math.sqrt((double) w * h / ((double) width * height));
+    synchronized (work) {
+      budget.drawn(drawnScale, step, ms[0]);
+    }
+    return c;
+  }
+
+  private Capture capture(
+      int width, int height, double step, BooleanSupplier stillWanted, double[] renderMs) {
     int max = Math.min(Figure.MAX_CAPTURE_SIZE, renderer.limits().maxFrameSize());
     if (width < 1 || height < 1 || width > max || height > max) {
       throw new IllegalArgumentException(
@@ -370,7 +405,7 @@ final class RenderQueue {
     long deadline = System.nanoTime() + timeoutMs * 1_000_000;
     synchronized (work) {
       requireOpen();
-      Offscreen job = join(width, height);
+      Offscreen job = join(width, height, step);
       try {
         while (!job.done) {
           long now = System.nanoTime();
@@ -402,6 +437,9 @@ final class RenderQueue {
         }
         throw job.failure;
       }
+      if (renderMs != null) {
+        renderMs[0] = job.renderMs;
+      }
       Frame f = --job.waiters == 0 ? job.result : job.result.copy();
       return new Capture(f, job.complete);
     }
@@ -429,11 +467,11 @@ final class RenderQueue {
    * full it waits a few of the waiters' polls for a place, since captures whose clients have gone
    * leave it within one.
    */
-  private Offscreen join(int width, int height) {
+  private Offscreen join(int width, int height, double step) {
     long until = System.nanoTime() + 3 * CLIENT_POLL_MS * 1_000_000;
     while (true) {
       for (Offscreen c : captures) {
-        if (!c.started && c.width == width && c.height == height) {
+        if (!c.started && c.width == width && c.height == height && c.stepFactor == step) {
           c.waiters++; // not started, so it will draw a state at least as new as the caller's
           return c;
         }
@@ -454,7 +492,7 @@ final class RenderQueue {
       }
       requireOpen();
     }
-    Offscreen job = new Offscreen(width, height, timeoutMs);
+    Offscreen job = new Offscreen(width, height, step, timeoutMs);
     captures.add(job);
     wake();
     return job;
@@ -537,7 +575,11 @@ final class RenderQueue {
     RuntimeException err = null;
     job.renderStart = System.nanoTime();
     try {
-      r = renderNow(target.get().state(), job.width, job.height, captureControl(job));
+      FigureState s = target.get().state();
+      if (job.stepFactor < 1 && s.volume() != null) {
+        s = s.withView(s.view().withSampleRate(s.view().sampleRate() * job.stepFactor));
+      }
+      r = renderNow(s, job.width, job.height, captureControl(job));
     } catch (RenderCancelledException e) {
       err =
           job.waiters == 0 || closed
@@ -554,6 +596,7 @@ final class RenderQueue {
     } catch (RuntimeException e) {
       err = e;
     }
+    job.renderMs = elapsedMs(job);
     synchronized (work) {
       if (r != null && !r.complete() && System.nanoTime() < job.giveUpAt && !closed) {
         job.result = r.frame(); // the preview so far; drawn again as bricks arrive

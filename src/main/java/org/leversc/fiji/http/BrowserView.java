@@ -43,9 +43,6 @@ import org.leversc.fiji.render.Frame;
  */
 final class BrowserView implements AutoCloseable {
 
-  /** The fraction of the page's resolution a preview frame is drawn at, as the window's drag. */
-  static final double PREVIEW_SCALE = 0.5;
-
   /** Comments sent on idle event streams, well inside the server's idle timeout. */
   static final long HEARTBEAT_MS = 4_000;
 
@@ -183,9 +180,10 @@ final class BrowserView implements AutoCloseable {
 
   /**
    * A frame at the page's size: {@code ?width=&height=} (the page's device pixels), {@code
-   * &preview=1} while the user drags (drawn at {@link #PREVIEW_SCALE} of that size, sent as JPEG,
-   * to be scaled up by the page), else the full frame as PNG, equal to {@code /screenCap} at that
-   * size. {@code X-Leversc-Version} says which state version the frame shows at least.
+   * &preview=1} while the user drags (drawn as the figure's preview budget sizes it to keep the
+   * drag's rate, {@link Figure#previewCapture}, sent as JPEG, to be scaled up by the page), else
+   * the full frame as PNG, equal to {@code /screenCap} at that size. {@code X-Leversc-Version} says
+   * which state version the frame shows at least.
    */
   private void frame(Context ctx) throws IOException {
     int width = size(ctx, "width");
@@ -197,15 +195,15 @@ final class BrowserView implements AutoCloseable {
     }
     Capture cap;
     try {
-      if (preview) {
-        int w = Math.max(1, (int) Math.round(width * PREVIEW_SCALE));
-        int h = Math.max(1, (int) Math.round(height * PREVIEW_SCALE));
-        cap = figure.screenCap(w, h);
+      if (preview) { // sized by the figure's preview budget, to keep the drag's rate
+        cap = figure.previewCapture(width, height, ClientConnection.of(ctx));
       } else {
         cap = figure.screenCap(width, height);
       }
     } catch (IllegalArgumentException e) {
       throw HttpError.badRequest(e.getMessage());
+    } catch (java.util.concurrent.CancellationException e) {
+      throw new HttpError(408, "the page went away before its frame was drawn");
     }
     if (!cap.complete()) {
       ctx.header("X-Leversc-Complete", "false");
