@@ -79,8 +79,10 @@ final class BrickPlanner {
       Brick b = cache.peek(k);
       if (b != null) {
         loaded.add(b);
-      } else if (cache.state(k) != BrickCache.State.FAILED) {
-        waiting++; // a brick that cannot be read is drawn from the volume instead
+      } else if (!cache.hasFailed(k)) {
+        // Still coming. One that cannot be read is drawn from the volume instead, and counts as
+        // settled also while a retry after its back-off reads it again.
+        waiting++;
       }
     }
     boolean complete = waiting == 0;

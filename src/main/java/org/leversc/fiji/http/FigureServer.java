@@ -438,9 +438,10 @@ public final class FigureServer implements AutoCloseable {
         ctx.header("Connection", "close"); // a following request's bytes were read: resend it
       }
     }
-    if (!cap.complete()) { // a multiresolution image's bricks did not all arrive in time (§2a)
-      ctx.header("X-Leversc-Complete", "false");
-    }
+    // Complete means what /drawComplete means: every brick the frame needs was drawn or cannot be
+    // read (drawn from a coarser level; /info names them); false for a preview answered because
+    // bricks did not all arrive in time (§2a). Sent either way, so that a client need not assume.
+    ctx.header("X-Leversc-Complete", Boolean.toString(cap.complete()));
     Frame f = cap.frame();
     if ("rgb".equals(format)) {
       // Raw pixels for scripts: rows top-down, 3 bytes a pixel, no encoding cost.

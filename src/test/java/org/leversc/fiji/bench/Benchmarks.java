@@ -140,6 +140,9 @@ public final class Benchmarks {
     if (wanted("drag")) {
       dragPreview();
     }
+    if (wanted("capture")) {
+      capturePaths(gl);
+    }
     if (wanted("loadfig")) {
       loadfig(gl);
     }
@@ -582,6 +585,12 @@ public final class Benchmarks {
    * as fluorescence stacks have, so that nothing can be skipped.
    */
   private static Volume spheroidVoxels(int side, int depth, int channels, boolean floor) {
+    return VolumeLoader.load(spheroidSource(side, depth, channels, floor));
+  }
+
+  /** The source of {@link #spheroidVoxels}, for a figure to show. */
+  private static org.leversc.fiji.volume.VoxelSource spheroidSource(
+      int side, int depth, int channels, boolean floor) {
     Volume spheroid = volume(side, depth, Math.min(channels, 2), 8);
     List<byte[]> data = new ArrayList<>();
     List<String> names = new ArrayList<>();
@@ -596,9 +605,8 @@ public final class Benchmarks {
       data.add(b);
       names.add("c" + c);
     }
-    return VolumeLoader.load(
-        org.leversc.fiji.volume.RawUint8Source.ofChannels(
-            new int[] {side, side, depth}, new double[] {1, 1, 1}, names, data));
+    return org.leversc.fiji.volume.RawUint8Source.ofChannels(
+        new int[] {side, side, depth}, new double[] {1, 1, 1}, names, data);
   }
 
   /**
@@ -868,33 +876,33 @@ public final class Benchmarks {
    * scale bar and axes drawn and without them.
    */
   private void dragPreview() throws Exception {
-    say("## Drag preview rate");
+    say("## Drag previews against their time budget");
     say("");
-    double[] fps = new double[2];
+    say(
+        "An 800×600 view on the GL renderer; each step of the drag is a rotation and a"
+            + " `Figure.preview()`, as the window makes them, and waits until its preview is"
+            + " delivered, so the rate is what a drag sees. The preview budget (15 a second)"
+            + " picks each preview's resolution and sample step from the times of the ones before;"
+            + " 10 steps to settle, then 40 timed. Then the pointer rests (`endPreview`): the time"
+            + " to the refined (full) frame.");
+    say("");
+    say("| volume | previews a second | last preview | refined frame ms |");
+    say("| --- | --- | --- | --- |");
+    String[] names = {
+      "the sample spheroid (160×160×80, 2 channels)", "dense 256×256×256, 2 channels"
+    };
     for (int k = 0; k < 2; k++) {
-      boolean overlays = k == 0;
       try (org.leversc.fiji.figure.Figure f =
           new org.leversc.fiji.figure.Figure(9, "drag", new GlRenderer(), 800, 600, m -> {})) {
-        f.show(new SampleSpheroid());
-        if (!overlays) {
-          f.model().update(s -> s.withUi(s.ui().with("scaleBar", "none").with("axes", "none")));
-        }
-        f.setPreviewScale(0.5);
-        java.util.concurrent.atomic.AtomicLong shown =
-            new java.util.concurrent.atomic.AtomicLong(-1);
-        Object lock = new Object();
+        f.show(k == 0 ? new SampleSpheroid() : spheroidSource(256, 256, 2, true));
+        java.util.concurrent.BlockingQueue<Object[]> frames =
+            new java.util.concurrent.LinkedBlockingQueue<>();
         f.addFrameListener(
-            (frame, version, preview) -> {
-              if (preview) {
-                synchronized (lock) {
-                  shown.set(version);
-                  lock.notifyAll();
-                }
-              }
-            });
-        int warm = 3;
-        int steps = 30;
+            (frame, version, preview) -> frames.add(new Object[] {frame, version, preview}));
+        int warm = 10;
+        int steps = 40;
         long t0 = 0;
+        org.leversc.fiji.render.Frame lastPreview = null;
         for (int i = 0; i < warm + steps; i++) {
           if (i == warm) {
             t0 = System.nanoTime();
@@ -909,27 +917,178 @@ public final class Benchmarks {
                                       .times(s.view().rotation())
                                       .toColumnMajor4x4())));
           long v = f.version();
+          f.preview();
           f.requestDraw();
-          synchronized (lock) {
-            long deadline = System.currentTimeMillis() + 30_000;
-            while (shown.get() < v && System.currentTimeMillis() < deadline) {
-              lock.wait(100);
+          while (true) {
+            Object[] got = frames.poll(60, java.util.concurrent.TimeUnit.SECONDS);
+            if (got == null) {
+              throw new IllegalStateException("no preview in 60 s");
+            }
+            if ((Boolean) got[2] && (Long) got[1] >= v) {
+              lastPreview = (org.leversc.fiji.render.Frame) got[0];
+              break;
             }
           }
         }
-        fps[k] = steps / ((System.nanoTime() - t0) / 1e9);
+        double rate = steps / ((System.nanoTime() - t0) / 1e9);
+        frames.clear();
+        long r0 = System.nanoTime();
+        f.endPreview();
+        while (true) {
+          Object[] got = frames.poll(60, java.util.concurrent.TimeUnit.SECONDS);
+          if (got == null) {
+            throw new IllegalStateException("no refined frame in 60 s");
+          }
+          if (!(Boolean) got[2]) {
+            break;
+          }
+        }
+        double refined = (System.nanoTime() - r0) / 1e6;
+        say(
+            String.format(
+                Locale.ROOT,
+                "| %s | **%.1f** | %d×%d | %.0f |",
+                names[k],
+                rate,
+                lastPreview.width(),
+                lastPreview.height(),
+                refined));
       }
     }
+    say("");
+    say(
+        "(Section `drag`: `LEVERSC_BENCH_NAPARI=0 JAVA_OPTS=-Dleversc.bench.only=drag bash"
+            + " scripts/bench FILE`; on the shared machine, other work running beside it.)");
+    say("");
+  }
+
+  /**
+   * A scripted capture after a parameter change (SPEC §8: a headless figure draws only what is
+   * asked for): through the view's frame (the figure started at the capture's size) and as a sized
+   * capture of a figure whose view has another size, against one render of the same scene and,
+   * where napari is given, napari's frame of it.
+   */
+  private void capturePaths(GlRenderer gl) throws Exception {
+    say("## A scripted capture after a parameter change");
+    say("");
+    int frame = 512;
+    Volume v = spheroidVoxels(256, 128, 2, true);
+    Scene s0 = scene(v, frame, frame);
+    s0 = s0.withView(s0.view().withSampleRate(1.25));
+    String python = System.getProperty("leversc.bench.python");
+    double theirs = Double.NaN;
+    double zoom = 0;
+    String peer = "napari not run (no Python with napari given)";
+    if (python != null) {
+      com.fasterxml.jackson.databind.JsonNode n = napariFrames(python, v, s0, "dense");
+      theirs = n.get("ms").asDouble();
+      double target = n.get("covered").asDouble();
+      Scene s = s0;
+      for (int i = 0; i < 3; i++) {
+        double got = covered(gl.render(s));
+        zoom = 1 - (1 - zoom) * Math.sqrt(got / target);
+        s = s0.withView(s0.view().withZoom(zoom));
+      }
+      peer = "napari " + n.get("napari").asText() + " on `" + n.get("gl").asText() + "`";
+    }
+    Scene fitted = s0.withView(s0.view().withZoom(zoom));
+    double[][] rots = {
+      Mat3.rotation(0, 1, 0, 0.2).times(fitted.view().rotation()).toColumnMajor4x4(),
+      Mat3.rotation(0, 1, 0, -0.2).times(fitted.view().rotation()).toColumnMajor4x4()
+    };
+    int reps = 7;
+    double[] render = new double[reps];
+    double[] view = new double[reps];
+    double[] sized = new double[reps];
+    try (org.leversc.fiji.figure.Figure atSize =
+            new org.leversc.fiji.figure.Figure(
+                11, "view", new GlRenderer(), frame, frame, m -> {});
+        org.leversc.fiji.figure.Figure other =
+            new org.leversc.fiji.figure.Figure(12, "sized", new GlRenderer(), 800, 600, m -> {})) {
+      for (org.leversc.fiji.figure.Figure f : List.of(atSize, other)) {
+        f.show(spheroidSource(256, 128, 2, true));
+        f.model()
+            .update(
+                st -> {
+                  st =
+                      st.withView(fitted.view())
+                          .withUi(
+                              st.ui()
+                                  .with("scaleBar", "none")
+                                  .with("axes", "none")
+                                  .with("planeGrid", "none"));
+                  for (int c = 0; c < fitted.channels().size(); c++) {
+                    st = st.withChannel(c, fitted.channels().get(c));
+                  }
+                  return st;
+                });
+      }
+      atSize.screenCap(); // warm: programs and textures
+      other.screenCap(frame, frame);
+      gl.render(fitted);
+      // Each path in turn per round, so that the machine's drift falls on all three alike.
+      for (int i = 0; i < reps + 1; i++) {
+        double[] rot = rots[i % 2];
+        Scene r = fitted.withView(fitted.view().withWorldRot(rot));
+        double a = time(() -> gl.render(r));
+        atSize.model().update(st -> st.withView(st.view().withWorldRot(rot)));
+        double b = time(atSize::screenCap);
+        other.model().update(st -> st.withView(st.view().withWorldRot(rot)));
+        double c = time(() -> other.screenCap(frame, frame));
+        if (i > 0) {
+          render[i - 1] = a;
+          view[i - 1] = b;
+          sized[i - 1] = c;
+        }
+      }
+    }
+    double mr = median(render);
+    double mv = median(view);
+    double ms = median(sized);
     say(
         String.format(
-            java.util.Locale.ROOT,
-            "The sample spheroid (160×160×80, 2 channels) in an 800×600 view, previews at half"
-                + " resolution (400×300) as while dragging, 30 rotations each waited for until its"
-                + " preview is delivered: **%.1f fps** with the scale bar and axes drawn over each"
-                + " frame, %.1f fps without them.",
-            fps[0],
-            fps[1]));
+            Locale.ROOT,
+            "The dense scene of the napari comparison (256×256×128, 2 channels with a noise floor,"
+                + " sampleRate 1.25), a %d² frame on the GL renderer, zoomed to cover what napari's"
+                + " frame covers; each round rotates the view and times, side by side: one render"
+                + " of the scene (`Renderer.render`), the view path (a figure whose view is %d²:"
+                + " the change, then `screenCap()`), and the sized path (a figure whose view is"
+                + " 800×600: the change, then `screenCap(%d, %d)`), medians of %d rounds. The HTTP"
+                + " routes add the same PNG encoding and transfer to both paths. Peer: %s.",
+            frame,
+            frame,
+            frame,
+            frame,
+            reps,
+            peer));
     say("");
+    say("| one render ms | view path ms | sized path ms | sized / render | view / render |");
+    say("| --- | --- | --- | --- | --- |");
+    say(
+        String.format(
+            Locale.ROOT, "| %.0f | %.0f | %.0f | **%.2f** | %.2f |", mr, mv, ms, ms / mr, mv / mr));
+    say("");
+    if (!Double.isNaN(theirs)) {
+      say(
+          String.format(
+              Locale.ROOT,
+              "napari's frame of the same scene: %.0f ms. Sized path / napari **%.2f×**, view path /"
+                  + " napari **%.2f×**.",
+              theirs,
+              ms / theirs,
+              mv / theirs));
+      say("");
+    }
+    say(
+        "(Section `capture`: `JAVA_OPTS=-Dleversc.bench.only=capture bash scripts/bench FILE`;"
+            + " `LEVERSC_BENCH_NAPARI=0` leaves napari out.)");
+    say("");
+  }
+
+  private static double median(double[] a) {
+    double[] b = a.clone();
+    java.util.Arrays.sort(b);
+    return b[b.length / 2];
   }
 
   private void firstFrame() throws Exception {

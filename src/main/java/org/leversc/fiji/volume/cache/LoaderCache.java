@@ -182,6 +182,15 @@ public class LoaderCache<K, V> implements AutoCloseable {
   }
 
   /** Where a key stands. */
+  /**
+   * Whether the last load of a key failed, also while a retry after its back-off is queued or
+   * loading: a frame counts such a key as settled (SPEC §2a: complete means nothing more is
+   * awaited), so that a capture and {@code /drawComplete} keep agreeing while retries run.
+   */
+  public synchronized boolean hasFailed(K key) {
+    return failures.containsKey(key) && !present.containsKey(key);
+  }
+
   public synchronized State state(K key) {
     if (present.containsKey(key)) {
       return State.LOADED;

@@ -319,6 +319,26 @@ class BrickCacheTest {
   }
 
   @Test
+  void aFailedBrickCountsAsFailedWhileItsRetryRunsUntilItLoads() throws Exception {
+    TestPyramids.Instrumented src = source();
+    BrickCache c = cache(src, 64L << 20, 1, 0);
+    BrickKey k = new BrickKey(0, 0, 0, 0, 0);
+    src.failing.add(TestPyramids.Instrumented.box(k));
+    c.request(List.of(k));
+    awaitLoaded(c, List.of(k));
+    assertTrue(c.hasFailed(k));
+    src.failing.clear();
+    CountDownLatch gate = new CountDownLatch(1);
+    src.gate = gate; // the retry's read holds
+    c.request(List.of(k));
+    assertTrue(c.state(k) != BrickCache.State.FAILED, "retried: " + c.state(k));
+    assertTrue(c.hasFailed(k), "a frame still counts it as settled");
+    gate.countDown();
+    awaitState(c, k, BrickCache.State.LOADED);
+    assertFalse(c.hasFailed(k));
+  }
+
+  @Test
   void loadBlocksAndReturnsWhatTheReaderReads() throws Exception {
     TestPyramids.Instrumented src = source();
     BrickCache c = cache(src, 64L << 20, 1, 1000);
