@@ -645,7 +645,9 @@ final class RenderQueue {
   private void drawForView() {
     boolean full;
     boolean again;
+    boolean wanted; // a poller or capture needs the full frame
     synchronized (work) {
+      wanted = fullWanted;
       full = fullWanted || !previewActive();
       fullWanted = false;
       again = redisplay;
@@ -665,7 +667,7 @@ final class RenderQueue {
     } catch (RenderCancelledException e) {
       synchronized (work) {
         redisplay |= again;
-        queueDraw(full); // superseded: the newer state's frame is drawn next
+        queueDraw(wanted); // superseded: the next turn draws the newer state, preview or full
       }
     } catch (RuntimeException e) {
       synchronized (work) {
@@ -709,17 +711,17 @@ final class RenderQueue {
     long arrivedBefore = arrivals;
     long t0 = System.nanoTime();
     Capture r = renderNow(s, w, h, FrameControl.NEVER);
-    if (adaptive) {
+    previewVersion = t.version();
+    previewComplete = r.complete();
+    redrawIfBricksCame(r, arrivedBefore);
+    deliver(r.frame(), t.version(), true);
+    if (adaptive) { // what a preview costs the drag: drawing, overlays and handing it over
       double ms = (System.nanoTime() - t0) / 1e6;
       double drawnScale = Math.sqrt((double) w * h / ((double) t.width() * t.height()));
       synchronized (work) {
         budget.drawn(drawnScale, step, ms);
       }
     }
-    previewVersion = t.version();
-    previewComplete = r.complete();
-    redrawIfBricksCame(r, arrivedBefore);
-    deliver(r.frame(), t.version(), true);
   }
 
   /**

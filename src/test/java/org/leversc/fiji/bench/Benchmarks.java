@@ -893,7 +893,8 @@ public final class Benchmarks {
     };
     for (int k = 0; k < 2; k++) {
       try (org.leversc.fiji.figure.Figure f =
-          new org.leversc.fiji.figure.Figure(9, "drag", new GlRenderer(), 800, 600, m -> {})) {
+          new org.leversc.fiji.figure.Figure(
+              9, "drag", new GlRenderer(), 800, 600, System.err::println)) {
         f.show(k == 0 ? new SampleSpheroid() : spheroidSource(256, 256, 2, true));
         java.util.concurrent.BlockingQueue<Object[]> frames =
             new java.util.concurrent.LinkedBlockingQueue<>();
@@ -924,8 +925,10 @@ public final class Benchmarks {
             if (got == null) {
               throw new IllegalStateException("no preview in 60 s");
             }
-            if ((Boolean) got[2] && (Long) got[1] >= v) {
-              lastPreview = (org.leversc.fiji.render.Frame) got[0];
+            if ((Long) got[1] >= v) { // a preview, or the full frame where one was drawn
+              if ((Boolean) got[2]) {
+                lastPreview = (org.leversc.fiji.render.Frame) got[0];
+              }
               break;
             }
           }

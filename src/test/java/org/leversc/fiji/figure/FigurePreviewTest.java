@@ -39,4 +39,27 @@ class FigurePreviewTest {
     assertEquals(80, f.width());
     assertEquals(60, f.height());
   }
+
+  @Test
+  void previewsGoToTheListenersAndTheFullFrameFollowsOnceTheyStop() throws Exception {
+    java.util.List<String> log = new java.util.concurrent.CopyOnWriteArrayList<>();
+    figure = new Figure(6, "t", new CpuRenderer(2), 80, 60, log::add);
+    figure.show(new SampleSpheroid(32, 32, 16));
+    java.util.concurrent.BlockingQueue<Object[]> frames =
+        new java.util.concurrent.LinkedBlockingQueue<>();
+    figure.addFrameListener(
+        (f, version, preview) -> frames.add(new Object[] {f, version, preview}));
+    figure.model().updateView(v -> v.withZoom(0.2));
+    long v = figure.version();
+    figure.preview();
+    Object[] first = frames.poll(20, java.util.concurrent.TimeUnit.SECONDS);
+    assertTrue(first != null, "a preview came: " + log);
+    assertEquals(true, first[2]);
+    assertEquals(v, first[1]);
+    Object[] refined = frames.poll(20, java.util.concurrent.TimeUnit.SECONDS);
+    assertTrue(refined != null, "the full frame came: " + log);
+    assertEquals(false, refined[2]);
+    assertEquals(80, ((Frame) refined[0]).width());
+    assertTrue(!figure.previewing());
+  }
 }

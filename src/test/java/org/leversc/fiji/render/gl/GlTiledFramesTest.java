@@ -55,4 +55,34 @@ class GlTiledFramesTest extends GlTestBase {
       assertEquals(0, AbandonedCaptures.capturesQueued(f));
     }
   }
+
+  @Test
+  void aGlFigureDrawsBudgetedPreviewsAndThenTheFullFrame() throws Exception {
+    GlRenderer own = GlTestSupport.open();
+    try (Figure f = new Figure(10, "gl", own, 96, 72, m -> System.err.println(m))) {
+      f.show(new SampleSpheroid(48, 48, 24));
+      java.util.concurrent.BlockingQueue<Object[]> frames =
+          new java.util.concurrent.LinkedBlockingQueue<>();
+      f.addFrameListener((fr, version, preview) -> frames.add(new Object[] {fr, version, preview}));
+      for (int i = 0; i < 3; i++) {
+        double z = 0.1 * i;
+        f.model().updateView(v -> v.withZoom(z));
+        long v = f.version();
+        f.preview();
+        f.requestDraw();
+        Object[] got;
+        do {
+          got = frames.poll(20, java.util.concurrent.TimeUnit.SECONDS);
+          assertTrue(got != null, "preview " + i + " came");
+        } while (!((Boolean) got[2] && (Long) got[1] >= v));
+      }
+      f.endPreview();
+      Object[] got;
+      do {
+        got = frames.poll(20, java.util.concurrent.TimeUnit.SECONDS);
+        assertTrue(got != null, "the full frame came");
+      } while ((Boolean) got[2]);
+      assertEquals(96, ((Frame) got[0]).width());
+    }
+  }
 }
