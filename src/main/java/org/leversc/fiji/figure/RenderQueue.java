@@ -119,6 +119,7 @@ final class RenderQueue {
   private static final int MEASURED_PIXELS = 256 * 256;
 
   private volatile boolean closed;
+  private volatile boolean bricksLeft; // the last frame rendered left loaded bricks to upload
 
   RenderQueue(
       String name,
@@ -601,7 +602,9 @@ final class RenderQueue {
       if (r != null && !r.complete() && System.nanoTime() < job.giveUpAt && !closed) {
         job.result = r.frame(); // the preview so far; drawn again as bricks arrive
         job.started = false;
-        job.awaitingBricks = arrivals == arrivedBefore; // else some came while it was drawn
+        // Drawn again at once where bricks came while it was drawn, or where the renderer left
+        // loaded bricks for the next frame (its upload budget was spent); else when more arrive.
+        job.awaitingBricks = arrivals == arrivedBefore && !bricksLeft;
         return;
       }
       captures.remove(job);
@@ -769,7 +772,7 @@ final class RenderQueue {
    * spent).
    */
   private void redrawIfBricksCame(Capture drawn, long arrivedBefore) {
-    if (!drawn.complete() && (arrivals != arrivedBefore || !drawn.frame().allBricksDrawn())) {
+    if (!drawn.complete() && (arrivals != arrivedBefore || bricksLeft)) {
       requestDraw();
     }
   }
@@ -813,6 +816,7 @@ final class RenderQueue {
       if ((long) w * h >= MEASURED_PIXELS) {
         cost = new Cost(s.version(), (System.nanoTime() - t0) / ((double) w * h));
       }
+      bricksLeft = scene.plan() != null && scene.plan().deferred() > 0;
       boolean complete = BrickPlanner.complete(scene) && drawn.allBricksDrawn();
       return new Capture(Overlays.draw(drawn, s), complete); // overlays on GL and CPU alike
     }
