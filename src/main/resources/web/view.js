@@ -44,7 +44,10 @@
     shown: null, // {version, preview, width, height} of the frame on the canvas
     frames: 0, // frames drawn (tests and the benchmark read these)
     previews: 0,
+    frameMs: [], // the last frames' times from request to drawn
     gestures: [], // the rotations applied: [x0, y0, x1, y1, w, h] in CSS pixels (tests)
+    pans: [], // the pans applied: [dx, dy, w, h]
+    zooms: [], // the wheel zooms applied, in clicks
     posting: 0, // parameter POSTs in flight
     lastError: null,
   };
@@ -99,15 +102,21 @@
         status('live');
         const reader = r.body.pipeThrough(new TextDecoderStream()).getReader();
         let buffer = '';
+        let block = [];
         for (;;) {
           const { value, done } = await reader.read();
           if (done) break;
           buffer += value;
           let end;
-          while ((end = buffer.indexOf('\n\n')) >= 0) {
-            const block = buffer.slice(0, end);
-            buffer = buffer.slice(end + 2);
-            event(block);
+          while ((end = buffer.indexOf('\n')) >= 0) {
+            const line = buffer.slice(0, end).replace(/\r$/, '');
+            buffer = buffer.slice(end + 1);
+            if (line === '') {
+              if (block.length) event(block);
+              block = [];
+            } else if (!line.startsWith(':')) { // ':' lines are the idle stream's heartbeat
+              block.push(line);
+            }
           }
         }
       } catch (e) {
@@ -119,11 +128,10 @@
     }
   }
 
-  function event(block) {
+  function event(lines) {
     let name = 'message';
     const data = [];
-    for (const line of block.split('\n')) {
-      if (line.startsWith(':')) continue; // heartbeat
+    for (const line of lines) {
       const colon = line.indexOf(':');
       const field = colon < 0 ? line : line.slice(0, colon);
       const value = colon < 0 ? '' : line.slice(colon + 1).replace(/^ /, '');
@@ -182,6 +190,7 @@
     S.inFlight = true;
     const z = frameSize();
     const preview = S.interacting;
+    const asked = performance.now();
     try {
       const r = await api('GET', `/frame?width=${z.width}&height=${z.height}` + (preview ? '&preview=1' : ''));
       const version = Number(r.headers.get('X-Leversc-Version'));
@@ -198,6 +207,8 @@
       S.shown = { version, preview, width: z.width, height: z.height };
       S.frames++;
       if (preview) S.previews++;
+      S.frameMs.push(performance.now() - asked); // request to drawn (the benchmark reads these)
+      if (S.frameMs.length > 100) S.frameMs.shift();
       message('');
     } catch (e) {
       if (!deny(e)) {
@@ -416,7 +427,7 @@
 
   view.addEventListener('pointerdown', (e) => {
     if (!S.image || e.button > 2) return;
-    view.setPointerCapture(e.pointerId);
+    try { view.setPointerCapture(e.pointerId); } catch (err) { /* a synthetic pointer */ }
     const [x, y] = local(e);
     S.dragging = { x, y, pan: e.shiftKey || e.button === 2 };
     view.classList.add('dragging');
@@ -433,6 +444,7 @@
     if (x0 === x1 && y0 === y1) return;
     const w = view.clientWidth, h = view.clientHeight;
     if (d.pan || e.shiftKey) {
+      S.pans.push([x1 - x0, y1 - y0, w, h]);
       setView({ pan: pan(S.view, geometry(), x1 - x0, y1 - y0, w, h) });
     } else {
       S.gestures.push([x0, y0, x1, y1, w, h]);
@@ -441,7 +453,7 @@
     d.x = x1;
     d.y = y1;
     interacting();
-    refresh();
+    refresh(false);
   });
   function endDrag() {
     if (!S.dragging) return;
@@ -459,9 +471,12 @@
     // Line and page modes are clicks; pixel mode is 100 pixels a click (one notch in Chromium).
     const clicks = e.deltaMode === 0 ? e.deltaY / 100 : e.deltaMode === 1 ? e.deltaY / 3 : e.deltaY;
     if (e.ctrlKey || e.altKey) setView({ planeCenter: movePlane(S.view, geometry(), clicks) });
-    else setView({ zoom: zoom(S.view, clicks) });
+    else {
+      S.zooms.push(clicks);
+      setView({ zoom: zoom(S.view, clicks) });
+    }
     interacting();
-    refresh();
+    refresh(false);
   }, { passive: false });
   view.addEventListener('dblclick', resetView);
   $('reset').addEventListener('click', resetView);
@@ -657,7 +672,8 @@
     }
   }
 
-  function refresh() {
+  /** Shows the state in the controls; a gesture leaves the channels' panels alone. */
+  function refresh(channels = true) {
     const hasImage = !!S.image && !!S.view;
     if (!hasImage) {
       if (!S.denied) message(S.live ? 'No image yet: show one from a script or the window.' : '');
@@ -683,6 +699,7 @@
     $('clock').classList.toggle('hidden', !shown('clockButton') || frames < 2);
     $('readout').classList.toggle('hidden', !shown('coordinates'));
     for (const key of ['planeGrid', 'scaleBar', 'axes']) $('ui-' + key).checked = shown(key);
+    if (!channels) return;
     for (let c = 0; c < S.render.length; c++) {
       const el = $('sidebar').querySelector(`[data-channel="${c}"]`);
       if (!el) continue;

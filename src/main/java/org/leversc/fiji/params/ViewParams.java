@@ -10,7 +10,7 @@ import org.leversc.fiji.math.Mat3;
  * @param zoom camera distance factor in [−10, 0.99]
  * @param pan [pan_x, pan_y] in world units
  * @param bgColor background RGB in [0, 1]
- * @param clipMode 0 off, 1 behind-plane, 2 slice
+ * @param clipMode what is drawn relative to the sampling plane
  * @param planeCenter a point of the sampling plane, in voxel coordinates of the original grid
  * @param sampleRate samples per finest voxel spacing, > 0
  * @param time the time point shown, 0-based
@@ -23,7 +23,7 @@ public record ViewParams(
     double zoom,
     double[] pan,
     double[] bgColor,
-    int clipMode,
+    ClipMode clipMode,
     double[] planeCenter,
     double sampleRate,
     int time,
@@ -32,10 +32,6 @@ public record ViewParams(
 
   /** {@code level} "auto": each brick from the coarsest level that is fine enough (SPEC §2a). */
   public static final int LEVEL_AUTO = -1;
-
-  public static final int CLIP_OFF = 0;
-  public static final int CLIP_BEHIND_PLANE = 1;
-  public static final int CLIP_SLICE = 2;
 
   public static final double MIN_ZOOM = -10;
   public static final double MAX_ZOOM = 0.99;
@@ -53,6 +49,13 @@ public record ViewParams(
    */
   public static final double MAX_PAN = 1e3;
 
+  /**
+   * Bound on |planeCenter| in voxels. A volume is at most 65535 voxels a side; a plane through a
+   * point a hundred times further is far off the volume, and a bound keeps every plane computation
+   * finite (1e308 was accepted, and every frame after it failed).
+   */
+  public static final double MAX_PLANE_CENTER = 1e7;
+
   /** How far RᵀR may stray from I before worldRot is refused as not a rotation. */
   public static final double ROTATION_TOLERANCE = 1e-3;
 
@@ -61,6 +64,7 @@ public record ViewParams(
     pan = pan.clone();
     bgColor = bgColor.clone();
     planeCenter = planeCenter.clone();
+    java.util.Objects.requireNonNull(clipMode, "clipMode");
     java.util.Objects.requireNonNull(renderMode, "renderMode");
   }
 
@@ -70,7 +74,7 @@ public record ViewParams(
       double zoom,
       double[] pan,
       double[] bgColor,
-      int clipMode,
+      ClipMode clipMode,
       double[] planeCenter,
       double sampleRate,
       int time,
@@ -94,7 +98,7 @@ public record ViewParams(
       double zoom,
       double[] pan,
       double[] bgColor,
-      int clipMode,
+      ClipMode clipMode,
       double[] planeCenter,
       double sampleRate,
       int time) {
@@ -120,7 +124,7 @@ public record ViewParams(
         0,
         new double[2],
         new double[3],
-        CLIP_OFF,
+        ClipMode.OFF,
         volumeCentre,
         1,
         0);
@@ -180,7 +184,7 @@ public record ViewParams(
         worldRot, zoom, pan, rgb, clipMode, planeCenter, sampleRate, time, renderMode, level);
   }
 
-  public ViewParams withClipMode(int mode) {
+  public ViewParams withClipMode(ClipMode mode) {
     return new ViewParams(
         worldRot, zoom, pan, bgColor, mode, planeCenter, sampleRate, time, renderMode, level);
   }
@@ -241,10 +245,13 @@ public record ViewParams(
       }
     }
     requireUnit(p + "bgColor", bgColor, 3);
-    if (clipMode < 0 || clipMode > 2) {
-      throw new InvalidParameterException(p + "clipMode", "must be 0, 1 or 2, got " + clipMode);
-    }
     requireFinite(p + "planeCenter", planeCenter, 3);
+    for (double v : planeCenter) {
+      if (Math.abs(v) > MAX_PLANE_CENTER) {
+        throw new InvalidParameterException(
+            p + "planeCenter", "values must be within ±" + MAX_PLANE_CENTER + " voxels, got " + v);
+      }
+    }
     if (!(sampleRate > 0 && sampleRate <= MAX_SAMPLE_RATE)) {
       throw new InvalidParameterException(
           p + "sampleRate", "must be > 0 and ≤ " + MAX_SAMPLE_RATE + ", got " + sampleRate);
@@ -296,7 +303,7 @@ public record ViewParams(
 
   @Override
   public int hashCode() {
-    return Arrays.hashCode(worldRot) * 31 + Double.hashCode(zoom) * 17 + clipMode + time;
+    return Arrays.hashCode(worldRot) * 31 + Double.hashCode(zoom) * 17 + clipMode.hashCode() + time;
   }
 
   @Override
@@ -310,7 +317,7 @@ public record ViewParams(
         + ", bgColor="
         + Arrays.toString(bgColor)
         + ", clipMode="
-        + clipMode
+        + clipMode.code()
         + ", planeCenter="
         + Arrays.toString(planeCenter)
         + ", sampleRate="

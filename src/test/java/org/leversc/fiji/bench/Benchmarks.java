@@ -21,6 +21,7 @@ import org.leversc.fiji.math.Mat3;
 import org.leversc.fiji.math.TransferFunction;
 import org.leversc.fiji.params.ChannelParams;
 import org.leversc.fiji.params.FigureState;
+import org.leversc.fiji.params.UiElement;
 import org.leversc.fiji.render.CpuRenderer;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.Renderer;
@@ -1017,9 +1018,9 @@ public final class Benchmarks {
                       st.withView(fitted.view())
                           .withUi(
                               st.ui()
-                                  .with("scaleBar", "none")
-                                  .with("axes", "none")
-                                  .with("planeGrid", "none"));
+                                  .withShown(UiElement.SCALE_BAR, false)
+                                  .withShown(UiElement.AXES, false)
+                                  .withShown(UiElement.PLANE_GRID, false));
                   for (int c = 0; c < fitted.channels().size(); c++) {
                     st = st.withChannel(c, fitted.channels().get(c));
                   }
