@@ -35,9 +35,6 @@ import org.leversc.fiji.params.ParamsJson;
  */
 final class BrowserView implements AutoCloseable {
 
-  /** The fraction of the page's resolution a preview frame is drawn at, as the window's drag. */
-  static final double PREVIEW_SCALE = 0.5;
-
   /** The most time between comments on an idle event stream. */
   static final long MAX_HEARTBEAT_MS = 4_000;
 
@@ -192,9 +189,10 @@ final class BrowserView implements AutoCloseable {
 
   /**
    * A frame at the page's size: {@code ?width=&height=} (the page's device pixels), {@code
-   * &preview=1} while the user drags (drawn at {@link #PREVIEW_SCALE} of that size, to be scaled up
-   * by the page), else the full frame, equal to {@code /screenCap} at that size; PNG either way.
-   * {@code X-Leversc-Version} says which state version the frame shows at least.
+   * &preview=1} while the user drags (drawn as the figure's preview budget sizes it to keep the
+   * drag's rate, {@link Figure#previewCapture}, to be scaled up by the page), else the full frame,
+   * equal to {@code /screenCap} at that size; PNG either way. {@code X-Leversc-Version} says which
+   * state version the frame shows at least.
    */
   private void frame(Context ctx) throws IOException {
     int width = size(ctx, "width");
@@ -206,15 +204,15 @@ final class BrowserView implements AutoCloseable {
     }
     Capture cap;
     try {
-      if (preview) {
-        int w = Math.max(1, (int) Math.round(width * PREVIEW_SCALE));
-        int h = Math.max(1, (int) Math.round(height * PREVIEW_SCALE));
-        cap = figure.offscreenCap(w, h);
+      if (preview) { // sized by the figure's preview budget, to keep the drag's rate
+        cap = figure.previewCapture(width, height, ClientConnection.of(ctx));
       } else {
         cap = figure.offscreenCap(width, height);
       }
     } catch (IllegalArgumentException e) {
       throw HttpError.badRequest(e.getMessage());
+    } catch (java.util.concurrent.CancellationException e) {
+      throw new HttpError(408, "the page went away before its frame was drawn");
     }
     if (!cap.complete()) {
       ctx.header("X-Leversc-Complete", "false");

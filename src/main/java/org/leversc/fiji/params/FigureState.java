@@ -281,7 +281,13 @@ public final class FigureState {
   private static List<ChannelParams> defaultChannels(Volume v) {
     List<ChannelParams> out = new ArrayList<>();
     for (ChannelInfo ci : v.channelInfo()) {
-      out.add(new ChannelParams(ci.alpha(), ci.dark(), 0.5, ci.bright(), ci.color(), true));
+      ChannelParams p =
+          new ChannelParams(ci.alpha(), ci.dark(), 0.5, ci.bright(), ci.color(), true);
+      if (ci.lut() != null) {
+        p = p.withLut(ci.lut());
+      }
+      // Label surfaces are drawn opaque by default, whatever opacity suits intensities.
+      out.add(ci.labels() ? p.withLabels(true).withAlpha(1) : p);
     }
     return out;
   }
