@@ -91,22 +91,7 @@ public record OpenPolicy(List<Path> roots, boolean urls, List<String> urlPrefixe
 
   /** This policy as the reader checks every file and URL it touches, with the given limits. */
   public ZarrAccess access(ZarrLimits limits) {
-    return new ZarrAccess() {
-      @Override
-      public ZarrLimits limits() {
-        return limits;
-      }
-
-      @Override
-      public boolean allowsFile(Path realPath) {
-        return insideRealRoots(realPath);
-      }
-
-      @Override
-      public boolean allowsUrl(URI url) {
-        return urlRefusal(url) == null;
-      }
-    };
+    return ZarrAccess.of(limits, this::insideRealRoots, url -> urlRefusal(url) == null);
   }
 
   /**

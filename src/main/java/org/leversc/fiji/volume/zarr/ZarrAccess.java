@@ -2,6 +2,7 @@ package org.leversc.fiji.volume.zarr;
 
 import java.net.URI;
 import java.nio.file.Path;
+import java.util.function.Predicate;
 
 /**
  * What a store may reach and how much it may read: every file it opens is checked by its real path
@@ -16,6 +17,16 @@ public interface ZarrAccess {
 
   /** Any file and any URL, with the given limits. */
   static ZarrAccess unrestricted(ZarrLimits limits) {
+    return of(limits, path -> true, url -> true);
+  }
+
+  /**
+   * An access with the given limits that allows the files and URLs the predicates accept.
+   *
+   * @param files tested with a file's real path (absolute, every link resolved)
+   * @param urls tested with an absolute http or https URL
+   */
+  static ZarrAccess of(ZarrLimits limits, Predicate<Path> files, Predicate<URI> urls) {
     return new ZarrAccess() {
       @Override
       public ZarrLimits limits() {
@@ -24,12 +35,12 @@ public interface ZarrAccess {
 
       @Override
       public boolean allowsFile(Path realPath) {
-        return true;
+        return files.test(realPath);
       }
 
       @Override
       public boolean allowsUrl(URI url) {
-        return true;
+        return urls.test(url);
       }
     };
   }

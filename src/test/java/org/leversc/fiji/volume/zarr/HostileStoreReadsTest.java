@@ -137,22 +137,7 @@ class HostileStoreReadsTest {
         ZarrLimits.DEFAULT
             .withTimeouts(Duration.ofSeconds(2), Duration.ofSeconds(1))
             .withMaxMetadataBytes(64 << 10);
-    return new ZarrAccess() {
-      @Override
-      public ZarrLimits limits() {
-        return limits;
-      }
-
-      @Override
-      public boolean allowsFile(Path realPath) {
-        return false;
-      }
-
-      @Override
-      public boolean allowsUrl(URI url) {
-        return urls.test(url);
-      }
-    };
+    return ZarrAccess.of(limits, path -> false, urls);
   }
 
   @Test
