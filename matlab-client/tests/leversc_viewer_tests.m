@@ -159,7 +159,8 @@ end
 function render_round_trip(ctx)
   lsc = viewer(ctx);
   values = struct('alpha', 0.3, 'dark', 0.1, 'medium', 0.4, 'bright', 0.8, ...
-                  'color_', [0.2; 0.4; 0.6], 'visible', false);
+                  'color_', [0.2; 0.4; 0.6], 'visible', false, 'lut', 'fire', ...
+                  'gamma', 0.7, 'labels', true, 'hiddenLabels', [3; 5], 'soloLabel', 4);
   check(numel(lsc.renderParams) == 5, 'five channels, %d render parameter sets', ...
       numel(lsc.renderParams));
   fields = fieldnames(lsc.renderParams);
@@ -171,7 +172,7 @@ function render_round_trip(ctx)
     after = lsc.renderParams;
     check(isequal(after(3).(f), ...
         values.(f)) || (isnumeric(values.(f)) && max(abs(after(3).(f) - values.(f))) < 1e-12), ...
-          'renderParams(3).%s is %s', f, mat2str(after(3).(f)));
+          'renderParams(3).%s is %s', f, as_text(after(3).(f)));
     for c = [1 2 4 5]
       check(isequal(after(c), before(c)), 'setting channel 3 changed channel %d', c);
     end

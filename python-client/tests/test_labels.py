@@ -37,7 +37,7 @@ class TestLabels:
     def test_a_channel_of_the_image_itself_can_be_marked_as_labels(self, viewer):
         image, mask = nuclei(seed=5)
         both = np.stack([image.astype(np.int32), mask])  # (c, z, y, x)
-        viewer.show(both, labels=[False, True])
+        viewer.show(both, axes="czyx", labels=[False, True])
         assert [c["labels"] for c in viewer.render] == [False, True]
         viewer.show(mask, labels=0)
         assert [c["labels"] for c in viewer.render] == [True]
@@ -63,5 +63,5 @@ class TestLabels:
         with pytest.raises(ValueError, match="channel 3"):
             viewer.show(image, labels=3)
         with pytest.raises(ValueError, match="flags"):
-            viewer.show(np.stack([image, image]), labels=[True])
+            viewer.show(np.stack([image, image]), axes="czyx", labels=[True])
         assert viewer.info["image"]["NumberOfChannels"] == before

@@ -165,7 +165,7 @@ def test_an_http_source_served_on_loopback_opens(tmp_path):
         ("127.0.0.1", 0), functools.partial(Quiet, directory=str(tmp_path)))
     thread = threading.Thread(target=server.serve_forever, daemon=True)
     thread.start()
-    v = Viewer(figure=75, start_args=["--open-urls"])
+    v = Viewer(figure=75, start_args=["--open-urls=127.0.0.1"])  # loopback only if listed
     try:
         assert v.process is not None, "figure 75 was already served: stop that viewer first"
         img = open_or_xfail(v, f"http://127.0.0.1:{server.server_address[1]}/ramp.zarr")

@@ -23,7 +23,7 @@ import requests
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 CHROMIUM = os.environ.get("LEVERSC_CHROMIUM", "/usr/bin/chromium")
 CHROMEDRIVER = os.environ.get("LEVERSC_CHROMEDRIVER", "/usr/bin/chromedriver")
-FIGURE = 64  # port 3064, away from the figures a user may have open and the other suites'
+FIGURE = 66  # port 3066, away from the figures a user may have open and the other suites'
 
 
 class Served:

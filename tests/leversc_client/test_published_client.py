@@ -56,10 +56,11 @@ def test_view_render_and_ui_params_through_the_property_wrappers(lsc, url):
     assert lsc.viewParams["zoom"] == 0.4
 
     rp = lsc.renderParams
+    first_look = rp[0]["alpha"]  # chosen from the data at upload (the first look)
     rp[1]["alpha"] = 0.25  # a nested change bubbles up to one POST of the list
     got = requests.get(url("/renderParams")).json()
     assert got[1]["alpha"] == 0.25
-    assert got[0]["alpha"] == 1.0
+    assert got[0]["alpha"] == first_look
 
     # The client's own setMovieUI pattern: read, change, write back.
     ui = lsc.uiParams

@@ -393,7 +393,9 @@ public final class ParamsJson {
     }
     if (n.has("soloLabel")) {
       JsonNode solo = n.get("soloLabel");
-      c = c.withSoloLabel(solo.isNull() ? null : integer(p + ".soloLabel", solo));
+      // MATLAB reads null as [] and writes [] back: both mean no solo id.
+      boolean none = solo.isNull() || (solo.isArray() && solo.isEmpty());
+      c = c.withSoloLabel(none ? null : integer(p + ".soloLabel", solo));
     }
     return c;
   }

@@ -53,6 +53,9 @@ class ChannelMapsAndLabelsJsonTest {
     FigureState cleared = post(s, "[{}, {\"soloLabel\": null, \"hiddenLabels\": []}]");
     assertNull(cleared.render().get(1).soloLabel());
     assertEquals(0, cleared.render().get(1).hiddenLabels().length);
+    // MATLAB reads null as [] and sends [] back.
+    FigureState fromMatlab = post(s, "[{}, {\"soloLabel\": []}]");
+    assertNull(fromMatlab.render().get(1).soloLabel());
   }
 
   @Test
