@@ -18,6 +18,7 @@ import java.util.Map;
 import java.util.concurrent.atomic.AtomicInteger;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.Awaiting;
 import org.leversc.fiji.params.ParamsJson;
 
 /** The browser view's routes: the page, the event stream and the page-sized frames (SPEC §8). */
@@ -144,7 +145,8 @@ class BrowserViewTest {
       assertEquals(0, viewFrames.get(), "a view frame nobody looks at was drawn");
       // A client that polls the view (as scripts do) still gets its frames drawn at once.
       assertEquals("true", RawHttp.get(f.port, "/drawComplete").text());
-      assertTrue(viewFrames.get() > 0);
+      // Listeners hear of a frame just after it counts as drawn.
+      Awaiting.until("the polled view frame reaches the listener", () -> viewFrames.get() > 0);
     }
   }
 
