@@ -44,6 +44,10 @@ final class BrowserView implements AutoCloseable {
   private final Figure figure;
   private final byte[] page;
   private final String policy;
+
+  /** The most event streams a figure keeps open at once (pages, tabs, notebooks). */
+  static final int MAX_STREAMS = 16;
+
   private final Set<SseClient> clients = new CopyOnWriteArraySet<>();
   private final AtomicBoolean pushScheduled = new AtomicBoolean();
   private final ScheduledExecutorService pusher =
@@ -119,6 +123,13 @@ final class BrowserView implements AutoCloseable {
 
   private void subscribe(SseClient client) {
     client.keepAlive();
+    // Each open stream holds a connection and a share of every push: a bounded number, the
+    // oldest giving way, so a page reloaded many times still gets its own stream.
+    while (clients.size() >= MAX_STREAMS) {
+      SseClient oldest = clients.iterator().next();
+      clients.remove(oldest);
+      oldest.close();
+    }
     clients.add(client);
     client.onClose(() -> clients.remove(client));
     // Every event goes out on the one pusher thread, so a stream's events never interleave.
