@@ -758,11 +758,13 @@ final class RenderQueue {
     }
     supersededInARow = 0;
     d = new Drawn(r.frame(), t.version(), r.complete());
-    redrawIfBricksCame(r, arrivedBefore);
     synchronized (work) {
       last = d;
       work.notifyAll();
     }
+    // After publishing: a brick that arrives from here on sees this frame as incomplete and
+    // queues the next one; one that came before shows in the count.
+    redrawIfBricksCame(r, arrivedBefore);
     deliver(d.frame(), d.version(), false);
     return d;
   }
