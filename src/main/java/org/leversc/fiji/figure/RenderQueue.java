@@ -719,7 +719,8 @@ final class RenderQueue {
     }
     long arrivedBefore = arrivals;
     long t0 = System.nanoTime();
-    Capture r = renderNow(s, w, h, FrameControl.NEVER);
+    // Only closing stops a preview, so that a closing figure never closes its renderer under it.
+    Capture r = renderNow(s, w, h, done -> closed);
     previewVersion = t.version();
     previewComplete = r.complete();
     redrawIfBricksCame(r, arrivedBefore);
@@ -754,7 +755,7 @@ final class RenderQueue {
         throw e;
       }
     } else {
-      r = renderNow(t.state(), t.width(), t.height(), FrameControl.NEVER);
+      r = renderNow(t.state(), t.width(), t.height(), done -> closed);
     }
     supersededInARow = 0;
     d = new Drawn(r.frame(), t.version(), r.complete());
