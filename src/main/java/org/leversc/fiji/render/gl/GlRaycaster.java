@@ -48,6 +48,7 @@ public final class GlRaycaster {
   private BrickPool brickPool;
   private final LabelTextures labelTextures = new LabelTextures();
   private int lutTexture;
+  private float[] lutTable; // what lutTexture holds
 
   /**
    * Skipping is used only where at most this fraction of the bricks is occupied. Its brick lookups
@@ -426,6 +427,18 @@ public final class GlRaycaster {
     }
     gl.glActiveTexture(GL.GL_TEXTURE0 + LUT_UNIT);
     gl.glBindTexture(GL.GL_TEXTURE_2D, lutTexture);
+    // The maps change only when a script or the sidebar changes them: previews at 15 a second
+    // and time steps reuse the texture as it is.
+    if (!java.util.Arrays.equals(table, lutTable)) {
+      uploadColorMaps(gl, table, rows);
+      lutTable = table;
+    }
+    gl.glUniform1i(u(gl, "uLut"), LUT_UNIT);
+    gl.glUniform1fv(u(gl, "uGamma"), rows, gamma, 0);
+    GlErrors.check(gl, "binding the colour maps");
+  }
+
+  private static void uploadColorMaps(GL3 gl, float[] table, int rows) {
     gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_LINEAR);
     gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_MAG_FILTER, GL.GL_LINEAR);
     gl.glTexParameteri(GL.GL_TEXTURE_2D, GL.GL_TEXTURE_WRAP_S, GL.GL_CLAMP_TO_EDGE);
@@ -441,8 +454,6 @@ public final class GlRaycaster {
         GL.GL_RGBA,
         GL.GL_FLOAT,
         java.nio.FloatBuffer.wrap(table));
-    gl.glUniform1i(u(gl, "uLut"), LUT_UNIT);
-    gl.glUniform1fv(u(gl, "uGamma"), rows, gamma, 0);
     GlErrors.check(gl, "uploading the colour maps");
   }
 
@@ -609,6 +620,7 @@ public final class GlRaycaster {
     if (lutTexture != 0) {
       gl.glDeleteTextures(1, new int[] {lutTexture}, 0);
       lutTexture = 0;
+      lutTable = null;
     }
     gl.glDeleteVertexArrays(1, new int[] {vertexArray}, 0);
     for (ShaderProgram p : programs.values()) {
