@@ -23,8 +23,7 @@ public final class DownsampledLevels implements MultiResolutionSource {
 
   private final MultiResolutionSource base;
   private final int baseLevels;
-  private final List<int[]> dims = new ArrayList<>();
-  private final List<double[]> sizes = new ArrayList<>();
+  private final SourceMetadata metadata;
   private final List<boolean[]> halved = new ArrayList<>(); // per derived level
 
   /**
@@ -34,6 +33,8 @@ public final class DownsampledLevels implements MultiResolutionSource {
   public DownsampledLevels(MultiResolutionSource base, int extra) {
     this.base = base;
     this.baseLevels = base.levels();
+    List<int[]> dims = new ArrayList<>();
+    List<double[]> sizes = new ArrayList<>();
     for (int l = 0; l < baseLevels; l++) {
       dims.add(base.dims(l).clone());
       sizes.add(base.voxelSize(l).clone());
@@ -55,6 +56,9 @@ public final class DownsampledLevels implements MultiResolutionSource {
       sizes.add(s);
       halved.add(h);
     }
+    this.metadata =
+        base.sourceMetadata()
+            .withLevels(dims.toArray(new int[0][]), sizes.toArray(new double[0][]));
   }
 
   /**
@@ -157,43 +161,8 @@ public final class DownsampledLevels implements MultiResolutionSource {
   }
 
   @Override
-  public String title() {
-    return base.title();
-  }
-
-  @Override
-  public int levels() {
-    return dims.size();
-  }
-
-  @Override
-  public int[] dims(int level) {
-    return dims.get(level).clone();
-  }
-
-  @Override
-  public double[] voxelSize(int level) {
-    return sizes.get(level).clone();
-  }
-
-  @Override
-  public int channels() {
-    return base.channels();
-  }
-
-  @Override
-  public int frames() {
-    return base.frames();
-  }
-
-  @Override
-  public List<SourceChannel> channelInfo() {
-    return base.channelInfo();
-  }
-
-  @Override
-  public boolean integer() {
-    return base.integer();
+  public SourceMetadata sourceMetadata() {
+    return metadata;
   }
 
   @Override
@@ -216,7 +185,7 @@ public final class DownsampledLevels implements MultiResolutionSource {
     }
     Boxes.check(this, level, time, channel, min, size, out);
     boolean[] h = halved.get(level - baseLevels);
-    int[] pd = dims.get(level - 1);
+    int[] pd = metadata.dims(level - 1);
     int[] f = new int[3];
     for (int a = 0; a < 3; a++) {
       f[a] = h[a] ? 2 : 1;

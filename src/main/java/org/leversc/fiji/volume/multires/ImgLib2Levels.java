@@ -1,7 +1,6 @@
 package org.leversc.fiji.volume.multires;
 
 import java.util.ArrayList;
-import java.util.Collections;
 import java.util.List;
 import java.util.Locale;
 import net.imglib2.RandomAccess;
@@ -22,15 +21,9 @@ import org.leversc.fiji.volume.ImgLib2Source;
  */
 public final class ImgLib2Levels implements MultiResolutionSource {
 
-  private final String title;
   private final List<RandomAccessibleInterval<? extends RealType<?>>> levels;
   private final int[] axisDim; // X, Y, Z, C, T → image dimension
-  private final int[][] dims;
-  private final double[][] sizes;
-  private final int channels;
-  private final int frames;
-  private final boolean integer;
-  private final List<SourceChannel> info;
+  private final SourceMetadata metadata;
 
   /** Levels with voxel sizes from the ratio of their sides and no channel metadata. */
   public ImgLib2Levels(
@@ -59,7 +52,6 @@ public final class ImgLib2Levels implements MultiResolutionSource {
     if (levels.isEmpty()) {
       throw new IllegalArgumentException("no resolution levels");
     }
-    this.title = title;
     this.levels = new ArrayList<>(levels);
     String a = axes.toUpperCase(Locale.ROOT);
     this.axisDim = ImgLib2Source.axisDimensions(axes);
@@ -70,8 +62,8 @@ public final class ImgLib2Levels implements MultiResolutionSource {
       throw new IllegalArgumentException(
           levelVoxelSizes.length + " voxel sizes for " + levels.size() + " levels");
     }
-    dims = new int[levels.size()][];
-    sizes = new double[levels.size()][];
+    int[][] dims = new int[levels.size()][];
+    double[][] sizes = new double[levels.size()][];
     int c = -1;
     int t = -1;
     boolean ints = true;
@@ -129,16 +121,7 @@ public final class ImgLib2Levels implements MultiResolutionSource {
         }
       }
     }
-    this.channels = c;
-    this.frames = t;
-    this.integer = ints;
-    this.info =
-        channelInfo != null
-            ? List.copyOf(channelInfo)
-            : Collections.nCopies(channels, SourceChannel.unknown());
-    if (info.size() != channels) {
-      throw new IllegalArgumentException(info.size() + " channel descriptions for " + channels);
-    }
+    this.metadata = new SourceMetadata(title, dims, sizes, c, t, channelInfo, ints);
   }
 
   /** Level L's voxel size over level 0's along an axis of sides n0 and n. */
@@ -151,43 +134,8 @@ public final class ImgLib2Levels implements MultiResolutionSource {
   }
 
   @Override
-  public String title() {
-    return title;
-  }
-
-  @Override
-  public int levels() {
-    return dims.length;
-  }
-
-  @Override
-  public int[] dims(int level) {
-    return dims[level].clone();
-  }
-
-  @Override
-  public double[] voxelSize(int level) {
-    return sizes[level].clone();
-  }
-
-  @Override
-  public int channels() {
-    return channels;
-  }
-
-  @Override
-  public int frames() {
-    return frames;
-  }
-
-  @Override
-  public List<SourceChannel> channelInfo() {
-    return info;
-  }
-
-  @Override
-  public boolean integer() {
-    return integer;
+  public SourceMetadata sourceMetadata() {
+    return metadata;
   }
 
   @Override

@@ -2,7 +2,6 @@ package org.leversc.fiji.volume.multires;
 
 import java.io.IOException;
 import java.util.ArrayList;
-import java.util.Collections;
 import java.util.List;
 
 /**
@@ -13,14 +12,10 @@ import java.util.List;
  */
 public final class InMemoryLevels implements MultiResolutionSource {
 
-  private final String title;
+  private final SourceMetadata metadata;
   private final int[][] dims;
-  private final double[][] sizes;
   private final int channels;
-  private final int frames;
   private final float[][][] data; // [level][time·channels + channel], x fastest
-  private final boolean integer;
-  private final List<SourceChannel> info;
 
   /**
    * @param dims [X, Y, Z] per level, finest first
@@ -54,18 +49,10 @@ public final class InMemoryLevels implements MultiResolutionSource {
         }
       }
     }
-    this.title = title;
-    this.dims = dims.clone();
-    this.sizes = voxelSizes.clone();
+    this.metadata = new SourceMetadata(title, dims, voxelSizes, channels, frames, info, integer);
+    this.dims = metadata.dims();
     this.channels = channels;
-    this.frames = frames;
     this.data = data;
-    this.integer = integer;
-    this.info =
-        info != null ? List.copyOf(info) : Collections.nCopies(channels, SourceChannel.unknown());
-    if (this.info.size() != channels) {
-      throw new IllegalArgumentException(info.size() + " channel descriptions for " + channels);
-    }
   }
 
   /**
@@ -120,43 +107,8 @@ public final class InMemoryLevels implements MultiResolutionSource {
   }
 
   @Override
-  public String title() {
-    return title;
-  }
-
-  @Override
-  public int levels() {
-    return dims.length;
-  }
-
-  @Override
-  public int[] dims(int level) {
-    return dims[level].clone();
-  }
-
-  @Override
-  public double[] voxelSize(int level) {
-    return sizes[level].clone();
-  }
-
-  @Override
-  public int channels() {
-    return channels;
-  }
-
-  @Override
-  public int frames() {
-    return frames;
-  }
-
-  @Override
-  public List<SourceChannel> channelInfo() {
-    return info;
-  }
-
-  @Override
-  public boolean integer() {
-    return integer;
+  public SourceMetadata sourceMetadata() {
+    return metadata;
   }
 
   @Override

@@ -15,31 +15,53 @@ import java.util.List;
  */
 public interface MultiResolutionSource extends AutoCloseable {
 
+  /**
+   * What the source says about its image apart from its values; the same value on every call. The
+   * getters below read it.
+   */
+  SourceMetadata sourceMetadata();
+
   /** A title for the window and {@code /info}. */
-  String title();
+  default String title() {
+    return sourceMetadata().title();
+  }
 
   /** Number of resolution levels, ≥ 1. */
-  int levels();
+  default int levels() {
+    return sourceMetadata().levels();
+  }
 
   /** [X, Y, Z] of a level, each 1…65535. */
-  int[] dims(int level);
+  default int[] dims(int level) {
+    return sourceMetadata().dims(level);
+  }
 
   /** Physical voxel size [sx, sy, sz] of a level (> 0); level 0's is {@code PixelPhysicalSize}. */
-  double[] voxelSize(int level);
+  default double[] voxelSize(int level) {
+    return sourceMetadata().voxelSize(level);
+  }
 
   /** Number of channels, ≥ 1. */
-  int channels();
+  default int channels() {
+    return sourceMetadata().channels();
+  }
 
   /** Number of time points, ≥ 1. */
-  int frames();
+  default int frames() {
+    return sourceMetadata().frames();
+  }
 
   /** What the source says about each channel, in channel order. */
-  List<SourceChannel> channelInfo();
+  default List<SourceChannel> channelInfo() {
+    return sourceMetadata().channelInfo();
+  }
 
   /**
    * Whether every raw value is an integer (uint8, uint16, int16 data), so 16 bits hold it exactly.
    */
-  boolean integer();
+  default boolean integer() {
+    return sourceMetadata().integer();
+  }
 
   /**
    * Reads the raw values of a box of one level, channel and time point into {@code out}, x fastest,
@@ -85,15 +107,15 @@ public interface MultiResolutionSource extends AutoCloseable {
     return out;
   }
 
-  /** Releases files, connections and threads. Does nothing by default. */
   /**
    * The length unit of {@link #voxelSize} (SPEC §2 "Units"), in any common spelling; µm where the
    * source names none.
    */
   default String unit() {
-    return org.leversc.fiji.math.LengthUnit.MICROMETRE;
+    return sourceMetadata().unit();
   }
 
+  /** Releases files, connections and threads. Does nothing by default. */
   @Override
   default void close() {}
 }

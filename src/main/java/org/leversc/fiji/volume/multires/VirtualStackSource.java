@@ -25,12 +25,10 @@ public final class VirtualStackSource implements MultiResolutionSource {
 
   private final ImagePlus imp;
   private final ImageStack stack;
-  private final ImagePlusSource meta;
+  private final SourceMetadata metadata;
   private final int[] dims;
-  private final double[] voxelSize;
   private final boolean rgb;
   private final int bits;
-  private final List<SourceChannel> info = new ArrayList<>();
   private final long cacheBytes;
   private final LinkedHashMap<Integer, Object> planes = new LinkedHashMap<>(16, 0.75f, true);
   private long cachedBytes;
@@ -53,14 +51,14 @@ public final class VirtualStackSource implements MultiResolutionSource {
     }
     this.imp = imp;
     this.stack = imp.getStack();
-    this.meta = new ImagePlusSource(imp);
+    ImagePlusSource meta = new ImagePlusSource(imp);
     this.dims = new int[] {imp.getWidth(), imp.getHeight(), imp.getNSlices()};
-    this.voxelSize = meta.voxelSize();
     this.rgb = imp.getType() == ImagePlus.COLOR_RGB;
     this.bits = imp.getBitDepth();
     long plane = (bits == 8 ? 1L : bits == 16 ? 2L : 4L) * dims[0] * dims[1];
     this.cacheBytes = Math.max(plane, planeCacheBytes);
     boolean bytes = bits == 8 || bits == 24;
+    List<SourceChannel> info = new ArrayList<>();
     for (int c = 0; c < meta.channels(); c++) {
       double[] display = meta.displayRange(c);
       info.add(
@@ -72,6 +70,15 @@ public final class VirtualStackSource implements MultiResolutionSource {
               display != null ? display[0] : Double.NaN,
               display != null ? display[1] : Double.NaN));
     }
+    this.metadata =
+        new SourceMetadata(
+            imp.getTitle(),
+            new int[][] {dims},
+            new double[][] {meta.voxelSize()},
+            meta.channels(),
+            imp.getNFrames(),
+            info,
+            bits != 32);
   }
 
   /** The default bytes of planes kept: 64 MiB or a sixteenth of the heap, whichever is less. */
@@ -85,43 +92,8 @@ public final class VirtualStackSource implements MultiResolutionSource {
   }
 
   @Override
-  public String title() {
-    return imp.getTitle();
-  }
-
-  @Override
-  public int levels() {
-    return 1;
-  }
-
-  @Override
-  public int[] dims(int level) {
-    return dims.clone();
-  }
-
-  @Override
-  public double[] voxelSize(int level) {
-    return voxelSize.clone();
-  }
-
-  @Override
-  public int channels() {
-    return meta.channels();
-  }
-
-  @Override
-  public int frames() {
-    return imp.getNFrames();
-  }
-
-  @Override
-  public List<SourceChannel> channelInfo() {
-    return List.copyOf(info);
-  }
-
-  @Override
-  public boolean integer() {
-    return bits != 32;
+  public SourceMetadata sourceMetadata() {
+    return metadata;
   }
 
   @Override

@@ -12,6 +12,7 @@ import org.leversc.fiji.volume.cache.LoaderCache;
 import org.leversc.fiji.volume.multires.Boxes;
 import org.leversc.fiji.volume.multires.MultiResolutionSource;
 import org.leversc.fiji.volume.multires.SourceChannel;
+import org.leversc.fiji.volume.multires.SourceMetadata;
 
 /**
  * An OME-Zarr image (OME-NGFF 0.4 {@code multiscales} on Zarr v2 arrays, 0.5 on Zarr v3) or a plain
@@ -29,21 +30,15 @@ public final class OmeZarrSource implements MultiResolutionSource {
   public static final int MAX_DIM = 65535;
 
   private final ZarrStore store;
-  private final String title;
   private final List<ZarrArray> arrays;
 
   /** Per role in {@link #ROLES}, the array axis that holds it, or −1. */
   private final int[] axisOf;
 
-  private final int[][] dims;
-  private final double[][] voxelSizes;
+  private final SourceMetadata metadata;
   private final double[][] translations;
   private final String[] units;
   private final OmeNgffImage image;
-  private final int channels;
-  private final int frames;
-  private final List<SourceChannel> channelInfo;
-  private final boolean integer;
 
   /** The image's label images ({@code labels} group), read as its last channels. */
   private final List<OmeZarrSource> labelImages;
@@ -54,16 +49,14 @@ public final class OmeZarrSource implements MultiResolutionSource {
   private OmeZarrSource(ZarrStore store, String title, List<ZarrArray> arrays, OmeNgffImage image)
       throws IOException {
     this.store = store;
-    this.title = title;
     this.arrays = List.copyOf(arrays);
     this.image = image;
     this.axisOf = image.axisOfRoles();
-    this.voxelSizes = image.voxelSizes();
     this.translations = image.translations();
     this.units = image.spatialUnits();
     List<SourceChannel> channelInfo = image.channels();
     int levels = arrays.size();
-    dims = new int[levels][];
+    int[][] dims = new int[levels][];
     long t0 = -1;
     long c0 = -1;
     for (int l = 0; l < levels; l++) {
@@ -109,18 +102,25 @@ public final class OmeZarrSource implements MultiResolutionSource {
       throw new IOException(
           "the image has " + c0 + " channels and " + t0 + " time points; each must be ≥ 1");
     }
-    channels = (int) c0;
-    frames = (int) t0;
+    int channels = (int) c0;
     List<SourceChannel> info = new ArrayList<>(channelInfo);
     while (info.size() < channels) {
       info.add(SourceChannel.unknown());
     }
-    this.channelInfo = List.copyOf(info.subList(0, channels));
     boolean allInteger = true;
     for (ZarrArray a : arrays) {
       allInteger &= a.dtype().integer();
     }
-    this.integer = allInteger;
+    this.metadata =
+        new SourceMetadata(
+            title,
+            dims,
+            image.voxelSizes(),
+            channels,
+            (int) t0,
+            info.subList(0, channels),
+            allInteger,
+            unitOf(units));
     this.labelImages = List.of();
     this.ownChannels = channels;
   }
@@ -131,27 +131,21 @@ public final class OmeZarrSource implements MultiResolutionSource {
    */
   private OmeZarrSource(OmeZarrSource image, List<OmeZarrSource> labels, List<String> names) {
     store = image.store;
-    title = image.title;
     arrays = image.arrays;
     this.image = image.image;
     axisOf = image.axisOf;
-    dims = image.dims;
-    voxelSizes = image.voxelSizes;
     translations = image.translations;
     units = image.units;
-    frames = image.frames;
-    ownChannels = image.channels;
-    channels = image.channels + labels.size();
-    List<SourceChannel> info = new ArrayList<>(image.channelInfo);
+    ownChannels = image.channels();
+    List<SourceChannel> info = new ArrayList<>(image.channelInfo());
     for (String n : names) {
       info.add(SourceChannel.labelIds(n));
     }
-    channelInfo = List.copyOf(info);
-    boolean allInteger = image.integer;
+    boolean allInteger = image.integer();
     for (OmeZarrSource l : labels) {
-      allInteger &= l.integer;
+      allInteger &= l.integer();
     }
-    integer = allInteger;
+    metadata = image.metadata.withChannels(info, allInteger);
     labelImages = List.copyOf(labels);
   }
 
@@ -174,11 +168,11 @@ public final class OmeZarrSource implements MultiResolutionSource {
         }
         OmeZarrSource l = new OmeZarrSource(store, name, arrays, li);
         boolean fits =
-            l.channels == 1
+            l.channels() == 1
                 && l.levels() >= image.levels()
-                && (l.frames == 1 || l.frames == image.frames);
+                && (l.frames() == 1 || l.frames() == image.frames());
         for (int k = 0; fits && k < image.levels(); k++) {
-          fits = Arrays.equals(l.dims[k], image.dims[k]);
+          fits = Arrays.equals(l.dims(k), image.dims(k));
         }
         if (fits) {
           found.add(l);
@@ -287,23 +281,8 @@ public final class OmeZarrSource implements MultiResolutionSource {
   }
 
   @Override
-  public String title() {
-    return title;
-  }
-
-  @Override
-  public int levels() {
-    return arrays.size();
-  }
-
-  @Override
-  public int[] dims(int level) {
-    return dims[checkLevel(level)].clone();
-  }
-
-  @Override
-  public double[] voxelSize(int level) {
-    return voxelSizes[checkLevel(level)].clone();
+  public SourceMetadata sourceMetadata() {
+    return metadata;
   }
 
   /** The translation of a level's spatial axes [x, y, z] as the metadata gives it (0 if none). */
@@ -320,8 +299,7 @@ public final class OmeZarrSource implements MultiResolutionSource {
    * The spatial axes' unit (x's, else y's, else z's, as OME-NGFF names it: "micrometer", …), µm
    * where the metadata names none.
    */
-  @Override
-  public String unit() {
+  private static String unitOf(String[] units) {
     for (String u : units) {
       if (u != null && !u.isBlank()) {
         return org.leversc.fiji.math.LengthUnit.canonical(u);
@@ -352,32 +330,12 @@ public final class OmeZarrSource implements MultiResolutionSource {
   }
 
   @Override
-  public int channels() {
-    return channels;
-  }
-
-  @Override
-  public int frames() {
-    return frames;
-  }
-
-  @Override
-  public List<SourceChannel> channelInfo() {
-    return channelInfo;
-  }
-
-  @Override
-  public boolean integer() {
-    return integer;
-  }
-
-  @Override
   public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
       throws IOException {
     Boxes.check(this, level, time, channel, min, size, out);
     if (channel >= ownChannels) {
       OmeZarrSource l = labelImages.get(channel - ownChannels);
-      l.read(level, Math.min(time, l.frames - 1), 0, min, size, out);
+      l.read(level, Math.min(time, l.frames() - 1), 0, min, size, out);
       return;
     }
     Box b = box(level, time, channel, min, size);
@@ -389,9 +347,9 @@ public final class OmeZarrSource implements MultiResolutionSource {
   public void readStored(
       int level, int time, int channel, int[] min, int[] size, long offset, int full, short[] out)
       throws IOException {
-    if (channel >= ownChannels && channel < channels) {
+    if (channel >= ownChannels && channel < channels()) {
       OmeZarrSource l = labelImages.get(channel - ownChannels);
-      l.readStored(level, Math.min(time, l.frames - 1), 0, min, size, offset, full, out);
+      l.readStored(level, Math.min(time, l.frames() - 1), 0, min, size, offset, full, out);
       return;
     }
     ZarrArray array = arrays.get(checkLevel(level));
@@ -445,11 +403,11 @@ public final class OmeZarrSource implements MultiResolutionSource {
   @Override
   public String toString() {
     return "OmeZarrSource["
-        + title
+        + title()
         + ", "
         + levels()
         + " levels, "
-        + Arrays.toString(dims[0])
+        + Arrays.toString(metadata.dims(0))
         + "]";
   }
 }

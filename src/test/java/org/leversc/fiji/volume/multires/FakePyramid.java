@@ -1,6 +1,5 @@
 package org.leversc.fiji.volume.multires;
 
-import java.util.ArrayList;
 import java.util.List;
 
 /**
@@ -10,64 +9,34 @@ import java.util.List;
  */
 public final class FakePyramid implements MultiResolutionSource {
 
-  private final String title;
-  private final int[][] dims;
-  private final double[] voxelSize;
+  private final SourceMetadata metadata;
   private volatile boolean closed;
 
   public FakePyramid(String title, int x, int y, int z, int levels) {
-    this.title = title;
-    this.dims = new int[levels][];
+    int[][] dims = new int[levels][];
+    double[][] sizes = new double[levels][];
+    double[] voxelSize = {0.5, 0.5, 2};
     for (int l = 0; l < levels; l++) {
       dims[l] = new int[] {Math.max(1, x >> l), Math.max(1, y >> l), Math.max(1, z >> l)};
+      sizes[l] = voxelSize.clone();
+      for (int a = 0; a < 3; a++) {
+        sizes[l][a] *= dims[0][a] / (double) dims[l][a];
+      }
     }
-    this.voxelSize = new double[] {0.5, 0.5, 2};
+    this.metadata =
+        new SourceMetadata(
+            title,
+            dims,
+            sizes,
+            1,
+            1,
+            List.of(new SourceChannel("fake", null, 0, 255, 0, 255)),
+            true);
   }
 
   @Override
-  public String title() {
-    return title;
-  }
-
-  @Override
-  public int levels() {
-    return dims.length;
-  }
-
-  @Override
-  public int[] dims(int level) {
-    return dims[level].clone();
-  }
-
-  @Override
-  public double[] voxelSize(int level) {
-    double[] s = voxelSize.clone();
-    for (int a = 0; a < 3; a++) {
-      s[a] *= dims[0][a] / (double) dims[level][a];
-    }
-    return s;
-  }
-
-  @Override
-  public int channels() {
-    return 1;
-  }
-
-  @Override
-  public int frames() {
-    return 1;
-  }
-
-  @Override
-  public List<SourceChannel> channelInfo() {
-    List<SourceChannel> out = new ArrayList<>();
-    out.add(new SourceChannel("fake", null, 0, 255, 0, 255));
-    return out;
-  }
-
-  @Override
-  public boolean integer() {
-    return true;
+  public SourceMetadata sourceMetadata() {
+    return metadata;
   }
 
   @Override

@@ -1,7 +1,6 @@
 package org.leversc.fiji.volume.multires;
 
 import java.io.IOException;
-import java.util.List;
 
 /**
  * A source that forwards everything to another, for tests that change how some reads behave (hold
@@ -17,43 +16,8 @@ public abstract class ForwardingSource implements MultiResolutionSource {
   }
 
   @Override
-  public String title() {
-    return inner.title();
-  }
-
-  @Override
-  public int levels() {
-    return inner.levels();
-  }
-
-  @Override
-  public int[] dims(int level) {
-    return inner.dims(level);
-  }
-
-  @Override
-  public double[] voxelSize(int level) {
-    return inner.voxelSize(level);
-  }
-
-  @Override
-  public int channels() {
-    return inner.channels();
-  }
-
-  @Override
-  public int frames() {
-    return inner.frames();
-  }
-
-  @Override
-  public List<SourceChannel> channelInfo() {
-    return inner.channelInfo();
-  }
-
-  @Override
-  public boolean integer() {
-    return inner.integer();
+  public SourceMetadata sourceMetadata() {
+    return inner.sourceMetadata();
   }
 
   @Override

@@ -133,18 +133,31 @@ final class TestPyramids {
    */
   static final class Procedural implements MultiResolutionSource {
     final int[][] dims;
+    final SourceMetadata metadata;
     final AtomicInteger reads = new AtomicInteger();
     final java.util.concurrent.atomic.AtomicLongArray voxelsRead =
         new java.util.concurrent.atomic.AtomicLongArray(16);
 
     Procedural(int[] level0, int levels) {
       dims = new int[levels][];
+      double[][] sizes = new double[levels][];
       for (int l = 0; l < levels; l++) {
         dims[l] = new int[3];
         for (int a = 0; a < 3; a++) {
           dims[l][a] = Math.max(1, level0[a] >> l);
         }
+        double f = 1 << l;
+        sizes[l] = new double[] {f, f, f};
       }
+      metadata =
+          new SourceMetadata(
+              "procedural",
+              dims,
+              sizes,
+              1,
+              1,
+              List.of(new SourceChannel("ball", null, 0, 1255, 0, 1255)),
+              true);
     }
 
     static float value(int level, int x, int y, int z, int[] d0) {
@@ -157,44 +170,8 @@ final class TestPyramids {
     }
 
     @Override
-    public String title() {
-      return "procedural";
-    }
-
-    @Override
-    public int levels() {
-      return dims.length;
-    }
-
-    @Override
-    public int[] dims(int level) {
-      return dims[level].clone();
-    }
-
-    @Override
-    public double[] voxelSize(int level) {
-      double f = 1 << level;
-      return new double[] {f, f, f};
-    }
-
-    @Override
-    public int channels() {
-      return 1;
-    }
-
-    @Override
-    public int frames() {
-      return 1;
-    }
-
-    @Override
-    public List<SourceChannel> channelInfo() {
-      return List.of(new SourceChannel("ball", null, 0, 1255, 0, 1255));
-    }
-
-    @Override
-    public boolean integer() {
-      return true;
+    public SourceMetadata sourceMetadata() {
+      return metadata;
     }
 
     @Override
