@@ -159,6 +159,8 @@
             <leversc.requireGL>${leversc.requireGL}</leversc.requireGL>
             <leversc.requireZarrPython>${leversc.requireZarrPython}</leversc.requireZarrPython>
             <java.awt.headless>false</java.awt.headless>
+            <!-- Settings tests save through SciJava's PrefService: keep them in the build. -->
+            <java.util.prefs.userRoot>${project.build.directory}/prefs</java.util.prefs.userRoot>
           </systemPropertyVariables>
           <argLine>-Xmx4g</argLine>
           <trimStackTrace>false</trimStackTrace>

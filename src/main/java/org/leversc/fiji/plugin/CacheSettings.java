@@ -1,31 +1,32 @@
 package org.leversc.fiji.plugin;
 
-import ij.Prefs;
 import java.util.Locale;
 import java.util.function.Consumer;
 import org.leversc.fiji.volume.multires.CacheBudgets;
+import org.scijava.prefs.PrefService;
 
 /**
- * The brick caches' budgets as ImageJ keeps them between sessions (IJ Prefs, as sizes such as
- * {@code 256m}): what Plugins › Leversc Cache Settings… writes and the service reads at start.
+ * The brick caches' budgets as Fiji keeps them between sessions ({@link LeverscPrefs}, as sizes
+ * such as {@code 256m}): what Plugins › Leversc Cache Settings… writes and the service reads at
+ * start.
  */
 final class CacheSettings {
 
-  static final String GPU_KEY = "leversc.gpuCache";
-  static final String RAM_KEY = "leversc.ramCache";
+  static final String GPU_KEY = "gpuCache";
+  static final String RAM_KEY = "ramCache";
 
   private CacheSettings() {}
 
   /** The saved budgets, the defaults for any not saved (or saved unreadably, with a warning). */
-  static CacheBudgets load(Consumer<String> warn) {
+  static CacheBudgets load(PrefService prefs, Consumer<String> warn) {
     CacheBudgets b = CacheBudgets.defaults();
-    String gpu = Prefs.get(GPU_KEY, "");
-    String ram = Prefs.get(RAM_KEY, "");
+    String gpu = LeverscPrefs.get(prefs, GPU_KEY);
+    String ram = LeverscPrefs.get(prefs, RAM_KEY);
     try {
-      if (!gpu.isEmpty()) {
+      if (gpu != null && !gpu.isEmpty()) {
         b = b.withGpuBytes(CacheBudgets.parseBytes(gpu));
       }
-      if (!ram.isEmpty()) {
+      if (ram != null && !ram.isEmpty()) {
         b = b.withRamBytes(CacheBudgets.parseBytes(ram));
       }
     } catch (IllegalArgumentException e) {
@@ -35,9 +36,9 @@ final class CacheSettings {
   }
 
   /** Keeps the budgets for the next session. */
-  static void save(CacheBudgets b) {
-    Prefs.set(GPU_KEY, format(b.gpuBytes()));
-    Prefs.set(RAM_KEY, format(b.ramBytes()));
+  static void save(PrefService prefs, CacheBudgets b) {
+    LeverscPrefs.put(prefs, GPU_KEY, format(b.gpuBytes()));
+    LeverscPrefs.put(prefs, RAM_KEY, format(b.ramBytes()));
   }
 
   /** A size as {@link CacheBudgets#parseBytes} reads it, in the largest unit that holds it. */

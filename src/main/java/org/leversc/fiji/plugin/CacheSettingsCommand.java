@@ -8,16 +8,19 @@ import org.scijava.command.Command;
 import org.scijava.log.LogService;
 import org.scijava.plugin.Parameter;
 import org.scijava.plugin.Plugin;
+import org.scijava.prefs.PrefService;
 
 /**
  * Plugins › Leversc Cache Settings…: the budgets of the GPU and RAM brick caches of multiresolution
  * images (SPEC §2a), as sizes such as {@code 256m} or {@code 2g}, for images opened from now on and
- * kept in ImageJ's preferences. Without values it asks for them, showing the current ones.
+ * kept in Fiji's preferences. Without values it asks for them, showing the current ones.
  */
 @Plugin(type = Command.class, menuPath = "Plugins>Leversc Cache Settings...")
 public final class CacheSettingsCommand implements Command {
 
   @Parameter private LeverscService leversc;
+
+  @Parameter private PrefService prefs;
 
   /** GPU budget, e.g. {@code 256m}; asked for where neither value is given. */
   @Parameter(required = false, persist = false, visibility = ItemVisibility.INVISIBLE)
@@ -64,7 +67,7 @@ public final class CacheSettingsCommand implements Command {
         b = b.withRamBytes(CacheSettings.parse("RAM cache", ram.trim()));
       }
       leversc.setCacheBudgets(b);
-      CacheSettings.save(b);
+      CacheSettings.save(prefs, b);
     } catch (IllegalArgumentException e) {
       report("Leversc Cache Settings: " + e.getMessage());
     }

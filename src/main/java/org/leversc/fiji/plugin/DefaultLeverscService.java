@@ -21,6 +21,7 @@ import org.leversc.fiji.volume.zarr.Sources;
 import org.scijava.log.LogService;
 import org.scijava.plugin.Parameter;
 import org.scijava.plugin.Plugin;
+import org.scijava.prefs.PrefService;
 import org.scijava.service.AbstractService;
 import org.scijava.service.Service;
 
@@ -37,6 +38,8 @@ public final class DefaultLeverscService extends AbstractService implements Leve
 
   @Parameter(required = false)
   private LogService log;
+
+  @Parameter private PrefService prefs;
 
   private volatile CacheBudgets budgets = CacheBudgets.defaults();
   private volatile OpenPolicy openPolicy = OpenPolicy.NONE;
@@ -71,8 +74,8 @@ public final class DefaultLeverscService extends AbstractService implements Leve
   @Override
   public void initialize() {
     ImagePlus.addImageListener(imageListener);
-    budgets = CacheSettings.load(this::warn);
-    openPolicy = OpenSettings.load(this::warn); // Fiji has no --open-roots: its settings say
+    budgets = CacheSettings.load(prefs, this::warn);
+    openPolicy = OpenSettings.load(prefs, this::warn); // Fiji has no --open-roots: its settings say
   }
 
   @Override
@@ -101,11 +104,18 @@ public final class DefaultLeverscService extends AbstractService implements Leve
         new ImgLib2Source<>(image, axes, voxelSize), 0, new FigureState.ImageLink(title, null));
   }
 
-  /** The window's Open OME-Zarr button: the location in that figure, or a message why not. */
-  private void openFromWindow(LeverscFigure f, String location) {
+  /**
+   * The window's Open OME-Zarr button: asks for a location (the last one opened offered) and shows
+   * it in that figure, or says why not.
+   */
+  private void openFromWindow(LeverscFigure f) {
+    String location = OpenOmeZarrCommand.ask(LeverscPrefs.get(prefs, OpenOmeZarrCommand.LAST_KEY));
+    if (location == null) {
+      return; // cancelled
+    }
     try {
       open(location, f.number());
-      ij.Prefs.set(OpenOmeZarrCommand.LAST_KEY, location);
+      LeverscPrefs.put(prefs, OpenOmeZarrCommand.LAST_KEY, location);
     } catch (IOException | RuntimeException e) {
       String msg = "cannot open " + location + ": " + e.getMessage();
       warn(msg);

@@ -28,26 +28,20 @@ final class FigureWindows {
   private final Consumer<LeverscFigure> resend;
   private final IntConsumer closed;
   private final Consumer<String> warn;
-  private final java.util.function.BiConsumer<LeverscFigure, String> open;
+  private final Consumer<LeverscFigure> open;
 
   /**
    * @param resend shows a figure's source image again in that figure
    * @param closed hears the number of a figure whose window the user closed
    * @param warn hears failures of window actions
-   */
-  FigureWindows(Consumer<LeverscFigure> resend, IntConsumer closed, Consumer<String> warn) {
-    this(resend, closed, warn, null);
-  }
-
-  /**
-   * @param open shows the multiresolution image at a location in a figure (the window's Open
-   *     OME-Zarr button), or null for no such button
+   * @param open asks for the location of a multiresolution image and shows it in a figure (the
+   *     window's Open OME-Zarr button; called off the event thread), or null for no such button
    */
   FigureWindows(
       Consumer<LeverscFigure> resend,
       IntConsumer closed,
       Consumer<String> warn,
-      java.util.function.BiConsumer<LeverscFigure, String> open) {
+      Consumer<LeverscFigure> open) {
     this.resend = resend;
     this.closed = closed;
     this.warn = warn;
@@ -154,14 +148,7 @@ final class FigureWindows {
 
       @Override
       public void open() {
-        offEventThread(
-            "open",
-            () -> {
-              String where = OpenOmeZarrCommand.ask();
-              if (where != null) {
-                open.accept(f, where);
-              }
-            });
+        offEventThread("open", () -> open.accept(f));
       }
 
       @Override

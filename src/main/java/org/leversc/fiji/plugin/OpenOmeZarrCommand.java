@@ -1,13 +1,13 @@
 package org.leversc.fiji.plugin;
 
 import ij.IJ;
-import ij.Prefs;
 import ij.gui.GenericDialog;
 import org.scijava.ItemVisibility;
 import org.scijava.command.Command;
 import org.scijava.log.LogService;
 import org.scijava.plugin.Parameter;
 import org.scijava.plugin.Plugin;
+import org.scijava.prefs.PrefService;
 
 /**
  * Plugins › Leversc Open OME-Zarr…: opens a multiresolution image (an OME-Zarr directory, or an
@@ -18,10 +18,12 @@ import org.scijava.plugin.Plugin;
 @Plugin(type = Command.class, menuPath = "Plugins>Leversc Open OME-Zarr...")
 public final class OpenOmeZarrCommand implements Command {
 
-  /** IJ Prefs key of the last location opened, offered next time. */
-  static final String LAST_KEY = "leversc.lastOpened";
+  /** {@link LeverscPrefs} key of the last location opened, offered next time. */
+  static final String LAST_KEY = "lastOpened";
 
   @Parameter private LeverscService leversc;
+
+  @Parameter private PrefService prefs;
 
   /** The directory or URL; asked for where not given (macros: {@code location=…}). */
   @Parameter(required = false, persist = false, visibility = ItemVisibility.INVISIBLE)
@@ -40,24 +42,28 @@ public final class OpenOmeZarrCommand implements Command {
         report("Leversc Open OME-Zarr: give the location (a directory or an http(s) URL).");
         return;
       }
-      where = ask();
+      where = ask(LeverscPrefs.get(prefs, LAST_KEY));
       if (where == null) {
         return; // cancelled
       }
     }
     try {
       shown = leversc.open(where);
-      Prefs.set(LAST_KEY, where);
+      LeverscPrefs.put(prefs, LAST_KEY, where);
       LeverscMacroFunctions.registerIfInMacro(leversc, shown.number());
     } catch (java.io.IOException | RuntimeException e) {
       report("Leversc Open OME-Zarr: cannot open " + where + ": " + e.getMessage());
     }
   }
 
-  /** The location typed or chosen, or null where the dialog was cancelled or left empty. */
-  static String ask() {
+  /**
+   * The location typed or chosen, or null where the dialog was cancelled or left empty.
+   *
+   * @param last the location offered (the last one opened), or null for none
+   */
+  static String ask(String last) {
     GenericDialog gd = new GenericDialog("Open OME-Zarr");
-    gd.addDirectoryField("Location", Prefs.get(LAST_KEY, ""), 40);
+    gd.addDirectoryField("Location", last == null ? "" : last, 40);
     gd.addMessage("An OME-Zarr directory (Browse...), or an http(s) URL of one.");
     gd.showDialog();
     if (gd.wasCanceled()) {

@@ -1,6 +1,5 @@
 package org.leversc.fiji.plugin;
 
-import ij.Prefs;
 import java.nio.file.Files;
 import java.nio.file.InvalidPathException;
 import java.nio.file.Path;
@@ -8,17 +7,19 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Consumer;
 import org.leversc.fiji.http.OpenPolicy;
+import org.scijava.prefs.PrefService;
 
 /**
  * What a Fiji figure's {@code POST /open} may open (SPEC §2a), as ImageJ keeps it between sessions
- * (IJ Prefs, beside {@link CacheSettings}): directories, by default the user's home, and whether
- * http(s) URLs may be opened, by default not. Fiji has no command line for {@code leverjs}'s {@code
- * --open-roots} and {@code --open-urls}; Plugins › Leversc Open Settings… writes these instead.
+ * ({@link LeverscPrefs}, beside {@link CacheSettings}): directories, by default the user's home,
+ * and whether http(s) URLs may be opened, by default not. Fiji has no command line for {@code
+ * leverjs}'s {@code --open-roots} and {@code --open-urls}; Plugins › Leversc Open Settings… writes
+ * these instead.
  */
 final class OpenSettings {
 
-  static final String ROOTS_KEY = "leversc.openRoots";
-  static final String URLS_KEY = "leversc.openUrls";
+  static final String ROOTS_KEY = "openRoots";
+  static final String URLS_KEY = "openUrls";
 
   private OpenSettings() {}
 
@@ -29,12 +30,18 @@ final class OpenSettings {
 
   /**
    * The saved policy, the defaults where nothing was saved. A saved directory that is gone (or not
-   * a directory) is left out, with a warning.
+   * a directory) is left out, and a saved URL switch that is neither true nor false reads as false,
+   * each with a warning.
    */
-  static OpenPolicy load(Consumer<String> warn) {
-    String saved = Prefs.get(ROOTS_KEY, null);
+  static OpenPolicy load(PrefService prefs, Consumer<String> warn) {
+    String saved = LeverscPrefs.get(prefs, ROOTS_KEY);
     List<Path> roots = saved == null ? defaultRoots() : existing(saved, warn);
-    return new OpenPolicy(roots, Prefs.get(URLS_KEY, false));
+    String urls = LeverscPrefs.get(prefs, URLS_KEY);
+    boolean u = "true".equals(urls);
+    if (urls != null && !u && !"false".equals(urls)) {
+      warn.accept("Leversc open settings: URLs saved as \"" + urls + "\", not true or false: off");
+    }
+    return new OpenPolicy(roots, u);
   }
 
   private static List<Path> existing(String commaSeparated, Consumer<String> warn) {
@@ -59,9 +66,9 @@ final class OpenSettings {
   }
 
   /** Keeps the policy for the next session (and for figures opened from now on). */
-  static void save(OpenPolicy p) {
-    Prefs.set(ROOTS_KEY, format(p.roots()));
-    Prefs.set(URLS_KEY, p.urls());
+  static void save(PrefService prefs, OpenPolicy p) {
+    LeverscPrefs.put(prefs, ROOTS_KEY, format(p.roots()));
+    LeverscPrefs.put(prefs, URLS_KEY, Boolean.toString(p.urls()));
   }
 
   /** Roots as the settings and {@code --open-roots} write them: comma-separated. */

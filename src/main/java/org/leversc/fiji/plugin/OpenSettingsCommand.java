@@ -11,18 +11,21 @@ import org.scijava.command.Command;
 import org.scijava.log.LogService;
 import org.scijava.plugin.Parameter;
 import org.scijava.plugin.Plugin;
+import org.scijava.prefs.PrefService;
 
 /**
  * Plugins › Leversc Open Settings…: what scripts may open by path or URL in Fiji's figures ({@code
  * POST /open}, SPEC §2a), the counterpart of {@code leverjs --open-roots} and {@code --open-urls}:
  * comma-separated directories (by default the user's home; empty for none) and whether http(s) URLs
- * may be opened. For figures opened from now on, kept in ImageJ's preferences. Without values it
- * asks for them, showing the current ones; a macro gives {@code roots=} and/or {@code urls=}.
+ * may be opened. For figures opened from now on, kept in Fiji's preferences. Without values it asks
+ * for them, showing the current ones; a macro gives {@code roots=} and/or {@code urls=}.
  */
 @Plugin(type = Command.class, menuPath = "Plugins>Leversc Open Settings...")
 public final class OpenSettingsCommand implements Command {
 
   @Parameter private LeverscService leversc;
+
+  @Parameter private PrefService prefs;
 
   /** Comma-separated directories; asked for where neither value is given. */
   @Parameter(required = false, persist = false, visibility = ItemVisibility.INVISIBLE)
@@ -63,7 +66,7 @@ public final class OpenSettingsCommand implements Command {
       boolean u = urls == null ? now.urls() : parseBoolean(urls);
       OpenPolicy p = new OpenPolicy(r, u);
       leversc.setOpenPolicy(p);
-      OpenSettings.save(p);
+      OpenSettings.save(prefs, p);
     } catch (IllegalArgumentException e) {
       report("Leversc Open Settings: " + e.getMessage());
     }

@@ -26,6 +26,7 @@ import org.leversc.fiji.volume.multires.CacheBudgets;
 import org.leversc.fiji.volume.multires.FakePyramid;
 import org.scijava.Context;
 import org.scijava.command.CommandService;
+import org.scijava.prefs.PrefService;
 
 /** The service's and commands' ways to multiresolution images (SPEC §2a, §7). */
 class MultiResolutionEntryPointsTest {
@@ -37,6 +38,7 @@ class MultiResolutionEntryPointsTest {
 
   @BeforeEach
   void start() {
+    SavedSettings.forget();
     System.setProperty(DefaultLeverscService.HEADLESS_PROPERTY, "true");
     context = new Context(CommandService.class, LeverscService.class);
     lsc = context.service(LeverscService.class);
@@ -46,6 +48,7 @@ class MultiResolutionEntryPointsTest {
   void stop() {
     context.dispose();
     System.clearProperty(DefaultLeverscService.HEADLESS_PROPERTY);
+    SavedSettings.forget();
   }
 
   @Test
@@ -120,7 +123,9 @@ class MultiResolutionEntryPointsTest {
     assertEquals("3k", CacheSettings.format(3072));
     assertEquals("1000", CacheSettings.format(1000));
     assertEquals(
-        new CacheBudgets(256L << 20, 512L << 20), CacheSettings.load(m -> {}), "kept in Prefs");
+        new CacheBudgets(256L << 20, 512L << 20),
+        CacheSettings.load(context.service(PrefService.class), m -> {}),
+        "kept in the preferences");
   }
 
   @Test

@@ -6,7 +6,6 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import ij.IJ;
 import ij.ImagePlus;
-import ij.Prefs;
 import java.net.URI;
 import java.net.http.HttpClient;
 import java.net.http.HttpRequest;
@@ -22,6 +21,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.leversc.fiji.http.OpenPolicy;
 import org.scijava.Context;
 import org.scijava.command.CommandService;
+import org.scijava.prefs.PrefService;
 
 /**
  * Fiji figures take what {@code POST /open} may open from Leversc's settings (default: the user's
@@ -37,7 +37,7 @@ class OpenSettingsTest {
   @BeforeEach
   void start() {
     home = System.getProperty("user.home");
-    forget();
+    SavedSettings.forget();
     System.setProperty(DefaultLeverscService.HEADLESS_PROPERTY, "true");
   }
 
@@ -48,13 +48,11 @@ class OpenSettingsTest {
     }
     System.clearProperty(DefaultLeverscService.HEADLESS_PROPERTY);
     System.setProperty("user.home", home);
-    forget();
+    SavedSettings.forget();
   }
 
-  /** As if nothing was ever saved (Prefs are kept in memory until ImageJ quits). */
-  private static void forget() {
-    Prefs.set(OpenSettings.ROOTS_KEY, (String) null); // null removes the key
-    Prefs.set(OpenSettings.URLS_KEY, (String) null);
+  private PrefService prefs() {
+    return context.service(PrefService.class);
   }
 
   private LeverscService service() {
@@ -88,7 +86,7 @@ class OpenSettingsTest {
     cs.run(OpenSettingsCommand.class, true, "roots", a + "," + b, "urls", "true").get();
     OpenPolicy set = new OpenPolicy(List.of(a, b), true);
     assertEquals(set, lsc.openPolicy());
-    assertEquals(set, OpenSettings.load(m -> {}), "kept in Prefs");
+    assertEquals(set, OpenSettings.load(prefs(), m -> {}), "kept in the preferences");
     ImagePlus imp = IJ.createImage("gray", "8-bit ramp", 16, 12, 4);
     LeverscFigure f = lsc.show(imp);
     HttpResponse<String> r = post(f.port(), Files.createDirectories(b.resolve("x")).toString());
@@ -111,10 +109,11 @@ class OpenSettingsTest {
   void aSavedRootThatIsGoneIsLeftOutWithAWarning() throws Exception {
     Path kept = Files.createDirectories(tmp.resolve("kept"));
     Path gone = Files.createDirectories(tmp.resolve("gone"));
-    OpenSettings.save(new OpenPolicy(List.of(kept, gone), false));
+    service();
+    OpenSettings.save(prefs(), new OpenPolicy(List.of(kept, gone), false));
     Files.delete(gone);
     List<String> warnings = new ArrayList<>();
-    OpenPolicy p = OpenSettings.load(warnings::add);
+    OpenPolicy p = OpenSettings.load(prefs(), warnings::add);
     assertEquals(List.of(kept), p.roots());
     assertFalse(p.urls());
     assertEquals(1, warnings.size(), warnings.toString());
