@@ -56,49 +56,97 @@ public record ChannelParams(
     return hiddenLabels.clone();
   }
 
+  /** The same channel with another opacity. */
   public ChannelParams withAlpha(double a) {
-    return new ChannelParams(
-        a, dark, medium, bright, color, visible, lut, gamma, labels, hiddenLabels, soloLabel);
+    return edit(e -> e.alpha = a);
   }
 
+  /** The same channel with another transfer function (dark, medium, bright). */
   public ChannelParams withLevels(double d, double m, double b) {
-    return new ChannelParams(
-        alpha, d, m, b, color, visible, lut, gamma, labels, hiddenLabels, soloLabel);
+    return edit(
+        e -> {
+          e.dark = d;
+          e.medium = m;
+          e.bright = b;
+        });
   }
 
+  /** The same channel in another colour. */
   public ChannelParams withColor(double[] rgb) {
-    return new ChannelParams(
-        alpha, dark, medium, bright, rgb, visible, lut, gamma, labels, hiddenLabels, soloLabel);
+    return edit(e -> e.color = rgb);
   }
 
+  /** The same channel shown or hidden. */
   public ChannelParams withVisible(boolean v) {
-    return new ChannelParams(
-        alpha, dark, medium, bright, color, v, lut, gamma, labels, hiddenLabels, soloLabel);
+    return edit(e -> e.visible = v);
   }
 
+  /** The same channel with another colour map. */
   public ChannelParams withLut(ColorMap map) {
-    return new ChannelParams(
-        alpha, dark, medium, bright, color, visible, map, gamma, labels, hiddenLabels, soloLabel);
+    return edit(e -> e.lut = map);
   }
 
+  /** The same channel with another gamma. */
   public ChannelParams withGamma(double g) {
-    return new ChannelParams(
-        alpha, dark, medium, bright, color, visible, lut, g, labels, hiddenLabels, soloLabel);
+    return edit(e -> e.gamma = g);
   }
 
+  /** The same channel as label ids or as intensities. */
   public ChannelParams withLabels(boolean l) {
-    return new ChannelParams(
-        alpha, dark, medium, bright, color, visible, lut, gamma, l, hiddenLabels, soloLabel);
+    return edit(e -> e.labels = l);
   }
 
+  /** The same label channel with other ids hidden. */
   public ChannelParams withHiddenLabels(int[] ids) {
-    return new ChannelParams(
-        alpha, dark, medium, bright, color, visible, lut, gamma, labels, ids, soloLabel);
+    return edit(e -> e.hiddenLabels = ids);
   }
 
+  /** The same label channel drawing only one id, or all (null). */
   public ChannelParams withSoloLabel(Integer id) {
+    return edit(e -> e.soloLabel = id);
+  }
+
+  /** This channel's fields, to change some: each wither sets what it changes, once. */
+  private static final class Edit {
+    double alpha;
+    double dark;
+    double medium;
+    double bright;
+    double[] color;
+    boolean visible;
+    ColorMap lut;
+    double gamma;
+    boolean labels;
+    int[] hiddenLabels;
+    Integer soloLabel;
+  }
+
+  private ChannelParams edit(java.util.function.Consumer<Edit> change) {
+    Edit e = new Edit();
+    e.alpha = alpha;
+    e.dark = dark;
+    e.medium = medium;
+    e.bright = bright;
+    e.color = color;
+    e.visible = visible;
+    e.lut = lut;
+    e.gamma = gamma;
+    e.labels = labels;
+    e.hiddenLabels = hiddenLabels;
+    e.soloLabel = soloLabel;
+    change.accept(e);
     return new ChannelParams(
-        alpha, dark, medium, bright, color, visible, lut, gamma, labels, hiddenLabels, id);
+        e.alpha,
+        e.dark,
+        e.medium,
+        e.bright,
+        e.color,
+        e.visible,
+        e.lut,
+        e.gamma,
+        e.labels,
+        e.hiddenLabels,
+        e.soloLabel);
   }
 
   /** Whether a label channel draws this id: not 0, not hidden, and the solo id if there is one. */

@@ -47,44 +47,10 @@ public record ChannelInfo(
     }
   }
 
-  /** A channel shown opaque (alpha 1) until someone sets its opacity. */
-  public ChannelInfo(
-      String name,
-      double[] color,
-      double dark,
-      double bright,
-      double min,
-      double max,
-      int full,
-      boolean exact,
-      boolean rangeFixed) {
-    this(name, color, dark, bright, min, max, full, exact, rangeFixed, 1);
-  }
-
-  /** A channel of intensities in its solid colour. */
-  public ChannelInfo(
-      String name,
-      double[] color,
-      double dark,
-      double bright,
-      double min,
-      double max,
-      int full,
-      boolean exact,
-      boolean rangeFixed,
-      double alpha) {
-    this(name, color, dark, bright, min, max, full, exact, rangeFixed, alpha, null, false);
-  }
-
   /** The same channel with the source's colour map and label marking. */
   public ChannelInfo withDisplay(ColorMap map, boolean labelIds) {
     return new ChannelInfo(
         name, color, dark, bright, min, max, full, exact, rangeFixed, alpha, map, labelIds);
-  }
-
-  /** A channel of 8-bit data passed through as it is: raw 0…255, v = raw / 255. */
-  public ChannelInfo(String name, double[] color, double dark, double bright) {
-    this(name, color, dark, bright, 0, 255, 255, true, true);
   }
 
   @Override

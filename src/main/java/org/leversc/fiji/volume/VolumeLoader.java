@@ -185,7 +185,8 @@ public final class VolumeLoader {
 
     /** A channel's description stored under this mapping, with an initial opacity. */
     ChannelInfo info(String name, double[] color, double dark, double bright, double alpha) {
-      return new ChannelInfo(name, color, dark, bright, min, max, full, exact, fixed, alpha);
+      return new ChannelInfo(
+          name, color, dark, bright, min, max, full, exact, fixed, alpha, null, false);
     }
 
     static Mapping of(
