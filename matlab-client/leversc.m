@@ -514,14 +514,10 @@ classdef leversc < handle
       out = zeros(sz(1:5), 'uint16');
       scale = repmat([0 1], sz(4), 1);
       for c = 1:sz(4)
-        ch = double(im(:, :, :, c, :));
-        finite = isfinite(ch);
-        if ~any(finite(:))
+        [ch, lo, hi] = leversc.finite_channel(im, c);
+        if isempty(lo)
           continue;
         end
-        lo = min(ch(finite));
-        hi = max(ch(finite));
-        ch(~finite) = lo;
         if hi - lo <= 65535 && all(ch(:) == round(ch(:)))
           out(:, :, :, c, :) = uint16(ch - lo);
           scale(c, :) = [lo 1];
@@ -603,17 +599,27 @@ classdef leversc < handle
       sz = [size(im), ones(1, 5)];
       out = zeros(sz(1:5), cls);
       for c = 1:sz(4)
-        ch = double(im(:, :, :, c, :));
-        finite = isfinite(ch);
-        if ~any(finite(:))
+        [ch, lo, hi] = leversc.finite_channel(im, c);
+        if isempty(lo)
           continue;
         end
-        lo = min(ch(finite));
-        hi = max(ch(finite));
-        ch(~finite) = lo;
         if hi > lo
           out(:, :, :, c, :) = cast(round((ch - lo) * (top / (hi - lo))), cls);
         end
+      end
+    end
+
+    function [ch, lo, hi] = finite_channel(im, c)
+      % Channel c of im over all time points as double, its non-finite values set to its
+      % finite minimum; lo and hi are that minimum and maximum, [] where nothing is finite.
+      ch = double(im(:, :, :, c, :));
+      finite = isfinite(ch);
+      lo = [];
+      hi = [];
+      if any(finite(:))
+        lo = min(ch(finite));
+        hi = max(ch(finite));
+        ch(~finite) = lo;
       end
     end
 

@@ -40,7 +40,10 @@ public final class CacheSettingsCommand implements Command {
     String ram = this.ram;
     if (gpu == null && ram == null) {
       if (leversc.isHeadless() || IJ.getInstance() == null) { // no one to ask
-        report("Leversc Cache Settings: give gpu= and/or ram= (sizes such as 256m, 2g).");
+        CommandErrors.report(
+            leversc,
+            log,
+            "Leversc Cache Settings: give gpu= and/or ram= (sizes such as 256m, 2g).");
         return;
       }
       GenericDialog gd = new GenericDialog("Leversc Cache Settings");
@@ -69,16 +72,7 @@ public final class CacheSettingsCommand implements Command {
       leversc.setCacheBudgets(b);
       CacheSettings.save(prefs, b);
     } catch (IllegalArgumentException e) {
-      report("Leversc Cache Settings: " + e.getMessage());
-    }
-  }
-
-  private void report(String msg) {
-    if (log != null) {
-      log.error(msg);
-    }
-    if (!leversc.isHeadless() && IJ.getInstance() != null) {
-      IJ.error("Leversc Viewer", msg);
+      CommandErrors.report(leversc, log, "Leversc Cache Settings: " + e.getMessage());
     }
   }
 }

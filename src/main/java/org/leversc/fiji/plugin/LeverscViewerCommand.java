@@ -1,6 +1,5 @@
 package org.leversc.fiji.plugin;
 
-import ij.IJ;
 import ij.ImagePlus;
 import ij.WindowManager;
 import org.scijava.ItemVisibility;
@@ -31,27 +30,18 @@ public final class LeverscViewerCommand implements Command {
   public void run() {
     ImagePlus imp = image != null ? image : WindowManager.getCurrentImage();
     if (imp == null) {
-      report("Leversc Viewer: open an image first.");
+      CommandErrors.report(leversc, log, "Leversc Viewer: open an image first.");
       return;
     }
     try {
       shown = leversc.show(imp);
       LeverscMacroFunctions.registerIfInMacro(leversc, shown.number());
     } catch (RuntimeException e) {
-      report("Leversc Viewer: " + e.getMessage());
+      CommandErrors.report(leversc, log, "Leversc Viewer: " + e.getMessage());
     }
   }
 
   public LeverscFigure shown() {
     return shown;
-  }
-
-  private void report(String msg) {
-    if (log != null) {
-      log.error(msg);
-    }
-    if (!leversc.isHeadless() && IJ.getInstance() != null) {
-      IJ.error("Leversc Viewer", msg);
-    }
   }
 }

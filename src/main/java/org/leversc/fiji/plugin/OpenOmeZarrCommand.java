@@ -39,7 +39,10 @@ public final class OpenOmeZarrCommand implements Command {
     String where = location == null ? "" : location.trim();
     if (where.isEmpty()) {
       if (leversc.isHeadless() || IJ.getInstance() == null) { // no one to ask
-        report("Leversc Open OME-Zarr: give the location (a directory or an http(s) URL).");
+        CommandErrors.report(
+            leversc,
+            log,
+            "Leversc Open OME-Zarr: give the location (a directory or an http(s) URL).");
         return;
       }
       where = ask(LeverscPrefs.get(prefs, LAST_KEY));
@@ -52,7 +55,8 @@ public final class OpenOmeZarrCommand implements Command {
       LeverscPrefs.put(prefs, LAST_KEY, where);
       LeverscMacroFunctions.registerIfInMacro(leversc, shown.number());
     } catch (java.io.IOException | RuntimeException e) {
-      report("Leversc Open OME-Zarr: cannot open " + where + ": " + e.getMessage());
+      CommandErrors.report(
+          leversc, log, "Leversc Open OME-Zarr: cannot open " + where + ": " + e.getMessage());
     }
   }
 
@@ -76,14 +80,5 @@ public final class OpenOmeZarrCommand implements Command {
   /** The figure opened, after {@link #run()}; null where nothing was opened. */
   public LeverscFigure shown() {
     return shown;
-  }
-
-  private void report(String msg) {
-    if (log != null) {
-      log.error(msg);
-    }
-    if (!leversc.isHeadless() && IJ.getInstance() != null) {
-      IJ.error("Leversc Viewer", msg);
-    }
   }
 }

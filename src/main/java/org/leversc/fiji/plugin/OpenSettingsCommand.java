@@ -45,7 +45,10 @@ public final class OpenSettingsCommand implements Command {
     String urls = this.urls;
     if (roots == null && urls == null) {
       if (leversc.isHeadless() || IJ.getInstance() == null) { // no one to ask
-        report("Leversc Open Settings: give roots= (directories, comma-separated) and/or urls=");
+        CommandErrors.report(
+            leversc,
+            log,
+            "Leversc Open Settings: give roots= (directories, comma-separated) and/or urls=");
         return;
       }
       GenericDialog gd = new GenericDialog("Leversc Open Settings");
@@ -68,7 +71,7 @@ public final class OpenSettingsCommand implements Command {
       leversc.setOpenPolicy(p);
       OpenSettings.save(prefs, p);
     } catch (IllegalArgumentException e) {
-      report("Leversc Open Settings: " + e.getMessage());
+      CommandErrors.report(leversc, log, "Leversc Open Settings: " + e.getMessage());
     }
   }
 
@@ -79,14 +82,5 @@ public final class OpenSettingsCommand implements Command {
       default ->
           throw new IllegalArgumentException("urls must be true or false, got \"" + s + "\"");
     };
-  }
-
-  private void report(String msg) {
-    if (log != null) {
-      log.error(msg);
-    }
-    if (!leversc.isHeadless() && IJ.getInstance() != null) {
-      IJ.error("Leversc Viewer", msg);
-    }
   }
 }
