@@ -25,10 +25,6 @@ final class UploadBudget {
     return new UploadBudget(Math.max(64L << 20, Runtime.getRuntime().maxMemory() / 2));
   }
 
-  long cap() {
-    return cap;
-  }
-
   /** Bytes held now by unfinished uploads. */
   long held() {
     return held.get();

@@ -31,18 +31,4 @@ public enum UiElement {
   public String wireName() {
     return wireName;
   }
-
-  /**
-   * The element of a wire name.
-   *
-   * @throws IllegalArgumentException for a name no element has
-   */
-  public static UiElement ofWireName(String name) {
-    for (UiElement e : values()) {
-      if (e.wireName.equals(name)) {
-        return e;
-      }
-    }
-    throw new IllegalArgumentException("no UI element named " + name);
-  }
 }

@@ -338,9 +338,4 @@ public final class Volume {
   public Vec3 sourceToStored(Vec3 sourceVoxel) {
     return geometry.worldToVoxel(sourceGeometry.voxelToWorld(sourceVoxel));
   }
-
-  /** Maps a continuous coordinate of the stored grid to the original grid. */
-  public Vec3 storedToSource(Vec3 storedVoxel) {
-    return sourceGeometry.worldToVoxel(geometry.voxelToWorld(storedVoxel));
-  }
 }

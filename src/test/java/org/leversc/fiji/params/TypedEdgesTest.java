@@ -29,7 +29,6 @@ class TypedEdgesTest {
   void uiElementsReadBackTheStringsClientsSent() {
     UiParams u = UiParams.defaults();
     for (UiElement e : UiElement.values()) {
-      assertEquals(e, UiElement.ofWireName(e.wireName()));
       UiParams hidden = u.withShown(e, false);
       assertFalse(hidden.isShown(e));
       assertEquals("none", ParamsJson.toJson(hidden).get(e.wireName()).asText());

@@ -171,12 +171,11 @@ class VolumeLoaderTest {
     assertNotNull(v.note());
     assertTrue(v.note().contains("40×20×10"), v.note());
     assertArrayEquals(new int[] {40, 20, 10}, v.sourceGeometry().dims());
-    // Same world box: a source coordinate maps onto the stored grid and back.
+    // Same world box: stored voxel i covers source voxels [2.5 i, 2.5 (i+1)), so the source
+    // coordinate 2.5 i + 0.75 lies at its centre.
     assertEquals(v.sourceGeometry().halfExtents(), v.geometry().halfExtents());
-    Vec3 p = new Vec3(12.3, 4.5, 6.7);
-    assertEquals(0, v.storedToSource(v.sourceToStored(p)).minus(p).length(), 1e-12);
-    // Stored voxel i covers source voxels [2.5 i, 2.5 (i+1)): its centre maps to 2.5 i + 0.75.
-    assertEquals(2.5 * 3 + 0.75, v.storedToSource(new Vec3(3, 0, 0)).x(), 1e-12);
+    assertEquals(3, v.sourceToStored(new Vec3(2.5 * 3 + 0.75, 0, 0)).x(), 1e-12);
+    assertEquals(0, v.sourceToStored(new Vec3(-0.5, 0, 0)).x() + 0.5, 1e-12);
     // Box averaging of a ramp keeps the ramp: stored x=3 averages source x 7…9 (integer data at
     // 16 bits is stored as raw − min).
     assertEquals(8, v.raw(0, 0, 3));

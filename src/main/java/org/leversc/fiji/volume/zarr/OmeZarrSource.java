@@ -313,17 +313,6 @@ public final class OmeZarrSource implements MultiResolutionSource {
     return units.clone();
   }
 
-  /** The chunk shape of a level's spatial axes [x, y, z] (1 where an axis is missing). */
-  public int[] chunkShape(int level) {
-    int[] chunks = arrays.get(checkLevel(level)).chunks();
-    int[] out = new int[3];
-    for (int k = 0; k < 3; k++) {
-      int axis = axisOf[ROLES.indexOf("xyz".charAt(k))];
-      out[k] = axis < 0 ? 1 : chunks[axis];
-    }
-    return out;
-  }
-
   /** The Zarr array of a level. */
   public ZarrArray array(int level) {
     return arrays.get(checkLevel(level));

@@ -109,7 +109,7 @@ class OmeZarrMetadataTest {
       assertEquals("micrometer", src.units()[0]);
       assertEquals("µm", src.unit(), "the unit the viewer shows (SPEC §2)");
       assertEquals("1", src.array(0).path());
-      assertArrayEquals(new int[] {8, 8, 4}, src.chunkShape(0));
+      assertArrayEquals(new int[] {1, 4, 8, 8}, src.array(0).chunks());
     }
   }
 
