@@ -17,9 +17,9 @@ import org.leversc.fiji.volume.ImagePlusSource;
  * the whole stack: virtual stacks are not guaranteed thread-safe, so the reads of one stack are
  * serialized, and the planes read last are kept (up to {@link #planeCacheBytes()}, as the stack
  * gives them: 8/16/32-bit or RGB) because neighbouring bricks read the same planes. Channels,
- * calibration, names, colours and display ranges are read as {@link ImagePlusSource} reads them
- * (RGB becomes three channels); 8-bit and RGB data keep the range 0…255 (SPEC §2), wider data is
- * normalized over the coarsest level.
+ * calibration (its unit too), names, colours and display ranges are read as {@link ImagePlusSource}
+ * reads them (RGB becomes three channels); 8-bit and RGB data keep the range 0…255 (SPEC §2), wider
+ * data is normalized over the coarsest level.
  */
 public final class VirtualStackSource implements MultiResolutionSource {
 
@@ -78,7 +78,8 @@ public final class VirtualStackSource implements MultiResolutionSource {
             meta.channels(),
             imp.getNFrames(),
             info,
-            bits != 32);
+            bits != 32,
+            meta.unit());
   }
 
   /** The default bytes of planes kept: 64 MiB or a sixteenth of the heap, whichever is less. */

@@ -78,6 +78,9 @@ class VirtualStackSourceTest {
     assertEquals(1, s.levels());
     assertArrayEquals(new int[] {40, 30, 5}, s.dims(0));
     assertArrayEquals(new double[] {0.5, 0.5, 2}, s.voxelSize(0));
+    assertEquals(new org.leversc.fiji.volume.ImagePlusSource(imp).unit(), s.unit());
+    imp.getCalibration().setUnit("mm");
+    assertEquals("mm", new VirtualStackSource(imp).unit(), "the calibration's unit");
     assertEquals(2, s.channels());
     assertEquals(3, s.frames());
     assertTrue(s.integer());
