@@ -5,6 +5,7 @@ import java.util.List;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.Consumer;
 import java.util.function.Function;
+import java.util.function.Supplier;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.render.BrickPlan;
 import org.leversc.fiji.render.BrickSelection;
@@ -106,8 +107,15 @@ final class BrickPlanner {
     return scene == null || scene.plan() == null || scene.plan().complete();
   }
 
-  /** After a change from one image shown to another (either may be null). */
-  void follow(MultiResolutionImage before, MultiResolutionImage now) {
+  /**
+   * After a change of the image shown: hears the bricks of the image the figure shows now (null for
+   * none or an in-core one) and no longer those of the one it followed. {@code current} is read
+   * under this planner's lock, so that changes heard out of order, on several threads, end with the
+   * image of the last committed state.
+   */
+  synchronized void follow(Supplier<MultiResolutionImage> current) {
+    MultiResolutionImage before = shown;
+    MultiResolutionImage now = current.get();
     if (before == now) {
       return;
     }
@@ -119,6 +127,11 @@ final class BrickPlanner {
     if (before != null) {
       before.cache().removeListener(listener);
     }
+  }
+
+  /** The image whose bricks this planner hears now, or null. */
+  MultiResolutionImage followed() {
+    return shown;
   }
 
   private void arrived(BrickKey k) {

@@ -86,6 +86,9 @@ public final class Figure implements AutoCloseable {
 
   private volatile boolean windowShown;
 
+  /** Tests: runs as the figure hears an image change, before the planner follows it. */
+  volatile Consumer<FigureState> imageChangeHeard = s -> {};
+
   /**
    * @param number figure number (its port is 3000 + number)
    * @param title the figure's title
@@ -128,7 +131,10 @@ public final class Figure implements AutoCloseable {
         (before, now, what) -> {
           if (before.volume() != now.volume()) {
             MultiResolutionImage old = release(before.volume());
-            planner.follow(old, multiResolution(now));
+            imageChangeHeard.accept(now);
+            // Changes committed on several threads may be heard out of order: the planner follows
+            // what the state says now, not this change's image, so the last commit always wins.
+            planner.follow(this::multiResolution);
             if (old != null) {
               closeLater(old);
             }
@@ -520,6 +526,11 @@ public final class Figure implements AutoCloseable {
   public PickResult pick(int width, int height, double x, double y) {
     FigureState s = state();
     return PickResult.of(s, multiResolution(s), width, height, x + 0.5, y + 0.5);
+  }
+
+  /** The multiresolution image whose bricks the planner hears (for tests). */
+  MultiResolutionImage followedImage() {
+    return planner.followed();
   }
 
   /** Shortens how long captures wait, for tests. */
