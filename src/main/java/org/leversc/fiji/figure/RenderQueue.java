@@ -818,6 +818,39 @@ final class RenderQueue {
 
   /** Renders a state at a size; for a multiresolution image with the bricks loaded so far. */
   private Capture renderNow(FigureState s, int w, int h, FrameControl control) {
+    try {
+      return renderOrFill(s, w, h, control);
+    } catch (java.awt.AWTError | LinkageError e) {
+      // An error would end the render thread, and every capture after it would wait out its
+      // timeout: it fails this frame instead, at once, naming the cause.
+      throw drawingError(e);
+    }
+  }
+
+  /**
+   * What an error from drawing (AWT's where the display it was started with cannot be reached, and
+   * the uninitialised AWT classes it leaves behind) becomes: a failure of the one frame.
+   */
+  static IllegalStateException drawingError(Error e) {
+    String what = String.valueOf(e.getMessage());
+    boolean awt =
+        e instanceof java.awt.AWTError
+            || what.contains("awt")
+            || what.contains("X11")
+            || e.getCause() instanceof java.awt.AWTError;
+    if (!awt) {
+      return new IllegalStateException("cannot draw: " + e, e);
+    }
+    String problem = Renderers.displayProblem();
+    return new IllegalStateException(
+        "cannot draw: the display cannot be reached ("
+            + (problem != null ? problem + "; " : "")
+            + what
+            + "); start the viewer without DISPLAY to serve headless, or start the X server",
+        e);
+  }
+
+  private Capture renderOrFill(FigureState s, int w, int h, FrameControl control) {
     Scene scene = planner.scene(s, w, h);
     if (scene != null) {
       long t0 = System.nanoTime();

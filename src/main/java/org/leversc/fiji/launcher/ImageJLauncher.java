@@ -96,12 +96,15 @@ public final class ImageJLauncher {
         }
       }
     }
-    if (headless || !Renderers.displayAvailable()) {
+    String noDisplay = Renderers.displayProblem();
+    if (headless || noDisplay != null) {
       System.setProperty(DefaultLeverscService.HEADLESS_PROPERTY, "true");
       System.setProperty("java.awt.headless", "true");
       if (!headless) {
         System.err.println(
-            "leversc: no display (DISPLAY is not set), so no windows: serving figure 1"
+            "leversc: no display ("
+                + noDisplay
+                + "), so no windows: serving figure 1"
                 + " headless.\nleversc: for the viewer window, run this where a desktop is, or"
                 + " over ssh -X; `xvfb-run -a` gives a virtual one.");
       }

@@ -106,9 +106,14 @@ public final class Leverjs {
       System.exit(2);
       return;
     }
+    String noDisplay = Renderers.displayProblem();
+    if (noDisplay != null) {
+      // Before anything touches AWT: frames and their text are then drawn without a display.
+      System.setProperty("java.awt.headless", "true");
+    }
     boolean window = o.window();
-    if (window && !Renderers.displayAvailable()) {
-      System.err.println("leverjs: no display (DISPLAY is not set): serving headless, no window");
+    if (window && noDisplay != null) {
+      System.err.println("leverjs: no display (" + noDisplay + "): serving headless, no window");
       window = false;
     }
     String kind = o.renderer();

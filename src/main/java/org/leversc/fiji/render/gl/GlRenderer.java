@@ -45,7 +45,8 @@ public final class GlRenderer implements Renderer {
     GLProfile profile;
     try {
       profile = GLProfile.get(GLProfile.GL3);
-    } catch (GLException | UnsatisfiedLinkError e) {
+    } catch (GLException | UnsatisfiedLinkError | java.awt.AWTError e) {
+      // AWTError: JOGL starts AWT, which throws where DISPLAY names no X server that answers.
       throw new GlUnavailableException("no OpenGL 3.3 core profile: " + e.getMessage(), e);
     }
     GLCapabilities caps = new GLCapabilities(profile);
