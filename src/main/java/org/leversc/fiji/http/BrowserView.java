@@ -214,9 +214,10 @@ final class BrowserView implements AutoCloseable {
       throw new HttpError(409, "no image is shown yet");
     }
     Capture cap;
+    ClientConnection client = ClientConnection.of(ctx);
     try {
       if (preview) { // sized by the figure's preview budget, to keep the drag's rate
-        cap = figure.previewCapture(width, height, ClientConnection.of(ctx));
+        cap = figure.previewCapture(width, height, client);
       } else {
         cap = figure.offscreenCap(width, height);
       }
@@ -225,6 +226,7 @@ final class BrowserView implements AutoCloseable {
     } catch (java.util.concurrent.CancellationException e) {
       throw new HttpError(408, "the page went away before its frame was drawn");
     }
+    client.closeIfPipelined(ctx); // as /screenCap: the next request's bytes may have been read
     if (!cap.complete()) {
       ctx.header("X-Leversc-Complete", "false");
     }

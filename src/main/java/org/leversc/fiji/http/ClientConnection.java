@@ -14,14 +14,17 @@ import org.eclipse.jetty.util.BufferUtil;
  * server reads nothing from its connection, so a client that closed it is seen only by reading:
  * each ask makes one non-blocking read, which finds the end of the stream once the client has gone.
  * A client that sends the bytes of another request meanwhile (pipelining) is taken to be there;
- * those bytes are read by then, so the answer closes the connection ({@link #pipelined}), and the
- * client sends the request again, as HTTP/1.1 lets it for an unanswered request.
+ * those bytes are read by then, so the answer closes the connection ({@link #closeIfPipelined}),
+ * and the client sends the request again, as HTTP/1.1 lets it for an unanswered request.
  */
 final class ClientConnection implements BooleanSupplier {
 
   private final EndPoint endPoint; // null where the request is not Jetty's (tests)
   private boolean gone;
   private boolean pipelined;
+
+  /** Tests: told on the request's thread when a following request's bytes were read. */
+  static volatile Runnable onPipelined = () -> {};
 
   private ClientConnection(EndPoint endPoint) {
     this.endPoint = endPoint;
@@ -54,6 +57,7 @@ final class ClientConnection implements BooleanSupplier {
         gone = true;
       } else if (n > 0) {
         pipelined = true;
+        onPipelined.run();
       }
     } catch (IOException e) {
       gone = true; // reset by the peer
@@ -61,8 +65,14 @@ final class ClientConnection implements BooleanSupplier {
     return !gone;
   }
 
-  /** Whether bytes of a following request were read, so that the answer must close. */
-  boolean pipelined() {
-    return pipelined;
+  /**
+   * Makes the answer close the connection where a following request's bytes were read: they are
+   * gone from it, and the client sends that request again once the connection closes. Every route
+   * that asks this connection whether its client is there calls it before answering.
+   */
+  void closeIfPipelined(Context ctx) {
+    if (pipelined) {
+      ctx.header("Connection", "close");
+    }
   }
 }

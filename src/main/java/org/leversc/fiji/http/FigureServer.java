@@ -434,9 +434,7 @@ public final class FigureServer implements AutoCloseable {
       } catch (java.util.concurrent.CancellationException e) {
         throw new HttpError(408, "the client went away before its capture was drawn");
       }
-      if (client.pipelined()) {
-        ctx.header("Connection", "close"); // a following request's bytes were read: resend it
-      }
+      client.closeIfPipelined(ctx);
     }
     // Complete means what /drawComplete means: every brick the frame needs was drawn or cannot be
     // read (drawn from a coarser level; /info names them); false for a preview answered because
