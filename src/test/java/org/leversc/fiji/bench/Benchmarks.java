@@ -11,8 +11,10 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.LocalDate;
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.function.Supplier;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.http.FigureServer;
@@ -43,6 +45,7 @@ import org.leversc.fiji.volume.VolumeLoader;
 public final class Benchmarks {
 
   private final List<String> lines = new ArrayList<>();
+  private final Map<String, String> sections = new LinkedHashMap<>();
 
   private Benchmarks() {}
 
@@ -57,6 +60,21 @@ public final class Benchmarks {
   private static boolean wanted(String section) {
     String only = System.getProperty("leversc.bench.only");
     return only == null || List.of(only.split(",")).contains(section);
+  }
+
+  /** A section's body, which says its lines. */
+  private interface Body {
+    void run() throws Exception;
+  }
+
+  /** Runs a section where it is wanted and keeps what it said, to replace its part of the file. */
+  private void section(String name, Body body) throws Exception {
+    if (!wanted(name)) {
+      return;
+    }
+    int from = lines.size();
+    body.run();
+    sections.put(name, String.join("\n", lines.subList(from, lines.size())));
   }
 
   private void say(String line) {
@@ -101,7 +119,11 @@ public final class Benchmarks {
   private void run(Path out) throws Exception {
     say("# Benchmarks");
     say("");
-    say("Command: `bash scripts/bench` (writes this file). Date: " + LocalDate.now() + ".");
+    say(
+        "Command: `bash scripts/bench` (updates the sections it runs, each between its markers)."
+            + " Date: "
+            + LocalDate.now()
+            + ".");
     say(
         "Machine: "
             + Runtime.getRuntime().availableProcessors()
@@ -119,45 +141,23 @@ public final class Benchmarks {
     say(
         "Frames are median milliseconds of several renders of a rotated view with translucent "
             + "channels (opacity 0.3), one sample per finest voxel spacing.");
+    int head = lines.size();
     say("");
-    if (wanted("table")) {
-      renderTable(gl, cpu);
-    }
-    if (wanted("skipping")) {
-      emptySpace(gl);
-    }
-    if (wanted("napari")) {
-      napari(gl);
-    }
-    if (wanted("persample")) {
-      perSample(gl);
-    }
-    if (wanted("firstframe")) {
-      firstFrame();
-    }
-    if (wanted("movie")) {
-      movieLoop(gl);
-    }
-    if (wanted("drag")) {
-      dragPreview();
-    }
-    if (wanted("capture")) {
-      capturePaths(gl);
-    }
-    if (wanted("loadfig")) {
-      loadfig(gl);
-    }
-    if (wanted("time")) {
-      timeSteps(gl);
-    }
-    if (wanted("play")) {
-      play();
-    }
-    if (wanted("bricked")) {
-      bricked(gl);
-    }
+    section("table", () -> renderTable(gl, cpu));
+    section("skipping", () -> emptySpace(gl));
+    section("napari", () -> napari(gl));
+    section("persample", () -> perSample(gl));
+    section("firstframe", this::firstFrame);
+    section("movie", () -> movieLoop(gl));
+    section("drag", this::dragPreview);
+    section("capture", () -> capturePaths(gl));
+    section("loadfig", () -> loadfig(gl));
+    section("time", () -> timeSteps(gl));
+    section("play", this::play);
+    section("bricked", () -> bricked(gl));
     gl.close();
     cpu.close();
+    int notes = lines.size();
     say("## Reading these numbers");
     say("");
     say(
@@ -177,8 +177,20 @@ public final class Benchmarks {
     say(
         "- /loadfig: an lbin part of four channels is read from the request straight into the array the volume keeps (and the GL uploads from), the length its header declares, the multipart delimiter looked for only where the part should end, so what remains is the cost of fresh memory: the JVM zeroes a new array and the kernel maps and zeroes its pages (page faults: transparent huge pages, which the launchers ask for where the kernel offers them, cut their number 512-fold). Hence the second baseline, a server that only reads the bytes into one fresh array, and /loadfig's ratio to it (70 % to 100 % over the runs made while building this; 56–60 % of the discarding loopback once parts were read by their declared length). With the whole heap touched in advance (`-Xms8g -XX:+AlwaysPreTouch`, not a setting for a desktop application) one run here reached 59 % of the discarding loopback.");
     say("- Not measured here: GPU machines (none was lent to this run).");
-    Files.writeString(out, String.join("\n", lines) + "\n", StandardCharsets.UTF_8);
-    System.out.println("wrote " + out);
+    // Only the sections run are replaced: the browser view's, the out-of-core run's and every
+    // section not run now keep their results.
+    String text =
+        Files.exists(out)
+            ? Files.readString(out, StandardCharsets.UTF_8)
+            : String.join("\n", lines.subList(0, head))
+                + "\n\n"
+                + String.join("\n", lines.subList(notes, lines.size()))
+                + "\n";
+    Files.writeString(
+        out,
+        BenchmarkSections.merge(text, sections, LocalDate.now().toString()),
+        StandardCharsets.UTF_8);
+    System.out.println("updated " + sections.keySet() + " in " + out);
   }
 
   private void renderTable(Renderer gl, Renderer cpu) {
