@@ -58,6 +58,14 @@ public interface MultiResolutionShower {
       } catch (IOException e) {
         throw new IllegalArgumentException(e.getMessage(), e);
       }
+      try {
+        // A bound that refuses the whole image (a URL open's byte budget) may have been met by
+        // a read the first look tolerated: refuse it before it replaces what is shown.
+        source.verifyOpen();
+      } catch (IOException e) {
+        image.close();
+        throw new IllegalArgumentException(e.getMessage(), e);
+      }
       figure.show(image, link);
       return image.volume();
     };

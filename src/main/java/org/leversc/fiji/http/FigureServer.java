@@ -30,7 +30,6 @@ import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.volume.ChannelInfo;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.multires.CacheBudgets;
-import org.leversc.fiji.volume.zarr.OmeZarrSource;
 import org.leversc.fiji.volume.zarr.ZarrAccess;
 
 /**
@@ -142,7 +141,7 @@ public final class FigureServer implements AutoCloseable {
       Figure figure, int port, ServerOptions options, MultiResolutionShower shower) {
     // Every file and URL the reader touches is checked against the policy, not only the one named.
     ZarrAccess access = options.openPolicy().access();
-    return start(figure, port, options, shower, location -> OmeZarrSource.open(location, access));
+    return start(figure, port, options, shower, OpenRequest.Opener.zarr(access));
   }
 
   /**

@@ -32,8 +32,15 @@ import org.leversc.fiji.volume.zarr.ZarrLimits;
  * @param urlPrefixes where {@code urls}, the hosts ({@code "example.org"}, {@code
  *     "127.0.0.1:8000"}) and URL prefixes ({@code "https://example.org/data/"}) allowed; empty: any
  *     public host
+ * @param urlOpenBytes the most body bytes one open of a URL may fetch, all its requests together
+ *     (metadata, the coarsest level, the first look's sample; {@code --open-url-bytes}); the reads
+ *     while the image is viewed are bounded per request only
  */
-public record OpenPolicy(List<Path> roots, boolean urls, List<String> urlPrefixes) {
+public record OpenPolicy(
+    List<Path> roots, boolean urls, List<String> urlPrefixes, long urlOpenBytes) {
+
+  /** What one open of a URL may fetch unless told otherwise: 2 GiB. */
+  public static final long DEFAULT_URL_OPEN_BYTES = 2L << 30;
 
   /** Nothing may be opened by path or URL. */
   public static final OpenPolicy NONE = new OpenPolicy(List.of(), false);
@@ -41,6 +48,16 @@ public record OpenPolicy(List<Path> roots, boolean urls, List<String> urlPrefixe
   /** Paths under {@code roots}, and (where {@code urls}) http(s) URLs of any public host. */
   public OpenPolicy(List<Path> roots, boolean urls) {
     this(roots, urls, List.of());
+  }
+
+  /** As the full constructor, with {@link #DEFAULT_URL_OPEN_BYTES}. */
+  public OpenPolicy(List<Path> roots, boolean urls, List<String> urlPrefixes) {
+    this(roots, urls, urlPrefixes, DEFAULT_URL_OPEN_BYTES);
+  }
+
+  /** This policy with another budget for one open of a URL. */
+  public OpenPolicy withUrlOpenBytes(long bytes) {
+    return new OpenPolicy(roots, urls, urlPrefixes, bytes);
   }
 
   /** A scheme as URLs begin (two letters at least, so that C:\ stays a path). */
@@ -59,6 +76,10 @@ public record OpenPolicy(List<Path> roots, boolean urls, List<String> urlPrefixe
     urlPrefixes = List.copyOf(prefixes);
     if (!urls && !urlPrefixes.isEmpty()) {
       throw new IllegalArgumentException("URL prefixes given where no URLs may be opened");
+    }
+    if (urlOpenBytes < 1) {
+      throw new IllegalArgumentException(
+          "--open-url-bytes: the budget of one URL open must be ≥ 1 byte, got " + urlOpenBytes);
     }
   }
 

@@ -16,6 +16,9 @@ import org.leversc.fiji.figure.MultiResolutionShower;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.multires.MultiResolutionSource;
+import org.leversc.fiji.volume.zarr.FetchBudget;
+import org.leversc.fiji.volume.zarr.OmeZarrSource;
+import org.leversc.fiji.volume.zarr.ZarrAccess;
 
 /**
  * {@code POST /open} (SPEC §2a): {@code {"path": "<directory or URL>"}} checked against the
@@ -27,6 +30,12 @@ import org.leversc.fiji.volume.multires.MultiResolutionSource;
  * whenever it ends, is not shown). A later request supersedes an earlier one still under way: the
  * earlier answers 409 at once and its image is never shown; the latest one wins. At most {@link
  * #MAX_OPENS} opens run at once (a stuck one holds its worker), beyond that the answer is 503.
+ *
+ * <p>Each open fetches under a {@link FetchBudget} of its own: at most the policy's {@link
+ * OpenPolicy#urlOpenBytes()} over all its requests, and nothing past its deadline. Past the bytes
+ * the answer is 422 naming the budget; an open that is superseded or abandoned has its budget
+ * cancelled, so its fetches stop (those in flight aborted) rather than run on unseen. Once the
+ * image is shown the budget is released: the reads while it is viewed are bounded per request.
  */
 final class OpenRequest {
 
@@ -40,7 +49,30 @@ final class OpenRequest {
   @FunctionalInterface
   interface Opener {
     MultiResolutionSource open(String location) throws IOException;
+
+    /** Opens a location, fetching under {@code budget}; by default the budget is not used. */
+    default MultiResolutionSource open(String location, FetchBudget budget) throws IOException {
+      return open(location);
+    }
+
+    /** The OME-Zarr reader, reading what {@code access} allows, each open under its budget. */
+    static Opener zarr(ZarrAccess access) {
+      return new Opener() {
+        @Override
+        public MultiResolutionSource open(String location) throws IOException {
+          return OmeZarrSource.open(location, access);
+        }
+
+        @Override
+        public MultiResolutionSource open(String location, FetchBudget budget) throws IOException {
+          return OmeZarrSource.open(location, access.withBudget(budget));
+        }
+      };
+    }
   }
+
+  /** How a user changes the byte budget, as the refusal says. */
+  static final String BUDGET_HINT = "the viewer's --open-url-bytes=SIZE";
 
   private final Figure figure;
   private final OpenPolicy policy;
@@ -55,6 +87,8 @@ final class OpenRequest {
   private long generation;
 
   private CompletableFuture<ObjectNode> pending;
+
+  private FetchBudget pendingBudget;
 
   OpenRequest(Figure figure, OpenPolicy policy, Opener opener, MultiResolutionShower shower) {
     this(figure, policy, opener, shower, DEADLINE);
@@ -110,17 +144,20 @@ final class OpenRequest {
               + " images already; send this one again when one is done");
     }
     CompletableFuture<ObjectNode> answer = new CompletableFuture<>();
+    FetchBudget budget = new FetchBudget(policy.urlOpenBytes(), deadline, BUDGET_HINT);
     long mine;
     synchronized (this) {
       mine = ++generation;
       if (pending != null) {
         pending.completeExceptionally(
             new HttpError(409, "superseded by a later /open; this image is not shown"));
+        pendingBudget.cancel("superseded by a later /open");
       }
       pending = answer;
+      pendingBudget = budget;
     }
     try {
-      workers.execute(() -> run(location, mine, answer));
+      workers.execute(() -> run(location, mine, answer, budget));
     } catch (RuntimeException e) {
       running.release();
       throw new HttpError(503, "figure " + figure.number() + " cannot start an open now: " + e);
@@ -157,6 +194,8 @@ final class OpenRequest {
     if (generation == mine) {
       generation++;
       pending = null;
+      pendingBudget.cancel("the request gave up waiting for the open");
+      pendingBudget = null;
     }
   }
 
@@ -164,14 +203,16 @@ final class OpenRequest {
     return generation == mine;
   }
 
-  private void run(String location, long mine, CompletableFuture<ObjectNode> answer) {
+  private void run(
+      String location, long mine, CompletableFuture<ObjectNode> answer, FetchBudget budget) {
+    boolean shown = false;
     try {
       MultiResolutionSource source;
       try {
-        source = opener.open(location);
+        source = opener.open(location, budget);
       } catch (IOException | RuntimeException e) {
         answer.completeExceptionally(
-            new HttpError(422, "cannot open " + location + ": " + e.getMessage()));
+            new HttpError(422, "cannot open " + location + ": " + reason(e, budget)));
         return;
       }
       synchronized (showing) {
@@ -181,13 +222,33 @@ final class OpenRequest {
               new HttpError(409, "superseded by a later /open; this image is not shown"));
           return;
         }
-        answer.complete(show(location, source));
+        ObjectNode info;
+        try {
+          info = show(location, source);
+        } catch (HttpError e) {
+          // However the reader reported it, a spent budget is the reason the open failed.
+          String spent = budget.failure();
+          throw spent == null ? e : new HttpError(422, "cannot open " + location + ": " + spent);
+        }
+        // Shown: from here the image's reads are bounded per request, not by the open's budget.
+        budget.release();
+        shown = true;
+        answer.complete(info);
       }
     } catch (RuntimeException | Error e) {
       answer.completeExceptionally(e);
     } finally {
+      if (!shown) {
+        budget.cancel("the open failed"); // reads still under way (the sample's) stop
+      }
       running.release();
     }
+  }
+
+  /** Why an open failed: the budget's reason where it was spent, else the error's. */
+  private static String reason(Exception e, FetchBudget budget) {
+    String spent = budget.failure();
+    return spent != null ? spent : e.getMessage();
   }
 
   private ObjectNode show(String location, MultiResolutionSource source) {

@@ -10,19 +10,21 @@ import org.leversc.fiji.volume.multires.CacheBudgets;
  * The launchers' options for multiresolution images (SPEC §2a): {@code --open-roots=DIR[,DIR…]} and
  * {@code --open-urls[=HOST|URL-PREFIX[,…]]} (what {@code POST /open} may open: bare, any public
  * host; with a list, only those hosts and prefixes, loopback and private ones included), {@code
- * --gpu-cache=SIZE} and {@code --ram-cache=SIZE} (the caches' budgets, e.g. {@code 256m}, {@code
- * 2g}).
+ * --open-url-bytes=SIZE} (the most one open of a URL may fetch, all its requests together; 2 GiB by
+ * default), {@code --gpu-cache=SIZE} and {@code --ram-cache=SIZE} (the caches' budgets, e.g. {@code
+ * 256m}, {@code 2g}).
  */
 final class OpenFlags {
 
   /** The usage text of these options. */
   static final String USAGE =
-      "[--open-roots=DIR[,DIR…]] [--open-urls[=HOST|URL-PREFIX[,…]]] [--gpu-cache=SIZE]"
-          + " [--ram-cache=SIZE]";
+      "[--open-roots=DIR[,DIR…]] [--open-urls[=HOST|URL-PREFIX[,…]]] [--open-url-bytes=SIZE]"
+          + " [--gpu-cache=SIZE] [--ram-cache=SIZE]";
 
   private final List<Path> roots = new ArrayList<>();
   private boolean urls;
   private final List<String> urlPrefixes = new ArrayList<>();
+  private long urlOpenBytes = OpenPolicy.DEFAULT_URL_OPEN_BYTES;
   private long gpuBytes;
   private long ramBytes;
 
@@ -43,6 +45,7 @@ final class OpenFlags {
         }
         urls = true;
       }
+      case "--open-url-bytes" -> urlOpenBytes = size(kv[0], v);
       case "--gpu-cache" -> gpuBytes = size(kv[0], v);
       case "--ram-cache" -> ramBytes = size(kv[0], v);
       default -> {
@@ -69,7 +72,7 @@ final class OpenFlags {
 
   /** What {@code POST /open} may open. */
   OpenPolicy policy() {
-    return new OpenPolicy(roots, urls, urlPrefixes);
+    return new OpenPolicy(roots, urls, urlPrefixes, urlOpenBytes);
   }
 
   /** The budgets given, the defaults for those not given. */

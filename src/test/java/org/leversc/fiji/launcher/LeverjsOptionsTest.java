@@ -49,6 +49,10 @@ class LeverjsOptionsTest {
     Leverjs.Options one = Leverjs.Options.parse(new String[] {"--ram-cache=512k"});
     assertEquals(CacheBudgets.DEFAULT_GPU_BYTES, one.budgets().gpuBytes(), "the other default");
     assertEquals(512L << 10, one.budgets().ramBytes());
+    assertEquals(OpenPolicy.DEFAULT_URL_OPEN_BYTES, o.openPolicy().urlOpenBytes(), "the default");
+    Leverjs.Options bytes =
+        Leverjs.Options.parse(new String[] {"--open-urls", "--open-url-bytes=64m"});
+    assertEquals(64L << 20, bytes.openPolicy().urlOpenBytes());
   }
 
   @Test
@@ -59,6 +63,8 @@ class LeverjsOptionsTest {
       {"--gpu-cache=0", "--gpu-cache"},
       {"--ram-cache=-1g", "--ram-cache"},
       {"--ram-cache", "--ram-cache"},
+      {"--open-url-bytes=0", "--open-url-bytes"},
+      {"--open-url-bytes=much", "--open-url-bytes"},
       {"--open-roots=" + tmp.resolve("missing"), "--open-roots"},
       {"--open-roots=" + file, "--open-roots"},
       {"--open-roots=", "--open-roots"},

@@ -96,4 +96,13 @@ public interface MultiResolutionSource extends AutoCloseable {
 
   @Override
   default void close() {}
+
+  /**
+   * Throws where what reading this source has cost so far refuses the whole image (an http store
+   * past its open's byte budget), though each read that failed was tolerated (a box of the level-0
+   * sample left out). Asked just before an image is shown; does nothing by default.
+   *
+   * @throws IOException saying which bound refuses it
+   */
+  default void verifyOpen() throws IOException {}
 }

@@ -6,6 +6,7 @@ import java.net.http.HttpClient;
 import java.net.http.HttpRequest;
 import java.net.http.HttpResponse;
 import java.nio.ByteBuffer;
+import java.time.Duration;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.CancellationException;
@@ -158,13 +159,14 @@ public final class HttpStore implements ZarrStore {
   private Answer send(URI uri, String url, String range, long maxBytes) throws IOException {
     URI at = uri;
     for (int hop = 0; ; hop++) {
+      access.budget().check(url);
       if (!httpScheme(at) || !access.allowsUrl(at)) {
         throw new IOException(
             (hop == 0 ? url : url + " redirects to " + at)
                 + ", which is not a URL this viewer may read");
       }
       HttpRequest.Builder builder =
-          HttpRequest.newBuilder(at).timeout(access.limits().readTimeout()).GET();
+          HttpRequest.newBuilder(at).timeout(Duration.ofMillis(timeoutMillis())).GET();
       if (range != null) {
         builder.header("Range", range);
       }
@@ -190,14 +192,17 @@ public final class HttpStore implements ZarrStore {
    * body; 200 and 206 their body, at most {@code maxBytes}; other statuses no body.
    */
   private Answer exchange(HttpRequest request, String url, long maxBytes) throws IOException {
+    FetchBudget budget = access.budget();
     CompletableFuture<HttpResponse<byte[]>> future =
-        client.sendAsync(request, info -> handle(info, maxBytes));
-    long timeout = access.limits().readTimeout().toMillis();
+        client.sendAsync(request, info -> handle(info, maxBytes, budget, url));
+    Runnable done = budget.inFlight(why -> future.cancel(true));
+    long timeout = timeoutMillis();
     try {
       HttpResponse<byte[]> r = future.get(timeout, TimeUnit.MILLISECONDS);
       return new Answer(r.statusCode(), r.body());
     } catch (TimeoutException e) {
       future.cancel(true);
+      budget.check(url); // the open's time, where that was shorter
       throw new IOException(
           "timed out reading " + url + " (no whole answer within " + timeout + " ms)", e);
     } catch (InterruptedException e) {
@@ -205,9 +210,13 @@ public final class HttpStore implements ZarrStore {
       Thread.currentThread().interrupt();
       throw new IOException("interrupted reading " + url, e);
     } catch (CancellationException e) {
+      budget.check(url); // cancelled with the open
       throw new IOException("reading " + url + " was cancelled", e);
     } catch (ExecutionException e) {
       Throwable cause = e.getCause();
+      if (cause instanceof FetchBudget.Exceeded x) {
+        throw new FetchBudget.Exceeded(x.getMessage());
+      }
       if (cause instanceof TooLarge) {
         throw ZarrStore.tooLarge(url, maxBytes);
       }
@@ -215,11 +224,18 @@ public final class HttpStore implements ZarrStore {
         throw new IOException("timed out reading " + url, cause);
       }
       throw new IOException("cannot read " + url + ": " + cause, cause);
+    } finally {
+      done.run();
     }
   }
 
+  /** One request's time: the read timeout, or what is left of the open's time where less. */
+  private long timeoutMillis() {
+    return Math.min(access.limits().readTimeout().toMillis(), access.budget().millisLeft());
+  }
+
   private static HttpResponse.BodySubscriber<byte[]> handle(
-      HttpResponse.ResponseInfo info, long maxBytes) {
+      HttpResponse.ResponseInfo info, long maxBytes, FetchBudget budget, String url) {
     int status = info.statusCode();
     if (status / 100 == 3) {
       List<String> location = info.headers().allValues("location");
@@ -234,9 +250,9 @@ public final class HttpStore implements ZarrStore {
     }
     long declared = info.headers().firstValueAsLong("content-length").orElse(-1);
     if (declared > maxBytes) {
-      return new Capped(0, true);
+      return new Capped(0, true, budget, url);
     }
-    return new Capped(maxBytes, false);
+    return new Capped(maxBytes, false, budget, url);
   }
 
   /** Refuses a body larger than the caller takes. */
@@ -252,11 +268,15 @@ public final class HttpStore implements ZarrStore {
     private final boolean refuseAtOnce;
     private final CompletableFuture<byte[]> result = new CompletableFuture<>();
     private final java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream();
+    private final FetchBudget budget;
+    private final String url;
     private Flow.Subscription subscription;
 
-    Capped(long max, boolean refuseAtOnce) {
+    Capped(long max, boolean refuseAtOnce, FetchBudget budget, String url) {
       this.max = max;
       this.refuseAtOnce = refuseAtOnce;
+      this.budget = budget;
+      this.url = url;
     }
 
     @Override
@@ -286,6 +306,13 @@ public final class HttpStore implements ZarrStore {
           result.completeExceptionally(new TooLarge());
           return;
         }
+        try {
+          budget.charge(b.remaining(), url);
+        } catch (IOException e) {
+          subscription.cancel();
+          result.completeExceptionally(e);
+          return;
+        }
         byte[] chunk = new byte[b.remaining()];
         b.get(chunk);
         bytes.write(chunk, 0, chunk.length);
@@ -301,6 +328,12 @@ public final class HttpStore implements ZarrStore {
     public void onComplete() {
       result.complete(bytes.toByteArray());
     }
+  }
+
+  /** Throws where the open this store serves may fetch no more (past its {@link FetchBudget}). */
+  @Override
+  public void verifyOpen() throws IOException {
+    access.budget().check(null);
   }
 
   @Override

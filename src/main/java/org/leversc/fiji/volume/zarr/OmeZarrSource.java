@@ -442,6 +442,12 @@ public final class OmeZarrSource implements MultiResolutionSource {
     store.close();
   }
 
+  /** The store's verdict: an http store past its open's {@link FetchBudget} refuses the image. */
+  @Override
+  public void verifyOpen() throws IOException {
+    store.verifyOpen();
+  }
+
   @Override
   public String toString() {
     return "OmeZarrSource["

@@ -53,4 +53,38 @@ public interface ZarrAccess {
 
   /** Whether a URL may be fetched (an absolute http or https URL). */
   boolean allowsUrl(URI url);
+
+  /**
+   * What all the fetches of one open may take together ({@link FetchBudget#NONE} by default: no
+   * bound but each request's).
+   */
+  default FetchBudget budget() {
+    return FetchBudget.NONE;
+  }
+
+  /** This access, its stores fetching under {@code budget}. */
+  default ZarrAccess withBudget(FetchBudget budget) {
+    ZarrAccess self = this;
+    return new ZarrAccess() {
+      @Override
+      public ZarrLimits limits() {
+        return self.limits();
+      }
+
+      @Override
+      public boolean allowsFile(Path realPath) {
+        return self.allowsFile(realPath);
+      }
+
+      @Override
+      public boolean allowsUrl(URI url) {
+        return self.allowsUrl(url);
+      }
+
+      @Override
+      public FetchBudget budget() {
+        return budget;
+      }
+    };
+  }
 }

@@ -73,6 +73,12 @@ public interface ZarrStore extends AutoCloseable {
     return ZarrLimits.DEFAULT;
   }
 
+  /**
+   * Throws where what the open of this store has fetched so far refuses it (an http store past its
+   * {@link FetchBudget}); does nothing by default.
+   */
+  default void verifyOpen() throws IOException {}
+
   /** Releases connections; does nothing by default. */
   @Override
   default void close() {}
