@@ -24,6 +24,9 @@
     <groovy.version>4.0.24</groovy.version>
     <!-- Bundled (and relocated in the plugin jar): Fiji does not ship these. -->
     <javalin.version>6.7.0</javalin.version>
+    <!-- The http(s) store's client (volume.zarr.HttpStore): the Jetty Javalin brings, so that one
+         relocated Jetty serves both. Change it with javalin.version. -->
+    <jetty.version>11.0.25</jetty.version>
     <slf4j.version>2.0.16</slf4j.version>
     <!-- OME-Zarr chunk codecs (volume.zarr): zstd through JNI (bundled as it is, not relocated:
          its native methods are bound to its package name), LZ4 in pure Java (relocated). -->
@@ -85,6 +88,11 @@
       <groupId>io.javalin</groupId>
       <artifactId>javalin</artifactId>
       <version>${javalin.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.eclipse.jetty</groupId>
+      <artifactId>jetty-client</artifactId>
+      <version>${jetty.version}</version>
     </dependency>
     <dependency>
       <groupId>com.github.luben</groupId>
@@ -227,7 +235,8 @@
         </executions>
       </plugin>
       <plugin>
-        <!-- One plugin jar for Fiji.app/plugins: our classes plus Javalin, Jetty and Kotlin,
+        <!-- One plugin jar for Fiji.app/plugins: our classes plus Javalin, Jetty (server and the
+             http store's client) and Kotlin,
              relocated so they cannot clash with anything Fiji or another plugin brings; LZ4
              relocated too (used in pure Java, its native libraries left out). zstd-jni is
              bundled as it is: its JNI methods are bound to the package com.github.luben.zstd,

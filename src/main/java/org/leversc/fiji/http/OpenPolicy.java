@@ -110,9 +110,21 @@ public record OpenPolicy(
     return access(ZarrLimits.DEFAULT);
   }
 
-  /** This policy as the reader checks every file and URL it touches, with the given limits. */
+  /**
+   * This policy as the reader checks every file and URL it touches, with the given limits. URLs are
+   * matched against the hosts and prefixes; the addresses a host resolves to are checked when a
+   * connection is made, and the connection goes only to the addresses checked (a name that answers
+   * differently the next time cannot lead it elsewhere).
+   */
   public ZarrAccess access(ZarrLimits limits) {
-    return ZarrAccess.of(limits, this::insideRealRoots, url -> urlRefusal(url) == null);
+    // Where a list is given, only what is listed passes the URL check, and listed hosts may be
+    // loopback or private; a bare --open-urls allows public addresses only.
+    boolean publicOnly = urlPrefixes.isEmpty();
+    return ZarrAccess.of(
+        limits,
+        this::insideRealRoots,
+        url -> ruleRefusal(url) == null,
+        address -> UrlRule.addressRefusal(address, publicOnly));
   }
 
   /**
@@ -250,8 +262,20 @@ public record OpenPolicy(
     return requested;
   }
 
-  /** Why a URL may not be fetched, or null where it may. */
+  /**
+   * Why a URL may not be fetched, or null where it may: its rules, then the addresses its host
+   * resolves to now (the early answer of a request; connections check again what they connect to).
+   */
   private String urlRefusal(URI u) {
+    String refusal = ruleRefusal(u);
+    if (refusal != null) {
+      return refusal;
+    }
+    return UrlRule.addressRefusal(UrlRule.Target.of(u).host(), urlPrefixes.isEmpty());
+  }
+
+  /** Why a URL is not one the hosts and prefixes allow, or null where it is. */
+  private String ruleRefusal(URI u) {
     if (!urls) {
       return "is not allowed: this viewer opens no URLs";
     }
@@ -259,18 +283,16 @@ public record OpenPolicy(
     if (t == null) {
       return "is not an http(s) URL this viewer may open";
     }
-    boolean listed = false;
     for (String p : urlPrefixes) {
       if (UrlRule.parse(p).matches(t)) {
-        listed = true;
-        break;
+        return null;
       }
     }
-    if (!urlPrefixes.isEmpty() && !listed) {
+    if (!urlPrefixes.isEmpty()) {
       return "is not under the hosts and prefixes this viewer may open (--open-urls): "
           + urlPrefixes;
     }
-    return UrlRule.addressRefusal(t.host(), !listed);
+    return null;
   }
 
   /** The roots as they are on disk now (a root removed since is skipped). */

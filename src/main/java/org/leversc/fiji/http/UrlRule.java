@@ -123,13 +123,24 @@ final class UrlRule {
       return null; // nothing to reach: the fetch fails and says so
     }
     for (InetAddress a : all) {
-      if (a.isLinkLocalAddress() || a.isMulticastAddress() || a.isAnyLocalAddress()) {
-        return "resolves to a link-local, multicast or wildcard address, which is never fetched";
+      String why = addressRefusal(a, publicOnly);
+      if (why != null) {
+        return "resolves to " + why;
       }
-      if (publicOnly && (a.isLoopbackAddress() || a.isSiteLocalAddress() || uniqueLocal(a))) {
-        return "resolves to a loopback or private address: list its host in --open-urls to allow"
-            + " it";
-      }
+    }
+    return null;
+  }
+
+  /**
+   * Why an address may not be connected to, or null where it may (the same rules as {@link
+   * #addressRefusal(String, boolean)}, for the one address a connection goes to).
+   */
+  static String addressRefusal(InetAddress a, boolean publicOnly) {
+    if (a.isLinkLocalAddress() || a.isMulticastAddress() || a.isAnyLocalAddress()) {
+      return "a link-local, multicast or wildcard address, which is never fetched";
+    }
+    if (publicOnly && (a.isLoopbackAddress() || a.isSiteLocalAddress() || uniqueLocal(a))) {
+      return "a loopback or private address: list its host in --open-urls to allow it";
     }
     return null;
   }

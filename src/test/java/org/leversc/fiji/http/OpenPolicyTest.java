@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.net.InetAddress;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
@@ -118,6 +119,26 @@ class OpenPolicyTest {
       assertEquals(403, status(bare, u), u);
     }
     assertThrows(IllegalArgumentException.class, () -> OpenPolicy.parseUrlPrefixes("ftp://x/"));
+  }
+
+  private static String refusal(OpenPolicy p, String address) throws Exception {
+    return p.access().addressRefusal(InetAddress.getByName(address));
+  }
+
+  @Test
+  void connectionsAreCheckedByTheAddressTheyGoTo() throws Exception {
+    // What a connection is offered is checked address by address, whatever the name said before.
+    OpenPolicy bare = new OpenPolicy(List.of(), true);
+    OpenPolicy listed = new OpenPolicy(List.of(), true, List.of("data.example"));
+    for (String a : new String[] {"10.0.0.1", "192.168.1.1", "127.0.0.1", "::1", "fd00::1"}) {
+      assertTrue(refusal(bare, a).contains("--open-urls"), a);
+      assertEquals(null, refusal(listed, a), "a listed host may be private: " + a);
+    }
+    for (String a : new String[] {"169.254.169.254", "fe80::1", "0.0.0.0", "224.0.0.1"}) {
+      assertTrue(refusal(bare, a).contains("never fetched"), a);
+      assertTrue(refusal(listed, a).contains("never fetched"), a);
+    }
+    assertEquals(null, refusal(bare, "93.184.215.14"), "a public address");
   }
 
   @Test

@@ -100,7 +100,8 @@ public final class FetchBudget {
     }
     String f = failure;
     if (f == null && System.nanoTime() - deadlineNanos > 0) {
-      f = fail("opening took longer than its " + time.toSeconds() + " s");
+      String span = time.toMillis() % 1000 == 0 ? time.toSeconds() + " s" : time.toMillis() + " ms";
+      f = fail("opening took longer than its " + span);
     }
     if (f != null) {
       throw new Exceeded(f + (where == null ? "" : " (not fetching " + where + ")"));

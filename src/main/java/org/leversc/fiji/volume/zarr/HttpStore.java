@@ -1,21 +1,28 @@
 package org.leversc.fiji.volume.zarr;
 
+import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.net.URI;
-import java.net.http.HttpClient;
-import java.net.http.HttpRequest;
-import java.net.http.HttpResponse;
 import java.nio.ByteBuffer;
-import java.time.Duration;
-import java.util.List;
+import java.nio.charset.StandardCharsets;
 import java.util.Locale;
-import java.util.concurrent.CancellationException;
 import java.util.concurrent.CompletableFuture;
-import java.util.concurrent.CompletionStage;
 import java.util.concurrent.ExecutionException;
-import java.util.concurrent.Flow;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
+import javax.net.ssl.SSLContext;
+import org.eclipse.jetty.client.HttpClient;
+import org.eclipse.jetty.client.api.Request;
+import org.eclipse.jetty.client.api.Response;
+import org.eclipse.jetty.client.api.Result;
+import org.eclipse.jetty.client.http.HttpClientTransportOverHTTP;
+import org.eclipse.jetty.http.HttpField;
+import org.eclipse.jetty.http.HttpHeader;
+import org.eclipse.jetty.http.HttpMethod;
+import org.eclipse.jetty.io.ClientConnector;
+import org.eclipse.jetty.util.ssl.SslContextFactory;
+import org.eclipse.jetty.util.thread.QueuedThreadPool;
+import org.eclipse.jetty.util.thread.ScheduledExecutorScheduler;
 
 /**
  * A Zarr hierarchy served over http(s): a key is a URL below the base. 404 and 410 mean the store
@@ -25,14 +32,24 @@ import java.util.concurrent.TimeoutException;
  * <p>Every request is bounded: the connection must open within the limits' connect timeout and the
  * whole answer, body included, arrive within the read timeout (a server that trickles bytes is cut
  * off); a body is refused as soon as it grows past the bytes the caller takes (declared or not), so
- * a server sending endless data costs no more than that. Redirects are followed by hand, at most
- * {@link #MAX_REDIRECTS}, each checked against the store's {@link ZarrAccess} before it is asked
- * for, as the base URL was.
+ * a server sending endless data costs no more than that; all the requests of one open together take
+ * no more than the access's {@link FetchBudget}. Redirects are followed by hand, at most {@link
+ * #MAX_REDIRECTS}, each checked against the store's {@link ZarrAccess} before it is asked for, as
+ * the base URL was. Bodies are taken as sent (no transparent decompression, which would let a small
+ * answer inflate past every bound).
+ *
+ * <p>Connections go only where the access allows: a host is looked up once per connection and the
+ * connection goes to exactly the addresses checked ({@link CheckedAddresses}), so a name cannot
+ * answer one address to the check and another to the connection. https verifies the server's
+ * certificate against the host name of the URL, which is also the name sent in SNI.
  */
 public final class HttpStore implements ZarrStore {
 
   /** How many redirects one request may follow. */
   static final int MAX_REDIRECTS = 5;
+
+  /** How much of an answer that is neither 200 nor 206 is taken (and dropped) at most. */
+  private static final int MAX_OTHER_BODY = 64 << 10;
 
   private final String base;
   private final ZarrAccess access;
@@ -49,21 +66,59 @@ public final class HttpStore implements ZarrStore {
 
   /**
    * @param url the hierarchy's root, http or https
-   * @param access which URLs may be fetched (the root's, and every redirect's), and how much
+   * @param access which URLs may be fetched (the root's, and every redirect's), which addresses
+   *     connected to, and how much
    * @throws IllegalArgumentException where it is not an http(s) URL
    */
   public HttpStore(String url, ZarrAccess access) {
+    this(url, access, HostResolver.SYSTEM, null);
+  }
+
+  /**
+   * As {@link #HttpStore(String, ZarrAccess)}, looking hosts up with {@code resolver} and trusting
+   * the certificates {@code tls} trusts (null: the system's).
+   */
+  HttpStore(String url, ZarrAccess access, HostResolver resolver, SSLContext tls) {
     URI uri = URI.create(url);
     if (!httpScheme(uri)) {
       throw new IllegalArgumentException("not an http(s) URL: " + url);
     }
     this.base = url.endsWith("/") ? url : url + "/";
     this.access = access;
-    this.client =
-        HttpClient.newBuilder()
-            .connectTimeout(access.limits().connectTimeout())
-            .followRedirects(HttpClient.Redirect.NEVER)
-            .build();
+    this.client = newClient(access, resolver, tls);
+  }
+
+  private static HttpClient newClient(ZarrAccess access, HostResolver resolver, SSLContext tls) {
+    // The client side of TLS verifies the certificate against the URL's host name ("HTTPS"
+    // endpoint identification is its default) and sends that name in SNI.
+    SslContextFactory.Client ssl = new SslContextFactory.Client();
+    if (tls != null) {
+      ssl.setSslContext(tls);
+    }
+    ClientConnector connector = new ClientConnector();
+    connector.setSslContextFactory(ssl);
+    connector.setSelectors(1);
+    HttpClient c = new HttpClient(new HttpClientTransportOverHTTP(connector));
+    QueuedThreadPool threads = new QueuedThreadPool(16, 1, 30_000);
+    threads.setName("leversc-http");
+    threads.setDaemon(true);
+    threads.setReservedThreads(0);
+    c.setExecutor(threads);
+    c.setScheduler(new ScheduledExecutorScheduler("leversc-http-timer", true));
+    c.setSocketAddressResolver(new CheckedAddresses(access, resolver, threads));
+    c.setConnectTimeout(access.limits().connectTimeout().toMillis());
+    c.setAddressResolutionTimeout(access.limits().connectTimeout().toMillis());
+    c.setIdleTimeout(30_000);
+    c.setFollowRedirects(false);
+    c.getContentDecoderFactories().clear();
+    c.setUserAgentField(new HttpField(HttpHeader.USER_AGENT, "leversc-fiji"));
+    c.setMaxConnectionsPerDestination(16);
+    try {
+      c.start();
+    } catch (Exception e) {
+      throw new IllegalStateException("cannot start the http client: " + e, e);
+    }
+    return c;
   }
 
   private static boolean httpScheme(URI uri) {
@@ -165,17 +220,12 @@ public final class HttpStore implements ZarrStore {
             (hop == 0 ? url : url + " redirects to " + at)
                 + ", which is not a URL this viewer may read");
       }
-      HttpRequest.Builder builder =
-          HttpRequest.newBuilder(at).timeout(Duration.ofMillis(timeoutMillis())).GET();
-      if (range != null) {
-        builder.header("Range", range);
-      }
-      Answer a = exchange(builder.build(), url, maxBytes);
+      Answer a = exchange(at, url, range, maxBytes);
       if (a.status / 100 == 3 && a.status != 304) {
         if (hop >= MAX_REDIRECTS) {
           throw new IOException(url + " redirects more than " + MAX_REDIRECTS + " times");
         }
-        String location = new String(a.body, java.nio.charset.StandardCharsets.ISO_8859_1);
+        String location = new String(a.body, StandardCharsets.ISO_8859_1);
         try {
           at = at.resolve(location);
         } catch (IllegalArgumentException e) {
@@ -191,68 +241,65 @@ public final class HttpStore implements ZarrStore {
    * Sends a request and takes its answer within the read timeout: a 3xx answers its Location as the
    * body; 200 and 206 their body, at most {@code maxBytes}; other statuses no body.
    */
-  private Answer exchange(HttpRequest request, String url, long maxBytes) throws IOException {
+  private Answer exchange(URI at, String url, String range, long maxBytes) throws IOException {
     FetchBudget budget = access.budget();
-    CompletableFuture<HttpResponse<byte[]>> future =
-        client.sendAsync(request, info -> handle(info, maxBytes, budget, url));
-    Runnable done = budget.inFlight(why -> future.cancel(true));
     long timeout = timeoutMillis();
+    Request request =
+        client
+            .newRequest(at)
+            .method(HttpMethod.GET)
+            .followRedirects(false)
+            .timeout(timeout, TimeUnit.MILLISECONDS);
+    if (range != null) {
+      request.headers(h -> h.put(HttpHeader.RANGE, range));
+    }
+    Collector answer = new Collector(maxBytes, budget, url);
+    Runnable done = budget.inFlight(request::abort);
     try {
-      HttpResponse<byte[]> r = future.get(timeout, TimeUnit.MILLISECONDS);
-      return new Answer(r.statusCode(), r.body());
+      request.send(answer);
+      // The client ends the exchange at its timeout; waiting a little longer only guards that.
+      return answer.result.get(timeout + 5_000, TimeUnit.MILLISECONDS);
     } catch (TimeoutException e) {
-      future.cancel(true);
-      budget.check(url); // the open's time, where that was shorter
+      request.abort(e);
       throw new IOException(
           "timed out reading " + url + " (no whole answer within " + timeout + " ms)", e);
     } catch (InterruptedException e) {
-      future.cancel(true);
+      request.abort(e);
       Thread.currentThread().interrupt();
       throw new IOException("interrupted reading " + url, e);
-    } catch (CancellationException e) {
-      budget.check(url); // cancelled with the open
-      throw new IOException("reading " + url + " was cancelled", e);
     } catch (ExecutionException e) {
-      Throwable cause = e.getCause();
-      if (cause instanceof FetchBudget.Exceeded x) {
-        throw new FetchBudget.Exceeded(x.getMessage());
-      }
-      if (cause instanceof TooLarge) {
-        throw ZarrStore.tooLarge(url, maxBytes);
-      }
-      if (cause instanceof java.net.http.HttpTimeoutException) {
-        throw new IOException("timed out reading " + url, cause);
-      }
-      throw new IOException("cannot read " + url + ": " + cause, cause);
+      throw failure(e.getCause(), url, maxBytes, timeout);
     } finally {
       done.run();
     }
   }
 
+  /** What a failed exchange says, as the reader reports it. */
+  private IOException failure(Throwable cause, String url, long maxBytes, long timeout) {
+    if (cause instanceof FetchBudget.Exceeded x) {
+      return new FetchBudget.Exceeded(x.getMessage());
+    }
+    if (cause instanceof TooLarge) {
+      return ZarrStore.tooLarge(url, maxBytes);
+    }
+    if (cause instanceof CheckedAddresses.Refused r) {
+      return new IOException(url + " is not a URL this viewer may read: " + r.getMessage(), cause);
+    }
+    if (cause instanceof TimeoutException) {
+      try {
+        access.budget().check(url); // the open's time, where that was shorter
+      } catch (IOException spent) {
+        return spent;
+      }
+      return new IOException(
+          "timed out reading " + url + " (no whole answer within " + timeout + " ms)", cause);
+    }
+    return new IOException("cannot read " + url + ": " + cause, cause);
+  }
+
   /** One request's time: the read timeout, or what is left of the open's time where less. */
   private long timeoutMillis() {
     return Math.min(access.limits().readTimeout().toMillis(), access.budget().millisLeft());
-  }
-
-  private static HttpResponse.BodySubscriber<byte[]> handle(
-      HttpResponse.ResponseInfo info, long maxBytes, FetchBudget budget, String url) {
-    int status = info.statusCode();
-    if (status / 100 == 3) {
-      List<String> location = info.headers().allValues("location");
-      byte[] where =
-          location.isEmpty()
-              ? new byte[0]
-              : location.get(0).getBytes(java.nio.charset.StandardCharsets.ISO_8859_1);
-      return HttpResponse.BodySubscribers.replacing(where);
-    }
-    if (status != 200 && status != 206) {
-      return HttpResponse.BodySubscribers.replacing(new byte[0]);
-    }
-    long declared = info.headers().firstValueAsLong("content-length").orElse(-1);
-    if (declared > maxBytes) {
-      return new Capped(0, true, budget, url);
-    }
-    return new Capped(maxBytes, false, budget, url);
   }
 
   /** Refuses a body larger than the caller takes. */
@@ -262,71 +309,75 @@ public final class HttpStore implements ZarrStore {
     }
   }
 
-  /** Collects a body up to a number of bytes, cancelling the exchange as soon as it is more. */
-  private static final class Capped implements HttpResponse.BodySubscriber<byte[]> {
+  /**
+   * Takes an answer: a 3xx's Location, the body of 200 and 206 up to a number of bytes (aborting
+   * the exchange as soon as it is more, or declared more), every body byte counted against the
+   * budget; other answers' bodies are dropped (at most {@link #MAX_OTHER_BODY} of them).
+   */
+  private static final class Collector extends Response.Listener.Adapter {
+    final CompletableFuture<Answer> result = new CompletableFuture<>();
     private final long max;
-    private final boolean refuseAtOnce;
-    private final CompletableFuture<byte[]> result = new CompletableFuture<>();
-    private final java.io.ByteArrayOutputStream bytes = new java.io.ByteArrayOutputStream();
     private final FetchBudget budget;
     private final String url;
-    private Flow.Subscription subscription;
+    private final ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+    private long received;
+    private int status;
+    private byte[] location = new byte[0];
 
-    Capped(long max, boolean refuseAtOnce, FetchBudget budget, String url) {
+    Collector(long max, FetchBudget budget, String url) {
       this.max = max;
-      this.refuseAtOnce = refuseAtOnce;
       this.budget = budget;
       this.url = url;
     }
 
-    @Override
-    public CompletionStage<byte[]> getBody() {
-      return result;
+    private boolean kept() {
+      return status == 200 || status == 206;
     }
 
     @Override
-    public void onSubscribe(Flow.Subscription s) {
-      subscription = s;
-      if (refuseAtOnce) {
-        s.cancel();
-        result.completeExceptionally(new TooLarge());
+    public void onHeaders(Response response) {
+      status = response.getStatus();
+      if (status / 100 == 3) {
+        String where = response.getHeaders().get(HttpHeader.LOCATION);
+        location = where == null ? new byte[0] : where.getBytes(StandardCharsets.ISO_8859_1);
+      }
+      long declared = response.getHeaders().getLongField(HttpHeader.CONTENT_LENGTH);
+      if (kept() && declared > max) {
+        response.abort(new TooLarge());
+      }
+    }
+
+    @Override
+    public void onContent(Response response, ByteBuffer content) {
+      int n = content.remaining();
+      received += n;
+      if (received > (kept() ? max : MAX_OTHER_BODY)) {
+        response.abort(new TooLarge());
         return;
       }
-      s.request(Long.MAX_VALUE);
-    }
-
-    @Override
-    public void onNext(List<ByteBuffer> items) {
-      if (result.isDone()) {
+      try {
+        budget.charge(n, url);
+      } catch (IOException e) {
+        response.abort(e);
         return;
       }
-      for (ByteBuffer b : items) {
-        if (bytes.size() + (long) b.remaining() > max) {
-          subscription.cancel();
-          result.completeExceptionally(new TooLarge());
-          return;
-        }
-        try {
-          budget.charge(b.remaining(), url);
-        } catch (IOException e) {
-          subscription.cancel();
-          result.completeExceptionally(e);
-          return;
-        }
-        byte[] chunk = new byte[b.remaining()];
-        b.get(chunk);
-        bytes.write(chunk, 0, chunk.length);
+      if (kept()) {
+        byte[] chunk = new byte[n];
+        content.get(chunk);
+        bytes.write(chunk, 0, n);
+      } else {
+        content.position(content.limit());
       }
     }
 
     @Override
-    public void onError(Throwable t) {
-      result.completeExceptionally(t);
-    }
-
-    @Override
-    public void onComplete() {
-      result.complete(bytes.toByteArray());
+    public void onComplete(Result r) {
+      if (r.isFailed()) {
+        result.completeExceptionally(r.getFailure());
+        return;
+      }
+      byte[] body = status / 100 == 3 ? location : kept() ? bytes.toByteArray() : new byte[0];
+      result.complete(new Answer(status, body));
     }
   }
 
@@ -341,8 +392,13 @@ public final class HttpStore implements ZarrStore {
     return base + key;
   }
 
+  /** Stops the client: its connections are closed and its threads end. */
   @Override
   public void close() {
-    // HttpClient gained close() only in Java 21; its threads end once it is unreachable.
+    try {
+      client.stop();
+    } catch (Exception e) {
+      // closing: nothing left to do with a client that failed to stop
+    }
   }
 }

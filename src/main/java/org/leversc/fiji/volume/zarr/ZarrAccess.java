@@ -1,7 +1,9 @@
 package org.leversc.fiji.volume.zarr;
 
+import java.net.InetAddress;
 import java.net.URI;
 import java.nio.file.Path;
+import java.util.function.Function;
 import java.util.function.Predicate;
 
 /**
@@ -27,7 +29,26 @@ public interface ZarrAccess {
    * @param urls tested with an absolute http or https URL
    */
   static ZarrAccess of(ZarrLimits limits, Predicate<Path> files, Predicate<URI> urls) {
+    return of(limits, files, urls, address -> null);
+  }
+
+  /**
+   * As {@link #of(ZarrLimits, Predicate, Predicate)}, connecting only to the addresses {@code
+   * addresses} allows.
+   *
+   * @param addresses why a connection may not go to an address, or null where it may
+   */
+  static ZarrAccess of(
+      ZarrLimits limits,
+      Predicate<Path> files,
+      Predicate<URI> urls,
+      Function<InetAddress, String> addresses) {
     return new ZarrAccess() {
+      @Override
+      public String addressRefusal(InetAddress address) {
+        return addresses.apply(address);
+      }
+
       @Override
       public ZarrLimits limits() {
         return limits;
@@ -55,6 +76,16 @@ public interface ZarrAccess {
   boolean allowsUrl(URI url);
 
   /**
+   * Why a connection may not go to an address, or null where it may. A store resolves a host once
+   * per connection, checks every address the answer holds, and connects only to those: a name that
+   * answers differently to a second lookup cannot lead the connection anywhere unchecked. Any
+   * address by default.
+   */
+  default String addressRefusal(InetAddress address) {
+    return null;
+  }
+
+  /**
    * What all the fetches of one open may take together ({@link FetchBudget#NONE} by default: no
    * bound but each request's).
    */
@@ -79,6 +110,11 @@ public interface ZarrAccess {
       @Override
       public boolean allowsUrl(URI url) {
         return self.allowsUrl(url);
+      }
+
+      @Override
+      public String addressRefusal(InetAddress address) {
+        return self.addressRefusal(address);
       }
 
       @Override

@@ -180,7 +180,8 @@ class HttpStoreTest {
 
   @Test
   void aKeyTheServerDoesNotHoldIsNull() throws IOException {
-    HttpStore store = new HttpStore(base);
-    assertNull(store.get("absent/.zarray"));
+    try (HttpStore store = new HttpStore(base)) {
+      assertNull(store.get("absent/.zarray"));
+    }
   }
 }

@@ -1,0 +1,134 @@
+package org.leversc.fiji.volume.zarr;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import com.sun.net.httpserver.HttpServer;
+import java.io.IOException;
+import java.io.OutputStream;
+import java.net.InetAddress;
+import java.net.InetSocketAddress;
+import java.time.Duration;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicInteger;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+
+/** An http store's requests of one open, together, are bounded by its {@link FetchBudget}. */
+class FetchBudgetTest {
+
+  HttpServer server;
+  String base;
+  final AtomicInteger requests = new AtomicInteger();
+  final CountDownLatch slowAsked = new CountDownLatch(1);
+  final CountDownLatch stop = new CountDownLatch(1);
+
+  @BeforeEach
+  void serve() throws IOException {
+    server = HttpServer.create(new InetSocketAddress(InetAddress.getLoopbackAddress(), 0), 0);
+    server.createContext(
+        "/",
+        exchange -> {
+          requests.incrementAndGet();
+          try (exchange) {
+            if (exchange.getRequestURI().getPath().endsWith("/slow")) {
+              // A body that never finishes: sent a byte at a time until the test ends.
+              exchange.sendResponseHeaders(200, 1 << 20);
+              slowAsked.countDown();
+              try (OutputStream out = exchange.getResponseBody()) {
+                while (!stop.await(20, TimeUnit.MILLISECONDS)) {
+                  out.write('x');
+                  out.flush();
+                }
+              } catch (IOException | InterruptedException e) {
+                // the reader hung up
+              }
+              return;
+            }
+            byte[] body = new byte[10_000];
+            exchange.sendResponseHeaders(200, body.length);
+            try (OutputStream out = exchange.getResponseBody()) {
+              out.write(body);
+            }
+          }
+        });
+    server.start();
+    base = "http://127.0.0.1:" + server.getAddress().getPort() + "/store";
+  }
+
+  @AfterEach
+  void close() {
+    stop.countDown();
+    server.stop(0);
+  }
+
+  private static ZarrAccess access(FetchBudget budget) {
+    return ZarrAccess.unrestricted(
+            ZarrLimits.DEFAULT.withTimeouts(Duration.ofSeconds(5), Duration.ofSeconds(30)))
+        .withBudget(budget);
+  }
+
+  @Test
+  void requestsThatTogetherExceedTheBudgetAreRefusedAndLaterOnesNotSent() throws IOException {
+    FetchBudget budget = new FetchBudget(25_000, Duration.ofMinutes(1), "the flag");
+    try (HttpStore store = new HttpStore(base, access(budget))) {
+      store.get("a");
+      store.get("b");
+      FetchBudget.Exceeded e = assertThrows(FetchBudget.Exceeded.class, () -> store.get("c"));
+      assertTrue(
+          e.getMessage().contains("budget of 25000 bytes (the flag changes it)"), e.getMessage());
+      int sent = requests.get();
+      assertThrows(FetchBudget.Exceeded.class, () -> store.get("d"));
+      assertThrows(FetchBudget.Exceeded.class, store::verifyOpen);
+      assertEquals(sent, requests.get(), "a request was sent past the budget");
+      // Released (the image is shown): reads are bounded per request only.
+      budget.release();
+      for (int i = 0; i < 5; i++) {
+        assertEquals(10_000, store.get("v" + i).length);
+      }
+      store.verifyOpen();
+    }
+  }
+
+  @Test
+  void cancellingTheBudgetAbortsAFetchInFlight() throws Exception {
+    FetchBudget budget = new FetchBudget(1 << 30, Duration.ofMinutes(1), "");
+    try (HttpStore store = new HttpStore(base, access(budget))) {
+      CompletableFuture<byte[]> slow =
+          CompletableFuture.supplyAsync(
+              () -> {
+                try {
+                  return store.get("slow");
+                } catch (IOException e) {
+                  throw new java.io.UncheckedIOException(e);
+                }
+              });
+      assertTrue(slowAsked.await(20, TimeUnit.SECONDS));
+      long t0 = System.nanoTime();
+      budget.cancel("superseded");
+      ExecutionException e =
+          assertThrows(ExecutionException.class, () -> slow.get(20, TimeUnit.SECONDS));
+      long ms = (System.nanoTime() - t0) / 1_000_000;
+      assertTrue(e.getCause().getMessage().contains("superseded"), e.getCause().getMessage());
+      assertTrue(ms < 5_000, "the fetch ran on for " + ms + " ms");
+      assertThrows(FetchBudget.Exceeded.class, () -> store.get("after"));
+    }
+  }
+
+  @Test
+  void anOpensTimeBoundsItsRequests() throws IOException {
+    FetchBudget budget = new FetchBudget(1 << 30, Duration.ofMillis(300), "");
+    try (HttpStore store = new HttpStore(base, access(budget))) {
+      long t0 = System.nanoTime();
+      IOException e = assertThrows(IOException.class, () -> store.get("slow"));
+      long ms = (System.nanoTime() - t0) / 1_000_000;
+      assertTrue(e.getMessage().contains("longer than"), e.getMessage());
+      assertTrue(ms < 10_000, ms + " ms (the read timeout is 30 s)");
+    }
+  }
+}
