@@ -32,8 +32,15 @@ import org.leversc.fiji.volume.zarr.ZarrLimits;
  * @param urlPrefixes where {@code urls}, the hosts ({@code "example.org"}, {@code
  *     "127.0.0.1:8000"}) and URL prefixes ({@code "https://example.org/data/"}) allowed; empty: any
  *     public host
+ * @param urlOpenBytes the most body bytes one open of a URL may fetch, all its requests together
+ *     (metadata, the coarsest level, the first look's sample; {@code --open-url-bytes}); the reads
+ *     while the image is viewed are bounded per request only
  */
-public record OpenPolicy(List<Path> roots, boolean urls, List<String> urlPrefixes) {
+public record OpenPolicy(
+    List<Path> roots, boolean urls, List<String> urlPrefixes, long urlOpenBytes) {
+
+  /** What one open of a URL may fetch unless told otherwise: 2 GiB. */
+  public static final long DEFAULT_URL_OPEN_BYTES = 2L << 30;
 
   /** Nothing may be opened by path or URL. */
   public static final OpenPolicy NONE = new OpenPolicy(List.of(), false);
@@ -41,6 +48,16 @@ public record OpenPolicy(List<Path> roots, boolean urls, List<String> urlPrefixe
   /** Paths under {@code roots}, and (where {@code urls}) http(s) URLs of any public host. */
   public OpenPolicy(List<Path> roots, boolean urls) {
     this(roots, urls, List.of());
+  }
+
+  /** As the full constructor, with {@link #DEFAULT_URL_OPEN_BYTES}. */
+  public OpenPolicy(List<Path> roots, boolean urls, List<String> urlPrefixes) {
+    this(roots, urls, urlPrefixes, DEFAULT_URL_OPEN_BYTES);
+  }
+
+  /** This policy with another budget for one open of a URL. */
+  public OpenPolicy withUrlOpenBytes(long bytes) {
+    return new OpenPolicy(roots, urls, urlPrefixes, bytes);
   }
 
   /** A scheme as URLs begin (two letters at least, so that C:\ stays a path). */
@@ -59,6 +76,10 @@ public record OpenPolicy(List<Path> roots, boolean urls, List<String> urlPrefixe
     urlPrefixes = List.copyOf(prefixes);
     if (!urls && !urlPrefixes.isEmpty()) {
       throw new IllegalArgumentException("URL prefixes given where no URLs may be opened");
+    }
+    if (urlOpenBytes < 1) {
+      throw new IllegalArgumentException(
+          "--open-url-bytes: the budget of one URL open must be ≥ 1 byte, got " + urlOpenBytes);
     }
   }
 
@@ -89,9 +110,21 @@ public record OpenPolicy(List<Path> roots, boolean urls, List<String> urlPrefixe
     return access(ZarrLimits.DEFAULT);
   }
 
-  /** This policy as the reader checks every file and URL it touches, with the given limits. */
+  /**
+   * This policy as the reader checks every file and URL it touches, with the given limits. URLs are
+   * matched against the hosts and prefixes; the addresses a host resolves to are checked when a
+   * connection is made, and the connection goes only to the addresses checked (a name that answers
+   * differently the next time cannot lead it elsewhere).
+   */
   public ZarrAccess access(ZarrLimits limits) {
-    return ZarrAccess.of(limits, this::insideRealRoots, url -> urlRefusal(url) == null);
+    // Where a list is given, only what is listed passes the URL check, and listed hosts may be
+    // loopback or private; a bare --open-urls allows public addresses only.
+    boolean publicOnly = urlPrefixes.isEmpty();
+    return ZarrAccess.of(
+        limits,
+        this::insideRealRoots,
+        url -> ruleRefusal(url) == null,
+        address -> UrlRule.addressRefusal(address, publicOnly));
   }
 
   /**
@@ -229,8 +262,20 @@ public record OpenPolicy(List<Path> roots, boolean urls, List<String> urlPrefixe
     return requested;
   }
 
-  /** Why a URL may not be fetched, or null where it may. */
+  /**
+   * Why a URL may not be fetched, or null where it may: its rules, then the addresses its host
+   * resolves to now (the early answer of a request; connections check again what they connect to).
+   */
   private String urlRefusal(URI u) {
+    String refusal = ruleRefusal(u);
+    if (refusal != null) {
+      return refusal;
+    }
+    return UrlRule.addressRefusal(UrlRule.Target.of(u).host(), urlPrefixes.isEmpty());
+  }
+
+  /** Why a URL is not one the hosts and prefixes allow, or null where it is. */
+  private String ruleRefusal(URI u) {
     if (!urls) {
       return "is not allowed: this viewer opens no URLs";
     }
@@ -238,18 +283,16 @@ public record OpenPolicy(List<Path> roots, boolean urls, List<String> urlPrefixe
     if (t == null) {
       return "is not an http(s) URL this viewer may open";
     }
-    boolean listed = false;
     for (String p : urlPrefixes) {
       if (UrlRule.parse(p).matches(t)) {
-        listed = true;
-        break;
+        return null;
       }
     }
-    if (!urlPrefixes.isEmpty() && !listed) {
+    if (!urlPrefixes.isEmpty()) {
       return "is not under the hosts and prefixes this viewer may open (--open-urls): "
           + urlPrefixes;
     }
-    return UrlRule.addressRefusal(t.host(), !listed);
+    return null;
   }
 
   /** The roots as they are on disk now (a root removed since is skipped). */
