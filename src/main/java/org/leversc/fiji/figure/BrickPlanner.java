@@ -34,6 +34,7 @@ final class BrickPlanner {
   private final AtomicInteger failures = new AtomicInteger();
   private final Consumer<BrickKey> listener = this::arrived;
   private volatile Runnable arrivals = () -> {};
+  private final Runnable filled = () -> arrivals.run(); // a step of a filling preview
   private volatile MultiResolutionImage shown;
 
   /**
@@ -85,7 +86,13 @@ final class BrickPlanner {
         waiting++;
       }
     }
-    boolean complete = waiting == 0;
+    // While a derived preview fills, the coarsest level's bricks the frame samples (and their
+    // neighbours) must be in it; asking makes them the next the fill reads.
+    List<BrickKey> coarse =
+        image.previewFilled()
+            ? List.of()
+            : wanted.keys().stream().filter(k -> k.level() == coarsest).toList();
+    boolean complete = image.previewReady(coarse) && waiting == 0;
     // A preview steps as finely as the finest brick it has (the coarsest level's step while it has
     // none), so that the first frames come at the cost of the coarse volume; the complete frame
     // steps as its finest chosen level says (SPEC §2a).
@@ -115,9 +122,11 @@ final class BrickPlanner {
     failures.set(0);
     if (now != null) {
       now.cache().addListener(listener);
+      now.addPreviewListener(filled);
     }
     if (before != null) {
       before.cache().removeListener(listener);
+      before.removePreviewListener(filled);
     }
   }
 

@@ -113,6 +113,16 @@ public final class AutoLevels {
    * the volume is its coarsest; the opacity still comes from the volume's rays.
    */
   public static Look firstLook(Volume v, int c, long[] hist) {
+    return firstLook(v, c, hist, v.channels(), new double[] {1, 1, 1});
+  }
+
+  /**
+   * As {@link #firstLook(Volume, int, long[])} on a stand-in for the image shown: {@code v} holds
+   * channel c of a sample of it (a mosaic of boxes spread over it), the image has {@code channels}
+   * channels, and a ray along axis a of the image takes {@code raySteps[a]} times as many samples
+   * per voxel of {@code v} as one of {@code v} would.
+   */
+  public static Look firstLook(Volume v, int c, long[] hist, int channels, double[] raySteps) {
     ChannelInfo ci = v.channelInfo().get(c);
     int full = ci.full();
     if (ci.constant()) {
@@ -143,7 +153,11 @@ public final class AutoLevels {
     // Column sums of the linear transfer function along x, y and z, in samples.
     double[] size = v.geometry().voxelSize();
     double finest = Math.min(size[0], Math.min(size[1], size[2]));
-    double[] perVoxel = {size[0] / finest * k, size[1] / finest * k, size[2] / finest * k};
+    double[] perVoxel = {
+      size[0] / finest * k * raySteps[0],
+      size[1] / finest * k * raySteps[1],
+      size[2] / finest * k * raySteps[2]
+    };
     double[] sx = new double[ny * nz];
     double[] sy = new double[nx * nz];
     double[] sz = new double[nx * ny];
@@ -178,7 +192,7 @@ public final class AutoLevels {
       double[] lit = java.util.Arrays.copyOf(all, at);
       java.util.Arrays.sort(lit);
       double ref = lit[(int) Math.min(at - 1, Math.floor(0.9 * at))];
-      int share = (v.channels() + 2) / 3;
+      int share = (channels + 2) / 3;
       alpha = Math.min(1, -Math.log(1 - RAY_OPACITY) / (ref * share));
     }
     return new Look(Math.min(1, dark / full), Math.min(1, bright / full), alpha);

@@ -34,6 +34,7 @@ public final class Volume {
   private final String note;
   private int sourceBits = 8;
   private String unit = LengthUnit.MICROMETRE;
+  private volatile Object[] changed; // per time point, a token once written in place
 
   Volume(
       VolumeGeometry geometry,
@@ -322,7 +323,20 @@ public final class Volume {
    * they share that data, so a renderer can keep what it made from it across volumes.
    */
   public Object frameIdentity(int t) {
-    return data[t];
+    Object[] c = changed;
+    return c == null || c[t] == null ? data[t] : c[t];
+  }
+
+  /**
+   * Says that time point t's arrays were written in place (a multiresolution preview filling in the
+   * background): from now on {@link #frameIdentity} is a new token for it, so a renderer makes
+   * again what it made from them. Writes before this call are seen by a renderer that reads the new
+   * token.
+   */
+  public synchronized void contentChanged(int t) {
+    Object[] c = changed == null ? new Object[frames] : changed.clone();
+    c[t] = new Object();
+    changed = c;
   }
 
   /** The arrays of one time point (shared). */

@@ -109,31 +109,52 @@ class UndrawableStatesTest {
     assertFalse(r.text().contains("Exception"), r.text());
   }
 
+  /** A one-level uint8 array of a shape and chunks with no chunk written (all fill value). */
+  private Path singleLevel(String shape, String chunks) throws IOException {
+    Path s = Files.createDirectories(root.resolve("huge" + shape.hashCode()));
+    Files.writeString(
+        s.resolve(".zarray"),
+        "{\"zarr_format\": 2, \"shape\": "
+            + shape
+            + ", \"chunks\": "
+            + chunks
+            + ", \"dtype\": \"|u1\", \"compressor\": null, \"fill_value\": 0,"
+            + " \"order\": \"C\", \"filters\": null}");
+    return s;
+  }
+
   @Test
-  void aSingleLevelTooLargeToPreviewIsRefusedAtOnce() throws IOException {
+  void aSingleLevelWhosePreviewCannotFinishIsRefusedAtOnce() throws IOException {
     String[][] cases = {
-      {"[2048, 2048, 2048]", "[64, 64, 64]"},
-      {"[65535, 65535, 65535]", "[64, 64, 64]"},
-      {"[20000000, 1, 1, 1, 1]", "[100000, 1, 1, 1, 1]"}
+      {"[65535, 65535, 65535]", "[64, 64, 64]"}, {"[20000000, 1, 1, 1, 1]", "[100000, 1, 1, 1, 1]"}
     };
     for (String[] c : cases) {
-      Path s = Files.createDirectories(root.resolve("huge" + c[0].hashCode()));
-      Files.writeString(
-          s.resolve(".zarray"),
-          "{\"zarr_format\": 2, \"shape\": "
-              + c[0]
-              + ", \"chunks\": "
-              + c[1]
-              + ", \"dtype\": \"|u1\", \"compressor\": null, \"fill_value\": 0,"
-              + " \"order\": \"C\", \"filters\": null}");
       long t0 = System.nanoTime();
-      RawHttp.Response r = open(s);
+      RawHttp.Response r = open(singleLevel(c[0], c[1]));
       long ms = (System.nanoTime() - t0) / 1_000_000;
       assertEquals(400, r.status(), c[0] + ": " + r.text());
       assertTrue(r.text().contains("time points") || r.text().contains("pyramid"), r.text());
       assertTrue(ms < 10_000, c[0] + " took " + ms + " ms");
     }
     assertStillDrawn();
+  }
+
+  @Test
+  void aSingleLevel2048CubedOpensAtOnceItsPreviewFillingBehind() throws IOException {
+    long t0 = System.nanoTime();
+    RawHttp.Response r = open(singleLevel("[2048, 2048, 2048]", "[64, 64, 64]"));
+    long ms = (System.nanoTime() - t0) / 1_000_000;
+    assertEquals(200, r.status(), r.text());
+    assertTrue(ms < 10_000, "took " + ms + " ms");
+    RawHttp.Response info = RawHttp.get(port, "/info");
+    assertEquals(200, info.status(), info.text());
+    assertEquals(
+        "[2048,2048,2048]", ServerFixture.json(info).get("image").get("Dimensions").toString());
+    // 2³³ voxels to average: the preview is still filling, and the frames say so.
+    RawHttp.Response done = RawHttp.get(port, "/drawComplete");
+    assertEquals(200, done.status(), done.text());
+    assertTrue(done.text().contains("false"), done.text());
+    assertFalse(figure.multiResolution().previewFilled());
   }
 
   @Test

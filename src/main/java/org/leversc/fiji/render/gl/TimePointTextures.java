@@ -46,6 +46,8 @@ final class TimePointTextures {
     if (e != null) {
       return e;
     }
+    // A time point written in place has a new key: its old textures go now, not by the budget.
+    dropOthers(gl, volume);
     // Keep the current one at least, whatever the budget.
     drawUploads++;
     return upload(gl, volume, t, key, null);

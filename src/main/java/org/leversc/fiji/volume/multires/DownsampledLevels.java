@@ -60,11 +60,10 @@ public final class DownsampledLevels implements MultiResolutionSource {
   /**
    * {@code source} itself where its coarsest level has no side over {@code maxSide} and its stored
    * 16-bit volume (all channels and time points) takes at most {@code maxBytes}; else the source
-   * with as many derived levels as it takes (none past every side 1).
+   * with as many derived levels as it takes (none past every side 1). Nothing is read.
    */
   public static MultiResolutionSource toFit(
       MultiResolutionSource source, int maxSide, long maxBytes) {
-    checkBounded(source);
     int n = 0;
     int[] d = source.dims(source.levels() - 1).clone();
     double[] s = source.voxelSize(source.levels() - 1).clone();
@@ -85,38 +84,39 @@ public final class DownsampledLevels implements MultiResolutionSource {
   }
 
   /**
-   * The most voxels (all channels and time points) of a source's coarsest level that showing it may
-   * read: deriving a preview reads every voxel of that level, so a large image without a pyramid
-   * (one level of 2048³ took over 90 s, 65535³ would take days) is refused at once.
-   */
-  public static final long MAX_COARSEST_READ = 1L << 31;
-
-  /** The most time points a multiresolution image may have (the in-core level keeps each). */
-  public static final int MAX_FRAMES = 1 << 16;
-
-  /**
-   * Refuses a source whose preview cannot be built in a bounded time and memory.
+   * Refuses a source of more time points than a multiresolution image may have (its in-core preview
+   * keeps each).
    *
-   * @throws IllegalArgumentException saying why, and what would make it open
+   * @throws IllegalArgumentException saying how many it has and may have
    */
-  static void checkBounded(MultiResolutionSource source) {
-    if (source.frames() > MAX_FRAMES) {
+  static void checkFrames(MultiResolutionSource source, int maxFrames) {
+    if (source.frames() > maxFrames) {
       throw new IllegalArgumentException(
           "the image has "
               + source.frames()
               + " time points; a multiresolution image may have at most "
-              + MAX_FRAMES);
+              + maxFrames);
     }
+  }
+
+  /**
+   * Refuses a source whose preview, derived from its coarsest level in the background, would read
+   * more than {@code maxVoxels} voxels (all channels and time points): that could not finish in a
+   * bounded time (a single 65535³ level would take weeks).
+   *
+   * @throws IllegalArgumentException naming the sizes, and what would make it open
+   */
+  static void checkFill(MultiResolutionSource source, long maxVoxels) {
     int coarsest = source.levels() - 1;
     int[] d = source.dims(coarsest);
     double voxels = (double) d[0] * d[1] * d[2] * source.channels() * source.frames();
-    if (voxels > MAX_COARSEST_READ) {
+    if (voxels > maxVoxels) {
       throw new IllegalArgumentException(
           String.format(
               java.util.Locale.ROOT,
               "the coarsest level the image has (level %d, %d×%d×%d, %d channels, %d time points)"
-                  + " holds %.3g voxels; a preview would read them all (at most %d): give the"
-                  + " image coarser levels (a pyramid) to open it",
+                  + " holds %.3g voxels; its preview is derived from all of them, at most %d:"
+                  + " give the image coarser levels (a pyramid) to open it",
               coarsest,
               d[0],
               d[1],
@@ -124,7 +124,7 @@ public final class DownsampledLevels implements MultiResolutionSource {
               source.channels(),
               source.frames(),
               voxels,
-              MAX_COARSEST_READ));
+              maxVoxels));
     }
   }
 

@@ -32,7 +32,7 @@ import org.leversc.fiji.volume.cache.LoaderCache;
 public final class MultiResolutionImage implements AutoCloseable {
 
   /** Largest side of the coarsest level shown in core; coarser levels are derived past it. */
-  public static final int MAX_COARSE_SIDE = 256;
+  public static final int MAX_COARSE_SIDE = PreviewLimits.DEFAULT.maxSide();
 
   /** Most bytes the in-core coarsest level may take, at least. */
   public static final long MIN_COARSE_BYTES = 16L << 20;
@@ -45,13 +45,16 @@ public final class MultiResolutionImage implements AutoCloseable {
   private final Volume volume;
   private final BrickCache cache;
   private final CacheBudgets budgets;
+  private final PreviewFill fill; // null where the preview was read at open
 
   private MultiResolutionImage(
       MultiResolutionSource source,
       BrickGrid grid,
       Volume volume,
       BrickCache cache,
-      CacheBudgets budgets) {
+      CacheBudgets budgets,
+      PreviewFill fill) {
+    this.fill = fill;
     this.budgets = budgets;
     this.source = source;
     this.grid = grid;
@@ -67,29 +70,48 @@ public final class MultiResolutionImage implements AutoCloseable {
     return Math.max(MIN_COARSE_BYTES, Math.min(MAX_COARSE_BYTES, budgets.ramBytes() / 2));
   }
 
-  /**
-   * Opens a source: reads its coarsest level (deriving coarser ones first where it is larger than
-   * {@link #MAX_COARSE_SIDE} a side or {@link #coarseBytes}) and starts the brick cache. The image
-   * owns the source from here on: {@link #close()} closes it, as does a failed open.
-   *
-   * @throws IOException where the coarsest level cannot be read
-   * @throws IllegalArgumentException where the source's shape or metadata is invalid
-   */
+  /** {@link #open(MultiResolutionSource, CacheBudgets, PreviewLimits)} under the default limits. */
   public static MultiResolutionImage open(MultiResolutionSource source, CacheBudgets budgets)
       throws IOException {
+    return open(source, budgets, PreviewLimits.DEFAULT);
+  }
+
+  /**
+   * Opens a source and starts the brick cache. Where its coarsest level fits the preview (no side
+   * over {@link PreviewLimits#maxSide}, at most {@link #coarseBytes}), that level is read now; else
+   * coarser levels are derived ({@link DownsampledLevels}) and the preview, their coarsest, fills
+   * in the background ({@link #previewFilled()}) while this returns after the metadata and a
+   * time-bounded sample of level 0. The image owns the source from here on: {@link #close()} closes
+   * it, as does a failed open.
+   *
+   * @throws IOException where the coarsest level cannot be read
+   * @throws IllegalArgumentException where the source's shape or metadata is invalid, or its
+   *     preview could not be made in a bounded time (more time points than {@link
+   *     PreviewLimits#maxFrames}, a preview to derive from more than {@link
+   *     PreviewLimits#maxFillVoxels} voxels)
+   */
+  public static MultiResolutionImage open(
+      MultiResolutionSource source, CacheBudgets budgets, PreviewLimits limits) throws IOException {
     try {
-      return build(source, budgets);
+      return build(source, budgets, limits);
     } catch (IOException | RuntimeException e) {
       source.close();
       throw e;
     }
   }
 
-  private static MultiResolutionImage build(MultiResolutionSource given, CacheBudgets budgets)
-      throws IOException {
+  private static MultiResolutionImage build(
+      MultiResolutionSource given, CacheBudgets budgets, PreviewLimits limits) throws IOException {
     check(given);
+    DownsampledLevels.checkFrames(given, limits.maxFrames());
     MultiResolutionSource source =
-        DownsampledLevels.toFit(given, MAX_COARSE_SIDE, coarseBytes(budgets));
+        DownsampledLevels.toFit(given, limits.maxSide(), coarseBytes(budgets));
+    // Derived levels: reading the preview reads the whole coarsest level the image has, so it
+    // fills in the background, bounded by the voxels it may read.
+    boolean lazy = source != given;
+    if (lazy) {
+      DownsampledLevels.checkFill(given, limits.maxFillVoxels());
+    }
     BrickGrid grid = new BrickGrid(source);
     int coarsest = source.levels() - 1;
     int[] dc = source.dims(coarsest);
@@ -110,19 +132,31 @@ public final class MultiResolutionImage implements AutoCloseable {
     }
     List<ChannelInfo> info = new ArrayList<>();
     long[][] looks = new long[channels][]; // level-0 histograms of channels given no levels
+    AutoLevels.Look[] sampledLooks = new AutoLevels.Look[channels]; // lazy: from the sample
+    DoubleToIntFunction[] stores = new DoubleToIntFunction[channels];
     for (int c = 0; c < channels; c++) {
       SourceChannel m =
           c < meta.size() && meta.get(c) != null ? meta.get(c) : SourceChannel.unknown();
-      float[][] values = new float[frames][(int) voxels];
-      readLevel(source, coarsest, c, values);
+      float[][] values = lazy ? new float[0][] : new float[frames][(int) voxels];
+      if (!lazy) {
+        readLevel(source, coarsest, c, values);
+      }
       // Level 0 itself, sampled, where the preview is coarser: averaging lowers the peaks, so
       // the coarsest level's range and histogram would clip the brightest values.
-      float[] fine = coarsest == 0 ? null : level0Sample(source, c);
+      Sample sample = coarsest == 0 ? null : level0Sample(source, c);
+      float[] fine = sample == null ? null : sample.values();
       double min = m.min();
       double max = m.max();
       if (!(Double.isFinite(min) && Double.isFinite(max) && max >= min)) {
         double[] r = range(values);
-        if (fine != null) {
+        if (lazy) {
+          // Only the sample is known at open: its range, or the whole 16 bits where it has no
+          // number (every box timed out), so that nothing is drawn as constant.
+          r =
+              allNaN(fine)
+                  ? new double[] {0, source.integer() ? 65535 : 1}
+                  : range(new float[][] {fine});
+        } else if (fine != null) {
           double[] f = range(new float[][] {fine});
           if (f[1] >= f[0] && !(f[0] == 0 && f[1] == 0 && allNaN(fine))) {
             r = new double[] {Math.min(r[0], f[0]), Math.max(r[1], f[1])};
@@ -154,6 +188,7 @@ public final class MultiResolutionImage implements AutoCloseable {
       }
       info.add(ci);
       DoubleToIntFunction store = StoredVolumes.storing(ci);
+      stores[c] = store;
       if (!Double.isFinite(m.start()) && !Double.isFinite(m.end())) {
         looks[c] = new long[65536];
         for (float[] a : fine != null ? new float[][] {fine} : values) {
@@ -163,6 +198,12 @@ public final class MultiResolutionImage implements AutoCloseable {
             }
           }
         }
+        if (lazy && !ci.constant()) {
+          sampledLooks[c] = sampleLook(sample, ci, looks[c], channels, dc, source);
+        }
+      }
+      if (lazy) {
+        continue; // the preview's values come from the fill
       }
       int g = ChannelLayout.group(c);
       int n = layout.stride(c);
@@ -185,6 +226,27 @@ public final class MultiResolutionImage implements AutoCloseable {
     VolumeGeometry level0 = new VolumeGeometry(d0, s0);
     VolumeGeometry stored = new VolumeGeometry(dc, sc);
     String note = note(source, given);
+    if (lazy) {
+      for (int c = 0; c < channels; c++) {
+        if (sampledLooks[c] != null) {
+          info.set(c, info.get(c).withLook(sampledLooks[c]));
+        }
+      }
+      Volume volume = StoredVolumes.volume16(stored, level0, data, info, note, source.unit());
+      BrickCache cache = new BrickCache(new BrickReader(source, grid, info), budgets.ramBytes());
+      long sourceVoxels = 1;
+      int[] dg = given.dims(given.levels() - 1);
+      for (int a = 0; a < 3; a++) {
+        sourceVoxels *= (dg[a] + dc[a] - 1) / dc[a];
+      }
+      PreviewFill fill =
+          new PreviewFill(
+              source, coarsest, data, stores, sourceVoxels, limits.publishMillis(), FILL_THREADS);
+      MultiResolutionImage image =
+          new MultiResolutionImage(source, grid, volume, cache, budgets, fill);
+      fill.start(volume);
+      return image;
+    }
     Volume volume = StoredVolumes.volume16(stored, level0, data, info, note, source.unit());
     // The first look (SPEC §2) where the metadata gave no levels: levels from level 0's sample,
     // the opacity from the preview's rays (the same box).
@@ -199,7 +261,65 @@ public final class MultiResolutionImage implements AutoCloseable {
       volume = StoredVolumes.volume16(stored, level0, data, info, note, source.unit());
     }
     BrickCache cache = new BrickCache(new BrickReader(source, grid, info), budgets.ramBytes());
-    return new MultiResolutionImage(source, grid, volume, cache, budgets);
+    return new MultiResolutionImage(source, grid, volume, cache, budgets, null);
+  }
+
+  /** Workers that fill a derived preview: fewer than the brick loaders, which serve the view. */
+  static final int FILL_THREADS = 2;
+
+  /**
+   * The first look of one channel of an image whose preview is not read yet: the levels from the
+   * level-0 histogram, the opacity from the rays through a mosaic of the level-0 sample's boxes
+   * (each box in its place of a grid, the grid spanning level 0's world box), counted as the
+   * preview's rays would be.
+   */
+  private static AutoLevels.Look sampleLook(
+      Sample sample, ChannelInfo ci, long[] hist, int channels, int[] dc, MultiResolutionSource s) {
+    int[] e = sample.edge();
+    int[] n = sample.count();
+    int[] m = {n[0] * e[0], n[1] * e[1], n[2] * e[2]};
+    int times = sample.times();
+    int per = e[0] * e[1] * e[2];
+    DoubleToIntFunction store = StoredVolumes.storing(ci);
+    short[][][] data = new short[times][1][m[0] * m[1] * m[2]];
+    float[] v = sample.values();
+    int box = 0;
+    for (int t = 0; t < times; t++) {
+      for (int i = 0; i < n[0]; i++) {
+        for (int j = 0; j < n[1]; j++) {
+          for (int k = 0; k < n[2]; k++, box++) {
+            for (int z = 0; z < e[2]; z++) {
+              for (int y = 0; y < e[1]; y++) {
+                for (int x = 0; x < e[0]; x++) {
+                  float f = v[per * box + x + e[0] * (y + e[1] * z)];
+                  int to = i * e[0] + x + m[0] * (j * e[1] + y + m[1] * (k * e[2] + z));
+                  data[t][0][to] = Float.isNaN(f) ? 0 : (short) store.applyAsInt(f);
+                }
+              }
+            }
+          }
+        }
+      }
+    }
+    int[] d0 = s.dims(0);
+    double[] s0 = s.voxelSize(0);
+    double[] sm = new double[3];
+    double[] sp = new double[3];
+    for (int a = 0; a < 3; a++) {
+      sm[a] = s0[a] * d0[a] / m[a];
+      sp[a] = s0[a] * d0[a] / dc[a];
+    }
+    double finestM = Math.min(sm[0], Math.min(sm[1], sm[2]));
+    double finestP = Math.min(sp[0], Math.min(sp[1], sp[2]));
+    double[] steps = new double[3];
+    for (int a = 0; a < 3; a++) {
+      // A preview ray along a crosses dc[a] voxels of sp[a] / finestP samples each; a mosaic ray
+      // m[a] voxels of sm[a] / finestM samples.
+      steps[a] = ((double) dc[a] / m[a]) * (sp[a] / finestP) / (sm[a] / finestM);
+    }
+    VolumeGeometry g = new VolumeGeometry(m, sm);
+    Volume mosaic = StoredVolumes.volume16(g, g, data, List.of(ci), null);
+    return AutoLevels.firstLook(mosaic, 0, hist, channels, steps);
   }
 
   /** Planes and rows of one box of the parallel read of the coarsest level. */
@@ -300,7 +420,8 @@ public final class MultiResolutionImage implements AutoCloseable {
     if (source != given) {
       s +=
           String.format(
-              " Levels %d…%d are derived by 2× averaging.", given.levels(), source.levels() - 1);
+              " Levels %d…%d are derived by 2× averaging; the preview fills in the background.",
+              given.levels(), source.levels() - 1);
     }
     return s;
   }
@@ -342,7 +463,13 @@ public final class MultiResolutionImage implements AutoCloseable {
    * parallel for at most {@value #SAMPLE_MILLIS} ms; a box that cannot be read by then is left out
    * (NaN).
    */
-  private static float[] level0Sample(MultiResolutionSource s, int c) {
+  /**
+   * A level-0 sample: {@code count} boxes a side of {@code edge} voxels, at {@code times} time
+   * points, box after box (time slowest, then x, y, z index; z fastest), each box x fastest.
+   */
+  record Sample(float[] values, int[] edge, int[] count, int times) {}
+
+  private static Sample level0Sample(MultiResolutionSource s, int c) {
     int[] d = s.dims(0);
     int[] edge = new int[3];
     int[] count = new int[3];
@@ -411,7 +538,7 @@ public final class MultiResolutionImage implements AutoCloseable {
         System.arraycopy(buf, 0, out, per * b, per);
       }
     }
-    return out;
+    return new Sample(out, edge, count, times.length);
   }
 
   /** Start of box i of n boxes of an edge spread evenly over a side. */
@@ -543,6 +670,56 @@ public final class MultiResolutionImage implements AutoCloseable {
     }
   }
 
+  /**
+   * Whether the in-core preview holds all of its values: at once where it was read at open, else
+   * once its background fill has read every part (a part that failed counts as read).
+   */
+  public boolean previewFilled() {
+    return fill == null || fill.complete();
+  }
+
+  /**
+   * Waits up to {@code millis} for {@link #previewFilled()} (scripts and tests); whether it is.
+   *
+   * @throws InterruptedException where the caller is interrupted meanwhile
+   */
+  public boolean awaitPreviewFilled(long millis) throws InterruptedException {
+    return fill == null || fill.await(millis);
+  }
+
+  /** The share of the preview filled so far, 0…1. */
+  public double previewFraction() {
+    return fill == null ? 1 : fill.fraction();
+  }
+
+  /**
+   * Whether a frame may count on the preview wherever it samples the coarsest level's bricks {@code
+   * keys} (other levels' keys are ignored): always once {@link #previewFilled()}; while it fills,
+   * where those bricks and the ones around them are filled, and then the fill reads those first.
+   * Never waits.
+   */
+  public boolean previewReady(List<BrickKey> keys) {
+    return fill == null || fill.ready(keys);
+  }
+
+  /**
+   * Who hears that more of the preview is filled, at most every {@link
+   * PreviewLimits#publishMillis()} and once when it is full (a figure draws again). Nothing is
+   * heard where the preview was read at open.
+   */
+  public void addPreviewListener(Runnable r) {
+    if (fill != null) {
+      fill.addListener(r);
+    }
+  }
+
+  /** Stops telling {@code r} about the preview. */
+  public void removePreviewListener(Runnable r) {
+    if (fill != null) {
+      fill.removeListener(r);
+    }
+  }
+
   /** Bricks whose last read failed, oldest first. */
   public List<LoaderCache.Failure<BrickKey>> errors() {
     return cache.errors();
@@ -554,17 +731,23 @@ public final class MultiResolutionImage implements AutoCloseable {
    */
   public String errorSummary() {
     List<LoaderCache.Failure<BrickKey>> f = cache.errors();
+    String preview = fill == null ? null : fill.failureSummary();
     if (f.isEmpty()) {
-      return null;
+      return preview == null ? null : "In the preview, " + preview;
     }
-    return f.size() == 1
-        ? "A brick failed to load: " + f.get(0).message()
-        : f.size() + " bricks failed to load; the first: " + f.get(0).message();
+    String bricks =
+        f.size() == 1
+            ? "A brick failed to load: " + f.get(0).message()
+            : f.size() + " bricks failed to load; the first: " + f.get(0).message();
+    return preview == null ? bricks : bricks + "; in the preview, " + preview;
   }
 
-  /** Stops the loaders and closes the source. */
+  /** Stops the preview's fill and the loaders (waiting for neither) and closes the source. */
   @Override
   public void close() {
+    if (fill != null) {
+      fill.close();
+    }
     cache.close();
     source.close();
   }

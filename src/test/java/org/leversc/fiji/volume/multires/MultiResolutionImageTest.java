@@ -113,7 +113,7 @@ class MultiResolutionImageTest {
   }
 
   @Test
-  void aSourceTooLargeToPreviewGetsDerivedLevelsWhoseBricksEqualTheVolume() throws IOException {
+  void aSourceTooLargeToPreviewGetsDerivedLevelsWhoseBricksEqualTheVolume() throws Exception {
     int[] d = {600, 40, 20};
     float[] v = TestPyramids.blobs(d, 1, 1, 4, true)[0];
     InMemoryLevels one =
@@ -131,6 +131,7 @@ class MultiResolutionImageTest {
       assertArrayEquals(new int[] {150, 10, 5}, img.volume().geometry().dims());
       assertArrayEquals(new int[] {600, 40, 20}, img.volume().sourceGeometry().dims());
       assertTrue(img.volume().note().contains("derived"), img.volume().note());
+      assertTrue(img.awaitPreviewFilled(30_000), "the derived preview fills in the background");
       Volume vol = img.volume();
       BrickReader reader = img.cache().reader();
       for (int bx = 0; bx < 5; bx++) {

@@ -1,0 +1,184 @@
+package org.leversc.fiji.volume.multires;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNotSame;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.util.List;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.Semaphore;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.concurrent.atomic.AtomicLong;
+import java.util.function.DoubleToIntFunction;
+import org.junit.jupiter.api.Test;
+import org.leversc.fiji.volume.ChannelInfo;
+import org.leversc.fiji.volume.StoredVolumes;
+import org.leversc.fiji.volume.Volume;
+
+/**
+ * An image without a pyramid, too large to preview at once under lowered limits: it opens after its
+ * metadata and a sample, its preview fills in the background in bounded reads, the fill stops when
+ * the image closes, and what cannot finish in a bounded time is refused at open.
+ */
+class LazyPreviewTest {
+
+  private static final CacheBudgets BUDGETS = new CacheBudgets(64L << 20, 64L << 20);
+
+  /** 128×128×64, one level: 4 preview units of 32×32×32 at maxSide 64, 2 channels, 2 points. */
+  private static final int[] DIMS = {128, 128, 64};
+
+  private static final PreviewLimits LIMITS = new PreviewLimits(64, 1L << 24, 16, 0);
+
+  static InMemoryLevels singleLevel(int channels, int frames) {
+    return new InMemoryLevels(
+        "single",
+        new int[][] {DIMS},
+        new double[][] {{1, 1, 1}},
+        channels,
+        frames,
+        new float[][][] {TestPyramids.blobs(DIMS, channels, frames, 11, true)},
+        true,
+        null);
+  }
+
+  /**
+   * A source whose reads other than the open's level-0 sample (boxes of 32³) wait for a permit,
+   * counting them and the largest box asked for.
+   */
+  static final class Gate extends ForwardingSource {
+    final Semaphore permits = new Semaphore(0);
+    final AtomicInteger entered = new AtomicInteger();
+    final AtomicLong largest = new AtomicLong();
+    final AtomicLong voxels = new AtomicLong();
+    volatile CountDownLatch blocked = new CountDownLatch(1);
+
+    Gate(MultiResolutionSource inner) {
+      super(inner);
+    }
+
+    @Override
+    public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
+        throws IOException {
+      boolean sample = size[0] == 32 && size[1] == 32 && size[2] == 32;
+      if (!sample) {
+        entered.incrementAndGet();
+        long n = (long) size[0] * size[1] * size[2];
+        largest.accumulateAndGet(n, Math::max);
+        voxels.addAndGet(n);
+        blocked.countDown();
+        try {
+          permits.acquire();
+        } catch (InterruptedException e) {
+          throw new IOException("interrupted", e);
+        }
+      }
+      inner.read(level, time, channel, min, size, out);
+    }
+  }
+
+  @Test
+  void openingReturnsBeforeThePreviewIsReadAndTheFillGivesTheDerivedLevel() throws Exception {
+    Gate gate = new Gate(singleLevel(2, 2));
+    try (MultiResolutionImage img = MultiResolutionImage.open(gate, BUDGETS, LIMITS)) {
+      assertTrue(gate.blocked.await(30, TimeUnit.SECONDS), "the fill started reading");
+      assertFalse(img.previewFilled(), "the open returned while the fill waits for its reads");
+      assertEquals(0.0, img.previewFraction());
+      Volume v = img.volume();
+      assertEquals(64, v.sizeX());
+      assertEquals(128, v.sourceGeometry().dim(0));
+      Object before = v.frameIdentity(1);
+      BrickKey unit = new BrickKey(1, 1, 1, 1, 0);
+      assertFalse(img.previewReady(List.of(unit)));
+      gate.permits.release(Integer.MAX_VALUE / 2);
+      assertTrue(img.awaitPreviewFilled(30_000), "the fill finishes once its reads return");
+      assertTrue(img.previewReady(List.of(unit)));
+      assertNotSame(before, v.frameIdentity(1), "a renderer sees the arrays as changed");
+      // The preview equals level 1 of the derived levels, stored under the image's mapping.
+      DownsampledLevels derived = new DownsampledLevels(singleLevel(2, 2), 1);
+      int[] d = derived.dims(1);
+      float[] want = new float[d[0] * d[1] * d[2]];
+      for (int t = 0; t < 2; t++) {
+        for (int c = 0; c < 2; c++) {
+          derived.read(1, t, c, new int[3], d, want);
+          ChannelInfo ci = v.channelInfo().get(c);
+          DoubleToIntFunction store = StoredVolumes.storing(ci);
+          for (int i = 0; i < want.length; i++) {
+            if (store.applyAsInt(want[i]) != v.raw(t, c, i)) {
+              assertEquals(store.applyAsInt(want[i]), v.raw(t, c, i), "t " + t + " c " + c);
+            }
+          }
+        }
+      }
+      // Bounded: no read held more than a slab of the source, and each voxel was read once.
+      assertTrue(gate.largest.get() <= DownsampledLevels.SLAB_VALUES, "" + gate.largest);
+      assertEquals(2L * 2 * DIMS[0] * DIMS[1] * DIMS[2], gate.voxels.get());
+      assertTrue(img.volume().note().contains("background"), img.volume().note());
+    }
+  }
+
+  @Test
+  void closingStopsTheFillAndTheSourceIsNotReadAgain() throws Exception {
+    Gate gate = new Gate(singleLevel(1, 4));
+    gate.blocked = new CountDownLatch(MultiResolutionImage.FILL_THREADS);
+    MultiResolutionImage img = MultiResolutionImage.open(gate, BUDGETS, LIMITS);
+    assertTrue(gate.blocked.await(30, TimeUnit.SECONDS), "every worker waits in a read");
+    img.close();
+    int atClose = gate.entered.get();
+    assertEquals(MultiResolutionImage.FILL_THREADS, atClose);
+    for (Thread t : Thread.getAllStackTraces().keySet()) {
+      if (t.getName().startsWith("leversc-preview-single")) {
+        t.join(30_000);
+        assertFalse(t.isAlive(), t.getName() + " stopped");
+      }
+    }
+    gate.permits.release(1000);
+    assertEquals(atClose, gate.entered.get(), "no read after the close");
+    assertFalse(img.previewFilled());
+  }
+
+  @Test
+  void aPreviewThatCannotBeDerivedInBoundedTimeIsRefusedNamingTheSizes() {
+    PreviewLimits few = new PreviewLimits(64, 1L << 19, 16, 0);
+    IllegalArgumentException e =
+        assertThrows(
+            IllegalArgumentException.class,
+            () -> MultiResolutionImage.open(singleLevel(1, 1), BUDGETS, few));
+    assertTrue(e.getMessage().contains("128×128×64"), e.getMessage());
+    assertTrue(e.getMessage().contains("pyramid"), e.getMessage());
+    PreviewLimits once = new PreviewLimits(64, 1L << 36, 3, 0);
+    e =
+        assertThrows(
+            IllegalArgumentException.class,
+            () -> MultiResolutionImage.open(singleLevel(1, 4), BUDGETS, once));
+    assertTrue(e.getMessage().contains("4 time points"), e.getMessage());
+    // The defaults: 2048³ opens, 65535³ does not (nothing is read to decide either).
+    assertThrows(
+        IllegalArgumentException.class,
+        () -> DownsampledLevels.checkFill(shape(65535), PreviewLimits.DEFAULT.maxFillVoxels()));
+    DownsampledLevels.checkFill(shape(2048), PreviewLimits.DEFAULT.maxFillVoxels());
+  }
+
+  /** A one-level cube of a side, one channel, that nothing reads. */
+  private static MultiResolutionSource shape(int side) {
+    return new ForwardingSource(singleLevel(1, 1)) {
+      @Override
+      public int[] dims(int level) {
+        return new int[] {side, side, side};
+      }
+    };
+  }
+
+  @Test
+  void aFitsAtOnceSourceIsStillReadAtOpen() throws Exception {
+    InMemoryLevels small = TestPyramids.pyramid(new int[] {64, 64, 32}, 1, 1, 2, true);
+    try (MultiResolutionImage img = MultiResolutionImage.open(small, BUDGETS, LIMITS)) {
+      assertTrue(img.previewFilled(), "a pyramid whose coarsest fits has nothing to fill");
+      assertTrue(img.awaitPreviewFilled(0));
+      assertEquals(1, img.previewFraction());
+    }
+  }
+}
