@@ -265,7 +265,7 @@ public final class MultiResolutionImage implements AutoCloseable {
   }
 
   /** Workers that fill a derived preview: fewer than the brick loaders, which serve the view. */
-  static final int FILL_THREADS = 2;
+  public static final int FILL_THREADS = 2;
 
   /**
    * The first look of one channel of an image whose preview is not read yet: the levels from the

@@ -1,0 +1,202 @@
+package org.leversc.fiji.figure;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.Semaphore;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicInteger;
+import org.junit.jupiter.api.AfterEach;
+import org.junit.jupiter.api.Test;
+import org.leversc.fiji.params.FigureState;
+import org.leversc.fiji.render.BrickSelection;
+import org.leversc.fiji.render.CpuRenderer;
+import org.leversc.fiji.render.Frame;
+import org.leversc.fiji.render.Overlays;
+import org.leversc.fiji.render.Scene;
+import org.leversc.fiji.volume.multires.Brick;
+import org.leversc.fiji.volume.multires.BrickKey;
+import org.leversc.fiji.volume.multires.BrickView;
+import org.leversc.fiji.volume.multires.CacheBudgets;
+import org.leversc.fiji.volume.multires.ForwardingSource;
+import org.leversc.fiji.volume.multires.InMemoryLevels;
+import org.leversc.fiji.volume.multires.MultiResolutionImage;
+import org.leversc.fiji.volume.multires.MultiResolutionSource;
+import org.leversc.fiji.volume.multires.PreviewLimits;
+
+/**
+ * A figure showing an image without a pyramid while its preview fills in the background: frames say
+ * they are incomplete until what they sample is filled, a close-up of level 0 does not wait for the
+ * preview, picks read level 0, and replacing the image stops the fill.
+ */
+class FigureFillingPreviewTest {
+
+  private static final int[] DIMS = {96, 96, 48};
+  private static final int W = 48;
+  private static final int H = 40;
+  private static final CacheBudgets BUDGETS = new CacheBudgets(64L << 20, 64L << 20);
+
+  /** Previews of at most 48 a side: 48×48×24, four units a time point. */
+  private static final PreviewLimits LIMITS = new PreviewLimits(48, 1L << 30, 16, 0);
+
+  private static final AtomicInteger TITLES = new AtomicInteger();
+
+  private final List<String> logged = new java.util.concurrent.CopyOnWriteArrayList<>();
+  private Figure figure;
+
+  @AfterEach
+  void close() {
+    if (figure != null) {
+      figure.close();
+    }
+  }
+
+  /** One level of two channels of integer blobs, no pyramid. */
+  private static InMemoryLevels singleLevel(String title) {
+    int n = DIMS[0] * DIMS[1] * DIMS[2];
+    float[][] v = new float[2][n];
+    java.util.Random r = new java.util.Random(5);
+    for (int c = 0; c < 2; c++) {
+      double cx = 30 + 36 * r.nextDouble();
+      double cy = 30 + 36 * r.nextDouble();
+      for (int i = 0; i < n; i++) {
+        int x = i % DIMS[0];
+        int y = (i / DIMS[0]) % DIMS[1];
+        int z = i / (DIMS[0] * DIMS[1]);
+        double q = ((x - cx) * (x - cx) + (y - cy) * (y - cy) + (z - 24) * (z - 24)) / 300.0;
+        v[c][i] = (float) Math.floor(3000 * Math.exp(-q) + 40 * r.nextDouble());
+      }
+    }
+    return new InMemoryLevels(
+        title,
+        new int[][] {DIMS},
+        new double[][] {{1, 1, 1}},
+        2,
+        1,
+        new float[][][] {v},
+        true,
+        null);
+  }
+
+  /** A source whose reads on the preview's workers wait for permits; other reads pass. */
+  private static final class FillGate extends ForwardingSource {
+    final Semaphore permits = new Semaphore(0);
+    final AtomicInteger fillReads = new AtomicInteger();
+    final CountDownLatch reading = new CountDownLatch(MultiResolutionImage.FILL_THREADS);
+
+    FillGate(MultiResolutionSource inner) {
+      super(inner);
+    }
+
+    @Override
+    public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
+        throws IOException {
+      if (Thread.currentThread().getName().startsWith("leversc-preview-")) {
+        fillReads.incrementAndGet();
+        reading.countDown();
+        try {
+          permits.acquire();
+        } catch (InterruptedException e) {
+          throw new IOException("interrupted", e);
+        }
+      }
+      inner.read(level, time, channel, min, size, out);
+    }
+  }
+
+  private MultiResolutionImage show(MultiResolutionSource source) throws IOException {
+    MultiResolutionImage image = MultiResolutionImage.open(source, BUDGETS, LIMITS);
+    if (figure == null) {
+      figure = new Figure(1, "figure 1", new CpuRenderer(2), W, H, logged::add);
+    }
+    figure.show(image, FigureState.ImageLink.NONE);
+    return image;
+  }
+
+  /** The frame of a state drawn with the preview as it is and every brick it needs loaded. */
+  private static Frame everyBrickLoaded(FigureState s, MultiResolutionImage image)
+      throws IOException {
+    Scene scene = Scene.of(s, W, H);
+    BrickSelection sel = BrickSelection.select(scene, image.grid(), 10_000);
+    List<Brick> bricks = new ArrayList<>();
+    for (BrickKey k : sel.keys()) {
+      if (k.level() < image.grid().levels() - 1) {
+        bricks.add(image.cache().load(k));
+      }
+    }
+    Scene full = scene.withBricks(new BrickView(image.grid(), bricks, sel.samplingLevel(), true));
+    try (CpuRenderer cpu = new CpuRenderer(2)) {
+      return Overlays.draw(cpu.render(full), s);
+    }
+  }
+
+  @Test
+  void framesAreIncompleteWhileThePreviewFillsAndTheCompleteOneFollows() throws Exception {
+    FillGate gate = new FillGate(singleLevel("filling" + TITLES.incrementAndGet()));
+    MultiResolutionImage image = show(gate);
+    figure.model().update(s -> s.withView(s.view().withZoom(0.5)));
+    assertTrue(gate.reading.await(30, TimeUnit.SECONDS), "the fill reads behind the open");
+    assertFalse(figure.drawComplete(300), "the whole image samples the unfilled preview");
+    figure.setCaptureTimeout(1_000);
+    Capture early = figure.screenCap();
+    assertFalse(early.complete(), "a capture meanwhile says it is incomplete");
+    figure.setCaptureTimeout(Figure.CAPTURE_TIMEOUT_MS);
+    gate.permits.release(1_000_000);
+    assertTrue(figure.drawComplete(30_000), "drawn again, complete, once the preview filled");
+    assertTrue(image.previewFilled());
+    Capture done = figure.screenCap();
+    assertTrue(done.complete());
+    assertArrayEquals(everyBrickLoaded(figure.state(), image).rgb(), done.frame().rgb());
+    assertTrue(
+        done.frame().countDifferentFrom(done.frame().pixel(0, 0)) > W * H / 50,
+        "the filled frame shows the image");
+  }
+
+  @Test
+  void aCloseUpOfLevelZeroDoesNotWaitForThePreview() throws Exception {
+    FillGate gate = new FillGate(singleLevel("closeup" + TITLES.incrementAndGet()));
+    MultiResolutionImage image = show(gate);
+    assertTrue(gate.reading.await(30, TimeUnit.SECONDS));
+    figure.model().update(s -> s.withView(s.view().withLevel(0).withZoom(0.9)));
+    assertTrue(figure.drawComplete(30_000), "level-0 bricks load while the fill is held");
+    assertFalse(image.previewFilled());
+    // A pick reads level 0 meanwhile, as the frame draws it.
+    PickResult p = figure.pick(W / 2.0, H / 2.0);
+    assertTrue(p.inside());
+    assertNull(p.failed());
+    int[] v = p.voxel();
+    float[] want = new float[1];
+    gate.read(0, 0, 1, v, new int[] {1, 1, 1}, want);
+    assertEquals(want[0], p.raw()[1]);
+    gate.permits.release(1_000_000);
+  }
+
+  @Test
+  void replacingTheImageStopsItsFill() throws Exception {
+    String title = "replaced" + TITLES.incrementAndGet();
+    FillGate gate = new FillGate(singleLevel(title));
+    show(gate);
+    assertTrue(gate.reading.await(30, TimeUnit.SECONDS), "every worker waits in a read");
+    FillGate next = new FillGate(singleLevel("next" + TITLES.incrementAndGet()));
+    show(next);
+    for (Thread t : Thread.getAllStackTraces().keySet()) {
+      if (t.getName().startsWith("leversc-preview-" + title + "-")) {
+        t.join(30_000);
+        assertFalse(t.isAlive(), t.getName() + " stopped");
+      }
+    }
+    int reads = gate.fillReads.get();
+    assertEquals(MultiResolutionImage.FILL_THREADS, reads, "one read each, then the close");
+    gate.permits.release(1_000);
+    assertEquals(reads, gate.fillReads.get(), "the replaced image's source is not read again");
+    next.permits.release(1_000_000);
+    assertTrue(figure.drawComplete(30_000), "the image that replaced it fills and completes");
+  }
+}
