@@ -243,25 +243,15 @@ public final class CpuRenderer implements Renderer {
    * colour lut_c(i_c) (the channel's colour for the solid map); label channels take no part.
    */
   private static void combine(RaySetup s, double[] intensity, double[] out) {
-    double r = 0;
-    double g = 0;
-    double b = 0;
-    double transparency = 1;
+    LayerSum.begin(out);
     for (int c = 0; c < s.channels; c++) {
       if (!s.intensity(c)) {
         continue;
       }
-      double ai = s.alpha[c] * intensity[c];
       double[] colour = s.lut[c].color(intensity[c], s.color[c]);
-      r += colour[0] * ai;
-      g += colour[1] * ai;
-      b += colour[2] * ai;
-      transparency *= 1 - ai;
+      LayerSum.add(out, colour[0], colour[1], colour[2], s.alpha[c] * intensity[c]);
     }
-    out[0] = Math.min(1, r);
-    out[1] = Math.min(1, g);
-    out[2] = Math.min(1, b);
-    out[3] = 1 - transparency;
+    LayerSum.end(out);
   }
 
   /** Composites a layer {C, A} (C premultiplied) in front of (true) or behind (false) acc. */

@@ -40,10 +40,7 @@ final class Labels {
    */
   void surfaces(CpuRenderer.Sampler sampler, Vec3 world, double[] layer) {
     sampler.nearestVoxel(world, s.halfExtents, q);
-    double r = 0;
-    double g = 0;
-    double b = 0;
-    double transparency = 1;
+    LayerSum.begin(layer);
     for (int c = 0; c < s.channels; c++) {
       if (!s.label(c)) {
         continue;
@@ -57,16 +54,14 @@ final class Labels {
         continue;
       }
       double shade = shade(sampler, c, v);
-      double a = s.alpha[c];
-      r += colors.component(v, 0) * shade * a;
-      g += colors.component(v, 1) * shade * a;
-      b += colors.component(v, 2) * shade * a;
-      transparency *= 1 - a;
+      LayerSum.add(
+          layer,
+          colors.component(v, 0) * shade,
+          colors.component(v, 1) * shade,
+          colors.component(v, 2) * shade,
+          s.alpha[c]);
     }
-    layer[0] = Math.min(1, r);
-    layer[1] = Math.min(1, g);
-    layer[2] = Math.min(1, b);
-    layer[3] = 1 - transparency;
+    LayerSum.end(layer);
   }
 
   /**
@@ -105,10 +100,7 @@ final class Labels {
       world.minus(s.labelOutlineY),
       world.plus(s.labelOutlineY)
     };
-    double r = 0;
-    double g = 0;
-    double b = 0;
-    double transparency = 1;
+    LayerSum.begin(layer);
     for (int c = 0; c < s.channels; c++) {
       if (!s.label(c)) {
         continue;
@@ -124,15 +116,13 @@ final class Labels {
         edge |= sampler.stored(c, n[0], n[1], n[2]) != v;
       }
       double shade = edge ? OUTLINE : 1;
-      double a = s.alpha[c];
-      r += colors.component(v, 0) * shade * a;
-      g += colors.component(v, 1) * shade * a;
-      b += colors.component(v, 2) * shade * a;
-      transparency *= 1 - a;
+      LayerSum.add(
+          layer,
+          colors.component(v, 0) * shade,
+          colors.component(v, 1) * shade,
+          colors.component(v, 2) * shade,
+          s.alpha[c]);
     }
-    layer[0] = Math.min(1, r);
-    layer[1] = Math.min(1, g);
-    layer[2] = Math.min(1, b);
-    layer[3] = 1 - transparency;
+    LayerSum.end(layer);
   }
 }
