@@ -50,6 +50,11 @@ public final class SampleNuclei implements VoxelSource {
     }
   }
 
+  /** The nuclei as {x, y, z, radius} in voxels, nucleus k having id k + 1 (tests). */
+  List<double[]> centres() {
+    return java.util.Collections.unmodifiableList(centres);
+  }
+
   /** The number of nuclei (ids 1…n). */
   public int nuclei() {
     return ids.length;
@@ -85,31 +90,56 @@ public final class SampleNuclei implements VoxelSource {
     return new double[] {0.5, 0.5, 1.0};
   }
 
+  /**
+   * How far, in radii, a nucleus is looked for around a voxel. Beyond it (a normalized squared
+   * distance d over 4) the interior's 200·exp(−1.5·d²) is below 1e-8, so a voxel there is the
+   * background's 10 to float precision and outside every label: only the nuclei whose box of this
+   * reach holds a voxel can decide its value.
+   */
+  private static final double REACH = 2;
+
   @Override
   public void readPlane(int t, int c, int z, float[] dest) {
-    for (int y = 0; y < ny; y++) {
-      for (int x = 0; x < nx; x++) {
-        int best = -1;
-        double bestD = Double.POSITIVE_INFINITY;
-        for (int k = 0; k < ids.length; k++) {
-          double[] p = centres.get(k);
+    // Per voxel of the plane the nucleus of least normalized distance (the first on ties), among
+    // those that reach it.
+    double[] bestD = new double[nx * ny];
+    int[] best = new int[nx * ny];
+    java.util.Arrays.fill(bestD, Double.POSITIVE_INFINITY);
+    java.util.Arrays.fill(best, -1);
+    for (int k = 0; k < ids.length; k++) {
+      double[] p = centres.get(k);
+      if (!BlobSpan.of(p[2], REACH * p[3] / 2, 1, nz).contains(z)) {
+        continue;
+      }
+      BlobSpan xs = BlobSpan.of(p[0], REACH * p[3], 1, nx);
+      BlobSpan ys = BlobSpan.of(p[1], REACH * p[3], 1, ny);
+      for (int y = ys.first(); y <= ys.last(); y++) {
+        for (int x = xs.first(); x <= xs.last(); x++) {
           double dx = (x - p[0]) / p[3];
           double dy = (y - p[1]) / p[3];
           double dz = (z - p[2]) * 2 / p[3];
           double d = dx * dx + dy * dy + dz * dz;
-          if (d < bestD) {
-            bestD = d;
-            best = k;
+          int i = x + nx * y;
+          if (d < bestD[i]) {
+            bestD[i] = d;
+            best[i] = k;
           }
         }
+      }
+    }
+    for (int y = 0; y < ny; y++) {
+      for (int x = 0; x < nx; x++) {
+        int i = x + nx * y;
         float v;
         if (c == 1) {
-          v = bestD < 1 ? ids[best] : 0;
+          v = bestD[i] < 1 ? ids[best[i]] : 0;
+        } else if (best[i] < 0) {
+          v = 10; // beyond every nucleus's reach
         } else {
-          double texture = 0.8 + 0.2 * Math.sin(0.9 * x + 0.5 * y + 1.3 * z + best);
-          v = (float) (10 + 200 * Math.exp(-bestD * bestD * 1.5) * texture);
+          double texture = 0.8 + 0.2 * Math.sin(0.9 * x + 0.5 * y + 1.3 * z + best[i]);
+          v = (float) (10 + 200 * Math.exp(-bestD[i] * bestD[i] * 1.5) * texture);
         }
-        dest[x + nx * y] = v;
+        dest[i] = v;
       }
     }
   }

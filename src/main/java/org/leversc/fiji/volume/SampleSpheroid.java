@@ -80,18 +80,15 @@ public final class SampleSpheroid implements VoxelSource {
       // G_σn ∗ G_σf = G_σ with σ² = σn² + σf²; ∇²G_σ = G_σ·(r²/σ⁴ − 3/σ²).
       double s2 = n.sigma * n.sigma + filterSigma * filterSigma;
       double reach = 4 * Math.sqrt(s2);
-      int x0 = Math.max(0, (int) Math.floor((n.x - reach) / voxelSize[0]));
-      int x1 = Math.min(sx - 1, (int) Math.ceil((n.x + reach) / voxelSize[0]));
-      int y0 = Math.max(0, (int) Math.floor((n.y - reach) / voxelSize[1]));
-      int y1 = Math.min(sy - 1, (int) Math.ceil((n.y + reach) / voxelSize[1]));
-      int z0 = Math.max(0, (int) Math.floor((n.z - reach) / voxelSize[2]));
-      int z1 = Math.min(sz - 1, (int) Math.ceil((n.z + reach) / voxelSize[2]));
-      for (int z = z0; z <= z1; z++) {
+      BlobSpan xs = BlobSpan.of(n.x, reach, voxelSize[0], sx);
+      BlobSpan ys = BlobSpan.of(n.y, reach, voxelSize[1], sy);
+      BlobSpan zs = BlobSpan.of(n.z, reach, voxelSize[2], sz);
+      for (int z = zs.first(); z <= zs.last(); z++) {
         double dz = (z + 0.5) * voxelSize[2] - n.z;
-        for (int y = y0; y <= y1; y++) {
+        for (int y = ys.first(); y <= ys.last(); y++) {
           double dy = (y + 0.5) * voxelSize[1] - n.y;
           int row = sx * (y + sy * z);
-          for (int x = x0; x <= x1; x++) {
+          for (int x = xs.first(); x <= xs.last(); x++) {
             double dx = (x + 0.5) * voxelSize[0] - n.x;
             double r2 = dx * dx + dy * dy + dz * dz;
             double g = Math.exp(-r2 / (2 * s2));
