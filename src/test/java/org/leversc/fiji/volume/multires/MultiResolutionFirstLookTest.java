@@ -60,6 +60,43 @@ class MultiResolutionFirstLookTest {
   }
 
   @Test
+  void anImageWhosePreviewFillsLaterGetsTheSameLevelsAndNearlyTheSameOpacity() throws Exception {
+    int[] d = {128, 128, 64};
+    float[] level0 = TestPyramids.blobs(d, 1, 1, 9, true)[0];
+    PreviewLimits limits = new PreviewLimits(32, 1L << 30, 16, 0);
+    InMemoryLevels pyramid =
+        InMemoryLevels.pyramid(
+            "read", d, new double[] {1, 1, 1}, 1, 1, new float[][] {level0}, 3, true, null);
+    InMemoryLevels single =
+        new InMemoryLevels(
+            "lazy",
+            new int[][] {d},
+            new double[][] {{1, 1, 1}},
+            1,
+            1,
+            new float[][][] {{level0}},
+            true,
+            null);
+    try (MultiResolutionImage read = MultiResolutionImage.open(pyramid, BUDGETS, limits);
+        MultiResolutionImage lazy = MultiResolutionImage.open(single, BUDGETS, limits)) {
+      assertTrue(read.previewFilled(), "the pyramid's coarsest is read at open");
+      assertTrue(lazy.awaitPreviewFilled(30_000), "the single level's preview is derived");
+      ChannelInfo a = read.volume().channelInfo().get(0);
+      ChannelInfo b = lazy.volume().channelInfo().get(0);
+      assertEquals(a.max(), b.max());
+      assertEquals(raw(a, a.dark()), raw(b, b.dark()), 1e-9, "dark from the same sample");
+      assertEquals(raw(a, a.bright()), raw(b, b.bright()), 1e-9, "bright from the same sample");
+      assertTrue(a.alpha() < 0.5, "the blobs fill rays: " + a.alpha());
+      double ratio = b.alpha() / a.alpha();
+      assertTrue(ratio > 0.8 && ratio < 1.25, "alpha " + b.alpha() + " against " + a.alpha());
+    }
+  }
+
+  private static double raw(ChannelInfo c, double normalized) {
+    return c.min() + normalized * (c.max() - c.min());
+  }
+
+  @Test
   void levelsTheMetadataGivesAreKept() throws IOException {
     int[] d = {64, 64, 32};
     SourceChannel given = new SourceChannel("a", new double[] {0, 1, 0}, 0, 255, 10, 100);
