@@ -507,7 +507,37 @@ public final class FigureWindow extends JFrame {
         channels.add(p);
         sidebar.add(p);
       }
+      redrawHistogramsWhenFilled(v);
     }
     sidebar.revalidate();
+  }
+
+  /**
+   * Where {@code v} is a multiresolution preview still filling in the background, draws its
+   * histograms again once it is full (they were counted over what was read so far).
+   */
+  private void redrawHistogramsWhenFilled(Volume v) {
+    org.leversc.fiji.volume.multires.MultiResolutionImage image = figure.multiResolution();
+    if (image == null || image.volume() != v || image.previewFilled()) {
+      return;
+    }
+    Runnable[] hear = new Runnable[1];
+    hear[0] =
+        () -> {
+          if (!image.previewFilled()) {
+            return;
+          }
+          image.removePreviewListener(hear[0]);
+          SwingUtilities.invokeLater(
+              () -> {
+                if (shownVolume == v) {
+                  for (ChannelPanel p : channels) {
+                    p.histogram(v, figure.state().view().time());
+                  }
+                }
+              });
+        };
+    image.addPreviewListener(hear[0]);
+    hear[0].run(); // it may have filled before the listener was added
   }
 }

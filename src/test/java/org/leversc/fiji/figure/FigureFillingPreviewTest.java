@@ -141,9 +141,10 @@ class FigureFillingPreviewTest {
   void framesAreIncompleteWhileThePreviewFillsAndTheCompleteOneFollows() throws Exception {
     FillGate gate = new FillGate(singleLevel("filling" + TITLES.incrementAndGet()));
     MultiResolutionImage image = show(gate);
-    figure.model().update(s -> s.withView(s.view().withZoom(0.5)));
+    // The coarsest level fixed: every brick the frame samples is the preview's.
+    figure.model().update(s -> s.withView(s.view().withLevel(1).withZoom(0.5)));
     assertTrue(gate.reading.await(30, TimeUnit.SECONDS), "the fill reads behind the open");
-    assertFalse(figure.drawComplete(300), "the whole image samples the unfilled preview");
+    assertFalse(figure.drawComplete(300), "the frame samples the unfilled preview");
     figure.setCaptureTimeout(1_000);
     Capture early = figure.screenCap();
     assertFalse(early.complete(), "a capture meanwhile says it is incomplete");

@@ -271,11 +271,13 @@ final class PreviewFill {
       lastStep = System.nanoTime();
       if (shown.cardinality() == total) {
         complete = true;
-        full.countDown();
       }
     }
     for (Runnable r : listeners) {
       r.run();
+    }
+    if (complete) {
+      full.countDown(); // after the listeners: who waits for the fill finds them told
     }
   }
 
