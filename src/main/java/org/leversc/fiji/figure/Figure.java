@@ -164,6 +164,15 @@ public final class Figure implements AutoCloseable {
     return image == null ? null : image.errorSummary();
   }
 
+  /**
+   * For {@code /info}: the share of the in-core preview of the multiresolution image a state shows
+   * that is filled, 0…1 (1 once full, where it was read at open, or for an in-core image).
+   */
+  public double previewFilled(FigureState s) {
+    MultiResolutionImage image = multiResolution(s);
+    return image == null ? 1 : image.previewFraction();
+  }
+
   /** Forgets the image shown through a volume; returns it, or null where none was. */
   private MultiResolutionImage release(Volume v) {
     if (v == null) {

@@ -325,12 +325,14 @@ public final class FigureServer implements AutoCloseable {
 
   /**
    * The {@code /info} image of the image a state shows: for a multiresolution image also {@code
-   * OutOfCore} and, where bricks could not be read, {@code Errors} saying which.
+   * OutOfCore}, {@code PreviewFilled} and, where bricks could not be read, {@code Errors} saying
+   * which.
    */
   static ObjectNode imageInfo(Figure figure, FigureState s) {
     ObjectNode image = imageInfo(s.volume(), ImageLevels.of(s));
     if (s.isMultiResolution()) {
       image.put("OutOfCore", true);
+      image.put("PreviewFilled", figure.previewFilled(s)); // < 1 while it fills behind
       String errors = figure.brickErrors(s); // a corrupt or unreadable chunk
       if (errors != null) {
         image.put("Errors", errors);

@@ -150,6 +150,8 @@ class UndrawableStatesTest {
     assertEquals(200, info.status(), info.text());
     assertEquals(
         "[2048,2048,2048]", ServerFixture.json(info).get("image").get("Dimensions").toString());
+    double filled = ServerFixture.json(info).get("image").get("PreviewFilled").asDouble();
+    assertTrue(filled >= 0 && filled < 1, "the preview fills behind: " + filled);
     // 2³³ voxels to average: the preview is still filling, and the frames say so.
     RawHttp.Response done = RawHttp.get(port, "/drawComplete");
     assertEquals(200, done.status(), done.text());
