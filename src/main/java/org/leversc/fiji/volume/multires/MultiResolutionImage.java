@@ -20,14 +20,17 @@ import org.leversc.fiji.volume.cache.LoaderCache;
  * in-core {@link Volume} built from the coarsest level, and the RAM brick cache that loads finer
  * bricks in the background under the same 16-bit mapping as that volume.
  *
- * <p>The volume holds the coarsest level in full, all channels and time points, at 16 bits; its
- * {@link Volume#sourceGeometry()} is level 0's grid, so every coordinate shown, reported and picked
- * is a level-0 voxel, and its stored grid spans the same world box (voxel size level 0's box over
- * the coarsest dims, which is the coarsest level's own voxel size wherever level 0's sides are
+ * <p>The volume holds the coarsest level in full, all channels and time points, at 16 bits: read at
+ * open where the source has that level, else filled in the background ({@link PreviewFill}, {@link
+ * #previewFilled()}) while frames that sample what is not filled yet are previews. Its {@link
+ * Volume#sourceGeometry()} is level 0's grid, so every coordinate shown, reported and picked is a
+ * level-0 voxel, and its stored grid spans the same world box (voxel size level 0's box over the
+ * coarsest dims, which is the coarsest level's own voxel size wherever level 0's sides are
  * multiples of the factor). Each channel's range is the metadata's {@code window.min/max} where
- * both are given, else the min and max over the coarsest level (all time points); finer values
- * outside it are clamped. Initial dark/bright are {@code window.start/end} normalized, else 0 and
- * 1; names and colours the metadata's, else the in-core loader's defaults.
+ * both are given, else the min and max over the coarsest level (all time points) and a level-0
+ * sample (the sample's alone where the preview fills later); values outside it are clamped. Initial
+ * dark/bright are {@code window.start/end} normalized, else 0 and 1; names and colours the
+ * metadata's, else the in-core loader's defaults.
  */
 public final class MultiResolutionImage implements AutoCloseable {
 
