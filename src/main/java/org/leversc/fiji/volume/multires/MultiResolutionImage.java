@@ -736,13 +736,15 @@ public final class MultiResolutionImage implements AutoCloseable {
     List<LoaderCache.Failure<BrickKey>> f = cache.errors();
     String preview = fill == null ? null : fill.failureSummary();
     if (f.isEmpty()) {
-      return preview == null ? null : "In the preview, " + preview;
+      return preview == null
+          ? null
+          : Character.toUpperCase(preview.charAt(0)) + preview.substring(1);
     }
     String bricks =
         f.size() == 1
             ? "A brick failed to load: " + f.get(0).message()
             : f.size() + " bricks failed to load; the first: " + f.get(0).message();
-    return preview == null ? bricks : bricks + "; in the preview, " + preview;
+    return preview == null ? bricks : bricks + "; " + preview;
   }
 
   /** Stops the preview's fill and the loaders (waiting for neither) and closes the source. */

@@ -20,7 +20,8 @@ import org.leversc.fiji.volume.Volume;
  * <p>A unit read is shown to the renderers in steps at most every {@link
  * PreviewLimits#publishMillis()}: its time point's arrays get a new identity ({@link
  * Volume#contentChanged}) before {@link #ready} says so, so a frame that counts on a unit draws it.
- * A unit whose read fails is settled with what it read (the error is kept for {@code /info});
+ * A unit whose read fails is read once more after the others (a read may fail for a moment), and
+ * where it fails again it is settled with what it read (the error is kept for {@code /info});
  * {@link #close} stops the workers between two slabs.
  */
 final class PreviewFill {
@@ -48,6 +49,8 @@ final class PreviewFill {
   private final BitSet taken = new BitSet(); // handed to a worker
   private final BitSet read = new BitSet(); // read (or failed) since the last step shown
   private final BitSet shown = new BitSet(); // shown to the renderers
+  private final BitSet retried = new BitSet(); // failed once, read again after the others
+  private final java.util.ArrayDeque<Integer> retry = new java.util.ArrayDeque<>();
   private int cursor;
   private int running;
   private long lastStep;
@@ -207,6 +210,9 @@ final class PreviewFill {
           if (cancelled) {
             return;
           }
+          if (again(u)) {
+            continue;
+          }
           failed(u, e);
         }
         if (cancelled) {
@@ -235,11 +241,31 @@ final class PreviewFill {
       }
     }
     cursor = taken.nextClearBit(cursor);
-    if (cursor >= total) {
-      return -1;
+    if (cursor < total) {
+      taken.set(cursor);
+      return cursor;
     }
-    taken.set(cursor);
-    return cursor;
+    for (Integer u = retry.poll(); u != null; u = retry.poll()) {
+      if (!taken.get(u)) { // a frame may have wanted it first
+        taken.set(u);
+        return u;
+      }
+    }
+    return -1;
+  }
+
+  /**
+   * Whether a unit whose read failed goes back to be read once more after the others (a read may
+   * fail for a moment: a connection dropped); false where it failed before.
+   */
+  private synchronized boolean again(int u) {
+    if (retried.get(u)) {
+      return false;
+    }
+    retried.set(u);
+    taken.clear(u);
+    retry.add(u);
+    return true;
   }
 
   /** Marks a unit read; whether a step is due. */

@@ -140,6 +140,50 @@ class LazyPreviewTest {
     assertFalse(img.previewFilled());
   }
 
+  /** A source whose level-0 reads of boxes at x = 0 fail: every time, or only the first time. */
+  static final class Failing extends ForwardingSource {
+    final boolean once;
+    final java.util.Set<String> failed = java.util.concurrent.ConcurrentHashMap.newKeySet();
+
+    Failing(MultiResolutionSource inner, boolean once) {
+      super(inner);
+      this.once = once;
+    }
+
+    @Override
+    public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
+        throws IOException {
+      boolean sample = size[0] == 32 && size[1] == 32 && size[2] == 32;
+      String box = time + "/" + channel + "/" + java.util.Arrays.toString(min);
+      if (!sample && level == 0 && min[0] == 0 && (failed.add(box) || !once)) {
+        throw new IOException("chunk " + box + " of level 0 cannot be decoded (test)");
+      }
+      inner.read(level, time, channel, min, size, out);
+    }
+  }
+
+  @Test
+  void aReadThatFailsOnceIsReadAgainAndOneThatKeepsFailingIsReported() throws Exception {
+    try (MultiResolutionImage img =
+        MultiResolutionImage.open(new Failing(singleLevel(1, 1), true), BUDGETS, LIMITS)) {
+      assertTrue(img.awaitPreviewFilled(30_000));
+      assertEquals(null, img.errorSummary(), "read again, and then it was read");
+      Volume v = img.volume();
+      DownsampledLevels derived = new DownsampledLevels(singleLevel(1, 1), 1);
+      float[] want = new float[64 * 64 * 32];
+      derived.read(1, 0, 0, new int[3], new int[] {64, 64, 32}, want);
+      DoubleToIntFunction store = StoredVolumes.storing(v.channelInfo().get(0));
+      int at = 5 + 64 * (6 + 64 * 7); // in a unit at x = 0
+      assertEquals(store.applyAsInt(want[at]), v.raw(0, 0, at));
+    }
+    try (MultiResolutionImage img =
+        MultiResolutionImage.open(new Failing(singleLevel(1, 1), false), BUDGETS, LIMITS)) {
+      assertTrue(img.awaitPreviewFilled(30_000), "a part that cannot be read is settled");
+      String e = img.errorSummary();
+      assertTrue(e != null && e.contains("preview") && e.contains("cannot be decoded"), e);
+    }
+  }
+
   @Test
   void aPreviewThatCannotBeDerivedInBoundedTimeIsRefusedNamingTheSizes() {
     PreviewLimits few = new PreviewLimits(64, 1L << 19, 16, 0);
