@@ -60,8 +60,9 @@ public interface MultiResolutionShower {
       }
       try {
         // A bound that refuses the whole image (a URL open's byte budget) may have been met by
-        // a read the first look tolerated: refuse it before it replaces what is shown.
-        source.verifyOpen();
+        // a read the first look tolerated: refuse it before it replaces what is shown. Past
+        // here the reads are the image being viewed.
+        source.finishOpen();
       } catch (IOException e) {
         image.close();
         throw new IllegalArgumentException(e.getMessage(), e);

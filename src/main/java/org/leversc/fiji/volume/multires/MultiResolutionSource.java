@@ -120,11 +120,13 @@ public interface MultiResolutionSource extends AutoCloseable {
   default void close() {}
 
   /**
-   * Throws where what reading this source has cost so far refuses the whole image (an http store
-   * past its open's byte budget), though each read that failed was tolerated (a box of the level-0
-   * sample left out). Asked just before an image is shown; does nothing by default.
+   * Ends the open: called once the image is read and just before it is shown. Throws where what
+   * reading it has cost refuses the whole image (an http store past its open's byte budget), though
+   * each read that failed was tolerated (a box of the level-0 sample left out); otherwise the
+   * open's bounds end here, and the reads of the image being viewed are bounded per read only. Does
+   * nothing by default.
    *
    * @throws IOException saying which bound refuses it
    */
-  default void verifyOpen() throws IOException {}
+  default void finishOpen() throws IOException {}
 }

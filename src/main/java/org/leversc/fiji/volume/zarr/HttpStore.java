@@ -381,10 +381,15 @@ public final class HttpStore implements ZarrStore {
     }
   }
 
-  /** Throws where the open this store serves may fetch no more (past its {@link FetchBudget}). */
+  /**
+   * Throws where the open this store serves went past its {@link FetchBudget}; else releases the
+   * budget before the image is shown, so that the first frame's brick reads never count against it.
+   */
   @Override
-  public void verifyOpen() throws IOException {
-    access.budget().check(null);
+  public void finishOpen() throws IOException {
+    FetchBudget budget = access.budget();
+    budget.check(null);
+    budget.release();
   }
 
   @Override

@@ -400,10 +400,10 @@ public final class OmeZarrSource implements MultiResolutionSource {
     store.close();
   }
 
-  /** The store's verdict: an http store past its open's {@link FetchBudget} refuses the image. */
+  /** The store's: an http store past its open's {@link FetchBudget} refuses the image. */
   @Override
-  public void verifyOpen() throws IOException {
-    store.verifyOpen();
+  public void finishOpen() throws IOException {
+    store.finishOpen();
   }
 
   @Override

@@ -74,10 +74,12 @@ public interface ZarrStore extends AutoCloseable {
   }
 
   /**
-   * Throws where what the open of this store has fetched so far refuses it (an http store past its
-   * {@link FetchBudget}); does nothing by default.
+   * Ends the open of this store (see {@link
+   * org.leversc.fiji.volume.multires.MultiResolutionSource#finishOpen()}): throws where what it
+   * fetched refuses it (an http store past its {@link FetchBudget}), else releases the open's
+   * bounds. Does nothing by default.
    */
-  default void verifyOpen() throws IOException {}
+  default void finishOpen() throws IOException {}
 
   /** Releases connections; does nothing by default. */
   @Override

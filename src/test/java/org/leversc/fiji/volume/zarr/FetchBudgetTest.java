@@ -84,14 +84,14 @@ class FetchBudgetTest {
           e.getMessage().contains("budget of 25000 bytes (the flag changes it)"), e.getMessage());
       int sent = requests.get();
       assertThrows(FetchBudget.Exceeded.class, () -> store.get("d"));
-      assertThrows(FetchBudget.Exceeded.class, store::verifyOpen);
+      assertThrows(FetchBudget.Exceeded.class, store::finishOpen);
       assertEquals(sent, requests.get(), "a request was sent past the budget");
       // Released (the image is shown): reads are bounded per request only.
       budget.release();
       for (int i = 0; i < 5; i++) {
         assertEquals(10_000, store.get("v" + i).length);
       }
-      store.verifyOpen();
+      store.finishOpen();
     }
   }
 
