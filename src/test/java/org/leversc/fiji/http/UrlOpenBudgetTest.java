@@ -176,6 +176,20 @@ class UrlOpenBudgetTest {
   }
 
   @Test
+  void metadataThatTogetherExceedsTheBudgetRefusesTheOpen() throws IOException {
+    start(BUDGET);
+    showGood();
+    // Two metadata files of 60 KiB each (JSON padded with spaces): each far below the 16 MiB a
+    // metadata file may hold, together past the budget before any chunk is read.
+    Path p = dir.resolve("padded.zarr");
+    pyramid(p);
+    for (Path f : List.of(p.resolve(".zattrs"), p.resolve("0").resolve(".zarray"))) {
+      Files.writeString(f, Files.readString(f) + " ".repeat(60 << 10));
+    }
+    assertRefusedForTheBudgetAndKept(open(url("padded.zarr")));
+  }
+
+  @Test
   void anOpenWithinTheBudgetIsShown() throws IOException {
     start(1 << 20);
     pyramid(dir.resolve("pyramid.zarr"));
