@@ -32,11 +32,12 @@ import org.eclipse.jetty.util.thread.ScheduledExecutorScheduler;
  * <p>Every request is bounded: the connection must open within the limits' connect timeout and the
  * whole answer, body included, arrive within the read timeout (a server that trickles bytes is cut
  * off); a body is refused as soon as it grows past the bytes the caller takes (declared or not), so
- * a server sending endless data costs no more than that; all the requests of one open together take
- * no more than the access's {@link FetchBudget}. Redirects are followed by hand, at most {@link
- * #MAX_REDIRECTS}, each checked against the store's {@link ZarrAccess} before it is asked for, as
- * the base URL was. Bodies are taken as sent (no transparent decompression, which would let a small
- * answer inflate past every bound).
+ * a server sending endless data costs no more than that (its headers at most {@link
+ * #MAX_HEADER_BYTES}); all the requests of one open together take no more than the access's {@link
+ * FetchBudget}. Redirects are followed by hand, at most {@link #MAX_REDIRECTS}, each checked
+ * against the store's {@link ZarrAccess} before it is asked for, as the base URL was. Bodies are
+ * taken as sent (no transparent decompression, which would let a small answer inflate past every
+ * bound).
  *
  * <p>Connections go only where the access allows: a host is looked up once per connection and the
  * connection goes to exactly the addresses checked ({@link CheckedAddresses}), so a name cannot
@@ -47,6 +48,9 @@ public final class HttpStore implements ZarrStore {
 
   /** How many redirects one request may follow. */
   static final int MAX_REDIRECTS = 5;
+
+  /** The most an answer's status line and headers may take. */
+  static final int MAX_HEADER_BYTES = 64 << 10;
 
   /** How much of an answer that is neither 200 nor 206 is taken (and dropped) at most. */
   private static final int MAX_OTHER_BODY = 64 << 10;
@@ -111,6 +115,9 @@ public final class HttpStore implements ZarrStore {
     c.setIdleTimeout(30_000);
     c.setFollowRedirects(false);
     c.getContentDecoderFactories().clear();
+    // Jetty's client takes headers without limit by default: a server sending endless headers
+    // would grow the heap until the read timeout.
+    c.setMaxResponseHeadersSize(MAX_HEADER_BYTES);
     c.setUserAgentField(new HttpField(HttpHeader.USER_AGENT, "leversc-fiji"));
     c.setMaxConnectionsPerDestination(16);
     try {

@@ -209,4 +209,35 @@ class HostileStoreReadsTest {
     IOException followed = refused(() -> OmeZarrSource.open(url, quick(u -> true)).close());
     assertTrue(elsewhere.get() > 0, followed.getMessage());
   }
+
+  @Test
+  void aServerThatSendsEndlessHeadersIsCutOffAtTheHeaderLimit() throws Exception {
+    try (java.net.ServerSocket listener =
+        new java.net.ServerSocket(0, 1, InetAddress.getLoopbackAddress())) {
+      Thread answering =
+          new Thread(
+              () -> {
+                try (java.net.Socket s = listener.accept()) {
+                  OutputStream out = s.getOutputStream();
+                  out.write("HTTP/1.1 200 OK\r\n".getBytes());
+                  byte[] line = ("X-Padding: " + "a".repeat(1000) + "\r\n").getBytes();
+                  while (stop.getCount() > 0) {
+                    out.write(line); // headers that never end
+                  }
+                } catch (IOException e) {
+                  // the reader hung up
+                }
+              });
+      answering.setDaemon(true);
+      answering.start();
+      String url = "http://127.0.0.1:" + listener.getLocalPort() + "/img.zarr";
+      ZarrLimits slow =
+          ZarrLimits.DEFAULT.withTimeouts(Duration.ofSeconds(5), Duration.ofSeconds(60));
+      long t0 = System.nanoTime();
+      IOException e = refused(() -> OmeZarrSource.open(url, ZarrAccess.unrestricted(slow)).close());
+      long ms = (System.nanoTime() - t0) / 1_000_000;
+      assertTrue(ms < 20_000, "cut off only after " + ms + " ms: " + e.getMessage());
+      assertTrue(e.getMessage().contains(url), e.getMessage());
+    }
+  }
 }
