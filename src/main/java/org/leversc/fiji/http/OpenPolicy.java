@@ -39,8 +39,17 @@ import org.leversc.fiji.volume.zarr.ZarrLimits;
 public record OpenPolicy(
     List<Path> roots, boolean urls, List<String> urlPrefixes, long urlOpenBytes) {
 
-  /** What one open of a URL may fetch unless told otherwise: 2 GiB. */
-  public static final long DEFAULT_URL_OPEN_BYTES = 2L << 30;
+  /**
+   * What one open of a URL may fetch unless told otherwise: 2 GiB (the system property {@code
+   * leversc.openUrlBytes} changes it, e.g. for Fiji, whose settings have no field for it; a value
+   * that is not a positive number of bytes is ignored).
+   */
+  public static final long DEFAULT_URL_OPEN_BYTES = defaultUrlOpenBytes();
+
+  private static long defaultUrlOpenBytes() {
+    long v = Long.getLong("leversc.openUrlBytes", 2L << 30);
+    return v >= 1 ? v : 2L << 30;
+  }
 
   /** Nothing may be opened by path or URL. */
   public static final OpenPolicy NONE = new OpenPolicy(List.of(), false);
