@@ -884,7 +884,7 @@ public final class Benchmarks {
    * shows it (window, GL context, shader compilation, texture upload and brick maxima included).
    */
   /**
-   * The preview rate while the user drags: the sample at 800×600 with previews at half resolution,
+   * The preview rate while the user drags: the sample at 800×600 with previews sized by the budget,
    * one small rotation after another, each waited for until its preview is delivered, with the
    * scale bar and axes drawn and without them.
    */
