@@ -9,6 +9,7 @@ import java.util.function.BooleanSupplier;
 import java.util.function.Consumer;
 import java.util.function.Supplier;
 import org.leversc.fiji.params.FigureState;
+import org.leversc.fiji.render.DrawingUnavailableException;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.FrameControl;
 import org.leversc.fiji.render.Overlays;
@@ -346,7 +347,10 @@ final class RenderQueue {
           return new Capture(d.frame().copy(), d.complete());
         }
         if (failures > failedBefore) { // a draw made for this call failed
-          throw new IllegalStateException("drawing failed: " + failure.getMessage(), failure);
+          String why = "drawing failed: " + failure.getMessage();
+          throw failure instanceof DrawingUnavailableException
+              ? new DrawingUnavailableException(why, failure)
+              : new IllegalStateException(why, failure);
         }
         requireOpen();
         if (d == null || d.version() < wanted) {
@@ -842,7 +846,7 @@ final class RenderQueue {
       return new IllegalStateException("cannot draw: " + e, e);
     }
     String problem = Renderers.displayProblem();
-    return new IllegalStateException(
+    return new DrawingUnavailableException(
         "cannot draw: the display cannot be reached ("
             + (problem != null ? problem + "; " : "")
             + what

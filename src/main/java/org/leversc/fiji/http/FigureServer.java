@@ -26,6 +26,7 @@ import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.params.ImageLevels;
 import org.leversc.fiji.params.InvalidParameterException;
 import org.leversc.fiji.params.ParamsJson;
+import org.leversc.fiji.render.DrawingUnavailableException;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.volume.ChannelInfo;
 import org.leversc.fiji.volume.Volume;
@@ -198,6 +199,15 @@ public final class FigureServer implements AutoCloseable {
         (e, ctx) -> {
           ctx.header("Retry-After", "1");
           error(ctx, 503, e.getMessage());
+        });
+    app.exception(
+        DrawingUnavailableException.class,
+        (e, ctx) -> {
+          // The machine's, not the request's: no Retry-After (waiting a second does not bring a
+          // display back); the message names the cause and what to do.
+          System.err.println(
+              "figure " + figure.number() + ": " + ctx.path() + ": " + e.getMessage());
+          unavailable(ctx, e.getMessage());
         });
     app.exception(
         HttpResponseException.class, (e, ctx) -> error(ctx, e.getStatus(), e.getMessage()));
@@ -579,6 +589,13 @@ public final class FigureServer implements AutoCloseable {
       return;
     }
     ctx.result(o.toString());
+  }
+
+  /** 503 for what this machine cannot do now (drawing), unlike busy: no retry hint, kept open. */
+  private static void unavailable(Context ctx, String message) {
+    ObjectNode o = ParamsJson.object();
+    o.put("error", message);
+    ctx.status(503).contentType("application/json").result(o.toString());
   }
 
   private static void errorIfEmpty(Context ctx, String message) {

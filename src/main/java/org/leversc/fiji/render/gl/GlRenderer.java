@@ -247,8 +247,14 @@ public final class GlRenderer implements Renderer {
     if (closed) {
       throw new IllegalStateException("renderer is closed");
     }
-    if (context.makeCurrent() == GLContext.CONTEXT_NOT_CURRENT) {
-      throw new IllegalStateException("cannot make the GL context current");
+    int current;
+    try {
+      current = context.makeCurrent();
+    } catch (GLException e) { // the display or the driver went away under the context
+      throw new GlUnavailableException("cannot make the GL context current: " + e, e);
+    }
+    if (current == GLContext.CONTEXT_NOT_CURRENT) {
+      throw new GlUnavailableException("cannot make the GL context current", null);
     }
     try {
       work.run(context.getGL().getGL3());

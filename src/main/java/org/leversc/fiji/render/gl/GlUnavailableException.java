@@ -1,7 +1,9 @@
 package org.leversc.fiji.render.gl;
 
-/** No usable OpenGL: no display, no driver, or no 3.3 core profile. */
-public final class GlUnavailableException extends RuntimeException {
+import org.leversc.fiji.render.DrawingUnavailableException;
+
+/** No usable OpenGL: no display, no driver, no 3.3 core profile, or a context that was lost. */
+public final class GlUnavailableException extends DrawingUnavailableException {
 
   public GlUnavailableException(String message, Throwable cause) {
     super(message, cause);
