@@ -106,7 +106,7 @@ final class BrickPlanner {
       }
     }
     BrickView view = new BrickView(image.grid(), loaded, level, complete);
-    return new BrickPlan(view, waiting, gpu, image.budgets().uploadBytes());
+    return new BrickPlan(view, gpu, image.budgets().uploadBytes());
   }
 
   /** Whether a scene's plan has everything it needs: always for an in-core image. */

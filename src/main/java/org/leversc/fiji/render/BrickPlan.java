@@ -6,10 +6,10 @@ import org.leversc.fiji.volume.multires.BrickView;
 /**
  * Everything one frame of a multiresolution image needs to know about its bricks, planned once (by
  * the figure's brick planner) and read by both renderers: the bricks drawn ({@link BrickView}), the
- * page table both renderers look samples up in ({@link BrickPages}, built once per plan), how many
- * bricks the frame still waits for, and the GPU budgets: the bytes the renderer's brick pool may
- * hold, and the bytes of bricks it may upload for this one frame (what does not fit is drawn from
- * the in-core volume, the frame says so, and the next frame goes on).
+ * page table both renderers look samples up in ({@link BrickPages}, built once per plan), and the
+ * GPU budgets: the bytes the renderer's brick pool may hold, and the bytes of bricks it may upload
+ * for this one frame (what does not fit is drawn from the in-core volume, the frame says so, and
+ * the next frame goes on).
  *
  * <p>Bricks are counted in bytes with the one formula, {@link BrickGrid#brickBytes}: the
  * selection's cap, the GPU pool's slots and its per-frame upload count all use it.
@@ -25,7 +25,6 @@ public final class BrickPlan {
       org.leversc.fiji.volume.multires.CacheBudgets.DEFAULT_UPLOAD_BYTES;
 
   private final BrickView view;
-  private final int waiting;
   private final long gpuBytes;
   private final long uploadBytes;
   private BrickPages pages; // built on first use, once
@@ -33,26 +32,25 @@ public final class BrickPlan {
   private volatile int deferred;
 
   /**
-   * @param view the bricks drawn
-   * @param waiting bricks the frame needs that are not loaded yet (0 for a complete view)
+   * @param view the bricks drawn (whether the frame still waits for bricks is its {@link
+   *     BrickView#complete()})
    * @param gpuBytes bytes of bricks the GPU pool may hold, > 0
    * @param uploadBytes bytes of bricks a frame may upload, > 0 (at least one brick is always let
    *     through, so every frame makes progress)
    */
-  public BrickPlan(BrickView view, int waiting, long gpuBytes, long uploadBytes) {
+  public BrickPlan(BrickView view, long gpuBytes, long uploadBytes) {
     if (gpuBytes < 1 || uploadBytes < 1) {
       throw new IllegalArgumentException(
           "brick budgets must be positive, got gpu " + gpuBytes + ", upload " + uploadBytes);
     }
     this.view = java.util.Objects.requireNonNull(view, "view");
-    this.waiting = Math.max(0, waiting);
     this.gpuBytes = gpuBytes;
     this.uploadBytes = uploadBytes;
   }
 
   /** A plan of a view under the default budgets (tests and benchmarks). */
   public static BrickPlan of(BrickView view) {
-    return new BrickPlan(view, 0, DEFAULT_GPU_BYTES, DEFAULT_UPLOAD_BYTES);
+    return new BrickPlan(view, DEFAULT_GPU_BYTES, DEFAULT_UPLOAD_BYTES);
   }
 
   /**
@@ -71,11 +69,6 @@ public final class BrickPlan {
     return view;
   }
 
-  /** Bricks needed and not loaded yet. */
-  public int waiting() {
-    return waiting;
-  }
-
   /** Whether every brick the frame needs, at its chosen level, is drawn (or failed for good). */
   public boolean complete() {
     return view.complete();
@@ -91,7 +84,7 @@ public final class BrickPlan {
 
   /** This plan with other GPU budgets (tests, benchmarks). */
   public BrickPlan withBudgets(long gpu, long upload) {
-    return new BrickPlan(view, waiting, gpu, upload);
+    return new BrickPlan(view, gpu, upload);
   }
 
   /**
