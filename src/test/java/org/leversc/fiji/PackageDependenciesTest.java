@@ -104,6 +104,12 @@ class PackageDependenciesTest {
     assertEquals(Set.of(), Graph.of(MAIN).edges.getOrDefault("math", Set.of()));
   }
 
+  /** The root package (Version, DaemonThreads) is used by every layer, so it may use none. */
+  @Test
+  void theRootPackageDependsOnNoOtherPackage() throws IOException {
+    assertEquals(Set.of(), Graph.of(MAIN).edges.getOrDefault("(root)", Set.of()));
+  }
+
   /**
    * DEVELOPERS.md's table of packages says, per package, every package it uses; packages it does
    * not list use none.

@@ -10,6 +10,7 @@ import java.util.concurrent.ThreadPoolExecutor;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicReference;
 import java.util.function.Consumer;
+import org.leversc.fiji.DaemonThreads;
 import org.leversc.fiji.params.FigureModel;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.render.Frame;
@@ -120,11 +121,7 @@ public final class Figure implements AutoCloseable {
             10,
             TimeUnit.SECONDS,
             new LinkedBlockingQueue<>(),
-            r -> {
-              Thread t = new Thread(r, "figure " + number + "-image-closer");
-              t.setDaemon(true);
-              return t;
-            });
+            DaemonThreads.named("figure " + number + "-image-closer"));
     c.allowCoreThreadTimeOut(true); // no thread while there is nothing to close
     this.closer = c;
     model.addListener(
@@ -195,9 +192,7 @@ public final class Figure implements AutoCloseable {
       closer.execute(image::close);
     } catch (java.util.concurrent.RejectedExecutionException e) {
       // The figure closed meanwhile and closes what it holds itself.
-      Thread t = new Thread(image::close, "figure " + number + "-image-closer");
-      t.setDaemon(true);
-      t.start();
+      DaemonThreads.of(image::close, "figure " + number + "-image-closer").start();
     }
   }
 

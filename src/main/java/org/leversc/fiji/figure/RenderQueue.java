@@ -8,6 +8,7 @@ import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.function.BooleanSupplier;
 import java.util.function.Consumer;
 import java.util.function.Supplier;
+import org.leversc.fiji.DaemonThreads;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.render.DrawingUnavailableException;
 import org.leversc.fiji.render.Frame;
@@ -136,8 +137,7 @@ final class RenderQueue {
     this.target = target;
     this.planner = planner;
     this.log = log;
-    thread = new Thread(this::loop, name + "-render");
-    thread.setDaemon(true);
+    thread = DaemonThreads.of(this::loop, name + "-render");
   }
 
   void setPreviewScale(double scale) {

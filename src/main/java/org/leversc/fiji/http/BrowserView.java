@@ -17,6 +17,7 @@ import java.util.concurrent.Executors;
 import java.util.concurrent.ScheduledExecutorService;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
+import org.leversc.fiji.DaemonThreads;
 import org.leversc.fiji.figure.Capture;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.params.FigureModel;
@@ -51,12 +52,7 @@ final class BrowserView implements AutoCloseable {
   private final Set<SseClient> clients = new CopyOnWriteArraySet<>();
   private final AtomicBoolean pushScheduled = new AtomicBoolean();
   private final ScheduledExecutorService pusher =
-      Executors.newSingleThreadScheduledExecutor(
-          r -> {
-            Thread t = new Thread(r, "leversc-push");
-            t.setDaemon(true);
-            return t;
-          });
+      Executors.newSingleThreadScheduledExecutor(DaemonThreads.named("leversc-push"));
   private final FigureModel.Listener listener = (before, now, changes) -> schedulePush();
 
   /**

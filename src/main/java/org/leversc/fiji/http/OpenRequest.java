@@ -11,6 +11,7 @@ import java.util.concurrent.SynchronousQueue;
 import java.util.concurrent.ThreadPoolExecutor;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
+import org.leversc.fiji.DaemonThreads;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.MultiResolutionShower;
 import org.leversc.fiji.params.FigureState;
@@ -112,11 +113,7 @@ final class OpenRequest {
             30,
             TimeUnit.SECONDS,
             new SynchronousQueue<>(),
-            r -> {
-              Thread t = new Thread(r, "figure " + figure.number() + " /open");
-              t.setDaemon(true);
-              return t;
-            });
+            DaemonThreads.named("figure " + figure.number() + " /open"));
   }
 
   /** The requested path or URL of a body. */

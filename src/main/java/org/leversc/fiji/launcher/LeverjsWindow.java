@@ -8,6 +8,7 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.function.Consumer;
 import javax.swing.SwingUtilities;
+import org.leversc.fiji.DaemonThreads;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.PickResult;
 import org.leversc.fiji.plugin.ImageJMovies;
@@ -37,12 +38,7 @@ final class LeverjsWindow {
       throw new IllegalStateException("no display to open the viewer window on");
     }
     ExecutorService worker =
-        Executors.newSingleThreadExecutor(
-            r -> {
-              Thread t = new Thread(r, "leverjs-window-actions");
-              t.setDaemon(true);
-              return t;
-            });
+        Executors.newSingleThreadExecutor(DaemonThreads.named("leverjs-window-actions"));
     FigureWindow.Actions actions =
         new FigureWindow.Actions() {
           @Override

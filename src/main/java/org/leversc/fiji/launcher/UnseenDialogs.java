@@ -13,6 +13,7 @@ import java.util.concurrent.TimeUnit;
 import javax.swing.AbstractButton;
 import javax.swing.JLabel;
 import javax.swing.text.JTextComponent;
+import org.leversc.fiji.DaemonThreads;
 
 /**
  * For scripts run where nobody sees the screen ({@code scripts/run-script}, whose display is often
@@ -32,12 +33,7 @@ final class UnseenDialogs {
       return;
     }
     ScheduledExecutorService watcher =
-        Executors.newSingleThreadScheduledExecutor(
-            r -> {
-              Thread t = new Thread(r, "leversc-unseen-dialogs");
-              t.setDaemon(true);
-              return t;
-            });
+        Executors.newSingleThreadScheduledExecutor(DaemonThreads.named("leversc-unseen-dialogs"));
     watcher.scheduleWithFixedDelay(
         () -> {
           for (Window w : Window.getWindows()) {

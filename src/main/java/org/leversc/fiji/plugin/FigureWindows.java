@@ -7,6 +7,7 @@ import java.util.concurrent.Executors;
 import java.util.function.Consumer;
 import java.util.function.IntConsumer;
 import javax.swing.SwingUtilities;
+import org.leversc.fiji.DaemonThreads;
 import org.leversc.fiji.figure.PickResult;
 import org.leversc.fiji.ui.FigureWindow;
 import org.leversc.fiji.ui.WindowPlacement;
@@ -19,12 +20,7 @@ import org.leversc.fiji.ui.WindowPlacement;
 final class FigureWindows {
 
   private final ExecutorService worker =
-      Executors.newSingleThreadExecutor(
-          r -> {
-            Thread t = new Thread(r, "leversc-window-actions");
-            t.setDaemon(true);
-            return t;
-          });
+      Executors.newSingleThreadExecutor(DaemonThreads.named("leversc-window-actions"));
   private final Consumer<LeverscFigure> resend;
   private final IntConsumer closed;
   private final Consumer<String> warn;

@@ -24,6 +24,7 @@ import javax.swing.SpinnerNumberModel;
 import javax.swing.SwingUtilities;
 import javax.swing.Timer;
 import javax.swing.WindowConstants;
+import org.leversc.fiji.DaemonThreads;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.PickResult;
 import org.leversc.fiji.params.ClipMode;
@@ -98,11 +99,7 @@ public final class FigureWindow extends JFrame {
 
   private final transient java.util.concurrent.ExecutorService levels =
       java.util.concurrent.Executors.newSingleThreadExecutor(
-          r -> {
-            Thread t = new Thread(r, "leversc-level-shown");
-            t.setDaemon(true);
-            return t;
-          });
+          DaemonThreads.named("leversc-level-shown"));
   private transient FigureState levelOf; // the state the level label was last asked for
   private final Timer player;
   final JSpinner playRate = new JSpinner(new SpinnerNumberModel(4.0, 0.5, 60.0, 0.5));

@@ -30,6 +30,7 @@ import javax.swing.ListSelectionModel;
 import javax.swing.SpinnerNumberModel;
 import javax.swing.SwingUtilities;
 import javax.swing.Timer;
+import org.leversc.fiji.DaemonThreads;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.math.Mat3;
 import org.leversc.fiji.math.Quaternion;
@@ -70,12 +71,7 @@ final class MoviePanel extends JPanel {
   private int previewFrame;
   private final transient AtomicBoolean cancelled = new AtomicBoolean();
   private final transient ExecutorService worker =
-      Executors.newSingleThreadExecutor(
-          r -> {
-            Thread t = new Thread(r, "leversc-movie");
-            t.setDaemon(true);
-            return t;
-          });
+      Executors.newSingleThreadExecutor(DaemonThreads.named("leversc-movie"));
 
   /**
    * @param output writes the frames (AVI, stack), or null where there is no writer: the panel then

@@ -14,6 +14,7 @@ import java.util.function.Consumer;
 import javax.swing.JLabel;
 import javax.swing.JLayeredPane;
 import javax.swing.SwingUtilities;
+import org.leversc.fiji.DaemonThreads;
 import org.leversc.fiji.figure.ChangeListener;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.figure.PickResult;
@@ -213,11 +214,7 @@ public final class RenderArea extends JLayeredPane {
   /** Picks that may read the disk, one at a time, off the event thread. */
   private final transient java.util.concurrent.ExecutorService picks =
       java.util.concurrent.Executors.newSingleThreadExecutor(
-          r -> {
-            Thread t = new Thread(r, "leversc-readout");
-            t.setDaemon(true);
-            return t;
-          });
+          DaemonThreads.named("leversc-readout"));
 
   private void applyReadout(PickResult p) {
     Volume v = figure.volume();

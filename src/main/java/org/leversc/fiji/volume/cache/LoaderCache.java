@@ -15,6 +15,7 @@ import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.function.Consumer;
 import java.util.function.Function;
+import org.leversc.fiji.DaemonThreads;
 
 /**
  * A cache of loaded values under a weight budget (bytes), least recently used evicted first, that
@@ -165,8 +166,7 @@ public class LoaderCache<K, V> implements AutoCloseable {
     this.retryNanos = retryMillis * 1_000_000L;
     workers = new Thread[threads];
     for (int i = 0; i < threads; i++) {
-      workers[i] = new Thread(this::work, name + "-" + (i + 1));
-      workers[i].setDaemon(true);
+      workers[i] = DaemonThreads.of(this::work, name + "-" + (i + 1));
       workers[i].start();
     }
   }

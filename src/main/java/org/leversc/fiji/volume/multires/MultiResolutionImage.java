@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.function.DoubleToIntFunction;
+import org.leversc.fiji.DaemonThreads;
 import org.leversc.fiji.math.VolumeGeometry;
 import org.leversc.fiji.volume.AutoLevels;
 import org.leversc.fiji.volume.ChannelColors;
@@ -368,12 +369,7 @@ public final class MultiResolutionImage implements AutoCloseable {
     }
     java.util.concurrent.ExecutorService pool =
         java.util.concurrent.Executors.newFixedThreadPool(
-            threads,
-            r -> {
-              Thread th = new Thread(r, "leversc-open-" + s.title());
-              th.setDaemon(true);
-              return th;
-            });
+            threads, DaemonThreads.named("leversc-open-" + s.title()));
     try {
       List<java.util.concurrent.Future<?>> done = new ArrayList<>();
       for (int[] b : boxes) {
@@ -507,11 +503,7 @@ public final class MultiResolutionImage implements AutoCloseable {
     java.util.concurrent.ExecutorService pool =
         java.util.concurrent.Executors.newFixedThreadPool(
             Math.min(BrickCache.DEFAULT_THREADS, boxes.size()),
-            r -> {
-              Thread th = new Thread(r, "leversc-sample-" + s.title());
-              th.setDaemon(true);
-              return th;
-            });
+            DaemonThreads.named("leversc-sample-" + s.title()));
     for (int b = 0; b < boxes.size(); b++) {
       int at = b;
       pool.execute(

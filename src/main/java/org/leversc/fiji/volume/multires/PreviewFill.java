@@ -6,6 +6,7 @@ import java.util.BitSet;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.function.DoubleToIntFunction;
+import org.leversc.fiji.DaemonThreads;
 import org.leversc.fiji.volume.ChannelLayout;
 import org.leversc.fiji.volume.Volume;
 
@@ -102,9 +103,7 @@ final class PreviewFill {
     lastStep = System.nanoTime();
     running = threads;
     for (int i = 0; i < threads; i++) {
-      Thread t = new Thread(this::work, "leversc-preview-" + source.title() + "-" + i);
-      t.setDaemon(true);
-      workers.add(t);
+      workers.add(DaemonThreads.of(this::work, "leversc-preview-" + source.title() + "-" + i));
     }
     for (Thread t : workers) {
       t.start();
