@@ -35,7 +35,8 @@ import org.leversc.fiji.volume.zarr.ZarrAccess;
  * OpenPolicy#urlOpenBytes()} over all its requests, and nothing past its deadline. Past the bytes
  * the answer is 422 naming the budget; an open that is superseded or abandoned has its budget
  * cancelled, so its fetches stop (those in flight aborted) rather than run on unseen. Once the
- * image is shown the budget is released: the reads while it is viewed are bounded per request.
+ * image is read, just before it is shown ({@link MultiResolutionSource#finishOpen()}), the budget
+ * is released: the reads while it is viewed are bounded per request.
  */
 final class OpenRequest {
 
@@ -230,7 +231,8 @@ final class OpenRequest {
           String spent = budget.failure();
           throw spent == null ? e : new HttpError(422, "cannot open " + location + ": " + spent);
         }
-        // Shown: from here the image's reads are bounded per request, not by the open's budget.
+        // Shown (sources other than http stores are released here): from now on the image's
+        // reads are bounded per request, not by the open's budget.
         budget.release();
         shown = true;
         answer.complete(info);

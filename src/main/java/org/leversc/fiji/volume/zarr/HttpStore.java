@@ -1,10 +1,10 @@
 package org.leversc.fiji.volume.zarr;
 
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.net.URI;
 import java.nio.ByteBuffer;
 import java.nio.charset.StandardCharsets;
+import java.util.Arrays;
 import java.util.Locale;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ExecutionException;
@@ -51,6 +51,9 @@ public final class HttpStore implements ZarrStore {
 
   /** The most an answer's status line and headers may take. */
   static final int MAX_HEADER_BYTES = 64 << 10;
+
+  /** How much of a declared body is allocated before any of it arrives. */
+  private static final int PRESIZE = 8 << 20;
 
   /** How much of an answer that is neither 200 nor 206 is taken (and dropped) at most. */
   private static final int MAX_OTHER_BODY = 64 << 10;
@@ -326,13 +329,22 @@ public final class HttpStore implements ZarrStore {
     private final long max;
     private final FetchBudget budget;
     private final String url;
-    private final ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+
+    /** The body so far, grown as it arrives (sized for a declared length, up to a point). */
+    private byte[] bytes = new byte[0];
+
+    private int length;
+
+    /** The most the body may take: {@code max}, or less where the answer declared less. */
+    private long cap;
+
     private long received;
     private int status;
     private byte[] location = new byte[0];
 
     Collector(long max, FetchBudget budget, String url) {
-      this.max = max;
+      this.max = Math.min(max, Integer.MAX_VALUE - 64); // no larger array can be made
+      this.cap = this.max;
       this.budget = budget;
       this.url = url;
     }
@@ -351,6 +363,11 @@ public final class HttpStore implements ZarrStore {
       long declared = response.getHeaders().getLongField(HttpHeader.CONTENT_LENGTH);
       if (kept() && declared > max) {
         response.abort(new TooLarge());
+      } else if (kept() && declared > 0) {
+        // Sized for what is declared, but never more ahead of what has arrived than a little:
+        // a server may declare much and send little.
+        bytes = new byte[(int) Math.min(declared, PRESIZE)];
+        cap = declared;
       }
     }
 
@@ -369,9 +386,13 @@ public final class HttpStore implements ZarrStore {
         return;
       }
       if (kept()) {
-        byte[] chunk = new byte[n];
-        content.get(chunk);
-        bytes.write(chunk, 0, n);
+        if (length + n > bytes.length) {
+          // Doubling, up to what the body may take (received ≤ max: the size fits an int).
+          long grown = Math.max(length + (long) n, Math.min(cap, 2L * bytes.length));
+          bytes = Arrays.copyOf(bytes, (int) grown);
+        }
+        content.get(bytes, length, n);
+        length += n;
       } else {
         content.position(content.limit());
       }
@@ -383,7 +404,12 @@ public final class HttpStore implements ZarrStore {
         result.completeExceptionally(r.getFailure());
         return;
       }
-      byte[] body = status / 100 == 3 ? location : kept() ? bytes.toByteArray() : new byte[0];
+      byte[] body =
+          status / 100 == 3
+              ? location
+              : !kept()
+                  ? new byte[0]
+                  : length == bytes.length ? bytes : Arrays.copyOf(bytes, length);
       result.complete(new Answer(status, body));
     }
   }

@@ -19,7 +19,10 @@ import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 
-/** An http store's requests of one open, together, are bounded by its {@link FetchBudget}. */
+/**
+ * An http store takes bodies whole, and its requests of one open together within a {@link
+ * FetchBudget}.
+ */
 class FetchBudgetTest {
 
   HttpServer server;
@@ -47,6 +50,19 @@ class FetchBudgetTest {
                 }
               } catch (IOException | InterruptedException e) {
                 // the reader hung up
+              }
+              return;
+            }
+            String path = exchange.getRequestURI().getPath();
+            if (path.contains("/large")) {
+              // 20 MiB of a pattern, declared or (chunked) not.
+              byte[] large = new byte[20 << 20];
+              for (int i = 0; i < large.length; i++) {
+                large[i] = (byte) (i * 31 + (i >> 16));
+              }
+              exchange.sendResponseHeaders(200, path.endsWith("chunked") ? 0 : large.length);
+              try (OutputStream out = exchange.getResponseBody()) {
+                out.write(large);
               }
               return;
             }
@@ -92,6 +108,20 @@ class FetchBudgetTest {
         assertEquals(10_000, store.get("v" + i).length);
       }
       store.finishOpen();
+    }
+  }
+
+  @Test
+  void largeBodiesArriveWholeDeclaredOrNot() throws IOException {
+    try (HttpStore store = new HttpStore(base, access(FetchBudget.NONE))) {
+      for (String key : new String[] {"large", "large-chunked"}) {
+        byte[] b = store.get(key, 32 << 20);
+        assertEquals(20 << 20, b.length, key);
+        for (int i = 0; i < b.length; i += 4093) {
+          assertEquals((byte) (i * 31 + (i >> 16)), b[i], key + " at " + i);
+        }
+        assertEquals((byte) ((b.length - 1) * 31 + ((b.length - 1) >> 16)), b[b.length - 1], key);
+      }
     }
   }
 
