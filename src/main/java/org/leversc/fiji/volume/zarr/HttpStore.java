@@ -74,11 +74,11 @@ public final class HttpStore implements ZarrStore {
   /**
    * @param url the hierarchy's root, http or https
    * @param access which URLs may be fetched (the root's, and every redirect's), which addresses
-   *     connected to, and how much
+   *     connected to (hosts looked up with its {@link ZarrAccess#resolver()}), and how much
    * @throws IllegalArgumentException where it is not an http(s) URL
    */
   public HttpStore(String url, ZarrAccess access) {
-    this(url, access, HostResolver.SYSTEM, null);
+    this(url, access, access.resolver(), null);
   }
 
   /**

@@ -93,34 +93,43 @@ public interface ZarrAccess {
     return FetchBudget.NONE;
   }
 
+  /** How hosts are looked up ({@link HostResolver#SYSTEM} by default; tests give another). */
+  default HostResolver resolver() {
+    return HostResolver.SYSTEM;
+  }
+
   /** This access, its stores fetching under {@code budget}. */
   default ZarrAccess withBudget(FetchBudget budget) {
-    ZarrAccess self = this;
-    return new ZarrAccess() {
-      @Override
-      public ZarrLimits limits() {
-        return self.limits();
-      }
+    return new Configured(this, budget, resolver());
+  }
 
-      @Override
-      public boolean allowsFile(Path realPath) {
-        return self.allowsFile(realPath);
-      }
+  /** This access, its stores looking hosts up with {@code resolver}. */
+  default ZarrAccess withResolver(HostResolver resolver) {
+    return new Configured(this, budget(), resolver);
+  }
 
-      @Override
-      public boolean allowsUrl(URI url) {
-        return self.allowsUrl(url);
-      }
+  /** An access with another budget or resolver, allowing what {@code base} allows. */
+  record Configured(ZarrAccess base, FetchBudget budget, HostResolver resolver)
+      implements ZarrAccess {
 
-      @Override
-      public String addressRefusal(InetAddress address) {
-        return self.addressRefusal(address);
-      }
+    @Override
+    public ZarrLimits limits() {
+      return base.limits();
+    }
 
-      @Override
-      public FetchBudget budget() {
-        return budget;
-      }
-    };
+    @Override
+    public boolean allowsFile(Path realPath) {
+      return base.allowsFile(realPath);
+    }
+
+    @Override
+    public boolean allowsUrl(URI url) {
+      return base.allowsUrl(url);
+    }
+
+    @Override
+    public String addressRefusal(InetAddress address) {
+      return base.addressRefusal(address);
+    }
   }
 }
