@@ -54,6 +54,7 @@ class LazyPreviewTest {
     final AtomicInteger entered = new AtomicInteger();
     final AtomicLong largest = new AtomicLong();
     final AtomicLong voxels = new AtomicLong();
+    final List<Integer> times = new java.util.concurrent.CopyOnWriteArrayList<>();
     volatile CountDownLatch blocked = new CountDownLatch(1);
 
     Gate(MultiResolutionSource inner) {
@@ -69,6 +70,7 @@ class LazyPreviewTest {
         long n = (long) size[0] * size[1] * size[2];
         largest.accumulateAndGet(n, Math::max);
         voxels.addAndGet(n);
+        times.add(time);
         blocked.countDown();
         try {
           permits.acquire();
@@ -138,6 +140,22 @@ class LazyPreviewTest {
     gate.permits.release(1000);
     assertEquals(atClose, gate.entered.get(), "no read after the close");
     assertFalse(img.previewFilled());
+  }
+
+  @Test
+  void whatAFrameSamplesIsFilledFirst() throws Exception {
+    Gate gate = new Gate(singleLevel(1, 3));
+    gate.blocked = new CountDownLatch(MultiResolutionImage.FILL_THREADS);
+    try (MultiResolutionImage img = MultiResolutionImage.open(gate, BUDGETS, LIMITS)) {
+      assertTrue(gate.blocked.await(30, TimeUnit.SECONDS), "both workers read time point 0");
+      // A frame of the last time point samples one of its bricks: it and the bricks around it
+      // (all four of that time point) come next.
+      assertFalse(img.previewReady(List.of(new BrickKey(1, 2, 0, 1, 0))));
+      gate.permits.release(1_000_000);
+      assertTrue(img.awaitPreviewFilled(30_000));
+      assertEquals(List.of(0, 0, 2, 2, 2, 2), gate.times.subList(0, 6), gate.times.toString());
+      assertTrue(img.previewReady(List.of(new BrickKey(1, 2, 0, 1, 0))));
+    }
   }
 
   /** A source whose level-0 reads of boxes at x = 0 fail: every time, or only the first time. */
