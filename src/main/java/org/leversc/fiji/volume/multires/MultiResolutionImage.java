@@ -267,8 +267,8 @@ public final class MultiResolutionImage implements AutoCloseable {
     return new MultiResolutionImage(source, grid, volume, cache, budgets, null);
   }
 
-  /** Workers that fill a derived preview: fewer than the brick loaders, which serve the view. */
-  public static final int FILL_THREADS = 2;
+  /** Workers that fill a derived preview: as many as the brick loaders (2…4). */
+  public static final int FILL_THREADS = BrickCache.DEFAULT_THREADS;
 
   /**
    * The first look of one channel of an image whose preview is not read yet: the levels from the

@@ -15,8 +15,8 @@ package org.leversc.fiji.volume.multires;
 public record PreviewLimits(int maxSide, long maxFillVoxels, int maxFrames, long publishMillis) {
 
   /**
-   * 256 a side, 2³⁶ voxels read (a 4096³ level, a few minutes in the background; 65535³ would take
-   * weeks), 65536 time points, a step shown every 500 ms at most.
+   * 256 a side, 2³⁶ voxels read (a 4096³ level, tens of minutes in the background; 65535³ would
+   * take months), 65536 time points, a step shown every 500 ms at most.
    */
   public static final PreviewLimits DEFAULT = new PreviewLimits(256, 1L << 36, 1 << 16, 500);
 

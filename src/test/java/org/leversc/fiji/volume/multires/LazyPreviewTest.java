@@ -153,7 +153,9 @@ class LazyPreviewTest {
       assertFalse(img.previewReady(List.of(new BrickKey(1, 2, 0, 1, 0))));
       gate.permits.release(1_000_000);
       assertTrue(img.awaitPreviewFilled(30_000));
-      assertEquals(List.of(0, 0, 2, 2, 2, 2), gate.times.subList(0, 6), gate.times.toString());
+      int held = MultiResolutionImage.FILL_THREADS;
+      assertEquals(List.of(0, 0, 0, 0).subList(0, held), gate.times.subList(0, held));
+      assertEquals(List.of(2, 2, 2, 2), gate.times.subList(held, held + 4), gate.times.toString());
       assertTrue(img.previewReady(List.of(new BrickKey(1, 2, 0, 1, 0))));
     }
   }
