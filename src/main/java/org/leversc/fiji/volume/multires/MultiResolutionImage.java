@@ -235,6 +235,9 @@ public final class MultiResolutionImage implements AutoCloseable {
           info.set(c, info.get(c).withLook(sampledLooks[c]));
         }
       }
+      // What the open had to read is read: a bound on the open (a URL's byte budget) is checked
+      // and ends here, so that the fill's reads count as the image being viewed.
+      given.finishOpen();
       Volume volume = StoredVolumes.volume16(stored, level0, data, info, note, source.unit());
       BrickCache cache = new BrickCache(new BrickReader(source, grid, info), budgets.ramBytes());
       long sourceVoxels = 1;

@@ -160,6 +160,49 @@ class LazyPreviewTest {
     }
   }
 
+  @Test
+  void theFillReadsOnlyOnceTheOpenIsFinishedAndNotWhereItIsRefused() throws Exception {
+    java.util.concurrent.atomic.AtomicBoolean finished =
+        new java.util.concurrent.atomic.AtomicBoolean();
+    java.util.concurrent.atomic.AtomicInteger early =
+        new java.util.concurrent.atomic.AtomicInteger();
+    class Bounded extends ForwardingSource {
+      final boolean refuse;
+
+      Bounded(boolean refuse) {
+        super(singleLevel(1, 1));
+        this.refuse = refuse;
+      }
+
+      @Override
+      public void finishOpen() throws IOException {
+        if (refuse) {
+          throw new IOException("opening this image fetches more than its budget (test)");
+        }
+        finished.set(true);
+      }
+
+      @Override
+      public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
+          throws IOException {
+        boolean sample = size[0] == 32 && size[1] == 32 && size[2] == 32;
+        if (!sample && !finished.get()) {
+          early.incrementAndGet();
+        }
+        inner.read(level, time, channel, min, size, out);
+      }
+    }
+    IOException e =
+        assertThrows(
+            IOException.class, () -> MultiResolutionImage.open(new Bounded(true), BUDGETS, LIMITS));
+    assertTrue(e.getMessage().contains("budget"), e.getMessage());
+    try (MultiResolutionImage img =
+        MultiResolutionImage.open(new Bounded(false), BUDGETS, LIMITS)) {
+      assertTrue(img.awaitPreviewFilled(30_000));
+    }
+    assertEquals(0, early.get(), "no read of the fill before the open was finished");
+  }
+
   /** A source whose level-0 reads of boxes at x = 0 fail: every time, or only the first time. */
   static final class Failing extends ForwardingSource {
     final boolean once;
