@@ -235,6 +235,9 @@ public final class MultiResolutionImage implements AutoCloseable {
           info.set(c, info.get(c).withLook(sampledLooks[c]));
         }
       }
+      // What the open had to read is read: a bound on the open (a URL's byte budget) is checked
+      // and ends here, so that the fill's reads count as the image being viewed.
+      given.finishOpen();
       Volume volume = StoredVolumes.volume16(stored, level0, data, info, note, source.unit());
       BrickCache cache = new BrickCache(new BrickReader(source, grid, info), budgets.ramBytes());
       long sourceVoxels = 1;
@@ -267,8 +270,8 @@ public final class MultiResolutionImage implements AutoCloseable {
     return new MultiResolutionImage(source, grid, volume, cache, budgets, null);
   }
 
-  /** Workers that fill a derived preview: fewer than the brick loaders, which serve the view. */
-  public static final int FILL_THREADS = 2;
+  /** Workers that fill a derived preview: as many as the brick loaders (2…4). */
+  public static final int FILL_THREADS = BrickCache.DEFAULT_THREADS;
 
   /**
    * The first look of one channel of an image whose preview is not read yet: the levels from the
