@@ -54,6 +54,7 @@ class LazyPreviewTest {
     final AtomicInteger entered = new AtomicInteger();
     final AtomicLong largest = new AtomicLong();
     final AtomicLong voxels = new AtomicLong();
+    final List<Integer> times = new java.util.concurrent.CopyOnWriteArrayList<>();
     volatile CountDownLatch blocked = new CountDownLatch(1);
 
     Gate(MultiResolutionSource inner) {
@@ -69,6 +70,7 @@ class LazyPreviewTest {
         long n = (long) size[0] * size[1] * size[2];
         largest.accumulateAndGet(n, Math::max);
         voxels.addAndGet(n);
+        times.add(time);
         blocked.countDown();
         try {
           permits.acquire();
@@ -138,6 +140,67 @@ class LazyPreviewTest {
     gate.permits.release(1000);
     assertEquals(atClose, gate.entered.get(), "no read after the close");
     assertFalse(img.previewFilled());
+  }
+
+  @Test
+  void whatAFrameSamplesIsFilledFirst() throws Exception {
+    Gate gate = new Gate(singleLevel(1, 3));
+    gate.blocked = new CountDownLatch(MultiResolutionImage.FILL_THREADS);
+    try (MultiResolutionImage img = MultiResolutionImage.open(gate, BUDGETS, LIMITS)) {
+      assertTrue(gate.blocked.await(30, TimeUnit.SECONDS), "both workers read time point 0");
+      // A frame of the last time point samples one of its bricks: it and the bricks around it
+      // (all four of that time point) come next.
+      assertFalse(img.previewReady(List.of(new BrickKey(1, 2, 0, 1, 0))));
+      gate.permits.release(1_000_000);
+      assertTrue(img.awaitPreviewFilled(30_000));
+      int held = MultiResolutionImage.FILL_THREADS;
+      assertEquals(List.of(0, 0, 0, 0).subList(0, held), gate.times.subList(0, held));
+      assertEquals(List.of(2, 2, 2, 2), gate.times.subList(held, held + 4), gate.times.toString());
+      assertTrue(img.previewReady(List.of(new BrickKey(1, 2, 0, 1, 0))));
+    }
+  }
+
+  @Test
+  void theFillReadsOnlyOnceTheOpenIsFinishedAndNotWhereItIsRefused() throws Exception {
+    java.util.concurrent.atomic.AtomicBoolean finished =
+        new java.util.concurrent.atomic.AtomicBoolean();
+    java.util.concurrent.atomic.AtomicInteger early =
+        new java.util.concurrent.atomic.AtomicInteger();
+    class Bounded extends ForwardingSource {
+      final boolean refuse;
+
+      Bounded(boolean refuse) {
+        super(singleLevel(1, 1));
+        this.refuse = refuse;
+      }
+
+      @Override
+      public void finishOpen() throws IOException {
+        if (refuse) {
+          throw new IOException("opening this image fetches more than its budget (test)");
+        }
+        finished.set(true);
+      }
+
+      @Override
+      public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
+          throws IOException {
+        boolean sample = size[0] == 32 && size[1] == 32 && size[2] == 32;
+        if (!sample && !finished.get()) {
+          early.incrementAndGet();
+        }
+        inner.read(level, time, channel, min, size, out);
+      }
+    }
+    IOException e =
+        assertThrows(
+            IOException.class, () -> MultiResolutionImage.open(new Bounded(true), BUDGETS, LIMITS));
+    assertTrue(e.getMessage().contains("budget"), e.getMessage());
+    try (MultiResolutionImage img =
+        MultiResolutionImage.open(new Bounded(false), BUDGETS, LIMITS)) {
+      assertTrue(img.awaitPreviewFilled(30_000));
+    }
+    assertEquals(0, early.get(), "no read of the fill before the open was finished");
   }
 
   /** A source whose level-0 reads of boxes at x = 0 fail: every time, or only the first time. */
