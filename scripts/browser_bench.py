@@ -111,11 +111,17 @@ def main():
         # The same previews asked for by a script, without the page: the viewer's share.
         rounds = 12
         start = time.monotonic()
+        sizes = []  # the preview budget sizes each preview: read what it gave from the PNG header
         for k in range(rounds):
             viewer.post("/viewParams", {"worldRot": turned(3 * k, (0, 1, 0))})
             r = viewer.get(f"/frame?width={width}&height={height}&preview=1")
             r.raise_for_status()
+            sizes.append((int.from_bytes(r.content[16:20], "big"),
+                          int.from_bytes(r.content[20:24], "big")))
         direct = rounds / (time.monotonic() - start)
+        small, large = min(sizes), max(sizes)
+        sized = (f"{small[0]}×{small[1]}" if small == large
+                 else f"{small[0]}×{small[1]} to {large[0]}×{large[1]}")
         uptime = pathlib.Path("/proc/loadavg").read_text().split()[0]
         image = info["image"]
         dims = "×".join(str(d) for d in image["Dimensions"])
@@ -134,7 +140,7 @@ def main():
             f"| previews shown while dragging | {previews} ({rate:.1f} a second) |",
             f"| frames shown while dragging, previews included | {frames} |",
             f"| median time from a frame's request to its drawing on the page | {d['median'] or 0:.0f} ms |",
-            f"| preview size | {width // 2}×{height // 2} PNG, scaled up by the page |",
+            f"| preview size (the script's previews, as the preview budget sized them) | {sized} PNG, scaled up by the page |",
             f"| release to the refined {width}×{height} frame on the page | {refined * 1000:.0f} ms |",
             f"| the same previews asked for by a script (POST, then `/frame?preview=1`), same run | {direct:.1f} a second |",
             f"| load average (1 min) at the end | {uptime} |",
