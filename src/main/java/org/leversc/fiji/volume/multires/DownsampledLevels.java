@@ -155,11 +155,6 @@ public final class DownsampledLevels implements MultiResolutionSource {
     return h;
   }
 
-  /** The source the levels are derived from. */
-  public MultiResolutionSource base() {
-    return base;
-  }
-
   @Override
   public SourceMetadata sourceMetadata() {
     return metadata;
