@@ -5,6 +5,7 @@ import java.util.List;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.function.Consumer;
 import java.util.function.Function;
+import java.util.function.Supplier;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.render.BrickPlan;
 import org.leversc.fiji.render.BrickSelection;
@@ -34,6 +35,7 @@ final class BrickPlanner {
   private final AtomicInteger failures = new AtomicInteger();
   private final Consumer<BrickKey> listener = this::arrived;
   private volatile Runnable arrivals = () -> {};
+  private final Runnable filled = () -> arrivals.run(); // a step of a filling preview
   private volatile MultiResolutionImage shown;
 
   /**
@@ -85,7 +87,13 @@ final class BrickPlanner {
         waiting++;
       }
     }
-    boolean complete = waiting == 0;
+    // While a derived preview fills, the coarsest level's bricks the frame samples (and their
+    // neighbours) must be in it; asking makes them the next the fill reads.
+    List<BrickKey> coarse =
+        image.previewFilled()
+            ? List.of()
+            : wanted.keys().stream().filter(k -> k.level() == coarsest).toList();
+    boolean complete = image.previewReady(coarse) && waiting == 0;
     // A preview steps as finely as the finest brick it has (the coarsest level's step while it has
     // none), so that the first frames come at the cost of the coarse volume; the complete frame
     // steps as its finest chosen level says (SPEC §2a).
@@ -106,8 +114,15 @@ final class BrickPlanner {
     return scene == null || scene.plan() == null || scene.plan().complete();
   }
 
-  /** After a change from one image shown to another (either may be null). */
-  void follow(MultiResolutionImage before, MultiResolutionImage now) {
+  /**
+   * After a change of the image shown: hears the bricks of the image the figure shows now (null for
+   * none or an in-core one) and no longer those of the one it followed. {@code current} is read
+   * under this planner's lock, so that changes heard out of order, on several threads, end with the
+   * image of the last committed state.
+   */
+  synchronized void follow(Supplier<MultiResolutionImage> current) {
+    MultiResolutionImage before = shown;
+    MultiResolutionImage now = current.get();
     if (before == now) {
       return;
     }
@@ -115,10 +130,17 @@ final class BrickPlanner {
     failures.set(0);
     if (now != null) {
       now.cache().addListener(listener);
+      now.addPreviewListener(filled);
     }
     if (before != null) {
       before.cache().removeListener(listener);
+      before.removePreviewListener(filled);
     }
+  }
+
+  /** The image whose bricks this planner hears now, or null. */
+  MultiResolutionImage followed() {
+    return shown;
   }
 
   private void arrived(BrickKey k) {

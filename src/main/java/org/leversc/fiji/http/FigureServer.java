@@ -30,7 +30,6 @@ import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.volume.ChannelInfo;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.multires.CacheBudgets;
-import org.leversc.fiji.volume.zarr.OmeZarrSource;
 import org.leversc.fiji.volume.zarr.ZarrAccess;
 
 /**
@@ -142,7 +141,7 @@ public final class FigureServer implements AutoCloseable {
       Figure figure, int port, ServerOptions options, MultiResolutionShower shower) {
     // Every file and URL the reader touches is checked against the policy, not only the one named.
     ZarrAccess access = options.openPolicy().access();
-    return start(figure, port, options, shower, location -> OmeZarrSource.open(location, access));
+    return start(figure, port, options, shower, OpenRequest.Opener.zarr(access));
   }
 
   /**
@@ -434,9 +433,7 @@ public final class FigureServer implements AutoCloseable {
       } catch (java.util.concurrent.CancellationException e) {
         throw new HttpError(408, "the client went away before its capture was drawn");
       }
-      if (client.pipelined()) {
-        ctx.header("Connection", "close"); // a following request's bytes were read: resend it
-      }
+      client.closeIfPipelined(ctx);
     }
     // Complete means what /drawComplete means: every brick the frame needs was drawn or cannot be
     // read (drawn from a coarser level; /info names them); false for a preview answered because
