@@ -22,8 +22,8 @@ public interface MultiResolutionShower {
    * owns the source and closes it when it shows another image or closes; where this throws, the
    * image shown before stays and the caller still owns (and closes) the source.
    *
-   * @param link the image's link, whose {@link FigureState.ImageLink#source()} is {@code source}
-   *     (so {@link org.leversc.fiji.params.ImageLevels} finds its levels); the state must keep it
+   * @param link the image's link, kept by the state: its {@link FigureState.ImageLink#source()} is
+   *     {@code source}, or for an ImageJ virtual stack the ImagePlus (which the window follows)
    * @return the in-core volume the figure shows now: the coarsest level, with {@link
    *     Volume#sourceGeometry()} level 0's grid
    * @throws IllegalArgumentException where the source cannot be shown, saying why

@@ -17,6 +17,7 @@ import org.leversc.fiji.volume.ImgLib2Source;
 import org.leversc.fiji.volume.VoxelSource;
 import org.leversc.fiji.volume.multires.CacheBudgets;
 import org.leversc.fiji.volume.multires.MultiResolutionSource;
+import org.leversc.fiji.volume.multires.VirtualStackSource;
 import org.leversc.fiji.volume.zarr.Sources;
 import org.scijava.log.LogService;
 import org.scijava.plugin.Parameter;
@@ -93,8 +94,25 @@ public final class DefaultLeverscService extends AbstractService implements Leve
     if (image == null) {
       throw new IllegalArgumentException("no image to show");
     }
-    return showSource(
-        new ImagePlusSource(image), number, new FigureState.ImageLink(image.getTitle(), image));
+    FigureState.ImageLink link = new FigureState.ImageLink(image.getTitle(), image);
+    CacheBudgets b = budgets;
+    return into(
+        number,
+        fig -> {
+          if (ImagePlusRoute.outOfCore(image, fig.renderLimits(), b)) {
+            // The link names the ImagePlus, as in core: the window follows it, and closing it
+            // closes the figure.
+            VirtualStackSource planes = new VirtualStackSource(image);
+            try {
+              MultiResolutionShower.standard(b).show(fig, planes, link);
+            } catch (RuntimeException e) {
+              planes.close(); // what it read so far; the image shown before stays
+              throw e;
+            }
+          } else {
+            fig.show(new ImagePlusSource(image), link);
+          }
+        });
   }
 
   @Override

@@ -27,7 +27,7 @@ import org.leversc.fiji.volume.cache.LoaderCache;
  * multiples of the factor). Each channel's range is the metadata's {@code window.min/max} where
  * both are given, else the min and max over the coarsest level (all time points); finer values
  * outside it are clamped. Initial dark/bright are {@code window.start/end} normalized, else 0 and
- * 1; names and colours the metadata's, else the in-core loader's defaults.
+ * 1; names, colours and colour maps the metadata's, else the in-core loader's defaults.
  */
 public final class MultiResolutionImage implements AutoCloseable {
 
@@ -183,8 +183,8 @@ public final class MultiResolutionImage implements AutoCloseable {
       String name = m.name() != null && !m.name().isBlank() ? m.name() : "Channel " + (c + 1);
       ChannelInfo ci =
           StoredVolumes.channel16(name, color, dark, bright, min, max, source.integer());
-      if (m.labels()) {
-        ci = ci.withDisplay(null, true);
+      if (m.labels() || m.lut() != null) {
+        ci = ci.withDisplay(m.lut(), m.labels());
       }
       info.add(ci);
       DoubleToIntFunction store = StoredVolumes.storing(ci);

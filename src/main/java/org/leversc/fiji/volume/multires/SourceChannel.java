@@ -1,5 +1,7 @@
 package org.leversc.fiji.volume.multires;
 
+import org.leversc.fiji.math.ColorMap;
+
 /**
  * What a multiresolution source's metadata says about one channel (OME-Zarr {@code omero}); NaN or
  * null where it says nothing.
@@ -10,10 +12,31 @@ package org.leversc.fiji.volume.multires;
  * @param max the raw value that normalizes to 1 ({@code window.max}), or NaN
  * @param start the initial dark level as a raw value ({@code window.start}), or NaN
  * @param end the initial bright level as a raw value ({@code window.end}), or NaN
- * @param labels whether the values are label ids (an OME-Zarr {@code labels} image)
+ * @param labels whether the values are label ids (an OME-Zarr {@code labels} image, a label LUT)
+ * @param lut the colour map the source gives the channel (an ImageJ LUT that is not one colour's
+ *     ramp), or null for its solid colour
  */
 public record SourceChannel(
-    String name, double[] color, double min, double max, double start, double end, boolean labels) {
+    String name,
+    double[] color,
+    double min,
+    double max,
+    double start,
+    double end,
+    boolean labels,
+    ColorMap lut) {
+
+  /** A channel with no colour map of its own. */
+  public SourceChannel(
+      String name,
+      double[] color,
+      double min,
+      double max,
+      double start,
+      double end,
+      boolean labels) {
+    this(name, color, min, max, start, end, labels, null);
+  }
 
   /** A channel of intensities. */
   public SourceChannel(

@@ -16,10 +16,13 @@ import org.leversc.fiji.volume.ImagePlusSource;
  * DownsampledLevels}). Planes are read through {@link ImageStack#getProcessor} one at a time, never
  * the whole stack: virtual stacks are not guaranteed thread-safe, so the reads of one stack are
  * serialized, and the planes read last are kept (up to {@link #planeCacheBytes()}, as the stack
- * gives them: 8/16/32-bit or RGB) because neighbouring bricks read the same planes. Channels,
- * calibration (its unit too), names, colours and display ranges are read as {@link ImagePlusSource}
- * reads them (RGB becomes three channels); 8-bit and RGB data keep the range 0…255 (SPEC §2), wider
- * data is normalized over the coarsest level.
+ * gives them: 8/16/32-bit or RGB) because neighbouring bricks read the same planes. A thread that
+ * is interrupted (a closed image's preview fill and brick loaders are) reads no further plane.
+ * Channels, calibration (its unit too), a 16-bit calibration function (signed 16-bit), names,
+ * colours, LUTs (colour maps and label LUTs) and display ranges are read as {@link ImagePlusSource}
+ * reads them (RGB becomes three channels), so that a virtual stack shows and picks as the same
+ * image in core; 8-bit and RGB data keep the range 0…255 (SPEC §2), wider data is normalized over
+ * the coarsest level.
  */
 public final class VirtualStackSource implements MultiResolutionSource {
 
@@ -29,6 +32,7 @@ public final class VirtualStackSource implements MultiResolutionSource {
   private final int[] dims;
   private final boolean rgb;
   private final int bits;
+  private final float[] cTable; // 16-bit calibration function, or null
   private final long cacheBytes;
   private final LinkedHashMap<Integer, Object> planes = new LinkedHashMap<>(16, 0.75f, true);
   private long cachedBytes;
@@ -55,6 +59,8 @@ public final class VirtualStackSource implements MultiResolutionSource {
     this.dims = new int[] {imp.getWidth(), imp.getHeight(), imp.getNSlices()};
     this.rgb = imp.getType() == ImagePlus.COLOR_RGB;
     this.bits = imp.getBitDepth();
+    ij.measure.Calibration cal = imp.getCalibration();
+    this.cTable = bits == 16 && cal != null && cal.calibrated() ? cal.getCTable() : null;
     long plane = (bits == 8 ? 1L : bits == 16 ? 2L : 4L) * dims[0] * dims[1];
     this.cacheBytes = Math.max(plane, planeCacheBytes);
     boolean bytes = bits == 8 || bits == 24;
@@ -68,7 +74,9 @@ public final class VirtualStackSource implements MultiResolutionSource {
               bytes ? 0 : Double.NaN,
               bytes ? 255 : Double.NaN,
               display != null ? display[0] : Double.NaN,
-              display != null ? display[1] : Double.NaN));
+              display != null ? display[1] : Double.NaN,
+              meta.labelChannel(c),
+              meta.channelMap(c)));
     }
     this.metadata =
         new SourceMetadata(
@@ -78,7 +86,7 @@ public final class VirtualStackSource implements MultiResolutionSource {
             meta.channels(),
             imp.getNFrames(),
             info,
-            bits != 32,
+            meta.integerValues(),
             meta.unit());
   }
 
@@ -113,6 +121,10 @@ public final class VirtualStackSource implements MultiResolutionSource {
           for (int x = 0; x < size[0]; x++) {
             out[i++] = b[row + x] & 0xff;
           }
+        } else if (px instanceof short[] s && cTable != null) {
+          for (int x = 0; x < size[0]; x++) {
+            out[i++] = cTable[s[row + x] & 0xffff];
+          }
         } else if (px instanceof short[] s) {
           for (int x = 0; x < size[0]; x++) {
             out[i++] = s[row + x] & 0xffff;
@@ -136,6 +148,12 @@ public final class VirtualStackSource implements MultiResolutionSource {
       Object px = planes.get(n);
       if (px != null) {
         return px;
+      }
+      if (Thread.currentThread().isInterrupted()) {
+        // A closed image's fill and loaders are interrupted: stop at the next plane, not after
+        // the slab or brick (many planes of a stack) being read.
+        throw new java.io.InterruptedIOException(
+            "reading " + imp.getTitle() + " was stopped before plane " + n);
       }
       ImageProcessor ip;
       try {

@@ -2,6 +2,7 @@ package org.leversc.fiji.volume.multires;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import ij.ImagePlus;
@@ -160,5 +161,39 @@ class VirtualStackSourceTest {
     assertEquals(10, stack.reads.get(), "the last three planes are kept");
     s.read(0, 0, 0, new int[] {0, 0, 6}, new int[] {50, 40, 1}, out);
     assertEquals(11, stack.reads.get(), "an older one was let go");
+  }
+
+  @Test
+  void anInterruptedReaderReadsNoFurtherPlane() throws Exception {
+    Generated stack = new Generated(20, 10, 6, true);
+    VirtualStackSource s = new VirtualStackSource(image(stack, 1, 6, 1));
+    float[] out = new float[20 * 10 * 3];
+    s.read(0, 0, 0, new int[3], new int[] {20, 10, 3}, out);
+    stack.reads.set(0);
+    Thread.currentThread().interrupt();
+    try {
+      s.read(0, 0, 0, new int[3], new int[] {20, 10, 3}, out); // kept planes: no read
+      assertThrows(
+          java.io.InterruptedIOException.class,
+          () -> s.read(0, 0, 0, new int[] {0, 0, 3}, new int[] {20, 10, 3}, new float[600]));
+    } finally {
+      assertTrue(Thread.interrupted(), "the interrupt is left for the caller to see");
+    }
+    assertEquals(0, stack.reads.get(), "a closed image's fill and loaders stop at the next plane");
+    s.read(0, 0, 0, new int[] {0, 0, 3}, new int[] {20, 10, 3}, new float[600]);
+    assertEquals(3, stack.reads.get());
+  }
+
+  @Test
+  void signed16BitCalibrationGivesTheValuesImageJShows() throws Exception {
+    Generated stack = new Generated(20, 10, 4, false);
+    ImagePlus imp = image(stack, 1, 4, 1);
+    imp.getCalibration().setSigned16BitCalibration();
+    VirtualStackSource s = new VirtualStackSource(imp);
+    assertTrue(s.integer(), "a straight line with integer coefficients keeps integers");
+    float[] out = new float[1];
+    s.read(0, 0, 0, new int[] {7, 3, 2}, new int[] {1, 1, 1}, out);
+    int n = imp.getStackIndex(1, 3, 1);
+    assertEquals(1000 + Generated.value(n, 7, 3) - 32768, out[0]);
   }
 }
