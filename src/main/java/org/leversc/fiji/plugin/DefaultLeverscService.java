@@ -102,9 +102,10 @@ public final class DefaultLeverscService extends AbstractService implements Leve
           if (ImagePlusRoute.outOfCore(image, fig.renderLimits(), b)) {
             // The link names the ImagePlus, as in core: the window follows it, and closing it
             // closes the figure.
-            VirtualStackSource planes = new VirtualStackSource(image);
+            VirtualStackSource planes = ImagePlusRoute.source(image, b);
             try {
-              MultiResolutionShower.standard(b).show(fig, planes, link);
+              MultiResolutionShower.standard(ImagePlusRoute.brickBudgets(b, planes))
+                  .show(fig, planes, link);
             } catch (RuntimeException e) {
               planes.close(); // what it read so far; the image shown before stays
               throw e;

@@ -8,6 +8,8 @@ import org.leversc.fiji.volume.LoadOptions;
 import org.leversc.fiji.volume.VolumeLoader;
 import org.leversc.fiji.volume.multires.CacheBudgets;
 import org.leversc.fiji.volume.multires.MultiResolutionImage;
+import org.leversc.fiji.volume.multires.PreviewLimits;
+import org.leversc.fiji.volume.multires.VirtualStackSource;
 
 /**
  * Which way an ImageJ image goes into a figure (SPEC §2a): in core, read whole ({@link
@@ -44,6 +46,27 @@ final class ImagePlusRoute {
             .withBitDepth(storedBits(imp));
     // Downsampled in core (or at fewer bits) is a loss the out-of-core route does not make.
     return !Arrays.equals(VolumeLoader.fittedDims(dims, channels(imp), options), dims);
+  }
+
+  /**
+   * The source of a virtual stack shown out of core under {@code budgets}: it keeps the planes its
+   * preview fill needs to read each plane about once ({@link VirtualStackSource#previewPlaneBytes})
+   * or the default, whichever is more, within half the RAM cache budget; {@link #brickBudgets}
+   * gives the brick cache the rest, so that both together stay within the budget.
+   */
+  static VirtualStackSource source(ImagePlus imp, CacheBudgets budgets) {
+    long most = budgets.ramBytes() / 2;
+    VirtualStackSource s = new VirtualStackSource(imp, 1); // sized below, before any read
+    long want =
+        s.previewPlaneBytes(
+            PreviewLimits.DEFAULT.maxSide(),
+            MultiResolutionImage.coarseBytes(budgets.withRamBytes(budgets.ramBytes() - most)));
+    return s.keeping(Math.min(most, Math.max(want, VirtualStackSource.defaultPlaneCacheBytes())));
+  }
+
+  /** The budgets of the brick cache beside a source's kept planes: the RAM cache less them. */
+  static CacheBudgets brickBudgets(CacheBudgets budgets, VirtualStackSource s) {
+    return budgets.withRamBytes(Math.max(1, budgets.ramBytes() - s.planeCacheBytes()));
   }
 
   /**

@@ -90,6 +90,47 @@ public final class VirtualStackSource implements MultiResolutionSource {
             meta.unit());
   }
 
+  /** The same source keeping {@code planeCacheBytes} of planes (at least one plane). */
+  private VirtualStackSource(VirtualStackSource o, long planeCacheBytes) {
+    this.imp = o.imp;
+    this.stack = o.stack;
+    this.metadata = o.metadata;
+    this.dims = o.dims;
+    this.rgb = o.rgb;
+    this.bits = o.bits;
+    this.cTable = o.cTable;
+    this.cacheBytes = Math.max(planeBytes(), planeCacheBytes);
+  }
+
+  /**
+   * This source keeping {@code bytes} of planes instead (at least one plane), with nothing read
+   * yet.
+   */
+  public VirtualStackSource keeping(long bytes) {
+    return new VirtualStackSource(this, bytes);
+  }
+
+  /** Bytes of one plane as the stack gives it. */
+  public long planeBytes() {
+    return (bits == 8 ? 1L : bits == 16 ? 2L : 4L) * dims[0] * dims[1];
+  }
+
+  /**
+   * The bytes of planes that let the background fill of this source's preview read each plane about
+   * once: a unit of the fill is {@link BrickGrid#SIZE} preview planes deep, each averaging f planes
+   * of the stack (f the derived levels' factor along z, where they are derived to fit {@code
+   * maxSide} and {@code coarseBytes}, as {@link MultiResolutionImage#open} derives them), and the
+   * units beside it read the same planes; a level-0 brick reads {@link BrickGrid#PADDED}. Fewer
+   * planes kept make each unit read its planes again.
+   */
+  public long previewPlaneBytes(int maxSide, long coarseBytes) {
+    MultiResolutionSource fitted = DownsampledLevels.toFit(this, maxSide, coarseBytes);
+    int dz = fitted.dims(fitted.levels() - 1)[2];
+    long f = (dims[2] + dz - 1) / dz;
+    long planes = Math.min(dims[2], Math.max(BrickGrid.PADDED, BrickGrid.SIZE * f + 2));
+    return planes * planeBytes();
+  }
+
   /** The default bytes of planes kept: 64 MiB or a sixteenth of the heap, whichever is less. */
   public static long defaultPlaneCacheBytes() {
     return Math.min(64L << 20, Runtime.getRuntime().maxMemory() / 16);

@@ -196,4 +196,33 @@ class VirtualStackSourceTest {
     int n = imp.getStackIndex(1, 3, 1);
     assertEquals(1000 + Generated.value(n, 7, 3) - 32768, out[0]);
   }
+
+  @Test
+  void keepingThePlanesThePreviewFillNeedsReadsEachPlaneAboutOnce() throws Exception {
+    // 256×256×600 in 1 µm voxels under a 32 MiB RAM cache: the preview is 64×64×150 (f = 4),
+    // four fill units side by side, each 32 preview planes (128 planes of the stack) deep.
+    CacheBudgets b = new CacheBudgets(64L << 20, 32L << 20);
+    int z = 600;
+    long plane = 256 * 256 * 2;
+    for (boolean sized : new boolean[] {true, false}) {
+      Generated stack = new Generated(256, 256, z, false);
+      ImagePlus imp = new ImagePlus("fill", stack);
+      imp.getCalibration().pixelDepth = 1;
+      VirtualStackSource s = new VirtualStackSource(imp, 1);
+      long want = s.previewPlaneBytes(256, MultiResolutionImage.coarseBytes(b));
+      assertEquals((32 * 4 + 2) * plane, want, "a unit's depth of planes and two");
+      VirtualStackSource kept = s.keeping(sized ? want : 32 * plane);
+      stack.reads.set(0);
+      try (MultiResolutionImage img = MultiResolutionImage.open(kept, b)) {
+        assertArrayEquals(new int[] {64, 64, 150}, img.volume().geometry().dims());
+        assertTrue(img.awaitPreviewFilled(60_000));
+      }
+      int reads = stack.reads.get();
+      if (sized) {
+        assertTrue(reads <= 1.5 * z, reads + " plane reads for " + z + " planes");
+      } else {
+        assertTrue(reads > 2 * z, "fewer planes kept: units read them again (" + reads + ")");
+      }
+    }
+  }
 }
