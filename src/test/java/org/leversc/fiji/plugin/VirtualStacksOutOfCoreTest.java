@@ -132,8 +132,8 @@ class VirtualStacksOutOfCoreTest {
 
   @Test
   void channelsCalibrationRangesAndTimePointsAreTheInCoreOnes() throws Exception {
-    // 2 channels × 1100 slices × 2 time points of 64×64 16-bit: 36 MiB in core.
-    int z = 1100;
+    // 2 channels × 520 slices × 2 time points of 64×64 16-bit: 17 MB in core, over 16 MiB.
+    int z = 520;
     GeneratedVirtualStack stack = new GeneratedVirtualStack(64, 64, 2 * z * 2, false);
     ImagePlus imp = composite(stack.image("cells virtual", 2, z, 2));
     ImagePlus twin = composite(stack.twin("cells in memory", 2, z, 2));
