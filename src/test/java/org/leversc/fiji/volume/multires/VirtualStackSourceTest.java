@@ -225,4 +225,38 @@ class VirtualStackSourceTest {
       }
     }
   }
+
+  @Test
+  void anImageJVirtualStackOfTiffFilesReadsAsTheSamePlanesInMemory(
+      @org.junit.jupiter.api.io.TempDir java.nio.file.Path dir) throws Exception {
+    // As File › Import › Image Sequence… (virtual) opens a folder of planes.
+    ij.ImageStack planes = new ij.ImageStack(40, 30);
+    for (int n = 1; n <= 6; n++) {
+      ShortProcessor ip = new ShortProcessor(40, 30);
+      for (int p = 0; p < 40 * 30; p++) {
+        ip.set(p, (p * 13 + n * 977) % 60000);
+      }
+      String name = String.format("plane%02d.tif", n);
+      assertTrue(ij.IJ.saveAsTiff(new ImagePlus(name, ip), dir.resolve(name).toString()));
+      planes.addSlice(name, ip);
+    }
+    VirtualStack files = new VirtualStack(40, 30, null, dir.toString() + java.io.File.separator);
+    for (int n = 1; n <= 6; n++) {
+      files.addSlice(String.format("plane%02d.tif", n));
+    }
+    ImagePlus imp = new ImagePlus("files", files);
+    assertTrue(imp.getStack().isVirtual());
+    VirtualStackSource s = new VirtualStackSource(imp);
+    assertArrayEquals(new int[] {40, 30, 6}, s.dims(0));
+    float[] out = new float[20 * 10 * 4];
+    s.read(0, 0, 0, new int[] {5, 7, 1}, new int[] {20, 10, 4}, out);
+    int i = 0;
+    for (int z = 1; z < 5; z++) {
+      for (int y = 7; y < 17; y++) {
+        for (int x = 5; x < 25; x++) {
+          assertEquals(planes.getProcessor(z + 1).get(x, y), out[i++], "plane " + (z + 1));
+        }
+      }
+    }
+  }
 }
