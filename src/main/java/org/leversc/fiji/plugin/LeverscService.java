@@ -16,7 +16,10 @@ import org.scijava.service.SciJavaService;
  */
 public interface LeverscService extends SciJavaService {
 
-  /** Shows an image in a new figure (the lowest free number). */
+  /**
+   * Shows an image in a new figure (the lowest free number): read whole, or where it is a virtual
+   * stack too large for that, out of core with its planes read as the view needs them (SPEC §2a).
+   */
   LeverscFigure show(ImagePlus image);
 
   /** Shows an image in figure {@code number}, replacing what it showed, or in a new one. */
