@@ -64,9 +64,14 @@ final class ImagePlusRoute {
     return s.keeping(Math.min(most, Math.max(want, VirtualStackSource.defaultPlaneCacheBytes())));
   }
 
-  /** The budgets of the brick cache beside a source's kept planes: the RAM cache less them. */
+  /**
+   * The budgets of the brick cache beside a source's kept planes: the RAM cache less them, and at
+   * least half of it (where one plane alone takes more than the other half, the plane is read
+   * anyway: a virtual stack has no smaller unit).
+   */
   static CacheBudgets brickBudgets(CacheBudgets budgets, VirtualStackSource s) {
-    return budgets.withRamBytes(Math.max(1, budgets.ramBytes() - s.planeCacheBytes()));
+    long ram = budgets.ramBytes();
+    return budgets.withRamBytes(Math.max(ram - s.planeCacheBytes(), ram - ram / 2));
   }
 
   /**

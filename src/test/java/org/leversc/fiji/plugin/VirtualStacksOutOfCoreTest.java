@@ -26,6 +26,7 @@ import org.leversc.fiji.volume.ChannelInfo;
 import org.leversc.fiji.volume.Volume;
 import org.leversc.fiji.volume.multires.CacheBudgets;
 import org.leversc.fiji.volume.multires.MultiResolutionImage;
+import org.leversc.fiji.volume.multires.VirtualStackSource;
 import org.scijava.Context;
 import org.scijava.command.CommandService;
 
@@ -228,6 +229,17 @@ class VirtualStacksOutOfCoreTest {
     assertFalse(
         ImagePlusRoute.outOfCore(large, roomy, new CacheBudgets(64L << 20, 1L << 30)),
         "a larger RAM cache takes it in core");
+    VirtualStackSource kept = ImagePlusRoute.source(large, SMALL);
+    assertTrue(kept.planeCacheBytes() <= SMALL.ramBytes() / 2, "planes: half the budget at most");
+    assertEquals(
+        SMALL.ramBytes() - kept.planeCacheBytes(),
+        ImagePlusRoute.brickBudgets(SMALL, kept).ramBytes(),
+        "bricks: the rest");
+    CacheBudgets tiny = new CacheBudgets(1L << 20, 1L << 20);
+    ImagePlus wide = new GeneratedVirtualStack(1024, 1024, 4, false).image("w", 1, 4, 1);
+    VirtualStackSource one = ImagePlusRoute.source(wide, tiny);
+    assertEquals(2L << 20, one.planeCacheBytes(), "one plane is kept whatever the budget");
+    assertEquals(512L << 10, ImagePlusRoute.brickBudgets(tiny, one).ramBytes(), "half for bricks");
     ImagePlus inMemory = IJ.createImage("m", "8-bit ramp", 32, 24, 10);
     assertFalse(ImagePlusRoute.outOfCore(inMemory, narrow, SMALL), "in memory: always in core");
   }
