@@ -2,6 +2,7 @@ package org.leversc.fiji.volume.multires;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import ij.ImagePlus;
@@ -160,5 +161,102 @@ class VirtualStackSourceTest {
     assertEquals(10, stack.reads.get(), "the last three planes are kept");
     s.read(0, 0, 0, new int[] {0, 0, 6}, new int[] {50, 40, 1}, out);
     assertEquals(11, stack.reads.get(), "an older one was let go");
+  }
+
+  @Test
+  void anInterruptedReaderReadsNoFurtherPlane() throws Exception {
+    Generated stack = new Generated(20, 10, 6, true);
+    VirtualStackSource s = new VirtualStackSource(image(stack, 1, 6, 1));
+    float[] out = new float[20 * 10 * 3];
+    s.read(0, 0, 0, new int[3], new int[] {20, 10, 3}, out);
+    stack.reads.set(0);
+    Thread.currentThread().interrupt();
+    try {
+      s.read(0, 0, 0, new int[3], new int[] {20, 10, 3}, out); // kept planes: no read
+      assertThrows(
+          java.io.InterruptedIOException.class,
+          () -> s.read(0, 0, 0, new int[] {0, 0, 3}, new int[] {20, 10, 3}, new float[600]));
+    } finally {
+      assertTrue(Thread.interrupted(), "the interrupt is left for the caller to see");
+    }
+    assertEquals(0, stack.reads.get(), "a closed image's fill and loaders stop at the next plane");
+    s.read(0, 0, 0, new int[] {0, 0, 3}, new int[] {20, 10, 3}, new float[600]);
+    assertEquals(3, stack.reads.get());
+  }
+
+  @Test
+  void signed16BitCalibrationGivesTheValuesImageJShows() throws Exception {
+    Generated stack = new Generated(20, 10, 4, false);
+    ImagePlus imp = image(stack, 1, 4, 1);
+    imp.getCalibration().setSigned16BitCalibration();
+    VirtualStackSource s = new VirtualStackSource(imp);
+    assertTrue(s.integer(), "a straight line with integer coefficients keeps integers");
+    float[] out = new float[1];
+    s.read(0, 0, 0, new int[] {7, 3, 2}, new int[] {1, 1, 1}, out);
+    int n = imp.getStackIndex(1, 3, 1);
+    assertEquals(1000 + Generated.value(n, 7, 3) - 32768, out[0]);
+  }
+
+  @Test
+  void keepingThePlanesThePreviewFillNeedsReadsEachPlaneAboutOnce() throws Exception {
+    // 256×256×600 in 1 µm voxels under a 32 MiB RAM cache: the preview is 64×64×150 (f = 4),
+    // four fill units side by side, each 32 preview planes (128 planes of the stack) deep.
+    CacheBudgets b = new CacheBudgets(64L << 20, 32L << 20);
+    int z = 600;
+    long plane = 256 * 256 * 2;
+    for (boolean sized : new boolean[] {true, false}) {
+      Generated stack = new Generated(256, 256, z, false);
+      ImagePlus imp = new ImagePlus("fill", stack);
+      imp.getCalibration().pixelDepth = 1;
+      VirtualStackSource s = new VirtualStackSource(imp, 1);
+      long want = s.previewPlaneBytes(256, MultiResolutionImage.coarseBytes(b));
+      assertEquals((32 * 4 + 2) * plane, want, "a unit's depth of planes and two");
+      VirtualStackSource kept = s.keeping(sized ? want : 32 * plane);
+      stack.reads.set(0);
+      try (MultiResolutionImage img = MultiResolutionImage.open(kept, b)) {
+        assertArrayEquals(new int[] {64, 64, 150}, img.volume().geometry().dims());
+        assertTrue(img.awaitPreviewFilled(60_000));
+      }
+      int reads = stack.reads.get();
+      if (sized) {
+        assertTrue(reads <= 1.5 * z, reads + " plane reads for " + z + " planes");
+      } else {
+        assertTrue(reads > 2 * z, "fewer planes kept: units read them again (" + reads + ")");
+      }
+    }
+  }
+
+  @Test
+  void anImageJVirtualStackOfTiffFilesReadsAsTheSamePlanesInMemory(
+      @org.junit.jupiter.api.io.TempDir java.nio.file.Path dir) throws Exception {
+    // As File › Import › Image Sequence… (virtual) opens a folder of planes.
+    ij.ImageStack planes = new ij.ImageStack(40, 30);
+    for (int n = 1; n <= 6; n++) {
+      ShortProcessor ip = new ShortProcessor(40, 30);
+      for (int p = 0; p < 40 * 30; p++) {
+        ip.set(p, (p * 13 + n * 977) % 60000);
+      }
+      String name = String.format("plane%02d.tif", n);
+      assertTrue(ij.IJ.saveAsTiff(new ImagePlus(name, ip), dir.resolve(name).toString()));
+      planes.addSlice(name, ip);
+    }
+    VirtualStack files = new VirtualStack(40, 30, null, dir.toString() + java.io.File.separator);
+    for (int n = 1; n <= 6; n++) {
+      files.addSlice(String.format("plane%02d.tif", n));
+    }
+    ImagePlus imp = new ImagePlus("files", files);
+    assertTrue(imp.getStack().isVirtual());
+    VirtualStackSource s = new VirtualStackSource(imp);
+    assertArrayEquals(new int[] {40, 30, 6}, s.dims(0));
+    float[] out = new float[20 * 10 * 4];
+    s.read(0, 0, 0, new int[] {5, 7, 1}, new int[] {20, 10, 4}, out);
+    int i = 0;
+    for (int z = 1; z < 5; z++) {
+      for (int y = 7; y < 17; y++) {
+        for (int x = 5; x < 25; x++) {
+          assertEquals(planes.getProcessor(z + 1).get(x, y), out[i++], "plane " + (z + 1));
+        }
+      }
+    }
   }
 }
