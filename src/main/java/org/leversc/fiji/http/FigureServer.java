@@ -163,6 +163,11 @@ public final class FigureServer implements AutoCloseable {
     return port;
   }
 
+  /** Bytes that unfinished uploads hold now; tests wait on it to know a stalled upload was read. */
+  long uploadBytesHeld() {
+    return uploads.held();
+  }
+
   public Figure figure() {
     return figure;
   }

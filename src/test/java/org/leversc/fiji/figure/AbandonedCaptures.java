@@ -9,6 +9,7 @@ import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.atomic.AtomicBoolean;
+import org.leversc.fiji.Awaiting;
 
 /**
  * Measures what abandoned captures cost the next one (SPEC §8), for the tests of both renderers:
@@ -60,13 +61,8 @@ public final class AbandonedCaptures {
                   }
                 }));
       }
-      long deadline = System.nanoTime() + 30_000_000_000L;
-      while (f.capturesQueued() < n || f.capturesDrawing() < 1) {
-        if (System.nanoTime() > deadline) {
-          throw new AssertionError("the large captures did not start");
-        }
-        java.util.concurrent.locks.LockSupport.parkNanos(2_000_000);
-      }
+      Awaiting.until(
+          "the large captures start", () -> f.capturesQueued() >= n && f.capturesDrawing() >= 1);
       long t0 = System.nanoTime();
       gone.set(true);
       f.screenCap(w, h);

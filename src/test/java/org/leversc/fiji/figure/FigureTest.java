@@ -15,6 +15,7 @@ import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.Awaiting;
 import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.params.UiElement;
 import org.leversc.fiji.render.CpuRenderer;
@@ -106,11 +107,7 @@ class FigureTest {
     f.model().updateView(v -> v.withZoom(0.3));
     assertFalse(f.drawComplete(), "not drawn yet");
     r.gate.countDown();
-    long deadline = System.currentTimeMillis() + 20_000;
-    while (!f.drawComplete()) {
-      assertTrue(System.currentTimeMillis() < deadline);
-      Thread.sleep(5);
-    }
+    Awaiting.until("the frame of the latest change is drawn", f::drawComplete);
   }
 
   @Test
@@ -203,17 +200,19 @@ class FigureTest {
     long t0 = System.nanoTime();
     assertFalse(f.drawComplete(80), "held back by the gate");
     assertTrue((System.nanoTime() - t0) / 1e6 >= 70, "waited before answering false");
-    new Thread(
+    // The gate opens only once the poll below is waiting, so it answers a frame drawn mid-wait.
+    Thread poller = Thread.currentThread();
+    Thread opener =
+        new Thread(
             () -> {
-              try {
-                Thread.sleep(50);
-              } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-              }
+              Awaiting.until(
+                  "the poll waits for the frame",
+                  () -> poller.getState() == Thread.State.TIMED_WAITING);
               r.gate.countDown();
-            })
-        .start();
+            });
+    opener.start();
     assertTrue(f.drawComplete(20_000), "answers true as soon as the frame is drawn");
+    opener.join();
   }
 
   private static Renderer rendererOf(Figure f) throws Exception {

@@ -7,8 +7,8 @@ import java.net.Socket;
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.locks.LockSupport;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.Awaiting;
 import org.leversc.fiji.figure.AbandonedCaptures;
 
 /**
@@ -36,12 +36,11 @@ class AbandonedCaptureRouteTest {
                       .getBytes(StandardCharsets.ISO_8859_1));
           clients.add(s);
         }
-        long deadline = System.nanoTime() + 30_000_000_000L;
-        while (AbandonedCaptures.capturesQueued(f.figure) < 4
-            || AbandonedCaptures.capturesDrawing(f.figure) < 1) {
-          assertTrue(System.nanoTime() < deadline, "the four captures did not start");
-          LockSupport.parkNanos(2_000_000);
-        }
+        Awaiting.until(
+            "the four captures start",
+            () ->
+                AbandonedCaptures.capturesQueued(f.figure) >= 4
+                    && AbandonedCaptures.capturesDrawing(f.figure) >= 1);
       } finally {
         for (Socket s : clients) {
           s.close(); // the clients give up

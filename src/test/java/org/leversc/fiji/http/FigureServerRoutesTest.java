@@ -16,6 +16,7 @@ import javax.imageio.ImageIO;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.Awaiting;
 import org.leversc.fiji.volume.Volume;
 
 class FigureServerRoutesTest {
@@ -155,11 +156,15 @@ class FigureServerRoutesTest {
   void drawCompleteTurnsTrueOnceTheChangeIsDrawn() throws Exception {
     f.postFixture("two");
     RawHttp.postJson(f.port, "/viewParams", "{\"zoom\": 0.2}");
-    long deadline = System.currentTimeMillis() + 20_000;
-    while (!RawHttp.get(f.port, "/drawComplete").text().equals("true")) {
-      assertTrue(System.currentTimeMillis() < deadline, "never completed");
-      Thread.sleep(20);
-    }
+    Awaiting.until(
+        "/drawComplete answers true",
+        () -> {
+          try {
+            return RawHttp.get(f.port, "/drawComplete").text().equals("true");
+          } catch (java.io.IOException e) {
+            throw new java.io.UncheckedIOException(e);
+          }
+        });
     assertEquals("true", RawHttp.get(f.port, "/drawComplete").text());
   }
 

@@ -16,6 +16,7 @@ import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.Awaiting;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.render.CpuRenderer;
 import org.leversc.fiji.render.Frame;
@@ -344,11 +345,7 @@ class HostileRequestsTest {
     RawHttp.postJson(f.port, "/viewParams", "{\"zoom\": 0.125}");
     assertEquals(
         0.125, ServerFixture.json(RawHttp.get(f.port, "/viewParams")).get("zoom").asDouble());
-    long deadline = System.currentTimeMillis() + 20_000;
-    while (!f.figure.drawComplete()) {
-      assertTrue(System.currentTimeMillis() < deadline);
-      Thread.sleep(10);
-    }
+    Awaiting.until("everything is drawn", f.figure::drawComplete);
     assertArrayEquals(volumeBefore.channelBytes(0, 0), f.figure.volume().channelBytes(0, 0));
   }
 

@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
 import java.io.OutputStream;
+import java.io.UncheckedIOException;
 import java.lang.management.ManagementFactory;
 import java.net.Socket;
 import java.nio.charset.StandardCharsets;
@@ -13,9 +14,11 @@ import java.util.Arrays;
 import java.util.List;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicInteger;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.Awaiting;
 
 /**
  * SPEC §6: no request buys unbounded memory or threads. Bounded in count and time, loopback only;
@@ -130,6 +133,7 @@ class ResourceLimitsTest {
     int crowd = 260;
     long windowNanos = TimeUnit.SECONDS.toNanos(6);
     long start = System.nanoTime();
+    AtomicInteger inPlace = new AtomicInteger();
     CompletableFuture<Integer> trickle =
         CompletableFuture.supplyAsync(
             () -> {
@@ -143,6 +147,7 @@ class ResourceLimitsTest {
                     open.add(s);
                     opened++;
                   }
+                  inPlace.set(open.size());
                   for (int i = open.size() - 1; i >= 0; i--) {
                     try {
                       open.get(i).getOutputStream().write(' ');
@@ -150,7 +155,7 @@ class ResourceLimitsTest {
                       open.remove(i).close();
                     }
                   }
-                  Thread.sleep(200);
+                  Thread.sleep(200); // the trickle's pace is the behaviour under test
                 }
               } catch (IOException | InterruptedException e) {
                 throw new IllegalStateException(e);
@@ -165,7 +170,7 @@ class ResourceLimitsTest {
               }
               return opened;
             });
-    Thread.sleep(1000); // the crowd is in place
+    Awaiting.until("the crowd is in place", () -> inPlace.get() >= crowd || trickle.isDone());
     long worst = 0;
     int served = 0;
     while (System.nanoTime() - start < windowNanos - TimeUnit.MILLISECONDS.toNanos(500)) {
@@ -178,7 +183,7 @@ class ResourceLimitsTest {
       assertEquals(200, r.status(), r.text());
       worst = Math.max(worst, ms);
       served++;
-      Thread.sleep(100);
+      Thread.sleep(100); // the other clients' pace, not a wait for anything
     }
     int opened = trickle.get(30, TimeUnit.SECONDS);
     assertTrue(served >= 10, "only " + served + " requests served in the window");
@@ -225,7 +230,7 @@ class ResourceLimitsTest {
                   try {
                     for (int i = 0; i < 100; i++) {
                       s.getOutputStream().write(' ');
-                      Thread.sleep(100);
+                      Thread.sleep(100); // the trickle's pace is the behaviour under test
                     }
                   } catch (IOException | InterruptedException e) {
                     // refused: stop
@@ -259,9 +264,10 @@ class ResourceLimitsTest {
                           + " application/json\r\nContent-Length: 100\r\n\r\n{"));
           slow.add(s);
         }
-        Thread.sleep(300); // both are being read
+        // Both are being read once a body sent beside them is refused (until then it is read).
+        Awaiting.until("both slow bodies are being read", () -> postZoom(t.port).status() == 503);
         long t0 = System.nanoTime();
-        RawHttp.Response r = RawHttp.postJson(t.port, "/viewParams", "{\"zoom\": 0.2}");
+        RawHttp.Response r = postZoom(t.port);
         assertEquals(503, r.status(), r.text());
         assertTrue(ServerFixture.json(r).get("error").asText().contains("request bodies"));
         assertTrue((System.nanoTime() - t0) / 1e6 < 1000, "refused at once");
@@ -272,13 +278,16 @@ class ResourceLimitsTest {
         }
       }
       // Once they are gone, bodies are read again.
-      long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(10);
-      int status;
-      do {
-        Thread.sleep(50);
-        status = RawHttp.postJson(t.port, "/viewParams", "{\"zoom\": 0.2}").status();
-      } while (status == 503 && System.nanoTime() < deadline);
-      assertEquals(200, status);
+      Awaiting.until("bodies are read again", () -> postZoom(t.port).status() == 200);
+    }
+  }
+
+  /** A small parameter change; an {@link IOException} is a test failure. */
+  private static RawHttp.Response postZoom(int port) {
+    try {
+      return RawHttp.postJson(port, "/viewParams", "{\"zoom\": 0.2}");
+    } catch (IOException e) {
+      throw new UncheckedIOException(e);
     }
   }
 }

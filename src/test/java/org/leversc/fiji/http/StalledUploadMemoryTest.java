@@ -11,6 +11,8 @@ import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.Awaiting;
+import org.leversc.fiji.Heap;
 
 /**
  * SPEC §6 (issue 12, item 2): a {@code /loadfig} commits memory as its data arrives, so uploads
@@ -20,15 +22,6 @@ class StalledUploadMemoryTest {
 
   /** Heap growth allowed for four stalled uploads that sent 1 MiB each (stated in SPEC-NOTES). */
   static final long BOUND = 32L << 20;
-
-  private static long usedHeap() throws InterruptedException {
-    Runtime rt = Runtime.getRuntime();
-    for (int i = 0; i < 3; i++) {
-      System.gc();
-      Thread.sleep(50);
-    }
-    return rt.totalMemory() - rt.freeMemory();
-  }
 
   /** Request head and the body's first bytes: a header declaring 1024³ uint8, then 1 MiB. */
   private static byte[] stalledStart() {
@@ -66,7 +59,7 @@ class StalledUploadMemoryTest {
   @Test
   void fourStalledUploadsDeclaringAGibibyteEachHoldOnlyWhatTheySent() throws Exception {
     try (ServerFixture f = new ServerFixture()) {
-      long before = usedHeap();
+      long before = Heap.usedAfterCollection();
       List<Socket> stalled = new ArrayList<>();
       try {
         for (int i = 0; i < 4; i++) {
@@ -76,8 +69,12 @@ class StalledUploadMemoryTest {
           out.flush();
           stalled.add(s);
         }
-        Thread.sleep(1000); // the server reads what was sent and waits for more
-        long grown = usedHeap() - before;
+        // Each upload reserves what it stages before reading into it, so once the four hold what
+        // they sent the server has read it (or is reading it) and waits for more.
+        Awaiting.until(
+            "the server reads what the four uploads sent",
+            () -> f.server.uploadBytesHeld() >= 4L << 20);
+        long grown = Heap.usedAfterCollection() - before;
         assertTrue(
             grown < BOUND, "four stalled 1 GiB uploads grew the heap by " + (grown >> 20) + " MiB");
         // The figure still answers, and a normal upload goes through meanwhile.
@@ -94,8 +91,8 @@ class StalledUploadMemoryTest {
         }
       }
       // Once they are gone, their memory is given back.
-      Thread.sleep(500);
-      assertTrue(usedHeap() - before < BOUND);
+      Awaiting.until("the uploads' memory is given back", () -> f.server.uploadBytesHeld() == 0);
+      assertTrue(Heap.usedAfterCollection() - before < BOUND);
       assertEquals(8, f.figure.volume().sizeX());
     }
   }

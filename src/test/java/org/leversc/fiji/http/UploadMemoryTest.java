@@ -5,19 +5,11 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.Random;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.Heap;
 import org.leversc.fiji.volume.Volume;
 
 /** A 16-bit upload costs its bytes once: the arrays it arrives in are the ones the volume keeps. */
 class UploadMemoryTest {
-
-  private static long usedHeap() throws InterruptedException {
-    Runtime rt = Runtime.getRuntime();
-    for (int i = 0; i < 3; i++) {
-      System.gc();
-      Thread.sleep(50);
-    }
-    return rt.totalMemory() - rt.freeMemory();
-  }
 
   @Test
   void aSixteenBitUploadHoldsAtMostATenthMoreThanItsBytes() throws Exception {
@@ -42,10 +34,10 @@ class UploadMemoryTest {
     byte[] body = new Multipart().header(header).lbin(0, part).close();
     part = null;
     try (ServerFixture f = new ServerFixture()) {
-      long before = usedHeap();
+      long before = Heap.usedAfterCollection();
       RawHttp.Response resp = RawHttp.post(f.port, "/loadfig", Multipart.CONTENT_TYPE, body);
       assertEquals(200, resp.status(), resp.text());
-      long grown = usedHeap() - before;
+      long grown = Heap.usedAfterCollection() - before;
       Volume v = f.figure.volume();
       assertEquals(16, v.bitDepth());
       assertTrue(

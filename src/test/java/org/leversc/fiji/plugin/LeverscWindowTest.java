@@ -20,6 +20,7 @@ import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.Awaiting;
 import org.leversc.fiji.figure.PickResult;
 import org.scijava.Context;
 
@@ -51,27 +52,20 @@ class LeverscWindowTest {
     ImagePlus imp = IJ.createImage("placed", "8-bit ramp", 60, 40, 4);
     imp.show();
     try {
+      Awaiting.until(
+          "the source image's window shows",
+          () -> imp.getWindow() != null && imp.getWindow().isShowing());
       java.awt.Window source = imp.getWindow();
-      long deadline = System.currentTimeMillis() + 10_000;
-      while ((source == null || !source.isShowing()) && System.currentTimeMillis() < deadline) {
-        Thread.sleep(20);
-        source = imp.getWindow();
-      }
-      assertNotNull(source);
-      java.awt.Window placed = source;
-      SwingUtilities.invokeAndWait(() -> placed.setLocation(0, 100)); // room to its right
-      long moved = System.currentTimeMillis() + 3000;
-      while (source.getY() != 100 && System.currentTimeMillis() < moved) {
-        Thread.sleep(20); // the X server moves it in its own time
-      }
-      java.awt.Rectangle src = source.getBounds();
+      SwingUtilities.invokeAndWait(() -> source.setLocation(0, 100)); // room to its right
+      // The X server moves and maps windows in its own time.
+      Awaiting.until("the source window is moved", () -> boundsOf(source).y == 100);
+      java.awt.Rectangle src = boundsOf(source);
       LeverscFigure f = context.service(LeverscService.class).show(imp);
       java.awt.Rectangle[] w = new java.awt.Rectangle[1];
-      long settle = System.currentTimeMillis() + 3000;
-      do {
-        Thread.sleep(50); // the X server reports where it mapped the window
-        SwingUtilities.invokeAndWait(() -> w[0] = f.window().getBounds());
-      } while (w[0].x < src.x + src.width && System.currentTimeMillis() < settle);
+      Awaiting.until(
+          "the figure's window is mapped right of the source",
+          () -> (w[0] = boundsOf(f.window())).x >= src.x + src.width,
+          () -> w[0] + " beside " + src);
       assertFalse(w[0].intersects(src), w[0] + " over " + src);
       assertTrue(w[0].x >= src.x + src.width, w[0] + " right of " + src);
       assertEquals(src.y, w[0].y, "level with it");
@@ -124,12 +118,8 @@ class LeverscWindowTest {
                 .dispatchEvent(
                     new java.awt.event.WindowEvent(
                         f.window(), java.awt.event.WindowEvent.WINDOW_CLOSING)));
-    long deadline = System.currentTimeMillis() + 10_000;
-    while (!f.figure().isClosed() && System.currentTimeMillis() < deadline) {
-      Thread.sleep(20);
-    }
+    Awaiting.until("the figure closes", () -> f.figure().isClosed());
     assertEquals(null, lsc.figure(f.number()));
-    assertTrue(f.figure().isClosed());
   }
 
   @Test
@@ -140,17 +130,24 @@ class LeverscWindowTest {
     LeverscFigure f = lsc.show(imp);
     int port = f.port();
     imp.close();
-    long deadline = System.currentTimeMillis() + 10_000;
-    while (!f.figure().isClosed() && System.currentTimeMillis() < deadline) {
-      Thread.sleep(20);
-    }
+    Awaiting.until("the figure closes", () -> f.figure().isClosed());
     assertEquals(null, lsc.figure(f.number()));
-    assertTrue(f.figure().isClosed());
     // The figure number and its port can be used again at once.
     ImagePlus other = IJ.createImage("again", "8-bit ramp", 20, 20, 4);
     LeverscFigure again = lsc.show(other, f.number());
     assertEquals(port, again.port());
     lsc.close(again.number());
+  }
+
+  /** A window's bounds, read on the event thread. */
+  private static java.awt.Rectangle boundsOf(java.awt.Window w) {
+    java.awt.Rectangle[] b = new java.awt.Rectangle[1];
+    try {
+      SwingUtilities.invokeAndWait(() -> b[0] = w.getBounds());
+    } catch (InterruptedException | java.lang.reflect.InvocationTargetException e) {
+      throw new IllegalStateException(e);
+    }
+    return b[0];
   }
 
   /** Clicks the middle of the render area, as a user does. */

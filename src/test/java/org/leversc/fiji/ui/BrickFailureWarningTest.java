@@ -11,6 +11,7 @@ import javax.swing.JFrame;
 import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.Awaiting;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.render.CpuRenderer;
@@ -76,11 +77,16 @@ class BrickFailureWarningTest {
       figure.model().update(s -> s.withView(s.view().withLevel(0)));
       assertTrue(figure.screenCap().complete(), "failed bricks are drawn from the coarser level");
       String[] text = new String[1];
-      long deadline = System.currentTimeMillis() + 10_000;
-      do {
-        Thread.sleep(50);
-        SwingUtilities.invokeAndWait(() -> text[0] = area[0].failureText());
-      } while (text[0] == null && System.currentTimeMillis() < deadline);
+      Awaiting.until(
+          "the window warns of the failed bricks",
+          () -> {
+            try {
+              SwingUtilities.invokeAndWait(() -> text[0] = area[0].failureText());
+            } catch (Exception e) {
+              throw new IllegalStateException(e);
+            }
+            return text[0] != null;
+          });
       assertTrue(text[0] != null && text[0].contains("chunk 0.0.0"), String.valueOf(text[0]));
     } finally {
       SwingUtilities.invokeAndWait(

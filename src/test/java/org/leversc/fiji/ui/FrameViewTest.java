@@ -17,6 +17,7 @@ import javax.swing.JFrame;
 import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.Awaiting;
 import org.leversc.fiji.figure.Figure;
 import org.leversc.fiji.math.Mat3;
 import org.leversc.fiji.params.UiElement;
@@ -26,6 +27,17 @@ import org.leversc.fiji.volume.SampleSpheroid;
 
 /** The window shows the figure's own GL frames: the frame captured is the frame on screen. */
 class FrameViewTest {
+
+  /** What the screen shows at {@code at}, the size of {@code like}. */
+  private static Frame screenAt(Robot robot, Point at, Frame like) {
+    BufferedImage screen =
+        robot.createScreenCapture(new Rectangle(at.x, at.y, like.width(), like.height()));
+    int[] rgb = screen.getRGB(0, 0, like.width(), like.height(), null, 0, like.width());
+    for (int i = 0; i < rgb.length; i++) {
+      rgb[i] &= 0xffffff;
+    }
+    return new Frame(like.width(), like.height(), rgb);
+  }
 
   @Test
   void theScreenShowsExactlyTheFigureFrameAndPreviewsAreCoarserCopies() throws Exception {
@@ -70,18 +82,13 @@ class FrameViewTest {
       assertArrayEquals(painted.rgb(), figure.capture().rgb());
       Point[] at = new Point[1];
       SwingUtilities.invokeAndWait(() -> at[0] = view.getLocationOnScreen());
-      Thread.sleep(200);
-      BufferedImage screen =
-          new Robot()
-              .createScreenCapture(
-                  new Rectangle(at[0].x, at[0].y, painted.width(), painted.height()));
-      int[] onScreen =
-          screen.getRGB(0, 0, painted.width(), painted.height(), null, 0, painted.width());
-      for (int i = 0; i < onScreen.length; i++) {
-        onScreen[i] &= 0xffffff;
-      }
-      double[] ds = new Frame(painted.width(), painted.height(), onScreen).difference(painted);
-      assertTrue(ds[0] < 1, "on screen vs drawn: mean " + ds[0]);
+      Robot robot = new Robot();
+      double[] ds = new double[1];
+      // The X server shows what was painted in its own time.
+      Awaiting.until(
+          "the screen shows the painted frame",
+          () -> (ds[0] = screenAt(robot, at[0], painted).difference(painted)[0]) < 1,
+          () -> "on screen vs drawn: mean " + ds[0]);
       // While the user drags: half-resolution frames, scaled up, the same picture.
       Frame[] preview = new Frame[1];
       java.util.concurrent.CountDownLatch got = new java.util.concurrent.CountDownLatch(1);

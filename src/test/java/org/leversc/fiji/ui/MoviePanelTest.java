@@ -16,6 +16,7 @@ import java.util.concurrent.TimeUnit;
 import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.leversc.fiji.Awaiting;
 import org.leversc.fiji.params.ClipMode;
 import org.leversc.fiji.params.Keyframe;
 import org.leversc.fiji.params.Movie;
@@ -151,11 +152,7 @@ class MoviePanelTest {
       MoviePanel m = twoKeyframes(h);
       h.figure.model().update(s -> s.withViewReset());
       onEdt(m.preview::doClick);
-      long deadline = System.currentTimeMillis() + 20_000;
-      while (m.preview.isSelected() && System.currentTimeMillis() < deadline) {
-        Thread.sleep(50);
-      }
-      assertFalse(m.preview.isSelected(), "the preview ends");
+      Awaiting.until("the preview ends", () -> !m.preview.isSelected());
       assertEquals(m.keyframes.get(1).view(), h.figure.state().view(), "at the last keyframe");
     }
   }

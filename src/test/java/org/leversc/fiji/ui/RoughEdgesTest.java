@@ -14,6 +14,7 @@ import java.util.List;
 import javax.swing.JViewport;
 import javax.swing.SwingUtilities;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.Awaiting;
 import org.leversc.fiji.volume.SampleSpheroid;
 
 /** The window's rough edges, each as a user met it, driven by synthetic events. */
@@ -23,13 +24,17 @@ class RoughEdgesTest {
   void thePointerEnteringTheRenderAreaGivesItTheKeys() throws Exception {
     try (WindowHarness h = new WindowHarness(160, 120)) {
       SwingUtilities.invokeAndWait(() -> h.window.sidebar().requestFocusInWindow());
-      long deadline = System.currentTimeMillis() + 5000;
       h.mouse(MouseEvent.MOUSE_ENTERED, 10, 10, 0, MouseEvent.NOBUTTON, 0);
-      while (!h.surface.isFocusOwner() && System.currentTimeMillis() < deadline) {
-        Thread.sleep(20);
-        WindowHarness.flush();
-      }
-      assertTrue(h.surface.isFocusOwner(), "focused without a click");
+      Awaiting.until(
+          "the render area is focused without a click",
+          () -> {
+            try {
+              WindowHarness.flush(); // focus moves through the event queue
+            } catch (Exception e) {
+              throw new IllegalStateException(e);
+            }
+            return h.surface.isFocusOwner();
+          });
     }
   }
 

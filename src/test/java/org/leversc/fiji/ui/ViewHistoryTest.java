@@ -31,6 +31,7 @@ class ViewHistoryTest {
       h.drag(h.cx() - 30, h.cy(), h.cx() + 30, h.cy()); // four changes, one gesture
       ViewParams turned = h.figure.state().view();
       assertNotEquals(start.rotation().get(0, 2), turned.rotation().get(0, 2));
+      // Time passing is the rule under test: changes this far apart are two steps.
       Thread.sleep(ViewHistory.COALESCE_MS + 50);
       h.figure.model().updateView(v -> v.withZoom(0.3)); // a script's change is a step too
       assertEquals(2, h.window.history.undoSteps());

@@ -16,6 +16,7 @@ import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.CountDownLatch;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.Awaiting;
 
 class BrickCacheTest {
 
@@ -59,26 +60,20 @@ class BrickCacheTest {
     return out;
   }
 
-  private static void awaitLoaded(BrickCache c, List<BrickKey> keys) throws InterruptedException {
-    long end = System.nanoTime() + 20_000_000_000L;
+  private static void awaitLoaded(BrickCache c, List<BrickKey> keys) {
     for (BrickKey k : keys) {
-      while (c.state(k) != BrickCache.State.LOADED && c.state(k) != BrickCache.State.FAILED) {
-        if (System.nanoTime() > end) {
-          throw new AssertionError(k + " never arrived: " + c.state(k) + ", " + c.stats());
-        }
-        Thread.sleep(2);
-      }
+      Awaiting.until(
+          k + " arrives",
+          () -> c.state(k) == BrickCache.State.LOADED || c.state(k) == BrickCache.State.FAILED,
+          () -> c.state(k) + ", " + c.stats());
     }
   }
 
-  private static void awaitIdle(BrickCache c) throws InterruptedException {
-    long end = System.nanoTime() + 20_000_000_000L;
-    while (c.stats().loading() > 0 || (c.stats().queued() > 0 && !c.budgetBinds())) {
-      if (System.nanoTime() > end) {
-        throw new AssertionError("the cache never settled: " + c.stats());
-      }
-      Thread.sleep(2);
-    }
+  private static void awaitIdle(BrickCache c) {
+    Awaiting.until(
+        "the cache settles",
+        () -> c.stats().loading() == 0 && (c.stats().queued() == 0 || c.budgetBinds()),
+        () -> "" + c.stats());
   }
 
   @Test
@@ -100,13 +95,11 @@ class BrickCacheTest {
       assertEquals(k, b.key());
       assertEquals(1, src.readsOf(k), "each brick read once");
     }
-    long end = System.nanoTime() + 5_000_000_000L;
-    while (heard.size() < keys.size() && System.nanoTime() < end) {
-      Thread.sleep(2);
-    }
+    Awaiting.until("listeners hear every brick", () -> heard.size() >= keys.size());
     assertEquals(Set.copyOf(keys), heard, "listeners hear every brick that arrives");
     c.request(keys);
-    Thread.sleep(20);
+    assertEquals(0, c.stats().queued(), "nothing queued for loaded bricks");
+    awaitIdle(c);
     assertEquals(keys.size(), src.reads.get(), "loaded bricks are not read again");
   }
 
@@ -133,15 +126,8 @@ class BrickCacheTest {
     assertEquals(want, src.order, "one loader reads in request order");
   }
 
-  private static void awaitState(BrickCache c, BrickKey k, BrickCache.State s)
-      throws InterruptedException {
-    long end = System.nanoTime() + 10_000_000_000L;
-    while (c.state(k) != s) {
-      if (System.nanoTime() > end) {
-        throw new AssertionError(k + " is " + c.state(k) + ", not " + s);
-      }
-      Thread.sleep(1);
-    }
+  private static void awaitState(BrickCache c, BrickKey k, BrickCache.State s) {
+    Awaiting.until(k + " is " + s, () -> c.state(k) == s, () -> "" + c.state(k));
   }
 
   @Test
@@ -197,7 +183,7 @@ class BrickCacheTest {
       }
       last = view;
       if (i % 3 == 0) {
-        Thread.sleep(1);
+        Thread.sleep(1); // the view changes fast, but lets the loaders run: the behaviour tested
       }
     }
     awaitLoaded(c, last);
@@ -269,7 +255,8 @@ class BrickCacheTest {
     }
     assertEquals(8 * BrickCache.EMPTY_COST, c.stats().loadedBytes());
     c.request(empty);
-    Thread.sleep(20);
+    assertEquals(0, c.stats().queued(), "nothing queued for remembered empty bricks");
+    awaitIdle(c);
     assertEquals(8, src.reads.get(), "empty bricks are not read again");
   }
 
@@ -287,7 +274,7 @@ class BrickCacheTest {
     while (System.nanoTime() < end && requests < 500) {
       c.request(List.of(bad, good));
       requests++;
-      Thread.sleep(1);
+      Thread.sleep(1); // a frame's requests, repeated over half a second: the behaviour tested
     }
     awaitLoaded(c, List.of(bad, good));
     assertEquals(1, src.readsOf(bad), requests + " requests, one read");
@@ -308,12 +295,18 @@ class BrickCacheTest {
     BrickCache c = cache(src, 64L << 20, 1, 50);
     BrickKey k = new BrickKey(0, 0, 0, 0, 0);
     src.failing.add(TestPyramids.Instrumented.box(k));
+    long t0 = System.nanoTime();
     c.request(List.of(k));
     awaitLoaded(c, List.of(k));
     assertEquals(BrickCache.State.FAILED, c.state(k));
     src.failing.clear(); // the chunk is back (a network error passed)
-    Thread.sleep(120);
-    c.request(List.of(k));
+    Awaiting.until(
+        "a request retries the brick",
+        () -> {
+          c.request(List.of(k));
+          return c.state(k) != BrickCache.State.FAILED;
+        });
+    assertTrue((System.nanoTime() - t0) / 1e6 >= 50, "retried only after its back-off");
     awaitState(c, k, BrickCache.State.LOADED);
     assertTrue(c.errors().isEmpty(), "a brick that loads is no longer an error");
   }
@@ -358,7 +351,10 @@ class BrickCacheTest {
     CountDownLatch gate = new CountDownLatch(1);
     src.gate = gate;
     c.request(fullBricks());
-    Thread.sleep(20);
+    Awaiting.until(
+        "the three loaders are held in their reads",
+        () -> c.stats().loading() == 3,
+        () -> "" + c.stats());
     assertFalse(c.stopped());
     c.close();
     gate.countDown();

@@ -11,6 +11,7 @@ import java.io.IOException;
 import java.util.List;
 import java.util.Random;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.Awaiting;
 import org.leversc.fiji.volume.ChannelInfo;
 import org.leversc.fiji.volume.LoadOptions;
 import org.leversc.fiji.volume.Volume;
@@ -162,12 +163,9 @@ class MultiResolutionImageTest {
     try (MultiResolutionImage img = MultiResolutionImage.open(src, BUDGETS)) {
       assertNull(img.errorSummary());
       img.cache().request(List.of(bad, good));
-      long end = System.nanoTime() + 10_000_000_000L;
-      while ((img.errors().isEmpty() || img.cache().peek(good) == null)
-          && System.nanoTime() < end) {
-        Thread.sleep(2);
-      }
-      assertNotNull(img.cache().peek(good));
+      Awaiting.until(
+          "the bad brick fails and the good one loads",
+          () -> !img.errors().isEmpty() && img.cache().peek(good) != null);
       String s = img.errorSummary();
       assertNotNull(s);
       assertTrue(s.contains("corrupt") && s.contains("level 0, time 0, voxels x 32"), s);
@@ -303,12 +301,8 @@ class MultiResolutionImageTest {
           view.add(new BrickKey(0, 0, 60 + step * 3 + i % 5, 64 + i / 5, 32));
         }
         cache.request(view);
-        long end = System.nanoTime() + 20_000_000_000L;
         for (BrickKey k : view) {
-          while (cache.peek(k) == null && System.nanoTime() < end) {
-            Thread.sleep(1);
-          }
-          assertNotNull(cache.peek(k), k + " arrived");
+          Awaiting.until(k + " arrives", () -> cache.peek(k) != null);
         }
         assertTrue(cache.stats().loadedBytes() <= budget, "within the RAM budget");
         last = view;
