@@ -67,8 +67,10 @@ class FigureMultiResolutionTest {
   }
 
   /**
-   * A source whose reads of levels finer than its coarsest wait until released, and whose level-0
-   * reads of boxes starting at x = 0 fail where asked (a corrupt chunk).
+   * A source whose brick reads of levels finer than its coarsest wait until released, and whose
+   * level-0 reads of boxes starting at x = 0 fail where asked (a corrupt chunk). The level-0 sample
+   * the image takes for its first look is let through: held, it would only make every open wait out
+   * the sample's deadline.
    */
   private static final class Gated extends ForwardingSource {
     final CountDownLatch open = new CountDownLatch(1);
@@ -81,7 +83,8 @@ class FigureMultiResolutionTest {
     @Override
     public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
         throws IOException {
-      if (level < inner.levels() - 1) {
+      if (level < inner.levels() - 1
+          && !Thread.currentThread().getName().startsWith("leversc-sample-")) {
         try {
           open.await(30, TimeUnit.SECONDS);
         } catch (InterruptedException e) {
