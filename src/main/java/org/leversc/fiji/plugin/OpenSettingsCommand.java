@@ -11,18 +11,21 @@ import org.scijava.command.Command;
 import org.scijava.log.LogService;
 import org.scijava.plugin.Parameter;
 import org.scijava.plugin.Plugin;
+import org.scijava.prefs.PrefService;
 
 /**
  * Plugins › Leversc Open Settings…: what scripts may open by path or URL in Fiji's figures ({@code
  * POST /open}, SPEC §2a), the counterpart of {@code leverjs --open-roots} and {@code --open-urls}:
  * comma-separated directories (by default the user's home; empty for none) and whether http(s) URLs
- * may be opened. For figures opened from now on, kept in ImageJ's preferences. Without values it
- * asks for them, showing the current ones; a macro gives {@code roots=} and/or {@code urls=}.
+ * may be opened. For figures opened from now on, kept in Fiji's preferences. Without values it asks
+ * for them, showing the current ones; a macro gives {@code roots=} and/or {@code urls=}.
  */
 @Plugin(type = Command.class, menuPath = "Plugins>Leversc Open Settings...")
 public final class OpenSettingsCommand implements Command {
 
   @Parameter private LeverscService leversc;
+
+  @Parameter private PrefService prefs;
 
   /** Comma-separated directories; asked for where neither value is given. */
   @Parameter(required = false, persist = false, visibility = ItemVisibility.INVISIBLE)
@@ -42,7 +45,10 @@ public final class OpenSettingsCommand implements Command {
     String urls = this.urls;
     if (roots == null && urls == null) {
       if (leversc.isHeadless() || IJ.getInstance() == null) { // no one to ask
-        report("Leversc Open Settings: give roots= (directories, comma-separated) and/or urls=");
+        CommandErrors.report(
+            leversc,
+            log,
+            "Leversc Open Settings: give roots= (directories, comma-separated) and/or urls=");
         return;
       }
       GenericDialog gd = new GenericDialog("Leversc Open Settings");
@@ -63,9 +69,9 @@ public final class OpenSettingsCommand implements Command {
       boolean u = urls == null ? now.urls() : parseBoolean(urls);
       OpenPolicy p = new OpenPolicy(r, u);
       leversc.setOpenPolicy(p);
-      OpenSettings.save(p);
+      OpenSettings.save(prefs, p);
     } catch (IllegalArgumentException e) {
-      report("Leversc Open Settings: " + e.getMessage());
+      CommandErrors.report(leversc, log, "Leversc Open Settings: " + e.getMessage());
     }
   }
 
@@ -76,14 +82,5 @@ public final class OpenSettingsCommand implements Command {
       default ->
           throw new IllegalArgumentException("urls must be true or false, got \"" + s + "\"");
     };
-  }
-
-  private void report(String msg) {
-    if (log != null) {
-      log.error(msg);
-    }
-    if (!leversc.isHeadless() && IJ.getInstance() != null) {
-      IJ.error("Leversc Viewer", msg);
-    }
   }
 }
