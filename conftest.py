@@ -1,10 +1,36 @@
-"""Groups the Python tests for parallel runs (scripts/test runs two workers, pytest-xdist's
-`--dist loadgroup`): a group runs on one worker in file order. Each file is a group, except the
-client's suite (python-client/tests), whose modules take turns on figure 71. No two groups use
-one figure number (see DEVELOPERS.md), so any two can run at once.
+"""Machine-wide rules for the Python tests.
+
+Groups for parallel runs (scripts/test runs two workers, pytest-xdist's `--dist loadgroup`): a
+group runs on one worker in file order. Each file is a group, except the client's suite
+(python-client/tests), whose modules take turns on figure 71. No two groups use one figure
+number (see DEVELOPERS.md), so any two can run at once.
+
+The figures are fixed numbers (the published LEVERSC client finds its viewer at port 3000 + its
+figure), so two runs on one machine would take each other's ports: a run holds a lock for its
+whole session, and a second run waits for it instead of failing on a taken port.
 """
 
+import fcntl
+import os
+import sys
+import tempfile
+
 import pytest
+
+_lock = None
+
+
+def pytest_configure(config):
+    global _lock
+    if hasattr(config, "workerinput"):
+        return  # an xdist worker: the run that started it holds the lock
+    _lock = open(os.path.join(tempfile.gettempdir(), "leversc-python-tests.lock"), "w")
+    try:
+        fcntl.flock(_lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        sys.stderr.write("waiting for another run of the Python tests on this machine to end"
+                         " (they use the same figure numbers)\n")
+        fcntl.flock(_lock, fcntl.LOCK_EX)
 
 
 def pytest_collection_modifyitems(config, items):
