@@ -14,7 +14,10 @@ import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.render.BrickSelection;
 import org.leversc.fiji.render.CpuRenderer;
 import org.leversc.fiji.render.Frame;
+import org.leversc.fiji.render.FrameControl;
 import org.leversc.fiji.render.Overlays;
+import org.leversc.fiji.render.RenderLimits;
+import org.leversc.fiji.render.Renderer;
 import org.leversc.fiji.render.Scene;
 import org.leversc.fiji.render.gl.GlRenderer;
 import org.leversc.fiji.render.gl.GlUnavailableException;
@@ -72,15 +75,66 @@ class FigureBrickUploadsTest {
         "blob", DIMS, new double[] {1, 1, 2}, 1, 1, level0, 3, true, null);
   }
 
+  /**
+   * The GL renderer, noting its brick counts as each frame it draws ends, on the render thread:
+   * frame listeners hear only the frames handed out, and may read the counts of a later frame.
+   */
+  private static final class Counting implements Renderer {
+    final GlRenderer gl;
+    final List<int[]> perFrame = new CopyOnWriteArrayList<>();
+
+    Counting(GlRenderer gl) {
+      this.gl = gl;
+    }
+
+    @Override
+    public String description() {
+      return gl.description();
+    }
+
+    @Override
+    public RenderLimits limits() {
+      return gl.limits();
+    }
+
+    @Override
+    public Frame render(Scene scene) {
+      try {
+        return gl.render(scene);
+      } finally {
+        perFrame.add(gl.brickCounts());
+      }
+    }
+
+    @Override
+    public Frame render(Scene scene, FrameControl control) {
+      try {
+        return gl.render(scene, control);
+      } finally {
+        perFrame.add(gl.brickCounts());
+      }
+    }
+
+    @Override
+    public void prefetch(Scene scene) {
+      gl.prefetch(scene);
+    }
+
+    @Override
+    public void close() {
+      gl.close();
+    }
+  }
+
   @Test
   void aViewNeedingMoreUploadsThanOneFrameAllowsCompletesOverSeveralFrames() throws Exception {
     GlRenderer gl = gl();
     MultiResolutionImage image =
         MultiResolutionImage.open(
             pyramid(), new CacheBudgets(64L << 20, 64L << 20, PER_FRAME * BrickGrid.brickBytes(1)));
-    List<int[]> perFrame = new CopyOnWriteArrayList<>();
-    figure = new Figure(1, "figure 1", gl, W, H, msg -> {});
-    figure.addFrameListener((f, v, preview) -> perFrame.add(gl.brickCounts()));
+    Counting counting = new Counting(gl);
+    List<int[]> perFrame = counting.perFrame;
+    figure = new Figure(1, "figure 1", counting, W, H, msg -> {});
     figure.show(image, FigureState.ImageLink.NONE);
     figure.model().update(s -> s.withView(s.view().withLevel(0).withZoom(0.3)));
     Capture cap = figure.screenCap();
