@@ -1,9 +1,13 @@
 """Machine-wide rules for the Python tests.
 
 Groups for parallel runs (scripts/test runs two workers, pytest-xdist's `--dist loadgroup`): a
-group runs on one worker in file order. Each file is a group, except the client's suite
-(python-client/tests), whose modules take turns on figure 71. No two groups use one figure
-number (see DEVELOPERS.md), so any two can run at once.
+group runs on one worker in file order. Each file is a group, as its fixtures may hold a viewer
+or a browser for the whole file; the client's suite (python-client/tests) is one, its modules
+taking turns on figure 71. The movie scripts' and Octave tests start everything they use
+themselves and are the longest files: each of their tests is a group, so they spread over both
+workers. (run-sample's tests stay together: each run may build, and two builds at once would
+write the same classes.)
+No two groups use one figure number (see DEVELOPERS.md), so any two can run at once.
 
 The figures are fixed numbers (the published LEVERSC client finds its viewer at port 3000 + its
 figure), so two runs on one machine would take each other's ports: a run holds a lock for its
@@ -36,5 +40,11 @@ def pytest_configure(config):
 def pytest_collection_modifyitems(config, items):
     for item in items:
         rel = item.path.relative_to(config.rootpath)
-        group = "python-client" if rel.parts[0] == "python-client" else rel.as_posix()
+        if rel.parts[0] == "python-client":
+            group = "python-client"
+        elif rel.as_posix() in ("tests/scripts/test_movie_scripts.py",
+                                "tests/matlab/test_octave_client.py"):
+            group = item.nodeid
+        else:
+            group = rel.as_posix()
         item.add_marker(pytest.mark.xdist_group(group))
