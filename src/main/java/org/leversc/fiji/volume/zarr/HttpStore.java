@@ -1,10 +1,10 @@
 package org.leversc.fiji.volume.zarr;
 
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.net.URI;
 import java.nio.ByteBuffer;
 import java.nio.charset.StandardCharsets;
+import java.util.Arrays;
 import java.util.Locale;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.ExecutionException;
@@ -32,11 +32,12 @@ import org.eclipse.jetty.util.thread.ScheduledExecutorScheduler;
  * <p>Every request is bounded: the connection must open within the limits' connect timeout and the
  * whole answer, body included, arrive within the read timeout (a server that trickles bytes is cut
  * off); a body is refused as soon as it grows past the bytes the caller takes (declared or not), so
- * a server sending endless data costs no more than that; all the requests of one open together take
- * no more than the access's {@link FetchBudget}. Redirects are followed by hand, at most {@link
- * #MAX_REDIRECTS}, each checked against the store's {@link ZarrAccess} before it is asked for, as
- * the base URL was. Bodies are taken as sent (no transparent decompression, which would let a small
- * answer inflate past every bound).
+ * a server sending endless data costs no more than that (its headers at most {@link
+ * #MAX_HEADER_BYTES}); all the requests of one open together take no more than the access's {@link
+ * FetchBudget}. Redirects are followed by hand, at most {@link #MAX_REDIRECTS}, each checked
+ * against the store's {@link ZarrAccess} before it is asked for, as the base URL was. Bodies are
+ * taken as sent (no transparent decompression, which would let a small answer inflate past every
+ * bound).
  *
  * <p>Connections go only where the access allows: a host is looked up once per connection and the
  * connection goes to exactly the addresses checked ({@link CheckedAddresses}), so a name cannot
@@ -47,6 +48,12 @@ public final class HttpStore implements ZarrStore {
 
   /** How many redirects one request may follow. */
   static final int MAX_REDIRECTS = 5;
+
+  /** The most an answer's status line and headers may take. */
+  static final int MAX_HEADER_BYTES = 64 << 10;
+
+  /** How much of a declared body is allocated before any of it arrives. */
+  private static final int PRESIZE = 8 << 20;
 
   /** How much of an answer that is neither 200 nor 206 is taken (and dropped) at most. */
   private static final int MAX_OTHER_BODY = 64 << 10;
@@ -67,11 +74,11 @@ public final class HttpStore implements ZarrStore {
   /**
    * @param url the hierarchy's root, http or https
    * @param access which URLs may be fetched (the root's, and every redirect's), which addresses
-   *     connected to, and how much
+   *     connected to (hosts looked up with its {@link ZarrAccess#resolver()}), and how much
    * @throws IllegalArgumentException where it is not an http(s) URL
    */
   public HttpStore(String url, ZarrAccess access) {
-    this(url, access, HostResolver.SYSTEM, null);
+    this(url, access, access.resolver(), null);
   }
 
   /**
@@ -111,6 +118,9 @@ public final class HttpStore implements ZarrStore {
     c.setIdleTimeout(30_000);
     c.setFollowRedirects(false);
     c.getContentDecoderFactories().clear();
+    // Jetty's client takes headers without limit by default: a server sending endless headers
+    // would grow the heap until the read timeout.
+    c.setMaxResponseHeadersSize(MAX_HEADER_BYTES);
     c.setUserAgentField(new HttpField(HttpHeader.USER_AGENT, "leversc-fiji"));
     c.setMaxConnectionsPerDestination(16);
     try {
@@ -319,13 +329,22 @@ public final class HttpStore implements ZarrStore {
     private final long max;
     private final FetchBudget budget;
     private final String url;
-    private final ByteArrayOutputStream bytes = new ByteArrayOutputStream();
+
+    /** The body so far, grown as it arrives (sized for a declared length, up to a point). */
+    private byte[] bytes = new byte[0];
+
+    private int length;
+
+    /** The most the body may take: {@code max}, or less where the answer declared less. */
+    private long cap;
+
     private long received;
     private int status;
     private byte[] location = new byte[0];
 
     Collector(long max, FetchBudget budget, String url) {
-      this.max = max;
+      this.max = Math.min(max, Integer.MAX_VALUE - 64); // no larger array can be made
+      this.cap = this.max;
       this.budget = budget;
       this.url = url;
     }
@@ -344,6 +363,11 @@ public final class HttpStore implements ZarrStore {
       long declared = response.getHeaders().getLongField(HttpHeader.CONTENT_LENGTH);
       if (kept() && declared > max) {
         response.abort(new TooLarge());
+      } else if (kept() && declared > 0) {
+        // Sized for what is declared, but never more ahead of what has arrived than a little:
+        // a server may declare much and send little.
+        bytes = new byte[(int) Math.min(declared, PRESIZE)];
+        cap = declared;
       }
     }
 
@@ -362,9 +386,13 @@ public final class HttpStore implements ZarrStore {
         return;
       }
       if (kept()) {
-        byte[] chunk = new byte[n];
-        content.get(chunk);
-        bytes.write(chunk, 0, n);
+        if (length + n > bytes.length) {
+          // Doubling, up to what the body may take (received ≤ max: the size fits an int).
+          long grown = Math.max(length + (long) n, Math.min(cap, 2L * bytes.length));
+          bytes = Arrays.copyOf(bytes, (int) grown);
+        }
+        content.get(bytes, length, n);
+        length += n;
       } else {
         content.position(content.limit());
       }
@@ -376,15 +404,25 @@ public final class HttpStore implements ZarrStore {
         result.completeExceptionally(r.getFailure());
         return;
       }
-      byte[] body = status / 100 == 3 ? location : kept() ? bytes.toByteArray() : new byte[0];
+      byte[] body =
+          status / 100 == 3
+              ? location
+              : !kept()
+                  ? new byte[0]
+                  : length == bytes.length ? bytes : Arrays.copyOf(bytes, length);
       result.complete(new Answer(status, body));
     }
   }
 
-  /** Throws where the open this store serves may fetch no more (past its {@link FetchBudget}). */
+  /**
+   * Throws where the open this store serves went past its {@link FetchBudget}; else releases the
+   * budget before the image is shown, so that the first frame's brick reads never count against it.
+   */
   @Override
-  public void verifyOpen() throws IOException {
-    access.budget().check(null);
+  public void finishOpen() throws IOException {
+    FetchBudget budget = access.budget();
+    budget.check(null);
+    budget.release();
   }
 
   @Override
