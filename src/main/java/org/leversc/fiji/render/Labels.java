@@ -53,13 +53,7 @@ final class Labels {
       if (!surface) {
         continue;
       }
-      double shade = shade(sampler, c, v);
-      LayerSum.add(
-          layer,
-          colors.component(v, 0) * shade,
-          colors.component(v, 1) * shade,
-          colors.component(v, 2) * shade,
-          s.alpha[c]);
+      addShaded(layer, colors, v, shade(sampler, c, v), s.alpha[c]);
     }
     LayerSum.end(layer);
   }
@@ -115,14 +109,19 @@ final class Labels {
         sampler.nearestVoxel(o, s.halfExtents, n);
         edge |= sampler.stored(c, n[0], n[1], n[2]) != v;
       }
-      double shade = edge ? OUTLINE : 1;
-      LayerSum.add(
-          layer,
-          colors.component(v, 0) * shade,
-          colors.component(v, 1) * shade,
-          colors.component(v, 2) * shade,
-          s.alpha[c]);
+      addShaded(layer, colors, v, edge ? OUTLINE : 1, s.alpha[c]);
     }
     LayerSum.end(layer);
+  }
+
+  /** Adds id {@code v}'s colour times {@code shade} at opacity {@code alpha} to the layer. */
+  private static void addShaded(
+      double[] layer, LabelColors colors, int v, double shade, double alpha) {
+    LayerSum.add(
+        layer,
+        colors.component(v, 0) * shade,
+        colors.component(v, 1) * shade,
+        colors.component(v, 2) * shade,
+        alpha);
   }
 }
