@@ -3,7 +3,6 @@ package org.leversc.fiji.volume.zarr;
 import java.io.IOException;
 import java.net.URI;
 import java.nio.ByteBuffer;
-import java.nio.charset.StandardCharsets;
 import java.util.Arrays;
 import java.util.Locale;
 import java.util.concurrent.CompletableFuture;
@@ -218,7 +217,8 @@ public final class HttpStore implements ZarrStore {
     return java.util.Arrays.copyOfRange(body, (int) from, (int) from + length);
   }
 
-  private record Answer(int status, byte[] body) {}
+  /** A status, its body (200 and 206), and a redirect's Location (null where it has none). */
+  private record Answer(int status, byte[] body, String location) {}
 
   /** One GET, following redirects by hand, each checked; the body only for 200 and 206. */
   private Answer send(URI uri, String url, String range, long maxBytes) throws IOException {
@@ -235,7 +235,15 @@ public final class HttpStore implements ZarrStore {
         if (hop >= MAX_REDIRECTS) {
           throw new IOException(url + " redirects more than " + MAX_REDIRECTS + " times");
         }
-        String location = new String(a.body, StandardCharsets.ISO_8859_1);
+        String location = a.location;
+        if (location == null || location.isBlank()) {
+          // Resolving nothing against the key's URL would fetch its directory in its stead.
+          throw new IOException(
+              (hop == 0 ? url : url + " (redirected to " + at + ")")
+                  + " answered HTTP "
+                  + a.status
+                  + " with no Location to go to");
+        }
         try {
           at = at.resolve(location);
         } catch (IllegalArgumentException e) {
@@ -248,8 +256,8 @@ public final class HttpStore implements ZarrStore {
   }
 
   /**
-   * Sends a request and takes its answer within the read timeout: a 3xx answers its Location as the
-   * body; 200 and 206 their body, at most {@code maxBytes}; other statuses no body.
+   * Sends a request and takes its answer within the read timeout: a 3xx answers its Location; 200
+   * and 206 their body, at most {@code maxBytes}; other statuses no body.
    */
   private Answer exchange(URI at, String url, String range, long maxBytes) throws IOException {
     FetchBudget budget = access.budget();
@@ -340,7 +348,7 @@ public final class HttpStore implements ZarrStore {
 
     private long received;
     private int status;
-    private byte[] location = new byte[0];
+    private String location;
 
     Collector(long max, FetchBudget budget, String url) {
       this.max = Math.min(max, Integer.MAX_VALUE - 64); // no larger array can be made
@@ -357,8 +365,7 @@ public final class HttpStore implements ZarrStore {
     public void onHeaders(Response response) {
       status = response.getStatus();
       if (status / 100 == 3) {
-        String where = response.getHeaders().get(HttpHeader.LOCATION);
-        location = where == null ? new byte[0] : where.getBytes(StandardCharsets.ISO_8859_1);
+        location = response.getHeaders().get(HttpHeader.LOCATION);
       }
       long declared = response.getHeaders().getLongField(HttpHeader.CONTENT_LENGTH);
       if (kept() && declared > max) {
@@ -405,12 +412,8 @@ public final class HttpStore implements ZarrStore {
         return;
       }
       byte[] body =
-          status / 100 == 3
-              ? location
-              : !kept()
-                  ? new byte[0]
-                  : length == bytes.length ? bytes : Arrays.copyOf(bytes, length);
-      result.complete(new Answer(status, body));
+          !kept() ? new byte[0] : length == bytes.length ? bytes : Arrays.copyOf(bytes, length);
+      result.complete(new Answer(status, body, location));
     }
   }
 

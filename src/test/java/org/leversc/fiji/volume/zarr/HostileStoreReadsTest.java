@@ -211,6 +211,39 @@ class HostileStoreReadsTest {
   }
 
   @Test
+  void aRedirectWithNoLocationIsAnErrorNotTheValueOfItsDirectory() throws IOException {
+    java.util.concurrent.atomic.AtomicInteger directory =
+        new java.util.concurrent.atomic.AtomicInteger();
+    String url =
+        serve(
+            exchange -> {
+              String path = exchange.getRequestURI().getPath();
+              if (path.endsWith("/")) {
+                directory.incrementAndGet();
+                byte[] listing = "a listing, not a chunk".getBytes();
+                exchange.sendResponseHeaders(200, listing.length);
+                exchange.getResponseBody().write(listing);
+              } else if (path.endsWith("/blank")) {
+                exchange.getResponseHeaders().add("Location", " ");
+                exchange.sendResponseHeaders(301, -1);
+              } else {
+                exchange.sendResponseHeaders(302, -1);
+              }
+              exchange.close();
+            });
+    try (HttpStore store = new HttpStore(url, quick(u -> true))) {
+      for (String key : new String[] {"0/.zarray", "blank"}) {
+        IOException e = refused(() -> store.get(key));
+        assertTrue(e.getMessage().contains(url + "/" + key), e.getMessage());
+        assertTrue(e.getMessage().contains("no Location"), e.getMessage());
+      }
+      IOException range = refused(() -> store.getRange("0/.zarray", 0, 4));
+      assertTrue(range.getMessage().contains("HTTP 302"), range.getMessage());
+    }
+    assertTrue(directory.get() == 0, "the directory was fetched as the key");
+  }
+
+  @Test
   void aServerThatSendsEndlessHeadersIsCutOffAtTheHeaderLimit() throws Exception {
     try (java.net.ServerSocket listener =
         new java.net.ServerSocket(0, 1, InetAddress.getLoopbackAddress())) {
