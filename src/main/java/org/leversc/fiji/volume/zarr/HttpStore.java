@@ -32,11 +32,12 @@ import org.eclipse.jetty.util.thread.ScheduledExecutorScheduler;
  * whole answer, body included, arrive within the read timeout (a server that trickles bytes is cut
  * off); a body is refused as soon as it grows past the bytes the caller takes (declared or not), so
  * a server sending endless data costs no more than that (its headers at most {@link
- * #MAX_HEADER_BYTES}); all the requests of one open together take no more than the access's {@link
- * FetchBudget}. Redirects are followed by hand, at most {@link #MAX_REDIRECTS}, each checked
- * against the store's {@link ZarrAccess} before it is asked for, as the base URL was. Bodies are
- * taken as sent (no transparent decompression, which would let a small answer inflate past every
- * bound).
+ * #MAX_HEADER_BYTES}); a range is read no further than its end, even from a server that ignores the
+ * Range header and answers the whole value; all the requests of one open together take no more than
+ * the access's {@link FetchBudget}. Redirects are followed by hand, at most {@link #MAX_REDIRECTS},
+ * each checked against the store's {@link ZarrAccess} before it is asked for, as the base URL was.
+ * Bodies are taken as sent (no transparent decompression, which would let a small answer inflate
+ * past every bound).
  *
  * <p>Connections go only where the access allows: a host is looked up once per connection and the
  * connection goes to exactly the addresses checked ({@link CheckedAddresses}), so a name cannot
@@ -147,25 +148,36 @@ public final class HttpStore implements ZarrStore {
 
   @Override
   public byte[] get(String key, long maxBytes) throws IOException {
-    return fetch(key, null, -1, maxBytes);
+    return fetch(key, null, maxBytes);
   }
 
   @Override
   public byte[] getRange(String key, long offset, int length) throws IOException {
-    return fetch(key, "bytes=" + offset + "-" + (offset + length - 1), length, length);
+    return fetch(key, new Part(offset, length), length);
   }
 
   @Override
   public byte[] getSuffix(String key, int length) throws IOException {
-    return fetch(key, "bytes=-" + length, length, length);
+    // A server that ignores the Range header sends the whole value (a shard), which is read
+    // through to its end: bounded by the largest chunk this store takes.
+    return fetch(key, new Part(-1, length), Math.max(length, limits().maxChunkBytes()));
+  }
+
+  /** A part of a value: {@code length} bytes from {@code from}, or its last ones where from < 0. */
+  private record Part(long from, int length) {
+    String header() {
+      return from < 0 ? "bytes=-" + length : "bytes=" + from + "-" + (from + length - 1);
+    }
   }
 
   /**
-   * GET, with a Range header where {@code range} is not null: 206 answers the part; a server that
-   * ignores the header (200) answers the whole value, and the part is cut from it (that whole value
-   * bounded by {@code maxBytes} too, with room for what comes before the part).
+   * GET, with a Range header where {@code part} is not null: 206 answers the part; a server that
+   * ignores the header (200) answers the whole value, of which only the part is kept.
+   *
+   * @param maxBytes the most body bytes read: of the whole value, or of a whole value answering a
+   *     suffix request (a 206, or a 200 answering a range from an offset, is bounded by the part)
    */
-  private byte[] fetch(String key, String range, int length, long maxBytes) throws IOException {
+  private byte[] fetch(String key, Part part, long maxBytes) throws IOException {
     String url = describe(key);
     URI uri;
     try {
@@ -173,55 +185,23 @@ public final class HttpStore implements ZarrStore {
     } catch (IllegalArgumentException e) {
       throw new IOException("not a URL: " + url, e);
     }
-    // A server that ignores the Range header answers the whole value (a shard): bounded by where
-    // the part ends, or by the largest chunk this store takes, whichever is more.
-    long maxWhole = Math.max(maxBytes, limits().maxChunkBytes());
-    if (range != null && !range.startsWith("bytes=-")) {
-      long from = Long.parseLong(range.substring(6, range.indexOf('-')));
-      maxWhole = Math.max(maxWhole, from + maxBytes);
-    }
-    Answer answer = send(uri, url, range, range == null ? maxBytes : maxWhole);
+    Answer answer = send(uri, url, part, maxBytes);
     int status = answer.status;
     if (status == 404 || status == 410) {
       return null;
     }
-    byte[] body = answer.body;
-    if (range != null && status == 206) {
-      if (body.length != length) {
-        throw new IOException(
-            url
-                + " answered "
-                + body.length
-                + " bytes for the range "
-                + range
-                + " ("
-                + length
-                + ")");
-      }
-      return body;
+    if (status == 200 || (part != null && status == 206)) {
+      return answer.body;
     }
-    if (status != 200) {
-      throw new IOException(
-          "HTTP " + status + " reading " + url + (range == null ? "" : " (" + range + ")"));
-    }
-    if (range == null) {
-      return body;
-    }
-    long from =
-        range.startsWith("bytes=-")
-            ? body.length - length
-            : Long.parseLong(range.substring(6, range.indexOf('-')));
-    if (from < 0 || from + length > body.length) {
-      throw new IOException(url + " holds " + body.length + " bytes, not the range " + range);
-    }
-    return java.util.Arrays.copyOfRange(body, (int) from, (int) from + length);
+    throw new IOException(
+        "HTTP " + status + " reading " + url + (part == null ? "" : " (" + part.header() + ")"));
   }
 
   /** A status, its body (200 and 206), and a redirect's Location (null where it has none). */
   private record Answer(int status, byte[] body, String location) {}
 
   /** One GET, following redirects by hand, each checked; the body only for 200 and 206. */
-  private Answer send(URI uri, String url, String range, long maxBytes) throws IOException {
+  private Answer send(URI uri, String url, Part part, long maxBytes) throws IOException {
     URI at = uri;
     for (int hop = 0; ; hop++) {
       access.budget().check(url);
@@ -230,7 +210,7 @@ public final class HttpStore implements ZarrStore {
             (hop == 0 ? url : url + " redirects to " + at)
                 + ", which is not a URL this viewer may read");
       }
-      Answer a = exchange(at, url, range, maxBytes);
+      Answer a = exchange(at, url, part, maxBytes);
       if (a.status / 100 == 3 && a.status != 304) {
         if (hop >= MAX_REDIRECTS) {
           throw new IOException(url + " redirects more than " + MAX_REDIRECTS + " times");
@@ -257,9 +237,9 @@ public final class HttpStore implements ZarrStore {
 
   /**
    * Sends a request and takes its answer within the read timeout: a 3xx answers its Location; 200
-   * and 206 their body, at most {@code maxBytes}; other statuses no body.
+   * and 206 their body as {@link Collector} keeps it; other statuses no body.
    */
-  private Answer exchange(URI at, String url, String range, long maxBytes) throws IOException {
+  private Answer exchange(URI at, String url, Part part, long maxBytes) throws IOException {
     FetchBudget budget = access.budget();
     long timeout = timeoutMillis();
     Request request =
@@ -268,10 +248,10 @@ public final class HttpStore implements ZarrStore {
             .method(HttpMethod.GET)
             .followRedirects(false)
             .timeout(timeout, TimeUnit.MILLISECONDS);
-    if (range != null) {
-      request.headers(h -> h.put(HttpHeader.RANGE, range));
+    if (part != null) {
+      request.headers(h -> h.put(HttpHeader.RANGE, part.header()));
     }
-    Collector answer = new Collector(maxBytes, budget, url);
+    Collector answer = new Collector(maxBytes, part, budget, url);
     Runnable done = budget.inFlight(request::abort);
     try {
       request.send(answer);
@@ -286,19 +266,22 @@ public final class HttpStore implements ZarrStore {
       Thread.currentThread().interrupt();
       throw new IOException("interrupted reading " + url, e);
     } catch (ExecutionException e) {
-      throw failure(e.getCause(), url, maxBytes, timeout);
+      throw failure(e.getCause(), url, timeout);
     } finally {
       done.run();
     }
   }
 
   /** What a failed exchange says, as the reader reports it. */
-  private IOException failure(Throwable cause, String url, long maxBytes, long timeout) {
+  private IOException failure(Throwable cause, String url, long timeout) {
     if (cause instanceof FetchBudget.Exceeded x) {
       return new FetchBudget.Exceeded(x.getMessage());
     }
-    if (cause instanceof TooLarge) {
-      return ZarrStore.tooLarge(url, maxBytes);
+    if (cause instanceof TooLarge x) {
+      return ZarrStore.tooLarge(url, x.limit);
+    }
+    if (cause instanceof BadAnswer x) {
+      return new IOException(x.getMessage(), x);
     }
     if (cause instanceof CheckedAddresses.Refused r) {
       return new IOException(url + " is not a URL this viewer may read: " + r.getMessage(), cause);
@@ -322,43 +305,82 @@ public final class HttpStore implements ZarrStore {
 
   /** Refuses a body larger than the caller takes. */
   private static final class TooLarge extends IOException {
-    TooLarge() {
-      super("too large");
+    final long limit;
+
+    TooLarge(long limit) {
+      super("more than " + limit + " bytes");
+      this.limit = limit;
+    }
+  }
+
+  /** Refuses an answer that is not the part asked for, saying why. */
+  private static final class BadAnswer extends IOException {
+    BadAnswer(String message) {
+      super(message);
+    }
+  }
+
+  /** Ends an exchange whose answer is complete before its body is (the part has arrived). */
+  private static final class Enough extends IOException {
+    Enough() {
+      super("the part asked for has arrived");
     }
   }
 
   /**
-   * Takes an answer: a 3xx's Location, the body of 200 and 206 up to a number of bytes (aborting
-   * the exchange as soon as it is more, or declared more), every body byte counted against the
-   * budget; other answers' bodies are dropped (at most {@link #MAX_OTHER_BODY} of them).
+   * Takes an answer: a 3xx's Location; the body of a 200 up to a number of bytes, or, for a range
+   * request, the part of it asked for (a 206 no more than the part, a 200 only the part, read no
+   * further than the part's end; a 200 answering a suffix request through to its end, up to that
+   * number of bytes, keeping its last ones), aborting the exchange as soon as the body is more than
+   * it may be, or declared more. Every body byte is counted against the budget; other answers'
+   * bodies are dropped (at most {@link #MAX_OTHER_BODY} of them are read).
    */
   private static final class Collector extends Response.Listener.Adapter {
     final CompletableFuture<Answer> result = new CompletableFuture<>();
     private final long max;
+    private final Part part;
     private final FetchBudget budget;
     private final String url;
 
-    /** The body so far, grown as it arrives (sized for a declared length, up to a point). */
-    private byte[] bytes = new byte[0];
-
-    private int length;
-
-    /** The most the body may take: {@code max}, or less where the answer declared less. */
-    private long cap;
-
-    private long received;
     private int status;
     private String location;
 
-    Collector(long max, FetchBudget budget, String url) {
+    /** Whether the body is kept (a 200, or a 206 answering a range request). */
+    private boolean kept;
+
+    /** Body bytes dropped before those kept (a 200 answering a range from an offset). */
+    private long skip;
+
+    /** The most body bytes kept. */
+    private long keep;
+
+    /** Past this many body bytes the answer is refused. */
+    private long limit;
+
+    /** Whether the answer is complete once the kept bytes have arrived (the rest is not read). */
+    private boolean enough;
+
+    /** Whether the last {@link #keep} bytes are kept (a 200 answering a suffix request). */
+    private boolean tail;
+
+    /** The bytes kept so far, grown as they arrive (a ring of {@link #keep} bytes for a tail). */
+    private byte[] bytes = new byte[0];
+
+    /** How many of {@link #bytes} hold body bytes (for a tail: where the ring is written next). */
+    private int length;
+
+    /**
+     * The most {@link #bytes} may grow to: {@link #keep}, or less where the answer declared less.
+     */
+    private long cap;
+
+    private long received;
+
+    Collector(long max, Part part, FetchBudget budget, String url) {
       this.max = Math.min(max, Integer.MAX_VALUE - 64); // no larger array can be made
-      this.cap = this.max;
+      this.part = part;
       this.budget = budget;
       this.url = url;
-    }
-
-    private boolean kept() {
-      return status == 200 || status == 206;
     }
 
     @Override
@@ -367,23 +389,59 @@ public final class HttpStore implements ZarrStore {
       if (status / 100 == 3) {
         location = response.getHeaders().get(HttpHeader.LOCATION);
       }
+      if (status == 200 && part == null) {
+        kept = true;
+        keep = max;
+        limit = max;
+      } else if (status == 206 && part != null) {
+        kept = true;
+        keep = part.length();
+        limit = keep;
+      } else if (status == 200 && part != null && part.from() >= 0) {
+        // The whole value, of which only the part is kept: read no further than its end.
+        kept = true;
+        skip = part.from();
+        keep = part.length();
+        limit = Long.MAX_VALUE;
+        enough = true;
+      } else if (status == 200 && part != null) {
+        kept = true;
+        tail = true;
+        keep = part.length();
+        limit = max;
+      }
+      if (!kept) {
+        return;
+      }
       long declared = response.getHeaders().getLongField(HttpHeader.CONTENT_LENGTH);
-      if (kept() && declared > max) {
-        response.abort(new TooLarge());
-      } else if (kept() && declared > 0) {
+      if (declared > limit) {
+        response.abort(past());
+        return;
+      }
+      cap = declared >= 0 ? Math.min(keep, Math.max(0, declared - skip)) : keep;
+      if (!tail) {
         // Sized for what is declared, but never more ahead of what has arrived than a little:
         // a server may declare much and send little.
-        bytes = new byte[(int) Math.min(declared, PRESIZE)];
-        cap = declared;
+        bytes = new byte[(int) Math.min(cap, PRESIZE)];
       }
+    }
+
+    /** Why the body is refused once it is more than {@link #limit}. */
+    private IOException past() {
+      if (status == 206) {
+        return new BadAnswer(
+            url + " answered more than " + keep + " bytes for the range " + part.header());
+      }
+      return new TooLarge(limit);
     }
 
     @Override
     public void onContent(Response response, ByteBuffer content) {
       int n = content.remaining();
+      long before = received;
       received += n;
-      if (received > (kept() ? max : MAX_OTHER_BODY)) {
-        response.abort(new TooLarge());
+      if (kept && received > limit) {
+        response.abort(past());
         return;
       }
       try {
@@ -392,28 +450,108 @@ public final class HttpStore implements ZarrStore {
         response.abort(e);
         return;
       }
-      if (kept()) {
-        if (length + n > bytes.length) {
-          // Doubling, up to what the body may take (received ≤ max: the size fits an int).
-          long grown = Math.max(length + (long) n, Math.min(cap, 2L * bytes.length));
-          bytes = Arrays.copyOf(bytes, (int) grown);
-        }
-        content.get(bytes, length, n);
-        length += n;
-      } else {
+      if (!kept) {
         content.position(content.limit());
+        if (received > MAX_OTHER_BODY) {
+          // The status is all that is taken from such an answer: no need to read the rest.
+          finish();
+          response.abort(new Enough());
+        }
+        return;
+      }
+      if (tail) {
+        ring(content);
+        return;
+      }
+      long from = Math.max(before, skip);
+      long to = Math.min(received, skip + keep);
+      if (to > from) {
+        content.position(content.position() + (int) (from - before));
+        append(content, (int) (to - from));
+      }
+      content.position(content.limit());
+      if (enough && received >= skip + keep) {
+        finish();
+        response.abort(new Enough());
+      }
+    }
+
+    private void append(ByteBuffer content, int n) {
+      if (length + n > bytes.length) {
+        // Doubling, up to what is kept at most (length + n ≤ keep: the size fits an int).
+        long grown = Math.max(length + (long) n, Math.min(cap, 2L * bytes.length));
+        bytes = Arrays.copyOf(bytes, (int) grown);
+      }
+      content.get(bytes, length, n);
+      length += n;
+    }
+
+    /** Writes the body into a ring of the last {@link #keep} bytes. */
+    private void ring(ByteBuffer content) {
+      if (keep == 0) {
+        content.position(content.limit());
+        return;
+      }
+      if (bytes.length == 0) {
+        bytes = new byte[(int) keep];
+      }
+      while (content.hasRemaining()) {
+        int n = Math.min(content.remaining(), bytes.length - length);
+        content.get(bytes, length, n);
+        length = (length + n) % bytes.length;
       }
     }
 
     @Override
     public void onComplete(Result r) {
+      if (result.isDone()) {
+        return; // answered before the body ended
+      }
       if (r.isFailed()) {
         result.completeExceptionally(r.getFailure());
         return;
       }
-      byte[] body =
-          !kept() ? new byte[0] : length == bytes.length ? bytes : Arrays.copyOf(bytes, length);
+      finish();
+    }
+
+    /** Answers what has arrived, or refuses it where it is not the part asked for. */
+    private void finish() {
+      byte[] body;
+      if (!kept) {
+        body = new byte[0];
+      } else if (tail) {
+        if (received < keep) {
+          result.completeExceptionally(notThePart());
+          return;
+        }
+        body = new byte[(int) keep];
+        System.arraycopy(bytes, length, body, 0, bytes.length - length);
+        System.arraycopy(bytes, 0, body, bytes.length - length, length);
+      } else {
+        if (status == 206 && length != keep) {
+          result.completeExceptionally(
+              new BadAnswer(
+                  url
+                      + " answered "
+                      + length
+                      + " bytes for the range "
+                      + part.header()
+                      + " ("
+                      + keep
+                      + ")"));
+          return;
+        }
+        if (status == 200 && part != null && length < keep) {
+          result.completeExceptionally(notThePart());
+          return;
+        }
+        body = length == bytes.length ? bytes : Arrays.copyOf(bytes, length);
+      }
       result.complete(new Answer(status, body, location));
+    }
+
+    private BadAnswer notThePart() {
+      return new BadAnswer(url + " holds " + received + " bytes, not the range " + part.header());
     }
   }
 
