@@ -5,6 +5,7 @@ import java.net.InetAddress;
 import java.net.URI;
 import java.net.URISyntaxException;
 import java.net.UnknownHostException;
+import java.util.Arrays;
 import java.util.Locale;
 
 /**
@@ -112,8 +113,11 @@ final class UrlRule {
 
   /**
    * Why a host's addresses may not be fetched, or null where they may: link-local (cloud metadata
-   * services live there), multicast and wildcard addresses never; where {@code publicOnly},
-   * loopback and private addresses neither.
+   * services live there), multicast, wildcard and "this network" (0.0.0.0/8) addresses never; where
+   * {@code publicOnly}, no address that is not public (loopback, private, shared address space
+   * 100.64.0.0/10, unique local and the other special-purpose blocks). An IPv6 address carrying an
+   * IPv4 one (IPv4-compatible, IPv4-mapped, NAT64 64:ff9b::/96, 6to4 2002::/16) is judged by the
+   * IPv4 address it carries.
    */
   static String addressRefusal(String host, boolean publicOnly) {
     InetAddress[] all;
@@ -136,17 +140,91 @@ final class UrlRule {
    * #addressRefusal(String, boolean)}, for the one address a connection goes to).
    */
   static String addressRefusal(InetAddress a, boolean publicOnly) {
-    if (a.isLinkLocalAddress() || a.isMulticastAddress() || a.isAnyLocalAddress()) {
+    InetAddress carried = carriedIpv4(a);
+    if (carried != null) {
+      String why = addressRefusal(carried, publicOnly);
+      return why == null ? null : "an address carrying " + carried.getHostAddress() + ", " + why;
+    }
+    byte[] b = a.getAddress();
+    if (a.isLinkLocalAddress()
+        || a.isMulticastAddress()
+        || a.isAnyLocalAddress()
+        || (b.length == 4 && b[0] == 0)) {
       return "a link-local, multicast or wildcard address, which is never fetched";
     }
-    if (publicOnly && (a.isLoopbackAddress() || a.isSiteLocalAddress() || uniqueLocal(a))) {
-      return "a loopback or private address: list its host in --open-urls to allow it";
+    if (publicOnly && (a.isLoopbackAddress() || a.isSiteLocalAddress() || special(b))) {
+      return "a loopback, private or other non-public address: list its host in --open-urls to"
+          + " allow it";
     }
     return null;
   }
 
-  private static boolean uniqueLocal(InetAddress a) {
-    return a instanceof Inet6Address && (a.getAddress()[0] & 0xFE) == 0xFC;
+  /**
+   * Whether an address lies in a block that is not publicly routed and that the {@link InetAddress}
+   * tests miss: shared address space (carrier-grade NAT, where some cloud metadata services live),
+   * IETF protocol assignments, benchmarking, reserved and broadcast (IPv4); unique local and
+   * local-use NAT64 (IPv6).
+   */
+  private static boolean special(byte[] b) {
+    int b0 = b[0] & 0xFF;
+    int b1 = b[1] & 0xFF;
+    if (b.length == 4) {
+      return (b0 == 100 && (b1 & 0xC0) == 64) // 100.64.0.0/10
+          || (b0 == 192 && b1 == 0 && b[2] == 0) // 192.0.0.0/24
+          || (b0 == 198 && (b1 & 0xFE) == 18) // 198.18.0.0/15
+          || b0 >= 240; // 240.0.0.0/4, 255.255.255.255 included
+    }
+    return (b0 & 0xFE) == 0xFC // fc00::/7
+        || (b0 == 0
+            && b1 == 0x64
+            && (b[2] & 0xFF) == 0xFF
+            && (b[3] & 0xFF) == 0x9B
+            && b[4] == 0
+            && b[5] == 1); // 64:ff9b:1::/48
+  }
+
+  /**
+   * The IPv4 address an IPv6 address carries, where it carries one that a connection to it may
+   * reach: IPv4-compatible ::a.b.c.d (but :: and ::1), IPv4-mapped ::ffff:a.b.c.d, NAT64
+   * 64:ff9b::a.b.c.d, 6to4 2002:aabb:ccdd::/48; null otherwise.
+   */
+  static InetAddress carriedIpv4(InetAddress a) {
+    if (!(a instanceof Inet6Address)) {
+      return null;
+    }
+    byte[] b = a.getAddress();
+    int from = -1;
+    if (zero(b, 0, 10)
+        && (((b[10] & 0xFF) == 0xFF && (b[11] & 0xFF) == 0xFF)
+            || (b[10] == 0 && b[11] == 0 && !(zero(b, 12, 15) && (b[15] & 0xFE) == 0)))) {
+      from = 12; // compatible (not :: or ::1) or mapped
+    } else if (b[0] == 0
+        && b[1] == 0x64
+        && (b[2] & 0xFF) == 0xFF
+        && (b[3] & 0xFF) == 0x9B
+        && zero(b, 4, 12)) {
+      from = 12; // NAT64, the well-known prefix
+    } else if (b[0] == 0x20 && b[1] == 0x02) {
+      from = 2; // 6to4
+    }
+    if (from < 0) {
+      return null;
+    }
+    try {
+      return InetAddress.getByAddress(Arrays.copyOfRange(b, from, from + 4));
+    } catch (UnknownHostException e) {
+      throw new AssertionError(e); // four bytes are always an address
+    }
+  }
+
+  /** Whether bytes [from, to) of {@code b} are all zero. */
+  private static boolean zero(byte[] b, int from, int to) {
+    for (int i = from; i < to; i++) {
+      if (b[i] != 0) {
+        return false;
+      }
+    }
+    return true;
   }
 
   @Override

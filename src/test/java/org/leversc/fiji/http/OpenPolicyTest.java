@@ -5,6 +5,7 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.net.Inet6Address;
 import java.net.InetAddress;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -139,6 +140,75 @@ class OpenPolicyTest {
       assertTrue(refusal(listed, a).contains("never fetched"), a);
     }
     assertEquals(null, refusal(bare, "93.184.215.14"), "a public address");
+  }
+
+  @Test
+  void aBareListRefusesEveryAddressThatIsNotPublicWhereverItIsCarried() throws Exception {
+    OpenPolicy bare = new OpenPolicy(List.of(), true);
+    OpenPolicy listed = new OpenPolicy(List.of(), true, List.of("data.example"));
+    for (String a :
+        new String[] {
+          "100.64.0.1",
+          "100.100.100.200",
+          "100.127.255.255", // shared (carrier-grade NAT)
+          "192.0.0.170",
+          "198.18.0.1",
+          "198.19.255.255",
+          "240.0.0.1",
+          "255.255.255.255",
+          "::10.0.0.1",
+          "::127.0.0.1",
+          "::100.100.100.200", // IPv4-compatible
+          "64:ff9b::10.0.0.1",
+          "64:ff9b::7f00:1",
+          "64:ff9b::100.64.0.1", // NAT64
+          "2002:a00:1::1",
+          "2002:7f00:1::", // 6to4 of 10.0.0.1 and 127.0.0.1
+          "64:ff9b:1::a00:1",
+          "fc00::1"
+        }) {
+      assertTrue(refusal(bare, a).contains("--open-urls"), a + ": " + refusal(bare, a));
+      assertEquals(null, refusal(listed, a), "a listed host may be private: " + a);
+    }
+    for (String a :
+        new String[] {
+          "0.1.2.3",
+          "0.255.255.255",
+          "::169.254.169.254",
+          "64:ff9b::169.254.169.254",
+          "2002:a9fe:a9fe::1",
+          "::0.0.0.7",
+          "64:ff9b::224.0.0.1"
+        }) {
+      assertTrue(refusal(bare, a).contains("never fetched"), a + ": " + refusal(bare, a));
+      assertTrue(refusal(listed, a).contains("never fetched"), a + ": " + refusal(listed, a));
+    }
+    for (String a :
+        new String[] {
+          "100.63.255.255",
+          "100.128.0.1",
+          "192.0.1.1",
+          "198.20.0.1",
+          "223.255.255.1",
+          "64:ff9b::93.184.215.14",
+          "2002:5db8:d70e::1",
+          "::ffff:93.184.215.14",
+          "2606:4700::1111"
+        }) {
+      assertEquals(null, refusal(bare, a), "a public address: " + a);
+    }
+    // An IPv6 address object holding the IPv4-mapped form is judged by what it carries too.
+    byte[] mapped = new byte[16];
+    mapped[10] = (byte) 0xFF;
+    mapped[11] = (byte) 0xFF;
+    mapped[12] = (byte) 169;
+    mapped[13] = (byte) 254;
+    mapped[14] = (byte) 169;
+    mapped[15] = (byte) 254;
+    InetAddress v6 = Inet6Address.getByAddress(null, mapped, -1);
+    String why = bare.access().addressRefusal(v6);
+    assertTrue(why != null && why.contains("169.254.169.254"), v6 + ": " + why);
+    assertTrue(refusal(bare, "::1").contains("--open-urls"), "::1 is loopback, carrying nothing");
   }
 
   @Test
