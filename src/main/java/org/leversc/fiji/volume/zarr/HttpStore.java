@@ -39,10 +39,11 @@ import org.eclipse.jetty.util.thread.ScheduledExecutorScheduler;
  * Bodies are taken as sent (no transparent decompression, which would let a small answer inflate
  * past every bound).
  *
- * <p>Connections go only where the access allows: a host is looked up once per connection and the
- * connection goes to exactly the addresses checked ({@link CheckedAddresses}), so a name cannot
- * answer one address to the check and another to the connection. https verifies the server's
- * certificate against the host name of the URL, which is also the name sent in SNI.
+ * <p>Connections go only where the access allows: a host is looked up once per connection (the
+ * lookup bounded by the connect timeout) and the connection goes to exactly the addresses checked
+ * ({@link CheckedAddresses}), so a name cannot answer one address to the check and another to the
+ * connection. https verifies the server's certificate against the host name of the URL, which is
+ * also the name sent in SNI.
  */
 public final class HttpStore implements ZarrStore {
 
@@ -60,6 +61,7 @@ public final class HttpStore implements ZarrStore {
 
   private final String base;
   private final ZarrAccess access;
+  private final CheckedAddresses addresses;
   private final HttpClient client;
 
   /**
@@ -92,10 +94,19 @@ public final class HttpStore implements ZarrStore {
     }
     this.base = url.endsWith("/") ? url : url + "/";
     this.access = access;
-    this.client = newClient(access, resolver, tls);
+    ScheduledExecutorScheduler timer = new ScheduledExecutorScheduler("leversc-http-timer", true);
+    // The client's own resolution timeout binds only its own resolver: the checked one times its
+    // lookups itself, by the connect timeout.
+    this.addresses =
+        new CheckedAddresses(access, resolver, timer, access.limits().connectTimeout().toMillis());
+    this.client = newClient(access, addresses, timer, tls);
   }
 
-  private static HttpClient newClient(ZarrAccess access, HostResolver resolver, SSLContext tls) {
+  private static HttpClient newClient(
+      ZarrAccess access,
+      CheckedAddresses addresses,
+      ScheduledExecutorScheduler timer,
+      SSLContext tls) {
     // The client side of TLS verifies the certificate against the URL's host name ("HTTPS"
     // endpoint identification is its default) and sends that name in SNI.
     SslContextFactory.Client ssl = new SslContextFactory.Client();
@@ -111,10 +122,9 @@ public final class HttpStore implements ZarrStore {
     threads.setDaemon(true);
     threads.setReservedThreads(0);
     c.setExecutor(threads);
-    c.setScheduler(new ScheduledExecutorScheduler("leversc-http-timer", true));
-    c.setSocketAddressResolver(new CheckedAddresses(access, resolver, threads));
+    c.setScheduler(timer);
+    c.setSocketAddressResolver(addresses);
     c.setConnectTimeout(access.limits().connectTimeout().toMillis());
-    c.setAddressResolutionTimeout(access.limits().connectTimeout().toMillis());
     c.setIdleTimeout(30_000);
     c.setFollowRedirects(false);
     c.getContentDecoderFactories().clear();
@@ -282,6 +292,9 @@ public final class HttpStore implements ZarrStore {
     }
     if (cause instanceof BadAnswer x) {
       return new IOException(x.getMessage(), x);
+    }
+    if (cause instanceof CheckedAddresses.TimedOut t) {
+      return new IOException("cannot read " + url + ": " + t.getMessage(), cause);
     }
     if (cause instanceof CheckedAddresses.Refused r) {
       return new IOException(url + " is not a URL this viewer may read: " + r.getMessage(), cause);
@@ -579,5 +592,6 @@ public final class HttpStore implements ZarrStore {
     } catch (Exception e) {
       // closing: nothing left to do with a client that failed to stop
     }
+    addresses.close();
   }
 }

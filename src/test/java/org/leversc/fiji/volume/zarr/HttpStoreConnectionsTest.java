@@ -29,6 +29,7 @@ import java.util.Map;
 import java.util.Set;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 import javax.net.ssl.KeyManagerFactory;
@@ -200,6 +201,41 @@ class HttpStoreConnectionsTest {
       assertTrue(e.getMessage().contains("inside.test resolves to 127.0.0.2"), e.getMessage());
     }
     assertTrue(served.isEmpty(), "the refused address was connected to: " + served);
+  }
+
+  @Test
+  void aLookupThatDoesNotAnswerFailsAtTheConnectTimeout() throws IOException {
+    CountDownLatch answer = new CountDownLatch(1);
+    HostResolver hanging =
+        host -> {
+          try {
+            answer.await();
+          } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+          }
+          throw new UnknownHostException(host);
+        };
+    ZarrAccess quick =
+        ZarrAccess.of(
+            ZarrLimits.DEFAULT.withTimeouts(Duration.ofSeconds(1), Duration.ofSeconds(60)),
+            p -> true,
+            u -> true);
+    try (HttpStore store = new HttpStore("http://slow.test:8000/img", quick, hanging, null)) {
+      // More lookups than there are lookup threads: those waiting time out as well.
+      for (int i = 0; i <= CheckedAddresses.LOOKUP_THREADS; i++) {
+        String key = "k" + i;
+        long t0 = System.nanoTime();
+        IOException e = assertThrows(IOException.class, () -> store.get(key));
+        long ms = (System.nanoTime() - t0) / 1_000_000;
+        assertTrue(
+            e.getMessage().contains("looking up slow.test took longer than 1000 ms"),
+            e.getMessage());
+        assertTrue(e.getMessage().contains("http://slow.test:8000/img/" + key), e.getMessage());
+        assertTrue(ms < 20_000, "failed only after " + ms + " ms (the read timeout is 60 s)");
+      }
+    } finally {
+      answer.countDown();
+    }
   }
 
   /** A PKCS12 key store holding a self-signed certificate for {@code name}, made by keytool. */
