@@ -86,6 +86,19 @@ def turned(degrees, axis):
     return r.flatten(order="F").tolist()
 
 
+def scripted(viewer, width, height, rounds=12):
+    """A script's loop of changes, each followed by its preview: the rate and the previews' sizes."""
+    start = time.monotonic()
+    sizes = []  # the preview budget sizes each preview: read what it gave from the PNG header
+    for k in range(rounds):
+        viewer.post("/viewParams", {"worldRot": turned(3 * k, (0, 1, 0))})
+        r = viewer.get(f"/frame?width={width}&height={height}&preview=1")
+        r.raise_for_status()
+        sizes.append((int.from_bytes(r.content[16:20], "big"),
+                      int.from_bytes(r.content[20:24], "big")))
+    return rounds / (time.monotonic() - start), sizes
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--size", default="800x600")
@@ -108,17 +121,15 @@ def main():
         refined = time.monotonic() - release
         moves, taken, previews, frames = d["moves"], d["seconds"], d["previews"], d["frames"]
         rate = previews / taken
-        # The same previews asked for by a script, without the page: the viewer's share.
-        rounds = 12
-        start = time.monotonic()
-        sizes = []  # the preview budget sizes each preview: read what it gave from the PNG header
-        for k in range(rounds):
-            viewer.post("/viewParams", {"worldRot": turned(3 * k, (0, 1, 0))})
-            r = viewer.get(f"/frame?width={width}&height={height}&preview=1")
-            r.raise_for_status()
-            sizes.append((int.from_bytes(r.content[16:20], "big"),
-                          int.from_bytes(r.content[20:24], "big")))
-        direct = rounds / (time.monotonic() - start)
+        # The same previews asked for by a script, first with the page open (it follows each
+        # change, with previews while they stream), then without it: the viewer's share.
+        before = page_state(browser)
+        watched, _ = scripted(viewer, width, height)
+        after = settled(browser)
+        followed = after["frames"] - before["frames"]
+        followed_full = followed - (after["previews"] - before["previews"])
+        browser.get("about:blank")
+        direct, sizes = scripted(viewer, width, height)
         small, large = min(sizes), max(sizes)
         sized = (f"{small[0]}×{small[1]}" if small == large
                  else f"{small[0]}×{small[1]} to {large[0]}×{large[1]}")
@@ -142,15 +153,20 @@ def main():
             f"| median time from a frame's request to its drawing on the page | {d['median'] or 0:.0f} ms |",
             f"| preview size (the script's previews, as the preview budget sized them) | {sized} PNG, scaled up by the page |",
             f"| release to the refined {width}×{height} frame on the page | {refined * 1000:.0f} ms |",
-            f"| the same previews asked for by a script (POST, then `/frame?preview=1`), same run | {direct:.1f} a second |",
+            f"| the same previews asked for by a script (POST, then `/frame?preview=1`), same run, page closed | {direct:.1f} a second |",
+            f"| the same, with the page open and following | {watched:.1f} a second (the page drew {followed} frames, {followed_full} of them full) |",
             f"| load average (1 min) at the end | {uptime} |",
             "",
             "The page asks for one frame at a time and for the next as soon as it has drawn the last,"
             " so its preview rate is the round trip of one preview: render, encode, transfer,"
-            " decode and draw. The script's rate in the same run is what the viewer alone gives;"
-            " where the two are close, the page adds nothing and the rate is the renderer's (on"
-            " a machine shared with other work, the load average says how much of it this run"
-            " had). The bar is ten previews a second.",
+            " decode and draw. The script's rate with the page closed is what the viewer alone"
+            " gives; where the two are close, the page adds nothing and the rate is the"
+            " renderer's (on a machine shared with other work, the load average says how much of"
+            " it this run had). With the page open, every change the script makes reaches the"
+            " page, which draws it too: as previews while the changes come faster than a full"
+            " frame, the full frame once they rest (a full frame for each, every one outdated"
+            " before it arrived, had held the script to a third of its rate). The bar is ten"
+            " previews a second.",
             END,
         ]
         section = "\n".join(lines)
@@ -166,6 +182,8 @@ def main():
             text = text.rstrip("\n") + "\n\n" + section + "\n"
         out.write_text(text)
         if args.screenshot:
+            browser.get(viewer.url("/"))
+            settled(browser)
             viewer.post("/viewParams", {"worldRot": turned(35, (1, 0.6, 0)), "zoom": 0.2})
             wait_for(lambda: page_state(browser)["view"]["zoom"] == 0.2, what="the view to turn")
             settled(browser)

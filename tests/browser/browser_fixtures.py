@@ -158,6 +158,7 @@ def page_state(browser):
         "const s = window.leversc; return s && {version: s.version, shown: s.shown,"
         " frames: s.frames, previews: s.previews, posting: s.posting, denied: s.denied,"
         " live: s.live, view: s.view, gestures: s.gestures, interacting: s.interacting,"
+        " following: s.following,"
         " pans: s.pans, zooms: s.zooms,"
         " inFlight: s.inFlight, width: document.getElementById('frame').width,"
         " height: document.getElementById('frame').height,"

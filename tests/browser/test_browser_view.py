@@ -147,6 +147,34 @@ def test_a_change_posted_by_a_script_appears_on_the_page_within_a_second(browser
     viewer.post("/viewParams", {"clipMode": 0})
 
 
+def turned_about_y(degrees):
+    """A worldRot (column-major 4×4) turned about y."""
+    c, s = np.cos(np.radians(degrees)), np.sin(np.radians(degrees))
+    return [c, 0, -s, 0, 0, 1, 0, 0, s, 0, c, 0, 0, 0, 0, 1]
+
+
+def test_changes_a_script_streams_are_followed_with_previews_then_the_full_frame(browser, viewer):
+    # A script animating the view while the page is open: were each change followed by a full
+    # frame, every one would be outdated before it arrived and drawn at the cost of the script's
+    # own previews (it made one full frame a change).
+    reset(viewer)
+    s = open_page(browser, viewer)
+    frames, previews = s["frames"], s["previews"]
+    rounds = 12
+    for k in range(rounds):
+        viewer.post("/viewParams", {"worldRot": turned_about_y(3 * (k + 1))})
+        viewer.get(f"/frame?width={s['width']}&height={s['height']}&preview=1").raise_for_status()
+    final = settled(browser)
+    drawn = final["frames"] - frames
+    full = drawn - (final["previews"] - previews)
+    assert drawn >= 2 and full < drawn, f"the page followed with {drawn} frames, none a preview"
+    assert full <= rounds // 3, f"the page drew {full} full frames for {rounds} changes"
+    # ... and once the changes rest, the full frame of the last one, as /screenCap draws it.
+    expected = png_pixels(viewer.get(f"/screenCap?width={final['width']}&height={final['height']}"))
+    assert np.abs(canvas_pixels(browser).astype(int) - expected.astype(int)).max() <= TOLERANCE
+    reset(viewer)
+
+
 def test_a_hidden_page_asks_for_no_frames(browser, viewer):
     open_page(browser, viewer)
 

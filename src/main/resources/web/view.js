@@ -39,6 +39,9 @@
     live: false,
     denied: null, // the message of a 401/403: the page then asks for nothing more
     interacting: false, // a gesture is under way: previews
+    following: false, // changes from elsewhere come faster than full frames: previews
+    pushedAt: -Infinity, // when the last push of a newer state arrived (performance.now())
+    postedAt: -Infinity, // when the page's own last parameter POST was answered
     dragging: null,
     inFlight: false, // at most one frame request at a time
     shown: null, // {version, preview, width, height} of the frame on the canvas
@@ -143,6 +146,7 @@
 
   function pushed(st) {
     if (st.version < S.version) return;
+    if (st.version > S.version) follow();
     const imageChanged = JSON.stringify(st.image) !== JSON.stringify(S.image);
     S.version = st.version;
     S.figure = st.figure;
@@ -163,6 +167,29 @@
     wantFrame();
   }
 
+  // A script animating the view sends changes faster than full frames are drawn: each full frame
+  // would be outdated before it arrived, and would take the renderer from the script's own
+  // frames. A newer state pushed while a frame is in flight, or within REFINE_DELAY_MS of the
+  // last, is followed with previews, as a drag is; the full frame comes once the pushes rest.
+  // The page's own changes come back as pushes too: those are the gesture's, not followed.
+  let followTimer = 0;
+  function follow() {
+    const now = performance.now();
+    const own = S.interacting || S.dragging || S.posting > 0 || viewPoster.pending !== null
+        || renderPoster.pending !== null || uiPoster.pending !== null
+        || now - S.postedAt < REFINE_DELAY_MS;
+    if (!own && (S.inFlight || now - S.pushedAt < REFINE_DELAY_MS)) {
+      S.following = true;
+      clearTimeout(followTimer);
+      followTimer = setTimeout(rested, REFINE_DELAY_MS);
+    }
+    S.pushedAt = now;
+  }
+  function rested() {
+    S.following = false;
+    wantFrame();
+  }
+
   // ---- frames ------------------------------------------------------------------------------------
   function frameSize() {
     const dpr = window.devicePixelRatio || 1;
@@ -177,7 +204,7 @@
     const z = frameSize();
     const s = S.shown;
     return !s || s.version < S.version || s.width !== z.width || s.height !== z.height
-        || (s.preview && !S.interacting);
+        || (s.preview && !S.interacting && !S.following);
   }
 
   // Asks for a frame only when one is needed, one at a time, and never for a hidden page.
@@ -189,7 +216,7 @@
   async function fetchFrame() {
     S.inFlight = true;
     const z = frameSize();
-    const preview = S.interacting;
+    const preview = S.interacting || S.following;
     const asked = performance.now();
     try {
       const r = await api('GET', `/frame?width=${z.width}&height=${z.height}` + (preview ? '&preview=1' : ''));
@@ -247,6 +274,7 @@
       } finally {
         p.busy = false;
         S.posting--;
+        S.postedAt = performance.now();
       }
       flush();
     }
