@@ -7,7 +7,8 @@ taking turns on figure 71. The movie scripts' and Octave tests start everything 
 themselves and are the longest files: each of their tests is a group, so they spread over both
 workers. (run-sample's tests stay together: each run may build, and two builds at once would
 write the same classes.)
-No two groups use one figure number (see DEVELOPERS.md), so any two can run at once.
+No two groups use one figure number (see DEVELOPERS.md), so any two can run at once; a file split
+into groups checks each figure it needs in the test that uses it, never for the whole file.
 
 The figures are fixed numbers (the published LEVERSC client finds its viewer at port 3000 + its
 figure), so two runs on one machine would take each other's ports: a run holds a lock for its

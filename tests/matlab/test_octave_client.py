@@ -32,9 +32,6 @@ def octave():
     exe = shutil.which("octave")
     if exe is None:
         pytest.fail("octave is not installed: run scripts/setup-octave")
-    for figure in (VIEWER_FIGURE, TOKEN_FIGURE, MOVIE_FIGURE):
-        if answers(figure):
-            pytest.fail(f"something already answers on port {3000 + figure}; stop it first")
     env = dict(os.environ, PATH=str(ROOT / "scripts") + os.pathsep + os.environ["PATH"])
     env.pop("LEVERSC_TOKEN", None)
     env.pop("LEVERSC_LEVERJS", None)
@@ -45,6 +42,14 @@ def octave():
         return p.returncode, p.stdout, p.stderr
 
     return run
+
+
+def refuse_taken(*figures):
+    # Each test checks only its own figures: conftest.py runs this file's tests as groups of
+    # their own, so another worker may be running this file's other tests on the other figures.
+    for figure in figures:
+        if answers(figure):
+            pytest.fail(f"something already answers on port {3000 + figure}; stop it first")
 
 
 def run_suite(octave, call, expected_cases):
@@ -61,6 +66,7 @@ def test_the_upload_encoding_matches_the_spec_and_the_original_client(octave):
 
 
 def test_the_client_drives_a_real_viewer(octave):
+    refuse_taken(VIEWER_FIGURE, TOKEN_FIGURE)
     try:
         run_suite(octave, f"leversc_viewer_tests({VIEWER_FIGURE}, {TOKEN_FIGURE})", 12)
     finally:
@@ -71,6 +77,7 @@ def test_the_client_drives_a_real_viewer(octave):
 def test_the_paper_movie_twice_gives_the_same_frames(octave, tmp_path):
     import imageio.v2 as imageio
 
+    refuse_taken(MOVIE_FIGURE)
     runs = []
     for k in range(2):
         out = tmp_path / f"movie{k}"
