@@ -606,6 +606,8 @@ final class RenderQueue {
                       : "stopped at the limit");
     } catch (RuntimeException e) {
       err = e;
+    } catch (Error e) {
+      err = drawingError(e); // the state's read failed: this capture fails, the thread goes on
     }
     job.renderMs = elapsedMs(job);
     synchronized (work) {
@@ -682,7 +684,10 @@ final class RenderQueue {
         redisplay |= again;
         queueDraw(wanted); // superseded: the next turn draws the newer state, preview or full
       }
-    } catch (RuntimeException e) {
+    } catch (RuntimeException | Error thrown) {
+      // An error outside the render itself (a frame listener's) fails the frame too.
+      RuntimeException e =
+          thrown instanceof Error error ? drawingError(error) : (RuntimeException) thrown;
       synchronized (work) {
         failure = e;
         failures++;
@@ -809,7 +814,7 @@ final class RenderQueue {
     Scene scene = Scene.of(s, t.width(), t.height()).withView(s.view().withTime(next));
     try {
       renderer.prefetch(scene);
-    } catch (RuntimeException e) {
+    } catch (RuntimeException | Error e) { // only a hint: the frame itself was drawn
       log.accept(name + ": uploading time point " + next + " ahead failed: " + e.getMessage());
     }
   }
@@ -824,16 +829,18 @@ final class RenderQueue {
   private Capture renderNow(FigureState s, int w, int h, FrameControl control) {
     try {
       return renderOrFill(s, w, h, control);
-    } catch (java.awt.AWTError | LinkageError e) {
-      // An error would end the render thread, and every capture after it would wait out its
-      // timeout: it fails this frame instead, at once, naming the cause.
+    } catch (Error e) {
+      // An error (AWT's, a linkage error, running out of memory or stack) would end the render
+      // thread, and every capture after it would wait out its timeout: it fails this frame
+      // instead, at once, naming the cause.
       throw drawingError(e);
     }
   }
 
   /**
-   * What an error from drawing (AWT's where the display it was started with cannot be reached, and
-   * the uninitialised AWT classes it leaves behind) becomes: a failure of the one frame.
+   * What an error from drawing becomes: a failure of the one frame. AWT's where the display it was
+   * started with cannot be reached, and the uninitialised AWT classes it leaves behind, are named
+   * as that; any other (running out of memory or stack, a linkage error) as it is.
    */
   static IllegalStateException drawingError(Error e) {
     String what = String.valueOf(e.getMessage());

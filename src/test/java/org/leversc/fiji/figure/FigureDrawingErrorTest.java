@@ -106,4 +106,32 @@ class FigureDrawingErrorTest {
           assertEquals(40, figure.capture(40, 30).width());
         });
   }
+
+  @Test
+  void runningOutOfMemoryOrStackFailsTheFrameAndTheThreadGoesOn() {
+    for (Error error :
+        new Error[] {new OutOfMemoryError("Java heap space"), new StackOverflowError()}) {
+      figure = new Figure(1, "figure 1", new Failing(2, error), 32, 24, m -> {});
+      figure.setCaptureTimeout(60_000);
+      figure.show(new SampleSpheroid(24, 24, 12));
+      assertTimeoutPreemptively(
+          Duration.ofSeconds(20),
+          () -> {
+            IllegalStateException offscreen =
+                assertThrows(IllegalStateException.class, () -> figure.capture(40, 30));
+            assertTrue(
+                offscreen.getMessage().contains(error.getClass().getSimpleName()),
+                offscreen.getMessage());
+            assertTrue(
+                !offscreen.getMessage().contains("display"), "not a display problem: " + offscreen);
+            assertThrows(IllegalStateException.class, () -> figure.capture());
+            assertEquals(40, figure.capture(40, 30).width());
+            figure.model().updateView(v -> v.withZoom(0.3));
+            assertEquals(32, figure.capture().width());
+          },
+          error + ": answered within seconds, not after the capture timeout");
+      figure.close();
+      figure = null;
+    }
+  }
 }
