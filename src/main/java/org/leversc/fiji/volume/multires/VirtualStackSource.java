@@ -15,14 +15,14 @@ import org.leversc.fiji.volume.ImagePlusSource;
  * demand) as a one-level source; {@link MultiResolutionImage} derives the coarser levels ({@link
  * DownsampledLevels}). Planes are read through {@link ImageStack#getProcessor} one at a time, never
  * the whole stack: virtual stacks are not guaranteed thread-safe, so the reads of one stack are
- * serialized, and the planes read last are kept (up to {@link #planeCacheBytes()}, as the stack
- * gives them: 8/16/32-bit or RGB) because neighbouring bricks read the same planes. A thread that
- * is interrupted (a closed image's preview fill and brick loaders are) reads no further plane.
- * Channels, calibration (its unit too), a 16-bit calibration function (signed 16-bit), names,
- * colours, LUTs (colour maps and label LUTs) and display ranges are read as {@link ImagePlusSource}
- * reads them (RGB becomes three channels), so that a virtual stack shows and picks as the same
- * image in core; 8-bit and RGB data keep the range 0…255 (SPEC §2), wider data is normalized over
- * the coarsest level.
+ * serialized (across every source of it), and the planes read last are kept (up to {@link
+ * #planeCacheBytes()}, as the stack gives them: 8/16/32-bit or RGB) because neighbouring bricks
+ * read the same planes. A thread that is interrupted (a closed image's preview fill and brick
+ * loaders are) reads no further plane. Channels, calibration (its unit too), a 16-bit calibration
+ * function (signed 16-bit), names, colours, LUTs (colour maps and label LUTs) and display ranges
+ * are read as {@link ImagePlusSource} reads them (RGB becomes three channels), so that a virtual
+ * stack shows and picks as the same image in core; 8-bit and RGB data keep the range 0…255 (SPEC
+ * §2), wider data is normalized over the coarsest level.
  */
 public final class VirtualStackSource implements MultiResolutionSource {
 
@@ -196,13 +196,18 @@ public final class VirtualStackSource implements MultiResolutionSource {
         throw new java.io.InterruptedIOException(
             "reading " + imp.getTitle() + " was stopped before plane " + n);
       }
-      ImageProcessor ip;
-      try {
-        ip = stack.getProcessor(n);
-      } catch (RuntimeException e) {
-        throw new IOException("could not read plane " + n + " of " + imp.getTitle() + ": " + e, e);
+      // The stack, not this source, is what must not be read twice at once: two figures of one
+      // image, and the copies keeping() makes, read the same stack.
+      synchronized (stack) {
+        ImageProcessor ip;
+        try {
+          ip = stack.getProcessor(n);
+        } catch (RuntimeException e) {
+          throw new IOException(
+              "could not read plane " + n + " of " + imp.getTitle() + ": " + e, e);
+        }
+        px = ip == null ? null : ip.getPixels();
       }
-      px = ip == null ? null : ip.getPixels();
       if (!(px instanceof byte[]
               || px instanceof short[]
               || px instanceof float[]

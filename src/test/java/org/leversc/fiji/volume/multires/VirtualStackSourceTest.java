@@ -12,9 +12,11 @@ import ij.process.ImageProcessor;
 import ij.process.ShortProcessor;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
+import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 import org.junit.jupiter.api.Test;
 
@@ -55,6 +57,40 @@ class VirtualStackSourceTest {
           }
         }
         return ip;
+      } finally {
+        inside.decrementAndGet();
+      }
+    }
+  }
+
+  /**
+   * A virtual stack whose first read, once armed, waits (up to a second) for a second read to come
+   * in beside it, and notes whether one did.
+   */
+  static final class Gated extends VirtualStack {
+    final CountDownLatch firstIn = new CountDownLatch(1);
+    final CountDownLatch secondIn = new CountDownLatch(1);
+    final AtomicInteger inside = new AtomicInteger();
+    volatile boolean armed;
+    volatile boolean overlapped;
+
+    Gated(int w, int h, int n) {
+      super(w, h, n);
+    }
+
+    @Override
+    public ImageProcessor getProcessor(int n) {
+      try {
+        if (inside.incrementAndGet() > 1) {
+          overlapped = true;
+          secondIn.countDown();
+        } else if (armed && firstIn.getCount() > 0) {
+          firstIn.countDown();
+          secondIn.await(1, TimeUnit.SECONDS);
+        }
+        return new ByteProcessor(getWidth(), getHeight());
+      } catch (InterruptedException e) {
+        throw new IllegalStateException(e);
       } finally {
         inside.decrementAndGet();
       }
@@ -126,6 +162,34 @@ class VirtualStackSourceTest {
     }
     assertEquals(16, stack.reads.get(), "each plane read once: the planes read last are kept");
     assertTrue(!stack.overlapped, "reads of one virtual stack are serialized");
+  }
+
+  @Test
+  void twoSourcesOfOneStackNeverReadItAtOnce() throws Exception {
+    for (boolean copy : new boolean[] {false, true}) {
+      Gated stack = new Gated(16, 16, 2);
+      ImagePlus imp = new ImagePlus("virtual", stack);
+      VirtualStackSource first = new VirtualStackSource(imp);
+      // A second figure of the image has a source of its own; keeping() copies one.
+      VirtualStackSource second =
+          copy ? first.keeping(first.planeBytes()) : new VirtualStackSource(imp);
+      stack.armed = true;
+      ExecutorService pool = Executors.newSingleThreadExecutor();
+      try {
+        Future<?> reading =
+            pool.submit(
+                () -> {
+                  first.read(0, 0, 0, new int[] {0, 0, 0}, new int[] {16, 16, 1}, new float[256]);
+                  return null;
+                });
+        assertTrue(stack.firstIn.await(20, TimeUnit.SECONDS), "the first read began");
+        second.read(0, 0, 0, new int[] {0, 0, 1}, new int[] {16, 16, 1}, new float[256]);
+        reading.get();
+      } finally {
+        pool.shutdownNow();
+      }
+      assertTrue(!stack.overlapped, (copy ? "a copy" : "another source") + " read it at once");
+    }
   }
 
   @Test
