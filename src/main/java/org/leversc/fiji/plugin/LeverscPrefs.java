@@ -7,7 +7,7 @@ import org.scijava.prefs.PrefService;
  * so Fiji keeps them with its other preferences), under one node for every Leversc key. Earlier
  * versions kept them in ImageJ's own preferences (IJ Prefs, {@code leversc.} + key): a key the
  * PrefService does not hold yet is read from there once and copied over, so saved settings survive
- * the move.
+ * the move; a key removed here is not copied over again.
  */
 final class LeverscPrefs {
 
@@ -17,15 +17,22 @@ final class LeverscPrefs {
   /** IJ Prefs keys of earlier versions: this prefix and the key. */
   static final String IJ_PREFIX = "leversc.";
 
+  /**
+   * Under {@link #NODE}, this prefix and a key mark that key's IJ Prefs value as read (or the key
+   * as removed): it is never copied over again, so a removed key stays removed.
+   */
+  static final String IJ_READ_PREFIX = "ij-prefs-read.";
+
   private LeverscPrefs() {}
 
   /** The saved value of a key, or null where none was saved (here or in IJ Prefs). */
   static String get(PrefService prefs, String key) {
     String v = prefs.get(NODE, key, null);
-    if (v == null) {
+    if (v == null && prefs.get(NODE, IJ_READ_PREFIX + key, null) == null) {
       String old = ij.Prefs.get(IJ_PREFIX + key, null);
       if (old != null) {
         prefs.put(NODE, key, old);
+        prefs.put(NODE, IJ_READ_PREFIX + key, "true");
         v = old;
       }
     }
@@ -37,8 +44,12 @@ final class LeverscPrefs {
     prefs.put(NODE, key, value);
   }
 
-  /** Forgets a key (as if it was never saved; IJ Prefs are left as they are). */
+  /**
+   * Forgets a key: it reads as never saved from now on, also in later sessions. IJ Prefs are left
+   * as they are (earlier versions may still read them), but their value is not copied over again.
+   */
   static void remove(PrefService prefs, String key) {
     prefs.remove(NODE, key);
+    prefs.put(NODE, IJ_READ_PREFIX + key, "true");
   }
 }

@@ -106,4 +106,20 @@ class LeverscPrefsTest {
     assertEquals(64L << 20, CacheSettings.load(p, warnings::add).gpuBytes(), "the new ones win");
     assertEquals(List.of(), warnings);
   }
+
+  @Test
+  void aRemovedKeyStaysRemovedThoughImageJsOwnPrefsStillHoldIt() {
+    ij.Prefs.set(LeverscPrefs.IJ_PREFIX + OpenOmeZarrCommand.LAST_KEY, "/old/place.zarr");
+    PrefService p = prefs();
+    assertEquals("/old/place.zarr", LeverscPrefs.get(p, OpenOmeZarrCommand.LAST_KEY));
+    LeverscPrefs.remove(p, OpenOmeZarrCommand.LAST_KEY);
+    assertNull(LeverscPrefs.get(p, OpenOmeZarrCommand.LAST_KEY), "not copied back");
+    assertNull(LeverscPrefs.get(prefs(), OpenOmeZarrCommand.LAST_KEY), "nor in the next session");
+    assertEquals(
+        "/old/place.zarr",
+        ij.Prefs.get(LeverscPrefs.IJ_PREFIX + OpenOmeZarrCommand.LAST_KEY, null),
+        "IJ Prefs are left as they are");
+    LeverscPrefs.put(p, OpenOmeZarrCommand.LAST_KEY, "/new/place.zarr");
+    assertEquals("/new/place.zarr", LeverscPrefs.get(prefs(), OpenOmeZarrCommand.LAST_KEY));
+  }
 }
