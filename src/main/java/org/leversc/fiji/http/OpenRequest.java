@@ -28,9 +28,11 @@ import org.leversc.fiji.volume.zarr.ZarrAccess;
  *
  * <p>Opening reads metadata, possibly over the network, so it runs on a worker of its own and the
  * request waits for it a bounded time ({@link #DEADLINE}; past it the answer is 422 and the open,
- * whenever it ends, is not shown). A later request supersedes an earlier one still under way: the
- * earlier answers 409 at once and its image is never shown; the latest one wins. At most {@link
- * #MAX_OPENS} opens run at once (a stuck one holds its worker), beyond that the answer is 503.
+ * whenever it ends, is not shown: that is decided again as the figure would take the image, after
+ * all of its reading, atomically with the request giving up). A later request supersedes an earlier
+ * one still under way: the earlier answers 409 at once and its image is never shown; the latest one
+ * wins. At most {@link #MAX_OPENS} opens run at once (a stuck one holds its worker), beyond that
+ * the answer is 503.
  *
  * <p>Each open fetches under a {@link FetchBudget} of its own: at most the policy's {@link
  * OpenPolicy#urlOpenBytes()} over all its requests, and nothing past its deadline. Past the bytes
@@ -87,6 +89,9 @@ final class OpenRequest {
 
   /** The latest request's number, and its answer (guarded by this). */
   private long generation;
+
+  /** The generation of the open the figure took last (held: this). */
+  private long shownGeneration = -1;
 
   private CompletableFuture<ObjectNode> pending;
 
@@ -147,8 +152,10 @@ final class OpenRequest {
     synchronized (this) {
       mine = ++generation;
       if (pending != null) {
-        pending.completeExceptionally(
-            new HttpError(409, "superseded by a later /open; this image is not shown"));
+        if (shownGeneration != mine - 1) { // one shown already is answered as shown
+          pending.completeExceptionally(
+              new HttpError(409, "superseded by a later /open; this image is not shown"));
+        }
         pendingBudget.cancel("superseded by a later /open");
       }
       pending = answer;
@@ -163,7 +170,9 @@ final class OpenRequest {
     try {
       return answer.get(deadline.toMillis(), TimeUnit.MILLISECONDS);
     } catch (TimeoutException e) {
-      abandon(mine);
+      if (!abandon(mine)) {
+        return shownAnswer(answer); // shown as the deadline passed: the rest is quick
+      }
       throw new HttpError(
           422,
           "opening "
@@ -187,14 +196,50 @@ final class OpenRequest {
     }
   }
 
-  /** Makes an open no longer current, so it is not shown whenever it ends. */
-  private synchronized void abandon(long mine) {
+  /**
+   * Makes an open no longer current, so it is not shown whenever it ends; false where it was shown
+   * already (the figure took it), so the request answers it after all.
+   */
+  private synchronized boolean abandon(long mine) {
+    if (shownGeneration == mine) {
+      return false;
+    }
     if (generation == mine) {
       generation++;
       pending = null;
       pendingBudget.cancel("the request gave up waiting for the open");
       pendingBudget = null;
     }
+    return true;
+  }
+
+  /** The answer of an open the figure took already. */
+  private static ObjectNode shownAnswer(CompletableFuture<ObjectNode> answer) {
+    try {
+      return answer.get();
+    } catch (InterruptedException e) {
+      Thread.currentThread().interrupt();
+      throw new HttpError(503, "interrupted while answering an open that is shown");
+    } catch (ExecutionException e) {
+      throw e.getCause() instanceof RuntimeException r ? r : new IllegalStateException(e);
+    }
+  }
+
+  /**
+   * Shows the open {@code mine} where it is still current, atomically with {@link #abandon} and
+   * with a later request superseding it: an open a request gave up on is never shown.
+   */
+  private MultiResolutionShower.Gate gate(long mine) {
+    return show -> {
+      synchronized (this) {
+        if (generation != mine) {
+          return false;
+        }
+        show.run();
+        shownGeneration = mine;
+        return true;
+      }
+    };
   }
 
   private synchronized boolean current(long mine) {
@@ -222,7 +267,11 @@ final class OpenRequest {
         }
         ObjectNode info;
         try {
-          info = show(location, source);
+          info = show(location, source, mine);
+        } catch (java.util.concurrent.CancellationException e) {
+          answer.completeExceptionally(
+              new HttpError(409, "superseded by a later /open; this image is not shown"));
+          return; // the request gave up on it, or a later one came, while it was read
         } catch (HttpError e) {
           // However the reader reported it, a spent budget is the reason the open failed.
           String spent = budget.failure();
@@ -250,10 +299,12 @@ final class OpenRequest {
     return spent != null ? spent : e.getMessage();
   }
 
-  private ObjectNode show(String location, MultiResolutionSource source) {
+  private ObjectNode show(String location, MultiResolutionSource source, long mine) {
     Volume v;
     try {
-      v = shower.show(figure, source, new FigureState.ImageLink(source.title(), source));
+      v =
+          shower.show(
+              figure, source, new FigureState.ImageLink(source.title(), source), gate(mine));
     } catch (UnsupportedOperationException e) {
       source.close();
       throw new HttpError(501, e.getMessage());

@@ -46,8 +46,7 @@ public final class DefaultLeverscService extends AbstractService implements Leve
   private volatile OpenPolicy openPolicy = OpenPolicy.NONE;
 
   /** Multiresolution sources are shown under the budgets current when each is shown. */
-  private final MultiResolutionShower shower =
-      (f, s, l) -> MultiResolutionShower.standard(budgets).show(f, s, l);
+  private final MultiResolutionShower shower = MultiResolutionShower.standard(() -> budgets);
 
   private final FigureOpener figures =
       new FigureOpener(this::info, this::warn, () -> openPolicy, shower);
