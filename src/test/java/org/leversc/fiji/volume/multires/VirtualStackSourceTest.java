@@ -282,10 +282,13 @@ class VirtualStackSourceTest {
         assertTrue(img.awaitPreviewFilled(60_000));
       }
       int reads = stack.reads.get();
+      // The fill's workers interleave their units, so a kept plane is sometimes read again
+      // (1.0–1.7 reads a plane measured); with fewer planes kept than a unit's depth, each of
+      // the four units side by side reads all of its planes itself (about 4 a plane).
       if (sized) {
-        assertTrue(reads <= 1.5 * z, reads + " plane reads for " + z + " planes");
+        assertTrue(reads <= 2 * z, reads + " plane reads for " + z + " planes");
       } else {
-        assertTrue(reads > 2 * z, "fewer planes kept: units read them again (" + reads + ")");
+        assertTrue(reads > 3 * z, "fewer planes kept: units read them again (" + reads + ")");
       }
     }
   }
