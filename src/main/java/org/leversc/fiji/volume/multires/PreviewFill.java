@@ -22,8 +22,9 @@ import org.leversc.fiji.volume.Volume;
  * PreviewLimits#publishMillis()}: its time point's arrays get a new identity ({@link
  * Volume#contentChanged}) before {@link #ready} says so, so a frame that counts on a unit draws it.
  * A unit whose read fails is read once more after the others (a read may fail for a moment), and
- * where it fails again it is settled with what it read (the error is kept for {@code /info});
- * {@link #close} stops the workers between two slabs.
+ * where it fails again it is settled with what it read (the error is kept for {@code /info}; an
+ * {@link Error} is settled as a failure too, and the worker goes on with the next unit); {@link
+ * #close} stops the workers between two slabs.
  */
 final class PreviewFill {
 
@@ -205,7 +206,9 @@ final class PreviewFill {
         }
         try {
           fill(u);
-        } catch (IOException | RuntimeException e) {
+        } catch (Throwable e) {
+          // Errors too (an OutOfMemoryError on one unit's buffers): a unit taken and never
+          // settled would keep every frame that samples it a preview for good.
           if (cancelled) {
             return;
           }
@@ -273,7 +276,7 @@ final class PreviewFill {
     return System.nanoTime() - lastStep >= publishMillis * 1_000_000L;
   }
 
-  private synchronized void failed(int u, Exception e) {
+  private synchronized void failed(int u, Throwable e) {
     failures++;
     if (firstFailure == null) {
       firstFailure = e.getMessage() != null ? e.getMessage() : e.toString();

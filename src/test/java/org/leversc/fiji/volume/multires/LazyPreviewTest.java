@@ -248,6 +248,30 @@ class LazyPreviewTest {
   }
 
   @Test
+  void aReadThatEndsInAnErrorIsSettledAndTheFillGoesOn() throws Exception {
+    AtomicInteger thrown = new AtomicInteger();
+    MultiResolutionSource oom =
+        new ForwardingSource(singleLevel(1, 1)) {
+          @Override
+          public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
+              throws IOException {
+            boolean sample = size[0] == 32 && size[1] == 32 && size[2] == 32;
+            if (!sample && level == 0 && min[0] == 0) {
+              thrown.incrementAndGet();
+              throw new OutOfMemoryError("no room for the slab (test)");
+            }
+            inner.read(level, time, channel, min, size, out);
+          }
+        };
+    try (MultiResolutionImage img = MultiResolutionImage.open(oom, BUDGETS, LIMITS)) {
+      assertTrue(img.awaitPreviewFilled(30_000), "a unit whose read threw an Error is settled");
+      String e = img.errorSummary();
+      assertTrue(e != null && e.contains("no room for the slab"), e);
+      assertTrue(thrown.get() >= 2, "the failing units were tried");
+    }
+  }
+
+  @Test
   void aPreviewThatCannotBeDerivedInBoundedTimeIsRefusedNamingTheSizes() {
     PreviewLimits few = new PreviewLimits(64, 1L << 19, 16, 0);
     IllegalArgumentException e =
