@@ -12,6 +12,7 @@ import org.leversc.fiji.render.BrickSelection;
 import org.leversc.fiji.render.Scene;
 import org.leversc.fiji.volume.multires.Brick;
 import org.leversc.fiji.volume.multires.BrickCache;
+import org.leversc.fiji.volume.multires.BrickGrid;
 import org.leversc.fiji.volume.multires.BrickKey;
 import org.leversc.fiji.volume.multires.BrickView;
 import org.leversc.fiji.volume.multires.MultiResolutionImage;
@@ -76,6 +77,7 @@ final class BrickPlanner {
     List<BrickKey> load = wanted.without(coarsest).keys(); // the in-core volume holds it
     cache.request(load);
     List<Brick> loaded = new ArrayList<>(load.size());
+    List<BrickKey> failed = new ArrayList<>();
     int waiting = 0;
     for (BrickKey k : load) {
       Brick b = cache.peek(k);
@@ -85,14 +87,20 @@ final class BrickPlanner {
         // Still coming. One that cannot be read is drawn from the volume instead, and counts as
         // settled also while a retry after its back-off reads it again.
         waiting++;
+      } else {
+        failed.add(k);
       }
     }
     // While a derived preview fills, the coarsest level's bricks the frame samples (and their
-    // neighbours) must be in it; asking makes them the next the fill reads.
-    List<BrickKey> coarse =
-        image.previewFilled()
-            ? List.of()
-            : wanted.keys().stream().filter(k -> k.level() == coarsest).toList();
+    // neighbours) must be in it; asking makes them the next the fill reads. A failed finer brick
+    // is drawn from the preview too, so the coarsest bricks under it count as sampled.
+    List<BrickKey> coarse = List.of();
+    if (!image.previewFilled()) {
+      coarse = new ArrayList<>(wanted.keys().stream().filter(k -> k.level() == coarsest).toList());
+      for (BrickKey k : failed) {
+        coarse.addAll(under(image.grid(), k, coarsest));
+      }
+    }
     boolean complete = image.previewReady(coarse) && waiting == 0;
     // A preview steps as finely as the finest brick it has (the coarsest level's step while it has
     // none), so that the first frames come at the cost of the coarse volume; the complete frame
@@ -107,6 +115,33 @@ final class BrickPlanner {
     }
     BrickView view = new BrickView(image.grid(), loaded, level, complete);
     return new BrickPlan(view, gpu, image.budgets().uploadBytes());
+  }
+
+  /**
+   * The bricks of a coarser level that hold a brick's region: the voxel edges of {@code k}'s level
+   * scaled by the levels' voxel sizes, whole voxels outward.
+   */
+  static List<BrickKey> under(BrickGrid grid, BrickKey k, int coarser) {
+    int[] lo = new int[3];
+    int[] hi = new int[3];
+    for (int a = 0; a < 3; a++) {
+      double scale = grid.factor(k.level(), a) / grid.factor(coarser, a);
+      int o = BrickGrid.origin(k, a);
+      int end = Math.min(o + BrickGrid.SIZE, grid.level(k.level()).dim(a));
+      int last = grid.bricks(coarser, a) - 1;
+      lo[a] = Math.min(last, (int) Math.floor(o * scale) / BrickGrid.SIZE);
+      hi[a] = Math.min(last, ((int) Math.ceil(end * scale) - 1) / BrickGrid.SIZE);
+      hi[a] = Math.max(lo[a], hi[a]);
+    }
+    List<BrickKey> out = new ArrayList<>();
+    for (int z = lo[2]; z <= hi[2]; z++) {
+      for (int y = lo[1]; y <= hi[1]; y++) {
+        for (int x = lo[0]; x <= hi[0]; x++) {
+          out.add(new BrickKey(coarser, k.time(), x, y, z));
+        }
+      }
+    }
+    return out;
   }
 
   /** Whether a scene's plan has everything it needs: always for an in-core image. */

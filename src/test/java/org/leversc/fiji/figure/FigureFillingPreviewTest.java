@@ -15,6 +15,7 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.math.VolumeGeometry;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.render.BrickSelection;
 import org.leversc.fiji.render.CpuRenderer;
@@ -22,6 +23,7 @@ import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.Overlays;
 import org.leversc.fiji.render.Scene;
 import org.leversc.fiji.volume.multires.Brick;
+import org.leversc.fiji.volume.multires.BrickGrid;
 import org.leversc.fiji.volume.multires.BrickKey;
 import org.leversc.fiji.volume.multires.BrickView;
 import org.leversc.fiji.volume.multires.CacheBudgets;
@@ -33,8 +35,9 @@ import org.leversc.fiji.volume.multires.PreviewLimits;
 
 /**
  * A figure showing an image without a pyramid while its preview fills in the background: frames say
- * they are incomplete until what they sample is filled, a close-up of level 0 does not wait for the
- * preview, picks read level 0, and replacing the image stops the fill.
+ * they are incomplete until what they sample is filled (a failed brick samples the preview), a
+ * close-up of level 0 does not wait for the preview, picks read level 0, and replacing the image
+ * stops the fill.
  */
 class FigureFillingPreviewTest {
 
@@ -86,7 +89,7 @@ class FigureFillingPreviewTest {
   }
 
   /** A source whose reads on the preview's workers wait for permits; other reads pass. */
-  private static final class FillGate extends ForwardingSource {
+  private static class FillGate extends ForwardingSource {
     final Semaphore permits = new Semaphore(0);
     final AtomicInteger fillReads = new AtomicInteger();
     final CountDownLatch reading = new CountDownLatch(MultiResolutionImage.FILL_THREADS);
@@ -199,5 +202,71 @@ class FigureFillingPreviewTest {
     assertEquals(reads, gate.fillReads.get(), "the replaced image's source is not read again");
     next.permits.release(1_000_000);
     assertTrue(figure.drawComplete(30_000), "the image that replaced it fills and completes");
+  }
+
+  @Test
+  void aFailedBrickWaitsForThePreviewItIsDrawnFrom() throws Exception {
+    // Level-0 reads of the bricks fail; the fill's are held; the level-0 sample passes.
+    FillGate gate =
+        new FillGate(singleLevel("failed" + TITLES.incrementAndGet())) {
+          @Override
+          public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
+              throws IOException {
+            String t = Thread.currentThread().getName();
+            if (level == 0
+                && !t.startsWith("leversc-preview-")
+                && !t.startsWith("leversc-sample-")) {
+              throw new IOException("chunk of level 0 cannot be decoded (test)");
+            }
+            super.read(level, time, channel, min, size, out);
+          }
+        };
+    MultiResolutionImage image = show(gate);
+    assertTrue(gate.reading.await(30, TimeUnit.SECONDS));
+    figure.model().update(s -> s.withView(s.view().withLevel(0).withZoom(0.9)));
+    Scene scene = Scene.of(figure.state(), W, H);
+    int coarsest = image.grid().levels() - 1;
+    List<BrickKey> fine =
+        BrickSelection.select(scene, image.grid(), 10_000).without(coarsest).keys();
+    assertFalse(fine.isEmpty(), "the close-up samples level-0 bricks");
+    for (BrickKey k : fine) {
+      try {
+        image.cache().load(k);
+      } catch (IOException expected) {
+        // every one fails: the frame draws all of them from the preview
+      }
+      assertTrue(image.cache().hasFailed(k), k + " failed");
+    }
+    assertFalse(
+        BrickPlanner.plan(scene, image).complete(),
+        "bricks drawn from a preview not filled there are not a complete frame");
+    gate.permits.release(1_000_000);
+    assertTrue(image.awaitPreviewFilled(30_000));
+    assertTrue(BrickPlanner.plan(scene, image).complete(), "complete once the preview is filled");
+  }
+
+  @Test
+  void theCoarsestBricksUnderAFinerOneHoldItsRegion() {
+    // Level 0 of 100×64×40, level 1 of 50×32×20, level 2 of 25×16×10 (factors 2 and 4).
+    BrickGrid grid =
+        new BrickGrid(
+            new VolumeGeometry(new int[] {100, 64, 40}, new double[] {1, 1, 1}),
+            new VolumeGeometry(new int[] {50, 32, 20}, new double[] {2, 2, 2}),
+            new VolumeGeometry(new int[] {25, 16, 10}, new double[] {4, 4, 4}));
+    assertEquals(
+        List.of(new BrickKey(2, 3, 0, 0, 0)),
+        BrickPlanner.under(grid, new BrickKey(0, 3, 3, 1, 1), 2));
+    // A level-1 brick across a level-2 brick face: x 32…50 of level 1 is 16…25 of level 2.
+    assertEquals(
+        List.of(new BrickKey(2, 0, 0, 0, 0)),
+        BrickPlanner.under(grid, new BrickKey(1, 0, 1, 0, 0), 2));
+    BrickGrid odd =
+        new BrickGrid(
+            new VolumeGeometry(new int[] {96, 40, 40}, new double[] {1, 1, 1}),
+            new VolumeGeometry(new int[] {64, 40, 40}, new double[] {1.5, 1, 1}));
+    // Level-0 x 32…64 is level-1 x 21.3…42.7: bricks 0 and 1.
+    assertEquals(
+        List.of(new BrickKey(1, 0, 0, 0, 0), new BrickKey(1, 0, 1, 0, 0)),
+        BrickPlanner.under(odd, new BrickKey(0, 0, 1, 0, 0), 1));
   }
 }
