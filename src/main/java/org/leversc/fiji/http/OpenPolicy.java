@@ -33,7 +33,8 @@ import org.leversc.fiji.volume.zarr.ZarrLimits;
  *     "127.0.0.1:8000"}) and URL prefixes ({@code "https://example.org/data/"}) allowed; empty: any
  *     public host
  * @param urlOpenBytes the most body bytes one open of a URL may fetch, all its requests together
- *     (metadata, the coarsest level, the first look's sample; {@code --open-url-bytes}); the reads
+ *     (metadata, the coarsest level, the first look's sample, and the whole level a background
+ *     preview is filled from, counted uncompressed at open; {@code --open-url-bytes}); the reads
  *     while the image is viewed are bounded per request only
  */
 public record OpenPolicy(

@@ -37,7 +37,9 @@ import org.leversc.fiji.volume.zarr.ZarrAccess;
  * the answer is 422 naming the budget; an open that is superseded or abandoned has its budget
  * cancelled, so its fetches stop (those in flight aborted) rather than run on unseen. Once the
  * image is read, just before it is shown ({@link MultiResolutionSource#finishOpen()}), the budget
- * is released: the reads while it is viewed are bounded per request.
+ * is released: the reads while it is viewed are bounded per request. A preview filled in the
+ * background after that reads a whole level; the open checks that level's bytes against the budget
+ * first ({@link MultiResolutionSource#checkWholeLevelRead}).
  */
 final class OpenRequest {
 

@@ -190,6 +190,50 @@ class UrlOpenBudgetTest {
   }
 
   @Test
+  void aPreviewFilledInTheBackgroundMustFitTheBudget() throws IOException {
+    long budget = 512 << 10;
+    start(budget);
+    showGood();
+    // One level of 1024×32×32 uint8 (1 MiB; a side over the preview's 256, so its preview is
+    // derived in the background): its metadata and the first look's sample (4 chunks of 32 KiB)
+    // fit the budget, the whole level the fill would read after the open does not.
+    Path at = dir.resolve("long.zarr");
+    Path level = Files.createDirectories(at.resolve("0"));
+    Files.writeString(
+        level.resolve(".zarray"),
+        "{\"zarr_format\": 2, \"shape\": [32, 32, 1024], \"chunks\": [32, 32, 32],"
+            + " \"dtype\": \"|u1\", \"compressor\": null, \"fill_value\": 0, \"order\": \"C\","
+            + " \"filters\": null}");
+    byte[] chunk = new byte[32 * 32 * 32];
+    Arrays.fill(chunk, (byte) 5);
+    for (int x = 0; x < 32; x++) {
+      Files.write(level.resolve("0.0." + x), chunk);
+    }
+    Files.writeString(
+        at.resolve(".zattrs"),
+        "{\"multiscales\": [{\"version\": \"0.4\", \"axes\": [{\"name\": \"z\", \"type\":"
+            + " \"space\"}, {\"name\": \"y\", \"type\": \"space\"}, {\"name\": \"x\","
+            + " \"type\": \"space\"}], \"datasets\": [{\"path\": \"0\","
+            + " \"coordinateTransformations\": [{\"type\": \"scale\", \"scale\": [1, 1, 1]}]}]}]}");
+    Files.writeString(at.resolve(".zgroup"), "{\"zarr_format\": 2}");
+    served.set(0);
+    RawHttp.Response r = open(url("long.zarr"));
+    assertEquals(422, r.status(), r.text());
+    assertTrue(r.text().contains("budget of " + budget + " bytes"), r.text());
+    assertTrue(r.text().contains((1 << 20) + " bytes"), "names what the fill reads: " + r.text());
+    assertTrue(r.text().contains("--open-url-bytes"), r.text());
+    assertEquals("[4,4,4]", dims(), "the image shown before stays");
+    assertTrue(served.get() < 64 << 10, "refused before any chunk was read: " + served.get());
+    // Under a budget that covers it, the same image opens.
+    server.close();
+    figure.close();
+    start(2 << 20);
+    r = open(url("long.zarr"));
+    assertEquals(200, r.status(), r.text());
+    assertEquals("[1024,32,32]", dims());
+  }
+
+  @Test
   void anOpenWithinTheBudgetIsShown() throws IOException {
     start(1 << 20);
     pyramid(dir.resolve("pyramid.zarr"));

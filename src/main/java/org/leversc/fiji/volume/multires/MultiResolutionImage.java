@@ -88,7 +88,9 @@ public final class MultiResolutionImage implements AutoCloseable {
    * time-bounded sample of level 0. The image owns the source from here on: {@link #close()} closes
    * it, as does a failed open.
    *
-   * @throws IOException where the coarsest level cannot be read
+   * @throws IOException where the coarsest level cannot be read, or where the open's bound (a URL's
+   *     byte budget) cannot cover what the preview's fill will read ({@link
+   *     MultiResolutionSource#checkWholeLevelRead})
    * @throws IllegalArgumentException where the source's shape or metadata is invalid, or its
    *     preview could not be made in a bounded time (more time points than {@link
    *     PreviewLimits#maxFrames}, a preview to derive from more than {@link
@@ -115,6 +117,9 @@ public final class MultiResolutionImage implements AutoCloseable {
     boolean lazy = source != given;
     if (lazy) {
       DownsampledLevels.checkFill(given, limits.maxFillVoxels());
+      // The fill reads after finishOpen has ended the open's bound (a URL's byte budget): what it
+      // will read must fit that bound now, before anything of the image is read.
+      given.checkWholeLevelRead(given.levels() - 1);
     }
     BrickGrid grid = new BrickGrid(source);
     int coarsest = source.levels() - 1;

@@ -129,4 +129,14 @@ public interface MultiResolutionSource extends AutoCloseable {
    * @throws IOException saying which bound refuses it
    */
   default void finishOpen() throws IOException {}
+
+  /**
+   * Checks at open that a read of all of a level after {@link #finishOpen()} (the background fill
+   * of a preview derived from it) fits the open's bound, which no longer counts it then: throws
+   * where it does not (an http store whose byte budget has less left than the level's values take
+   * uncompressed). Does nothing by default.
+   *
+   * @throws IOException naming the bound and the bytes the level takes
+   */
+  default void checkWholeLevelRead(int level) throws IOException {}
 }

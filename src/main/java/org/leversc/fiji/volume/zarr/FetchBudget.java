@@ -130,6 +130,36 @@ public final class FetchBudget {
     check(where);
   }
 
+  /**
+   * Checks that bytes the open commits to read after its {@link #release()} (a preview derived in
+   * the background from a whole level) fit what is left of the budget, so that releasing it never
+   * lets one open read more than it may. Nothing is counted; nothing is checked once released.
+   *
+   * @param what what reads them, for the message
+   * @throws Exceeded naming the bytes and the budget where they do not fit
+   */
+  public void reserve(long bytes, String what) throws IOException {
+    if (!bounding()) {
+      return;
+    }
+    check(null);
+    long left = Math.max(0, maxBytes - used.get());
+    if (bytes > left) {
+      throw new Exceeded(
+          fail(
+              "opening this image reads "
+                  + what
+                  + ": "
+                  + bytes
+                  + " bytes, more than the "
+                  + left
+                  + " left of its budget of "
+                  + maxBytes
+                  + " bytes"
+                  + (hint.isEmpty() ? "" : " (" + hint + " changes it)")));
+    }
+  }
+
   /** How many milliseconds a request may take at most before the open's time is up. */
   public long millisLeft() {
     if (!bounding()) {

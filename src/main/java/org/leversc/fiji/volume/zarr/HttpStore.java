@@ -425,6 +425,12 @@ public final class HttpStore implements ZarrStore {
     budget.release();
   }
 
+  /** The open's {@link FetchBudget#reserve}: what it reads after the release must fit it now. */
+  @Override
+  public void reserveOpen(long bytes, String what) throws IOException {
+    access.budget().reserve(bytes, what);
+  }
+
   @Override
   public String describe(String key) {
     return base + key;

@@ -389,6 +389,39 @@ public final class OmeZarrSource implements MultiResolutionSource {
     store.close();
   }
 
+  /**
+   * The level's values, uncompressed, labels included, against what is left of an http store's
+   * {@link FetchBudget}.
+   */
+  @Override
+  public void checkWholeLevelRead(int level) throws IOException {
+    long bytes = levelBytes(level);
+    store.reserveOpen(
+        bytes,
+        "all of level "
+            + level
+            + " ("
+            + bytes
+            + " bytes uncompressed) to derive its preview in the background; give it coarser"
+            + " levels (a pyramid) or a larger budget");
+  }
+
+  /** Bytes of a level's values, every channel and time point, labels included (saturating). */
+  private long levelBytes(int level) {
+    ZarrArray a = arrays.get(checkLevel(level));
+    long bytes = a.dtype().size();
+    for (long n : a.shape()) {
+      bytes = n > 0 && bytes > Long.MAX_VALUE / n ? Long.MAX_VALUE : bytes * n;
+    }
+    for (OmeZarrSource l : labelImages) {
+      if (level < l.levels()) {
+        long b = l.levelBytes(level);
+        bytes = b > Long.MAX_VALUE - bytes ? Long.MAX_VALUE : bytes + b;
+      }
+    }
+    return bytes;
+  }
+
   /** The store's: an http store past its open's {@link FetchBudget} refuses the image. */
   @Override
   public void finishOpen() throws IOException {

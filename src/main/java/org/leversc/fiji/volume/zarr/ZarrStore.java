@@ -81,6 +81,14 @@ public interface ZarrStore extends AutoCloseable {
    */
   default void finishOpen() throws IOException {}
 
+  /**
+   * Checks that {@code bytes} the open commits to read once it is finished fit its bounds (an http
+   * store's {@link FetchBudget#reserve}). Does nothing by default.
+   *
+   * @param what what reads them, for the message
+   */
+  default void reserveOpen(long bytes, String what) throws IOException {}
+
   /** Releases connections; does nothing by default. */
   @Override
   default void close() {}
