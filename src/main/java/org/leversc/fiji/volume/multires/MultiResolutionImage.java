@@ -50,6 +50,7 @@ public final class MultiResolutionImage implements AutoCloseable {
   private final BrickCache cache;
   private final CacheBudgets budgets;
   private final PreviewFill fill; // null where the preview was read at open
+  private final String rangeWarning; // channels whose range had to be guessed, or null
 
   private MultiResolutionImage(
       MultiResolutionSource source,
@@ -57,8 +58,10 @@ public final class MultiResolutionImage implements AutoCloseable {
       Volume volume,
       BrickCache cache,
       CacheBudgets budgets,
-      PreviewFill fill) {
+      PreviewFill fill,
+      String rangeWarning) {
     this.fill = fill;
+    this.rangeWarning = rangeWarning;
     this.budgets = budgets;
     this.source = source;
     this.grid = grid;
@@ -140,6 +143,7 @@ public final class MultiResolutionImage implements AutoCloseable {
       }
     }
     List<ChannelInfo> info = new ArrayList<>();
+    List<String> guessed = new ArrayList<>(); // channels whose range no value gave
     long[][] looks = new long[channels][]; // level-0 histograms of channels given no levels
     AutoLevels.Look[] sampledLooks = new AutoLevels.Look[channels]; // lazy: from the sample
     DoubleToIntFunction[] stores = new DoubleToIntFunction[channels];
@@ -160,11 +164,14 @@ public final class MultiResolutionImage implements AutoCloseable {
         double[] r = range(values);
         if (lazy) {
           // Only the sample is known at open: its range, or the whole 16 bits where it has no
-          // number (every box timed out), so that nothing is drawn as constant.
-          r =
-              allNaN(fine)
-                  ? new double[] {0, source.integer() ? 65535 : 1}
-                  : range(new float[][] {fine});
+          // number (every box timed out), so that nothing is drawn as constant. The preview's
+          // stored values follow that range, so it stays: /info says it is a guess.
+          boolean none = allNaN(fine);
+          r = none ? new double[] {0, source.integer() ? 65535 : 1} : range(new float[][] {fine});
+          if (none) {
+            String name = m.name() != null && !m.name().isBlank() ? m.name() : "Channel " + (c + 1);
+            guessed.add(name + " (" + (source.integer() ? "0…65535" : "0…1") + ")");
+          }
         } else if (fine != null) {
           double[] f = range(new float[][] {fine});
           if (f[1] >= f[0] && !(f[0] == 0 && f[1] == 0 && allNaN(fine))) {
@@ -235,6 +242,13 @@ public final class MultiResolutionImage implements AutoCloseable {
     VolumeGeometry level0 = new VolumeGeometry(d0, s0);
     VolumeGeometry stored = new VolumeGeometry(dc, sc);
     String note = note(source, given);
+    String rangeWarning =
+        guessed.isEmpty()
+            ? null
+            : "no value of the level-0 sample could be read at open, so the value range is a guess"
+                + " and values outside it are clamped: "
+                + String.join(", ", guessed)
+                + " (the metadata's window min/max sets it)";
     if (lazy) {
       for (int c = 0; c < channels; c++) {
         if (sampledLooks[c] != null) {
@@ -255,7 +269,7 @@ public final class MultiResolutionImage implements AutoCloseable {
           new PreviewFill(
               source, coarsest, data, stores, sourceVoxels, limits.publishMillis(), FILL_THREADS);
       MultiResolutionImage image =
-          new MultiResolutionImage(source, grid, volume, cache, budgets, fill);
+          new MultiResolutionImage(source, grid, volume, cache, budgets, fill, rangeWarning);
       fill.start(volume);
       return image;
     }
@@ -273,7 +287,7 @@ public final class MultiResolutionImage implements AutoCloseable {
       volume = StoredVolumes.volume16(stored, level0, data, info, note, source.unit());
     }
     BrickCache cache = new BrickCache(new BrickReader(source, grid, info), budgets.ramBytes());
-    return new MultiResolutionImage(source, grid, volume, cache, budgets, null);
+    return new MultiResolutionImage(source, grid, volume, cache, budgets, null, null);
   }
 
   /** Workers that fill a derived preview: as many as the brick loaders (2…4). */
@@ -730,11 +744,15 @@ public final class MultiResolutionImage implements AutoCloseable {
 
   /**
    * One line for {@code /info} and the window: how many bricks failed and the first failure's
-   * message, or null where none did.
+   * message, the parts of a filling preview that failed, and the channels whose value range had to
+   * be guessed at open (no value of the level-0 sample could be read); null where none of these.
    */
   public String errorSummary() {
     List<LoaderCache.Failure<BrickKey>> f = cache.errors();
     String preview = fill == null ? null : fill.failureSummary();
+    if (rangeWarning != null) {
+      preview = preview == null ? rangeWarning : rangeWarning + "; " + preview;
+    }
     if (f.isEmpty()) {
       return preview == null
           ? null

@@ -272,6 +272,36 @@ class LazyPreviewTest {
   }
 
   @Test
+  void aRangeGuessedBecauseNoSampleCouldBeReadIsReported() throws Exception {
+    // Float values, no window in the metadata, and every box of the level-0 sample fails.
+    MultiResolutionSource blind =
+        new ForwardingSource(singleLevel(2, 1)) {
+          @Override
+          public SourceMetadata sourceMetadata() {
+            return inner.sourceMetadata().withChannels(inner.channelInfo(), false);
+          }
+
+          @Override
+          public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
+              throws IOException {
+            if (Thread.currentThread().getName().startsWith("leversc-sample-")) {
+              throw new IOException("sample box unreadable (test)");
+            }
+            inner.read(level, time, channel, min, size, out);
+          }
+        };
+    try (MultiResolutionImage img = MultiResolutionImage.open(blind, BUDGETS, LIMITS)) {
+      String e = img.errorSummary();
+      assertTrue(e != null && e.contains("Channel 1 (0…1)") && e.contains("Channel 2"), e);
+      assertTrue(e.contains("range is a guess"), e);
+      assertTrue(img.awaitPreviewFilled(30_000));
+    }
+    try (MultiResolutionImage img = MultiResolutionImage.open(singleLevel(2, 1), BUDGETS, LIMITS)) {
+      assertEquals(null, img.errorSummary(), "a sample that was read gives the range");
+    }
+  }
+
+  @Test
   void aPreviewThatCannotBeDerivedInBoundedTimeIsRefusedNamingTheSizes() {
     PreviewLimits few = new PreviewLimits(64, 1L << 19, 16, 0);
     IllegalArgumentException e =
