@@ -55,6 +55,7 @@ class LazyPreviewTest {
     final AtomicLong largest = new AtomicLong();
     final AtomicLong voxels = new AtomicLong();
     final List<Integer> times = new java.util.concurrent.CopyOnWriteArrayList<>();
+    final Semaphore arrived = new Semaphore(0); // one permit per read that entered
     volatile CountDownLatch blocked = new CountDownLatch(1);
 
     Gate(MultiResolutionSource inner) {
@@ -71,6 +72,7 @@ class LazyPreviewTest {
         largest.accumulateAndGet(n, Math::max);
         voxels.addAndGet(n);
         times.add(time);
+        arrived.release();
         blocked.countDown();
         try {
           permits.acquire();
@@ -151,6 +153,14 @@ class LazyPreviewTest {
       // A frame of the last time point samples one of its bricks: it and the bricks around it
       // (all four of that time point) come next.
       assertFalse(img.previewReady(List.of(new BrickKey(1, 2, 0, 1, 0))));
+      // One read at a time, each let go once the one before entered the next: a worker takes
+      // its next unit and enters its read with every other worker held, so the reads come in
+      // the order the units were taken.
+      gate.arrived.drainPermits();
+      for (int i = 0; i < 4; i++) {
+        gate.permits.release();
+        assertTrue(gate.arrived.tryAcquire(30, TimeUnit.SECONDS), "read " + i + " entered");
+      }
       gate.permits.release(1_000_000);
       assertTrue(img.awaitPreviewFilled(30_000));
       int held = MultiResolutionImage.FILL_THREADS;
