@@ -55,6 +55,7 @@ class LazyPreviewTest {
     final AtomicLong largest = new AtomicLong();
     final AtomicLong voxels = new AtomicLong();
     final List<Integer> times = new java.util.concurrent.CopyOnWriteArrayList<>();
+    final Semaphore arrived = new Semaphore(0); // one permit per read that entered
     volatile CountDownLatch blocked = new CountDownLatch(1);
 
     Gate(MultiResolutionSource inner) {
@@ -71,6 +72,7 @@ class LazyPreviewTest {
         largest.accumulateAndGet(n, Math::max);
         voxels.addAndGet(n);
         times.add(time);
+        arrived.release();
         blocked.countDown();
         try {
           permits.acquire();
@@ -151,6 +153,14 @@ class LazyPreviewTest {
       // A frame of the last time point samples one of its bricks: it and the bricks around it
       // (all four of that time point) come next.
       assertFalse(img.previewReady(List.of(new BrickKey(1, 2, 0, 1, 0))));
+      // One read at a time, each let go once the one before entered the next: a worker takes
+      // its next unit and enters its read with every other worker held, so the reads come in
+      // the order the units were taken.
+      gate.arrived.drainPermits();
+      for (int i = 0; i < 4; i++) {
+        gate.permits.release();
+        assertTrue(gate.arrived.tryAcquire(30, TimeUnit.SECONDS), "read " + i + " entered");
+      }
       gate.permits.release(1_000_000);
       assertTrue(img.awaitPreviewFilled(30_000));
       int held = MultiResolutionImage.FILL_THREADS;
@@ -244,6 +254,60 @@ class LazyPreviewTest {
       assertTrue(img.awaitPreviewFilled(30_000), "a part that cannot be read is settled");
       String e = img.errorSummary();
       assertTrue(e != null && e.contains("preview") && e.contains("cannot be decoded"), e);
+    }
+  }
+
+  @Test
+  void aReadThatEndsInAnErrorIsSettledAndTheFillGoesOn() throws Exception {
+    AtomicInteger thrown = new AtomicInteger();
+    MultiResolutionSource oom =
+        new ForwardingSource(singleLevel(1, 1)) {
+          @Override
+          public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
+              throws IOException {
+            boolean sample = size[0] == 32 && size[1] == 32 && size[2] == 32;
+            if (!sample && level == 0 && min[0] == 0) {
+              thrown.incrementAndGet();
+              throw new OutOfMemoryError("no room for the slab (test)");
+            }
+            inner.read(level, time, channel, min, size, out);
+          }
+        };
+    try (MultiResolutionImage img = MultiResolutionImage.open(oom, BUDGETS, LIMITS)) {
+      assertTrue(img.awaitPreviewFilled(30_000), "a unit whose read threw an Error is settled");
+      String e = img.errorSummary();
+      assertTrue(e != null && e.contains("no room for the slab"), e);
+      assertTrue(thrown.get() >= 2, "the failing units were tried");
+    }
+  }
+
+  @Test
+  void aRangeGuessedBecauseNoSampleCouldBeReadIsReported() throws Exception {
+    // Float values, no window in the metadata, and every box of the level-0 sample fails.
+    MultiResolutionSource blind =
+        new ForwardingSource(singleLevel(2, 1)) {
+          @Override
+          public SourceMetadata sourceMetadata() {
+            return inner.sourceMetadata().withChannels(inner.channelInfo(), false);
+          }
+
+          @Override
+          public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
+              throws IOException {
+            if (Thread.currentThread().getName().startsWith("leversc-sample-")) {
+              throw new IOException("sample box unreadable (test)");
+            }
+            inner.read(level, time, channel, min, size, out);
+          }
+        };
+    try (MultiResolutionImage img = MultiResolutionImage.open(blind, BUDGETS, LIMITS)) {
+      String e = img.errorSummary();
+      assertTrue(e != null && e.contains("Channel 1 (0…1)") && e.contains("Channel 2"), e);
+      assertTrue(e.contains("range is a guess"), e);
+      assertTrue(img.awaitPreviewFilled(30_000));
+    }
+    try (MultiResolutionImage img = MultiResolutionImage.open(singleLevel(2, 1), BUDGETS, LIMITS)) {
+      assertEquals(null, img.errorSummary(), "a sample that was read gives the range");
     }
   }
 
