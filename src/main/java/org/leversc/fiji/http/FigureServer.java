@@ -168,6 +168,11 @@ public final class FigureServer implements AutoCloseable {
     return uploads.held();
   }
 
+  /** Uploads whose bodies are being read now; tests wait on it to know the lane is full. */
+  int uploadsReading() {
+    return bodies.uploadsReading();
+  }
+
   public Figure figure() {
     return figure;
   }

@@ -50,6 +50,10 @@ final class RequestBodies {
       this.what = what;
     }
 
+    int reading() {
+      return max - readers.availablePermits();
+    }
+
     Permit enter() {
       if (!readers.tryAcquire()) {
         throw new HttpError(
@@ -77,6 +81,11 @@ final class RequestBodies {
    */
   Permit enterUpload() {
     return uploads.enter();
+  }
+
+  /** Uploads whose bodies are being read now (tests wait on it to know a lane is full). */
+  int uploadsReading() {
+    return uploads.reading();
   }
 
   /**

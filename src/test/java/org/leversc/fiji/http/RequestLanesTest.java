@@ -8,8 +8,8 @@ import java.net.Socket;
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.Awaiting;
 
 /** Slow uploads fill the uploads' lane only: small JSON requests keep a lane of their own. */
 class RequestLanesTest {
@@ -42,27 +42,16 @@ class RequestLanesTest {
         for (int i = 0; i < lanes; i++) {
           slow.add(stalledUpload(t.port));
         }
-        // Awaited condition: one more upload is refused once the stalled ones hold the lane.
-        long deadline = System.nanoTime() + TimeUnit.SECONDS.toNanos(10);
-        RawHttp.Response extra;
-        do {
-          extra =
-              RawHttp.post(
-                  t.port,
-                  "/loadfig",
-                  "multipart/form-data; boundary=" + BOUNDARY,
-                  ("--" + BOUNDARY + "--\r\n").getBytes(StandardCharsets.US_ASCII));
-        } while (extra.status() != 503 && System.nanoTime() < deadline);
-        if (extra.status() != 503) {
-          for (Socket k : slow) {
-            k.setSoTimeout(2000);
-            try {
-              System.err.println("stalled: " + RawHttp.read(k.getInputStream()).text());
-            } catch (IOException e) {
-              System.err.println("stalled: " + e);
-            }
-          }
-        }
+        // Both stalled uploads hold their lane before another is sent: an extra one sent
+        // earlier would take the lane of a stalled one not read yet.
+        Awaiting.until(
+            "the stalled uploads hold the lane", () -> t.server.uploadsReading() == lanes);
+        RawHttp.Response extra =
+            RawHttp.post(
+                t.port,
+                "/loadfig",
+                "multipart/form-data; boundary=" + BOUNDARY,
+                ("--" + BOUNDARY + "--\r\n").getBytes(StandardCharsets.US_ASCII));
         assertEquals(503, extra.status(), extra.text());
         assertTrue(extra.text().contains("uploads"), extra.text());
         for (int i = 0; i < 20; i++) {
