@@ -309,11 +309,7 @@ final class BrickPool {
     for (int i = 0; i < cells.length; i++) {
       out[i] = cells[i] == BrickPages.NONE ? ENTRY_NONE : entry[cells[i]];
     }
-    if (pageTexture == 0) {
-      int[] id = new int[1];
-      gl.glGenTextures(1, id, 0);
-      pageTexture = id[0];
-    }
+    pageTexture = GlTextures.orNew(gl, pageTexture);
     int[] d = pages.dims();
     gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, pageTexture);
     linear(gl, GL.GL_NEAREST);

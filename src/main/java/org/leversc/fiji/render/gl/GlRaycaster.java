@@ -420,11 +420,7 @@ public final class GlRaycaster {
       }
       gamma[c] = (float) s.gamma[c];
     }
-    if (lutTexture == 0) {
-      int[] id = new int[1];
-      gl.glGenTextures(1, id, 0);
-      lutTexture = id[0];
-    }
+    lutTexture = GlTextures.orNew(gl, lutTexture);
     gl.glActiveTexture(GL.GL_TEXTURE0 + LUT_UNIT);
     gl.glBindTexture(GL.GL_TEXTURE_2D, lutTexture);
     // The maps change only when a script or the sidebar changes them: previews at 15 a second
@@ -496,11 +492,7 @@ public final class GlRaycaster {
     byte[] occ = maxima.occupancy(dark, s.alpha);
     occupiedFraction = BrickMaxima.occupiedFraction(occ);
     int[] n = maxima.bricks();
-    if (occupancyTexture == 0) {
-      int[] id = new int[1];
-      gl.glGenTextures(1, id, 0);
-      occupancyTexture = id[0];
-    }
+    occupancyTexture = GlTextures.orNew(gl, occupancyTexture);
     gl.glActiveTexture(GL.GL_TEXTURE0 + OCCUPANCY_UNIT);
     gl.glBindTexture(GL2ES2.GL_TEXTURE_3D, occupancyTexture);
     gl.glTexParameteri(GL2ES2.GL_TEXTURE_3D, GL.GL_TEXTURE_MIN_FILTER, GL.GL_NEAREST);
