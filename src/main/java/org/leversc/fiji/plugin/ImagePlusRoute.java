@@ -4,6 +4,7 @@ import ij.ImagePlus;
 import ij.ImageStack;
 import java.util.Arrays;
 import org.leversc.fiji.render.RenderLimits;
+import org.leversc.fiji.volume.ImagePlusSource;
 import org.leversc.fiji.volume.LoadOptions;
 import org.leversc.fiji.volume.VolumeLoader;
 import org.leversc.fiji.volume.multires.CacheBudgets;
@@ -87,9 +88,9 @@ final class ImagePlusRoute {
         * (storedBits(imp) / 8);
   }
 
-  /** Channels as the viewer counts them: three per ImageJ channel of an RGB image. */
+  /** Channels as the viewer counts them (three per ImageJ channel of an RGB image). */
   private static int channels(ImagePlus imp) {
-    return imp.getNChannels() * (imp.getType() == ImagePlus.COLOR_RGB ? 3 : 1);
+    return new ImagePlusSource(imp).channels();
   }
 
   private static int storedBits(ImagePlus imp) {

@@ -61,8 +61,7 @@ public final class VirtualStackSource implements MultiResolutionSource {
     this.bits = imp.getBitDepth();
     ij.measure.Calibration cal = imp.getCalibration();
     this.cTable = bits == 16 && cal != null && cal.calibrated() ? cal.getCTable() : null;
-    long plane = (bits == 8 ? 1L : bits == 16 ? 2L : 4L) * dims[0] * dims[1];
-    this.cacheBytes = Math.max(plane, planeCacheBytes);
+    this.cacheBytes = Math.max(planeBytes(), planeCacheBytes); // dims and bits are set
     boolean bytes = bits == 8 || bits == 24;
     List<SourceChannel> info = new ArrayList<>();
     for (int c = 0; c < meta.channels(); c++) {
