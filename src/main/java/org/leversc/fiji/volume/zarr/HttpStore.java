@@ -269,8 +269,7 @@ public final class HttpStore implements ZarrStore {
       return answer.result.get(timeout + 5_000, TimeUnit.MILLISECONDS);
     } catch (TimeoutException e) {
       request.abort(e);
-      throw new IOException(
-          "timed out reading " + url + " (no whole answer within " + timeout + " ms)", e);
+      throw timedOut(url, timeout, e);
     } catch (InterruptedException e) {
       request.abort(e);
       Thread.currentThread().interrupt();
@@ -305,10 +304,14 @@ public final class HttpStore implements ZarrStore {
       } catch (IOException spent) {
         return spent;
       }
-      return new IOException(
-          "timed out reading " + url + " (no whole answer within " + timeout + " ms)", cause);
+      return timedOut(url, timeout, cause);
     }
     return new IOException("cannot read " + url + ": " + cause, cause);
+  }
+
+  private static IOException timedOut(String url, long timeout, Throwable cause) {
+    return new IOException(
+        "timed out reading " + url + " (no whole answer within " + timeout + " ms)", cause);
   }
 
   /** One request's time: the read timeout, or what is left of the open's time where less. */
