@@ -100,12 +100,24 @@ public final class FetchBudget {
     }
     String f = failure;
     if (f == null && System.nanoTime() - deadlineNanos > 0) {
-      String span = time.toMillis() % 1000 == 0 ? time.toSeconds() + " s" : time.toMillis() + " ms";
-      f = fail("opening took longer than its " + span);
+      throw outOfTime(where);
     }
     if (f != null) {
       throw new Exceeded(f + (where == null ? "" : " (not fetching " + where + ")"));
     }
+  }
+
+  /**
+   * Marks the open's time as spent and says so. A request whose timeout was what was left of the
+   * open's time calls this when it times out: the clock may still read a moment short of the
+   * deadline, yet the open's time, not the request's, is what ran out.
+   *
+   * @param where the URL being fetched, for the message
+   */
+  public Exceeded outOfTime(String where) {
+    String span = time.toMillis() % 1000 == 0 ? time.toSeconds() + " s" : time.toMillis() + " ms";
+    String f = fail("opening took longer than its " + span);
+    return new Exceeded(f + (where == null ? "" : " (not fetching " + where + ")"));
   }
 
   /**
@@ -165,7 +177,8 @@ public final class FetchBudget {
     if (!bounding()) {
       return Long.MAX_VALUE;
     }
-    return Math.max(1, (deadlineNanos - System.nanoTime()) / 1_000_000);
+    // Rounded up, so a request bounded by the open's time does not end before the open's time.
+    return Math.max(1, (deadlineNanos - System.nanoTime() + 999_999) / 1_000_000);
   }
 
   /** The first refusal, kept: later ones repeat it. */

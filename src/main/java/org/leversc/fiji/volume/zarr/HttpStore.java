@@ -299,10 +299,8 @@ public final class HttpStore implements ZarrStore {
       return new IOException(url + " is not a URL this viewer may read: " + r.getMessage(), cause);
     }
     if (cause instanceof TimeoutException) {
-      try {
-        access.budget().check(url); // the open's time, where that was shorter
-      } catch (IOException spent) {
-        return spent;
+      if (timeout < access.limits().readTimeout().toMillis()) {
+        return access.budget().outOfTime(url); // the open's time bounded this request
       }
       return timedOut(url, timeout, cause);
     }

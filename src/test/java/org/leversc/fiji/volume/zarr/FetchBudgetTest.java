@@ -1,6 +1,7 @@
 package org.leversc.fiji.volume.zarr;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertInstanceOf;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -151,14 +152,34 @@ class FetchBudgetTest {
   }
 
   @Test
-  void anOpensTimeBoundsItsRequests() throws IOException {
-    FetchBudget budget = new FetchBudget(1 << 30, Duration.ofMillis(300), "");
-    try (HttpStore store = new HttpStore(base, access(budget))) {
+  void aRequestGivenWhatIsLeftEndsNoEarlierThanTheOpensDeadline() {
+    // Rounded down, what is left would end a request up to a millisecond before the open's time
+    // is up, and its timeout would read as the request's own rather than the open's.
+    for (int i = 0; i < 20; i++) {
       long t0 = System.nanoTime();
-      IOException e = assertThrows(IOException.class, () -> store.get("slow"));
-      long ms = (System.nanoTime() - t0) / 1_000_000;
-      assertTrue(e.getMessage().contains("longer than"), e.getMessage());
-      assertTrue(ms < 10_000, ms + " ms (the read timeout is 30 s)");
+      FetchBudget budget = new FetchBudget(1 << 30, Duration.ofMillis(300), "");
+      long left = budget.millisLeft();
+      long after = System.nanoTime();
+      assertTrue(
+          after + left * 1_000_000 - (t0 + 300_000_000) >= 0,
+          left + " ms left ends " + (t0 + 300_000_000 - after - left * 1_000_000) + " ns early");
+    }
+  }
+
+  @Test
+  void anOpensTimeBoundsItsRequests() throws IOException {
+    // Several opens: the request's timeout and the open's deadline end within a millisecond of
+    // each other, and the answer must name the open's time every time, not the request's.
+    for (int i = 0; i < 6; i++) {
+      FetchBudget budget = new FetchBudget(1 << 30, Duration.ofMillis(150), "");
+      try (HttpStore store = new HttpStore(base, access(budget))) {
+        long t0 = System.nanoTime();
+        IOException e = assertThrows(IOException.class, () -> store.get("slow"));
+        long ms = (System.nanoTime() - t0) / 1_000_000;
+        assertInstanceOf(FetchBudget.Exceeded.class, e, e.getMessage());
+        assertTrue(e.getMessage().contains("longer than its 150 ms"), e.getMessage());
+        assertTrue(ms < 10_000, ms + " ms (the read timeout is 30 s)");
+      }
     }
   }
 }
