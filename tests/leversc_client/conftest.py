@@ -15,7 +15,7 @@ PORT = 3000 + FIGURE
 
 def _info():
     try:
-        return requests.get(f"http://localhost:{PORT}/info", timeout=1).json()
+        return requests.get(f"http://localhost:{PORT}/info", timeout=5).json()
     except requests.exceptions.ConnectionError:
         return None
 
@@ -25,8 +25,11 @@ def _stop_viewer():
     if info is None:
         return
     os.kill(info["pid"], signal.SIGTERM)
-    deadline = time.time() + 10
-    while _info() is not None and time.time() < deadline:
+    # The next file's tests may take the same port: wait until it is free (a stuck viewer
+    # fails here, named, rather than there as "already answers").
+    deadline = time.monotonic() + 60
+    while _info() is not None:
+        assert time.monotonic() < deadline, f"the viewer on port {PORT} did not stop"
         time.sleep(0.1)
 
 

@@ -3,28 +3,17 @@
 import os
 import pathlib
 import subprocess
-import time
 
 import numpy as np
 import pytest
 import requests
 from leversc import leversc
 
+from started_viewers import wait_for_viewer
+
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FIGURE = 62
 PORT = 3000 + FIGURE
-
-
-def _wait_for(port, proc, seconds=20):
-    deadline = time.time() + seconds
-    while time.time() < deadline:
-        if proc.poll() is not None:
-            raise AssertionError(f"leverjs exited with {proc.returncode}: {proc.stderr.read()}")
-        try:
-            return requests.get(f"http://localhost:{port}/info", timeout=1).json()
-        except (requests.exceptions.ConnectionError, requests.exceptions.Timeout):
-            time.sleep(0.1)  # not up yet, or its first answer slow on a loaded machine
-    raise AssertionError("leverjs did not answer")
 
 
 @pytest.fixture
@@ -35,7 +24,7 @@ def no_display_viewer():
          "--size=160x120"],
         env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        yield _wait_for(PORT, proc)
+        yield wait_for_viewer(f"http://localhost:{PORT}", proc)
     finally:
         proc.terminate()
         proc.wait(timeout=20)

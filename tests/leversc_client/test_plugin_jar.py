@@ -4,13 +4,14 @@ import glob
 import os
 import pathlib
 import subprocess
-import time
 import zipfile
 
 import numpy as np
 import pytest
 import requests
 from leversc import leversc
+
+from started_viewers import wait_for_viewer
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 FIGURE = 64
@@ -47,15 +48,7 @@ def test_the_jar_serves_on_fijis_libraries_alone():
          "org.leversc.fiji.launcher.Leverjs", f"--port={PORT}", "--size=96x64"],
         env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     try:
-        deadline = time.time() + 30
-        while True:
-            try:
-                info = requests.get(f"http://localhost:{PORT}/info", timeout=1).json()
-                break
-            except requests.exceptions.ConnectionError:
-                assert proc.poll() is None, proc.stderr.read()
-                assert time.time() < deadline, "the jar's viewer did not answer"
-                time.sleep(0.2)
+        info = wait_for_viewer(f"http://localhost:{PORT}", proc)
         assert info["renderer"] == "cpu"
         lsc = leversc(im=np.arange(6 * 8 * 10, dtype=np.float32).reshape(6, 8, 10),
                       figNumber=FIGURE)

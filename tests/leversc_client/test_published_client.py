@@ -1,10 +1,14 @@
 """The published LEVERSC Python client (leversc 22.1.261), unchanged, against our viewer."""
 
+import os
+import pathlib
+
 import numpy as np
 import pytest
 import requests
 from leversc import leversc
 
+from started_viewers import wait_for_viewer
 
 
 def spheroid(shape=(24, 48, 64)):
@@ -16,12 +20,25 @@ def spheroid(shape=(24, 48, 64)):
     return np.stack([core, shell]).astype(np.float32)
 
 
+def started_by_us(pid):
+    """Whether process pid is a child of this one (the client's Popen of `leverjs`)."""
+    stat = pathlib.Path(f"/proc/{pid}/stat").read_text()
+    return int(stat.rpartition(")")[2].split()[1]) == os.getpid()
+
+
 @pytest.fixture(scope="module")
-def lsc(figure):
+def lsc(figure, url):
     # No viewer answers yet: the client must find our `leverjs` on PATH and start it.
     im = spheroid()
     client = leversc(im=im, imD={"ChannelNames": ["core", "shell"],
                                  "PixelPhysicalSize": [0.5, 0.5, 1.0]}, figNumber=figure)
+    # The client gives the viewer it started about 5 s to answer, then returns without
+    # sending the image ("Unable to contact Leversc app"). A loaded machine can take longer
+    # to start a JVM: then wait for that viewer, as a user would, and show the image again.
+    info = wait_for_viewer(url(""))
+    assert started_by_us(info["pid"]), "the figure's viewer is not the one the client started"
+    if info["image"] is None:
+        client.show(im)
     return client
 
 
