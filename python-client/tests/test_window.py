@@ -60,8 +60,8 @@ def test_no_display_or_leversc_headless_means_headless(monkeypatch):
     monkeypatch.delenv("LEVERSC_HEADLESS", raising=False)
     monkeypatch.setenv("DISPLAY", ":9731")  # nothing listens there
     assert not display_reachable()
-    assert Viewer(figure=78, start=False).headless
+    assert Viewer(figure=70, start=False).headless
     monkeypatch.setenv("DISPLAY", "")
-    assert Viewer(figure=78, start=False).headless
+    assert Viewer(figure=70, start=False).headless
     monkeypatch.setenv("LEVERSC_HEADLESS", "1")
-    assert Viewer(figure=78, start=False).headless
+    assert Viewer(figure=70, start=False).headless

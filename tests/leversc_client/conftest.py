@@ -14,16 +14,19 @@ PORT = 3000 + FIGURE
 
 
 def _info():
+    """The viewer's /info; {} where something holds the port too busy to answer; None: free."""
     try:
         return requests.get(f"http://localhost:{PORT}/info", timeout=5).json()
+    except requests.exceptions.Timeout:
+        return {}
     except requests.exceptions.ConnectionError:
         return None
 
 
 def _stop_viewer():
     info = _info()
-    if info is None:
-        return
+    if not info:
+        return  # none, or none that says its pid
     os.kill(info["pid"], signal.SIGTERM)
     # The next file's tests may take the same port: wait until it is free (a stuck viewer
     # fails here, named, rather than there as "already answers").

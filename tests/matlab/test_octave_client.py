@@ -21,8 +21,10 @@ MOVIE_FRAMES = 10 + 50 + 20 + 50 + 20  # zoom, turn, behind-plane sweep, turn ba
 
 def answers(figure):
     try:
-        requests.get(f"http://localhost:{3000 + figure}/info", timeout=1)
+        requests.get(f"http://localhost:{3000 + figure}/info", timeout=5)
         return True
+    except requests.exceptions.Timeout:
+        return True  # something holds the port, too busy to answer (a viewer still stopping)
     except requests.exceptions.ConnectionError:
         return False
 

@@ -3,7 +3,6 @@ viewer (`POST /open`): the label image becomes a label channel, and `/pick` read
 
 import os
 import pathlib
-import socket
 import subprocess
 import time
 
@@ -37,15 +36,19 @@ def write(root):
     write_labels(label_ids(), group, name="nuclei", axes="zyx", scaler=Scaler(max_layer=2))
 
 
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
+# Its own figure, as every file has (DEVELOPERS.md): a port the system picked as free and closed
+# again could be anyone's (an outgoing connection's) by the time the JVM binds it.
+PORT = 3068
 
 
 @pytest.fixture
 def viewer(tmp_path):
-    port = free_port()
+    port = PORT
+    try:
+        requests.get(f"http://127.0.0.1:{port}/info", timeout=5)
+        pytest.fail(f"something already answers on port {port}; stop it first")
+    except requests.exceptions.ConnectionError:
+        pass  # free, as it should be
     env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
     proc = subprocess.Popen(
         [str(ROOT / "scripts" / "leverjs"), f"--port={port}", "--renderer=cpu", "--size=64x48",
@@ -53,7 +56,7 @@ def viewer(tmp_path):
         env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
     url = f"http://127.0.0.1:{port}"
     try:
-        deadline = time.time() + 60
+        deadline = time.time() + 90  # a JVM start on a loaded machine
         while True:
             if proc.poll() is not None:
                 raise AssertionError(f"leverjs exited with {proc.returncode}: {proc.stderr.read()}")
