@@ -13,7 +13,8 @@ import org.leversc.fiji.ui.Navigation;
  *   <li>{@code zoom zoom clicks…}: zoom after the wheel events
  * </ul>
  *
- * <p>Run as a single-file program: java -cp target/classes tests/browser/WindowDrag.java …
+ * <p>Run as a single-file program (java -cp target/classes tests/browser/WindowDrag.java …) or
+ * compiled once, as the browser tests do.
  */
 public class WindowDrag {
   public static void main(String[] args) {

@@ -1,5 +1,6 @@
 """The figure's browser view (SPEC §8) in a real Chromium, against a real headless viewer."""
 
+import os
 import subprocess
 import time
 
@@ -15,13 +16,25 @@ from browser_fixtures import (FIGURE, ROOT, Served, canvas_pixels, page_state, p
 TOLERANCE = 1
 
 
-def window_gesture(kind, numbers):
-    """What the window's ui.Navigation makes of the same gesture (tests/browser/WindowDrag.java)."""
-    out = subprocess.run(["java", "-cp", str(ROOT / "target" / "classes"),
-                          str(ROOT / "tests" / "browser" / "WindowDrag.java"), kind,
-                          *[repr(float(x)) for x in numbers]],
-                         capture_output=True, text=True, timeout=120, check=True)
-    return [float(x) for x in out.stdout.split()]
+@pytest.fixture(scope="module")
+def window_gesture(tmp_path_factory):
+    """What the window's ui.Navigation makes of the same gesture (tests/browser/WindowDrag.java).
+
+    Compiled once for the file: run as a single-file program, each call compiled it anew (1.6
+    CPU s of a call's 1.8)."""
+    classes = tmp_path_factory.mktemp("window-drag")
+    built = str(ROOT / "target" / "classes")
+    subprocess.run(["javac", "-J-XX:TieredStopAtLevel=1", "-d", str(classes), "-cp", built,
+                    str(ROOT / "tests" / "browser" / "WindowDrag.java")],
+                   capture_output=True, text=True, timeout=120, check=True)
+
+    def replay(kind, numbers):
+        out = subprocess.run(["java", "-XX:TieredStopAtLevel=1", "-cp",
+                              str(classes) + os.pathsep + built, "WindowDrag", kind,
+                              *[repr(float(x)) for x in numbers]],
+                             capture_output=True, text=True, timeout=120, check=True)
+        return [float(x) for x in out.stdout.split()]
+    return replay
 
 
 def open_page(browser, viewer, query=""):
@@ -47,7 +60,7 @@ def test_the_page_shows_the_frame_that_screencap_draws_at_its_size(browser, view
     assert diff.max() <= TOLERANCE, f"{np.count_nonzero(diff > TOLERANCE)} pixels differ"
 
 
-def test_a_drag_on_the_page_rotates_as_the_windows_drag_does(browser, viewer):
+def test_a_drag_on_the_page_rotates_as_the_windows_drag_does(browser, viewer, window_gesture):
     from selenium.webdriver.common.action_chains import ActionChains
 
     reset(viewer)
@@ -74,7 +87,8 @@ def test_a_drag_on_the_page_rotates_as_the_windows_drag_does(browser, viewer):
     assert abs(moves[-1][2] - (w / 2 + 15)) <= 1 and abs(moves[-1][3] - (h / 2 + 35)) <= 1
 
 
-def test_shift_drag_pans_and_the_wheel_zooms_as_the_window_does(browser, viewer):
+def test_shift_drag_pans_and_the_wheel_zooms_as_the_window_does(browser, viewer,
+                                                                 window_gesture):
     from selenium.webdriver.common.action_chains import ActionChains
     from selenium.webdriver.common.actions.wheel_input import ScrollOrigin
     from selenium.webdriver.common.keys import Keys
