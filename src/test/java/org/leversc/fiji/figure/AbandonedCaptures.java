@@ -31,6 +31,23 @@ public final class AbandonedCaptures {
   }
 
   /**
+   * Measures up to {@code tries} times and returns the first trial where the capture after the
+   * abandoned ones took at most twice its usual time, or else the last. The machine is shared: one
+   * trial can be slowed by other work, while abandoned work that runs on slows every trial.
+   */
+  public static double[] withinTwiceUsual(Figure f, int tries, int n, int bigSide, int w, int h)
+      throws Exception {
+    double[] t = null;
+    for (int i = 0; i < tries; i++) {
+      t = measure(f, n, bigSide, w, h);
+      if (t[1] <= 2 * t[0]) {
+        break;
+      }
+    }
+    return t;
+  }
+
+  /**
    * @param n abandoned captures, at most {@link Figure#MAX_QUEUED_CAPTURES}
    * @return {usual ms (the median of three), ms from the abandonment to the end of the next
    *     capture}
