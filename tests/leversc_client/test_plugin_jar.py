@@ -52,7 +52,8 @@ def test_the_jar_serves_on_fijis_libraries_alone():
             try:
                 info = requests.get(f"http://localhost:{PORT}/info", timeout=1).json()
                 break
-            except requests.exceptions.ConnectionError:
+            except (requests.exceptions.ConnectionError, requests.exceptions.Timeout):
+                # not up yet, or its first answer slow on a loaded machine
                 assert proc.poll() is None, proc.stderr.read()
                 assert time.time() < deadline, "the jar's viewer did not answer"
                 time.sleep(0.2)

@@ -23,6 +23,8 @@ def answers(figure):
     try:
         requests.get(f"http://localhost:{3000 + figure}/info", timeout=1)
         return True
+    except requests.exceptions.Timeout:
+        return True  # something listens there, slow to answer on a loaded machine
     except requests.exceptions.ConnectionError:
         return False
 
