@@ -1,8 +1,8 @@
 """Writes small Zarr v3 / OME-NGFF 0.5 pyramids with zarr-python 3.x for the Java reader's tests.
 
 Usage (zarr-python 3 is not in tests/requirements.txt, which pins 2.x for the v2 fixtures):
-    python3 -m venv /tmp/zarr3 && /tmp/zarr3/bin/pip install zarr==3.1.6
-    /tmp/zarr3/bin/python tests/zarr/write_v3_fixtures.py src/test/resources/zarr-v3
+    python3 -m venv zarr3-venv && zarr3-venv/bin/pip install zarr==3.1.6
+    zarr3-venv/bin/python tests/zarr/write_v3_fixtures.py src/test/resources/zarr-v3
 
 The output is committed (src/test/resources/zarr-v3, a few KB): ZarrV3FixturesTest reads it.
 Values follow write_fixtures.value; manifest.json has the same form as write_fixtures'.

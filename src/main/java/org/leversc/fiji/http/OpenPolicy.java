@@ -65,11 +65,6 @@ public record OpenPolicy(
     this(roots, urls, urlPrefixes, DEFAULT_URL_OPEN_BYTES);
   }
 
-  /** This policy with another budget for one open of a URL. */
-  public OpenPolicy withUrlOpenBytes(long bytes) {
-    return new OpenPolicy(roots, urls, urlPrefixes, bytes);
-  }
-
   /** A scheme as URLs begin (two letters at least, so that C:\ stays a path). */
   private static final Pattern SCHEME = Pattern.compile("^[A-Za-z][A-Za-z0-9+.-]+:");
 

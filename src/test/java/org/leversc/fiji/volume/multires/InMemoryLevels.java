@@ -5,10 +5,9 @@ import java.util.ArrayList;
 import java.util.List;
 
 /**
- * A multiresolution source held in float arrays, one per level, time point and channel: for tests,
- * and for images small enough to hold but shown through the out-of-core path. {@link #pyramid}
- * builds the coarser levels from level 0 by the 2× averaging of {@link DownsampledLevels}, so its
- * levels equal that wrapper's.
+ * A multiresolution source held in float arrays, one per level, time point and channel, for the
+ * tests of the out-of-core path. {@link #pyramid} builds the coarser levels from level 0 by the 2×
+ * averaging of {@link DownsampledLevels}, so its levels equal that wrapper's.
  */
 public final class InMemoryLevels implements MultiResolutionSource {
 
