@@ -24,7 +24,7 @@ def answers(figure):
         requests.get(f"http://localhost:{3000 + figure}/info", timeout=5)
         return True
     except requests.exceptions.Timeout:
-        return True  # something holds the port, too busy to answer (a viewer still stopping)
+        return True  # something listens there, slow to answer (starting or stopping)
     except requests.exceptions.ConnectionError:
         return False
 
