@@ -1,6 +1,8 @@
 """The figure's browser view (SPEC §8) in a real Chromium, against a real headless viewer."""
 
+import functools
 import os
+import re
 import subprocess
 import time
 
@@ -14,6 +16,7 @@ from browser_fixtures import (FIGURE, ROOT, Served, canvas_pixels, page_state, p
 # so the canvas should equal /screenCap exactly; one 8-bit level is allowed for a decoder
 # that rounds differently.
 TOLERANCE = 1
+VIEW_JS = ROOT / "src" / "main" / "resources" / "web" / "view.js"
 
 
 @pytest.fixture(scope="module")
@@ -171,18 +174,39 @@ def test_changes_a_script_streams_are_followed_with_previews_then_the_full_frame
     # A script animating the view while the page is open: were each change followed by a full
     # frame, every one would be outdated before it arrived and drawn at the cost of the script's
     # own previews (it made one full frame a change).
+    # The page follows a push that comes within REFINE_DELAY_MS of the one before (or while a
+    # frame is in flight); a longer gap is a rest, which earns a full frame. A loaded machine
+    # spaces the script's rounds, so the bound counts the rests the page itself saw.
+    refine_ms = float(re.search(r"REFINE_DELAY_MS = (\d+)", VIEW_JS.read_text()).group(1))
+
+    def push_after(version):
+        """(version, arrival in the page's ms) of the newest push, once newer than version."""
+        v, at = browser.execute_script("return [window.leversc.version, window.leversc.pushedAt];")
+        return (v, float("-inf") if at is None else at) if v > version else None
+
     reset(viewer)
     s = open_page(browser, viewer)
     frames, previews = s["frames"], s["previews"]
+    version, at = push_after(-1)
+    arrivals = [at]
     rounds = 12
     for k in range(rounds):
         viewer.post("/viewParams", {"worldRot": turned_about_y(3 * (k + 1))})
         viewer.get(f"/frame?width={s['width']}&height={s['height']}&preview=1").raise_for_status()
+        version, at = wait_for(functools.partial(push_after, version),
+                               what=f"the push of change {k + 1}")
+        arrivals.append(at)
     final = settled(browser)
     drawn = final["frames"] - frames
     full = drawn - (final["previews"] - previews)
+    rests = sum(b - a > refine_ms for a, b in zip(arrivals, arrivals[1:]))
     assert drawn >= 2 and full < drawn, f"the page followed with {drawn} frames, none a preview"
-    assert full <= rounds // 3, f"the page drew {full} full frames for {rounds} changes"
+    # Each rest: the full frame of the changes before it, then at most one for the push after
+    # it; and one once the last change rests. (Unloaded: one rest, before the first change.)
+    gaps = [round(b - a) for a, b in zip(arrivals, arrivals[1:])]
+    assert full <= 2 * rests + 1, (
+        f"the page drew {full} full frames for {rounds} changes with {rests} rests"
+        f" (ms between pushes: {gaps})")
     # ... and once the changes rest, the full frame of the last one, as /screenCap draws it.
     expected = png_pixels(viewer.get(f"/screenCap?width={final['width']}&height={final['height']}"))
     assert np.abs(canvas_pixels(browser).astype(int) - expected.astype(int)).max() <= TOLERANCE
