@@ -1,5 +1,6 @@
 """The viewer client: one `Viewer` per figure, talking to its HTTP API (port 3000 + figure)."""
 
+import collections
 import html
 import json
 import os
@@ -8,6 +9,7 @@ import socket
 import struct
 import subprocess
 import sys
+import threading
 import time
 import urllib.parse
 import warnings
@@ -21,6 +23,7 @@ from ._arrays import Encoding, axes_of, channel_ranges, is_lazy, sizes, time_poi
 BASE_PORT = 3000
 CHANNELS_PER_PART = 4
 CAPTURE_WAIT_S = 130  # the viewer's own wait for a complete frame (120 s), and some margin
+STDERR_LINES_KEPT = 40  # of a viewer this client started: what an exit's error quotes
 
 
 class ViewerError(Exception):
@@ -107,6 +110,13 @@ def display_reachable(display=None):
         return False
 
 
+def _keep_lines(stream, kept):
+    """Reads stream to its end, keeping its last lines in kept (a bounded deque)."""
+    with stream:
+        for line in iter(stream.readline, b""):
+            kept.append(line)
+
+
 class Viewer:
     """One figure of Leversc Viewer for Fiji.
 
@@ -173,10 +183,17 @@ class Viewer:
             [command, f"--port={BASE_PORT + self.figure}", f"--title=figure {self.figure}",
              *([] if self.headless else ["--window"]), *self._start_args],
             stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        # Read its messages as they come: a pipe nobody reads fills (64 KiB on Linux) and then
+        # stops the viewer at its next warning. The last lines say why, should it exit.
+        said = collections.deque(maxlen=STDERR_LINES_KEPT)
+        reader = threading.Thread(target=_keep_lines, args=(self.process.stderr, said),
+                                  name=f"leverjs {self.figure} stderr", daemon=True)
+        reader.start()
         deadline = time.time() + self.timeout
         while time.time() < deadline:
             if self.process.poll() is not None:
-                err = self.process.stderr.read().decode(errors="replace").strip()
+                reader.join(5)  # what it wrote before it exited
+                err = b"".join(said).decode(errors="replace").strip()
                 raise ViewerError(f"the viewer exited ({self.process.returncode}): {err}")
             if self._answers():
                 return
