@@ -88,22 +88,36 @@ class TestRefusals:
         assert viewer.last_capture_complete is True
 
 
-@pytest.fixture
-def rooted(tmp_path):
-    """Figure 74, allowed to open what lies under tmp_path."""
-    v = Viewer(figure=74, start_args=[f"--open-roots={tmp_path}"])
+@pytest.fixture(scope="class")
+def open_root(tmp_path_factory):
+    """The folder figure 74 may open from; each test works in a folder of its own in it."""
+    return tmp_path_factory.mktemp("open-root")
+
+
+@pytest.fixture(scope="class")
+def rooted(open_root):
+    """Figure 74, allowed to open what lies under open_root: one viewer for the class, as a
+    viewer's start costs more than the tests it serves (each test sets the level it checks)."""
+    v = Viewer(figure=74, start_args=[f"--open-roots={open_root}"])
     assert v.process is not None, "figure 74 was already served: stop that viewer first"
     yield v
     v.close()
 
 
 class TestOpen:
+    @pytest.fixture
+    def tmp_path(self, open_root, request):
+        """This test's own folder under the viewer's root (in place of pytest's, in this class)."""
+        here = open_root / request.node.name[:60]
+        here.mkdir()
+        return here
+
     def test_outside_the_roots_is_refused_links_resolved(self, rooted, tmp_path_factory,
-                                                         tmp_path):
+                                                         tmp_path, open_root):
         elsewhere = tmp_path_factory.mktemp("elsewhere") / "img.zarr"
         elsewhere.mkdir()
         (tmp_path / "link.zarr").symlink_to(elsewhere)
-        for where in (elsewhere, tmp_path / "link.zarr", tmp_path / ".." / elsewhere.name):
+        for where in (elsewhere, tmp_path / "link.zarr", open_root / ".." / elsewhere.name):
             with pytest.raises(ViewerError) as e:
                 rooted.open(where)
             assert e.value.status == 403, where
