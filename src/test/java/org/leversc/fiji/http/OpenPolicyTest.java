@@ -86,7 +86,9 @@ class OpenPolicyTest {
       assertTrue(message(p, u).contains("http"), u);
     }
     assertEquals(400, status(p, "http:///no-host"));
-    assertEquals("https://example.org/a.zarr", p.check("https://example.org/a.zarr"));
+    // A public address, written as one: a host name would make the answer the resolver's (a
+    // resolver that sinks unknown names to 0.0.0.0 would refuse it).
+    assertEquals("https://93.184.215.14/a.zarr", p.check("https://93.184.215.14/a.zarr"));
     // Bare --open-urls: public hosts only; loopback must be listed.
     assertEquals(403, status(p, "HTTP://127.0.0.1:8123/a.zarr"));
     assertTrue(message(p, "http://127.0.0.1:8123/a.zarr").contains("--open-urls"));
