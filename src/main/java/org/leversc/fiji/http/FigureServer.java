@@ -173,6 +173,11 @@ public final class FigureServer implements AutoCloseable {
     return bodies.uploadsReading();
   }
 
+  /** JSON bodies being read now; tests wait on it to know that lane is full. */
+  int jsonBodiesReading() {
+    return bodies.jsonBodiesReading();
+  }
+
   public Figure figure() {
     return figure;
   }

@@ -88,6 +88,11 @@ final class RequestBodies {
     return uploads.reading();
   }
 
+  /** JSON bodies being read now (tests wait on it to know a lane is full). */
+  int jsonBodiesReading() {
+    return json.reading();
+  }
+
   /**
    * Takes a permit to read a JSON body, without waiting; uploads never take these.
    *

@@ -264,13 +264,15 @@ class ResourceLimitsTest {
                           + " application/json\r\nContent-Length: 100\r\n\r\n{"));
           slow.add(s);
         }
-        // Both are being read once a body sent beside them is refused (until then it is read).
-        Awaiting.until("both slow bodies are being read", () -> postZoom(t.port).status() == 503);
+        // Both hold their lane before another body is sent: one sent earlier would take the lane
+        // of a slow one not read yet, which would then be refused in its place.
+        Awaiting.until("both slow bodies are being read", () -> t.server.jsonBodiesReading() == 2);
         long t0 = System.nanoTime();
         RawHttp.Response r = postZoom(t.port);
         assertEquals(503, r.status(), r.text());
         assertTrue(ServerFixture.json(r).get("error").asText().contains("request bodies"));
-        assertTrue((System.nanoTime() - t0) / 1e6 < 1000, "refused at once");
+        // A body waiting for a lane would wait for the 5 s idle timeout to free one.
+        assertTrue((System.nanoTime() - t0) / 1e6 < 2_500, "refused at once");
         assertEquals(200, RawHttp.get(t.port, "/info").status());
       } finally {
         for (Socket s : slow) {
