@@ -44,7 +44,7 @@ final class RenderQueue {
   private static final long GIVE_UP_MARGIN_MS = 1_000;
 
   /** How often a capture's waiter asks whether its client is still there. */
-  private static final long CLIENT_POLL_MS = 50;
+  static final long CLIENT_POLL_MS = 50;
 
   /**
    * Full frames of the view stopped in a row because newer changes superseded them; the next one is

@@ -20,6 +20,34 @@ public final class AbandonedCaptures {
 
   private AbandonedCaptures() {}
 
+  /**
+   * Trials of {@link #measure} until one shows the next capture taking about its usual time, at
+   * most {@code trials}: a machine busy with other work slows a trial now and then, while captures
+   * that kept being drawn would slow every one.
+   *
+   * @return the first trial about its usual time, else the last
+   */
+  public static double[] measureTrials(
+      Figure f, int trials, int n, int bigSide, int w, int h, String label) throws Exception {
+    double[] t = null;
+    for (int i = 0; i < trials && (t == null || !aboutUsual(t)); i++) {
+      t = measure(f, n, bigSide, w, h);
+      System.out.printf(
+          "%s: usual %.0f ms, after %d abandoned captures %.0f ms%n", label, t[0], n, t[1]);
+    }
+    return t;
+  }
+
+  /**
+   * Whether the capture after the abandoned ones took about its usual time: twice it, and the two
+   * polls (of {@value RenderQueue#CLIENT_POLL_MS} ms) in which the clients' going is noticed and
+   * the capture being drawn stops. Captures drawn on for clients gone cost a large capture's time
+   * each (many times the usual one).
+   */
+  public static boolean aboutUsual(double[] t) {
+    return t[1] <= 2 * t[0] + 2 * RenderQueue.CLIENT_POLL_MS;
+  }
+
   /** Offscreen captures waiting or being drawn. */
   public static int capturesQueued(Figure f) {
     return f.capturesQueued();

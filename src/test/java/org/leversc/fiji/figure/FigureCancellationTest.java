@@ -104,13 +104,10 @@ class FigureCancellationTest {
   @Test
   void afterAbandonedLargeCapturesTheNextCaptureTakesAboutItsUsualTime() throws Exception {
     CountingRenderer r = open(40, 30, new SampleSpheroid(96, 96, 48));
-    // The machine is shared: where one trial is slowed by other work, a second decides.
-    double[] t = AbandonedCaptures.measure(figure, 4, 1024, 240, 180);
-    if (t[1] > 2 * t[0]) {
-      t = AbandonedCaptures.measure(figure, 4, 1024, 240, 180);
-    }
-    System.out.printf("CPU: usual %.0f ms, after 4 abandoned 1024² captures %.0f ms%n", t[0], t[1]);
-    assertTrue(t[1] <= 2 * t[0], "usual " + t[0] + " ms, after abandoned captures " + t[1]);
+    double[] t =
+        AbandonedCaptures.measureTrials(figure, 3, 4, 1024, 240, 180, "CPU, 1024² after 240×180");
+    assertTrue(
+        AbandonedCaptures.aboutUsual(t), "usual " + t[0] + " ms, after abandoned captures " + t[1]);
     assertTrue(r.stopped.get() >= 1, "the capture being drawn stopped");
     assertEquals(0, figure.capturesQueued());
   }

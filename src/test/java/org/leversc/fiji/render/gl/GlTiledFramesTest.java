@@ -46,12 +46,10 @@ class GlTiledFramesTest extends GlTestBase {
     try (Figure f = new Figure(9, "gl", own, 40, 30, m -> {})) {
       f.show(new SampleSpheroid(64, 64, 32));
       f.model().updateView(v -> v.withSampleRate(40).withZoom(0.4)); // costly small frames
-      double[] t = AbandonedCaptures.measure(f, 4, 96, 48, 48);
-      if (t[1] > 2 * t[0]) {
-        t = AbandonedCaptures.measure(f, 4, 96, 48, 48);
-      }
-      System.out.printf("GL: usual %.0f ms, after 4 abandoned 96² captures %.0f ms%n", t[0], t[1]);
-      assertTrue(t[1] <= 2 * t[0], "usual " + t[0] + " ms, after abandoned captures " + t[1]);
+      double[] t = AbandonedCaptures.measureTrials(f, 3, 4, 96, 24, 24, "GL, 96² after 24²");
+      assertTrue(
+          AbandonedCaptures.aboutUsual(t),
+          "usual " + t[0] + " ms, after abandoned captures " + t[1]);
       assertEquals(0, AbandonedCaptures.capturesQueued(f));
     }
   }
