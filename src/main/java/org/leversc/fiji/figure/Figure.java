@@ -557,6 +557,14 @@ public final class Figure implements AutoCloseable {
     return queue.capturesDrawing();
   }
 
+  /**
+   * The version of the last frame drawn for the view, complete or a preview of half-loaded bricks,
+   * or −1 (for tests that must know a frame exists before a capture with a short timeout).
+   */
+  long drawnVersion() {
+    return queue.drawnVersion();
+  }
+
   /** Callers waiting for a capture's frame (for tests, which wait on it rather than sleep). */
   int callersWaiting() {
     return queue.callersWaiting();

@@ -923,6 +923,12 @@ final class RenderQueue {
     }
   }
 
+  /** The version the last frame drawn at the view size shows (complete or not), or −1. */
+  long drawnVersion() {
+    Drawn d = last;
+    return d == null ? -1 : d.version();
+  }
+
   /** Callers waiting for a frame in {@link #capture()} or an offscreen capture. */
   int callersWaiting() {
     synchronized (work) {

@@ -15,6 +15,7 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.Awaiting;
 import org.leversc.fiji.math.VolumeGeometry;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.render.BrickSelection;
@@ -148,6 +149,8 @@ class FigureFillingPreviewTest {
     figure.model().update(s -> s.withView(s.view().withLevel(1).withZoom(0.5)));
     assertTrue(gate.reading.await(30, TimeUnit.SECONDS), "the fill reads behind the open");
     assertFalse(figure.drawComplete(300), "the frame samples the unfilled preview");
+    // A frame of the view exists, so the short timeout bounds only the wait for completeness.
+    Awaiting.until("a frame of the view is drawn", () -> figure.drawnVersion() >= figure.version());
     figure.setCaptureTimeout(1_000);
     Capture early = figure.screenCap();
     assertFalse(early.complete(), "a capture meanwhile says it is incomplete");

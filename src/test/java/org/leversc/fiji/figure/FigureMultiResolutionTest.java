@@ -14,6 +14,7 @@ import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
+import org.leversc.fiji.Awaiting;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.params.RenderMode;
 import org.leversc.fiji.render.BrickSelection;
@@ -145,6 +146,8 @@ class FigureMultiResolutionTest {
     Gated gated = new Gated(pyramid());
     MultiResolutionImage image = show(gated);
     assertFalse(figure.drawComplete(500), "no brick finer than the coarsest has arrived");
+    // A frame of the view exists, so the short timeout bounds only the wait for completeness.
+    Awaiting.until("a frame of the view is drawn", () -> figure.drawnVersion() >= figure.version());
     figure.setCaptureTimeout(1_500);
     Capture preview = figure.screenCap();
     assertFalse(preview.complete());
@@ -159,6 +162,8 @@ class FigureMultiResolutionTest {
   void aCaptureWhoseBricksDoNotComeAnswersThePreviewMarkedIncomplete() throws Exception {
     Gated gated = new Gated(pyramid());
     show(gated);
+    figure.drawComplete(); // starts the view's frame, a preview while the bricks do not come
+    Awaiting.until("a frame of the view is drawn", () -> figure.drawnVersion() >= figure.version());
     figure.setCaptureTimeout(2_500);
     long t0 = System.nanoTime();
     Capture cap = figure.screenCap();
