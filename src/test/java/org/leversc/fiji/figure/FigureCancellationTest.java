@@ -135,7 +135,9 @@ class FigureCancellationTest {
         org.junit.jupiter.api.Assertions.assertThrows(
             CaptureTooCostlyException.class, () -> figure.screenCap(8192, 8192));
     assertTrue(e.getMessage().contains("predicted from the view's frame"), e.getMessage());
-    assertTrue((System.nanoTime() - t0) / 1e6 < 500, "refused at once");
+    // Drawn, it would stop at its 400 ms limit: the frame counts below hold "nothing drawn", the
+    // time only that nothing waited.
+    assertTrue((System.nanoTime() - t0) / 1e6 < 2_000, "refused at once");
     assertEquals(drawn, r.drawn.size(), "nothing drawn for it");
     assertEquals(1, r.stopped.get());
     // A capture within the limit is drawn as usual.

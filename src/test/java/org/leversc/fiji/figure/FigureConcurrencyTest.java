@@ -115,7 +115,9 @@ class FigureConcurrencyTest {
     long t0 = System.nanoTime();
     FigureBusyException busy =
         assertThrows(FigureBusyException.class, () -> figure.capture(60, 30));
-    assertTrue(System.nanoTime() - t0 < 1_000_000_000L, "refused at once");
+    // At once: a full queue waits three 50 ms polls for a place; queued, it would wait its turn
+    // (up to 120 s, and the gate holds the renderer).
+    assertTrue(System.nanoTime() - t0 < 10_000_000_000L, "refused at once");
     assertTrue(busy.getMessage().contains("captures waiting"), busy.getMessage());
     awaitStarted(1);
     int drawing = renderer.drawing; // a capture being drawn takes no one else

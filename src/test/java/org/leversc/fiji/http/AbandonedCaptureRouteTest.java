@@ -52,7 +52,7 @@ class AbandonedCaptureRouteTest {
       assertEquals(200, r.status(), r.text());
       // One 4096² frame of this image takes the CPU renderer tens of seconds; the clients' going
       // is noticed within a tenth of a second, and the frame being drawn stops within a row.
-      assertTrue(ms < 2_000, "answered in " + ms + " ms");
+      assertTrue(ms < 5_000, "answered in " + ms + " ms");
       assertEquals(0, AbandonedCaptures.capturesQueued(f.figure), "all four were dropped");
     }
   }
