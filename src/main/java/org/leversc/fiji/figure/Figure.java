@@ -547,6 +547,14 @@ public final class Figure implements AutoCloseable {
     queue.setCaptureRenderLimit(ms);
   }
 
+  /**
+   * How long previewing outlasts the last preview request, instead of {@value #PREVIEW_REST_MS} ms
+   * (for tests that ask whether a figure previews, which must not depend on how fast it drew).
+   */
+  void setPreviewRestMs(long ms) {
+    queue.setPreviewRestMs(ms);
+  }
+
   /** Offscreen captures waiting or being drawn (for tests). */
   int capturesQueued() {
     return queue.capturesQueued();

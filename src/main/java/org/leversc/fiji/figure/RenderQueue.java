@@ -113,6 +113,7 @@ final class RenderQueue {
   private volatile double previewScale = 1;
   private volatile boolean previewing; // written holding work
   private long previewAskedAt; // held: work
+  private long previewRestMs = Figure.PREVIEW_REST_MS; // held: work
   private final PreviewBudget budget = new PreviewBudget(); // held: work
   private int supersededInARow; // render thread only
   private volatile Cost cost; // of the last frame large enough to measure, or null
@@ -179,6 +180,13 @@ final class RenderQueue {
     return previewing;
   }
 
+  /** Sets how long previewing outlasts the last preview request (tests; else the default). */
+  void setPreviewRestMs(long ms) {
+    synchronized (work) {
+      previewRestMs = ms;
+    }
+  }
+
   void setPreviewRate(double perSecond) {
     synchronized (work) {
       budget.setRate(perSecond);
@@ -205,7 +213,7 @@ final class RenderQueue {
     if (!previewing) {
       return 0;
     }
-    long left = Figure.PREVIEW_REST_MS - (System.nanoTime() - previewAskedAt) / 1_000_000;
+    long left = previewRestMs - (System.nanoTime() - previewAskedAt) / 1_000_000;
     if (left > 0) {
       return left;
     }

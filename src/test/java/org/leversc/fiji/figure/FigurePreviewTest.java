@@ -25,6 +25,9 @@ class FigurePreviewTest {
   void previewCapturesShrinkToMeetTheRateAndKeepFullSizeWhereFramesAreCheap() {
     figure = new Figure(6, "t", new CpuRenderer(2), 40, 30, m -> {});
     figure.show(new SampleSpheroid(64, 64, 32));
+    // Previewing outlasts the captures however slowly a busy machine draws them (at the usual
+    // 200 ms rest, one drawn that slowly ends it before it is asked about).
+    figure.setPreviewRestMs(30_000);
     figure.setPreviewRate(1000); // 1 ms a preview: no frame of this size is that quick
     Frame f = null;
     for (int i = 0; i < 6; i++) {
