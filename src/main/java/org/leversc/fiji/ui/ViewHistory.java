@@ -55,7 +55,7 @@ final class ViewHistory {
   }
 
   private final FigureModel model;
-  private final LongSupplier clockMs;
+  private LongSupplier clockMs; // guarded by this
   private final FigureModel.Listener listener = this::changed;
   // Guarded by this: the model's listeners run on whichever thread changed it.
   private final Deque<Pose> undo = new ArrayDeque<>();
@@ -72,6 +72,14 @@ final class ViewHistory {
     this.model = model;
     this.clockMs = clockMs;
     model.addListener(listener);
+  }
+
+  /**
+   * Replaces the clock (tests of a window's history: which changes are one step must not depend on
+   * how fast a busy machine delivers a drag's events).
+   */
+  synchronized void setClock(LongSupplier clockMs) {
+    this.clockMs = clockMs;
   }
 
   private synchronized void changed(

@@ -27,12 +27,14 @@ class ViewHistoryTest {
   @Test
   void ctrlZUndoesADragAsOneStepAndCtrlShiftZRedoesIt() throws Exception {
     try (WindowHarness h = new WindowHarness(160, 120)) {
+      // The history's own clock, so that the drag is one step however slowly its events come.
+      AtomicLong now = new AtomicLong(1_000_000);
+      h.window.history.setClock(now::get);
       ViewParams start = h.figure.state().view();
       h.drag(h.cx() - 30, h.cy(), h.cx() + 30, h.cy()); // four changes, one gesture
       ViewParams turned = h.figure.state().view();
       assertNotEquals(start.rotation().get(0, 2), turned.rotation().get(0, 2));
-      // Time passing is the rule under test: changes this far apart are two steps.
-      Thread.sleep(ViewHistory.COALESCE_MS + 50);
+      now.addAndGet(ViewHistory.COALESCE_MS); // changes this far apart are two steps
       h.figure.model().updateView(v -> v.withZoom(0.3)); // a script's change is a step too
       assertEquals(2, h.window.history.undoSteps());
       h.key(KeyEvent.VK_Z, CTRL);
