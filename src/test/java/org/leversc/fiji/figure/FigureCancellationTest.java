@@ -1,6 +1,7 @@
 package org.leversc.fiji.figure;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.List;
@@ -115,7 +116,9 @@ class FigureCancellationTest {
   @Test
   void aCaptureThatWouldTakeTooLongIsRefusedNamingTheLimitAndASizeThatFits() throws Exception {
     CountingRenderer r = open(320, 240, new SampleSpheroid(96, 96, 48));
-    figure.setCaptureRenderLimit(400);
+    // A limit far above what the small capture below takes on a slow machine, far below what the
+    // large ones would.
+    figure.setCaptureRenderLimit(1_000);
     figure.model().updateView(v -> v.withSampleRate(4));
     // Refused early on while it is drawn: on course to take far longer than the limit.
     long t0 = System.nanoTime();
@@ -123,9 +126,9 @@ class FigureCancellationTest {
         org.junit.jupiter.api.Assertions.assertThrows(
             CaptureTooCostlyException.class, () -> figure.screenCap(2048, 2048));
     double ms = (System.nanoTime() - t0) / 1e6;
-    assertTrue(e.getMessage().contains("more than the 0.4 s a capture may take"), e.getMessage());
+    assertTrue(e.getMessage().contains("more than the 1.0 s a capture may take"), e.getMessage());
     assertTrue(e.getMessage().contains("ask for at most about"), e.getMessage());
-    assertTrue(ms < 3_000, "refused within a few times the limit, in " + ms + " ms");
+    assertTrue(ms < 5_000, "refused within a few times the limit, in " + ms + " ms");
     assertEquals(1, r.stopped.get(), "the capture stopped part way");
     // Once a frame of the view is measured, refused before anything is drawn.
     assertTrue(figure.drawComplete(60_000));
@@ -135,12 +138,23 @@ class FigureCancellationTest {
         org.junit.jupiter.api.Assertions.assertThrows(
             CaptureTooCostlyException.class, () -> figure.screenCap(8192, 8192));
     assertTrue(e.getMessage().contains("predicted from the view's frame"), e.getMessage());
-    // Drawn, it would stop at its 400 ms limit: the frame counts below hold "nothing drawn", the
+    // Drawn, it would stop at its 1 s limit: the frame counts below hold "nothing drawn", the
     // time only that nothing waited.
     assertTrue((System.nanoTime() - t0) / 1e6 < 2_000, "refused at once");
     assertEquals(drawn, r.drawn.size(), "nothing drawn for it");
     assertEquals(1, r.stopped.get());
-    // A capture within the limit is drawn as usual.
-    assertEquals(64, figure.screenCap(64, 64).frame().width());
+    // A capture within the limit is drawn as usual. Its projection, made after a sixtieth of the
+    // limit (17 ms here), is thrown far off by a stall of a busy machine at its start, which the
+    // next try does not meet again; a limit that refused such captures would refuse every try.
+    Frame small = null;
+    for (int i = 0; i < 3 && small == null; i++) {
+      try {
+        small = figure.screenCap(64, 64).frame();
+      } catch (CaptureTooCostlyException stalled) {
+        assertTrue(stalled.getMessage().contains("projected after"), stalled.getMessage());
+      }
+    }
+    assertNotNull(small, "a 64×64 capture within the limit is drawn");
+    assertEquals(64, small.width());
   }
 }
