@@ -106,7 +106,7 @@ class FigureCancellationTest {
   void afterAbandonedLargeCapturesTheNextCaptureTakesAboutItsUsualTime() throws Exception {
     CountingRenderer r = open(40, 30, new SampleSpheroid(96, 96, 48));
     double[] t =
-        AbandonedCaptures.measureTrials(figure, 3, 4, 1024, 240, 180, "CPU, 1024² after 240×180");
+        AbandonedCaptures.measureTrials(figure, 4, 4, 1024, 240, 180, "CPU, 1024² after 240×180");
     assertTrue(
         AbandonedCaptures.aboutUsual(t), "usual " + t[0] + " ms, after abandoned captures " + t[1]);
     assertTrue(r.stopped.get() >= 1, "the capture being drawn stopped");

@@ -46,7 +46,7 @@ class GlTiledFramesTest extends GlTestBase {
     try (Figure f = new Figure(9, "gl", own, 40, 30, m -> {})) {
       f.show(new SampleSpheroid(64, 64, 32));
       f.model().updateView(v -> v.withSampleRate(40).withZoom(0.4)); // costly small frames
-      double[] t = AbandonedCaptures.measureTrials(f, 3, 4, 96, 24, 24, "GL, 96² after 24²");
+      double[] t = AbandonedCaptures.measureTrials(f, 4, 4, 96, 24, 24, "GL, 96² after 24²");
       assertTrue(
           AbandonedCaptures.aboutUsual(t),
           "usual " + t[0] + " ms, after abandoned captures " + t[1]);
