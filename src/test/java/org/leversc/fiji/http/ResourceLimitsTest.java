@@ -186,9 +186,14 @@ class ResourceLimitsTest {
       Thread.sleep(100); // the other clients' pace, not a wait for anything
     }
     int opened = trickle.get(30, TimeUnit.SECONDS);
+    System.out.printf(
+        "%d slow bodies (%d connections): %d requests served, the slowest in %d ms%n",
+        crowd, opened, served, worst);
     assertTrue(served >= 10, "only " + served + " requests served in the window");
+    // Served as they should be, the slowest took 0.3-0.8 s on a loaded 2-core machine; starved
+    // (no lane bound and no rate floor), one request was served in the window, after 4.7 s.
     assertTrue(
-        worst < 1500,
+        worst < 3_000,
         "a request took "
             + worst
             + " ms while "
