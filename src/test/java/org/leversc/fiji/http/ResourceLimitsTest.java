@@ -221,8 +221,14 @@ class ResourceLimitsTest {
         assertTrue(ServerFixture.json(r).has("error"));
       }
       assertTrue((System.nanoTime() - t0) / 1e9 < 5, "answered after the idle timeout");
-      // Trickling: a byte every 100 ms is 10 bytes/s, under 1024.
-      t0 = System.nanoTime();
+      assertEquals(200, RawHttp.get(t.port, "/info").status());
+    }
+    // Trickling: a byte every 100 ms is 10 bytes/s, under 1024. The idle timeout is longer here,
+    // so that a writer a busy machine holds back for half a second is not dropped as stalled.
+    try (ServerFixture t =
+        new ServerFixture(
+            ServerOptions.fromEnvironment().withToken(null).withBodyLimits(16, 5_000, 1024))) {
+      long t0 = System.nanoTime();
       try (Socket s = new Socket("127.0.0.1", t.port)) {
         s.setSoTimeout(10_000);
         String h =
