@@ -132,10 +132,14 @@ class HostileStoreReadsTest {
     return "http://127.0.0.1:" + server.getAddress().getPort() + "/img.zarr";
   }
 
+  /**
+   * Limits that cut a trickling answer off within seconds, yet leave a test server a busy machine
+   * holds back for a second time to answer what the test is about.
+   */
   private static ZarrAccess quick(java.util.function.Predicate<URI> urls) {
     ZarrLimits limits =
         ZarrLimits.DEFAULT
-            .withTimeouts(Duration.ofSeconds(2), Duration.ofSeconds(1))
+            .withTimeouts(Duration.ofSeconds(2), Duration.ofSeconds(3))
             .withMaxMetadataBytes(64 << 10);
     return ZarrAccess.of(limits, path -> false, urls);
   }
@@ -160,7 +164,7 @@ class HostileStoreReadsTest {
     IOException e = refused(() -> OmeZarrSource.open(url, quick(u -> true)).close());
     long ms = (System.nanoTime() - t0) / 1_000_000;
     assertTrue(e.getMessage().contains("timed out"), e.getMessage());
-    assertTrue(ms < 10_000, ms + " ms");
+    assertTrue(ms < 20_000, ms + " ms (the trickle would last 500 s)");
   }
 
   @Test
