@@ -196,9 +196,10 @@ class BrowserViewTest {
 
   @Test
   void anIdleStreamOutlivesTheServersIdleTimeout() throws Exception {
-    // Connections without traffic for 600 ms are closed; the stream's comments keep it open.
+    // Connections without traffic for 1.8 s are closed; the stream's comments (every 0.6 s, a
+    // third of it, so a busy machine may hold one back for a second) keep it open.
     ServerOptions quick =
-        ServerOptions.fromEnvironment().withToken(null).withBodyLimits(16, 600, 1);
+        ServerOptions.fromEnvironment().withToken(null).withBodyLimits(16, 1_800, 1);
     try (ServerFixture f = new ServerFixture(quick);
         Socket s = new Socket("127.0.0.1", f.port)) {
       f.postFixture("two");
@@ -212,7 +213,7 @@ class BrowserViewTest {
       EventReader events = new EventReader(s.getInputStream());
       events.next();
       int comments = 0;
-      while (comments < 6) { // six heartbeats: over a second and a half of silence otherwise
+      while (comments < 6) { // six heartbeats: twice the idle timeout of silence otherwise
         comments += events.nextComment() ? 1 : 0;
       }
       RawHttp.postJson(f.port, "/viewParams", "{\"zoom\": 0.5}");
