@@ -547,6 +547,14 @@ public final class Figure implements AutoCloseable {
     queue.setCaptureRenderLimit(ms);
   }
 
+  /**
+   * How long previewing outlasts the last preview request, instead of {@value #PREVIEW_REST_MS} ms
+   * (for tests that ask whether a figure previews, which must not depend on how fast it drew).
+   */
+  void setPreviewRestMs(long ms) {
+    queue.setPreviewRestMs(ms);
+  }
+
   /** Offscreen captures waiting or being drawn (for tests). */
   int capturesQueued() {
     return queue.capturesQueued();
@@ -555,6 +563,14 @@ public final class Figure implements AutoCloseable {
   /** Offscreen captures being drawn now (for tests). */
   int capturesDrawing() {
     return queue.capturesDrawing();
+  }
+
+  /**
+   * The version of the last frame drawn for the view, complete or a preview of half-loaded bricks,
+   * or −1 (for tests that must know a frame exists before a capture with a short timeout).
+   */
+  long drawnVersion() {
+    return queue.drawnVersion();
   }
 
   /** Callers waiting for a capture's frame (for tests, which wait on it rather than sleep). */

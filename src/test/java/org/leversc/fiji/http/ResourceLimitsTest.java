@@ -186,9 +186,14 @@ class ResourceLimitsTest {
       Thread.sleep(100); // the other clients' pace, not a wait for anything
     }
     int opened = trickle.get(30, TimeUnit.SECONDS);
+    System.out.printf(
+        "%d slow bodies (%d connections): %d requests served, the slowest in %d ms%n",
+        crowd, opened, served, worst);
     assertTrue(served >= 10, "only " + served + " requests served in the window");
+    // Served as they should be, the slowest took 0.3-0.8 s on a loaded 2-core machine; starved
+    // (no lane bound and no rate floor), one request was served in the window, after 4.7 s.
     assertTrue(
-        worst < 1500,
+        worst < 3_000,
         "a request took "
             + worst
             + " ms while "
@@ -216,8 +221,14 @@ class ResourceLimitsTest {
         assertTrue(ServerFixture.json(r).has("error"));
       }
       assertTrue((System.nanoTime() - t0) / 1e9 < 5, "answered after the idle timeout");
-      // Trickling: a byte every 100 ms is 10 bytes/s, under 1024.
-      t0 = System.nanoTime();
+      assertEquals(200, RawHttp.get(t.port, "/info").status());
+    }
+    // Trickling: a byte every 100 ms is 10 bytes/s, under 1024. The idle timeout is longer here,
+    // so that a writer a busy machine holds back for half a second is not dropped as stalled.
+    try (ServerFixture t =
+        new ServerFixture(
+            ServerOptions.fromEnvironment().withToken(null).withBodyLimits(16, 5_000, 1024))) {
+      long t0 = System.nanoTime();
       try (Socket s = new Socket("127.0.0.1", t.port)) {
         s.setSoTimeout(10_000);
         String h =
@@ -264,13 +275,15 @@ class ResourceLimitsTest {
                           + " application/json\r\nContent-Length: 100\r\n\r\n{"));
           slow.add(s);
         }
-        // Both are being read once a body sent beside them is refused (until then it is read).
-        Awaiting.until("both slow bodies are being read", () -> postZoom(t.port).status() == 503);
+        // Both hold their lane before another body is sent: one sent earlier would take the lane
+        // of a slow one not read yet, which would then be refused in its place.
+        Awaiting.until("both slow bodies are being read", () -> t.server.jsonBodiesReading() == 2);
         long t0 = System.nanoTime();
         RawHttp.Response r = postZoom(t.port);
         assertEquals(503, r.status(), r.text());
         assertTrue(ServerFixture.json(r).get("error").asText().contains("request bodies"));
-        assertTrue((System.nanoTime() - t0) / 1e6 < 1000, "refused at once");
+        // A body waiting for a lane would wait for the 5 s idle timeout to free one.
+        assertTrue((System.nanoTime() - t0) / 1e6 < 2_500, "refused at once");
         assertEquals(200, RawHttp.get(t.port, "/info").status());
       } finally {
         for (Socket s : slow) {
