@@ -46,6 +46,9 @@ final class RenderQueue {
   /** How often a capture's waiter asks whether its client is still there. */
   static final long CLIENT_POLL_MS = 50;
 
+  /** How long a capture that finds the queue full waits for a place before it is refused. */
+  private static final long PLACE_WAIT_MS = 20 * CLIENT_POLL_MS;
+
   /**
    * Full frames of the view stopped in a row because newer changes superseded them; the next one is
    * drawn to its end, so that changes coming faster than frames still show.
@@ -56,7 +59,9 @@ final class RenderQueue {
   private record Drawn(Frame frame, long version, boolean complete) {}
 
   /** An offscreen capture: its size, its outcome, and how many callers still wait for it. */
-  /** Callers inside {@link #awaitWork} (held: {@link #work}); tests wait on it. */
+  /**
+   * Callers waiting for a frame or for a capture's place (held: {@link #work}); tests wait on it.
+   */
   private int callersWaiting;
 
   private static final class Offscreen {
@@ -480,11 +485,12 @@ final class RenderQueue {
 
   /**
    * A waiting capture of this size to share, or a new one (held: {@link #work}). Where the queue is
-   * full it waits a few of the waiters' polls for a place, since captures whose clients have gone
-   * leave it within one.
+   * full it waits for a place up to {@link #PLACE_WAIT_MS}: captures whose clients have gone leave
+   * it within one of their waiters' polls, which a busy machine may hold back well past the poll's
+   * interval.
    */
   private Offscreen join(int width, int height, double step) {
-    long until = System.nanoTime() + 3 * CLIENT_POLL_MS * 1_000_000;
+    long until = System.nanoTime() + PLACE_WAIT_MS * 1_000_000;
     while (true) {
       for (Offscreen c : captures) {
         if (!c.started && c.width == width && c.height == height && c.stepFactor == step) {
@@ -500,11 +506,14 @@ final class RenderQueue {
         throw new FigureBusyException(
             name + " has " + captures.size() + " captures waiting; try again when they are done");
       }
+      callersWaiting++;
       try {
         work.wait(left);
       } catch (InterruptedException e) {
         Thread.currentThread().interrupt();
         throw new IllegalStateException("interrupted while waiting for a capture's turn", e);
+      } finally {
+        callersWaiting--;
       }
       requireOpen();
     }

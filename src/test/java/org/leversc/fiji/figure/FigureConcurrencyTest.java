@@ -8,12 +8,15 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.concurrent.CancellationException;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicInteger;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
@@ -115,8 +118,8 @@ class FigureConcurrencyTest {
     long t0 = System.nanoTime();
     FigureBusyException busy =
         assertThrows(FigureBusyException.class, () -> figure.capture(60, 30));
-    // At once: a full queue waits three 50 ms polls for a place; queued, it would wait its turn
-    // (up to 120 s, and the gate holds the renderer).
+    // At once: a full queue waits a second for a place; queued, it would wait its turn (up to
+    // 120 s, and the gate holds the renderer).
     assertTrue(System.nanoTime() - t0 < 10_000_000_000L, "refused at once");
     assertTrue(busy.getMessage().contains("captures waiting"), busy.getMessage());
     awaitStarted(1);
@@ -129,6 +132,39 @@ class FigureConcurrencyTest {
     for (Future<Frame> f : waiting) {
       assertEquals(30, f.get(30, TimeUnit.SECONDS).height());
     }
+  }
+
+  @Test
+  void aCaptureFindingTheQueueFullOfClientsAboutToLeaveGetsTheirPlace() throws Exception {
+    figure.show(new SampleSpheroid(12, 12, 6));
+    renderer.gate = new CountDownLatch(1);
+    AtomicBoolean gone = new AtomicBoolean();
+    List<Future<Capture>> leaving = new ArrayList<>();
+    for (int i = 0; i < Figure.MAX_QUEUED_CAPTURES; i++) {
+      int w = 30 + i;
+      leaving.add(pool.submit(() -> figure.screenCap(w, 30, () -> !gone.get())));
+    }
+    Awaiting.until(
+        "the captures are queued", () -> figure.capturesQueued() == Figure.MAX_QUEUED_CAPTURES);
+    awaitStarted(1);
+    Future<Capture> next = pool.submit(() -> figure.screenCap(60, 30));
+    awaitWaiting(Figure.MAX_QUEUED_CAPTURES + 1); // the next one waits for a place
+    // The clients leave a while later, as a busy machine may hold their waiters' polls back: the
+    // waiting capture is not refused meanwhile.
+    Thread.sleep(400);
+    gone.set(true);
+    renderer.gate.countDown();
+    assertEquals(60, next.get(30, TimeUnit.SECONDS).frame().width());
+    int cancelled = 0; // the one being drawn may finish before its client is asked again
+    for (Future<Capture> f : leaving) {
+      try {
+        f.get(30, TimeUnit.SECONDS);
+      } catch (ExecutionException e) {
+        assertTrue(e.getCause() instanceof CancellationException, "" + e);
+        cancelled++;
+      }
+    }
+    assertTrue(cancelled >= Figure.MAX_QUEUED_CAPTURES - 1, cancelled + " cancelled");
   }
 
   @Test
