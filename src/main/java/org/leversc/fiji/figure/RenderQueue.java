@@ -58,12 +58,12 @@ final class RenderQueue {
   /** A frame of the view; {@code complete} is false for a preview of a half-loaded image. */
   private record Drawn(Frame frame, long version, boolean complete) {}
 
-  /** An offscreen capture: its size, its outcome, and how many callers still wait for it. */
   /**
    * Callers waiting for a frame or for a capture's place (held: {@link #work}); tests wait on it.
    */
   private int callersWaiting;
 
+  /** An offscreen capture: its size, its outcome, and how many callers still wait for it. */
   private static final class Offscreen {
     final int width;
     final int height;
