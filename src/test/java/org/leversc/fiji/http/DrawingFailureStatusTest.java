@@ -88,9 +88,7 @@ class DrawingFailureStatusTest {
   }
 
   private static void assertStillDrawn(int port) throws Exception {
-    assertEquals(
-        "[24,24,12]",
-        ServerFixture.json(RawHttp.get(port, "/info")).get("image").get("Dimensions").toString());
+    assertEquals("[24,24,12]", ServerFixture.dimensions(port));
     RawHttp.Response cap = RawHttp.get(port, "/screenCap?width=40&height=30");
     assertEquals(200, cap.status(), cap.text());
     assertEquals("image/png", cap.headers().get("content-type"));

@@ -5,7 +5,6 @@ import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
-import com.fasterxml.jackson.databind.node.TextNode;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -79,13 +78,11 @@ class HostileStoresTest {
   }
 
   private RawHttp.Response open(String p) throws IOException {
-    return RawHttp.postJson(port, "/open", "{\"path\": " + new TextNode(p) + "}");
+    return RawHttp.open(port, p);
   }
 
   private String dims() throws IOException {
-    RawHttp.Response r = RawHttp.get(port, "/info");
-    assertEquals(200, r.status(), r.text());
-    return ServerFixture.json(r).get("image").get("Dimensions").toString();
+    return ServerFixture.dimensions(port);
   }
 
   /** Opens a good image first: [x, y, z] = [6, 5, 4]. */

@@ -1,5 +1,6 @@
 package org.leversc.fiji.http;
 
+import com.fasterxml.jackson.databind.node.TextNode;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.InputStream;
@@ -32,6 +33,11 @@ final class RawHttp {
 
   static Response postJson(int port, String path, String json) throws IOException {
     return post(port, path, "application/json", json.getBytes(StandardCharsets.UTF_8));
+  }
+
+  /** {@code POST /open} of one location, a path or a URL, sent as the JSON string it is. */
+  static Response open(int port, String location) throws IOException {
+    return postJson(port, "/open", "{\"path\": " + new TextNode(location) + "}");
   }
 
   /** A request with Host localhost:port unless {@code headers} names another. */

@@ -1,5 +1,7 @@
 package org.leversc.fiji.http;
 
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
 import com.fasterxml.jackson.databind.JsonNode;
 import java.io.IOException;
 import java.nio.file.Files;
@@ -33,6 +35,13 @@ final class ServerFixture implements AutoCloseable {
 
   static JsonNode json(RawHttp.Response r) throws IOException {
     return ParamsJson.parse(r.body());
+  }
+
+  /** The shown image's [x, y, z] as {@code /info} gives it, e.g. {@code [6,5,4]}. */
+  static String dimensions(int port) throws IOException {
+    RawHttp.Response r = RawHttp.get(port, "/info");
+    assertEquals(200, r.status(), r.text());
+    return json(r).get("image").get("Dimensions").toString();
   }
 
   /** The captured request of a fixture folder, with its own Content-Type. */

@@ -4,7 +4,6 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import com.fasterxml.jackson.databind.node.TextNode;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -48,12 +47,11 @@ class UndrawableStatesTest {
   }
 
   private RawHttp.Response open(Path p) throws IOException {
-    return RawHttp.postJson(port, "/open", "{\"path\": " + new TextNode(p.toString()) + "}");
+    return RawHttp.open(port, p.toString());
   }
 
   private void assertStillDrawn() throws IOException {
-    RawHttp.Response info = RawHttp.get(port, "/info");
-    assertEquals("[6,5,4]", ServerFixture.json(info).get("image").get("Dimensions").toString());
+    assertEquals("[6,5,4]", ServerFixture.dimensions(port));
     RawHttp.Response cap = RawHttp.get(port, "/screenCap?width=32&height=24");
     assertEquals(200, cap.status(), cap.text());
   }

@@ -3,7 +3,6 @@ package org.leversc.fiji.http;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import com.fasterxml.jackson.databind.node.TextNode;
 import com.sun.net.httpserver.HttpServer;
 import java.io.IOException;
 import java.io.OutputStream;
@@ -127,13 +126,11 @@ class UrlOpenBudgetTest {
   }
 
   private RawHttp.Response open(String location) throws IOException {
-    return RawHttp.postJson(port, "/open", "{\"path\": " + new TextNode(location) + "}");
+    return RawHttp.open(port, location);
   }
 
   private String dims() throws IOException {
-    RawHttp.Response r = RawHttp.get(port, "/info");
-    assertEquals(200, r.status(), r.text());
-    return ServerFixture.json(r).get("image").get("Dimensions").toString();
+    return ServerFixture.dimensions(port);
   }
 
   private void showGood() throws IOException {

@@ -3,7 +3,6 @@ package org.leversc.fiji.http;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import com.fasterxml.jackson.databind.node.TextNode;
 import com.sun.net.httpserver.HttpServer;
 import java.io.IOException;
 import java.io.OutputStream;
@@ -97,13 +96,11 @@ class UrlOpenRebindingTest {
   }
 
   private RawHttp.Response open(String url) throws IOException {
-    return RawHttp.postJson(server.port(), "/open", "{\"path\": " + new TextNode(url) + "}");
+    return RawHttp.open(server.port(), url);
   }
 
   private String dims() throws IOException {
-    RawHttp.Response r = RawHttp.get(server.port(), "/info");
-    assertEquals(200, r.status(), r.text());
-    return ServerFixture.json(r).get("image").get("Dimensions").toString();
+    return ServerFixture.dimensions(server.port());
   }
 
   @Test
