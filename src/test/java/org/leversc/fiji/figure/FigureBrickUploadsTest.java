@@ -4,18 +4,14 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 import static org.junit.jupiter.api.Assertions.fail;
 
-import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Assumptions;
 import org.junit.jupiter.api.Test;
 import org.leversc.fiji.params.FigureState;
-import org.leversc.fiji.render.BrickSelection;
-import org.leversc.fiji.render.CpuRenderer;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.FrameControl;
-import org.leversc.fiji.render.Overlays;
 import org.leversc.fiji.render.RenderLimits;
 import org.leversc.fiji.render.Renderer;
 import org.leversc.fiji.render.Scene;
@@ -23,8 +19,6 @@ import org.leversc.fiji.render.gl.GlRenderer;
 import org.leversc.fiji.render.gl.GlUnavailableException;
 import org.leversc.fiji.volume.multires.Brick;
 import org.leversc.fiji.volume.multires.BrickGrid;
-import org.leversc.fiji.volume.multires.BrickKey;
-import org.leversc.fiji.volume.multires.BrickView;
 import org.leversc.fiji.volume.multires.CacheBudgets;
 import org.leversc.fiji.volume.multires.InMemoryLevels;
 import org.leversc.fiji.volume.multires.MultiResolutionImage;
@@ -141,15 +135,7 @@ class FigureBrickUploadsTest {
     assertTrue(cap.complete(), "complete once every brick is up");
 
     // What the complete frame needs: every selected brick finer than the in-core level.
-    FigureState s = figure.state();
-    Scene scene = Scene.of(s, W, H);
-    BrickSelection sel = BrickSelection.select(scene, image.grid(), 10_000);
-    List<Brick> bricks = new ArrayList<>();
-    for (BrickKey k : sel.keys()) {
-      if (k.level() < image.grid().levels() - 1) {
-        bricks.add(image.cache().load(k));
-      }
-    }
+    List<Brick> bricks = EveryBrickLoaded.bricks(figure.state(), image, W, H);
     long withData = bricks.stream().filter(b -> !b.empty()).count();
     assertTrue(withData > 2 * PER_FRAME, withData + " bricks with data");
     int[] last = gl.brickCounts();
@@ -161,11 +147,8 @@ class FigureBrickUploadsTest {
     }
     assertTrue(uploading >= (withData + PER_FRAME - 1) / PER_FRAME, uploading + " frames");
 
-    Scene full = scene.withBricks(new BrickView(image.grid(), bricks, sel.samplingLevel(), true));
-    try (CpuRenderer cpu = new CpuRenderer(2)) {
-      Frame ref = Overlays.draw(cpu.render(full), s);
-      double[] d = cap.frame().difference(ref);
-      assertTrue(d[0] <= 0.35 && d[1] <= 1, String.format("mean %.3f, p99 %.0f", d[0], d[1]));
-    }
+    Frame ref = EveryBrickLoaded.frame(figure.state(), image, W, H);
+    double[] d = cap.frame().difference(ref);
+    assertTrue(d[0] <= 0.35 && d[1] <= 1, String.format("mean %.3f, p99 %.0f", d[0], d[1]));
   }
 }

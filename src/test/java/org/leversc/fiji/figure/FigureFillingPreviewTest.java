@@ -7,10 +7,7 @@ import static org.junit.jupiter.api.Assertions.assertNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
-import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.CountDownLatch;
-import java.util.concurrent.Semaphore;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 import org.junit.jupiter.api.AfterEach;
@@ -20,15 +17,11 @@ import org.leversc.fiji.math.VolumeGeometry;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.render.BrickSelection;
 import org.leversc.fiji.render.CpuRenderer;
-import org.leversc.fiji.render.Frame;
-import org.leversc.fiji.render.Overlays;
 import org.leversc.fiji.render.Scene;
-import org.leversc.fiji.volume.multires.Brick;
 import org.leversc.fiji.volume.multires.BrickGrid;
 import org.leversc.fiji.volume.multires.BrickKey;
-import org.leversc.fiji.volume.multires.BrickView;
 import org.leversc.fiji.volume.multires.CacheBudgets;
-import org.leversc.fiji.volume.multires.ForwardingSource;
+import org.leversc.fiji.volume.multires.HeldPreviewFill;
 import org.leversc.fiji.volume.multires.InMemoryLevels;
 import org.leversc.fiji.volume.multires.MultiResolutionImage;
 import org.leversc.fiji.volume.multires.MultiResolutionSource;
@@ -89,32 +82,6 @@ class FigureFillingPreviewTest {
         null);
   }
 
-  /** A source whose reads on the preview's workers wait for permits; other reads pass. */
-  private static class FillGate extends ForwardingSource {
-    final Semaphore permits = new Semaphore(0);
-    final AtomicInteger fillReads = new AtomicInteger();
-    final CountDownLatch reading = new CountDownLatch(MultiResolutionImage.FILL_THREADS);
-
-    FillGate(MultiResolutionSource inner) {
-      super(inner);
-    }
-
-    @Override
-    public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
-        throws IOException {
-      if (Thread.currentThread().getName().startsWith("leversc-preview-")) {
-        fillReads.incrementAndGet();
-        reading.countDown();
-        try {
-          permits.acquire();
-        } catch (InterruptedException e) {
-          throw new IOException("interrupted", e);
-        }
-      }
-      inner.read(level, time, channel, min, size, out);
-    }
-  }
-
   private MultiResolutionImage show(MultiResolutionSource source) throws IOException {
     MultiResolutionImage image = MultiResolutionImage.open(source, BUDGETS, LIMITS);
     if (figure == null) {
@@ -124,26 +91,9 @@ class FigureFillingPreviewTest {
     return image;
   }
 
-  /** The frame of a state drawn with the preview as it is and every brick it needs loaded. */
-  private static Frame everyBrickLoaded(FigureState s, MultiResolutionImage image)
-      throws IOException {
-    Scene scene = Scene.of(s, W, H);
-    BrickSelection sel = BrickSelection.select(scene, image.grid(), 10_000);
-    List<Brick> bricks = new ArrayList<>();
-    for (BrickKey k : sel.keys()) {
-      if (k.level() < image.grid().levels() - 1) {
-        bricks.add(image.cache().load(k));
-      }
-    }
-    Scene full = scene.withBricks(new BrickView(image.grid(), bricks, sel.samplingLevel(), true));
-    try (CpuRenderer cpu = new CpuRenderer(2)) {
-      return Overlays.draw(cpu.render(full), s);
-    }
-  }
-
   @Test
   void framesAreIncompleteWhileThePreviewFillsAndTheCompleteOneFollows() throws Exception {
-    FillGate gate = new FillGate(singleLevel("filling" + TITLES.incrementAndGet()));
+    HeldPreviewFill gate = new HeldPreviewFill(singleLevel("filling" + TITLES.incrementAndGet()));
     MultiResolutionImage image = show(gate);
     // The coarsest level fixed: every brick the frame samples is the preview's.
     figure.model().update(s -> s.withView(s.view().withLevel(1).withZoom(0.5)));
@@ -160,7 +110,8 @@ class FigureFillingPreviewTest {
     assertTrue(image.previewFilled());
     Capture done = figure.screenCap();
     assertTrue(done.complete());
-    assertArrayEquals(everyBrickLoaded(figure.state(), image).rgb(), done.frame().rgb());
+    assertArrayEquals(
+        EveryBrickLoaded.frame(figure.state(), image, W, H).rgb(), done.frame().rgb());
     assertTrue(
         done.frame().countDifferentFrom(done.frame().pixel(0, 0)) > W * H / 50,
         "the filled frame shows the image");
@@ -168,7 +119,7 @@ class FigureFillingPreviewTest {
 
   @Test
   void aCloseUpOfLevelZeroDoesNotWaitForThePreview() throws Exception {
-    FillGate gate = new FillGate(singleLevel("closeup" + TITLES.incrementAndGet()));
+    HeldPreviewFill gate = new HeldPreviewFill(singleLevel("closeup" + TITLES.incrementAndGet()));
     MultiResolutionImage image = show(gate);
     assertTrue(gate.reading.await(30, TimeUnit.SECONDS));
     figure.model().update(s -> s.withView(s.view().withLevel(0).withZoom(0.9)));
@@ -188,10 +139,10 @@ class FigureFillingPreviewTest {
   @Test
   void replacingTheImageStopsItsFill() throws Exception {
     String title = "replaced" + TITLES.incrementAndGet();
-    FillGate gate = new FillGate(singleLevel(title));
+    HeldPreviewFill gate = new HeldPreviewFill(singleLevel(title));
     show(gate);
     assertTrue(gate.reading.await(30, TimeUnit.SECONDS), "every worker waits in a read");
-    FillGate next = new FillGate(singleLevel("next" + TITLES.incrementAndGet()));
+    HeldPreviewFill next = new HeldPreviewFill(singleLevel("next" + TITLES.incrementAndGet()));
     show(next);
     for (Thread t : Thread.getAllStackTraces().keySet()) {
       if (t.getName().startsWith("leversc-preview-" + title + "-")) {
@@ -210,8 +161,8 @@ class FigureFillingPreviewTest {
   @Test
   void aFailedBrickWaitsForThePreviewItIsDrawnFrom() throws Exception {
     // Level-0 reads of the bricks fail; the fill's are held; the level-0 sample passes.
-    FillGate gate =
-        new FillGate(singleLevel("failed" + TITLES.incrementAndGet())) {
+    HeldPreviewFill gate =
+        new HeldPreviewFill(singleLevel("failed" + TITLES.incrementAndGet())) {
           @Override
           public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
               throws IOException {

@@ -7,7 +7,6 @@ import static org.junit.jupiter.api.Assertions.assertNotNull;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.Random;
 import java.util.concurrent.CountDownLatch;
@@ -17,14 +16,7 @@ import org.junit.jupiter.api.Test;
 import org.leversc.fiji.Awaiting;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.params.RenderMode;
-import org.leversc.fiji.render.BrickSelection;
 import org.leversc.fiji.render.CpuRenderer;
-import org.leversc.fiji.render.Frame;
-import org.leversc.fiji.render.Overlays;
-import org.leversc.fiji.render.Scene;
-import org.leversc.fiji.volume.multires.Brick;
-import org.leversc.fiji.volume.multires.BrickKey;
-import org.leversc.fiji.volume.multires.BrickView;
 import org.leversc.fiji.volume.multires.CacheBudgets;
 import org.leversc.fiji.volume.multires.ForwardingSource;
 import org.leversc.fiji.volume.multires.InMemoryLevels;
@@ -110,35 +102,18 @@ class FigureMultiResolutionTest {
     return image;
   }
 
-  /** The frame the state draws with every brick its selection needs loaded, as the oracle. */
-  private static Frame everyBrickLoaded(FigureState s, MultiResolutionImage image)
-      throws IOException {
-    Scene scene = Scene.of(s, W, H);
-    BrickSelection sel = BrickSelection.select(scene, image.grid(), 10_000);
-    List<Brick> bricks = new ArrayList<>();
-    for (BrickKey k : sel.keys()) {
-      if (k.level() < image.grid().levels() - 1) {
-        bricks.add(image.cache().load(k));
-      }
-    }
-    Scene full = scene.withBricks(new BrickView(image.grid(), bricks, sel.samplingLevel(), true));
-    try (CpuRenderer cpu = new CpuRenderer(2)) {
-      return Overlays.draw(cpu.render(full), s);
-    }
-  }
-
   @Test
   void screenCapWaitsForEveryBrickAndMatchesTheFrameDrawnWithAllOfThem() throws IOException {
     MultiResolutionImage image = show(pyramid());
     Capture cap = figure.screenCap();
     assertTrue(cap.complete());
     assertTrue(figure.drawComplete());
-    assertArrayEquals(everyBrickLoaded(figure.state(), image).rgb(), cap.frame().rgb());
+    assertArrayEquals(EveryBrickLoaded.frame(figure.state(), image, W, H).rgb(), cap.frame().rgb());
     // The same at another size, offscreen, and in MIP.
     figure.model().update(s -> s.withView(s.view().withRenderMode(RenderMode.MIP)));
     Capture mip = figure.screenCap(W, H);
     assertTrue(mip.complete());
-    assertArrayEquals(everyBrickLoaded(figure.state(), image).rgb(), mip.frame().rgb());
+    assertArrayEquals(EveryBrickLoaded.frame(figure.state(), image, W, H).rgb(), mip.frame().rgb());
   }
 
   @Test
@@ -155,7 +130,8 @@ class FigureMultiResolutionTest {
     figure.setCaptureTimeout(Figure.CAPTURE_TIMEOUT_MS);
     gated.open.countDown();
     assertTrue(figure.drawComplete(20_000), "drawn again, complete, once the bricks came");
-    assertArrayEquals(everyBrickLoaded(figure.state(), image).rgb(), figure.capture().rgb());
+    assertArrayEquals(
+        EveryBrickLoaded.frame(figure.state(), image, W, H).rgb(), figure.capture().rgb());
   }
 
   @Test
@@ -190,27 +166,8 @@ class FigureMultiResolutionTest {
         logged.stream().anyMatch(m -> m.contains("could not be read") && m.contains("chunk 0/0/0")),
         logged.toString());
     // Every brick that could be read is drawn: away from x = 0 the frame equals the oracle's.
-    assertArrayEquals(everyBrickLoadedOrFailed(figure.state(), image).rgb(), cap.frame().rgb());
-  }
-
-  /** As {@link #everyBrickLoaded}, leaving out bricks that fail to load. */
-  private static Frame everyBrickLoadedOrFailed(FigureState s, MultiResolutionImage image) {
-    Scene scene = Scene.of(s, W, H);
-    BrickSelection sel = BrickSelection.select(scene, image.grid(), 10_000);
-    List<Brick> bricks = new ArrayList<>();
-    for (BrickKey k : sel.keys()) {
-      if (k.level() < image.grid().levels() - 1) {
-        try {
-          bricks.add(image.cache().load(k));
-        } catch (IOException e) {
-          // drawn from the in-core volume, as the figure draws it
-        }
-      }
-    }
-    Scene full = scene.withBricks(new BrickView(image.grid(), bricks, sel.samplingLevel(), true));
-    try (CpuRenderer cpu = new CpuRenderer(2)) {
-      return Overlays.draw(cpu.render(full), s);
-    }
+    assertArrayEquals(
+        EveryBrickLoaded.frameWithoutFailed(figure.state(), image, W, H).rgb(), cap.frame().rgb());
   }
 
   @Test

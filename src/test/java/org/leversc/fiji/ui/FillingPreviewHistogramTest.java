@@ -3,41 +3,16 @@ package org.leversc.fiji.ui;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.IOException;
-import java.util.concurrent.Semaphore;
 import org.junit.jupiter.api.Test;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.volume.multires.CacheBudgets;
-import org.leversc.fiji.volume.multires.ForwardingSource;
+import org.leversc.fiji.volume.multires.HeldPreviewFill;
 import org.leversc.fiji.volume.multires.InMemoryLevels;
 import org.leversc.fiji.volume.multires.MultiResolutionImage;
-import org.leversc.fiji.volume.multires.MultiResolutionSource;
 import org.leversc.fiji.volume.multires.PreviewLimits;
 
 /** The sidebar's histogram of a preview that fills in the background is drawn again when full. */
 class FillingPreviewHistogramTest {
-
-  /** Reads on the preview's workers wait for permits. */
-  private static final class Held extends ForwardingSource {
-    final Semaphore permits = new Semaphore(0);
-
-    Held(MultiResolutionSource inner) {
-      super(inner);
-    }
-
-    @Override
-    public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
-        throws IOException {
-      if (Thread.currentThread().getName().startsWith("leversc-preview-")) {
-        try {
-          permits.acquire();
-        } catch (InterruptedException e) {
-          throw new IOException("interrupted", e);
-        }
-      }
-      inner.read(level, time, channel, min, size, out);
-    }
-  }
 
   private static long sum(long[] a, int from) {
     long n = 0;
@@ -54,8 +29,8 @@ class FillingPreviewHistogramTest {
     for (int i = 0; i < v.length; i++) {
       v[i] = (i * 31) % 1000;
     }
-    Held held =
-        new Held(
+    HeldPreviewFill held =
+        new HeldPreviewFill(
             new InMemoryLevels(
                 "histogram",
                 new int[][] {d},

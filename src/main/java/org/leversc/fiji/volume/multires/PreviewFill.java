@@ -28,6 +28,9 @@ import org.leversc.fiji.volume.Volume;
  */
 final class PreviewFill {
 
+  /** Its workers' names begin so (tests tell the fill's reads from others by it). */
+  static final String WORKER_PREFIX = "leversc-preview-";
+
   /** Source voxels one slab of a unit's read may cover at most (its planes adapt). */
   static final long SLAB_SOURCE_VOXELS = 1L << 22;
 
@@ -104,7 +107,7 @@ final class PreviewFill {
     lastStep = System.nanoTime();
     running = threads;
     for (int i = 0; i < threads; i++) {
-      workers.add(DaemonThreads.of(this::work, "leversc-preview-" + source.title() + "-" + i));
+      workers.add(DaemonThreads.of(this::work, WORKER_PREFIX + source.title() + "-" + i));
     }
     for (Thread t : workers) {
       t.start();

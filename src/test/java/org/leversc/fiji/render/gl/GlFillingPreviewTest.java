@@ -3,18 +3,15 @@ package org.leversc.fiji.render.gl;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
-import java.io.IOException;
-import java.util.concurrent.Semaphore;
 import org.junit.jupiter.api.Test;
 import org.leversc.fiji.params.FigureState;
 import org.leversc.fiji.render.Frame;
 import org.leversc.fiji.render.Scene;
 import org.leversc.fiji.render.TestScenes;
 import org.leversc.fiji.volume.multires.CacheBudgets;
-import org.leversc.fiji.volume.multires.ForwardingSource;
+import org.leversc.fiji.volume.multires.HeldPreviewFill;
 import org.leversc.fiji.volume.multires.InMemoryLevels;
 import org.leversc.fiji.volume.multires.MultiResolutionImage;
-import org.leversc.fiji.volume.multires.MultiResolutionSource;
 import org.leversc.fiji.volume.multires.PreviewLimits;
 
 /**
@@ -24,28 +21,6 @@ import org.leversc.fiji.volume.multires.PreviewLimits;
 class GlFillingPreviewTest extends GlTestBase {
 
   private static final int[] DIMS = {96, 80, 64};
-
-  /** Reads on the preview's workers wait for permits. */
-  private static final class Held extends ForwardingSource {
-    final Semaphore permits = new Semaphore(0);
-
-    Held(MultiResolutionSource inner) {
-      super(inner);
-    }
-
-    @Override
-    public void read(int level, int time, int channel, int[] min, int[] size, float[] out)
-        throws IOException {
-      if (Thread.currentThread().getName().startsWith("leversc-preview-")) {
-        try {
-          permits.acquire();
-        } catch (InterruptedException e) {
-          throw new IOException("interrupted", e);
-        }
-      }
-      inner.read(level, time, channel, min, size, out);
-    }
-  }
 
   private static InMemoryLevels singleLevel() {
     int n = DIMS[0] * DIMS[1] * DIMS[2];
@@ -73,7 +48,7 @@ class GlFillingPreviewTest extends GlTestBase {
 
   @Test
   void aPreviewFilledAfterItWasDrawnIsDrawnFilled() throws Exception {
-    Held held = new Held(singleLevel());
+    HeldPreviewFill held = new HeldPreviewFill(singleLevel());
     try (MultiResolutionImage image =
         MultiResolutionImage.open(
             held, new CacheBudgets(64L << 20, 64L << 20), new PreviewLimits(48, 1L << 30, 16, 0))) {
